@@ -1,0 +1,99 @@
+//! `lidarfuse info`: a capture's summary as text or JSON.
+
+use lidarfuse::vlp16::{self, Info};
+
+use crate::args::InfoArgs;
+
+/// Runs `lidarfuse info`.
+pub fn run(a: &InfoArgs) -> anyhow::Result<()> {
+    let options = vlp16::Options::try_from(&a.capture)?;
+    let info = vlp16::info(&a.capture.capture, &options)?;
+    if a.json {
+        println!("{}", serde_json::to_string_pretty(&info)?);
+    } else {
+        print!("{}", render(&info));
+    }
+    Ok(())
+}
+
+/// The human-readable summary.
+fn render(i: &Info) -> String {
+    use std::fmt::Write;
+    let mut s = String::new();
+    let d = &i.detection;
+    let st = &i.stats;
+    let _ = writeln!(s, "{}", i.path);
+    let _ = writeln!(s, "  sensor       {} ({}), {:?} return", d.model, d.model_reason, d.return_mode);
+    if let Some(rpm) = i.rpm {
+        let _ = writeln!(s, "  rotation     {rpm:.1} rpm ({:.2} Hz)", rpm / 60.0);
+    }
+    let _ = writeln!(
+        s,
+        "  frames       {} ({} complete, {} partial), {:.0} points per complete frame",
+        i.frames.total, i.frames.complete, i.frames.partial, i.frames.mean_points_complete
+    );
+    let _ = writeln!(s, "  points       {}", i.points);
+    let _ = writeln!(s, "  packets      {} data, {} position", st.data_packets, st.position_packets);
+    let t = &i.time;
+    let _ = writeln!(s, "  time source  {}", t.source);
+    if let (Some(a), Some(b)) = (&t.first_utc, &t.last_utc) {
+        let _ = writeln!(s, "  time         {a} .. {b} UTC ({:.3} s)", t.duration_s);
+    }
+    if let Some(h) = t.host_clock_minus_utc_s {
+        let _ = writeln!(s, "  host clock   {h:+.3} s from the resolved time");
+    }
+    if let Some(l) = t.gps_lag_s {
+        let _ = writeln!(s, "  GPRMC lag    {l:.3} s behind the packet clock");
+    }
+    let p = &i.positions;
+    if st.position_packets > 0 {
+        let _ = writeln!(
+            s,
+            "  PPS          absent {}, synchronizing {}, locked {}, error {}",
+            p.pps_counts[0], p.pps_counts[1], p.pps_counts[2], p.pps_counts[3]
+        );
+        let _ = writeln!(s, "  NMEA         {} RMC, {} GGA, {} with IMU words", p.rmc, p.gga, p.with_imu);
+        for (label, r) in [("first RMC", &p.first_rmc), ("last RMC ", &p.last_rmc)] {
+            if let Some(r) = r {
+                let _ = writeln!(
+                    s,
+                    "  {label}    {} {} lat {:.7} lon {:.7} {:.1} kn",
+                    r.time,
+                    if r.valid { "A" } else { "V" },
+                    r.lat_deg,
+                    r.lon_deg,
+                    r.speed_kn
+                );
+            }
+        }
+    }
+    let c = &st.container;
+    let skipped = [
+        ("not IPv4", c.not_ipv4),
+        ("not UDP", c.not_udp),
+        ("IP fragments", c.ip_fragments),
+        ("truncated records", c.truncated),
+        ("trailing bytes", c.trailing_bytes),
+        ("other ports", st.other_ports),
+        ("other sources", st.other_sources),
+        ("wrong length", st.wrong_length),
+        ("bad data packets", st.bad_data_packets),
+        ("foreign data packets", st.foreign_data_packets),
+        ("bad position packets", st.bad_position_packets),
+        ("bad NMEA", st.nmea_errors),
+        ("dropped packets", st.dropped_packets),
+        ("time gaps", st.time_gaps),
+        ("time went backwards", st.time_backwards),
+    ];
+    let listed: Vec<String> = skipped
+        .iter()
+        .filter(|(_, n)| *n > 0)
+        .map(|(k, n)| format!("{k} {n}"))
+        .collect();
+    let _ = writeln!(
+        s,
+        "  skipped      {}",
+        if listed.is_empty() { "nothing".to_string() } else { listed.join(", ") }
+    );
+    s
+}

@@ -1,0 +1,4 @@
+//! One module per subcommand; each calls one or two library entry points.
+
+pub mod decode;
+pub mod info;

@@ -1,0 +1,17 @@
+//! lidarfuse: georeferenced point clouds from a Velodyne capture and GNSS logs.
+//!
+//! This crate is the `lidarfuse` command and, for library users, one dependency that re-exports
+//! the workspace's crates:
+//!
+//! * [`vlp16`]: zero-copy Velodyne capture decoding (pcap/pcapng, frames, absolute time).
+//! * [`timebase`]: UTC, GPS time and sensor-clock types.
+//!
+//! ```
+//! use lidarfuse::vlp16::{Model, raw::ReturnMode};
+//! assert_eq!(Model::Vlp16.packet_period_ns(ReturnMode::Dual), 663_552);
+//! ```
+
+pub use timebase;
+pub use vlp16;
+
+pub mod output;

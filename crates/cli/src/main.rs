@@ -1,0 +1,19 @@
+//! The `lidarfuse` command: parses flags, runs one subcommand, maps errors to exit codes
+//! (0 success, 1 a fatal problem with the input or output, 2 bad usage).
+
+mod args;
+mod cmd;
+
+use clap::Parser;
+
+fn main() {
+    let cli = args::Cli::parse();
+    let result = match cli.command {
+        args::Command::Info(a) => cmd::info::run(&a),
+        args::Command::Decode(a) => cmd::decode::run(&a),
+    };
+    if let Err(e) = result {
+        eprintln!("lidarfuse: error: {e:#}");
+        std::process::exit(1);
+    }
+}

@@ -1,0 +1,518 @@
+//! Capture files: classic pcap (microsecond or nanosecond, either byte order) and pcapng
+//! (several sections and interfaces, EPB and SPB), read through `pcap-parser`.
+//!
+//! [`PacketReader`] streams UDP datagrams out of a capture held in memory (a memory-mapped file
+//! or a buffer, zero-copy) or out of any [`std::io::Read`] (through a bounded 1 MiB buffer).
+//! Records that are not UDP over IPv4 are skipped and counted in [`ContainerStats`].
+
+pub mod link;
+
+use std::io::Read;
+use std::net::Ipv4Addr;
+use std::ops::Range;
+use std::path::{Path, PathBuf};
+
+use pcap_parser::pcapng::Block;
+use pcap_parser::traits::PcapReaderIterator;
+use pcap_parser::{PcapBlockOwned, PcapError};
+use timebase::UtcTime;
+
+use crate::error::{Error, Result};
+
+/// Buffer size of the streaming reader: large enough for any record pcap tools write.
+const STREAM_BUFFER: usize = 1 << 20;
+
+/// One UDP datagram from the capture.
+#[derive(Clone, Copy, Debug)]
+pub struct Datagram<'a> {
+    /// Index of the record in the capture (0-based, counting packet records only).
+    pub record: u64,
+    /// Byte offset of the record in the capture file.
+    pub offset: u64,
+    /// The capture host's clock when the frame was recorded (UTC); `None` for pcapng Simple
+    /// Packet Blocks, which carry no time.
+    pub capture_time: Option<UtcTime>,
+    /// IPv4 source address.
+    pub src_addr: Ipv4Addr,
+    /// UDP source port.
+    pub src_port: u16,
+    /// UDP destination port.
+    pub dst_port: u16,
+    /// The UDP payload.
+    pub payload: &'a [u8],
+}
+
+/// Records seen and skipped by the container and link layers.
+#[derive(Clone, Copy, Debug, Default, PartialEq, Eq, serde::Serialize)]
+pub struct ContainerStats {
+    /// Packet records (pcap records, pcapng EPB/SPB).
+    pub records: u64,
+    /// Records that are not IPv4 (ARP, IPv6, interfaces with unsupported link types).
+    pub not_ipv4: u64,
+    /// IPv4 records that are not UDP.
+    pub not_udp: u64,
+    /// IPv4 fragments (not reassembled).
+    pub ip_fragments: u64,
+    /// Records whose captured bytes end inside the headers or the UDP payload.
+    pub truncated: u64,
+    /// Bytes at the end of the file that do not form a whole record (a capture cut short).
+    pub trailing_bytes: u64,
+}
+
+/// The container format of a capture.
+#[derive(Clone, Copy, Debug, PartialEq, Eq, serde::Serialize)]
+pub enum Container {
+    /// Classic libpcap.
+    Pcap,
+    /// pcapng.
+    Pcapng,
+}
+
+/// Per-interface facts from a pcap header or a pcapng Interface Description Block.
+#[derive(Clone, Copy, Debug)]
+struct Interface {
+    linktype: i32,
+    /// Timestamp units per second.
+    units_per_s: u64,
+    /// Seconds added to every timestamp (pcap thiszone, pcapng if_tsoffset).
+    offset_s: i64,
+}
+
+/// What a packet record is, with its frame as a range of [`Blocks::window`].
+struct Meta {
+    interface: usize,
+    /// Whole seconds and nanoseconds of the capture time, before the interface offset.
+    time: Option<(i64, u32)>,
+    /// Raw 64-bit pcapng timestamp (interface units), when the record is an EPB.
+    ng_ts: Option<u64>,
+    offset: u64,
+    frame: Range<usize>,
+}
+
+enum Source<'a> {
+    Slice {
+        data: &'a [u8],
+        pos: usize,
+        kind: SliceKind,
+    },
+    Stream {
+        reader: Box<dyn PcapReaderIterator + Send + 'a>,
+        consume: usize,
+    },
+}
+
+#[derive(Clone, Copy)]
+enum SliceKind {
+    LegacyLe,
+    LegacyBe,
+    LegacyModified,
+    Ng { big_endian: bool },
+}
+
+/// Facts gathered from header blocks.
+struct State {
+    path: PathBuf,
+    container: Container,
+    interfaces: Vec<Interface>,
+}
+
+impl State {
+    fn damaged(&self, offset: u64, reason: impl Into<String>) -> Error {
+        Error::Container {
+            path: self.path.clone(),
+            offset,
+            reason: reason.into(),
+        }
+    }
+
+    fn legacy_header(&mut self, h: &pcap_parser::PcapHeader) -> Result<()> {
+        self.container = Container::Pcap;
+        if !link::SUPPORTED_LINKTYPES.contains(&h.network.0) {
+            return Err(Error::UnsupportedLinkType {
+                path: self.path.clone(),
+                linktype: h.network.0,
+                offset: 20,
+            });
+        }
+        self.interfaces = vec![Interface {
+            linktype: h.network.0,
+            units_per_s: if h.is_nanosecond_precision() {
+                1_000_000_000
+            } else {
+                1_000_000
+            },
+            offset_s: i64::from(h.thiszone),
+        }];
+        Ok(())
+    }
+
+    /// Digests one block; returns the record's meta when it is a packet. `base` is the address
+    /// that frame ranges are relative to.
+    fn digest(
+        &mut self,
+        block: &PcapBlockOwned<'_>,
+        offset: u64,
+        base: usize,
+    ) -> Result<Option<Meta>> {
+        let range = |d: &[u8]| {
+            let start = d.as_ptr() as usize - base;
+            start..start + d.len()
+        };
+        Ok(match block {
+            PcapBlockOwned::LegacyHeader(h) => {
+                self.legacy_header(h)?;
+                None
+            }
+            PcapBlockOwned::Legacy(b) => {
+                let nanos = self.interfaces.first().map(|i| i.units_per_s) == Some(1_000_000_000);
+                let ns = if nanos {
+                    b.ts_usec
+                } else {
+                    b.ts_usec.saturating_mul(1000)
+                };
+                let caplen = (b.caplen as usize).min(b.data.len());
+                Some(Meta {
+                    interface: 0,
+                    time: Some((i64::from(b.ts_sec), ns)),
+                    ng_ts: None,
+                    offset,
+                    frame: range(&b.data[..caplen]),
+                })
+            }
+            PcapBlockOwned::NG(Block::SectionHeader(_)) => {
+                self.container = Container::Pcapng;
+                self.interfaces.clear();
+                None
+            }
+            PcapBlockOwned::NG(Block::InterfaceDescription(idb)) => {
+                let units_per_s = idb
+                    .ts_resolution()
+                    .filter(|&u| u > 0)
+                    .ok_or_else(|| self.damaged(offset, "interface has an invalid if_tsresol"))?;
+                self.interfaces.push(Interface {
+                    linktype: idb.linktype.0,
+                    units_per_s,
+                    offset_s: idb.ts_offset(),
+                });
+                None
+            }
+            PcapBlockOwned::NG(Block::EnhancedPacket(epb)) => {
+                let caplen = (epb.caplen as usize).min(epb.data.len());
+                Some(Meta {
+                    interface: epb.if_id as usize,
+                    time: None,
+                    ng_ts: Some((u64::from(epb.ts_high) << 32) | u64::from(epb.ts_low)),
+                    offset,
+                    frame: range(&epb.data[..caplen]),
+                })
+            }
+            PcapBlockOwned::NG(Block::SimplePacket(spb)) => {
+                let caplen = (spb.origlen as usize).min(spb.data.len());
+                Some(Meta {
+                    interface: 0,
+                    time: None,
+                    ng_ts: None,
+                    offset,
+                    frame: range(&spb.data[..caplen]),
+                })
+            }
+            PcapBlockOwned::NG(_) => None,
+        })
+    }
+}
+
+/// The container layer: blocks in, packet records (as ranges of a window) out.
+struct Blocks<'a> {
+    state: State,
+    source: Source<'a>,
+    trailing_bytes: u64,
+}
+
+impl<'a> Blocks<'a> {
+    /// The bytes that [`Meta::frame`] ranges index into (valid until the next `advance`).
+    fn window(&self) -> &[u8] {
+        match &self.source {
+            Source::Slice { data, .. } => data,
+            Source::Stream { reader, .. } => reader.data(),
+        }
+    }
+
+    /// The next packet record, or `None` at the end.
+    fn advance(&mut self) -> Result<Option<Meta>> {
+        let state = &mut self.state;
+        loop {
+            match &mut self.source {
+                Source::Slice { data, pos, kind } => {
+                    let data: &'a [u8] = data;
+                    if *pos >= data.len() {
+                        return Ok(None);
+                    }
+                    let at = *pos;
+                    let rest = &data[at..];
+                    let parsed = match *kind {
+                        SliceKind::LegacyLe => pcap_parser::pcap::parse_pcap_frame(rest)
+                            .map(|(r, b)| (r, PcapBlockOwned::Legacy(b))),
+                        SliceKind::LegacyBe => pcap_parser::pcap::parse_pcap_frame_be(rest)
+                            .map(|(r, b)| (r, PcapBlockOwned::Legacy(b))),
+                        SliceKind::LegacyModified => {
+                            pcap_parser::pcap::parse_pcap_frame_modified(rest)
+                                .map(|(r, b)| (r, PcapBlockOwned::Legacy(b)))
+                        }
+                        SliceKind::Ng { big_endian: true } => {
+                            pcap_parser::pcapng::parse_block_be(rest)
+                                .map(|(r, b)| (r, PcapBlockOwned::NG(b)))
+                        }
+                        SliceKind::Ng { big_endian: false } => {
+                            pcap_parser::pcapng::parse_block_le(rest)
+                                .map(|(r, b)| (r, PcapBlockOwned::NG(b)))
+                        }
+                    };
+                    match parsed {
+                        Ok((remaining, block)) => {
+                            *pos = data.len() - remaining.len();
+                            if let PcapBlockOwned::NG(Block::SectionHeader(shb)) = &block {
+                                *kind = SliceKind::Ng {
+                                    big_endian: shb.big_endian(),
+                                };
+                            }
+                            if let Some(meta) =
+                                state.digest(&block, at as u64, data.as_ptr() as usize)?
+                            {
+                                return Ok(Some(meta));
+                            }
+                        }
+                        Err(nom::Err::Incomplete(_)) => {
+                            self.trailing_bytes = rest.len() as u64;
+                            *pos = data.len();
+                            return Ok(None);
+                        }
+                        Err(_) => {
+                            return Err(
+                                state.damaged(at as u64, "not a valid pcap record or pcapng block")
+                            );
+                        }
+                    }
+                }
+                Source::Stream { reader, consume } => {
+                    if *consume > 0 {
+                        reader.consume(*consume);
+                        *consume = 0;
+                    }
+                    let at = reader.consumed() as u64;
+                    // `next` parses from the start of `data()` and does not move the buffer.
+                    let base = reader.data().as_ptr() as usize;
+                    let read_failed = |state: &State| Error::Io {
+                        path: state.path.clone(),
+                        source: std::io::Error::other(format!("read failed at byte offset {at}")),
+                    };
+                    match reader.next() {
+                        Ok((n, block)) => {
+                            let meta = state.digest(&block, at, base);
+                            *consume = n;
+                            if let Some(m) = meta? {
+                                return Ok(Some(m));
+                            }
+                        }
+                        Err(PcapError::Eof) => return Ok(None),
+                        Err(PcapError::Incomplete(_)) => {
+                            if reader.reader_exhausted() {
+                                self.trailing_bytes = reader.data().len() as u64;
+                                return Ok(None);
+                            }
+                            reader.refill().map_err(|_| read_failed(state))?;
+                        }
+                        Err(PcapError::UnexpectedEof) => {
+                            self.trailing_bytes = reader.data().len() as u64;
+                            return Ok(None);
+                        }
+                        Err(PcapError::BufferTooSmall) => {
+                            return Err(state.damaged(at, "record larger than 1 MiB"));
+                        }
+                        Err(PcapError::ReadError) => return Err(read_failed(state)),
+                        Err(_) => {
+                            return Err(state.damaged(at, "not a valid pcap record or pcapng block"))
+                        }
+                    }
+                }
+            }
+        }
+    }
+}
+
+/// Streams UDP datagrams out of a pcap or pcapng capture.
+pub struct PacketReader<'a> {
+    blocks: Blocks<'a>,
+    stats: ContainerStats,
+}
+
+impl<'a> PacketReader<'a> {
+    /// Reads a capture held in memory, borrowing it (zero-copy). `name` labels errors.
+    ///
+    /// ```
+    /// let err = vlp16::capture::PacketReader::from_slice("x.pcap", b"not a capture").err().unwrap();
+    /// assert!(err.to_string().contains("x.pcap"));
+    /// ```
+    pub fn from_slice(name: impl AsRef<Path>, data: &'a [u8]) -> Result<Self> {
+        let path = name.as_ref().to_path_buf();
+        let not = |reason: &str| Error::NotACapture {
+            path: path.clone(),
+            reason: reason.into(),
+        };
+        let magic = data
+            .get(..4)
+            .map(|m| u32::from_le_bytes([m[0], m[1], m[2], m[3]]))
+            .ok_or_else(|| not("shorter than a capture header"))?;
+        let mut state = State {
+            path: path.clone(),
+            container: Container::Pcap,
+            interfaces: Vec::new(),
+        };
+        let (kind, pos) = match magic {
+            0x0A0D_0D0A => (SliceKind::Ng { big_endian: false }, 0),
+            0xA1B2_C3D4 | 0xA1B2_3C4D | 0xD4C3_B2A1 | 0x4D3C_B2A1 | 0xA1B2_CD34 => {
+                let (_, header) = pcap_parser::pcap::parse_pcap_header(data)
+                    .map_err(|_| not("truncated pcap header"))?;
+                state.legacy_header(&header)?;
+                let kind = if header.is_modified_format() {
+                    SliceKind::LegacyModified
+                } else if header.is_bigendian() {
+                    SliceKind::LegacyBe
+                } else {
+                    SliceKind::LegacyLe
+                };
+                (kind, 24)
+            }
+            _ => return Err(not("no pcap or pcapng magic number")),
+        };
+        Ok(PacketReader {
+            blocks: Blocks {
+                state,
+                source: Source::Slice { data, pos, kind },
+                trailing_bytes: 0,
+            },
+            stats: ContainerStats::default(),
+        })
+    }
+
+    /// Reads a capture from any reader through a bounded buffer. `name` labels errors.
+    pub fn from_reader(name: impl AsRef<Path>, reader: impl Read + Send + 'a) -> Result<Self> {
+        let path = name.as_ref().to_path_buf();
+        let reader = pcap_parser::create_reader(STREAM_BUFFER, reader).map_err(|e| match e {
+            PcapError::ReadError => Error::Io {
+                path: path.clone(),
+                source: std::io::Error::other("read failed at byte offset 0"),
+            },
+            PcapError::Eof => Error::NotACapture {
+                path: path.clone(),
+                reason: "the file is empty".into(),
+            },
+            _ => Error::NotACapture {
+                path: path.clone(),
+                reason: "no pcap or pcapng magic number".into(),
+            },
+        })?;
+        Ok(PacketReader {
+            blocks: Blocks {
+                state: State {
+                    path,
+                    container: Container::Pcap,
+                    interfaces: Vec::new(),
+                },
+                source: Source::Stream { reader, consume: 0 },
+                trailing_bytes: 0,
+            },
+            stats: ContainerStats::default(),
+        })
+    }
+
+    /// Opens a capture file for streaming.
+    pub fn open(path: &Path) -> Result<PacketReader<'static>> {
+        let file = std::fs::File::open(path).map_err(|source| Error::Io {
+            path: path.to_path_buf(),
+            source,
+        })?;
+        PacketReader::from_reader(path, std::io::BufReader::with_capacity(1 << 16, file))
+    }
+
+    /// The file name given at construction.
+    pub fn path(&self) -> &Path {
+        &self.blocks.state.path
+    }
+
+    /// The container format (known once the first block has been read).
+    pub fn container(&self) -> Container {
+        self.blocks.state.container
+    }
+
+    /// What has been skipped so far.
+    pub fn stats(&self) -> ContainerStats {
+        ContainerStats {
+            trailing_bytes: self.blocks.trailing_bytes,
+            ..self.stats
+        }
+    }
+
+    /// The next UDP datagram, or `None` at the end of the capture.
+    ///
+    /// A record cut short at the very end of the file (a capture still being written, or
+    /// truncated by a copy) ends the stream and is counted in [`ContainerStats::trailing_bytes`];
+    /// damage in the middle of a file is an [`Error::Container`] naming its byte offset.
+    pub fn next_datagram(&mut self) -> Result<Option<Datagram<'_>>> {
+        let (meta, udp_range, src_addr, src_port, dst_port) = loop {
+            let Some(meta) = self.blocks.advance()? else {
+                return Ok(None);
+            };
+            self.stats.records += 1;
+            let Some(iface) = self.blocks.state.interfaces.get(meta.interface).copied() else {
+                return Err(self.blocks.state.damaged(
+                    meta.offset,
+                    format!(
+                        "packet names interface {}, which no block describes",
+                        meta.interface
+                    ),
+                ));
+            };
+            let window = self.blocks.window();
+            let frame = &window[meta.frame.clone()];
+            match link::udp_of_frame(iface.linktype, frame) {
+                Ok(u) => {
+                    let start = u.payload.as_ptr() as usize - window.as_ptr() as usize;
+                    break (
+                        meta,
+                        start..start + u.payload.len(),
+                        u.src_addr,
+                        u.src_port,
+                        u.dst_port,
+                    );
+                }
+                Err(link::Skip::NotIpv4) => self.stats.not_ipv4 += 1,
+                Err(link::Skip::NotUdp) => self.stats.not_udp += 1,
+                Err(link::Skip::Fragment) => self.stats.ip_fragments += 1,
+                Err(link::Skip::Truncated) => self.stats.truncated += 1,
+            }
+        };
+        let iface = self.blocks.state.interfaces[meta.interface];
+        let capture_time = match (meta.time, meta.ng_ts) {
+            (Some((s, ns)), _) => Some(UtcTime::from_nanos(
+                (s + iface.offset_s) * 1_000_000_000 + i64::from(ns),
+            )),
+            (None, Some(ts)) => {
+                let u = iface.units_per_s;
+                let secs = (ts / u) as i64 + iface.offset_s;
+                let ns = (u128::from(ts % u) * 1_000_000_000 / u128::from(u)) as i64;
+                Some(UtcTime::from_nanos(secs * 1_000_000_000 + ns))
+            }
+            (None, None) => None,
+        };
+        let record = self.stats.records - 1;
+        Ok(Some(Datagram {
+            record,
+            offset: meta.offset,
+            capture_time,
+            src_addr,
+            src_port,
+            dst_port,
+            payload: &self.blocks.window()[udp_range],
+        }))
+    }
+}

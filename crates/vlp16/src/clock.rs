@@ -1,0 +1,289 @@
+//! Absolute time for every packet: which hour the sensor's microseconds-past-the-hour belong to,
+//! and how the sensor clock relates to UTC.
+//!
+//! Sources, best first (field notes section 3):
+//! 1. [`TimeSource::GpsPps`]: a position packet with PPS locked and a valid `$GPRMC`. The
+//!    sentence names the last whole second (it lags the packet by up to 1 s), so the hour is the
+//!    whole hour nearest to `RMC time - packet timestamp`.
+//! 2. [`TimeSource::CaptureHour`]: the sensor clock is taken to be UTC-synchronised and the hour
+//!    is the one that puts each packet nearest to its pcap capture time.
+//! 3. [`TimeSource::CaptureAligned`]: position packets show no GPS at all (no NMEA, no PPS), so
+//!    the sensor clock counts from power-on; it is aligned to the capture clock by the smallest
+//!    capture-minus-sensor difference seen (the packet with the least network delay).
+//! 4. [`TimeAnchor::Start`] / [`TimeAnchor::CaptureOffset`]: the user says.
+//!
+//! Every packet is then placed with `abs = base + sensor_us + k * 1 h`, `k` chosen to put it
+//! nearest to its capture time plus the measured host offset (or to the previous packet when
+//! the capture has no times), which handles the top of the hour and midnight inside a recording.
+
+use timebase::{SensorMicros, UtcTime, NANOS_PER_SECOND};
+
+use crate::nmea::Rmc;
+use crate::raw::PpsStatus;
+
+const HOUR_NS: i64 = 3600 * NANOS_PER_SECOND;
+
+/// What the user says about time.
+#[derive(Clone, Copy, Debug, Default, PartialEq, serde::Serialize)]
+pub enum TimeAnchor {
+    /// Use the best source the capture offers.
+    #[default]
+    Auto,
+    /// The first data packet's timestamp is at this UTC instant; the sensor clock runs from it.
+    Start(UtcTime),
+    /// UTC = capture clock + this many seconds; the sensor clock is aligned to that.
+    CaptureOffset(f64),
+}
+
+/// Where the absolute time came from.
+#[derive(Clone, Copy, Debug, PartialEq, Eq, serde::Serialize)]
+pub enum TimeSource {
+    /// Position packets: `$GPRMC` with PPS locked.
+    GpsPps,
+    /// Capture times, choosing the hour of a UTC-synchronised sensor clock.
+    CaptureHour,
+    /// Capture times, aligning a free-running sensor clock (no GPS connected).
+    CaptureAligned,
+    /// The user's start time.
+    UserStart,
+    /// The user's offset to the capture clock.
+    UserOffset,
+}
+
+impl std::fmt::Display for TimeSource {
+    fn fmt(&self, f: &mut std::fmt::Formatter<'_>) -> std::fmt::Result {
+        f.write_str(match self {
+            TimeSource::GpsPps => "GPS ($GPRMC with PPS locked)",
+            TimeSource::CaptureHour => "capture clock (hour of a GPS-synchronised sensor clock)",
+            TimeSource::CaptureAligned => "capture clock (free-running sensor clock, no GPS)",
+            TimeSource::UserStart => "user start time",
+            TimeSource::UserOffset => "user offset to the capture clock",
+        })
+    }
+}
+
+/// Why no absolute time could be found.
+#[derive(Clone, Debug, PartialEq, Eq, thiserror::Error)]
+#[error("no absolute time: the capture has no locked GPS time and no capture timestamps; give a start time")]
+pub struct NoTime;
+
+/// Observations gathered before decoding starts (the first seconds of the capture).
+#[derive(Clone, Debug, Default)]
+pub struct ClockEvidence {
+    /// First data packet: sensor time and capture time.
+    first_data: Option<(SensorMicros, Option<UtcTime>)>,
+    /// Smallest capture-minus-sensor difference, ns, unwrapped against the first.
+    min_capture_minus_sensor: Option<i64>,
+    /// A position packet with PPS locked and a valid RMC: sensor time, capture time, RMC time.
+    gps: Option<(SensorMicros, Option<UtcTime>, UtcTime)>,
+    /// Position packets seen, and how many carried any NMEA or a non-absent PPS.
+    positions: u64,
+    positions_with_gps: u64,
+}
+
+impl ClockEvidence {
+    /// Records a data packet.
+    pub fn data(&mut self, sensor: SensorMicros, capture: Option<UtcTime>) {
+        if self.first_data.is_none() {
+            self.first_data = Some((sensor, capture));
+        }
+        if let Some(c) = capture {
+            let d = c.as_nanos() - sensor.as_nanos_past_hour();
+            let d = match self.min_capture_minus_sensor {
+                Some(m) => m + wrap_hour(d - m),
+                None => d,
+            };
+            self.min_capture_minus_sensor =
+                Some(self.min_capture_minus_sensor.map_or(d, |m| m.min(d)));
+        }
+    }
+
+    /// Records a position packet.
+    pub fn position(
+        &mut self,
+        sensor: SensorMicros,
+        capture: Option<UtcTime>,
+        pps: PpsStatus,
+        rmc: Option<&Rmc>,
+    ) {
+        self.positions += 1;
+        if rmc.is_some() || pps != PpsStatus::Absent {
+            self.positions_with_gps += 1;
+        }
+        if self.gps.is_none() && pps == PpsStatus::Locked {
+            if let Some(r) = rmc.filter(|r| r.valid) {
+                self.gps = Some((sensor, capture, r.time));
+            }
+        }
+    }
+
+    /// True once the best possible source has been seen.
+    pub fn has_gps(&self) -> bool {
+        self.gps.is_some()
+    }
+
+    /// Decides the clock.
+    pub fn resolve(&self, anchor: TimeAnchor) -> Result<Clock, NoTime> {
+        let first = self.first_data;
+        let aligned_base = self.min_capture_minus_sensor;
+        let (source, base, offset) = match anchor {
+            TimeAnchor::Start(t0) => {
+                let (s, c) = first.ok_or(NoTime)?;
+                let base = t0.as_nanos() - s.as_nanos_past_hour();
+                (
+                    TimeSource::UserStart,
+                    base,
+                    c.map(|c| t0.as_nanos() - c.as_nanos()),
+                )
+            }
+            TimeAnchor::CaptureOffset(dt) => {
+                let dt = (dt * 1e9).round() as i64;
+                (
+                    TimeSource::UserOffset,
+                    aligned_base.ok_or(NoTime)? + dt,
+                    Some(dt),
+                )
+            }
+            TimeAnchor::Auto => {
+                if let Some((s, c, rmc)) = self.gps {
+                    let t = rmc.as_nanos() - s.as_nanos_past_hour();
+                    let base = (t as f64 / HOUR_NS as f64).round() as i64 * HOUR_NS;
+                    let abs = base + s.as_nanos_past_hour();
+                    (TimeSource::GpsPps, base, c.map(|c| abs - c.as_nanos()))
+                } else if self.positions > 0 && self.positions_with_gps == 0 {
+                    (
+                        TimeSource::CaptureAligned,
+                        aligned_base.ok_or(NoTime)?,
+                        Some(0),
+                    )
+                } else {
+                    first.and_then(|f| f.1).ok_or(NoTime)?;
+                    (TimeSource::CaptureHour, 0, Some(0))
+                }
+            }
+        };
+        Ok(Clock {
+            source,
+            base_ns: base,
+            capture_offset_ns: offset,
+            last_ns: None,
+            gps_lag_ns: self.gps.map(|(s, _, rmc)| {
+                let t = rmc.as_nanos() - s.as_nanos_past_hour();
+                let base = (t as f64 / HOUR_NS as f64).round() as i64 * HOUR_NS;
+                base + s.as_nanos_past_hour() - rmc.as_nanos()
+            }),
+        })
+    }
+}
+
+/// `d` reduced to -30 min..+30 min.
+fn wrap_hour(d: i64) -> i64 {
+    (d + HOUR_NS / 2).rem_euclid(HOUR_NS) - HOUR_NS / 2
+}
+
+/// Places sensor timestamps on the UTC time line.
+#[derive(Clone, Debug)]
+pub struct Clock {
+    source: TimeSource,
+    /// UTC nanoseconds such that `base + sensor time` is an instant, up to whole hours.
+    base_ns: i64,
+    /// UTC minus capture clock, ns; `None` when the capture has no usable times.
+    capture_offset_ns: Option<i64>,
+    last_ns: Option<i64>,
+    gps_lag_ns: Option<i64>,
+}
+
+impl Clock {
+    /// The UTC instant of a sensor timestamp seen at `capture` on the host clock.
+    ///
+    /// ```
+    /// use timebase::{SensorMicros, UtcTime};
+    /// use vlp16::clock::{ClockEvidence, TimeAnchor};
+    /// let cap = UtcTime::from_civil(2012, 12, 11, 22, 59, 59, 900_000_000).unwrap();
+    /// let mut ev = ClockEvidence::default();
+    /// ev.data(SensorMicros(3_599_800_000), Some(cap));
+    /// let mut clock = ev.resolve(TimeAnchor::Auto).unwrap();
+    /// let t = clock.resolve(SensorMicros(3_599_800_000), Some(cap));
+    /// assert_eq!(t.to_string(), "2012-12-11T22:59:59.800000Z");
+    /// // After the top of the hour the sensor restarts from 0: the next hour is chosen.
+    /// let t = clock.resolve(SensorMicros(100_000), Some(cap.add_nanos(300_000_000)));
+    /// assert_eq!(t.to_string(), "2012-12-11T23:00:00.100000Z");
+    /// ```
+    pub fn resolve(&mut self, sensor: SensorMicros, capture: Option<UtcTime>) -> UtcTime {
+        let t = self.base_ns + sensor.as_nanos_past_hour();
+        let predicted = match (capture, self.capture_offset_ns) {
+            (Some(c), Some(off)) => Some(c.as_nanos() + off),
+            _ => self.last_ns,
+        };
+        let abs = match predicted {
+            Some(p) => t + ((p - t) as f64 / HOUR_NS as f64).round() as i64 * HOUR_NS,
+            None => t,
+        };
+        self.last_ns = Some(abs);
+        UtcTime::from_nanos(abs)
+    }
+
+    /// Where the time came from.
+    pub fn source(&self) -> TimeSource {
+        self.source
+    }
+
+    /// For [`TimeSource::GpsPps`]: packet time minus the RMC second it carried, seconds (the
+    /// NMEA lag, expected in 0..1 s).
+    pub fn gps_lag_s(&self) -> Option<f64> {
+        self.gps_lag_ns.map(|n| n as f64 * 1e-9)
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    fn rmc(t: UtcTime) -> Rmc {
+        Rmc {
+            time: t,
+            valid: true,
+            lat_deg: 0.0,
+            lon_deg: 0.0,
+            speed_kn: 0.0,
+            course_deg: None,
+        }
+    }
+
+    #[test]
+    fn gps_anchor_survives_a_host_clock_half_an_hour_off() {
+        // Sensor at 08:18:02.34 UTC; the host clock is 29 min fast.
+        let rmc_t = UtcTime::from_civil(2016, 1, 21, 8, 18, 2, 0).unwrap();
+        let host = rmc_t.add_nanos(29 * 60 * NANOS_PER_SECOND);
+        let mut ev = ClockEvidence::default();
+        let s = SensorMicros(18 * 60_000_000 + 2_340_000);
+        ev.data(s, Some(host));
+        ev.position(s, Some(host), PpsStatus::Locked, Some(&rmc(rmc_t)));
+        let mut c = ev.resolve(TimeAnchor::Auto).unwrap();
+        assert_eq!(c.source(), TimeSource::GpsPps);
+        assert_eq!(
+            c.resolve(s, Some(host)).to_string(),
+            "2016-01-21T08:18:02.340000Z"
+        );
+        assert!((c.gps_lag_s().unwrap() - 0.34).abs() < 1e-9);
+    }
+
+    #[test]
+    fn free_running_clock_is_aligned_to_the_capture() {
+        let host = UtcTime::from_civil(2014, 11, 4, 2, 46, 49, 0).unwrap();
+        let mut ev = ClockEvidence::default();
+        ev.data(SensorMicros(1_378_980_077), Some(host.add_nanos(5_000_000)));
+        ev.data(SensorMicros(1_378_981_404), Some(host.add_nanos(1_327_000)));
+        ev.position(
+            SensorMicros(1_378_987_175),
+            Some(host),
+            PpsStatus::Absent,
+            None,
+        );
+        let mut c = ev.resolve(TimeAnchor::Auto).unwrap();
+        assert_eq!(c.source(), TimeSource::CaptureAligned);
+        // Aligned by the least-delayed packet (the second): 1_327_000 - 1_378_981_404 us later.
+        let t = c.resolve(SensorMicros(1_378_981_404), Some(host));
+        assert_eq!(t, host.add_nanos(1_327_000));
+    }
+}

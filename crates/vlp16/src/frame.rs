@@ -1,0 +1,142 @@
+//! Frames: one rotation of the sensor, cut where the block azimuth passes the cut angle.
+//!
+//! A frame ends before the first block whose azimuth, measured from the cut angle, is smaller
+//! than the previous block's (VeloView's rule with a cut angle of 0). Blocks are never split,
+//! so a packet may contribute to two frames. Field-of-view-limited sensors jump over their blind
+//! sector inside a packet; the jump moves forward and does not cut a frame unless it crosses
+//! the cut angle.
+
+use timebase::GpsTime;
+
+use crate::point::Point;
+
+/// One rotation's points with its bookkeeping.
+#[derive(Clone, Debug, Default, PartialEq)]
+pub struct Frame {
+    /// 0-based frame number in the capture.
+    pub index: u64,
+    /// The points, in packet, block, channel order.
+    pub points: Vec<Point>,
+    /// Time of the first block's first firing.
+    pub first_time: Option<GpsTime>,
+    /// Time of the last point, or of the last block's first firing if later.
+    pub last_time: Option<GpsTime>,
+    /// Data packets that contributed at least one block.
+    pub packets: u32,
+    /// Packets missing inside this frame (time gaps between consecutive packets).
+    pub dropped_packets: u32,
+    /// The frame began at a cut-angle crossing, ended at one, and lost no packets.
+    pub complete: bool,
+}
+
+/// Cuts the block stream into frames.
+#[derive(Clone, Debug)]
+pub struct FrameSplitter {
+    cut_cdeg: u16,
+    last_phase: Option<u16>,
+    current: Frame,
+    started_at_cut: bool,
+    next_index: u64,
+    last_block_time: Option<GpsTime>,
+}
+
+impl FrameSplitter {
+    /// A splitter that cuts at `cut_azimuth_cdeg` (0.01 degree).
+    pub fn new(cut_azimuth_cdeg: u16) -> Self {
+        FrameSplitter {
+            cut_cdeg: cut_azimuth_cdeg % 36_000,
+            last_phase: None,
+            current: Frame::default(),
+            started_at_cut: false,
+            next_index: 0,
+            last_block_time: None,
+        }
+    }
+
+    /// The frame being filled; decoders append points to `points`.
+    pub fn current(&mut self) -> &mut Frame {
+        &mut self.current
+    }
+
+    /// Notes lost packets before the next packet; a frame with a loss is not complete.
+    pub fn note_dropped(&mut self, n: u32) {
+        self.current.dropped_packets += n;
+    }
+
+    /// Feeds one packet whose points were just appended to `current().points`.
+    /// `block_azimuths` are its raw block azimuths, `block_start` the index in
+    /// `current().points` of each block's first point, `block_times` each block's first firing
+    /// time. Frames completed by this packet are appended to `done`.
+    pub fn push_packet(
+        &mut self,
+        block_azimuths: &[u16; 12],
+        block_start: &[usize; 12],
+        block_times: &[GpsTime; 12],
+        done: &mut Vec<Frame>,
+    ) {
+        // Points already moved into a new frame by an earlier cut in this packet.
+        let mut shift = 0;
+        let mut contributed = false;
+        for b in 0..12 {
+            let phase = ((i32::from(block_azimuths[b]) - i32::from(self.cut_cdeg))
+                .rem_euclid(36_000)) as u16;
+            if self.last_phase.is_some_and(|prev| phase < prev) {
+                let at = (block_start[b] - shift).min(self.current.points.len());
+                let tail = self.current.points.split_off(at);
+                if contributed {
+                    self.current.packets += 1;
+                }
+                done.push(self.finish_current(true, tail));
+                shift = block_start[b];
+            }
+            if self.current.first_time.is_none() {
+                self.current.first_time = Some(block_times[b]);
+            }
+            self.last_block_time = Some(block_times[b]);
+            self.last_phase = Some(phase);
+            contributed = true;
+        }
+        if contributed {
+            self.current.packets += 1;
+        }
+    }
+
+    fn finish_current(&mut self, ended_at_cut: bool, tail: Vec<Point>) -> Frame {
+        self.current.last_time = self
+            .current
+            .points
+            .last()
+            .map(|p| p.time)
+            .max(self.last_block_time);
+        let mut f = std::mem::replace(
+            &mut self.current,
+            Frame {
+                points: tail,
+                ..Frame::default()
+            },
+        );
+        f.index = self.next_index;
+        self.next_index += 1;
+        f.complete = self.started_at_cut && ended_at_cut && f.dropped_packets == 0;
+        self.started_at_cut = ended_at_cut;
+        f
+    }
+
+    /// Ends the stream: returns the last, partial frame if it holds any block.
+    pub fn finish(&mut self) -> Option<Frame> {
+        if self.current.first_time.is_none() {
+            return None;
+        }
+        let f = self.finish_current(false, Vec::new());
+        self.last_phase = None;
+        Some(f)
+    }
+
+    /// Forgets the azimuth history (after a long time gap): the next frame is partial.
+    pub fn restart(&mut self, done: &mut Vec<Frame>) {
+        if let Some(f) = self.finish() {
+            done.push(f);
+        }
+        self.started_at_cut = false;
+    }
+}

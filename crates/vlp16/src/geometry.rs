@@ -1,0 +1,286 @@
+//! From one data packet to points: azimuth interpolation, per-laser calibration and exact
+//! firing times (the decoder's hot path).
+//!
+//! Per the VLP-16 manual (section 9.5), the azimuth of a firing is the block's encoder azimuth
+//! plus the block-to-block azimuth step times the firing's share of the block duration. The
+//! step of the last block of a packet is taken from the next packet's first block when the two
+//! packets are consecutive, else from the previous block. Steps larger than
+//! [`MAX_AZIMUTH_STEP_CDEG`] (a field-of-view-limited sensor jumping over its blind sector) are
+//! replaced by the nearest plausible step.
+
+use timebase::{GpsTime, SensorMicros, MICROS_PER_HOUR};
+
+use crate::calibration::Calibration;
+use crate::point::{Point, ReturnInfo, SensorFrame};
+use crate::raw::{layout, DataPacket, ReturnMode};
+use crate::Model;
+
+/// The largest believable azimuth step between consecutive firings, 0.01 degree: 3 degrees,
+/// four times the VLP-16's step at its fastest 1200 rpm.
+pub const MAX_AZIMUTH_STEP_CDEG: u16 = 300;
+
+const CDEG_TO_RAD: f64 = std::f64::consts::PI / 18_000.0;
+
+/// Precomputed per-channel tables for decoding one sensor's packets.
+#[derive(Clone, Debug)]
+pub struct Geometry {
+    model: Model,
+    frame: SensorFrame,
+    unit_m: f32,
+    cos_vert: [f32; 32],
+    sin_vert: [f32; 32],
+    vert_off_m: [f32; 32],
+    horiz_off_m: [f32; 32],
+    dist_off_m: [f32; 32],
+    az_off_rad: [f32; 32],
+    /// Share of the block's azimuth step at each channel's firing.
+    step_share: [f32; 32],
+    channel_offset_ns: [u32; 32],
+    laser_id: [u8; 32],
+    /// A calibration azimuth offset is too large for the series expansion.
+    exact_trig: bool,
+}
+
+impl Geometry {
+    /// Tables for `calibration`, emitting points in `frame`.
+    ///
+    /// ```
+    /// use vlp16::{Calibration, Geometry, Model, SensorFrame};
+    /// let g = Geometry::new(&Calibration::factory(Model::Vlp16), SensorFrame::Velodyne);
+    /// assert_eq!(g.model(), Model::Vlp16);
+    /// ```
+    pub fn new(calibration: &Calibration, frame: SensorFrame) -> Self {
+        let model = calibration.model;
+        let mut g = Geometry {
+            model,
+            frame,
+            unit_m: calibration.distance_unit_m as f32,
+            cos_vert: [0.0; 32],
+            sin_vert: [0.0; 32],
+            vert_off_m: [0.0; 32],
+            horiz_off_m: [0.0; 32],
+            dist_off_m: [0.0; 32],
+            az_off_rad: [0.0; 32],
+            step_share: [0.0; 32],
+            channel_offset_ns: [0; 32],
+            laser_id: [0; 32],
+            exact_trig: false,
+        };
+        for c in 0..layout::CHANNELS {
+            let l = model.laser_of_channel(c);
+            let cal = calibration.lasers.get(l).copied().unwrap_or_default();
+            g.cos_vert[c] = cal.vertical_rad.cos() as f32;
+            g.sin_vert[c] = cal.vertical_rad.sin() as f32;
+            g.vert_off_m[c] = cal.vertical_offset_m as f32;
+            g.horiz_off_m[c] = cal.horizontal_offset_m as f32;
+            g.dist_off_m[c] = cal.distance_offset_m as f32;
+            g.az_off_rad[c] = cal.azimuth_offset_rad as f32;
+            g.channel_offset_ns[c] = model.channel_offset_ns(c);
+            g.step_share[c] = model.channel_offset_ns(c) as f32 / model.block_period_ns() as f32;
+            g.laser_id[c] = l as u8;
+            if cal.azimuth_offset_rad.abs() > 0.3 {
+                g.exact_trig = true;
+            }
+        }
+        g
+    }
+
+    /// The model whose layout these tables follow.
+    pub fn model(&self) -> Model {
+        self.model
+    }
+
+    /// The output frame.
+    pub fn frame(&self) -> SensorFrame {
+        self.frame
+    }
+
+    /// The azimuth step (0.01 degree) used for each block of `packet`: to the next firing's
+    /// block, across to `next_azimuth_cdeg` (the first block of the following packet) for the
+    /// last firing, and implausible steps replaced (see the module docs).
+    pub fn azimuth_steps(
+        &self,
+        packet: &DataPacket<'_>,
+        next_azimuth_cdeg: Option<u16>,
+    ) -> [u16; 12] {
+        let per = packet.return_mode().blocks_per_firing();
+        let az: [u16; 12] = std::array::from_fn(|i| packet.block(i).azimuth_cdeg());
+        let diff = |a: u16, b: u16| ((b as i32 - a as i32).rem_euclid(36_000)) as u16;
+        let mut step: [Option<u16>; 12] = [None; 12];
+        for i in 0..12 {
+            let s = if i + per < 12 {
+                Some(diff(az[i], az[i + per]))
+            } else {
+                next_azimuth_cdeg.map(|n| diff(az[i], n))
+            };
+            step[i] = s.filter(|&s| s <= MAX_AZIMUTH_STEP_CDEG);
+        }
+        // Fill the gaps: the previous plausible step, else the next one, else zero.
+        let mut out = [0u16; 12];
+        let mut last: Option<u16> = None;
+        for i in 0..12 {
+            if step[i].is_some() {
+                last = step[i];
+            }
+            out[i] = match step[i].or(last) {
+                Some(s) => s,
+                None => step[i..].iter().flatten().next().copied().unwrap_or(0),
+            };
+        }
+        out
+    }
+
+    /// Decodes every return of `packet` into `out` (appending), in block then channel order.
+    ///
+    /// `packet_time` is the absolute time of the packet's timestamp; `next_azimuth_cdeg` is the
+    /// first block azimuth of the next packet when it directly follows this one. `block_start`
+    /// receives, for each block, the index in `out` of its first point, so callers can split
+    /// frames between blocks. Channels with distance 0 (no return) are skipped; in dual return
+    /// mode a strongest echo equal to the last echo is emitted once, flagged identical.
+    ///
+    /// ```
+    /// use vlp16::{Calibration, Geometry, Model, SensorFrame};
+    /// let mut payload = [0u8; 1206];
+    /// for b in 0..12 {
+    ///     payload[b * 100..b * 100 + 2].copy_from_slice(&[0xFF, 0xEE]);
+    ///     payload[b * 100 + 2..b * 100 + 4].copy_from_slice(&(9000u16 + 40 * b as u16).to_le_bytes());
+    /// }
+    /// // Block 0, channel 1 (laser 1, +1 degree): 5000 counts = 10 m.
+    /// payload[4 + 3..4 + 5].copy_from_slice(&5000u16.to_le_bytes());
+    /// payload[1204] = 0x37;
+    /// payload[1205] = 0x22;
+    /// let packet = vlp16::raw::DataPacket::new(&payload).unwrap();
+    /// let mut cal = Calibration::factory(Model::Vlp16);
+    /// cal.lasers[1].vertical_offset_m = 0.0;
+    /// let g = Geometry::new(&cal, SensorFrame::Velodyne);
+    /// let (mut pts, mut starts) = (Vec::new(), [0; 12]);
+    /// g.decode(&packet, timebase::GpsTime::from_nanos(0), None, &mut pts, &mut starts);
+    /// assert_eq!(pts.len(), 1);
+    /// // Azimuth 90 degrees plus 2.304/110.592 of the 0.4 degree step: nearly along +X.
+    /// let az = (90.0f64 + 0.4 * 2.304 / 110.592).to_radians();
+    /// assert!((pts[0].x_m as f64 - 10.0 * 1f64.to_radians().cos() * az.sin()).abs() < 1e-5);
+    /// assert!((pts[0].z_m as f64 - 10.0 * 1f64.to_radians().sin()).abs() < 1e-5);
+    /// assert_eq!(pts[0].time.as_nanos(), 2_304);
+    /// ```
+    pub fn decode(
+        &self,
+        packet: &DataPacket<'_>,
+        packet_time: GpsTime,
+        next_azimuth_cdeg: Option<u16>,
+        out: &mut Vec<Point>,
+        block_start: &mut [usize; 12],
+    ) {
+        let mode = packet.return_mode();
+        let per = mode.blocks_per_firing();
+        let steps = self.azimuth_steps(packet, next_azimuth_cdeg);
+        let packet_us = packet.timestamp().0;
+        let block_ns = self.model.block_period_ns();
+        out.reserve(layout::BLOCKS * layout::CHANNELS);
+        for (b, start) in block_start.iter_mut().enumerate() {
+            *start = out.len();
+            let block = packet.block(b);
+            let az_cdeg = block.azimuth_cdeg();
+            let (sin_b, cos_b) = (f64::from(az_cdeg) * CDEG_TO_RAD).sin_cos();
+            let (sin_b, cos_b) = (sin_b as f32, cos_b as f32);
+            let step_rad = (f64::from(steps[b]) * CDEG_TO_RAD) as f32;
+            let step_cdeg = f32::from(steps[b]);
+            let firing_ns = (b / per) as u32 * block_ns;
+            let ch = block.channel_bytes();
+            // Dual mode: blocks 2k (last echo) and 2k+1 (strongest echo) share a firing.
+            let partner = match mode {
+                ReturnMode::Dual => Some(packet.block(b ^ 1).channel_bytes()),
+                _ => None,
+            };
+            for c in 0..layout::CHANNELS {
+                let o = c * layout::CHANNEL_LEN;
+                let counts = u16::from_le_bytes([ch[o], ch[o + 1]]);
+                if counts == 0 {
+                    continue;
+                }
+                let ret = match (mode, partner) {
+                    (ReturnMode::Strongest, _) => ReturnInfo::new(1, 1, true, false),
+                    (ReturnMode::Last, _) => ReturnInfo::new(1, 1, false, true),
+                    (ReturnMode::Dual, Some(p)) => {
+                        let other = u16::from_le_bytes([p[o], p[o + 1]]);
+                        let is_last_block = b % 2 == 0;
+                        if other == counts && p[o + 2] == ch[o + 2] {
+                            if !is_last_block {
+                                continue;
+                            }
+                            ReturnInfo::identical()
+                        } else if other == 0 {
+                            ReturnInfo::new(1, 1, !is_last_block, is_last_block)
+                        } else {
+                            let nearer = counts < other;
+                            ReturnInfo::new(
+                                if nearer { 1 } else { 2 },
+                                2,
+                                !is_last_block,
+                                is_last_block,
+                            )
+                        }
+                    }
+                    (ReturnMode::Dual, None) => ReturnInfo::new(1, 1, false, false),
+                };
+                let theta = step_rad * self.step_share[c] + self.az_off_rad[c];
+                let (sin_t, cos_t) = if self.exact_trig {
+                    theta.sin_cos()
+                } else {
+                    small_sin_cos(theta)
+                };
+                let sin_a = sin_b * cos_t + cos_b * sin_t;
+                let cos_a = cos_b * cos_t - sin_b * sin_t;
+                let r = f32::from(counts) * self.unit_m + self.dist_off_m[c];
+                let xy = r * self.cos_vert[c] - self.vert_off_m[c] * self.sin_vert[c];
+                let xv = xy * sin_a - self.horiz_off_m[c] * cos_a;
+                let yv = xy * cos_a + self.horiz_off_m[c] * sin_a;
+                let z = r * self.sin_vert[c] + self.vert_off_m[c] * self.cos_vert[c];
+                let (x, y) = match self.frame {
+                    SensorFrame::Velodyne => (xv, yv),
+                    SensorFrame::Ros => (yv, -xv),
+                };
+                let offset_ns = firing_ns + self.channel_offset_ns[c];
+                let micros = packet_us + offset_ns / 1000;
+                let azimuth = (f32::from(az_cdeg) + step_cdeg * self.step_share[c]) as u32;
+                out.push(Point {
+                    x_m: x,
+                    y_m: y,
+                    z_m: z,
+                    time: packet_time.add_nanos(i64::from(offset_ns)),
+                    sensor_micros: SensorMicros(micros % MICROS_PER_HOUR),
+                    azimuth_cdeg: (azimuth % 36_000) as u16,
+                    intensity: ch[o + 2],
+                    laser_id: self.laser_id[c],
+                    ret,
+                });
+            }
+        }
+    }
+}
+
+/// sin and cos of a small angle (|x| < 0.3 rad) by their Taylor series; the error is below
+/// 1e-9, far under f32 resolution.
+#[inline(always)]
+fn small_sin_cos(x: f32) -> (f32, f32) {
+    let x2 = x * x;
+    let s = x * (1.0 - x2 * (1.0 / 6.0 - x2 * (1.0 / 120.0 - x2 * (1.0 / 5040.0))));
+    let c = 1.0 - x2 * (0.5 - x2 * (1.0 / 24.0 - x2 * (1.0 / 720.0)));
+    (s, c)
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    #[test]
+    fn series_matches_libm() {
+        for k in -300..=300 {
+            let x = k as f32 * 0.001;
+            let (s, c) = small_sin_cos(x);
+            assert!(
+                (s - x.sin()).abs() < 2e-7 && (c - x.cos()).abs() < 2e-7,
+                "{x}"
+            );
+        }
+    }
+}

@@ -1,0 +1,192 @@
+//! The decoder on real captures, against VeloView's, MRPT's and nebula's published output.
+
+use lidarfuse::vlp16::{clock::TimeSource, raw::PpsStatus, Model, Options, Point};
+
+use crate::util::{frames, real};
+
+fn assert_point(p: &Point, xyz: [f64; 3], intensity: u8, tol_m: f64, what: &str) {
+    let d = [(p.x_m as f64 - xyz[0]), (p.y_m as f64 - xyz[1]), (p.z_m as f64 - xyz[2])];
+    assert!(
+        d.iter().all(|v| v.abs() <= tol_m),
+        "{what}: got ({}, {}, {}), VeloView ({}, {}, {}), tolerance {tol_m} m",
+        p.x_m,
+        p.y_m,
+        p.z_m,
+        xyz[0],
+        xyz[1],
+        xyz[2]
+    );
+    assert_eq!(p.intensity, intensity, "{what}: intensity");
+}
+
+/// VeloView's settings: its calibration file, and the last block of a packet reusing the
+/// previous block's azimuth step.
+fn veloview(xml: &str) -> Options {
+    Options {
+        calibration_xml: Some(real(xml)),
+        interpolate_across_packets: false,
+        ..Options::default()
+    }
+}
+
+#[test]
+fn vlp16_veloview_reference() {
+    // vlp16-veloview-test/SOURCE.md, vlp-16.test.
+    let path = real("vlp16-veloview-test/vlp-16-test-90deg-1-50-frames.pcap");
+    let f = frames(&path, &veloview("vlp16-veloview-test/VLP-16.xml"));
+    assert_eq!(f.len(), 52);
+    for (i, n) in [(0, 5736), (2, 13898), (16, 13860), (51, 274)] {
+        assert_eq!(f[i].points.len(), n, "frame {i}");
+    }
+    let p = &f[16].points;
+    assert_point(&p[0], [0.0801272, 6.04037, -1.61865], 4, 1e-4, "frame 16 point 0");
+    assert_point(&p[13859], [-0.0094354, 4.91462, 1.31687], 29, 1e-4, "frame 16 point 13859");
+    assert!(!f[0].complete && f[1].complete && !f[51].complete);
+}
+
+#[test]
+fn vlp16_early_firmware_is_detected_and_time_aligned_to_capture() {
+    let path = real("vlp16-veloview-test/vlp-16-test-90deg-1-50-frames.pcap");
+    let info = lidarfuse::vlp16::info(&path, &Options::default()).unwrap();
+    assert_eq!(info.detection.product_id, 0x21);
+    assert_eq!(info.detection.model, Model::Vlp16);
+    assert_eq!(info.stats.data_packets, 1902);
+    assert_eq!(info.stats.position_packets, 367);
+    assert_eq!(info.positions.pps_counts[0], 367, "no GPS: PPS absent in every position packet");
+    // No GPS: the free-running sensor clock is aligned to the capture clock (2014-11-04T02:46:49Z).
+    assert_eq!(info.time.source, TimeSource::CaptureAligned);
+    assert!(info.time.first_utc.as_deref().unwrap().starts_with("2014-11-04T02:46:49"));
+    assert!((info.time.duration_s - 2.5228).abs() < 1e-3, "{}", info.time.duration_s);
+    let rpm = info.rpm.unwrap();
+    assert!((rpm - 1200.0).abs() < 10.0, "{rpm}");
+    assert_eq!(info.stats.dropped_packets, 0);
+}
+
+#[test]
+fn hdl32e_monterey_reference() {
+    // hdl32e-veloview-monterey/SOURCE.md: counts exact, points to 1 cm.
+    let path = real("hdl32e-veloview-monterey/monterey-first-100-packets.pcap");
+    let f = frames(&path, &veloview("hdl32e-veloview-monterey/HDL-32.xml"));
+    assert_eq!(f.len(), 19);
+    for (i, n) in [(0, 27649), (2, 49485), (8, 49737), (11, 49778), (18, 396)] {
+        assert_eq!(f[i].points.len(), n, "frame {i}");
+    }
+    let p = &f[8].points;
+    assert_point(&p[1], [0.0218793, 7.83493, -1.28724], 1, 1e-2, "point 1");
+    assert_point(&p[4000], [4.3613, 8.19206, -1.97267], 28, 1e-4, "point 4000");
+    assert_point(&p[16000], [77.564, -26.859, 3.82785], 63, 1e-2, "point 16000");
+    assert_point(&p[49733], [0.00501329, 5.74481, -1.79261], 1, 1e-4, "point 49733");
+}
+
+#[test]
+fn monterey_position_packets() {
+    let path = real("hdl32e-veloview-monterey/monterey-first-100-packets.pcap");
+    let info = lidarfuse::vlp16::info(&path, &Options::default()).unwrap();
+    // VeloView's TestPositionReader expects 299 position samples.
+    assert_eq!(info.stats.position_packets, 299);
+    assert_eq!(info.positions.rmc, 299);
+    assert_eq!(info.positions.pps_counts[0], 299, "HDL-32E of 2012: PPS byte 0");
+    assert_eq!(info.positions.with_imu, 299);
+    let first = info.positions.first_rmc.unwrap();
+    let last = info.positions.last_rmc.unwrap();
+    assert_eq!(first.time.to_string(), "2012-12-11T22:06:32.000000Z");
+    assert_eq!(last.time.to_string(), "2012-12-11T22:06:33.000000Z");
+    assert!((first.lat_deg - (37.0 + 7.8324 / 60.0)).abs() < 1e-9);
+    assert!((first.lon_deg + (121.0 + 39.2864 / 60.0)).abs() < 1e-9);
+    assert_eq!(info.stats.data_packets, 2702);
+}
+
+#[test]
+fn mrpt_vlp16_gps_time_and_scans() {
+    // mrpt-velodyne/SOURCE.md: 293 data + 57 position packets, all PPS locked, RMC 08:18:02.
+    let path = real("mrpt-velodyne/sample_velodyne_vlp16_gps.pcap");
+    let info = lidarfuse::vlp16::info(&path, &Options::default()).unwrap();
+    assert_eq!(info.stats.data_packets, 293);
+    assert_eq!(info.stats.position_packets, 57);
+    assert_eq!(info.positions.pps_counts[2], 57);
+    assert_eq!(info.time.source, TimeSource::GpsPps);
+    // Data-packet TOH 1082340595 us = 08:18:02.340595 UTC.
+    assert_eq!(info.time.first_utc.as_deref(), Some("2016-01-21T08:18:02.340595Z"));
+    assert_eq!(info.time.last_utc.as_deref(), Some("2016-01-21T08:18:02.728110Z"));
+    // The host clock agrees to ~0.37 s.
+    let h = info.time.host_clock_minus_utc_s.unwrap();
+    assert!((h - 0.37).abs() < 0.05, "{h}");
+    let rmc = info.positions.first_rmc.unwrap();
+    assert!((rmc.lat_deg - 36.829131).abs() < 1e-6 && (rmc.lon_deg + 2.407572).abs() < 1e-6);
+    // Frames by block-azimuth wrap.
+    let f = frames(&path, &Options::default());
+    let counts: Vec<usize> = f.iter().map(|f| f.points.len()).collect();
+    assert_eq!(counts, [14522, 18561, 18554, 18482, 3367]);
+    // MRPT's CVelodyneScanner test expects 4 scans: it drops the final partial rotation.
+    assert_eq!(f.iter().filter(|f| f.complete).count() + 1, 4);
+    // Position packet state is parsed, and GPS time is 17 leap seconds ahead in 2016.
+    let t = f[1].points[0].time;
+    assert_eq!(t.as_nanos() - timebase_utc_ns(&t), 17_000_000_000 - 315_964_800_000_000_000);
+    let _ = PpsStatus::Locked;
+}
+
+fn timebase_utc_ns(t: &lidarfuse::timebase::GpsTime) -> i64 {
+    t.to_utc().as_nanos()
+}
+
+#[test]
+fn mrpt_hdl32_source_port_443() {
+    // mrpt-velodyne/SOURCE.md: source port 443 to destination port 2368, 500 packets.
+    let path = real("mrpt-velodyne/sample_velodyne_hdl32.pcap");
+    let f = frames(&path, &Options::default());
+    let counts: Vec<usize> = f.iter().map(|f| f.points.len()).collect();
+    assert_eq!(counts, [23216, 57734, 57882, 7873]);
+}
+
+#[test]
+fn rust_lidar_utils_captures() {
+    // rust-lidar-utils/SOURCE.md: frames by block-azimuth wrap.
+    for (file, model, counts) in [
+        ("velodyne_example.pcap", Model::Vlp16, vec![9895, 21735]),
+        ("velodyne_vlp16.pcap", Model::Vlp16, vec![5602, 13977]),
+        ("hdl32_example.pcap", Model::Hdl32e, vec![16295, 43908, 44157, 44150, 44590, 44541, 14416]),
+    ] {
+        let path = real(&format!("rust-lidar-utils/{file}"));
+        let f = frames(&path, &Options::default());
+        let got: Vec<usize> = f.iter().map(|f| f.points.len()).collect();
+        assert_eq!(got, counts, "{file}");
+        let info = lidarfuse::vlp16::info(&path, &Options::default()).unwrap();
+        assert_eq!(info.detection.model, model, "{file}");
+    }
+    // The file named vlp32 is an HDL-32E capture with GPRMC at 9.7 kn.
+    let info = lidarfuse::vlp16::info(&real("rust-lidar-utils/velodyne_vlp32.pcap"), &Options::default()).unwrap();
+    assert_eq!(info.detection.model, Model::Hdl32e);
+    let rmc = info.positions.first_rmc.unwrap();
+    assert_eq!(rmc.time.to_string(), "2012-12-11T21:46:16.000000Z");
+    assert!((rmc.speed_kn - 9.7).abs() < 1e-9);
+}
+
+#[test]
+fn pcapng_copies_decode_identically() {
+    // derived-pcapng/SOURCE.md: only the container differs.
+    for (ng, pcap) in [
+        ("derived-pcapng/sample_velodyne_vlp16_gps.pcapng", "mrpt-velodyne/sample_velodyne_vlp16_gps.pcap"),
+        ("derived-pcapng/hdl32_example.pcapng", "rust-lidar-utils/hdl32_example.pcap"),
+        ("derived-pcapng/vlp-16-test-90deg-1-50-frames.pcapng", "vlp16-veloview-test/vlp-16-test-90deg-1-50-frames.pcap"),
+    ] {
+        let a = frames(&real(ng), &Options::default());
+        let b = frames(&real(pcap), &Options::default());
+        assert_eq!(a, b, "{ng}");
+        let ia = lidarfuse::vlp16::info(&real(ng), &Options::default()).unwrap();
+        let ib = lidarfuse::vlp16::info(&real(pcap), &Options::default()).unwrap();
+        assert_eq!(ia.time, ib.time, "{ng}");
+        assert_eq!(ia.positions, ib.positions, "{ng}");
+    }
+}
+
+#[test]
+fn in_memory_and_streamed_reads_agree() {
+    let path = real("mrpt-velodyne/sample_velodyne_vlp16_gps.pcap");
+    let bytes = std::fs::read(&path).unwrap();
+    let mut r = lidarfuse::vlp16::FrameReader::from_slice(&path, &bytes, &Options::default()).unwrap();
+    let mut a = Vec::new();
+    while let Some(f) = r.next_frame().unwrap() {
+        a.push(f);
+    }
+    assert_eq!(a, frames(&path, &Options::default()));
+}

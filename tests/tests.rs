@@ -1,0 +1,9 @@
+//! lidarfuse integration tests: one binary, one module per topic. Real captures come from
+//! `../shared/data/real/` (each folder's SOURCE.md gives the reference values used here).
+
+mod util;
+
+mod capture_robustness;
+mod cli;
+mod decode_real;
+mod decode_synthetic;
