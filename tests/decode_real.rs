@@ -190,3 +190,72 @@ fn in_memory_and_streamed_reads_agree() {
     }
     assert_eq!(a, frames(&path, &Options::default()));
 }
+
+/// Share of nebula's points with one of ours within 1 cm, and the median distance, for the best
+/// matching frame.
+fn nebula_match(capture: &str, pcd: &str, options: &Options) -> (f64, f64, usize) {
+    let reference = crate::util::read_pcd_xyz(&real(pcd));
+    let mut best = (0.0, f64::INFINITY, 0);
+    for (i, f) in frames(&real(capture), options).iter().enumerate() {
+        // nebula's test settings: ranges 0.3 m .. 300 m.
+        let ours: Vec<[f32; 3]> = f
+            .points
+            .iter()
+            .filter(|p| (p.x_m * p.x_m + p.y_m * p.y_m + p.z_m * p.z_m).sqrt() >= 0.3)
+            .map(|p| [p.x_m, p.y_m, p.z_m])
+            .collect();
+        let mut d = crate::util::nearest_distances(&reference, &ours);
+        let within = d.iter().filter(|&&x| x <= 0.01).count() as f64 / d.len() as f64;
+        d.sort_by(f64::total_cmp);
+        if within > best.0 {
+            best = (within, d[d.len() / 2], i);
+        }
+    }
+    best
+}
+
+#[test]
+fn nebula_vlp16_dual_return_within_1cm() {
+    // nebula-velodyne/SOURCE.md: 603 dual-return packets; nebula's cloud of 14831 points, of
+    // which 14455 are "identical" returns. velodyne-decoder matched 85% within 1 cm (median
+    // 5.2 mm). nebula's points are in the ROS frame, and its VLP16.yaml has the manual's angles
+    // with no vertical offsets, as VeloView's VLP-16.xml: with that calibration the two
+    // decoders agree to a tenth of a millimetre (with the factory offsets, 85% / 5.1 mm).
+    let options = Options {
+        frame: lidarfuse::vlp16::SensorFrame::Ros,
+        calibration_xml: Some(real("vlp16-veloview-test/VLP-16.xml")),
+        ..Options::default()
+    };
+    let path = "nebula-velodyne/derived/vlp16_nebula_rewrapped.pcap";
+    let info = lidarfuse::vlp16::info(&real(path), &options).unwrap();
+    assert_eq!(info.stats.data_packets, 603);
+    assert_eq!(info.detection.return_mode, lidarfuse::vlp16::raw::ReturnMode::Dual);
+    let (within, median, frame) = nebula_match(path, "nebula-velodyne/vlp16/1673400472138016708.pcd", &options);
+    eprintln!("VLP-16 dual: {:.1}% within 1 cm, median {:.2} mm (frame {frame})", within * 100.0, median * 1e3);
+    assert!(within >= 0.95, "{within}");
+    assert!(median <= 0.0005, "{median}");
+    // Dual return bookkeeping on that frame.
+    let f = &frames(&real(path), &options)[frame];
+    let identical = f.points.iter().filter(|p| p.ret.is_identical()).count();
+    let pairs = f.points.iter().filter(|p| p.ret.count() == 2).count();
+    assert!(identical > 14_000, "{identical}");
+    assert!(pairs > 0 && pairs % 2 == 0, "{pairs}");
+}
+
+#[test]
+fn nebula_vlp32c_field_of_view_limited_within_1cm() {
+    // nebula-velodyne/SOURCE.md: 379 packets of a VLP-32C seeing only ~190 degrees; 26216
+    // reference points; velodyne-decoder matched 74% within 1 cm (median 6.5 mm).
+    let options = Options {
+        frame: lidarfuse::vlp16::SensorFrame::Ros,
+        ..Options::default()
+    };
+    let path = "nebula-velodyne/derived/vlp32_nebula_rewrapped.pcap";
+    let info = lidarfuse::vlp16::info(&real(path), &options).unwrap();
+    assert_eq!(info.detection.model, Model::Vlp32c);
+    assert_eq!(info.stats.data_packets, 379);
+    let (within, median, frame) = nebula_match(path, "nebula-velodyne/vlp32/1713492677464078412.pcd", &options);
+    eprintln!("VLP-32C: {:.1}% within 1 cm, median {:.2} mm (frame {frame})", within * 100.0, median * 1e3);
+    assert!(within >= 0.74, "{within}");
+    assert!(median <= 0.007, "{median}");
+}
