@@ -5,7 +5,11 @@ use lidarfuse::vlp16::{clock::TimeSource, raw::PpsStatus, Model, Options, Point}
 use crate::util::{frames, real};
 
 fn assert_point(p: &Point, xyz: [f64; 3], intensity: u8, tol_m: f64, what: &str) {
-    let d = [(p.x_m as f64 - xyz[0]), (p.y_m as f64 - xyz[1]), (p.z_m as f64 - xyz[2])];
+    let d = [
+        (p.x_m as f64 - xyz[0]),
+        (p.y_m as f64 - xyz[1]),
+        (p.z_m as f64 - xyz[2]),
+    ];
     assert!(
         d.iter().all(|v| v.abs() <= tol_m),
         "{what}: got ({}, {}, {}), VeloView ({}, {}, {}), tolerance {tol_m} m",
@@ -39,8 +43,20 @@ fn vlp16_veloview_reference() {
         assert_eq!(f[i].points.len(), n, "frame {i}");
     }
     let p = &f[16].points;
-    assert_point(&p[0], [0.0801272, 6.04037, -1.61865], 4, 1e-4, "frame 16 point 0");
-    assert_point(&p[13859], [-0.0094354, 4.91462, 1.31687], 29, 1e-4, "frame 16 point 13859");
+    assert_point(
+        &p[0],
+        [0.0801272, 6.04037, -1.61865],
+        4,
+        1e-4,
+        "frame 16 point 0",
+    );
+    assert_point(
+        &p[13859],
+        [-0.0094354, 4.91462, 1.31687],
+        29,
+        1e-4,
+        "frame 16 point 13859",
+    );
     assert!(!f[0].complete && f[1].complete && !f[51].complete);
 }
 
@@ -52,11 +68,23 @@ fn vlp16_early_firmware_is_detected_and_time_aligned_to_capture() {
     assert_eq!(info.detection.model, Model::Vlp16);
     assert_eq!(info.stats.data_packets, 1902);
     assert_eq!(info.stats.position_packets, 367);
-    assert_eq!(info.positions.pps_counts[0], 367, "no GPS: PPS absent in every position packet");
+    assert_eq!(
+        info.positions.pps_counts[0], 367,
+        "no GPS: PPS absent in every position packet"
+    );
     // No GPS: the free-running sensor clock is aligned to the capture clock (2014-11-04T02:46:49Z).
     assert_eq!(info.time.source, TimeSource::CaptureAligned);
-    assert!(info.time.first_utc.as_deref().unwrap().starts_with("2014-11-04T02:46:49"));
-    assert!((info.time.duration_s - 2.5228).abs() < 1e-3, "{}", info.time.duration_s);
+    assert!(info
+        .time
+        .first_utc
+        .as_deref()
+        .unwrap()
+        .starts_with("2014-11-04T02:46:49"));
+    assert!(
+        (info.time.duration_s - 2.5228).abs() < 1e-3,
+        "{}",
+        info.time.duration_s
+    );
     let rpm = info.rpm.unwrap();
     assert!((rpm - 1200.0).abs() < 10.0, "{rpm}");
     assert_eq!(info.stats.dropped_packets, 0);
@@ -73,9 +101,27 @@ fn hdl32e_monterey_reference() {
     }
     let p = &f[8].points;
     assert_point(&p[1], [0.0218793, 7.83493, -1.28724], 1, 1e-2, "point 1");
-    assert_point(&p[4000], [4.3613, 8.19206, -1.97267], 28, 1e-4, "point 4000");
-    assert_point(&p[16000], [77.564, -26.859, 3.82785], 63, 1e-2, "point 16000");
-    assert_point(&p[49733], [0.00501329, 5.74481, -1.79261], 1, 1e-4, "point 49733");
+    assert_point(
+        &p[4000],
+        [4.3613, 8.19206, -1.97267],
+        28,
+        1e-4,
+        "point 4000",
+    );
+    assert_point(
+        &p[16000],
+        [77.564, -26.859, 3.82785],
+        63,
+        1e-2,
+        "point 16000",
+    );
+    assert_point(
+        &p[49733],
+        [0.00501329, 5.74481, -1.79261],
+        1,
+        1e-4,
+        "point 49733",
+    );
 }
 
 #[test]
@@ -85,7 +131,10 @@ fn monterey_position_packets() {
     // VeloView's TestPositionReader expects 299 position samples.
     assert_eq!(info.stats.position_packets, 299);
     assert_eq!(info.positions.rmc, 299);
-    assert_eq!(info.positions.pps_counts[0], 299, "HDL-32E of 2012: PPS byte 0");
+    assert_eq!(
+        info.positions.pps_counts[0], 299,
+        "HDL-32E of 2012: PPS byte 0"
+    );
     assert_eq!(info.positions.with_imu, 299);
     let first = info.positions.first_rmc.unwrap();
     let last = info.positions.last_rmc.unwrap();
@@ -106,8 +155,14 @@ fn mrpt_vlp16_gps_time_and_scans() {
     assert_eq!(info.positions.pps_counts[2], 57);
     assert_eq!(info.time.source, TimeSource::GpsPps);
     // Data-packet TOH 1082340595 us = 08:18:02.340595 UTC.
-    assert_eq!(info.time.first_utc.as_deref(), Some("2016-01-21T08:18:02.340595Z"));
-    assert_eq!(info.time.last_utc.as_deref(), Some("2016-01-21T08:18:02.728110Z"));
+    assert_eq!(
+        info.time.first_utc.as_deref(),
+        Some("2016-01-21T08:18:02.340595Z")
+    );
+    assert_eq!(
+        info.time.last_utc.as_deref(),
+        Some("2016-01-21T08:18:02.728110Z")
+    );
     // The host clock agrees to ~0.37 s.
     let h = info.time.host_clock_minus_utc_s.unwrap();
     assert!((h - 0.37).abs() < 0.05, "{h}");
@@ -121,7 +176,10 @@ fn mrpt_vlp16_gps_time_and_scans() {
     assert_eq!(f.iter().filter(|f| f.complete).count() + 1, 4);
     // Position packet state is parsed, and GPS time is 17 leap seconds ahead in 2016.
     let t = f[1].points[0].time;
-    assert_eq!(t.as_nanos() - timebase_utc_ns(&t), 17_000_000_000 - 315_964_800_000_000_000);
+    assert_eq!(
+        t.as_nanos() - timebase_utc_ns(&t),
+        17_000_000_000 - 315_964_800_000_000_000
+    );
     let _ = PpsStatus::Locked;
 }
 
@@ -144,7 +202,11 @@ fn rust_lidar_utils_captures() {
     for (file, model, counts) in [
         ("velodyne_example.pcap", Model::Vlp16, vec![9895, 21735]),
         ("velodyne_vlp16.pcap", Model::Vlp16, vec![5602, 13977]),
-        ("hdl32_example.pcap", Model::Hdl32e, vec![16295, 43908, 44157, 44150, 44590, 44541, 14416]),
+        (
+            "hdl32_example.pcap",
+            Model::Hdl32e,
+            vec![16295, 43908, 44157, 44150, 44590, 44541, 14416],
+        ),
     ] {
         let path = real(&format!("rust-lidar-utils/{file}"));
         let f = frames(&path, &Options::default());
@@ -154,7 +216,11 @@ fn rust_lidar_utils_captures() {
         assert_eq!(info.detection.model, model, "{file}");
     }
     // The file named vlp32 is an HDL-32E capture with GPRMC at 9.7 kn.
-    let info = lidarfuse::vlp16::info(&real("rust-lidar-utils/velodyne_vlp32.pcap"), &Options::default()).unwrap();
+    let info = lidarfuse::vlp16::info(
+        &real("rust-lidar-utils/velodyne_vlp32.pcap"),
+        &Options::default(),
+    )
+    .unwrap();
     assert_eq!(info.detection.model, Model::Hdl32e);
     let rmc = info.positions.first_rmc.unwrap();
     assert_eq!(rmc.time.to_string(), "2012-12-11T21:46:16.000000Z");
@@ -165,9 +231,18 @@ fn rust_lidar_utils_captures() {
 fn pcapng_copies_decode_identically() {
     // derived-pcapng/SOURCE.md: only the container differs.
     for (ng, pcap) in [
-        ("derived-pcapng/sample_velodyne_vlp16_gps.pcapng", "mrpt-velodyne/sample_velodyne_vlp16_gps.pcap"),
-        ("derived-pcapng/hdl32_example.pcapng", "rust-lidar-utils/hdl32_example.pcap"),
-        ("derived-pcapng/vlp-16-test-90deg-1-50-frames.pcapng", "vlp16-veloview-test/vlp-16-test-90deg-1-50-frames.pcap"),
+        (
+            "derived-pcapng/sample_velodyne_vlp16_gps.pcapng",
+            "mrpt-velodyne/sample_velodyne_vlp16_gps.pcap",
+        ),
+        (
+            "derived-pcapng/hdl32_example.pcapng",
+            "rust-lidar-utils/hdl32_example.pcap",
+        ),
+        (
+            "derived-pcapng/vlp-16-test-90deg-1-50-frames.pcapng",
+            "vlp16-veloview-test/vlp-16-test-90deg-1-50-frames.pcap",
+        ),
     ] {
         let a = frames(&real(ng), &Options::default());
         let b = frames(&real(pcap), &Options::default());
@@ -183,7 +258,8 @@ fn pcapng_copies_decode_identically() {
 fn in_memory_and_streamed_reads_agree() {
     let path = real("mrpt-velodyne/sample_velodyne_vlp16_gps.pcap");
     let bytes = std::fs::read(&path).unwrap();
-    let mut r = lidarfuse::vlp16::FrameReader::from_slice(&path, &bytes, &Options::default()).unwrap();
+    let mut r =
+        lidarfuse::vlp16::FrameReader::from_slice(&path, &bytes, &Options::default()).unwrap();
     let mut a = Vec::new();
     while let Some(f) = r.next_frame().unwrap() {
         a.push(f);
@@ -229,9 +305,20 @@ fn nebula_vlp16_dual_return_within_1cm() {
     let path = "nebula-velodyne/derived/vlp16_nebula_rewrapped.pcap";
     let info = lidarfuse::vlp16::info(&real(path), &options).unwrap();
     assert_eq!(info.stats.data_packets, 603);
-    assert_eq!(info.detection.return_mode, lidarfuse::vlp16::raw::ReturnMode::Dual);
-    let (within, median, frame) = nebula_match(path, "nebula-velodyne/vlp16/1673400472138016708.pcd", &options);
-    eprintln!("VLP-16 dual: {:.1}% within 1 cm, median {:.2} mm (frame {frame})", within * 100.0, median * 1e3);
+    assert_eq!(
+        info.detection.return_mode,
+        lidarfuse::vlp16::raw::ReturnMode::Dual
+    );
+    let (within, median, frame) = nebula_match(
+        path,
+        "nebula-velodyne/vlp16/1673400472138016708.pcd",
+        &options,
+    );
+    eprintln!(
+        "VLP-16 dual: {:.1}% within 1 cm, median {:.2} mm (frame {frame})",
+        within * 100.0,
+        median * 1e3
+    );
     assert!(within >= 0.95, "{within}");
     assert!(median <= 0.0005, "{median}");
     // Dual return bookkeeping on that frame.
@@ -254,8 +341,16 @@ fn nebula_vlp32c_field_of_view_limited_within_1cm() {
     let info = lidarfuse::vlp16::info(&real(path), &options).unwrap();
     assert_eq!(info.detection.model, Model::Vlp32c);
     assert_eq!(info.stats.data_packets, 379);
-    let (within, median, frame) = nebula_match(path, "nebula-velodyne/vlp32/1713492677464078412.pcd", &options);
-    eprintln!("VLP-32C: {:.1}% within 1 cm, median {:.2} mm (frame {frame})", within * 100.0, median * 1e3);
+    let (within, median, frame) = nebula_match(
+        path,
+        "nebula-velodyne/vlp32/1713492677464078412.pcd",
+        &options,
+    );
+    eprintln!(
+        "VLP-32C: {:.1}% within 1 cm, median {:.2} mm (frame {frame})",
+        within * 100.0,
+        median * 1e3
+    );
     assert!(within >= 0.74, "{within}");
     assert!(median <= 0.007, "{median}");
 }

@@ -38,13 +38,19 @@ fn stream(n: usize, toh0_us: u32, unix0_us: i64, drop: &[usize]) -> Vec<(i64, u1
 fn one_point_by_hand() {
     // Block azimuth 30.00 degrees, step to the next block 0.40 degrees; channel 1 = laser 1
     // (+1 degree, vertical offset -0.7 mm), fired 2.304 us into the block; 5 m.
-    let packet = data_packet(std::array::from_fn(|b| 3000 + 40 * b as u16), 1_000_000, 0x37, 0x22, |b, c| {
-        if b == 0 && c == 1 {
-            (2500, 7)
-        } else {
-            (0, 0)
-        }
-    });
+    let packet = data_packet(
+        std::array::from_fn(|b| 3000 + 40 * b as u16),
+        1_000_000,
+        0x37,
+        0x22,
+        |b, c| {
+            if b == 0 && c == 1 {
+                (2500, 7)
+            } else {
+                (0, 0)
+            }
+        },
+    );
     let bytes = pcap(&[(1_600_000_000_000_000, 2368, packet)]);
     let (frames, stats, _) = decode_bytes(&bytes, &Options::default());
     assert_eq!(stats.points, 1);
@@ -65,25 +71,39 @@ fn one_point_by_hand() {
 #[test]
 fn dual_return_pairs() {
     // Blocks (2k, 2k+1) share a firing: 2k the last echo, 2k+1 the strongest.
-    let packet = data_packet(std::array::from_fn(|b| 1000 + 80 * (b / 2) as u16), 2_000_000, 0x39, 0x22, |b, c| {
-        let last = b % 2 == 0;
-        match c {
-            0 => (3000, 40),                             // identical echoes
-            1 => (if last { 5000 } else { 3000 }, 60),   // strongest is the nearer one
-            2 => (if last { 4000 } else { 0 }, 10),      // only a last echo
-            _ => (0, 0),
-        }
-    });
+    let packet = data_packet(
+        std::array::from_fn(|b| 1000 + 80 * (b / 2) as u16),
+        2_000_000,
+        0x39,
+        0x22,
+        |b, c| {
+            let last = b % 2 == 0;
+            match c {
+                0 => (3000, 40),                           // identical echoes
+                1 => (if last { 5000 } else { 3000 }, 60), // strongest is the nearer one
+                2 => (if last { 4000 } else { 0 }, 10),    // only a last echo
+                _ => (0, 0),
+            }
+        },
+    );
     let bytes = pcap(&[(1_600_000_000_000_000, 2368, packet)]);
     let (frames, stats, _) = decode_bytes(&bytes, &Options::default());
     // Per firing: 1 identical + 2 distinct + 1 single = 4 points; 6 firings.
     assert_eq!(stats.points, 24);
     let pts = &frames[0].points;
     let firing0: Vec<_> = pts.iter().filter(|p| p.time == pts[0].time).collect();
-    assert_eq!(firing0.len(), 1, "the identical echoes of channel 0 are one point");
+    assert_eq!(
+        firing0.len(),
+        1,
+        "the identical echoes of channel 0 are one point"
+    );
     let ch = |laser: u8, strongest: bool| {
         pts.iter()
-            .find(|p| p.laser_id == laser && p.ret.is_strongest() == strongest && p.time.as_nanos() < pts[0].time.as_nanos() + 100_000)
+            .find(|p| {
+                p.laser_id == laser
+                    && p.ret.is_strongest() == strongest
+                    && p.time.as_nanos() < pts[0].time.as_nanos() + 100_000
+            })
             .copied()
     };
     let same = ch(0, true).unwrap();
@@ -94,7 +114,10 @@ fn dual_return_pairs() {
     assert_eq!((far.ret.number(), far.ret.count()), (2, 2));
     assert_eq!(near.time, far.time, "both echoes of one firing");
     let lone = ch(2, false).unwrap();
-    assert_eq!((lone.ret.number(), lone.ret.count(), lone.ret.is_last()), (1, 1, true));
+    assert_eq!(
+        (lone.ret.number(), lone.ret.count(), lone.ret.is_last()),
+        (1, 1, true)
+    );
     // Block pair 1 fires one VLP-16 block period (110.592 us) after pair 0.
     let t1 = pts.iter().filter(|p| p.laser_id == 0).nth(1).unwrap().time;
     assert_eq!(t1.as_nanos() - same.time.as_nanos(), 110_592);
@@ -109,14 +132,27 @@ fn top_of_the_hour_on_the_capture_clock() {
     let bytes = pcap(&stream(100, toh0, unix0, &[]));
     let (frames, stats, r) = decode_bytes(&bytes, &Options::default());
     assert_eq!(r.time_source(), TimeSource::CaptureHour);
-    assert_eq!((stats.dropped_packets, stats.time_gaps, stats.time_backwards), (0, 0, 0));
-    let times: Vec<i64> = frames.iter().flat_map(|f| f.points.iter().map(|p| p.time.as_nanos())).collect();
-    assert!(times.windows(2).all(|w| w[1] >= w[0]), "time runs on across the hour");
+    assert_eq!(
+        (stats.dropped_packets, stats.time_gaps, stats.time_backwards),
+        (0, 0, 0)
+    );
+    let times: Vec<i64> = frames
+        .iter()
+        .flat_map(|f| f.points.iter().map(|p| p.time.as_nanos()))
+        .collect();
+    assert!(
+        times.windows(2).all(|w| w[1] >= w[0]),
+        "time runs on across the hour"
+    );
     let (first, last) = r.time_span().unwrap();
-    let want_first = GpsTime::from_utc(UtcTime::from_nanos((hour.as_nanos() / 1000 - 50 * 1327) * 1000));
+    let want_first = GpsTime::from_utc(UtcTime::from_nanos(
+        (hour.as_nanos() / 1000 - 50 * 1327) * 1000,
+    ));
     assert_eq!(first, want_first);
     assert!((last.as_nanos() - first.as_nanos() - 99 * PERIOD_NS).abs() < 100_000);
-    assert!(frames.iter().any(|f| f.points.iter().any(|p| p.sensor_micros.0 < 1_000_000)));
+    assert!(frames
+        .iter()
+        .any(|f| f.points.iter().any(|p| p.sensor_micros.0 < 1_000_000)));
 }
 
 #[test]
@@ -127,23 +163,40 @@ fn midnight_with_gps_time_and_a_host_clock_20_minutes_off() {
     let host0 = midnight.as_nanos() / 1000 - 800_000 - 20 * 60 * 1_000_000;
     let mut records = stream(1200, toh0, host0, &[]);
     let rmc = nmea("GPRMC,235959.00,A,4729.8740,N,01902.4120,E,0.5,90.0,311219,,,A");
-    records.insert(3, (host0 + 4000, 8308, position_packet(toh0 + 4000, 2, &rmc)));
+    records.insert(
+        3,
+        (host0 + 4000, 8308, position_packet(toh0 + 4000, 2, &rmc)),
+    );
     let bytes = pcap(&records);
     let (_, stats, r) = decode_bytes(&bytes, &Options::default());
     assert_eq!(r.time_source(), TimeSource::GpsPps);
     assert_eq!(stats.time_gaps, 0);
     let (first, last) = r.time_span().unwrap();
     assert_eq!(first.to_utc().to_string(), "2019-12-31T23:59:59.200000Z");
-    assert!(last.to_utc().to_string().starts_with("2020-01-01T00:00:00.7"), "{}", last.to_utc());
+    assert!(
+        last.to_utc()
+            .to_string()
+            .starts_with("2020-01-01T00:00:00.7"),
+        "{}",
+        last.to_utc()
+    );
     let host = r.host_clock_minus_utc_s().unwrap();
     assert!((host + 1200.0).abs() < 0.01, "{host}");
     // GPS - UTC was 18 s.
-    assert_eq!(first.as_nanos() - (first.to_utc().as_nanos() - 315_964_800_000_000_000), 18_000_000_000);
+    assert_eq!(
+        first.as_nanos() - (first.to_utc().as_nanos() - 315_964_800_000_000_000),
+        18_000_000_000
+    );
 }
 
 #[test]
 fn lost_packets_are_counted_on_their_frame() {
-    let bytes = pcap(&stream(200, 1_000_000_000, 1_600_000_000_000_000, &[40, 41, 42]));
+    let bytes = pcap(&stream(
+        200,
+        1_000_000_000,
+        1_600_000_000_000_000,
+        &[40, 41, 42],
+    ));
     let (frames, stats, _) = decode_bytes(&bytes, &Options::default());
     assert_eq!((stats.dropped_packets, stats.time_gaps), (3, 1));
     assert_eq!(stats.data_packets, 197);
@@ -165,7 +218,11 @@ fn cut_azimuth_moves_the_frame_boundary() {
     let (frames, _, _) = decode_bytes(&bytes, &options);
     for f in &frames[1..] {
         let first = f.points[0].azimuth_cdeg;
-        assert!((18_000..18_100).contains(&first), "frame {} starts at {first}", f.index);
+        assert!(
+            (18_000..18_100).contains(&first),
+            "frame {} starts at {first}",
+            f.index
+        );
     }
 }
 
@@ -176,10 +233,15 @@ fn a_wrongly_forced_model_is_an_error() {
         model: Some(Model::Hdl32e),
         ..Options::default()
     };
-    let err = FrameReader::from_slice("forced.pcap", &bytes, &options).err().expect("error");
+    let err = FrameReader::from_slice("forced.pcap", &bytes, &options)
+        .err()
+        .expect("error");
     assert!(matches!(err, Error::ModelMismatch { .. }), "{err}");
     let text = err.to_string();
-    assert!(text.contains("forced.pcap") && text.contains("HDL-32E") && text.contains("VLP-16"), "{text}");
+    assert!(
+        text.contains("forced.pcap") && text.contains("HDL-32E") && text.contains("VLP-16"),
+        "{text}"
+    );
     // The geometry of the right model is used when forced correctly.
     let ok = Options {
         model: Some(Model::Vlp16),

@@ -6,8 +6,14 @@ use lidarfuse::vlp16::{Frame, FrameReader, Options};
 
 /// A file under `../shared/data/real/`.
 pub fn real(rel: &str) -> PathBuf {
-    let p = PathBuf::from(env!("CARGO_MANIFEST_DIR")).join("../../../shared/data/real").join(rel);
-    assert!(p.exists(), "test data missing: {} (../shared must sit beside the repository)", p.display());
+    let p = PathBuf::from(env!("CARGO_MANIFEST_DIR"))
+        .join("../../../shared/data/real")
+        .join(rel);
+    assert!(
+        p.exists(),
+        "test data missing: {} (../shared must sit beside the repository)",
+        p.display()
+    );
     p
 }
 
@@ -54,7 +60,9 @@ pub fn read_pcd_xyz(path: &std::path::Path) -> Vec<[f32; 3]> {
     (0..points)
         .map(|i| {
             let at = pos + i * stride;
-            let f = |k: usize| f32::from_le_bytes(bytes[at + 4 * k..at + 4 * k + 4].try_into().unwrap());
+            let f = |k: usize| {
+                f32::from_le_bytes(bytes[at + 4 * k..at + 4 * k + 4].try_into().unwrap())
+            };
             [f(0), f(1), f(2)]
         })
         .collect()
@@ -162,7 +170,9 @@ pub fn pcap(records: &[(i64, u16, Vec<u8>)]) -> Vec<u8> {
         let total = (20 + 8 + payload.len()) as u16;
         f.extend_from_slice(&[0x45, 0]);
         f.extend_from_slice(&total.to_be_bytes());
-        f.extend_from_slice(&[0, 0, 0x40, 0, 64, 17, 0, 0, 192, 168, 1, 201, 255, 255, 255, 255]);
+        f.extend_from_slice(&[
+            0, 0, 0x40, 0, 64, 17, 0, 0, 192, 168, 1, 201, 255, 255, 255, 255,
+        ]);
         f.extend_from_slice(&port.to_be_bytes());
         f.extend_from_slice(&port.to_be_bytes());
         f.extend_from_slice(&((8 + payload.len()) as u16).to_be_bytes());
@@ -178,8 +188,12 @@ pub fn pcap(records: &[(i64, u16, Vec<u8>)]) -> Vec<u8> {
 }
 
 /// Decodes an in-memory capture completely: frames and the reader's final state.
-pub fn decode_bytes<'a>(bytes: &'a [u8], options: &Options) -> (Vec<Frame>, lidarfuse::vlp16::Stats, FrameReader<'a>) {
-    let mut r = FrameReader::from_slice("synthetic.pcap", bytes, options).unwrap_or_else(|e| panic!("{e}"));
+pub fn decode_bytes<'a>(
+    bytes: &'a [u8],
+    options: &Options,
+) -> (Vec<Frame>, lidarfuse::vlp16::Stats, FrameReader<'a>) {
+    let mut r =
+        FrameReader::from_slice("synthetic.pcap", bytes, options).unwrap_or_else(|e| panic!("{e}"));
     let mut v = Vec::new();
     while let Some(f) = r.next_frame().unwrap_or_else(|e| panic!("{e}")) {
         v.push(f);

@@ -91,7 +91,11 @@ pub struct DecodeArgs {
 }
 
 fn parse_frames(s: &str) -> Result<(u64, u64), String> {
-    let num = |t: &str| t.trim().parse::<u64>().map_err(|_| format!("'{t}' is not a frame number"));
+    let num = |t: &str| {
+        t.trim()
+            .parse::<u64>()
+            .map_err(|_| format!("'{t}' is not a frame number"))
+    };
     match s.split_once("..") {
         Some((a, "")) => Ok((num(a)?, u64::MAX)),
         Some((a, b)) => {
@@ -120,9 +124,22 @@ fn parse_utc(s: &str) -> Result<UtcTime, String> {
         return Err(bad());
     }
     let n = |x: &str| x.parse::<u32>().map_err(|_| bad());
-    let nanos = if frac.is_empty() { 0 } else { n(frac)? * 10u32.pow(9 - frac.len() as u32) };
+    let nanos = if frac.is_empty() {
+        0
+    } else {
+        n(frac)? * 10u32.pow(9 - frac.len() as u32)
+    };
     let year = d[0].parse::<i32>().map_err(|_| bad())?;
-    UtcTime::from_civil(year, n(d[1])?, n(d[2])?, n(h[0])?, n(h[1])?, n(h[2])?, nanos).ok_or_else(bad)
+    UtcTime::from_civil(
+        year,
+        n(d[1])?,
+        n(d[2])?,
+        n(h[0])?,
+        n(h[1])?,
+        n(h[2])?,
+        nanos,
+    )
+    .ok_or_else(bad)
 }
 
 impl TryFrom<&CaptureArgs> for vlp16::Options {
@@ -144,7 +161,11 @@ impl TryFrom<&CaptureArgs> for vlp16::Options {
             source_addr: a.source,
             model: a.model,
             calibration_xml: a.calibration.clone(),
-            frame: if a.ros_frame { SensorFrame::Ros } else { SensorFrame::Velodyne },
+            frame: if a.ros_frame {
+                SensorFrame::Ros
+            } else {
+                SensorFrame::Velodyne
+            },
             cut_azimuth_cdeg: (a.cut_azimuth * 100.0).round() as u16 % 36_000,
             time,
             interpolate_across_packets: !a.no_cross_packet_interpolation,

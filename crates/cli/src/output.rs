@@ -28,7 +28,10 @@ impl AtomicFile {
     /// # std::fs::remove_dir_all(&dir).unwrap();
     /// ```
     pub fn create(target: &Path) -> std::io::Result<Self> {
-        let name = target.file_name().map(|n| n.to_string_lossy().into_owned()).unwrap_or_default();
+        let name = target
+            .file_name()
+            .map(|n| n.to_string_lossy().into_owned())
+            .unwrap_or_default();
         let temp = target.with_file_name(format!(".{name}.{}.tmp", std::process::id()));
         let file = File::create(&temp)?;
         Ok(AtomicFile {

@@ -101,9 +101,9 @@ impl UtcTime {
         UtcTime(self.0.div_euclid(HOUR_NS) * HOUR_NS)
     }
 
-    /// This instant shifted by a signed number of nanoseconds.
+    /// This instant shifted by a signed number of nanoseconds (saturating at the range ends).
     pub const fn add_nanos(self, ns: i64) -> Self {
-        UtcTime(self.0 + ns)
+        UtcTime(self.0.saturating_add(ns))
     }
 
     /// `self - other` in seconds.
@@ -150,9 +150,9 @@ impl GpsTime {
         (self.0 - 1_000_000_000 * NANOS_PER_SECOND) as f64 * 1e-9
     }
 
-    /// This instant shifted by a signed number of nanoseconds.
+    /// This instant shifted by a signed number of nanoseconds (saturating at the range ends).
     pub const fn add_nanos(self, ns: i64) -> Self {
-        GpsTime(self.0 + ns)
+        GpsTime(self.0.saturating_add(ns))
     }
 
     /// The GPS time of a UTC instant (adds the leap seconds in force then).
@@ -167,14 +167,17 @@ impl GpsTime {
     /// ```
     pub fn from_utc(t: UtcTime) -> Self {
         let leaps = crate::leap_seconds_at_utc(t);
-        GpsTime(t.0 - GPS_EPOCH_UNIX_S * NANOS_PER_SECOND + leaps * NANOS_PER_SECOND)
+        GpsTime(
+            t.0.saturating_sub(GPS_EPOCH_UNIX_S * NANOS_PER_SECOND)
+                .saturating_add(leaps * NANOS_PER_SECOND),
+        )
     }
 
     /// The UTC instant of this GPS time (inverse of [`GpsTime::from_utc`]).
     pub fn to_utc(self) -> UtcTime {
-        let gps_unix = self.0 + GPS_EPOCH_UNIX_S * NANOS_PER_SECOND;
+        let gps_unix = self.0.saturating_add(GPS_EPOCH_UNIX_S * NANOS_PER_SECOND);
         let leaps = crate::leap::leap_seconds_at_gps_unix_nanos(gps_unix);
-        UtcTime(gps_unix - leaps * NANOS_PER_SECOND)
+        UtcTime(gps_unix.saturating_sub(leaps * NANOS_PER_SECOND))
     }
 
     /// From a GPS week number (continuous, not modulo 1024) and seconds of the week.

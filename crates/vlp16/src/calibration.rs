@@ -94,7 +94,8 @@ impl Calibration {
             allow_dtd: true,
             ..roxmltree::ParsingOptions::default()
         };
-        let doc = roxmltree::Document::parse_with_options(text, opts).map_err(|e| format!("not XML: {e}"))?;
+        let doc = roxmltree::Document::parse_with_options(text, opts)
+            .map_err(|e| format!("not XML: {e}"))?;
         let mut cal = Calibration::factory(model);
         let num = |node: roxmltree::Node<'_, '_>,
                    tag: &str|

@@ -88,9 +88,9 @@ impl ClockEvidence {
             self.first_data = Some((sensor, capture));
         }
         if let Some(c) = capture {
-            let d = c.as_nanos() - sensor.as_nanos_past_hour();
+            let d = c.as_nanos().saturating_sub(sensor.as_nanos_past_hour());
             let d = match self.min_capture_minus_sensor {
-                Some(m) => m + wrap_hour(d - m),
+                Some(m) => m.saturating_add(wrap_hour(d.saturating_sub(m))),
                 None => d,
             };
             self.min_capture_minus_sensor =
@@ -133,7 +133,7 @@ impl ClockEvidence {
                 (
                     TimeSource::UserStart,
                     base,
-                    c.map(|c| t0.as_nanos() - c.as_nanos()),
+                    c.map(|c| t0.as_nanos().saturating_sub(c.as_nanos())),
                 )
             }
             TimeAnchor::CaptureOffset(dt) => {
@@ -149,7 +149,11 @@ impl ClockEvidence {
                     let t = rmc.as_nanos() - s.as_nanos_past_hour();
                     let base = (t as f64 / HOUR_NS as f64).round() as i64 * HOUR_NS;
                     let abs = base + s.as_nanos_past_hour();
-                    (TimeSource::GpsPps, base, c.map(|c| abs - c.as_nanos()))
+                    (
+                        TimeSource::GpsPps,
+                        base,
+                        c.map(|c| abs.saturating_sub(c.as_nanos())),
+                    )
                 } else if self.positions > 0 && self.positions_with_gps == 0 {
                     (
                         TimeSource::CaptureAligned,
@@ -210,13 +214,16 @@ impl Clock {
     /// assert_eq!(t.to_string(), "2012-12-11T23:00:00.100000Z");
     /// ```
     pub fn resolve(&mut self, sensor: SensorMicros, capture: Option<UtcTime>) -> UtcTime {
-        let t = self.base_ns + sensor.as_nanos_past_hour();
+        let t = self.base_ns.saturating_add(sensor.as_nanos_past_hour());
         let predicted = match (capture, self.capture_offset_ns) {
-            (Some(c), Some(off)) => Some(c.as_nanos() + off),
+            (Some(c), Some(off)) => Some(c.as_nanos().saturating_add(off)),
             _ => self.last_ns,
         };
         let abs = match predicted {
-            Some(p) => t + ((p - t) as f64 / HOUR_NS as f64).round() as i64 * HOUR_NS,
+            Some(p) => {
+                let hours = (p as f64 - t as f64) / HOUR_NS as f64;
+                t.saturating_add((hours.round() as i64).saturating_mul(HOUR_NS))
+            }
             None => t,
         };
         self.last_ns = Some(abs);

@@ -101,7 +101,9 @@ pub fn info(path: &Path, options: &Options) -> Result<Info> {
             last_utc: span.map(|s| s.1.to_utc().to_string()),
             first_gps_s: span.map(|s| s.0.as_seconds_f64()),
             last_gps_s: span.map(|s| s.1.as_seconds_f64()),
-            duration_s: span.map_or(0.0, |s| (s.1.as_nanos() - s.0.as_nanos()) as f64 * 1e-9),
+            duration_s: span.map_or(0.0, |s| {
+                s.1.as_nanos().saturating_sub(s.0.as_nanos()) as f64 * 1e-9
+            }),
             host_clock_minus_utc_s: reader.host_clock_minus_utc_s(),
             gps_lag_s: reader.gps_lag_s(),
         },

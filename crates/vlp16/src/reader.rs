@@ -332,7 +332,8 @@ impl Decoder {
         let utc = self.clock.resolve(packet.timestamp(), d.capture_time);
         if let Some(c) = d.capture_time {
             if self.host_offset.len() < 100_000 {
-                self.host_offset.push(c.as_nanos() - utc.as_nanos());
+                self.host_offset
+                    .push(c.as_nanos().saturating_sub(utc.as_nanos()));
             }
         }
         let time = GpsTime::from_utc(utc);
@@ -358,7 +359,7 @@ impl Decoder {
         let period = i64::from(self.geometry.model().packet_period_ns(mode));
         let mut next_az = None;
         if let Some((t, az)) = next {
-            let dt = t.as_nanos() - p.time.as_nanos();
+            let dt = t.as_nanos().saturating_sub(p.time.as_nanos());
             if dt < 0 {
                 self.stats.time_backwards += 1;
             } else if dt * 2 > period * 3 {

@@ -35,7 +35,10 @@ pub fn run(a: &DecodeArgs) -> anyhow::Result<()> {
         }
     }
     file.commit().with_context(out_err)?;
-    eprintln!("wrote {points} points of {frames} frames to {}", a.output.display());
+    eprintln!(
+        "wrote {points} points of {frames} frames to {}",
+        a.output.display()
+    );
     Ok(())
 }
 

@@ -23,7 +23,11 @@ fn render(i: &Info) -> String {
     let d = &i.detection;
     let st = &i.stats;
     let _ = writeln!(s, "{}", i.path);
-    let _ = writeln!(s, "  sensor       {} ({}), {:?} return", d.model, d.model_reason, d.return_mode);
+    let _ = writeln!(
+        s,
+        "  sensor       {} ({}), {:?} return",
+        d.model, d.model_reason, d.return_mode
+    );
     if let Some(rpm) = i.rpm {
         let _ = writeln!(s, "  rotation     {rpm:.1} rpm ({:.2} Hz)", rpm / 60.0);
     }
@@ -33,7 +37,11 @@ fn render(i: &Info) -> String {
         i.frames.total, i.frames.complete, i.frames.partial, i.frames.mean_points_complete
     );
     let _ = writeln!(s, "  points       {}", i.points);
-    let _ = writeln!(s, "  packets      {} data, {} position", st.data_packets, st.position_packets);
+    let _ = writeln!(
+        s,
+        "  packets      {} data, {} position",
+        st.data_packets, st.position_packets
+    );
     let t = &i.time;
     let _ = writeln!(s, "  time source  {}", t.source);
     if let (Some(a), Some(b)) = (&t.first_utc, &t.last_utc) {
@@ -52,7 +60,11 @@ fn render(i: &Info) -> String {
             "  PPS          absent {}, synchronizing {}, locked {}, error {}",
             p.pps_counts[0], p.pps_counts[1], p.pps_counts[2], p.pps_counts[3]
         );
-        let _ = writeln!(s, "  NMEA         {} RMC, {} GGA, {} with IMU words", p.rmc, p.gga, p.with_imu);
+        let _ = writeln!(
+            s,
+            "  NMEA         {} RMC, {} GGA, {} with IMU words",
+            p.rmc, p.gga, p.with_imu
+        );
         for (label, r) in [("first RMC", &p.first_rmc), ("last RMC ", &p.last_rmc)] {
             if let Some(r) = r {
                 let _ = writeln!(
@@ -93,7 +105,11 @@ fn render(i: &Info) -> String {
     let _ = writeln!(
         s,
         "  skipped      {}",
-        if listed.is_empty() { "nothing".to_string() } else { listed.join(", ") }
+        if listed.is_empty() {
+            "nothing".to_string()
+        } else {
+            listed.join(", ")
+        }
     );
     s
 }

@@ -492,18 +492,24 @@ impl<'a> PacketReader<'a> {
             }
         };
         let iface = self.blocks.state.interfaces[meta.interface];
-        let capture_time = match (meta.time, meta.ng_ts) {
-            (Some((s, ns)), _) => Some(UtcTime::from_nanos(
-                (s + iface.offset_s) * 1_000_000_000 + i64::from(ns),
-            )),
+        // In i128 so that damaged timestamps or offsets cannot overflow; a time beyond the
+        // range of `UtcTime` (year 2262) is treated as absent.
+        let nanos: Option<i128> = match (meta.time, meta.ng_ts) {
+            (Some((s, ns)), _) => {
+                Some((i128::from(s) + i128::from(iface.offset_s)) * 1_000_000_000 + i128::from(ns))
+            }
             (None, Some(ts)) => {
-                let u = iface.units_per_s;
-                let secs = (ts / u) as i64 + iface.offset_s;
-                let ns = (u128::from(ts % u) * 1_000_000_000 / u128::from(u)) as i64;
-                Some(UtcTime::from_nanos(secs * 1_000_000_000 + ns))
+                let u = u128::from(iface.units_per_s);
+                let ts = u128::from(ts);
+                let secs = (ts / u) as i128 + i128::from(iface.offset_s);
+                let ns = (ts % u * 1_000_000_000 / u) as i128;
+                Some(secs * 1_000_000_000 + ns)
             }
             (None, None) => None,
         };
+        let capture_time = nanos
+            .and_then(|n| i64::try_from(n).ok())
+            .map(UtcTime::from_nanos);
         let record = self.stats.records - 1;
         Ok(Some(Datagram {
             record,
