@@ -1,1 +1,89 @@
-fn main() {}
+//! Decoder throughput on one thread, in points per second: the packet decoder alone, a whole
+//! capture from memory, and a whole capture from a file (page cache warm).
+//!
+//! Input: the real VeloView VLP-16 capture in `../shared/data/real/vlp16-veloview-test/`
+//! (1902 data packets, 700 022 points), or the capture named by `LIDARFUSE_BENCH_CAPTURE`.
+
+use std::path::PathBuf;
+
+use criterion::{criterion_group, criterion_main, Criterion, Throughput};
+use lidarfuse::timebase::GpsTime;
+use lidarfuse::vlp16::capture::PacketReader;
+use lidarfuse::vlp16::raw::DataPacket;
+use lidarfuse::vlp16::{Calibration, FrameReader, Geometry, Model, Options, SensorFrame};
+
+fn capture() -> PathBuf {
+    std::env::var_os("LIDARFUSE_BENCH_CAPTURE")
+        .map(PathBuf::from)
+        .unwrap_or_else(|| {
+            PathBuf::from(env!("CARGO_MANIFEST_DIR")).join(
+                "../../../shared/data/real/vlp16-veloview-test/vlp-16-test-90deg-1-50-frames.pcap",
+            )
+        })
+}
+
+fn decode_all(mut r: FrameReader<'_>) -> u64 {
+    let mut n = 0;
+    while let Some(f) = r.next_frame().unwrap() {
+        n += f.points.len() as u64;
+    }
+    n
+}
+
+fn bench(c: &mut Criterion) {
+    let path = capture();
+    let bytes = std::fs::read(&path).expect("benchmark capture");
+    let options = Options::default();
+    let points = decode_all(FrameReader::from_slice(&path, &bytes, &options).unwrap());
+
+    // The payloads of every data packet, decoded with the VLP-16 factory calibration.
+    let mut payloads: Vec<Vec<u8>> = Vec::new();
+    let mut reader = PacketReader::from_slice(&path, &bytes).unwrap();
+    while let Some(d) = reader.next_datagram().unwrap() {
+        if d.dst_port == 2368 && DataPacket::new(d.payload).is_ok() {
+            payloads.push(d.payload.to_vec());
+        }
+    }
+    let geometry = Geometry::new(&Calibration::factory(Model::Vlp16), SensorFrame::Velodyne);
+    let mut out = Vec::with_capacity(400);
+    let mut starts = [0usize; 12];
+    let mut packet_points = 0u64;
+    for p in &payloads {
+        out.clear();
+        geometry.decode(
+            &DataPacket::new(p).unwrap(),
+            GpsTime::from_nanos(0),
+            None,
+            &mut out,
+            &mut starts,
+        );
+        packet_points += out.len() as u64;
+    }
+
+    let mut g = c.benchmark_group("decode");
+    g.sample_size(30);
+    g.throughput(Throughput::Elements(packet_points));
+    g.bench_function("packets_from_memory", |b| {
+        b.iter(|| {
+            let mut n = 0;
+            for p in &payloads {
+                out.clear();
+                let packet = DataPacket::new(p).unwrap();
+                geometry.decode(&packet, GpsTime::from_nanos(0), None, &mut out, &mut starts);
+                n += out.len();
+            }
+            n
+        })
+    });
+    g.throughput(Throughput::Elements(points));
+    g.bench_function("capture_from_memory", |b| {
+        b.iter(|| decode_all(FrameReader::from_slice(&path, &bytes, &options).unwrap()))
+    });
+    g.bench_function("capture_from_file", |b| {
+        b.iter(|| decode_all(FrameReader::open(&path, &options).unwrap()))
+    });
+    g.finish();
+}
+
+criterion_group!(benches, bench);
+criterion_main!(benches);

@@ -5,5 +5,6 @@ mod util;
 
 mod capture_robustness;
 mod cli;
+mod containers;
 mod decode_real;
 mod decode_synthetic;

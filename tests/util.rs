@@ -121,10 +121,10 @@ pub fn data_packet(
 ) -> Vec<u8> {
     use lidarfuse::vlp16::raw::layout::*;
     let mut p = vec![0u8; DATA_PACKET_LEN];
-    for b in 0..BLOCKS {
+    for (b, azimuth) in azimuths.iter().enumerate().take(BLOCKS) {
         let at = b * BLOCK_LEN;
         p[at..at + 2].copy_from_slice(&BLOCK_FLAG.to_le_bytes());
-        p[at + BLOCK_AZIMUTH..at + BLOCK_AZIMUTH + 2].copy_from_slice(&azimuths[b].to_le_bytes());
+        p[at + BLOCK_AZIMUTH..at + BLOCK_AZIMUTH + 2].copy_from_slice(&azimuth.to_le_bytes());
         for c in 0..CHANNELS {
             let (d, r) = fill(b, c);
             let o = at + BLOCK_CHANNELS + c * CHANNEL_LEN;

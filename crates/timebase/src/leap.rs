@@ -46,7 +46,7 @@ pub(crate) fn leap_seconds_at_gps_unix_nanos(gps_unix_ns: i64) -> i64 {
     LEAP_INSTANTS_UNIX_S
         .iter()
         .enumerate()
-        .take_while(|(k, &i)| i + *k as i64 + 1 <= s)
+        .take_while(|(k, &i)| i + (*k as i64) < s)
         .count() as i64
 }
 

@@ -82,7 +82,11 @@ impl FrameSplitter {
                 .rem_euclid(36_000)) as u16;
             if self.last_phase.is_some_and(|prev| phase < prev) {
                 let at = (block_start[b] - shift).min(self.current.points.len());
-                let tail = self.current.points.split_off(at);
+                // Size the next frame like this one, so it does not grow by doubling.
+                let mut tail =
+                    Vec::with_capacity(self.current.points.len() + self.current.points.len() / 8);
+                tail.extend_from_slice(&self.current.points[at..]);
+                self.current.points.truncate(at);
                 if contributed {
                     self.current.packets += 1;
                 }
@@ -124,9 +128,7 @@ impl FrameSplitter {
 
     /// Ends the stream: returns the last, partial frame if it holds any block.
     pub fn finish(&mut self) -> Option<Frame> {
-        if self.current.first_time.is_none() {
-            return None;
-        }
+        self.current.first_time?;
         let f = self.finish_current(false, Vec::new());
         self.last_phase = None;
         Some(f)
