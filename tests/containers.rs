@@ -225,7 +225,10 @@ fn every_container_variant_gives_the_same_frames() {
     // A Simple Packet Block (no time) is read too; the 4-byte packets on interface 0 are now
     // truncated Ethernet frames.
     let (_, stats) = decode(&pcapng(&eth, true), &Options::default());
-    assert_eq!(stats.data_packets + stats.position_packets, pk.len() as u64 + 1);
+    assert_eq!(
+        stats.data_packets + stats.position_packets,
+        pk.len() as u64 + 1
+    );
     assert_eq!(stats.container.truncated, pk.len().div_ceil(50) as u64);
 }
 
