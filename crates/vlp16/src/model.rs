@@ -58,8 +58,8 @@ impl Model {
     /// Every supported model.
     pub const ALL: [Model; 4] = [Model::Vlp16, Model::PuckHiRes, Model::Hdl32e, Model::Vlp32c];
 
-    /// The model a product-id byte names; 0x21 is HDL-32E here, see [`crate::detect`] for the
-    /// early-firmware VLP-16 that also reports it.
+    /// The model a product-id byte names; 0x21 is HDL-32E here ([`crate::FrameReader`] tells the
+    /// early-firmware VLP-16 that also reports it apart by its packet timing).
     ///
     /// ```
     /// assert_eq!(vlp16::Model::from_product_id(0x28), Some(vlp16::Model::Vlp32c));
