@@ -1,6 +1,6 @@
 //! The decoder on real captures, against VeloView's, MRPT's and nebula's published output.
 
-use lidarfuse::vlp16::{clock::TimeSource, raw::PpsStatus, Model, Options, Point};
+use lidarfuse::vlp16::{clock::TimeSource, Model, Options, Point};
 
 use crate::util::{frames, real};
 
@@ -174,17 +174,10 @@ fn mrpt_vlp16_gps_time_and_scans() {
     assert_eq!(counts, [14522, 18561, 18554, 18482, 3367]);
     // MRPT's CVelodyneScanner test expects 4 scans: it drops the final partial rotation.
     assert_eq!(f.iter().filter(|f| f.complete).count() + 1, 4);
-    // Position packet state is parsed, and GPS time is 17 leap seconds ahead in 2016.
+    // Point times are GPS time, 17 leap seconds ahead of UTC in 2016.
     let t = f[1].points[0].time;
-    assert_eq!(
-        t.as_nanos() - timebase_utc_ns(&t),
-        17_000_000_000 - 315_964_800_000_000_000
-    );
-    let _ = PpsStatus::Locked;
-}
-
-fn timebase_utc_ns(t: &lidarfuse::timebase::GpsTime) -> i64 {
-    t.to_utc().as_nanos()
+    assert_eq!(lidarfuse::timebase::leap_seconds_at_utc(t.to_utc()), 17);
+    assert_eq!(lidarfuse::timebase::GpsTime::from_utc(t.to_utc()), t);
 }
 
 #[test]

@@ -146,8 +146,7 @@ impl ClockEvidence {
             }
             TimeAnchor::Auto => {
                 if let Some((s, c, rmc)) = self.gps {
-                    let t = rmc.as_nanos() - s.as_nanos_past_hour();
-                    let base = (t as f64 / HOUR_NS as f64).round() as i64 * HOUR_NS;
+                    let base = gps_hour_base(s, rmc);
                     let abs = base + s.as_nanos_past_hour();
                     (
                         TimeSource::GpsPps,
@@ -171,13 +170,18 @@ impl ClockEvidence {
             base_ns: base,
             capture_offset_ns: offset,
             last_ns: None,
-            gps_lag_ns: self.gps.map(|(s, _, rmc)| {
-                let t = rmc.as_nanos() - s.as_nanos_past_hour();
-                let base = (t as f64 / HOUR_NS as f64).round() as i64 * HOUR_NS;
-                base + s.as_nanos_past_hour() - rmc.as_nanos()
-            }),
+            gps_lag_ns: self
+                .gps
+                .map(|(s, _, rmc)| gps_hour_base(s, rmc) + s.as_nanos_past_hour() - rmc.as_nanos()),
         })
     }
+}
+
+/// The UTC start of the hour a sensor timestamp belongs to, given the RMC second it carried:
+/// the whole hour nearest to `rmc - sensor` (the RMC lags by under a second).
+fn gps_hour_base(sensor: SensorMicros, rmc: UtcTime) -> i64 {
+    let t = rmc.as_nanos() - sensor.as_nanos_past_hour();
+    (t as f64 / HOUR_NS as f64).round() as i64 * HOUR_NS
 }
 
 /// `d` reduced to -30 min..+30 min.

@@ -133,12 +133,4 @@ impl FrameSplitter {
         self.last_phase = None;
         Some(f)
     }
-
-    /// Forgets the azimuth history (after a long time gap): the next frame is partial.
-    pub fn restart(&mut self, done: &mut Vec<Frame>) {
-        if let Some(f) = self.finish() {
-            done.push(f);
-        }
-        self.started_at_cut = false;
-    }
 }

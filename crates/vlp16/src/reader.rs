@@ -118,11 +118,11 @@ pub struct Detection {
 pub struct PositionSummary {
     /// Position packets by PPS state: absent, synchronizing, locked, error, other.
     pub pps_counts: [u64; 5],
-    /// Packets with a readable `$GPRMC` / `$GPGGA`.
+    /// Packets with a readable RMC sentence (any talker).
     pub rmc: u64,
     /// Packets with a readable GGA.
     pub gga: u64,
-    /// The first and the last readable RMC.
+    /// The first readable RMC.
     pub first_rmc: Option<Rmc>,
     /// The last readable RMC.
     pub last_rmc: Option<Rmc>,
