@@ -172,8 +172,9 @@ fn mrpt_vlp16_gps_time_and_scans() {
     let f = frames(&path, &Options::default());
     let counts: Vec<usize> = f.iter().map(|f| f.points.len()).collect();
     assert_eq!(counts, [14522, 18561, 18554, 18482, 3367]);
-    // MRPT's CVelodyneScanner test expects 4 scans: it drops the final partial rotation.
-    assert_eq!(f.iter().filter(|f| f.complete).count() + 1, 4);
+    // MRPT's CVelodyneScanner emits a scan at each wrap and not the trailing partial rotation:
+    // its test expects 4 scans.
+    assert_eq!(f.len() - 1, 4);
     // Point times are GPS time, 17 leap seconds ahead of UTC in 2016.
     let t = f[1].points[0].time;
     assert_eq!(lidarfuse::timebase::leap_seconds_at_utc(t.to_utc()), 17);
@@ -187,6 +188,8 @@ fn mrpt_hdl32_source_port_443() {
     let f = frames(&path, &Options::default());
     let counts: Vec<usize> = f.iter().map(|f| f.points.len()).collect();
     assert_eq!(counts, [23216, 57734, 57882, 7873]);
+    // MRPT's test expects 3 scans (the trailing partial rotation is not emitted).
+    assert_eq!(f.len() - 1, 3);
 }
 
 #[test]
