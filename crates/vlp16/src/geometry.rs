@@ -197,10 +197,10 @@ impl Geometry {
                 if counts == 0 {
                     continue;
                 }
-                let ret = match (mode, partner) {
-                    (ReturnMode::Strongest, _) => ReturnInfo::new(1, 1, true, false),
-                    (ReturnMode::Last, _) => ReturnInfo::new(1, 1, false, true),
-                    (ReturnMode::Dual, Some(p)) => {
+                let ret = match partner {
+                    None if mode == ReturnMode::Last => ReturnInfo::new(1, 1, false, true),
+                    None => ReturnInfo::new(1, 1, true, false),
+                    Some(p) => {
                         let other = u16::from_le_bytes([p[o], p[o + 1]]);
                         let is_last_block = b % 2 == 0;
                         if other == counts && p[o + 2] == ch[o + 2] {
@@ -220,7 +220,6 @@ impl Geometry {
                             )
                         }
                     }
-                    (ReturnMode::Dual, None) => ReturnInfo::new(1, 1, false, false),
                 };
                 let theta = step_rad * self.step_share[c] + self.az_off_rad[c];
                 let (sin_t, cos_t) = if self.exact_trig {
