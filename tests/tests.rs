@@ -8,3 +8,4 @@ mod cli;
 mod containers;
 mod decode_real;
 mod decode_synthetic;
+mod gnss_real;

@@ -4,6 +4,7 @@
 //! the workspace's crates:
 //!
 //! * [`vlp16`]: zero-copy Velodyne capture decoding (pcap/pcapng, frames, absolute time).
+//! * [`gnss`]: GNSS logs, coordinate systems, the Kalman filter and smoother, trajectories.
 //! * [`timebase`]: UTC, GPS time and sensor-clock types.
 //!
 //! ```
@@ -11,6 +12,7 @@
 //! assert_eq!(Model::Vlp16.packet_period_ns(ReturnMode::Dual), 663_552);
 //! ```
 
+pub use gnss;
 pub use timebase;
 pub use vlp16;
 

@@ -1,0 +1,68 @@
+//! The crate's error type.
+//!
+//! Errors own their context (file and line) so they can cross threads and outlive the input.
+//! Problems that cost one line or one sentence (a bad checksum, a placemark row, a NaN field) are
+//! not errors: they are counted in [`crate::ReadReport`] with the first few messages kept.
+
+use std::path::PathBuf;
+
+/// Everything that can stop reading a log, building a coordinate system or estimating a
+/// trajectory.
+#[derive(Debug, thiserror::Error)]
+#[non_exhaustive]
+pub enum Error {
+    /// The file could not be opened or read.
+    #[error("{path}: {source}")]
+    Io {
+        /// The file.
+        path: PathBuf,
+        /// The operating system's error.
+        #[source]
+        source: std::io::Error,
+    },
+    /// A line that must be understood (a header) could not be.
+    #[error("{path}:{line}: {message}")]
+    Parse {
+        /// The file.
+        path: PathBuf,
+        /// 1-based line number.
+        line: u64,
+        /// What was wrong.
+        message: String,
+    },
+    /// The log's format could not be recognised from its content.
+    #[error("{path}: unknown GNSS log format ({reason}); name one with --gnss-format or give a column mapping")]
+    UnknownFormat {
+        /// The file.
+        path: PathBuf,
+        /// What the first lines looked like.
+        reason: String,
+    },
+    /// The log holds no usable fix.
+    #[error("{path}: no usable GNSS fix in {lines} lines ({detail})")]
+    NoFixes {
+        /// The file.
+        path: PathBuf,
+        /// Lines read.
+        lines: u64,
+        /// Why lines were skipped, in short.
+        detail: String,
+    },
+    /// An EPSG code that is not in the CRS table, or a definition the backend rejected.
+    #[error("coordinate system {crs}: {reason}")]
+    Crs {
+        /// The coordinate system as the user named it.
+        crs: String,
+        /// What was wrong.
+        reason: String,
+    },
+    /// A column mapping or option that cannot work.
+    #[error("{0}")]
+    Config(String),
+    /// Nothing to estimate a trajectory from.
+    #[error("no GNSS fixes to estimate a trajectory from")]
+    NoData,
+}
+
+/// Result with this crate's [`Error`].
+pub type Result<T> = std::result::Result<T, Error>;

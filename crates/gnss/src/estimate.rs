@@ -1,0 +1,441 @@
+//! From the fixes of one or more logs to a smoothed [`Trajectory`]: merge (or select, as olp
+//! did), detect stops, filter forward, smooth backward, express in the output CRS.
+
+use nalgebra::{Matrix3, Vector3};
+use serde::Serialize;
+use timebase::GpsTime;
+
+use crate::crs::{Backend, CrsChoice};
+use crate::filter::{self, FilterConfig, Forward, Measurement, Outcome, GATE_999};
+use crate::fix::{accuracy_percent, Fix, FixQuality};
+use crate::geodesy::{EnuFrame, Geodetic};
+use crate::motion::MotionModel;
+use crate::stationary;
+use crate::trajectory::{Knot, Trajectory};
+use crate::{Error, Result};
+
+/// How several logs become one trajectory.
+#[derive(Clone, Copy, Debug, Default, PartialEq, Eq, Serialize, serde::Deserialize)]
+#[serde(rename_all = "kebab-case")]
+pub enum FusionMode {
+    /// Every source's fixes in one filter, each weighted by its own covariance.
+    #[default]
+    Fuse,
+    /// olp's rule, for comparison: in each epoch (one second), only the source whose fix has the
+    /// best accuracy percentage is used.
+    Select,
+}
+
+/// Settings of [`estimate`]. The defaults suit a pushed cart with an RTK receiver and a phone.
+#[derive(Clone, Debug)]
+pub struct EstimateOptions {
+    /// The output CRS.
+    pub crs: CrsChoice,
+    /// Which projection library.
+    pub backend: Backend,
+    /// Process noise.
+    pub motion: MotionModel,
+    /// Fuse or select.
+    pub fusion: FusionMode,
+    /// Reject fixes whose innovation fails the 99.9 % chi-square gate.
+    pub gating: bool,
+    /// Restart the filter when no fix was accepted for this long although fixes came, seconds.
+    pub restart_after_s: f64,
+    /// Apply zero-velocity updates where the antenna is detected standing still.
+    pub zero_velocity: bool,
+    /// Below this speed the antenna counts as standing, m/s.
+    pub stationary_speed_mps: f64,
+    /// Window of the stationary test, seconds.
+    pub stationary_window_s: f64,
+    /// Heading comes from the velocity above this horizontal speed, m/s; it is held below.
+    pub min_heading_speed_mps: f64,
+    /// Pitch comes from the velocity above this horizontal speed, m/s; it is held below.
+    pub min_pitch_speed_mps: f64,
+    /// Epoch length of [`FusionMode::Select`], seconds (olp: 1 s).
+    pub select_epoch_s: f64,
+    /// UERE, metres, olp multiplied PDOP with for its accuracy percentage (olp: 0.5 m).
+    pub olp_uere_m: f64,
+}
+
+impl Default for EstimateOptions {
+    fn default() -> Self {
+        EstimateOptions {
+            crs: CrsChoice::Utm,
+            backend: Backend::Proj4rs,
+            motion: MotionModel::CART,
+            fusion: FusionMode::Fuse,
+            gating: true,
+            restart_after_s: 5.0,
+            zero_velocity: true,
+            stationary_speed_mps: 0.1,
+            stationary_window_s: 3.0,
+            min_heading_speed_mps: 0.3,
+            min_pitch_speed_mps: 0.5,
+            select_epoch_s: 1.0,
+            olp_uere_m: 0.5,
+        }
+    }
+}
+
+/// What the estimate did with one source's fixes.
+#[derive(Clone, Debug, Default, Serialize)]
+pub struct SourceReport {
+    /// Fixes given.
+    pub fixes: usize,
+    /// Fixes fed to the filter (all in `fuse`; the selected ones in `select`).
+    pub used: usize,
+    /// Fixes the gate rejected.
+    pub rejected: usize,
+    /// Gaps longer than three times the source's median fix interval.
+    pub gaps: usize,
+    /// The longest interval without a fix, seconds.
+    pub longest_gap_s: f64,
+    /// Median and 95th percentile of the horizontal one-sigma (radial), metres.
+    pub sigma_h_median_m: f64,
+    /// 95th percentile of the horizontal one-sigma, metres.
+    pub sigma_h_p95_m: f64,
+    /// Fixes per quality name.
+    pub qualities: Vec<(String, usize)>,
+}
+
+/// What an estimate did.
+#[derive(Clone, Debug, Default, Serialize)]
+pub struct EstimateReport {
+    /// Per source, in the order given.
+    pub sources: Vec<SourceReport>,
+    /// Filter epochs (distinct fix times).
+    pub epochs: usize,
+    /// Epochs detected as standing still.
+    pub stationary_epochs: usize,
+    /// Filter restarts after runs of rejected fixes.
+    pub restarts: usize,
+    /// The output CRS.
+    pub crs: String,
+}
+
+/// Estimates the trajectory from the fixes of each source (`sources[i]` holds the fixes of
+/// source `i`, in any order).
+///
+/// ```
+/// use gnss::{estimate, EstimateOptions, Fix, FixQuality, Geodetic, Sigma, SigmaOrigin, TimeBase};
+/// use timebase::GpsTime;
+/// // A receiver walking north at 1 m/s, one fix per second.
+/// let fixes: Vec<Fix> = (0..30).map(|i| Fix {
+///     time: GpsTime::from_nanos(1_300_000_000_000_000_000 + i * 1_000_000_000),
+///     time_base: TimeBase::Gps,
+///     position: Geodetic { lat_deg: 47.0 + i as f64 / 111_200.0, lon_deg: 19.0, height_m: 100.0 },
+///     quality: FixQuality::RtkFixed,
+///     sigma: Sigma { east_m: 0.02, north_m: 0.02, up_m: 0.04, origin: SigmaOrigin::Receiver },
+///     dop: Default::default(), reported: Default::default(), satellites: None,
+///     speed_mps: None, course_deg: None, source: 0, line: 1,
+/// }).collect();
+/// let (traj, report) = estimate(&[fixes], &EstimateOptions::default()).unwrap();
+/// let s = traj.at(traj.start().add_nanos(10_500_000_000)).unwrap();
+/// assert!(s.heading_rad.abs() < 0.05 && (s.velocity_mps[1] - 1.0).abs() < 0.05);
+/// assert_eq!(report.epochs, 30);
+/// ```
+pub fn estimate(
+    sources: &[Vec<Fix>],
+    opts: &EstimateOptions,
+) -> Result<(Trajectory, EstimateReport)> {
+    if sources.len() > 32 {
+        return Err(Error::Config("at most 32 GNSS sources".into()));
+    }
+    // All fixes in time order, ties by source; each remembers its source index.
+    let mut all: Vec<(usize, &Fix)> = sources
+        .iter()
+        .enumerate()
+        .flat_map(|(i, v)| v.iter().map(move |f| (i, f)))
+        .filter(|(_, f)| f.position.is_valid())
+        .collect();
+    all.sort_by_key(|(i, f)| (f.time, *i));
+    let first = all.first().ok_or(Error::NoData)?.1;
+    let crs = opts.crs.resolve(&first.position, opts.backend)?;
+    let frame = EnuFrame::new(first.position);
+    let t0 = first.time;
+    let secs = |t: GpsTime| (t.as_nanos() - t0.as_nanos()) as f64 * 1e-9;
+
+    let mut report = EstimateReport {
+        crs: crs.name(),
+        ..Default::default()
+    };
+    report.sources = sources.iter().map(|v| source_stats(v)).collect();
+
+    let used: Vec<(usize, &Fix)> = match opts.fusion {
+        FusionMode::Fuse => all,
+        FusionMode::Select => select(&all, opts),
+    };
+    for (i, _) in &used {
+        report.sources[*i].used += 1;
+    }
+
+    let meas: Vec<Measurement> = used
+        .iter()
+        .enumerate()
+        .map(|(k, (_, f))| Measurement {
+            t_s: secs(f.time),
+            z: frame.to_enu(&f.position),
+            axes: frame.rotation_to_local_at(&f.position),
+            sigma: [f.sigma.east_m, f.sigma.north_m, f.sigma.up_m],
+            fix: k,
+        })
+        .collect();
+
+    let mut times: Vec<f64> = meas.iter().map(|m| m.t_s).collect();
+    times.dedup();
+    let still = if opts.zero_velocity {
+        let samples: Vec<stationary::Sample> = used
+            .iter()
+            .zip(&meas)
+            .map(|((src, f), m)| stationary::Sample {
+                t_s: m.t_s,
+                e: m.z[0],
+                n: m.z[1],
+                sigma_m: f.sigma.east_m.max(f.sigma.north_m),
+                speed_mps: f.speed_mps,
+                source: *src,
+            })
+            .collect();
+        stationary::detect(
+            &samples,
+            &times,
+            opts.stationary_window_s,
+            opts.stationary_speed_mps,
+            sources.len(),
+        )
+    } else {
+        vec![false; times.len()]
+    };
+    report.stationary_epochs = still.iter().filter(|&&s| s).count();
+    report.epochs = times.len();
+
+    let cfg = FilterConfig {
+        model: opts.motion,
+        gate: if opts.gating {
+            GATE_999
+        } else {
+            [f64::INFINITY; 3]
+        },
+        restart_after_s: opts.restart_after_s,
+        zupt_sigma_mps: 0.005,
+    };
+    let mut fwd = Forward::new(cfg);
+    let mut masks = Vec::with_capacity(times.len());
+    let mut next = 0;
+    for (step, &t) in times.iter().enumerate() {
+        fwd.predict_to(t);
+        let mut mask = 0u32;
+        while next < meas.len() && meas[next].t_s == t {
+            let src = used[meas[next].fix].0;
+            match fwd.update(&meas[next]) {
+                Outcome::Accepted => mask |= 1 << src,
+                Outcome::Restart => {
+                    mask |= 1 << src;
+                    report.restarts += 1;
+                }
+                Outcome::Rejected => report.sources[src].rejected += 1,
+            }
+            next += 1;
+        }
+        if still[step] {
+            fwd.zero_velocity();
+        }
+        masks.push(mask);
+    }
+    let mut steps = fwd.steps;
+    filter::smooth(&mut steps);
+
+    let knots = knots(&steps, &masks, &still, &frame, &crs, t0, opts)?;
+    Ok((
+        Trajectory {
+            knots,
+            crs,
+            model: opts.motion,
+            min_heading_speed_mps: opts.min_heading_speed_mps,
+            min_pitch_speed_mps: opts.min_pitch_speed_mps,
+        },
+        report,
+    ))
+}
+
+/// olp's selection: per epoch, the fixes of the source with the best accuracy percentage.
+fn select<'a>(all: &[(usize, &'a Fix)], opts: &EstimateOptions) -> Vec<(usize, &'a Fix)> {
+    let epoch_ns = (opts.select_epoch_s * 1e9) as i64;
+    let mut out = Vec::new();
+    let mut i = 0;
+    while i < all.len() {
+        let bucket = all[i].1.time.as_nanos().div_euclid(epoch_ns.max(1));
+        let j = i + all[i..]
+            .iter()
+            .take_while(|(_, f)| f.time.as_nanos().div_euclid(epoch_ns.max(1)) == bucket)
+            .count();
+        let best = all[i..j]
+            .iter()
+            .max_by(|a, b| {
+                let pa = accuracy_percent(a.1.olp_accuracy_m(opts.olp_uere_m));
+                let pb = accuracy_percent(b.1.olp_accuracy_m(opts.olp_uere_m));
+                pa.total_cmp(&pb).then(b.0.cmp(&a.0))
+            })
+            .map(|(s, _)| *s);
+        out.extend(all[i..j].iter().filter(|(s, _)| Some(*s) == best).copied());
+        i = j;
+    }
+    out
+}
+
+fn source_stats(fixes: &[Fix]) -> SourceReport {
+    let mut r = SourceReport {
+        fixes: fixes.len(),
+        ..Default::default()
+    };
+    let mut times: Vec<i64> = fixes.iter().map(|f| f.time.as_nanos()).collect();
+    times.sort_unstable();
+    let mut dts: Vec<f64> = times
+        .windows(2)
+        .map(|w| (w[1] - w[0]) as f64 * 1e-9)
+        .collect();
+    if !dts.is_empty() {
+        let mut sorted = dts.clone();
+        sorted.sort_by(f64::total_cmp);
+        let median = sorted[sorted.len() / 2];
+        r.gaps = dts.iter().filter(|&&d| d > 3.0 * median).count();
+        r.longest_gap_s = sorted[sorted.len() - 1];
+        dts.clear();
+    }
+    let mut sig: Vec<f64> = fixes.iter().map(|f| f.sigma.horizontal_m()).collect();
+    sig.sort_by(f64::total_cmp);
+    if !sig.is_empty() {
+        r.sigma_h_median_m = sig[sig.len() / 2];
+        r.sigma_h_p95_m = sig[((sig.len() - 1) as f64 * 0.95).round() as usize];
+    }
+    for q in FixQuality::ALL {
+        let n = fixes.iter().filter(|f| f.quality == q).count();
+        if n > 0 {
+            r.qualities.push((q.name().to_string(), n));
+        }
+    }
+    r
+}
+
+/// The smoothed steps as knots in the output CRS, with heading and pitch held through stops.
+fn knots(
+    steps: &[filter::Step],
+    masks: &[u32],
+    still: &[bool],
+    frame: &EnuFrame,
+    crs: &crate::crs::Crs,
+    t0: GpsTime,
+    opts: &EstimateOptions,
+) -> Result<Vec<Knot>> {
+    let geo: Vec<Geodetic> = steps
+        .iter()
+        .map(|s| frame.to_geodetic([s.x[0], s.x[1], s.x[2]]))
+        .collect();
+    let north: Vec<Geodetic> = geo
+        .iter()
+        .map(|g| EnuFrame::new(*g).to_geodetic([0.0, 1.0, 0.0]))
+        .collect();
+    let p = crs.forward_many(&geo)?;
+    let pn = crs.forward_many(&north)?;
+    let mut out = Vec::with_capacity(steps.len());
+    for (i, s) in steps.iter().enumerate() {
+        // Filter-frame vectors -> local ENU at the knot -> grid (rotate by the convergence,
+        // scale by the grid scale).
+        let to_local = frame.rotation_to_local_at(&geo[i]);
+        let (dx, dy) = (pn[i][0] - p[i][0], pn[i][1] - p[i][1]);
+        let (gamma, scale) = (dx.atan2(dy), dx.hypot(dy));
+        let (sg, cg) = gamma.sin_cos();
+        let to_grid = Matrix3::new(
+            cg * scale,
+            sg * scale,
+            0.0,
+            -sg * scale,
+            cg * scale,
+            0.0,
+            0.0,
+            0.0,
+            1.0,
+        );
+        let m = to_grid * to_local;
+        let v = m * Vector3::new(s.x[3], s.x[4], s.x[5]);
+        let pp = m * s.p.fixed_view::<3, 3>(0, 0) * m.transpose();
+        let pv = m * s.p.fixed_view::<3, 3>(3, 3) * m.transpose();
+        let speed_h = v.x.hypot(v.y);
+        let var_vh = 0.5 * (pv[(0, 0)] + pv[(1, 1)]);
+        let moving = !still[i];
+        let heading_live =
+            moving && speed_h >= opts.min_heading_speed_mps && var_vh.sqrt() < speed_h / 3.0;
+        let pitch_live =
+            moving && speed_h >= opts.min_pitch_speed_mps && var_vh.sqrt() < speed_h / 3.0;
+        out.push(Knot {
+            t: t0.add_nanos((s.t_s * 1e9).round() as i64),
+            p: p[i],
+            v: [v.x, v.y, v.z],
+            var_p: [pp[(0, 0)], pp[(1, 1)], pp[(2, 2)]],
+            var_v: [pv[(0, 0)], pv[(1, 1)], pv[(2, 2)]],
+            heading_rad: v.x.atan2(v.y),
+            heading_sigma_rad: if speed_h > 0.0 {
+                (var_vh.sqrt() / speed_h).min(std::f64::consts::PI)
+            } else {
+                std::f64::consts::PI
+            },
+            pitch_rad: v.z.atan2(speed_h),
+            pitch_sigma_rad: if speed_h > 0.0 {
+                (pv[(2, 2)].sqrt() / speed_h).min(std::f64::consts::FRAC_PI_2)
+            } else {
+                std::f64::consts::FRAC_PI_2
+            },
+            heading_live,
+            pitch_live,
+            stationary: still[i],
+            sources: masks[i],
+            grid_scale: scale,
+        });
+    }
+    hold(
+        &mut out,
+        |k| k.heading_live,
+        |k| (k.heading_rad, k.heading_sigma_rad),
+        |k, v| {
+            k.heading_rad = v.0;
+            k.heading_sigma_rad = v.1;
+        },
+    );
+    hold(
+        &mut out,
+        |k| k.pitch_live,
+        |k| (k.pitch_rad, k.pitch_sigma_rad),
+        |k, v| {
+            k.pitch_rad = v.0;
+            k.pitch_sigma_rad = v.1;
+        },
+    );
+    Ok(out)
+}
+
+/// Holds a live value through the knots where it is not live: forward from the last live knot,
+/// and before the first live knot, back from it. With no live knot at all the value is 0 with
+/// the sigma it had (π for heading: unknown).
+fn hold(
+    knots: &mut [Knot],
+    live: impl Fn(&Knot) -> bool,
+    get: impl Fn(&Knot) -> (f64, f64),
+    set: impl Fn(&mut Knot, (f64, f64)),
+) {
+    let Some(first) = knots.iter().position(&live) else {
+        for k in knots.iter_mut() {
+            let (_, s) = get(k);
+            set(k, (0.0, s.max(std::f64::consts::FRAC_PI_2)));
+        }
+        return;
+    };
+    let first_val = get(&knots[first]);
+    let mut held = first_val;
+    for (i, k) in knots.iter_mut().enumerate() {
+        if live(k) {
+            held = get(k);
+        } else {
+            set(k, if i < first { first_val } else { held });
+        }
+    }
+}

@@ -1,0 +1,92 @@
+//! A line reader that counts lines, bounds line length and never fails on bad UTF-8.
+
+use std::io::{BufRead, Read};
+use std::path::{Path, PathBuf};
+
+use crate::{Error, Result};
+
+/// Longest line kept, bytes; anything longer is not a GNSS record and is skipped in bounded
+/// memory.
+pub(crate) const MAX_LINE_BYTES: usize = 64 * 1024;
+
+/// One line as read.
+pub(crate) enum Line<'a> {
+    /// The text, without the line ending (invalid UTF-8 replaced).
+    Text(&'a str),
+    /// A line longer than [`MAX_LINE_BYTES`], skipped.
+    TooLong,
+}
+
+/// Streams a file's lines, counting them (1-based) for messages.
+pub(crate) struct LineReader {
+    inner: Box<dyn BufRead>,
+    path: PathBuf,
+    line: u64,
+    bytes: Vec<u8>,
+    text: String,
+}
+
+impl LineReader {
+    pub(crate) fn new(inner: impl BufRead + 'static, path: &Path) -> LineReader {
+        LineReader {
+            inner: Box::new(inner),
+            path: path.to_path_buf(),
+            line: 0,
+            bytes: Vec::new(),
+            text: String::new(),
+        }
+    }
+
+    /// The file being read.
+    pub(crate) fn path(&self) -> &Path {
+        &self.path
+    }
+
+    /// Number of the line last returned, 1-based.
+    pub(crate) fn line_number(&self) -> u64 {
+        self.line
+    }
+
+    /// The next line, `None` at the end of the file.
+    pub(crate) fn next_line(&mut self) -> Result<Option<Line<'_>>> {
+        self.bytes.clear();
+        let io = |source| Error::Io {
+            path: self.path.clone(),
+            source,
+        };
+        let n = (&mut self.inner)
+            .take(MAX_LINE_BYTES as u64 + 1)
+            .read_until(b'\n', &mut self.bytes)
+            .map_err(io)?;
+        if n == 0 {
+            return Ok(None);
+        }
+        self.line += 1;
+        if self.bytes.last() != Some(&b'\n') && self.bytes.len() > MAX_LINE_BYTES {
+            // Skip the rest of the over-long line without holding it.
+            loop {
+                let buf = self.inner.fill_buf().map_err(io)?;
+                if buf.is_empty() {
+                    break;
+                }
+                match buf.iter().position(|&b| b == b'\n') {
+                    Some(i) => {
+                        self.inner.consume(i + 1);
+                        break;
+                    }
+                    None => {
+                        let len = buf.len();
+                        self.inner.consume(len);
+                    }
+                }
+            }
+            return Ok(Some(Line::TooLong));
+        }
+        while matches!(self.bytes.last(), Some(b'\n' | b'\r')) {
+            self.bytes.pop();
+        }
+        self.text.clear();
+        self.text.push_str(&String::from_utf8_lossy(&self.bytes));
+        Ok(Some(Line::Text(&self.text)))
+    }
+}

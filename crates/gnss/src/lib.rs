@@ -1,0 +1,52 @@
+//! GNSS for lidarfuse: read the logs people have, put them in a real coordinate system, and
+//! estimate where the antenna was at any instant with an honest uncertainty.
+//!
+//! # Conventions
+//!
+//! * Time is [`timebase::GpsTime`] (continuous, nanoseconds since 1980-01-06). Logs in UTC are
+//!   converted with the leap second table when read; each [`Fix`] records the [`TimeBase`] its log
+//!   used.
+//! * Positions read from logs are WGS84 [`Geodetic`]: degrees, and ellipsoidal height in metres
+//!   (a log's orthometric height has its geoid separation added).
+//! * Uncertainties are one-sigma, metres, along the local east, north and up axes.
+//! * The filter runs in a local East-North-Up frame at the first fix (metres). A [`Trajectory`]
+//!   is expressed in its output [`Crs`]: x east (easting), y north (northing), z up
+//!   (ellipsoidal height), metres; headings are radians clockwise from the CRS's grid north.
+//!
+//! # Example
+//!
+//! ```no_run
+//! use gnss::{estimate, read_log, CrsChoice, EstimateOptions, ReadOptions};
+//! let rtk = read_log("rtk.nmea".as_ref(), &ReadOptions::default()).unwrap();
+//! let phone = read_log("phone.csv".as_ref(), &ReadOptions { source: 1, ..Default::default() }).unwrap();
+//! let opts = EstimateOptions { crs: CrsChoice::Epsg(23700), ..Default::default() };
+//! let (trajectory, report) = estimate(&[rtk.fixes, phone.fixes], &opts).unwrap();
+//! let sample = trajectory.at(trajectory.start().add_nanos(1_500_000_000)).unwrap();
+//! println!("{:?} heading {} rad, {} sources fused", sample.position_m, sample.heading_rad, report.sources.len());
+//! ```
+
+mod accuracy;
+mod crs;
+mod error;
+mod estimate;
+mod filter;
+mod fix;
+pub mod formats;
+mod geodesy;
+mod motion;
+mod stationary;
+mod trajectory;
+
+pub use accuracy::Uere;
+pub use crs::{utm_epsg, Backend, Crs, CrsChoice};
+pub use error::{Error, Result};
+pub use estimate::{estimate, EstimateOptions, EstimateReport, FusionMode, SourceReport};
+pub use fix::{
+    accuracy_percent, Dop, Fix, FixQuality, Reported, Sigma, SigmaOrigin, SourceId, TimeBase,
+};
+pub use formats::{
+    detect, open, read_log, ColumnMap, FixReader, Format, Log, ReadOptions, ReadReport,
+};
+pub use geodesy::{geoid_height_m, EnuFrame, Geodetic};
+pub use motion::MotionModel;
+pub use trajectory::{Cursor, Sample, Trajectory};

@@ -1,0 +1,273 @@
+//! The smoothed trajectory, queried at any instant.
+//!
+//! Knots are the smoother's estimates (one per filter step) expressed in the output CRS.
+//! Between knots, position is the cubic Hermite curve through the two knots' positions and
+//! velocities: for the constant-velocity model this is exactly the smoother's estimate given the
+//! two states, so queries between fixes are consistent with the filter. Its uncertainty adds the
+//! model's bridge variance, `psd * τ³ (T-τ)³ / (3 T³)`, to the knots' (so a gap's sigma grows
+//! toward its middle as it should). Heading and pitch come from the velocity while the antenna
+//! moves fast enough and are held through stops.
+
+use serde::Serialize;
+use timebase::GpsTime;
+
+use crate::crs::Crs;
+use crate::fix::accuracy_percent;
+use crate::motion::MotionModel;
+
+/// One knot of the trajectory, in the output CRS.
+#[derive(Clone, Debug, Serialize)]
+pub(crate) struct Knot {
+    pub t: GpsTime,
+    /// Position, CRS metres.
+    pub p: [f64; 3],
+    /// Velocity, CRS metres per second.
+    pub v: [f64; 3],
+    /// Position variance per CRS axis, m².
+    pub var_p: [f64; 3],
+    /// Velocity variance per CRS axis, (m/s)².
+    pub var_v: [f64; 3],
+    /// Heading, radians clockwise from grid north, held through stops.
+    pub heading_rad: f64,
+    pub heading_sigma_rad: f64,
+    /// Pitch, radians, nose up positive, held when slow.
+    pub pitch_rad: f64,
+    pub pitch_sigma_rad: f64,
+    /// Whether heading and pitch at this knot come from its own velocity.
+    pub heading_live: bool,
+    pub pitch_live: bool,
+    pub stationary: bool,
+    /// Bit i set: source i contributed a fix accepted at this knot.
+    pub sources: u32,
+    /// Grid scale factor (grid metres per true metre) at the knot.
+    pub grid_scale: f64,
+}
+
+/// The trajectory at one instant. Positions and velocities are in the trajectory's CRS: x east
+/// (easting), y north (northing), z up (ellipsoidal height), metres.
+#[derive(Clone, Copy, Debug, PartialEq, Serialize)]
+pub struct Sample {
+    /// The instant.
+    pub time: GpsTime,
+    /// Position, CRS metres.
+    pub position_m: [f64; 3],
+    /// Velocity, CRS metres per second.
+    pub velocity_mps: [f64; 3],
+    /// One-sigma position per CRS axis, metres.
+    pub sigma_position_m: [f64; 3],
+    /// Heading of the motion, radians clockwise from the CRS's grid north (+y), `[-π, π]`.
+    pub heading_rad: f64,
+    /// One-sigma heading, radians.
+    pub sigma_heading_rad: f64,
+    /// Pitch of the motion, radians, climbing positive.
+    pub pitch_rad: f64,
+    /// One-sigma pitch, radians.
+    pub sigma_pitch_rad: f64,
+    /// True when heading is held from an earlier (or, at the start, a later) motion because the
+    /// antenna is stationary or too slow to tell.
+    pub heading_held: bool,
+    /// Whether the antenna stands still here (zero-velocity detected).
+    pub stationary: bool,
+    /// olp's confidence percentage of the horizontal sigma: 0.5 m = 100 %, 11 m = 0 %.
+    pub confidence_pct: f64,
+    /// Sources (bit i = source i) that contributed to the nearest knot.
+    pub sources: u32,
+    /// Grid metres per true metre here (1 in an ENU frame; about 0.9996 near a UTM central
+    /// meridian).
+    pub grid_scale: f64,
+}
+
+/// A smoothed trajectory: knots in a CRS, queried with [`Trajectory::at`] or, faster for
+/// increasing times, a [`Cursor`].
+#[derive(Clone, Debug)]
+pub struct Trajectory {
+    pub(crate) knots: Vec<Knot>,
+    pub(crate) crs: Crs,
+    pub(crate) model: MotionModel,
+    pub(crate) min_heading_speed_mps: f64,
+    pub(crate) min_pitch_speed_mps: f64,
+}
+
+impl Trajectory {
+    /// The first instant with an estimate.
+    pub fn start(&self) -> GpsTime {
+        self.knots[0].t
+    }
+
+    /// The last instant with an estimate.
+    pub fn end(&self) -> GpsTime {
+        self.knots[self.knots.len() - 1].t
+    }
+
+    /// The CRS positions are in.
+    pub fn crs(&self) -> &Crs {
+        &self.crs
+    }
+
+    /// Number of knots (filter epochs).
+    pub fn len(&self) -> usize {
+        self.knots.len()
+    }
+
+    /// Whether there are no knots (never true for a trajectory from [`crate::estimate`]).
+    pub fn is_empty(&self) -> bool {
+        self.knots.is_empty()
+    }
+
+    /// The samples at the knots themselves (the smoother's estimates at the fix epochs).
+    pub fn knot_samples(&self) -> impl Iterator<Item = Sample> + '_ {
+        (0..self.knots.len()).map(|i| {
+            let k = i.min(self.knots.len().saturating_sub(2));
+            self.eval(k, self.knots[i].t)
+        })
+    }
+
+    /// The trajectory at `t`; `None` outside `[start, end]`.
+    pub fn at(&self, t: GpsTime) -> Option<Sample> {
+        self.cursor().at(t)
+    }
+
+    /// A cursor for many queries; increasing times are found in O(1).
+    pub fn cursor(&self) -> Cursor<'_> {
+        Cursor { traj: self, seg: 0 }
+    }
+
+    /// Evaluates segment `k` (knots k and k+1) at `t`.
+    fn eval(&self, k: usize, t: GpsTime) -> Sample {
+        let a = &self.knots[k];
+        let Some(b) = self.knots.get(k + 1) else {
+            return self.single(a);
+        };
+        let big_t = (b.t.as_nanos() - a.t.as_nanos()) as f64 * 1e-9;
+        let tau = (t.as_nanos() - a.t.as_nanos()) as f64 * 1e-9;
+        let s = if big_t > 0.0 {
+            (tau / big_t).clamp(0.0, 1.0)
+        } else {
+            0.0
+        };
+        let (s2, s3) = (s * s, s * s * s);
+        let (h00, h10, h01, h11) = (
+            2.0 * s3 - 3.0 * s2 + 1.0,
+            s3 - 2.0 * s2 + s,
+            3.0 * s2 - 2.0 * s3,
+            s3 - s2,
+        );
+        let (d00, d10, d01, d11) = (
+            6.0 * (s2 - s),
+            3.0 * s2 - 4.0 * s + 1.0,
+            6.0 * (s - s2),
+            3.0 * s2 - 2.0 * s,
+        );
+        let inv_t = if big_t > 0.0 { 1.0 / big_t } else { 0.0 };
+        let mut p = [0.0; 3];
+        let mut v = [0.0; 3];
+        let mut sig = [0.0; 3];
+        let bridge = if big_t > 0.0 {
+            (tau * (big_t - tau)).powi(3) / (3.0 * big_t.powi(3))
+        } else {
+            0.0
+        };
+        for i in 0..3 {
+            p[i] = h00 * a.p[i] + h10 * big_t * a.v[i] + h01 * b.p[i] + h11 * big_t * b.v[i];
+            v[i] = (d00 * a.p[i] + d01 * b.p[i]) * inv_t + d10 * a.v[i] + d11 * b.v[i];
+            let var = (1.0 - s) * a.var_p[i] + s * b.var_p[i] + self.model.psd(i) * bridge;
+            sig[i] = var.sqrt();
+        }
+        let near = if s < 0.5 { a } else { b };
+        let speed_h = v[0].hypot(v[1]);
+        let var_vh = 0.5 * ((1.0 - s) * (a.var_v[0] + a.var_v[1]) + s * (b.var_v[0] + b.var_v[1]));
+        let live = a.heading_live && b.heading_live && speed_h >= self.min_heading_speed_mps;
+        let (heading, sigma_heading) = if live {
+            (v[0].atan2(v[1]), var_vh.sqrt() / speed_h)
+        } else {
+            (near.heading_rad, near.heading_sigma_rad)
+        };
+        let pitch_live = a.pitch_live && b.pitch_live && speed_h >= self.min_pitch_speed_mps;
+        let (pitch, sigma_pitch) = if pitch_live {
+            let var_vu = (1.0 - s) * a.var_v[2] + s * b.var_v[2];
+            (v[2].atan2(speed_h), var_vu.sqrt() / speed_h)
+        } else {
+            (near.pitch_rad, near.pitch_sigma_rad)
+        };
+        Sample {
+            time: t,
+            position_m: p,
+            velocity_mps: v,
+            sigma_position_m: sig,
+            heading_rad: heading,
+            sigma_heading_rad: sigma_heading,
+            pitch_rad: pitch,
+            sigma_pitch_rad: sigma_pitch,
+            heading_held: !live,
+            stationary: a.stationary && b.stationary,
+            confidence_pct: accuracy_percent(sig[0].hypot(sig[1])),
+            sources: near.sources,
+            grid_scale: near.grid_scale,
+        }
+    }
+
+    fn single(&self, a: &Knot) -> Sample {
+        let sig = a.var_p.map(f64::sqrt);
+        Sample {
+            time: a.t,
+            position_m: a.p,
+            velocity_mps: a.v,
+            sigma_position_m: sig,
+            heading_rad: a.heading_rad,
+            sigma_heading_rad: a.heading_sigma_rad,
+            pitch_rad: a.pitch_rad,
+            sigma_pitch_rad: a.pitch_sigma_rad,
+            heading_held: !a.heading_live,
+            stationary: a.stationary,
+            confidence_pct: accuracy_percent(sig[0].hypot(sig[1])),
+            sources: a.sources,
+            grid_scale: a.grid_scale,
+        }
+    }
+}
+
+/// Queries a [`Trajectory`] remembering the last segment, so increasing times (per-point
+/// georeferencing) cost O(1) each; any time order stays correct.
+pub struct Cursor<'a> {
+    traj: &'a Trajectory,
+    seg: usize,
+}
+
+impl Cursor<'_> {
+    /// The trajectory at `t`; `None` outside `[start, end]`.
+    #[inline]
+    pub fn at(&mut self, t: GpsTime) -> Option<Sample> {
+        let knots = &self.traj.knots;
+        let n = knots.len();
+        if n == 0 || t < knots[0].t || t > knots[n - 1].t {
+            return None;
+        }
+        if n == 1 {
+            return Some(self.traj.single(&knots[0]));
+        }
+        let last_seg = n - 2;
+        let mut k = self.seg.min(last_seg);
+        if t < knots[k].t {
+            k = knots
+                .partition_point(|x| x.t <= t)
+                .saturating_sub(1)
+                .min(last_seg);
+        } else {
+            // Walk a few segments forward, then give up and search.
+            let mut steps = 0;
+            while k < last_seg && knots[k + 1].t < t {
+                k += 1;
+                steps += 1;
+                if steps == 8 {
+                    k = knots
+                        .partition_point(|x| x.t <= t)
+                        .saturating_sub(1)
+                        .min(last_seg);
+                    break;
+                }
+            }
+        }
+        self.seg = k;
+        Some(self.traj.eval(k, t))
+    }
+}
