@@ -9,3 +9,4 @@ mod containers;
 mod decode_real;
 mod decode_synthetic;
 mod gnss_real;
+mod gnss_synthetic;

@@ -39,6 +39,9 @@ pub struct EstimateOptions {
     pub fusion: FusionMode,
     /// Reject fixes whose innovation fails the 99.9 % chi-square gate.
     pub gating: bool,
+    /// Run the Rauch-Tung-Striebel smoother after the forward filter (off: the forward filter's
+    /// real-time estimate, for comparison or live use).
+    pub smooth: bool,
     /// Restart the filter when no fix was accepted for this long although fixes came, seconds.
     pub restart_after_s: f64,
     /// Apply zero-velocity updates where the antenna is detected standing still.
@@ -51,6 +54,9 @@ pub struct EstimateOptions {
     pub min_heading_speed_mps: f64,
     /// Pitch comes from the velocity above this horizontal speed, m/s; it is held below.
     pub min_pitch_speed_mps: f64,
+    /// Heading and pitch come from the velocity only while their one-sigma is below this,
+    /// radians; otherwise they are held.
+    pub max_attitude_sigma_rad: f64,
     /// Epoch length of [`FusionMode::Select`], seconds (olp: 1 s).
     pub select_epoch_s: f64,
     /// UERE, metres, olp multiplied PDOP with for its accuracy percentage (olp: 0.5 m).
@@ -65,12 +71,14 @@ impl Default for EstimateOptions {
             motion: MotionModel::CART,
             fusion: FusionMode::Fuse,
             gating: true,
+            smooth: true,
             restart_after_s: 5.0,
             zero_velocity: true,
             stationary_speed_mps: 0.1,
             stationary_window_s: 3.0,
             min_heading_speed_mps: 0.3,
             min_pitch_speed_mps: 0.5,
+            max_attitude_sigma_rad: 0.1,
             select_epoch_s: 1.0,
             olp_uere_m: 0.5,
         }
@@ -223,7 +231,7 @@ pub fn estimate(
     let mut masks = Vec::with_capacity(times.len());
     let mut next = 0;
     for (step, &t) in times.iter().enumerate() {
-        fwd.predict_to(t);
+        fwd.predict_to(t, step > 0 && still[step] && still[step - 1]);
         let mut mask = 0u32;
         while next < meas.len() && meas[next].t_s == t {
             let src = used[meas[next].fix].0;
@@ -243,7 +251,9 @@ pub fn estimate(
         masks.push(mask);
     }
     let mut steps = fwd.steps;
-    filter::smooth(&mut steps);
+    if opts.smooth {
+        filter::smooth(&mut steps);
+    }
 
     let knots = knots(&steps, &masks, &still, &frame, &crs, t0, opts)?;
     Ok((

@@ -112,12 +112,17 @@ impl Forward {
     }
 
     /// Predicts to `t_s` (no-op for the same instant as the last step) and opens a step there.
-    pub fn predict_to(&mut self, t_s: f64) {
+    /// `standing` says the antenna stood still over the whole interval: no acceleration, so no
+    /// process noise, and the standing fixes average into one position.
+    pub fn predict_to(&mut self, t_s: f64, standing: bool) {
         if self.started {
             let dt = (t_s - self.t_s).max(0.0);
             let f = transition(dt);
             self.x = f * self.x;
-            self.p = f * self.p * f.transpose() + process_noise(dt, &self.cfg.model);
+            self.p = f * self.p * f.transpose();
+            if !standing {
+                self.p += process_noise(dt, &self.cfg.model);
+            }
         }
         self.t_s = t_s;
         self.steps.push(Step {
@@ -286,7 +291,7 @@ mod tests {
         let mut f = Forward::new(cfg());
         for i in 0..20 {
             let t = i as f64 * 0.7;
-            f.predict_to(t);
+            f.predict_to(t, false);
             assert_eq!(f.update(&meas(t, 1.5 * t, 0.01)), Outcome::Accepted);
         }
         let mut steps = f.steps;
@@ -301,15 +306,15 @@ mod tests {
     fn outlier_is_gated_and_restart_follows_a_real_jump() {
         let mut f = Forward::new(cfg());
         for i in 0..5 {
-            f.predict_to(i as f64);
+            f.predict_to(i as f64, false);
             f.update(&meas(i as f64, 0.0, 0.02));
         }
-        f.predict_to(5.0);
+        f.predict_to(5.0, false);
         assert_eq!(f.update(&meas(5.0, 20.0, 0.02)), Outcome::Rejected);
         // A real jump: later fixes agree with each other, and the filter follows them within
         // a few restart times (accepted once its predicted doubt has grown, or restarted).
         for i in 6..20 {
-            f.predict_to(i as f64);
+            f.predict_to(i as f64, false);
             f.update(&meas(i as f64, 20.0, 0.02));
         }
         assert!((f.x[0] - 20.0).abs() < 0.1, "{}", f.x[0]);

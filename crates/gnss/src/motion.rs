@@ -17,16 +17,17 @@ pub struct MotionModel {
 }
 
 impl MotionModel {
-    /// A pushed survey cart or a walker: gentle accelerations (about 0.7 m/s² per second).
+    /// A pushed survey cart or a walker: gentle accelerations (velocity wanders about
+    /// 0.3 m/s in a second).
     pub const CART: MotionModel = MotionModel {
-        accel_psd_horizontal: 0.5,
+        accel_psd_horizontal: 0.1,
         accel_psd_vertical: 0.05,
         initial_speed_sigma_mps: 3.0,
     };
 
     /// A car: braking and turning at 2 to 3 m/s².
     pub const CAR: MotionModel = MotionModel {
-        accel_psd_horizontal: 8.0,
+        accel_psd_horizontal: 4.0,
         accel_psd_vertical: 0.5,
         initial_speed_sigma_mps: 30.0,
     };

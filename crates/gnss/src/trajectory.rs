@@ -255,7 +255,7 @@ impl Cursor<'_> {
         } else {
             // Walk a few segments forward, then give up and search.
             let mut steps = 0;
-            while k < last_seg && knots[k + 1].t < t {
+            while k < last_seg && knots[k + 1].t <= t {
                 k += 1;
                 steps += 1;
                 if steps == 8 {
