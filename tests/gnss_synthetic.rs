@@ -28,7 +28,11 @@ impl Rng {
     }
 }
 
-const ORIGIN: Geodetic = Geodetic { lat_deg: 47.4979, lon_deg: 19.0402, height_m: 120.0 };
+const ORIGIN: Geodetic = Geodetic {
+    lat_deg: 47.4979,
+    lon_deg: 19.0402,
+    height_m: 120.0,
+};
 const T0_NS: i64 = 1_255_000_000_000_000_000;
 const END_S: f64 = 140.0;
 
@@ -45,8 +49,20 @@ impl Truth {
         let mut pos = [0.0f64; 3];
         for i in 1..=((END_S / dt) as usize) {
             let t = i as f64 * dt;
-            let speed = if t < 10.0 { 0.0 } else if t < 12.0 { 0.6 * (t - 10.0) } else { 1.2 };
-            let heading = if t < 60.0 { 0.0 } else if t < 70.0 { (t - 60.0) / 10.0 * std::f64::consts::FRAC_PI_2 } else { std::f64::consts::FRAC_PI_2 };
+            let speed = if t < 10.0 {
+                0.0
+            } else if t < 12.0 {
+                0.6 * (t - 10.0)
+            } else {
+                1.2
+            };
+            let heading = if t < 60.0 {
+                0.0
+            } else if t < 70.0 {
+                (t - 60.0) / 10.0 * std::f64::consts::FRAC_PI_2
+            } else {
+                std::f64::consts::FRAC_PI_2
+            };
             pos[0] += speed * heading.sin() * dt;
             pos[1] += speed * heading.cos() * dt;
             pos[2] += speed * 0.01 * dt;
@@ -59,13 +75,25 @@ impl Truth {
     }
 }
 
-fn fix(frame: &EnuFrame, t_s: f64, enu: [f64; 3], sigma: [f64; 3], quality: FixQuality, source: u16) -> Fix {
+fn fix(
+    frame: &EnuFrame,
+    t_s: f64,
+    enu: [f64; 3],
+    sigma: [f64; 3],
+    quality: FixQuality,
+    source: u16,
+) -> Fix {
     Fix {
         time: GpsTime::from_nanos(T0_NS + (t_s * 1e9).round() as i64),
         time_base: TimeBase::Gps,
         position: frame.to_geodetic(enu),
         quality,
-        sigma: Sigma { east_m: sigma[0], north_m: sigma[1], up_m: sigma[2], origin: SigmaOrigin::Receiver },
+        sigma: Sigma {
+            east_m: sigma[0],
+            north_m: sigma[1],
+            up_m: sigma[2],
+            origin: SigmaOrigin::Receiver,
+        },
         dop: Default::default(),
         reported: Default::default(),
         satellites: None,
@@ -86,7 +114,11 @@ fn rtk(truth: &Truth, dropout: std::ops::Range<f64>, seed: u64) -> Vec<Fix> {
         .filter(|t| !dropout.contains(t))
         .map(|t| {
             let p = truth.at(t);
-            let noisy = [p[0] + s[0] * rng.normal(), p[1] + s[1] * rng.normal(), p[2] + s[2] * rng.normal()];
+            let noisy = [
+                p[0] + s[0] * rng.normal(),
+                p[1] + s[1] * rng.normal(),
+                p[2] + s[2] * rng.normal(),
+            ];
             fix(&frame, t, noisy, s, FixQuality::RtkFixed, 0)
         })
         .collect()
@@ -112,25 +144,41 @@ fn phone(truth: &Truth, outlier_s: f64, seed: u64) -> Vec<Fix> {
             if t == outlier_s {
                 e += 20.0;
             }
-            fix(&frame, t, [e, n, p[2] + 3.0 * rng.normal()], [2.0, 2.0, 4.0], FixQuality::Unknown, 1)
+            fix(
+                &frame,
+                t,
+                [e, n, p[2] + 3.0 * rng.normal()],
+                [2.0, 2.0, 4.0],
+                FixQuality::Unknown,
+                1,
+            )
         })
         .collect()
 }
 
 fn opts() -> EstimateOptions {
-    EstimateOptions { crs: CrsChoice::Enu, ..Default::default() }
+    EstimateOptions {
+        crs: CrsChoice::Enu,
+        ..Default::default()
+    }
 }
 
 /// Horizontal error of the trajectory against the truth at `t_s`, and the reported horizontal
 /// sigma there.
 fn error_at(traj: &lidarfuse::gnss::Trajectory, truth: &Truth, t_s: f64) -> (f64, f64, [f64; 3]) {
-    let s = traj.at(GpsTime::from_nanos(T0_NS + (t_s * 1e9).round() as i64)).unwrap();
+    let s = traj
+        .at(GpsTime::from_nanos(T0_NS + (t_s * 1e9).round() as i64))
+        .unwrap();
     // The ENU CRS is centred on the first fix; compare in the truth's frame.
     let g = traj.crs().inverse(s.position_m).unwrap();
     let q = EnuFrame::new(ORIGIN).to_enu(&g);
     let p = truth.at(t_s);
     let d = [q[0] - p[0], q[1] - p[1], q[2] - p[2]];
-    (d[0].hypot(d[1]), s.sigma_position_m[0].hypot(s.sigma_position_m[1]), d)
+    (
+        d[0].hypot(d[1]),
+        s.sigma_position_m[0].hypot(s.sigma_position_m[1]),
+        d,
+    )
 }
 
 fn rms(v: &[f64]) -> f64 {
@@ -143,7 +191,14 @@ fn smoother_beats_measurements_and_forward_filter() {
     let truth = Truth::new();
     let fixes = rtk(&truth, 0.0..0.0, 1);
     let (smoothed, _) = estimate(&[fixes.clone()], &opts()).unwrap();
-    let (forward, _) = estimate(&[fixes.clone()], &EstimateOptions { smooth: false, ..opts() }).unwrap();
+    let (forward, _) = estimate(
+        &[fixes.clone()],
+        &EstimateOptions {
+            smooth: false,
+            ..opts()
+        },
+    )
+    .unwrap();
     let frame = EnuFrame::new(ORIGIN);
     let times: Vec<f64> = (1..END_S as usize).map(|i| i as f64).collect();
     let meas: Vec<f64> = fixes[1..fixes.len() - 1]
@@ -155,8 +210,14 @@ fn smoother_beats_measurements_and_forward_filter() {
             (p[0] - q[0]).hypot(p[1] - q[1])
         })
         .collect();
-    let s: Vec<f64> = times.iter().map(|&t| error_at(&smoothed, &truth, t).0).collect();
-    let f: Vec<f64> = times.iter().map(|&t| error_at(&forward, &truth, t).0).collect();
+    let s: Vec<f64> = times
+        .iter()
+        .map(|&t| error_at(&smoothed, &truth, t).0)
+        .collect();
+    let f: Vec<f64> = times
+        .iter()
+        .map(|&t| error_at(&forward, &truth, t).0)
+        .collect();
     let (rs, rf, rm) = (rms(&s), rms(&f), rms(&meas));
     eprintln!("horizontal RMS: smoothed {rs:.4} m, forward {rf:.4} m, fixes {rm:.4} m");
     assert!(rs < rm && rs < rf, "smoothed {rs} forward {rf} fixes {rm}");
@@ -164,13 +225,29 @@ fn smoother_beats_measurements_and_forward_filter() {
     // The phone alone (2 m sigma): the smoother averages its white noise away.
     let fixes = phone(&truth, -1.0, 8);
     let (smoothed, _) = estimate(&[fixes.clone()], &opts()).unwrap();
-    let (forward, _) = estimate(&[fixes.clone()], &EstimateOptions { smooth: false, ..opts() }).unwrap();
+    let (forward, _) = estimate(
+        &[fixes.clone()],
+        &EstimateOptions {
+            smooth: false,
+            ..opts()
+        },
+    )
+    .unwrap();
     let times: Vec<f64> = (1..END_S as usize - 1).map(|i| i as f64 + 0.5).collect();
-    let s: Vec<f64> = times.iter().map(|&t| error_at(&smoothed, &truth, t).0).collect();
-    let f: Vec<f64> = times.iter().map(|&t| error_at(&forward, &truth, t).0).collect();
+    let s: Vec<f64> = times
+        .iter()
+        .map(|&t| error_at(&smoothed, &truth, t).0)
+        .collect();
+    let f: Vec<f64> = times
+        .iter()
+        .map(|&t| error_at(&forward, &truth, t).0)
+        .collect();
     let (rs, rf) = (rms(&s), rms(&f));
     eprintln!("phone horizontal RMS: smoothed {rs:.3} m, forward {rf:.3} m, reported sigma 2.83 m");
-    assert!(rs < 2.0_f64.hypot(2.0) && rs < rf, "smoothed {rs} forward {rf}");
+    assert!(
+        rs < 2.0_f64.hypot(2.0) && rs < rf,
+        "smoothed {rs} forward {rf}"
+    );
 }
 
 /// A 15 s RTK gap while walking is bridged, the error inside the reported 3 sigma throughout.
@@ -185,11 +262,18 @@ fn a_15_s_gap_is_bridged_within_three_sigma() {
     for i in 0..=160 {
         let t = 29.0 + i as f64 * 0.1;
         let (_, _, d) = error_at(&traj, &truth, t);
-        let s = traj.at(GpsTime::from_nanos(T0_NS + (t * 1e9).round() as i64)).unwrap();
+        let s = traj
+            .at(GpsTime::from_nanos(T0_NS + (t * 1e9).round() as i64))
+            .unwrap();
         for axis in 0..3 {
             let ratio = d[axis].abs() / s.sigma_position_m[axis];
             worst = worst.max(ratio);
-            assert!(ratio < 3.0, "t {t} axis {axis}: error {} sigma {}", d[axis], s.sigma_position_m[axis]);
+            assert!(
+                ratio < 3.0,
+                "t {t} axis {axis}: error {} sigma {}",
+                d[axis],
+                s.sigma_position_m[axis]
+            );
         }
     }
     // The sigma grows toward the middle of the gap and shrinks at its ends.
@@ -217,7 +301,9 @@ fn fusing_rtk_and_phone_beats_either_through_a_dropout() {
     let (rtk, phone) = (rtk(&truth, 50.0..80.0, 4), phone(&truth, -1.0, 5));
     let run = |sources: &[Vec<Fix>], fusion| {
         let (traj, _) = estimate(sources, &EstimateOptions { fusion, ..opts() }).unwrap();
-        let errs: Vec<f64> = (0..300).map(|i| error_at(&traj, &truth, 50.0 + i as f64 * 0.1).0).collect();
+        let errs: Vec<f64> = (0..300)
+            .map(|i| error_at(&traj, &truth, 50.0 + i as f64 * 0.1).0)
+            .collect();
         rms(&errs)
     };
     let fused = run(&[rtk.clone(), phone.clone()], FusionMode::Fuse);
@@ -225,7 +311,10 @@ fn fusing_rtk_and_phone_beats_either_through_a_dropout() {
     let phone_only = run(&[phone.clone()], FusionMode::Fuse);
     let selected = run(&[rtk, phone], FusionMode::Select);
     eprintln!("dropout RMS: fused {fused:.3} m, RTK alone {rtk_only:.3} m, phone alone {phone_only:.3} m, olp select {selected:.3} m");
-    assert!(fused < rtk_only && fused < phone_only, "fused {fused} rtk {rtk_only} phone {phone_only}");
+    assert!(
+        fused < rtk_only && fused < phone_only,
+        "fused {fused} rtk {rtk_only} phone {phone_only}"
+    );
     assert!(fused <= selected * 1.05);
 }
 
@@ -236,14 +325,29 @@ fn stationary_start_holds_the_first_heading() {
     let truth = Truth::new();
     let (traj, report) = estimate(&[rtk(&truth, 0.0..0.0, 6)], &opts()).unwrap();
     let flags: Vec<bool> = traj.knot_samples().take(14).map(|s| s.stationary).collect();
-    assert!(report.stationary_epochs >= 7, "{} {flags:?}", report.stationary_epochs);
+    assert!(
+        report.stationary_epochs >= 7,
+        "{} {flags:?}",
+        report.stationary_epochs
+    );
     for t in [1.0, 5.0, 8.5] {
-        let s = traj.at(GpsTime::from_nanos(T0_NS + (t * 1e9) as i64)).unwrap();
+        let s = traj
+            .at(GpsTime::from_nanos(T0_NS + (t * 1e9) as i64))
+            .unwrap();
         assert!(s.heading_held && s.stationary, "t {t}: {s:?} {flags:?}");
-        assert!(s.heading_rad.abs() < 0.1 && s.heading_rad.abs() < 3.0 * s.sigma_heading_rad, "t {t}: heading {}", s.heading_rad);
-        assert!(s.velocity_mps[0].hypot(s.velocity_mps[1]) < 0.05, "t {t}: {s:?}");
+        assert!(
+            s.heading_rad.abs() < 0.1 && s.heading_rad.abs() < 3.0 * s.sigma_heading_rad,
+            "t {t}: heading {}",
+            s.heading_rad
+        );
+        assert!(
+            s.velocity_mps[0].hypot(s.velocity_mps[1]) < 0.05,
+            "t {t}: {s:?}"
+        );
     }
-    let east = traj.at(GpsTime::from_nanos(T0_NS + 100_000_000_000)).unwrap();
+    let east = traj
+        .at(GpsTime::from_nanos(T0_NS + 100_000_000_000))
+        .unwrap();
     assert!((east.heading_rad - std::f64::consts::FRAC_PI_2).abs() < 0.05 && !east.heading_held);
 }
 
@@ -254,7 +358,14 @@ fn utm_output_agrees_with_enu() {
     let truth = Truth::new();
     let fixes = rtk(&truth, 0.0..0.0, 7);
     let (enu, _) = estimate(&[fixes.clone()], &opts()).unwrap();
-    let (utm, rep) = estimate(&[fixes], &EstimateOptions { crs: CrsChoice::Utm, ..Default::default() }).unwrap();
+    let (utm, rep) = estimate(
+        &[fixes],
+        &EstimateOptions {
+            crs: CrsChoice::Utm,
+            ..Default::default()
+        },
+    )
+    .unwrap();
     assert!(rep.crs.starts_with("EPSG:32634"), "{}", rep.crs);
     for t in [20.0, 65.0, 100.0] {
         let at = GpsTime::from_nanos(T0_NS + (t * 1e9) as i64);
@@ -265,7 +376,14 @@ fn utm_output_agrees_with_enu() {
             assert!((b.position_m[i] - expect[i]).abs() < 1e-3, "t {t} axis {i}");
         }
         let (gamma, _) = utm.crs().grid_at(&g).unwrap();
-        let d = (b.heading_rad - a.heading_rad - gamma + std::f64::consts::PI).rem_euclid(2.0 * std::f64::consts::PI) - std::f64::consts::PI;
-        assert!(d.abs() < 1e-3, "t {t}: heading {} vs {} + {gamma}", b.heading_rad, a.heading_rad);
+        let d = (b.heading_rad - a.heading_rad - gamma + std::f64::consts::PI)
+            .rem_euclid(2.0 * std::f64::consts::PI)
+            - std::f64::consts::PI;
+        assert!(
+            d.abs() < 1e-3,
+            "t {t}: heading {} vs {} + {gamma}",
+            b.heading_rad,
+            a.heading_rad
+        );
     }
 }

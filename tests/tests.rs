@@ -8,5 +8,6 @@ mod cli;
 mod containers;
 mod decode_real;
 mod decode_synthetic;
+mod gnss_formats;
 mod gnss_real;
 mod gnss_synthetic;

@@ -4,6 +4,7 @@
 use std::path::PathBuf;
 
 use clap::{Args, Parser, Subcommand};
+use lidarfuse::gnss;
 use lidarfuse::timebase::UtcTime;
 use lidarfuse::vlp16::{self, clock::TimeAnchor, Model, SensorFrame};
 
@@ -23,6 +24,176 @@ pub enum Command {
     Info(InfoArgs),
     /// Decode a capture's points (sensor frame) to CSV.
     Decode(DecodeArgs),
+    /// Read GNSS logs, filter and smooth them into one trajectory, write it as CSV or GeoJSON.
+    Trajectory(TrajectoryArgs),
+}
+
+/// Flags that say how to read GNSS logs.
+#[derive(Debug, Args)]
+pub struct GnssArgs {
+    /// A GNSS log (NMEA, Stonex CSV, GPS Logger CSV, RTKLIB .pos, or CSV with --gnss-columns);
+    /// repeat for several receivers. The format is detected from the content.
+    #[arg(long = "gnss", value_name = "FILE", required = true)]
+    pub gnss: Vec<PathBuf>,
+    /// Format of every --gnss log instead of detecting it: nmea, stonex, gpslogger, rtklib, csv.
+    #[arg(long, value_name = "FORMAT")]
+    pub gnss_format: Option<gnss::Format>,
+    /// Column mapping for CSV logs, e.g. `iso=time,lat=lat,lon=lon,h=height,hacc=accuracy`
+    /// (keys: iso unix week tow lat lon h x y z crs sigma sigma_e sigma_n sigma_u hacc vacc hdop
+    /// vdop pdop quality header sep timebase).
+    #[arg(long, value_name = "MAP")]
+    pub gnss_columns: Option<gnss::ColumnMap>,
+    /// UTC offset of logs written in local time (Stonex, CSV without a zone), e.g. +02:00.
+    #[arg(long, value_name = "±HH:MM", default_value = "+00:00", allow_hyphen_values = true, value_parser = parse_utc_offset)]
+    pub gnss_utc_offset: i64,
+    /// UTC date of the first fix, YYYY-MM-DD, for NMEA logs that carry no RMC or ZDA.
+    #[arg(long, value_name = "DATE", value_parser = parse_date)]
+    pub gnss_date: Option<(i32, u32, u32)>,
+    /// UERE for DOP-based sigmas, metres, per fix quality: `single=3,rtk-fixed=0.015,unknown=0.5`.
+    #[arg(long, value_name = "Q=M,...")]
+    pub uere: Option<String>,
+    /// Motion model (process noise): cart (pushed cart, walking) or car.
+    #[arg(long, default_value = "cart", value_parser = ["cart", "car"])]
+    pub motion: String,
+    /// How several logs combine: fuse (all fixes, weighted by their covariance) or select
+    /// (olp's rule: per second the source with the best accuracy percentage).
+    #[arg(long, default_value = "fuse", value_parser = ["fuse", "select"])]
+    pub fusion: String,
+    /// Forward filter only (no Rauch-Tung-Striebel smoother).
+    #[arg(long)]
+    pub no_smooth: bool,
+    /// Keep fixes that fail the innovation gate.
+    #[arg(long)]
+    pub no_gate: bool,
+}
+
+/// `lidarfuse trajectory`.
+#[derive(Debug, Args)]
+pub struct TrajectoryArgs {
+    /// How to read the logs.
+    #[command(flatten)]
+    pub gnss: GnssArgs,
+    /// Output CRS: EPSG:N (a projected CRS, e.g. EPSG:23700 for EOV), utm (the first fix's UTM
+    /// zone) or enu (a local East-North-Up frame at the first fix).
+    #[arg(long, default_value = "utm")]
+    pub crs: gnss::CrsChoice,
+    /// Project with the PROJ library instead of proj4rs (needs the `proj` cargo feature).
+    #[arg(long)]
+    pub proj: bool,
+    /// Output file: .csv (CRS metres) or .geojson (WGS84).
+    #[arg(short, long)]
+    pub output: PathBuf,
+    /// Samples per second instead of one per fix epoch.
+    #[arg(long, value_name = "HZ")]
+    pub rate: Option<f64>,
+    /// Print the summary as JSON.
+    #[arg(long)]
+    pub json: bool,
+}
+
+/// Parses `+HH:MM`, `-HH`, `Z` as seconds east of UTC.
+fn parse_utc_offset(s: &str) -> Result<i64, String> {
+    let t = s.trim();
+    if t.eq_ignore_ascii_case("z") || t.eq_ignore_ascii_case("utc") {
+        return Ok(0);
+    }
+    let bad = || format!("'{s}' is not a UTC offset like +02:00");
+    let (sign, rest) = match t.as_bytes().first() {
+        Some(b'+') => (1, &t[1..]),
+        Some(b'-') => (-1, &t[1..]),
+        _ => return Err(bad()),
+    };
+    let (h, m) = rest.split_once(':').unwrap_or((rest, "0"));
+    let (h, m): (i64, i64) = (h.parse().map_err(|_| bad())?, m.parse().map_err(|_| bad())?);
+    if h > 14 || m > 59 {
+        return Err(bad());
+    }
+    Ok(sign * (h * 3600 + m * 60))
+}
+
+/// Parses `YYYY-MM-DD`.
+fn parse_date(s: &str) -> Result<(i32, u32, u32), String> {
+    let bad = || format!("'{s}' is not a date like 2019-10-14");
+    let p: Vec<&str> = s.trim().split('-').collect();
+    let [y, m, d] = p.as_slice() else {
+        return Err(bad());
+    };
+    let v = (
+        y.parse().map_err(|_| bad())?,
+        m.parse().map_err(|_| bad())?,
+        d.parse().map_err(|_| bad())?,
+    );
+    UtcTime::from_civil(v.0, v.1, v.2, 0, 0, 0, 0).ok_or_else(bad)?;
+    Ok(v)
+}
+
+impl GnssArgs {
+    /// The read options of log `i`.
+    pub fn read_options(&self, i: usize) -> anyhow::Result<gnss::ReadOptions> {
+        let mut uere = gnss::Uere::default();
+        for item in self
+            .uere
+            .iter()
+            .flat_map(|s| s.split(','))
+            .filter(|s| !s.trim().is_empty())
+        {
+            let (q, m) = item
+                .split_once('=')
+                .ok_or_else(|| anyhow::anyhow!("--uere: {item:?} is not quality=metres"))?;
+            let q = gnss::FixQuality::ALL
+                .into_iter()
+                .find(|x| x.name() == q.trim())
+                .ok_or_else(|| anyhow::anyhow!("--uere: unknown quality {q:?}"))?;
+            let m: f64 = m
+                .trim()
+                .parse()
+                .map_err(|_| anyhow::anyhow!("--uere: {m:?} is not metres"))?;
+            if !(m > 0.0 && m.is_finite()) {
+                anyhow::bail!("--uere: {m} must be a positive number of metres");
+            }
+            uere.set(q, m);
+        }
+        Ok(gnss::ReadOptions {
+            format: self.gnss_format,
+            source: u16::try_from(i)?,
+            uere,
+            utc_offset_s: self.gnss_utc_offset,
+            date: self.gnss_date,
+            columns: self.gnss_columns.clone(),
+        })
+    }
+
+    /// The estimate options these flags choose, for output CRS `crs`.
+    pub fn estimate_options(
+        &self,
+        crs: gnss::CrsChoice,
+        proj: bool,
+    ) -> anyhow::Result<gnss::EstimateOptions> {
+        let backend = if proj {
+            #[cfg(feature = "proj")]
+            {
+                gnss::Backend::Proj
+            }
+            #[cfg(not(feature = "proj"))]
+            anyhow::bail!("--proj needs lidarfuse built with `--features proj`")
+        } else {
+            gnss::Backend::Proj4rs
+        };
+        Ok(gnss::EstimateOptions {
+            crs,
+            backend,
+            // The value parser admits only these names.
+            motion: gnss::MotionModel::by_name(&self.motion).unwrap_or_default(),
+            fusion: if self.fusion == "select" {
+                gnss::FusionMode::Select
+            } else {
+                gnss::FusionMode::Fuse
+            },
+            gating: !self.no_gate,
+            smooth: !self.no_smooth,
+            ..Default::default()
+        })
+    }
 }
 
 /// Flags that choose what to decode and how, shared by the capture commands.
@@ -184,6 +355,15 @@ mod tests {
         assert_eq!(parse_frames("3.."), Ok((3, u64::MAX)));
         assert!(parse_frames("5..2").is_err());
         assert!(parse_frames("x").is_err());
+    }
+
+    #[test]
+    fn offsets_and_dates() {
+        assert_eq!(parse_utc_offset("+02:00"), Ok(7200));
+        assert_eq!(parse_utc_offset("-05:30"), Ok(-19800));
+        assert!(parse_utc_offset("2").is_err());
+        assert_eq!(parse_date("2019-10-14"), Ok((2019, 10, 14)));
+        assert!(parse_date("2019-02-30").is_err());
     }
 
     #[test]

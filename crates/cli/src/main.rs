@@ -11,6 +11,7 @@ fn main() {
     let result = match cli.command {
         args::Command::Info(a) => cmd::info::run(&a),
         args::Command::Decode(a) => cmd::decode::run(&a),
+        args::Command::Trajectory(a) => cmd::trajectory::run(&a),
     };
     if let Err(e) = result {
         eprintln!("lidarfuse: error: {e:#}");

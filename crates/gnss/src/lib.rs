@@ -29,6 +29,7 @@ mod accuracy;
 mod crs;
 mod error;
 mod estimate;
+pub mod export;
 mod filter;
 mod fix;
 pub mod formats;

@@ -122,6 +122,26 @@ impl ColumnMap {
     }
 }
 
+/// UNIX seconds written in decimal (point or comma), read exactly to the nanosecond.
+fn unix_seconds(s: &str) -> Option<UtcTime> {
+    let t = s.trim();
+    let (neg, t) = t.strip_prefix('-').map_or((false, t), |r| (true, r));
+    let (whole, frac) = t.split_once(['.', ',']).unwrap_or((t, ""));
+    if whole.is_empty()
+        || !whole.bytes().all(|b| b.is_ascii_digit())
+        || !frac.bytes().all(|b| b.is_ascii_digit())
+    {
+        return None;
+    }
+    let mut ns: i64 = whole.parse::<i64>().ok()?.checked_mul(1_000_000_000)?;
+    let mut scale = 100_000_000;
+    for b in frac.bytes().take(9) {
+        ns += i64::from(b - b'0') * scale;
+        scale /= 10;
+    }
+    Some(UtcTime::from_nanos(if neg { -ns } else { ns }))
+}
+
 /// Streams fixes out of a generic CSV.
 pub struct GenericCsvReader {
     lines: LineReader,
@@ -304,11 +324,8 @@ impl GenericCsvReader {
                 (GpsTime::from_utc(t), TimeBase::Utc)
             });
         }
-        if let Some(s) = self.num("unix") {
-            return Some((
-                GpsTime::from_utc(UtcTime::from_unix_seconds_f64(s)),
-                TimeBase::Utc,
-            ));
+        if let Some(s) = self.get("unix") {
+            return Some((GpsTime::from_utc(unix_seconds(s)?), TimeBase::Utc));
         }
         let (w, tow) = (self.num("week")?, self.num("tow")?);
         if w < 0.0 || !(0.0..604_800.0).contains(&tow) {

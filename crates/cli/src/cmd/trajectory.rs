@@ -1,0 +1,102 @@
+//! `lidarfuse trajectory`: GNSS logs to one smoothed trajectory file and a per-source summary.
+
+use anyhow::Context;
+use lidarfuse::gnss::{self, export};
+use lidarfuse::output::AtomicFile;
+
+use crate::args::TrajectoryArgs;
+
+/// Runs `lidarfuse trajectory`.
+pub fn run(a: &TrajectoryArgs) -> anyhow::Result<()> {
+    let geojson = match a
+        .output
+        .extension()
+        .and_then(|e| e.to_str())
+        .map(str::to_ascii_lowercase)
+    {
+        Some(e) if e == "geojson" || e == "json" => true,
+        Some(e) if e == "csv" => false,
+        _ => anyhow::bail!(
+            "{}: the output must end in .csv or .geojson",
+            a.output.display()
+        ),
+    };
+    let opts = a.gnss.estimate_options(a.crs, a.proj)?;
+    let (logs, trajectory, report) = read_and_estimate(&a.gnss, &opts)?;
+
+    let out_err = || format!("writing {}", a.output.display());
+    let samples = export::samples(&trajectory, a.rate);
+    let mut file = AtomicFile::create(&a.output).with_context(out_err)?;
+    if geojson {
+        export::write_geojson(file.writer(), &trajectory, &samples).with_context(out_err)?;
+    } else {
+        export::write_csv(file.writer(), &samples).with_context(out_err)?;
+    }
+    file.commit().with_context(out_err)?;
+
+    if a.json {
+        let summary = serde_json::json!({
+            "output": a.output,
+            "samples": samples.len(),
+            "start_utc": trajectory.start().to_utc().to_string(),
+            "end_utc": trajectory.end().to_utc().to_string(),
+            "logs": logs,
+            "estimate": report,
+        });
+        println!("{}", serde_json::to_string_pretty(&summary)?);
+    } else {
+        print_summary(&logs, &report, &trajectory);
+        println!("wrote {} samples to {}", samples.len(), a.output.display());
+    }
+    Ok(())
+}
+
+/// Reads every `--gnss` log and estimates their trajectory.
+pub fn read_and_estimate(
+    g: &crate::args::GnssArgs,
+    opts: &gnss::EstimateOptions,
+) -> anyhow::Result<(
+    Vec<gnss::ReadReport>,
+    gnss::Trajectory,
+    gnss::EstimateReport,
+)> {
+    let mut fixes = Vec::new();
+    let mut reports = Vec::new();
+    for (i, path) in g.gnss.iter().enumerate() {
+        let log = gnss::read_log(path, &g.read_options(i)?)?;
+        fixes.push(log.fixes);
+        reports.push(log.report);
+    }
+    let (trajectory, report) = gnss::estimate(&fixes, opts)?;
+    Ok((reports, trajectory, report))
+}
+
+fn print_summary(logs: &[gnss::ReadReport], r: &gnss::EstimateReport, t: &gnss::Trajectory) {
+    for (i, (log, s)) in logs.iter().zip(&r.sources).enumerate() {
+        let format = log.format.map_or("?", |f| f.name());
+        println!(
+            "source {i}: {} ({format}): {} fixes read, {} used, {} rejected, {} gaps (longest {:.1} s), sigma_h median {:.3} m p95 {:.3} m, {} warnings",
+            log.path.display(),
+            s.fixes,
+            s.used,
+            s.rejected,
+            s.gaps,
+            s.longest_gap_s,
+            s.sigma_h_median_m,
+            s.sigma_h_p95_m,
+            log.warning_count(),
+        );
+        for m in log.messages.iter().take(5) {
+            println!("  warning: {m}");
+        }
+    }
+    println!(
+        "trajectory: {} epochs, {} standing, {} filter restarts, {} to {} UTC, CRS {}",
+        r.epochs,
+        r.stationary_epochs,
+        r.restarts,
+        t.start().to_utc(),
+        t.end().to_utc(),
+        r.crs
+    );
+}
