@@ -190,9 +190,9 @@ fn rms(v: &[f64]) -> f64 {
 fn smoother_beats_measurements_and_forward_filter() {
     let truth = Truth::new();
     let fixes = rtk(&truth, 0.0..0.0, 1);
-    let (smoothed, _) = estimate(&[fixes.clone()], &opts()).unwrap();
+    let (smoothed, _) = estimate(&[&fixes], &opts()).unwrap();
     let (forward, _) = estimate(
-        &[fixes.clone()],
+        &[&fixes],
         &EstimateOptions {
             smooth: false,
             ..opts()
@@ -224,9 +224,9 @@ fn smoother_beats_measurements_and_forward_filter() {
 
     // The phone alone (2 m sigma): the smoother averages its white noise away.
     let fixes = phone(&truth, -1.0, 8);
-    let (smoothed, _) = estimate(&[fixes.clone()], &opts()).unwrap();
+    let (smoothed, _) = estimate(&[&fixes], &opts()).unwrap();
     let (forward, _) = estimate(
-        &[fixes.clone()],
+        &[&fixes],
         &EstimateOptions {
             smooth: false,
             ..opts()
@@ -265,8 +265,8 @@ fn a_15_s_gap_is_bridged_within_three_sigma() {
         let s = traj
             .at(GpsTime::from_nanos(T0_NS + (t * 1e9).round() as i64))
             .unwrap();
-        for axis in 0..3 {
-            let ratio = d[axis].abs() / s.sigma_position_m[axis];
+        for (axis, (e, sigma)) in d.iter().zip(s.sigma_position_m).enumerate() {
+            let ratio = e.abs() / sigma;
             worst = worst.max(ratio);
             assert!(
                 ratio < 3.0,
@@ -299,17 +299,17 @@ fn outlier_is_rejected() {
 fn fusing_rtk_and_phone_beats_either_through_a_dropout() {
     let truth = Truth::new();
     let (rtk, phone) = (rtk(&truth, 50.0..80.0, 4), phone(&truth, -1.0, 5));
-    let run = |sources: &[Vec<Fix>], fusion| {
+    let run = |sources: &[&Vec<Fix>], fusion| {
         let (traj, _) = estimate(sources, &EstimateOptions { fusion, ..opts() }).unwrap();
         let errs: Vec<f64> = (0..300)
             .map(|i| error_at(&traj, &truth, 50.0 + i as f64 * 0.1).0)
             .collect();
         rms(&errs)
     };
-    let fused = run(&[rtk.clone(), phone.clone()], FusionMode::Fuse);
-    let rtk_only = run(&[rtk.clone()], FusionMode::Fuse);
-    let phone_only = run(&[phone.clone()], FusionMode::Fuse);
-    let selected = run(&[rtk, phone], FusionMode::Select);
+    let fused = run(&[&rtk, &phone], FusionMode::Fuse);
+    let rtk_only = run(&[&rtk], FusionMode::Fuse);
+    let phone_only = run(&[&phone], FusionMode::Fuse);
+    let selected = run(&[&rtk, &phone], FusionMode::Select);
     eprintln!("dropout RMS: fused {fused:.3} m, RTK alone {rtk_only:.3} m, phone alone {phone_only:.3} m, olp select {selected:.3} m");
     assert!(
         fused < rtk_only && fused < phone_only,
@@ -357,7 +357,7 @@ fn stationary_start_holds_the_first_heading() {
 fn utm_output_agrees_with_enu() {
     let truth = Truth::new();
     let fixes = rtk(&truth, 0.0..0.0, 7);
-    let (enu, _) = estimate(&[fixes.clone()], &opts()).unwrap();
+    let (enu, _) = estimate(&[&fixes], &opts()).unwrap();
     let (utm, rep) = estimate(
         &[fixes],
         &EstimateOptions {
@@ -372,8 +372,8 @@ fn utm_output_agrees_with_enu() {
         let (a, b) = (enu.at(at).unwrap(), utm.at(at).unwrap());
         let g = enu.crs().inverse(a.position_m).unwrap();
         let expect = utm.crs().forward(&g).unwrap();
-        for i in 0..3 {
-            assert!((b.position_m[i] - expect[i]).abs() < 1e-3, "t {t} axis {i}");
+        for (i, (got, want)) in b.position_m.iter().zip(expect).enumerate() {
+            assert!((got - want).abs() < 1e-3, "t {t} axis {i}");
         }
         let (gamma, _) = utm.crs().grid_at(&g).unwrap();
         let d = (b.heading_rad - a.heading_rad - gamma + std::f64::consts::PI)

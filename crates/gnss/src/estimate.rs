@@ -122,7 +122,7 @@ pub struct EstimateReport {
 }
 
 /// Estimates the trajectory from the fixes of each source (`sources[i]` holds the fixes of
-/// source `i`, in any order).
+/// source `i`, in any order; a `Vec<Fix>` or a slice).
 ///
 /// ```
 /// use gnss::{estimate, EstimateOptions, Fix, FixQuality, Geodetic, Sigma, SigmaOrigin, TimeBase};
@@ -142,8 +142,8 @@ pub struct EstimateReport {
 /// assert!(s.heading_rad.abs() < 0.05 && (s.velocity_mps[1] - 1.0).abs() < 0.05);
 /// assert_eq!(report.epochs, 30);
 /// ```
-pub fn estimate(
-    sources: &[Vec<Fix>],
+pub fn estimate<S: AsRef<[Fix]>>(
+    sources: &[S],
     opts: &EstimateOptions,
 ) -> Result<(Trajectory, EstimateReport)> {
     if sources.len() > 32 {
@@ -153,7 +153,7 @@ pub fn estimate(
     let mut all: Vec<(usize, &Fix)> = sources
         .iter()
         .enumerate()
-        .flat_map(|(i, v)| v.iter().map(move |f| (i, f)))
+        .flat_map(|(i, v)| v.as_ref().iter().map(move |f| (i, f)))
         .filter(|(_, f)| f.position.is_valid())
         .collect();
     all.sort_by_key(|(i, f)| (f.time, *i));
@@ -167,7 +167,7 @@ pub fn estimate(
         crs: crs.name(),
         ..Default::default()
     };
-    report.sources = sources.iter().map(|v| source_stats(v)).collect();
+    report.sources = sources.iter().map(|v| source_stats(v.as_ref())).collect();
 
     let used: Vec<(usize, &Fix)> = match opts.fusion {
         FusionMode::Fuse => all,

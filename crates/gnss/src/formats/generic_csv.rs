@@ -316,10 +316,7 @@ impl GenericCsvReader {
                 t.add_nanos(-self.utc_offset_s * 1_000_000_000)
             };
             return Some(if self.map.gps_time {
-                (
-                    GpsTime::from_nanos(t.as_nanos() - 315_964_800_000_000_000),
-                    TimeBase::Gps,
-                )
+                (super::gps_from_civil(t), TimeBase::Gps)
             } else {
                 (GpsTime::from_utc(t), TimeBase::Utc)
             });

@@ -3,7 +3,7 @@
 //! Every reader streams (one line at a time, bounded memory) behind the [`FixReader`] trait.
 //! Problems that cost one line (a bad checksum, a truncated sentence, a placemark row, a NaN
 //! field) are counted in the [`ReadReport`] with the file and line of the first few; only a file
-//! that cannot be read or understood at all is an [`Error`](crate::Error).
+//! that cannot be read or understood at all is an [`Error`].
 //!
 //! [`read_log`] reads a whole log, detects its format from the content unless told, sorts the
 //! fixes by time (out-of-order rows are counted, not fatal) and drops duplicate epochs.
@@ -82,8 +82,9 @@ impl std::str::FromStr for Format {
     }
 }
 
-/// How to read one log.
-#[derive(Clone, Debug)]
+/// How to read one log. The default detects the format, reads source 0, and takes local times
+/// as UTC.
+#[derive(Clone, Debug, Default)]
 pub struct ReadOptions {
     /// The format, or `None` to detect it from the content.
     pub format: Option<Format>,
@@ -100,17 +101,13 @@ pub struct ReadOptions {
     pub columns: Option<ColumnMap>,
 }
 
-impl Default for ReadOptions {
-    fn default() -> Self {
-        ReadOptions {
-            format: None,
-            source: 0,
-            uere: Uere::default(),
-            utc_offset_s: 0,
-            date: None,
-            columns: None,
-        }
-    }
+/// The GPS epoch 1980-01-06 in UNIX nanoseconds.
+pub(crate) const GPS_EPOCH_UNIX_NS: i64 = 315_964_800_000_000_000;
+
+/// A calendar date and time that is already in GPS time (RTKLIB `GPST`, a CSV marked
+/// `timebase=gps`), read with the civil arithmetic of UTC (no leap seconds applied).
+pub(crate) fn gps_from_civil(civil: timebase::UtcTime) -> timebase::GpsTime {
+    timebase::GpsTime::from_nanos(civil.as_nanos() - GPS_EPOCH_UNIX_NS)
 }
 
 /// How many messages a report keeps verbatim; the rest are only counted.

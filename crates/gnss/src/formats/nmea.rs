@@ -124,33 +124,32 @@ fn num(f: Option<&&str>) -> Option<f64> {
 /// A civil date.
 type Date = (i32, u32, u32);
 
+/// What one position sentence (GGA, GNS, RMC, GLL) reported.
+#[derive(Clone, Copy, Default)]
+struct PositionReport {
+    /// Latitude and longitude, degrees, when the sentence reports a valid position.
+    lat_lon: Option<(f64, f64)>,
+    /// Fix quality; `None` when the sentence says there is no fix.
+    quality: Option<FixQuality>,
+    satellites: Option<u16>,
+    hdop: Option<f64>,
+    /// Altitude above the geoid, metres.
+    altitude_m: Option<f64>,
+    /// Geoid height above the ellipsoid, metres.
+    geoid_separation_m: Option<f64>,
+}
+
 /// One epoch's sentences, merged.
 #[derive(Default)]
 struct Epoch {
     tod_ns: Option<i64>,
     line: u64,
     date: Option<Date>,
-    /// GGA: position, quality (0 = none), satellites, hdop, altitude MSL, separation.
-    gga: Option<(
-        Option<(f64, f64)>,
-        u8,
-        Option<u16>,
-        Option<f64>,
-        Option<f64>,
-        Option<f64>,
-    )>,
-    /// GNS: position, best quality, satellites, hdop, altitude, separation.
-    gns: Option<(
-        Option<(f64, f64)>,
-        Option<FixQuality>,
-        Option<u16>,
-        Option<f64>,
-        Option<f64>,
-        Option<f64>,
-    )>,
-    /// RMC: position if status A, mode quality.
-    rmc: Option<(Option<(f64, f64)>, Option<FixQuality>)>,
-    gll: Option<Option<(f64, f64)>>,
+    /// What each position sentence of the epoch said.
+    gga: Option<PositionReport>,
+    gns: Option<PositionReport>,
+    rmc: Option<PositionReport>,
+    gll: Option<PositionReport>,
     gsa_mode: Option<u8>,
     dop: Dop,
     reported: Reported,
@@ -323,7 +322,12 @@ impl NmeaReader {
                         let ok = f.get(6) == Some(&"A") && f.get(7) != Some(&"N");
                         let pos = pos(&f, 1).filter(|_| ok);
                         self.epoch.offer(pos, decimals(&f, 1), false);
-                        self.epoch.gll = Some(pos);
+                        let quality = ok.then_some(FixQuality::Single);
+                        self.epoch.gll = Some(PositionReport {
+                            lat_lon: pos,
+                            quality,
+                            ..Default::default()
+                        });
                     }
                     "GST" => {
                         let s = [num(f.get(7)), num(f.get(6)), num(f.get(8))];
@@ -386,8 +390,14 @@ impl NmeaReader {
         };
         let p = pos(f, 2).filter(|_| q > 0);
         self.epoch.offer(p, decimals(f, 2), false);
-        let sats = f.get(7).and_then(|s| s.parse().ok());
-        self.epoch.gga = Some((p, q, sats, num(f.get(8)), num(f.get(9)), num(f.get(11))));
+        self.epoch.gga = Some(PositionReport {
+            lat_lon: p,
+            quality: FixQuality::from_gga(q),
+            satellites: f.get(7).and_then(|s| s.parse().ok()),
+            hdop: num(f.get(8)),
+            altitude_m: num(f.get(9)),
+            geoid_separation_m: num(f.get(11)),
+        });
     }
 
     fn gns(&mut self, f: &[&str]) {
@@ -398,10 +408,16 @@ impl NmeaReader {
             .max_by_key(|q| quality_rank(*q));
         let p = pos(f, 2).filter(|_| best.is_some());
         self.epoch.offer(p, decimals(f, 2), false);
-        let sats = f.get(7).and_then(|s| s.parse().ok());
         // Per-system GNS sentences (GPGNS, GLGNS) after the combined one carry no position.
         if p.is_some() || self.epoch.gns.is_none() {
-            self.epoch.gns = Some((p, best, sats, num(f.get(8)), num(f.get(9)), num(f.get(10))));
+            self.epoch.gns = Some(PositionReport {
+                lat_lon: p,
+                quality: best,
+                satellites: f.get(7).and_then(|s| s.parse().ok()),
+                hdop: num(f.get(8)),
+                altitude_m: num(f.get(9)),
+                geoid_separation_m: num(f.get(10)),
+            });
         }
     }
 
@@ -418,7 +434,11 @@ impl NmeaReader {
             None
         };
         self.epoch.offer(p, decimals(f, 3), true);
-        self.epoch.rmc = Some((p, q));
+        self.epoch.rmc = Some(PositionReport {
+            lat_lon: p,
+            quality: q,
+            ..Default::default()
+        });
         if let Some(s) = num(f.get(7)) {
             self.epoch.speed_mps = Some(s * KNOT_MPS);
         }
@@ -515,10 +535,13 @@ impl NmeaReader {
             return;
         };
         let utc = utc.add_nanos(tod);
-        let Some((lat, lon, quality, alt, sep, sats, hdop)) = position_of(&epoch) else {
+        let Some((r, quality)) = position_of(&epoch) else {
             return;
         };
-        let (lat, lon) = epoch.best_pos.map_or((lat, lon), |(p, _)| p);
+        let Some((lat, lon)) = epoch.best_pos.map(|(p, _)| p).or(r.lat_lon) else {
+            return;
+        };
+        let (alt, sep, sats, hdop) = (r.altitude_m, r.geoid_separation_m, r.satellites, r.hdop);
         let two_d = epoch.gsa_mode == Some(2);
         let height = match (alt, sep) {
             (Some(a), Some(s)) if !two_d => Some(a + s),
@@ -556,33 +579,19 @@ impl NmeaReader {
     }
 }
 
-type Position = (
-    f64,
-    f64,
-    FixQuality,
-    Option<f64>,
-    Option<f64>,
-    Option<u16>,
-    Option<f64>,
-);
-
-/// The epoch's position: GGA first (it has height and quality), then GNS, RMC, GLL. A GGA that
-/// says "no fix" vetoes the others. (The latitude and longitude emitted are [`Epoch::best_pos`].)
-fn position_of(e: &Epoch) -> Option<Position> {
-    if let Some((p, q, sats, hdop, alt, sep)) = e.gga {
-        let (lat, lon) = p?;
-        return Some((lat, lon, FixQuality::from_gga(q)?, alt, sep, sats, hdop));
+/// The epoch's position report and quality: GGA first (it has height and quality), then GNS,
+/// RMC, GLL. A GGA that says "no fix" vetoes the others. (The latitude and longitude emitted are
+/// [`Epoch::best_pos`].)
+fn position_of(e: &Epoch) -> Option<(PositionReport, FixQuality)> {
+    if let Some(r) = e.gga {
+        r.lat_lon?;
+        return Some((r, r.quality?));
     }
-    if let Some((Some((lat, lon)), Some(q), sats, hdop, alt, sep)) = e.gns {
-        return Some((lat, lon, q, alt, sep, sats, hdop));
-    }
-    if let Some((Some((lat, lon)), Some(q))) = e.rmc {
-        return Some((lat, lon, q, None, None, None, None));
-    }
-    if let Some(Some((lat, lon))) = e.gll {
-        return Some((lat, lon, FixQuality::Single, None, None, None, None));
-    }
-    None
+    [e.gns, e.rmc, e.gll]
+        .into_iter()
+        .flatten()
+        .find(|r| r.lat_lon.is_some() && r.quality.is_some())
+        .and_then(|r| Some((r, r.quality?)))
 }
 
 /// Latitude and longitude from the four fields starting at `i`.

@@ -18,11 +18,19 @@ use timebase::{GpsTime, UtcTime};
 use super::csv::number;
 use super::lines::Line;
 use super::stonex_csv::dms;
-use super::{FixReader, Format, LineReader, ReadOptions, ReadReport};
+use super::{gps_from_civil, FixReader, Format, LineReader, ReadOptions, ReadReport};
 use crate::accuracy::Uere;
 use crate::fix::{Dop, Fix, FixQuality, Reported, SourceId, TimeBase};
 use crate::geodesy::{geoid_height_m, EnuFrame, Geodetic};
 use crate::{Error, Result};
+
+/// Japan standard time minus UTC, nanoseconds.
+const JST_OFFSET_NS: i64 = 9 * 3_600_000_000_000;
+
+/// A GPS-week count read as if it were UTC seconds since the GPS epoch.
+fn civil_as_utc(g: GpsTime) -> UtcTime {
+    UtcTime::from_nanos(g.as_nanos() + super::GPS_EPOCH_UNIX_NS)
+}
 
 /// Which time system the rows are in.
 #[derive(Clone, Copy)]
@@ -211,20 +219,7 @@ impl RtklibReader {
     }
 
     fn time(&self, a: &str, b: &str) -> Option<(GpsTime, TimeBase)> {
-        let (utc_like, base) = if a.contains('/') {
-            let mut d = a.split('/');
-            let y: i32 = d.next()?.parse().ok()?;
-            let m: u32 = d.next()?.parse().ok()?;
-            let day: u32 = d.next()?.parse().ok()?;
-            let mut hms = b.split(':');
-            let h: u32 = hms.next()?.parse().ok()?;
-            let mi: u32 = hms.next()?.parse().ok()?;
-            let s = number(hms.next()?)?;
-            let whole = s.floor();
-            let t = UtcTime::from_civil(y, m, day, h, mi, whole as u32, 0)?
-                .add_nanos(((s - whole) * 1e9).round() as i64);
-            (t, ())
-        } else {
+        if !a.contains('/') {
             let week: u32 = a.parse().ok()?;
             let tow = number(b)?;
             if !(0.0..604_800.0).contains(&tow) {
@@ -234,24 +229,27 @@ impl RtklibReader {
             return Some(match self.clock {
                 Clock::Gpst => (g, TimeBase::Gps),
                 // A week/seconds pair in UTC counts UTC seconds from the GPS epoch.
-                Clock::Utc | Clock::Jst => {
-                    let utc = UtcTime::from_nanos(g.as_nanos() + 315_964_800_000_000_000);
-                    let utc = if let Clock::Jst = self.clock {
-                        utc.add_nanos(-9 * 3_600_000_000_000)
-                    } else {
-                        utc
-                    };
-                    (GpsTime::from_utc(utc), TimeBase::Utc)
-                }
+                Clock::Utc => (GpsTime::from_utc(civil_as_utc(g)), TimeBase::Utc),
+                Clock::Jst => (
+                    GpsTime::from_utc(civil_as_utc(g).add_nanos(-JST_OFFSET_NS)),
+                    TimeBase::Utc,
+                ),
             });
-        };
-        let _ = base;
+        }
+        let mut d = a.split('/');
+        let y: i32 = d.next()?.parse().ok()?;
+        let m: u32 = d.next()?.parse().ok()?;
+        let day: u32 = d.next()?.parse().ok()?;
+        let mut hms = b.split(':');
+        let h: u32 = hms.next()?.parse().ok()?;
+        let mi: u32 = hms.next()?.parse().ok()?;
+        let s = number(hms.next()?)?;
+        let whole = s.floor();
+        let utc_like = UtcTime::from_civil(y, m, day, h, mi, whole as u32, 0)?
+            .add_nanos(((s - whole) * 1e9).round() as i64);
         Some(match self.clock {
             // A civil GPST date: the same arithmetic as UTC, without leap seconds.
-            Clock::Gpst => (
-                GpsTime::from_nanos(utc_like.as_nanos() - 315_964_800_000_000_000),
-                TimeBase::Gps,
-            ),
+            Clock::Gpst => (gps_from_civil(utc_like), TimeBase::Gps),
             Clock::Utc => (GpsTime::from_utc(utc_like), TimeBase::Utc),
             Clock::Jst => (
                 GpsTime::from_utc(utc_like.add_nanos(-9 * 3_600_000_000_000)),
