@@ -3,22 +3,7 @@
 
 use lidarfuse::vlp16::{FrameReader, Options};
 
-use crate::util::{real, scratch};
-
-/// A small seeded generator (xorshift64*), so failures reproduce.
-struct Rng(u64);
-
-impl Rng {
-    fn next(&mut self) -> u64 {
-        self.0 ^= self.0 >> 12;
-        self.0 ^= self.0 << 25;
-        self.0 ^= self.0 >> 27;
-        self.0.wrapping_mul(0x2545_F491_4F6C_DD1D)
-    }
-    fn below(&mut self, n: usize) -> usize {
-        (self.next() % n as u64) as usize
-    }
-}
+use crate::util::{real, scratch, Rng};
 
 /// Decodes to the end or to the first error; returns the number of points, or the error text.
 fn decode_slice(bytes: &[u8]) -> Result<u64, String> {

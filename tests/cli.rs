@@ -146,3 +146,161 @@ fn help_documents_the_commands() {
         assert!(s.contains(flag), "{flag} missing from decode --help");
     }
 }
+
+/// `lidarfuse trajectory` on the Garmin drive: every fix becomes a row in UTM 11N, the summary
+/// names the source, and GeoJSON is valid JSON with a LineString in WGS84.
+#[test]
+fn trajectory_csv_geojson_and_summary() {
+    let dir = scratch("cli-trajectory");
+    let log = real("gnss-nmea-nmeaparser/NmeaSampleData.txt");
+    let csv = dir.join("traj.csv");
+    let out = lidarfuse(&[
+        "trajectory",
+        "--gnss",
+        log.to_str().unwrap(),
+        "--motion",
+        "car",
+        "-o",
+        csv.to_str().unwrap(),
+    ]);
+    assert!(out.status.success(), "{}", text(&out.stderr));
+    let s = text(&out.stdout);
+    assert!(
+        s.contains("4469 fixes read") && s.contains("EPSG:32611"),
+        "{s}"
+    );
+    let rows = std::fs::read_to_string(&csv).unwrap();
+    assert_eq!(rows.lines().count(), 1 + 4469);
+    assert!(rows.starts_with("gps_time_s,utc,x_m,y_m,z_m,"));
+
+    let gj = dir.join("traj.geojson");
+    let out = lidarfuse(&[
+        "trajectory",
+        "--gnss",
+        log.to_str().unwrap(),
+        "--rate",
+        "0.1",
+        "--json",
+        "-o",
+        gj.to_str().unwrap(),
+    ]);
+    assert!(out.status.success(), "{}", text(&out.stderr));
+    let summary: serde_json::Value = serde_json::from_slice(&out.stdout).expect("JSON summary");
+    assert_eq!(summary["logs"][0]["fixes"], 4469);
+    let v: serde_json::Value =
+        serde_json::from_str(&std::fs::read_to_string(&gj).unwrap()).expect("GeoJSON");
+    let line = &v["features"][0]["geometry"];
+    assert_eq!(line["type"], "LineString");
+    let first = &line["coordinates"][0];
+    assert!(
+        (first[0].as_f64().unwrap() + 119.7656).abs() < 1e-3
+            && (first[1].as_f64().unwrap() - 39.4328).abs() < 1e-3
+    );
+    // 3 h 4 min at 0.1 Hz.
+    assert_eq!(summary["samples"].as_u64().unwrap(), 11_038 / 10 + 1);
+}
+
+/// Bad GNSS input: a clear one-line error naming the file, exit code 1, no output left behind.
+#[test]
+fn trajectory_bad_input() {
+    let dir = scratch("cli-trajectory-bad");
+    let out_csv = dir.join("traj.csv");
+    let empty = dir.join("empty.nmea");
+    std::fs::write(&empty, "").unwrap();
+    let junk = dir.join("junk.csv");
+    std::fs::write(&junk, "a,b,c\n1,2,3\n").unwrap();
+    let log = real("gnss-nmea-gpsd/skytraq-dgps.log");
+    for (args, needle) in [
+        (vec!["--gnss", empty.to_str().unwrap()], "empty.nmea"),
+        (vec!["--gnss", junk.to_str().unwrap()], "junk.csv"),
+        (vec!["--gnss", "/nonexistent/x.nmea"], "/nonexistent/x.nmea"),
+        (
+            vec!["--gnss", log.to_str().unwrap(), "--crs", "EPSG:1"],
+            "EPSG:1",
+        ),
+        (
+            vec!["--gnss", log.to_str().unwrap(), "--crs", "EPSG:4326"],
+            "not a projected CRS",
+        ),
+    ] {
+        let mut all = vec!["trajectory"];
+        all.extend(args);
+        all.extend(["-o", out_csv.to_str().unwrap()]);
+        let out = lidarfuse(&all);
+        assert_eq!(out.status.code(), Some(1), "{all:?}");
+        let err = text(&out.stderr);
+        assert!(
+            err.contains(needle) && err.lines().count() == 1,
+            "{all:?}: {err}"
+        );
+        assert!(
+            std::fs::read_dir(&dir)
+                .unwrap()
+                .all(|e| e.unwrap().path() != out_csv),
+            "{all:?}"
+        );
+    }
+    let out = lidarfuse(&[
+        "trajectory",
+        "--gnss",
+        log.to_str().unwrap(),
+        "--crs",
+        "EPSG:x",
+        "-o",
+        "t.csv",
+    ]);
+    assert_eq!(out.status.code(), Some(2));
+}
+
+/// `--proj` computes the same trajectory through PROJ (to well under a millimetre); without the
+/// `proj` feature it is a clear error.
+#[test]
+fn trajectory_proj_backend() {
+    let dir = scratch("cli-trajectory-proj");
+    let log = real("gnss-nmea-gpsd/skytraq-dgps.log");
+    let run = |extra: &[&str], name: &str| {
+        let out_csv = dir.join(name);
+        let mut args = vec![
+            "trajectory",
+            "--gnss",
+            log.to_str().unwrap(),
+            "--crs",
+            "EPSG:32610",
+            "-o",
+            out_csv.to_str().unwrap(),
+        ];
+        args.extend(extra);
+        (lidarfuse(&args), out_csv)
+    };
+    let (out, plain) = run(&[], "proj4rs.csv");
+    assert!(out.status.success(), "{}", text(&out.stderr));
+    let (out, with_proj) = run(&["--proj"], "proj.csv");
+    if cfg!(feature = "proj") {
+        assert!(out.status.success(), "{}", text(&out.stderr));
+        let cols = |p: &std::path::Path| -> Vec<Vec<f64>> {
+            std::fs::read_to_string(p)
+                .unwrap()
+                .lines()
+                .skip(1)
+                .map(|l| {
+                    l.split(',')
+                        .skip(2)
+                        .take(3)
+                        .map(|v| v.parse().unwrap())
+                        .collect()
+                })
+                .collect()
+        };
+        let (a, b) = (cols(&plain), cols(&with_proj));
+        assert_eq!(a.len(), b.len());
+        for (x, y) in a.iter().zip(&b) {
+            for i in 0..3 {
+                // The CSV has 0.1 mm resolution.
+                assert!((x[i] - y[i]).abs() <= 2e-4, "{x:?} {y:?}");
+            }
+        }
+    } else {
+        assert_eq!(out.status.code(), Some(1));
+        assert!(text(&out.stderr).contains("--features proj"));
+    }
+}

@@ -335,3 +335,46 @@ fn proj_and_proj4rs_agree() {
         }
     }
 }
+
+/// Damaged logs never panic: every real log and every format above cut at 100 offsets, with
+/// random bytes overwritten, and as pure random bytes. Each read ends in fixes or a clean error.
+#[test]
+fn damaged_logs_never_panic() {
+    let dir = scratch("gnss_formats_damaged");
+    let mut inputs: Vec<Vec<u8>> = [
+        "gnss-nmea-nmeaparser/TrimbleR2SampleData.txt",
+        "gnss-nmea-gpsd/bundg_zeus_9.log",
+        "gnss-nmea-gpsd/bt451.log",
+        "gnss-nmea-gpsd/ublox-zed-f9p-nmea.log",
+    ]
+    .iter()
+    .map(|r| std::fs::read(crate::util::real(r)).unwrap())
+    .collect();
+    inputs.push(PHONE.as_bytes().to_vec());
+    let mut rng = crate::util::Rng(0x5EED_6E55);
+    let path = dir.join("damaged.log");
+    let mut reads = 0;
+    for input in &inputs {
+        for k in 0..100 {
+            let mut bytes = input[..rng.below(input.len() + 1)].to_vec();
+            if k % 2 == 1 {
+                for _ in 0..(1 + rng.below(20)) {
+                    if !bytes.is_empty() {
+                        let i = rng.below(bytes.len());
+                        bytes[i] = rng.next() as u8;
+                    }
+                }
+            }
+            std::fs::write(&path, &bytes).unwrap();
+            let _ = read_log(&path, &ReadOptions::default());
+            reads += 1;
+        }
+    }
+    for _ in 0..50 {
+        let bytes: Vec<u8> = (0..rng.below(5000)).map(|_| rng.next() as u8).collect();
+        std::fs::write(&path, &bytes).unwrap();
+        assert!(read_log(&path, &ReadOptions::default()).is_err());
+        reads += 1;
+    }
+    assert_eq!(reads, 550);
+}
