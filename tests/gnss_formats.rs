@@ -122,6 +122,14 @@ fn stonex_csv() {
         (f.sigma.east_m - 0.45 / 2f64.sqrt()).abs() < 1e-12 && (f.sigma.up_m - 0.75).abs() < 1e-12
     );
     assert!((f.olp_accuracy_m(0.5) - 0.9).abs() < 1e-12);
+
+    // The same row re-saved with `,` separators: decimal-comma fields are then quoted.
+    let quoted: Vec<String> = cols.iter().map(|c| format!("\"{}\"", c.trim_matches('"'))).collect();
+    let text = format!("Point,Lat,Lon,Elev\n{}\n", quoted.join(","));
+    let comma = read_log(&write(&dir, "stonex-comma.csv", &text), &opts).unwrap();
+    assert_eq!(comma.report.format, Some(Format::StonexCsv));
+    assert_eq!(comma.fixes[0].position, f.position);
+    assert_eq!(comma.fixes[0].time, f.time);
 }
 
 /// RTKLIB .pos in GPST and UTC, lat/lon and ECEF, calendar and week/seconds time.

@@ -233,3 +233,35 @@ fn trimble_r2_gst_and_qualities() {
     assert_eq!(f0.time.to_utc().to_string(), "2017-12-20T23:56:47.000000Z");
     assert_eq!(log.report.warning_count(), 0, "{:?}", log.report.messages);
 }
+
+/// The smoothed Garmin drive agrees with the receiver's own Doppler speed and course (RMC),
+/// which the filter never sees: an independent check of velocity and heading at car speed.
+#[test]
+fn garmin_drive_velocity_matches_receiver_doppler() {
+    use lidarfuse::gnss::{estimate, CrsChoice, EstimateOptions, MotionModel};
+    let log = log("gnss-nmea-nmeaparser/NmeaSampleData.txt");
+    let opts = EstimateOptions { crs: CrsChoice::Utm, motion: MotionModel::CAR, ..Default::default() };
+    let (traj, report) = estimate(&[&log.fixes], &opts).unwrap();
+    assert_eq!(report.epochs, 4469);
+    let mut cur = traj.cursor();
+    let (mut dv, mut dh) = (Vec::new(), Vec::new());
+    for f in &log.fixes {
+        let (Some(v), Some(c)) = (f.speed_mps, f.course_deg) else { continue };
+        let s = cur.at(f.time).unwrap();
+        let speed = s.velocity_mps[0].hypot(s.velocity_mps[1]);
+        dv.push((speed - v).abs());
+        if v > 5.0 {
+            let (gamma, _) = traj.crs().grid_at(&f.position).unwrap();
+            let d = (s.heading_rad - gamma).to_degrees() - c;
+            dh.push((d + 540.0).rem_euclid(360.0) - 180.0);
+        }
+    }
+    let median = |v: &mut Vec<f64>| {
+        v.sort_by(f64::total_cmp);
+        v[v.len() / 2]
+    };
+    let mut adh: Vec<f64> = dh.iter().map(|d| d.abs()).collect();
+    let (mv, mh) = (median(&mut dv), median(&mut adh));
+    eprintln!("Garmin drive vs RMC: median |speed error| {mv:.3} m/s, median |course error| {mh:.3} deg over {} moving fixes", adh.len());
+    assert!(mv < 0.3 && mh < 1.0, "{mv} m/s, {mh} deg");
+}

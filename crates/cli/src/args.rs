@@ -55,6 +55,10 @@ pub struct GnssArgs {
     /// Motion model (process noise): cart (pushed cart, walking) or car.
     #[arg(long, default_value = "cart", value_parser = ["cart", "car"])]
     pub motion: String,
+    /// Process noise instead of the motion model's: horizontal and vertical acceleration power
+    /// spectral densities, m²/s³ (cart 0.1,0.05; car 4,0.5).
+    #[arg(long, value_name = "H,V", value_parser = parse_psd)]
+    pub process_noise: Option<(f64, f64)>,
     /// How several logs combine: fuse (all fixes, weighted by their covariance) or select
     /// (olp's rule: per second the source with the best accuracy percentage).
     #[arg(long, default_value = "fuse", value_parser = ["fuse", "select"])]
@@ -109,6 +113,17 @@ fn parse_utc_offset(s: &str) -> Result<i64, String> {
         return Err(bad());
     }
     Ok(sign * (h * 3600 + m * 60))
+}
+
+/// Parses `H,V` as two positive numbers.
+fn parse_psd(s: &str) -> Result<(f64, f64), String> {
+    let bad = || format!("'{s}' is not two positive numbers H,V (m²/s³)");
+    let (h, v) = s.split_once(',').ok_or_else(bad)?;
+    let (h, v): (f64, f64) = (h.trim().parse().map_err(|_| bad())?, v.trim().parse().map_err(|_| bad())?);
+    if !(h > 0.0 && v > 0.0 && h.is_finite() && v.is_finite()) {
+        return Err(bad());
+    }
+    Ok((h, v))
 }
 
 /// Parses `YYYY-MM-DD`.
@@ -169,6 +184,12 @@ impl GnssArgs {
         crs: gnss::CrsChoice,
         proj: bool,
     ) -> anyhow::Result<gnss::EstimateOptions> {
+        // The value parser admits only the preset names; --process-noise overrides their PSDs.
+        let mut motion = gnss::MotionModel::by_name(&self.motion).unwrap_or_default();
+        if let Some((h, v)) = self.process_noise {
+            motion.accel_psd_horizontal = h;
+            motion.accel_psd_vertical = v;
+        }
         let backend = if proj {
             #[cfg(feature = "proj")]
             {
@@ -182,8 +203,7 @@ impl GnssArgs {
         Ok(gnss::EstimateOptions {
             crs,
             backend,
-            // The value parser admits only these names.
-            motion: gnss::MotionModel::by_name(&self.motion).unwrap_or_default(),
+            motion,
             fusion: if self.fusion == "select" {
                 gnss::FusionMode::Select
             } else {
