@@ -124,7 +124,10 @@ fn stonex_csv() {
     assert!((f.olp_accuracy_m(0.5) - 0.9).abs() < 1e-12);
 
     // The same row re-saved with `,` separators: decimal-comma fields are then quoted.
-    let quoted: Vec<String> = cols.iter().map(|c| format!("\"{}\"", c.trim_matches('"'))).collect();
+    let quoted: Vec<String> = cols
+        .iter()
+        .map(|c| format!("\"{}\"", c.trim_matches('"')))
+        .collect();
     let text = format!("Point,Lat,Lon,Elev\n{}\n", quoted.join(","));
     let comma = read_log(&write(&dir, "stonex-comma.csv", &text), &opts).unwrap();
     assert_eq!(comma.report.format, Some(Format::StonexCsv));

@@ -240,13 +240,19 @@ fn trimble_r2_gst_and_qualities() {
 fn garmin_drive_velocity_matches_receiver_doppler() {
     use lidarfuse::gnss::{estimate, CrsChoice, EstimateOptions, MotionModel};
     let log = log("gnss-nmea-nmeaparser/NmeaSampleData.txt");
-    let opts = EstimateOptions { crs: CrsChoice::Utm, motion: MotionModel::CAR, ..Default::default() };
+    let opts = EstimateOptions {
+        crs: CrsChoice::Utm,
+        motion: MotionModel::CAR,
+        ..Default::default()
+    };
     let (traj, report) = estimate(&[&log.fixes], &opts).unwrap();
     assert_eq!(report.epochs, 4469);
     let mut cur = traj.cursor();
     let (mut dv, mut dh) = (Vec::new(), Vec::new());
     for f in &log.fixes {
-        let (Some(v), Some(c)) = (f.speed_mps, f.course_deg) else { continue };
+        let (Some(v), Some(c)) = (f.speed_mps, f.course_deg) else {
+            continue;
+        };
         let s = cur.at(f.time).unwrap();
         let speed = s.velocity_mps[0].hypot(s.velocity_mps[1]);
         dv.push((speed - v).abs());

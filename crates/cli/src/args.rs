@@ -119,7 +119,10 @@ fn parse_utc_offset(s: &str) -> Result<i64, String> {
 fn parse_psd(s: &str) -> Result<(f64, f64), String> {
     let bad = || format!("'{s}' is not two positive numbers H,V (m²/s³)");
     let (h, v) = s.split_once(',').ok_or_else(bad)?;
-    let (h, v): (f64, f64) = (h.trim().parse().map_err(|_| bad())?, v.trim().parse().map_err(|_| bad())?);
+    let (h, v): (f64, f64) = (
+        h.trim().parse().map_err(|_| bad())?,
+        v.trim().parse().map_err(|_| bad())?,
+    );
     if !(h > 0.0 && v > 0.0 && h.is_finite() && v.is_finite()) {
         return Err(bad());
     }

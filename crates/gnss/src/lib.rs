@@ -26,6 +26,7 @@
 //! ```
 
 mod accuracy;
+mod angle;
 mod crs;
 mod error;
 mod estimate;

@@ -11,6 +11,7 @@
 use serde::Serialize;
 use timebase::GpsTime;
 
+use crate::angle::atan2;
 use crate::crs::Crs;
 use crate::fix::accuracy_percent;
 use crate::motion::MotionModel;
@@ -180,14 +181,14 @@ impl Trajectory {
         let var_vh = 0.5 * ((1.0 - s) * (a.var_v[0] + a.var_v[1]) + s * (b.var_v[0] + b.var_v[1]));
         let live = a.heading_live && b.heading_live && speed_h >= self.min_heading_speed_mps;
         let (heading, sigma_heading) = if live {
-            (v[0].atan2(v[1]), var_vh.sqrt() / speed_h)
+            (atan2(v[0], v[1]), var_vh.sqrt() / speed_h)
         } else {
             (near.heading_rad, near.heading_sigma_rad)
         };
         let pitch_live = a.pitch_live && b.pitch_live && speed_h >= self.min_pitch_speed_mps;
         let (pitch, sigma_pitch) = if pitch_live {
             let var_vu = (1.0 - s) * a.var_v[2] + s * b.var_v[2];
-            (v[2].atan2(speed_h), var_vu.sqrt() / speed_h)
+            (atan2(v[2], speed_h), var_vu.sqrt() / speed_h)
         } else {
             (near.pitch_rad, near.pitch_sigma_rad)
         };
