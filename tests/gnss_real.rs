@@ -69,6 +69,7 @@ const GPSD_LOGS: [&str; 12] = [
 /// equal ours at the epoch it followed.
 #[test]
 fn gpsd_logs_match_gpsd_decoded_output() {
+    let mut total = (0, 0, 0);
     for name in GPSD_LOGS {
         let rel = format!("gnss-nmea-gpsd/{name}.log");
         let ours = read_log(&real(&rel), &ReadOptions::default());
@@ -147,9 +148,11 @@ fn gpsd_logs_match_gpsd_decoded_output() {
             "{name}: {} fixes, gpsd {matched}",
             ours.fixes.len()
         );
+        let (mut gst, mut dops) = (0, 0);
         for (tod, v) in &reports {
             let Some(f) = by_tod.get(tod) else { continue };
             if v["class"] == "GST" {
+                gst += 1;
                 let s = f.reported.sigma_enu_m.unwrap();
                 assert!(
                     (s[1] - v["lat"].as_f64().unwrap()).abs() < 1e-9,
@@ -168,16 +171,25 @@ fn gpsd_logs_match_gpsd_decoded_output() {
                 ] {
                     if let (Some(g), Some(o)) = (v[k].as_f64(), ours) {
                         assert!((g - o).abs() < 0.011, "{name} {tod}: {k} {o} vs gpsd {g}");
+                        dops += 1;
                     }
                 }
             }
         }
         eprintln!(
-            "{name}: {} fixes, {matched} gpsd TPV matched, {} warnings",
+            "{name}: {} fixes, {matched} gpsd TPV matched, {gst} GST and {dops} DOPs compared, {} warnings",
             ours.fixes.len(),
             ours.report.warning_count()
         );
+        total.0 += matched;
+        total.1 += gst;
+        total.2 += dops;
     }
+    // Not vacuous: (TPV, GST, DOP) comparisons made over the twelve logs.
+    assert!(
+        total.0 > 600 && total.1 > 100 && total.2 > 1000,
+        "{total:?}"
+    );
 }
 
 /// NmeaParser's Garmin drive: 4469 fixes across UTC midnight and two logger sessions, with

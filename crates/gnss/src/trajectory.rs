@@ -274,3 +274,14 @@ impl Cursor<'_> {
         Some(self.traj.eval(k, t))
     }
 }
+
+#[cfg(test)]
+mod tests {
+    /// Per-point georeferencing shares one trajectory across threads.
+    #[test]
+    fn trajectory_and_crs_are_send_and_sync() {
+        fn shared<T: Send + Sync>() {}
+        shared::<super::Trajectory>();
+        shared::<crate::Crs>();
+    }
+}

@@ -164,6 +164,14 @@ impl ReadReport {
         }
     }
 
+    /// Keeps a message (not a counted kind) if it is among the first few.
+    fn note(&mut self, line: u64, detail: impl FnOnce() -> String) {
+        if self.messages.len() < KEPT_MESSAGES {
+            self.messages
+                .push(format!("{}:{line}: {}", self.path.display(), detail()));
+        }
+    }
+
     /// Total skipped problems.
     pub fn warning_count(&self) -> u64 {
         self.warnings.values().sum::<u64>() + self.out_of_order + self.duplicates
@@ -231,19 +239,39 @@ pub fn open(path: &Path, opts: &ReadOptions) -> Result<Box<dyn FixReader>> {
 pub fn read_log(path: &Path, opts: &ReadOptions) -> Result<Log> {
     let mut reader = open(path, opts)?;
     let mut fixes: Vec<Fix> = Vec::new();
-    let mut out_of_order = 0;
+    let mut late = Vec::new();
     while let Some(fix) = reader.next_fix()? {
-        if fixes.last().is_some_and(|l| fix.time < l.time) {
-            out_of_order += 1;
+        if let Some(l) = fixes.last().filter(|l| fix.time < l.time) {
+            late.push((fix.line, fix.time, l.time));
         }
         fixes.push(fix);
     }
     let mut report = reader.report().clone();
+    for (line, t, after) in late {
+        report.out_of_order += 1;
+        report.note(line, || {
+            format!(
+                "out of time order: {} after {}; sorted into place",
+                t.to_utc(),
+                after.to_utc()
+            )
+        });
+    }
     fixes.sort_by_key(|f| f.time);
-    let before = fixes.len();
-    fixes.dedup_by_key(|f| f.time);
-    report.duplicates = (before - fixes.len()) as u64;
-    report.out_of_order = out_of_order;
+    let mut kept: Vec<Fix> = Vec::with_capacity(fixes.len());
+    for f in fixes {
+        match kept.last() {
+            Some(k) if k.time == f.time => {
+                report.duplicates += 1;
+                let first = k.line;
+                report.note(f.line, || {
+                    format!("same time {} as line {first}; dropped", f.time.to_utc())
+                });
+            }
+            _ => kept.push(f),
+        }
+    }
+    let fixes = kept;
     report.fixes = fixes.len() as u64;
     if fixes.is_empty() {
         let mut detail: Vec<String> = report
