@@ -221,6 +221,14 @@ fn generic_csv_mappings() {
         "{p:?}"
     );
     assert_eq!(log.fixes[0].time, utc(2019, 10, 14, 18, 40, 22, 0));
+
+    // One run can mix logs: with a mapping given, an NMEA log is still read as NMEA.
+    let nmea = crate::util::real("gnss-nmea-nmeaparser/TrimbleR2SampleData.txt");
+    let log = read_log(&nmea, &opts).unwrap();
+    assert_eq!(
+        (log.report.format, log.fixes.len()),
+        (Some(Format::Nmea), 34)
+    );
 }
 
 /// Empty files, files of garbage and logs without a single fix are errors naming the file;

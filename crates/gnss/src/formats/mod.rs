@@ -198,7 +198,8 @@ pub struct Log {
 /// How many bytes of a file format detection looks at.
 const DETECT_BYTES: usize = 64 * 1024;
 
-/// Opens a log for streaming, detecting its format unless `opts.format` names it.
+/// Opens a log for streaming, detecting its format unless `opts.format` names it; a log of no
+/// known format is read through `opts.columns` when given.
 pub fn open(path: &Path, opts: &ReadOptions) -> Result<Box<dyn FixReader>> {
     let io = |source| Error::Io {
         path: path.to_path_buf(),
@@ -208,8 +209,12 @@ pub fn open(path: &Path, opts: &ReadOptions) -> Result<Box<dyn FixReader>> {
     let mut buf = BufReader::with_capacity(DETECT_BYTES, file);
     let format = match opts.format {
         Some(f) => f,
-        None if opts.columns.is_some() => Format::GenericCsv,
-        None => detect(path, buf.fill_buf().map_err(io)?)?,
+        // With a column mapping, logs of a known format are still read as that format (one run
+        // may mix an NMEA log with a custom CSV); only the unrecognised ones use the mapping.
+        None => match detect(path, buf.fill_buf().map_err(io)?) {
+            Err(Error::UnknownFormat { .. }) if opts.columns.is_some() => Format::GenericCsv,
+            other => other?,
+        },
     };
     let lines = LineReader::new(buf, path);
     Ok(match format {
