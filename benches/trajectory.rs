@@ -6,8 +6,8 @@
 
 use criterion::{criterion_group, criterion_main, Criterion, Throughput};
 use lidarfuse::gnss::{
-    estimate, CrsChoice, EnuFrame, EstimateOptions, Fix, FixQuality, Geodetic, MotionModel, Sigma,
-    SigmaOrigin, TimeBase,
+    estimate, CrsChoice, Dynamics, EnuFrame, EstimateOptions, Fix, FixQuality, Geodetic,
+    MotionModel, Sigma, SigmaOrigin, TimeBase,
 };
 use lidarfuse::timebase::GpsTime;
 
@@ -102,6 +102,25 @@ fn bench(c: &mut Criterion) {
             for i in 0..queries as i64 {
                 let s = cur
                     .at(traj.start().add_nanos(1_000_000_000 + i * step_ns))
+                    .unwrap();
+                acc += s.position_m[0] + s.heading_rad;
+            }
+            acc
+        })
+    });
+    // The same queries on a constant-acceleration trajectory (quintic interpolation).
+    let ca_opts = EstimateOptions {
+        motion: MotionModel::CAR.with_dynamics(Dynamics::ConstantAcceleration),
+        ..opts.clone()
+    };
+    let (ca, _) = estimate(&sources, &ca_opts).unwrap();
+    g.bench_function("cursor_increasing_queries_constant_acceleration", |b| {
+        b.iter(|| {
+            let mut cur = ca.cursor();
+            let mut acc = 0.0;
+            for i in 0..queries as i64 {
+                let s = cur
+                    .at(ca.start().add_nanos(1_000_000_000 + i * step_ns))
                     .unwrap();
                 acc += s.position_m[0] + s.heading_rad;
             }

@@ -369,3 +369,54 @@ fn utm_output_agrees_with_enu() {
         );
     }
 }
+
+/// The constant-acceleration model on the same walk: the smoother still beats the fixes, and a
+/// 15 s gap is bridged with 99 % of the errors inside the reported 3 sigma and none beyond 4
+/// (at the gap's edges the estimate leans on the last fix, whose own noise can reach 2.5 sigma
+/// in this seeded run).
+#[test]
+fn constant_acceleration_model() {
+    use lidarfuse::gnss::{Dynamics, MotionModel};
+    let truth = Truth::new();
+    let ca = EstimateOptions {
+        motion: MotionModel::CART.with_dynamics(Dynamics::ConstantAcceleration),
+        ..opts()
+    };
+    let fixes = rtk(&truth, 30.0..45.0, 9);
+    let (traj, _) = estimate(&[&fixes], &ca).unwrap();
+    let mut ratios = Vec::new();
+    for i in 0..=160 {
+        let t = 29.0 + i as f64 * 0.1;
+        let (_, _, d) = error_at(&traj, &truth, t);
+        let s = traj
+            .at(GpsTime::from_nanos(T0_NS + (t * 1e9).round() as i64))
+            .unwrap();
+        ratios.extend(
+            d.iter()
+                .zip(s.sigma_position_m)
+                .map(|(e, sigma)| e.abs() / sigma),
+        );
+    }
+    let worst = ratios.iter().copied().fold(0.0, f64::max);
+    let inside = ratios.iter().filter(|&&r| r < 3.0).count() as f64 / ratios.len() as f64;
+    assert!(
+        inside >= 0.99 && worst < 4.0,
+        "{inside} within 3 sigma, worst {worst}"
+    );
+    let at_fixes: Vec<f64> = (50..140)
+        .map(|i| error_at(&traj, &truth, i as f64).0)
+        .collect();
+    let raw: Vec<f64> = fixes
+        .iter()
+        .filter(|f| f.time.as_nanos() >= T0_NS + 50_000_000_000)
+        .map(|f| {
+            let t = (f.time.as_nanos() - T0_NS) as f64 * 1e-9;
+            let p = EnuFrame::new(ORIGIN).to_enu(&f.position);
+            let q = truth.at(t);
+            (p[0] - q[0]).hypot(p[1] - q[1])
+        })
+        .collect();
+    let (rs, rm) = (rms(&at_fixes), rms(&raw));
+    eprintln!("constant acceleration: gap {:.1} % within 3 sigma, worst {worst:.2}; RMS at fixes {rs:.4} m vs fixes {rm:.4} m", inside * 100.0);
+    assert!(rs < rm, "{rs} {rm}");
+}

@@ -55,8 +55,13 @@ pub struct GnssArgs {
     /// Motion model (process noise): cart (pushed cart, walking) or car.
     #[arg(long, default_value = "cart", value_parser = ["cart", "car"])]
     pub motion: String,
-    /// Process noise instead of the motion model's: horizontal and vertical acceleration power
-    /// spectral densities, m²/s³ (cart 0.1,0.05; car 4,0.5).
+    /// Filter dynamics: cv (constant velocity, white acceleration noise) or ca (constant
+    /// acceleration, white jerk noise).
+    #[arg(long, default_value = "cv", value_parser = ["cv", "ca"])]
+    pub dynamics: String,
+    /// Process noise instead of the motion model's: horizontal and vertical power spectral
+    /// densities of acceleration, m²/s³, with cv (cart 0.1,0.05; car 4,0.5), or of jerk, m²/s⁵,
+    /// with ca (cart 0.1,0.02; car 2,0.2).
     #[arg(long, value_name = "H,V", value_parser = parse_psd)]
     pub process_noise: Option<(f64, f64)>,
     /// How several logs combine: fuse (all fixes, weighted by their covariance) or select
@@ -189,9 +194,20 @@ impl GnssArgs {
     ) -> anyhow::Result<gnss::EstimateOptions> {
         // The value parser admits only the preset names; --process-noise overrides their PSDs.
         let mut motion = gnss::MotionModel::by_name(&self.motion).unwrap_or_default();
+        if self.dynamics == "ca" {
+            motion.dynamics = gnss::Dynamics::ConstantAcceleration;
+        }
         if let Some((h, v)) = self.process_noise {
-            motion.accel_psd_horizontal = h;
-            motion.accel_psd_vertical = v;
+            match motion.dynamics {
+                gnss::Dynamics::ConstantVelocity => {
+                    motion.accel_psd_horizontal = h;
+                    motion.accel_psd_vertical = v;
+                }
+                gnss::Dynamics::ConstantAcceleration => {
+                    motion.jerk_psd_horizontal = h;
+                    motion.jerk_psd_vertical = v;
+                }
+            }
         }
         let backend = if proj {
             #[cfg(feature = "proj")]

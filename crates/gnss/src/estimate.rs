@@ -9,7 +9,7 @@ use crate::crs::{Backend, CrsChoice};
 use crate::filter::{self, FilterConfig, Forward, Measurement, Outcome, GATE_999};
 use crate::fix::{accuracy_percent, Fix, FixQuality};
 use crate::geodesy::{EnuFrame, Geodetic};
-use crate::motion::MotionModel;
+use crate::motion::{Dynamics, MotionModel};
 use crate::stationary;
 use crate::trajectory::{Knot, Trajectory};
 use crate::{Error, Result};
@@ -227,7 +227,52 @@ pub fn estimate<S: AsRef<[Fix]>>(
         restart_after_s: opts.restart_after_s,
         zupt_sigma_mps: 0.005,
     };
-    let mut fwd = Forward::new(cfg);
+    let (steps, masks) = match opts.motion.dynamics {
+        Dynamics::ConstantVelocity => {
+            run::<6>(cfg, &meas, &times, &still, &used, opts.smooth, &mut report)
+        }
+        Dynamics::ConstantAcceleration => {
+            run::<9>(cfg, &meas, &times, &still, &used, opts.smooth, &mut report)
+        }
+    };
+
+    let knots = knots(&steps, &masks, &still, &frame, &crs, t0, opts)?;
+    Ok((
+        Trajectory {
+            knots,
+            crs,
+            model: opts.motion,
+            min_heading_speed_mps: opts.min_heading_speed_mps,
+            min_pitch_speed_mps: opts.min_pitch_speed_mps,
+        },
+        report,
+    ))
+}
+
+/// A smoothed filter step, whatever the state size: position, velocity and acceleration (zero
+/// with constant velocity) in the filter's ENU frame, and the position and velocity covariance.
+struct Smoothed {
+    t_s: f64,
+    p: Vector3<f64>,
+    v: Vector3<f64>,
+    a: Vector3<f64>,
+    cov_p: Matrix3<f64>,
+    cov_v: Matrix3<f64>,
+    cov_a: Matrix3<f64>,
+}
+
+/// Runs the forward filter over the epochs (and the smoother, if asked), counting outcomes per
+/// source. Returns the steps and, per step, the sources whose fixes were accepted.
+fn run<const N: usize>(
+    cfg: FilterConfig,
+    meas: &[Measurement],
+    times: &[f64],
+    still: &[bool],
+    used: &[(usize, &Fix)],
+    smooth: bool,
+    report: &mut EstimateReport,
+) -> (Vec<Smoothed>, Vec<u32>) {
+    let mut fwd = Forward::<N>::new(cfg);
     let mut masks = Vec::with_capacity(times.len());
     let mut next = 0;
     for (step, &t) in times.iter().enumerate() {
@@ -251,21 +296,30 @@ pub fn estimate<S: AsRef<[Fix]>>(
         masks.push(mask);
     }
     let mut steps = fwd.steps;
-    if opts.smooth {
+    if smooth {
         filter::smooth(&mut steps);
     }
-
-    let knots = knots(&steps, &masks, &still, &frame, &crs, t0, opts)?;
-    Ok((
-        Trajectory {
-            knots,
-            crs,
-            model: opts.motion,
-            min_heading_speed_mps: opts.min_heading_speed_mps,
-            min_pitch_speed_mps: opts.min_pitch_speed_mps,
-        },
-        report,
-    ))
+    let out = steps
+        .iter()
+        .map(|s| Smoothed {
+            t_s: s.t_s,
+            p: Vector3::new(s.x[0], s.x[1], s.x[2]),
+            v: Vector3::new(s.x[3], s.x[4], s.x[5]),
+            a: if N >= 9 {
+                Vector3::new(s.x[6], s.x[7], s.x[8])
+            } else {
+                Vector3::zeros()
+            },
+            cov_p: s.p.fixed_view::<3, 3>(0, 0).into_owned(),
+            cov_v: s.p.fixed_view::<3, 3>(3, 3).into_owned(),
+            cov_a: if N >= 9 {
+                s.p.fixed_view::<3, 3>(6, 6).into_owned()
+            } else {
+                Matrix3::zeros()
+            },
+        })
+        .collect();
+    (out, masks)
 }
 
 /// olp's selection: per epoch, the fixes of the source with the best accuracy percentage.
@@ -329,7 +383,7 @@ fn source_stats(fixes: &[Fix]) -> SourceReport {
 
 /// The smoothed steps as knots in the output CRS, with heading and pitch held through stops.
 fn knots(
-    steps: &[filter::Step],
+    steps: &[Smoothed],
     masks: &[u32],
     still: &[bool],
     frame: &EnuFrame,
@@ -339,7 +393,7 @@ fn knots(
 ) -> Result<Vec<Knot>> {
     let geo: Vec<Geodetic> = steps
         .iter()
-        .map(|s| frame.to_geodetic([s.x[0], s.x[1], s.x[2]]))
+        .map(|s| frame.to_geodetic([s.p.x, s.p.y, s.p.z]))
         .collect();
     let north: Vec<Geodetic> = geo
         .iter()
@@ -367,9 +421,11 @@ fn knots(
             1.0,
         );
         let m = to_grid * to_local;
-        let v = m * Vector3::new(s.x[3], s.x[4], s.x[5]);
-        let pp = m * s.p.fixed_view::<3, 3>(0, 0) * m.transpose();
-        let pv = m * s.p.fixed_view::<3, 3>(3, 3) * m.transpose();
+        let v = m * s.v;
+        let acc = m * s.a;
+        let pp = m * s.cov_p * m.transpose();
+        let pv = m * s.cov_v * m.transpose();
+        let pa = m * s.cov_a * m.transpose();
         let speed_h = v.x.hypot(v.y);
         let var_vh = 0.5 * (pv[(0, 0)] + pv[(1, 1)]);
         let moving = !still[i];
@@ -381,8 +437,10 @@ fn knots(
             t: t0.add_nanos((s.t_s * 1e9).round() as i64),
             p: p[i],
             v: [v.x, v.y, v.z],
+            a: [acc.x, acc.y, acc.z],
             var_p: [pp[(0, 0)], pp[(1, 1)], pp[(2, 2)]],
             var_v: [pv[(0, 0)], pv[(1, 1)], pv[(2, 2)]],
+            var_a: [pa[(0, 0)], pa[(1, 1)], pa[(2, 2)]],
             heading_rad: v.x.atan2(v.y),
             heading_sigma_rad: if speed_h > 0.0 {
                 (var_vh.sqrt() / speed_h).min(std::f64::consts::PI)

@@ -1,7 +1,8 @@
 //! The Kalman filter and the Rauch-Tung-Striebel smoother.
 //!
-//! State: position and velocity in a local ENU frame, `[e, n, u, ve, vn, vu]`, metres and m/s.
-//! Model: constant velocity with white acceleration noise ([`MotionModel`]), exact for any step
+//! State in a local ENU frame: position and velocity `[e, n, u, ve, vn, vu]` (metres, m/s), and
+//! with constant acceleration also `[ae, an, au]` (m/s²); `N` is 6 or 9. Model: the
+//! [`MotionModel`]'s white noise on the highest derivative, discretised exactly for any step
 //! length, so irregular fix times and gaps need no fixed step. Each fix is a position measurement
 //! with its own covariance; it is applied as scalar updates along the fix's own east/north/up
 //! axes (where its sigmas are independent), which also lets a fix without height observe only
@@ -14,9 +15,9 @@ use nalgebra::{Matrix3, SMatrix, SVector};
 use crate::motion::MotionModel;
 
 /// State vector.
-pub(crate) type State = SVector<f64, 6>;
+pub(crate) type State<const N: usize> = SVector<f64, N>;
 /// State covariance.
-pub(crate) type Cov = SMatrix<f64, 6, 6>;
+pub(crate) type Cov<const N: usize> = SMatrix<f64, N, N>;
 
 /// One position measurement in the filter's frame.
 #[derive(Clone, Debug)]
@@ -44,12 +45,12 @@ pub(crate) enum Outcome {
 
 /// One filter step: the prediction to `t_s` and the estimate after its measurements.
 #[derive(Clone, Debug)]
-pub(crate) struct Step {
+pub(crate) struct Step<const N: usize> {
     pub t_s: f64,
-    pub x_pred: State,
-    pub p_pred: Cov,
-    pub x: State,
-    pub p: Cov,
+    pub x_pred: State<N>,
+    pub p_pred: Cov<N>,
+    pub x: State<N>,
+    pub p: Cov<N>,
 }
 
 /// Filter settings.
@@ -67,39 +68,60 @@ pub(crate) struct FilterConfig {
 /// Chi-square quantiles at 99.9 % for 1, 2 and 3 degrees of freedom.
 pub(crate) const GATE_999: [f64; 3] = [10.83, 13.82, 16.27];
 
-fn transition(dt: f64) -> Cov {
-    let mut f = Cov::identity();
+/// Derivatives per axis in a state of size `N`: 2 (position, velocity) or 3 (and acceleration).
+const fn order<const N: usize>() -> usize {
+    N / 3
+}
+
+fn factorial(n: usize) -> f64 {
+    (1..=n).map(|k| k as f64).product()
+}
+
+/// The exact transition over `dt` seconds: each derivative integrates the ones above it.
+fn transition<const N: usize>(dt: f64) -> Cov<N> {
+    let n = order::<N>();
+    let mut f = Cov::<N>::zeros();
     for i in 0..3 {
-        f[(i, i + 3)] = dt;
+        for a in 0..n {
+            for b in a..n {
+                f[(i + 3 * a, i + 3 * b)] = dt.powi((b - a) as i32) / factorial(b - a);
+            }
+        }
     }
     f
 }
 
-fn process_noise(dt: f64, m: &MotionModel) -> Cov {
-    let mut q = Cov::zeros();
+/// The exact process noise over `dt` of white noise of PSD `q` on the highest derivative:
+/// `q dt^k / (k (n-1-a)! (n-1-b)!)` with `k = 2n - 1 - a - b` between derivatives `a` and `b`.
+fn process_noise<const N: usize>(dt: f64, m: &MotionModel) -> Cov<N> {
+    let n = order::<N>();
+    let mut q = Cov::<N>::zeros();
     for i in 0..3 {
-        let s = m.psd(i);
-        q[(i, i)] = s * dt.powi(3) / 3.0;
-        q[(i, i + 3)] = s * dt * dt / 2.0;
-        q[(i + 3, i)] = s * dt * dt / 2.0;
-        q[(i + 3, i + 3)] = s * dt;
+        let psd = m.psd(i);
+        for a in 0..n {
+            for b in 0..n {
+                let k = 2 * n - 1 - a - b;
+                q[(i + 3 * a, i + 3 * b)] = psd * dt.powi(k as i32)
+                    / (k as f64 * factorial(n - 1 - a) * factorial(n - 1 - b));
+            }
+        }
     }
     q
 }
 
 /// The forward filter's running state.
-pub(crate) struct Forward {
+pub(crate) struct Forward<const N: usize> {
     cfg: FilterConfig,
-    x: State,
-    p: Cov,
+    x: State<N>,
+    p: Cov<N>,
     t_s: f64,
     last_accept_s: f64,
     started: bool,
-    pub steps: Vec<Step>,
+    pub steps: Vec<Step<N>>,
 }
 
-impl Forward {
-    pub fn new(cfg: FilterConfig) -> Forward {
+impl<const N: usize> Forward<N> {
+    pub fn new(cfg: FilterConfig) -> Forward<N> {
         Forward {
             cfg,
             x: State::zeros(),
@@ -117,11 +139,11 @@ impl Forward {
     pub fn predict_to(&mut self, t_s: f64, standing: bool) {
         if self.started {
             let dt = (t_s - self.t_s).max(0.0);
-            let f = transition(dt);
+            let f = transition::<N>(dt);
             self.x = f * self.x;
             self.p = f * self.p * f.transpose();
             if !standing {
-                self.p += process_noise(dt, &self.cfg.model);
+                self.p += process_noise::<N>(dt, &self.cfg.model);
             }
         }
         self.t_s = t_s;
@@ -158,10 +180,11 @@ impl Forward {
         }
     }
 
-    /// Applies a zero-velocity pseudo-measurement (all three axes) at the current step.
+    /// Applies a zero-velocity pseudo-measurement (all three axes, and zero acceleration with
+    /// constant-acceleration dynamics) at the current step.
     pub fn zero_velocity(&mut self) {
         let r = self.cfg.zupt_sigma_mps.powi(2);
-        for axis in 3..6 {
+        for axis in 3..N {
             let s = self.p[(axis, axis)] + r;
             let k = self.p.column(axis) / s;
             let innov = -self.x[axis];
@@ -174,6 +197,7 @@ impl Forward {
 
     fn start_at(&mut self, m: &Measurement) {
         let v = self.cfg.model.initial_speed_sigma_mps.powi(2);
+        let a = self.cfg.model.initial_accel_sigma_mps2.powi(2);
         // Position covariance of the fix in the filter frame; an unobserved axis gets 1 km.
         let s = m.sigma.map(|s| if s.is_finite() { s * s } else { 1e6 });
         let r_local = Matrix3::from_diagonal(&nalgebra::Vector3::new(s[0], s[1], s[2]));
@@ -184,8 +208,8 @@ impl Forward {
             .copy_from(&nalgebra::Vector3::from(m.z));
         self.p = Cov::zeros();
         self.p.fixed_view_mut::<3, 3>(0, 0).copy_from(&r);
-        for i in 3..6 {
-            self.p[(i, i)] = v;
+        for i in 3..N {
+            self.p[(i, i)] = if i < 6 { v } else { a };
         }
         self.started = true;
         self.last_accept_s = m.t_s;
@@ -210,7 +234,11 @@ impl Forward {
 /// Sequential scalar position updates along the fix's local axes. Returns the updated state and
 /// covariance, the Mahalanobis distance squared of the innovation, and the number of observed
 /// axes.
-fn position_update(x: &State, p: &Cov, m: &Measurement) -> (State, Cov, f64, usize) {
+fn position_update<const N: usize>(
+    x: &State<N>,
+    p: &Cov<N>,
+    m: &Measurement,
+) -> (State<N>, Cov<N>, f64, usize) {
     let (mut x, mut p) = (*x, *p);
     let mut d2 = 0.0;
     let mut dims = 0;
@@ -221,7 +249,7 @@ fn position_update(x: &State, p: &Cov, m: &Measurement) -> (State, Cov, f64, usi
         if !sigma.is_finite() || sigma <= 0.0 {
             continue;
         }
-        let mut h = SVector::<f64, 6>::zeros();
+        let mut h = SVector::<f64, N>::zeros();
         for c in 0..3 {
             h[c] = m.axes[(row, c)];
         }
@@ -239,16 +267,16 @@ fn position_update(x: &State, p: &Cov, m: &Measurement) -> (State, Cov, f64, usi
     (x, p, d2, dims)
 }
 
-fn symmetrize(p: &mut Cov) {
+fn symmetrize<const N: usize>(p: &mut Cov<N>) {
     *p = (*p + p.transpose()) * 0.5;
 }
 
 /// Rauch-Tung-Striebel smoothing of the forward steps, in place: each step's `x`/`p` becomes the
 /// estimate given all measurements.
-pub(crate) fn smooth(steps: &mut [Step]) {
+pub(crate) fn smooth<const N: usize>(steps: &mut [Step<N>]) {
     for k in (0..steps.len().saturating_sub(1)).rev() {
         let dt = steps[k + 1].t_s - steps[k].t_s;
-        let f = transition(dt);
+        let f = transition::<N>(dt);
         let next = &steps[k + 1];
         let Some(p_pred_inv) = next.p_pred.cholesky().map(|c| c.inverse()) else {
             continue;
@@ -288,7 +316,7 @@ mod tests {
 
     #[test]
     fn constant_velocity_is_tracked_and_smoothed_exactly() {
-        let mut f = Forward::new(cfg());
+        let mut f = Forward::<6>::new(cfg());
         for i in 0..20 {
             let t = i as f64 * 0.7;
             f.predict_to(t, false);
@@ -302,9 +330,48 @@ mod tests {
         }
     }
 
+    /// The generic discretisation gives the textbook matrices: for constant velocity
+    /// `Q = q [[dt³/3, dt²/2], [dt²/2, dt]]`, for constant acceleration
+    /// `Q = q [[dt⁵/20, dt⁴/8, dt³/6], [dt⁴/8, dt³/3, dt²/2], [dt³/6, dt²/2, dt]]`.
+    #[test]
+    fn discretisation_matches_the_textbook() {
+        let m = MotionModel {
+            accel_psd_horizontal: 2.0,
+            jerk_psd_horizontal: 2.0,
+            ..MotionModel::CART
+        };
+        let dt = 0.7f64;
+        let q6 = process_noise::<6>(dt, &m);
+        assert!((q6[(0, 0)] - 2.0 * dt.powi(3) / 3.0).abs() < 1e-15);
+        assert!((q6[(0, 3)] - 2.0 * dt.powi(2) / 2.0).abs() < 1e-15);
+        assert!((q6[(3, 3)] - 2.0 * dt).abs() < 1e-15);
+        let q9 = process_noise::<9>(
+            dt,
+            &m.with_dynamics(crate::motion::Dynamics::ConstantAcceleration),
+        );
+        let want = [
+            [dt.powi(5) / 20.0, dt.powi(4) / 8.0, dt.powi(3) / 6.0],
+            [dt.powi(4) / 8.0, dt.powi(3) / 3.0, dt * dt / 2.0],
+            [dt.powi(3) / 6.0, dt * dt / 2.0, dt],
+        ];
+        for a in 0..3 {
+            for b in 0..3 {
+                assert!(
+                    (q9[(1 + 3 * a, 1 + 3 * b)] - 2.0 * want[a][b]).abs() < 1e-15,
+                    "{a} {b}"
+                );
+            }
+        }
+        let f9 = transition::<9>(dt);
+        assert_eq!(
+            (f9[(2, 5)], f9[(2, 8)], f9[(5, 8)]),
+            (dt, dt * dt / 2.0, dt)
+        );
+    }
+
     #[test]
     fn outlier_is_gated_and_restart_follows_a_real_jump() {
-        let mut f = Forward::new(cfg());
+        let mut f = Forward::<6>::new(cfg());
         for i in 0..5 {
             f.predict_to(i as f64, false);
             f.update(&meas(i as f64, 0.0, 0.02));

@@ -50,5 +50,5 @@ pub use formats::{
     detect, open, read_log, ColumnMap, FixReader, Format, Log, ReadOptions, ReadReport,
 };
 pub use geodesy::{geoid_height_m, EnuFrame, Geodetic};
-pub use motion::MotionModel;
+pub use motion::{Dynamics, MotionModel};
 pub use trajectory::{Cursor, Sample, Trajectory};
