@@ -11,3 +11,4 @@ mod decode_synthetic;
 mod gnss_formats;
 mod gnss_real;
 mod gnss_synthetic;
+mod sim_capture;

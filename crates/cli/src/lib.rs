@@ -5,6 +5,7 @@
 //!
 //! * [`vlp16`]: zero-copy Velodyne capture decoding (pcap/pcapng, frames, absolute time).
 //! * [`gnss`]: GNSS logs, coordinate systems, the Kalman filter and smoother, trajectories.
+//! * [`sim`]: the ground-truth simulator (scene, drive, VLP-16 packets, captures).
 //! * [`timebase`]: UTC, GPS time and sensor-clock types.
 //!
 //! ```
@@ -13,6 +14,7 @@
 //! ```
 
 pub use gnss;
+pub use sim;
 pub use timebase;
 pub use vlp16;
 

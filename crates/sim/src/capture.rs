@@ -1,0 +1,281 @@
+//! Writing the simulated sensor's traffic as a capture file, as tcpdump or Wireshark would on
+//! the laptop: Ethernet, IPv4 and UDP around each packet, in pcap (microsecond) or pcapng, with
+//! the laptop's clock (an offset and a jitter from the sensor's GPS time).
+
+use std::io::{self, Write};
+
+use rayon::prelude::*;
+use serde::{Deserialize, Serialize};
+use timebase::{UtcTime, MICROS_PER_HOUR};
+use vlp16::raw::layout;
+
+use crate::lidar::Lidar;
+use crate::rng::Rng;
+
+/// Capture container.
+#[derive(Clone, Copy, Debug, PartialEq, Eq, Serialize, Deserialize)]
+#[serde(rename_all = "lowercase")]
+pub enum CaptureFormat {
+    /// Classic pcap, microsecond timestamps.
+    Pcap,
+    /// pcapng, one interface, microsecond resolution.
+    Pcapng,
+}
+
+/// Capture settings.
+#[derive(Clone, Copy, Debug, PartialEq, Serialize, Deserialize)]
+#[serde(deny_unknown_fields)]
+pub struct CaptureOptions {
+    /// Container.
+    pub format: CaptureFormat,
+    /// Laptop clock minus true UTC, seconds.
+    pub host_offset_s: f64,
+    /// One-sigma of the laptop's receive-time jitter, seconds (always late, never early).
+    pub host_jitter_s: f64,
+    /// Send position packets with `$GPRMC` and PPS locked (one per ten data packets).
+    pub position_packets: bool,
+}
+
+impl Default for CaptureOptions {
+    fn default() -> Self {
+        CaptureOptions {
+            format: CaptureFormat::Pcap,
+            host_offset_s: 0.0,
+            host_jitter_s: 0.0002,
+            position_packets: true,
+        }
+    }
+}
+
+/// What was written.
+#[derive(Clone, Copy, Debug, Default, PartialEq, Serialize)]
+pub struct CaptureSummary {
+    /// Data packets written.
+    pub data_packets: u64,
+    /// Data packets lost on purpose.
+    pub lost_packets: u64,
+    /// Position packets written.
+    pub position_packets: u64,
+}
+
+const DATA_PORT: u16 = 2368;
+const POSITION_PORT: u16 = 8308;
+const SENSOR_IP: [u8; 4] = [192, 168, 1, 201];
+const BROADCAST_IP: [u8; 4] = [255, 255, 255, 255];
+/// Packets generated per parallel batch (about 1.3 s of single-return data).
+const BATCH: u64 = 1024;
+
+/// Where the antenna is at an instant: WGS84 latitude and longitude (degrees), ground speed
+/// (m/s) and course (degrees), for the position packets' `$GPRMC`.
+pub type AntennaAt<'f> = dyn Fn(f64) -> (f64, f64, f64, f64) + Sync + 'f;
+
+/// Writes the whole drive's traffic. `start` is the UTC instant of the drive's t = 0; the
+/// sensor clock is UTC microseconds past the hour (as a GPS-synchronised VLP-16's).
+pub fn write_capture(
+    w: &mut impl Write,
+    lidar: &Lidar<'_>,
+    start: UtcTime,
+    opts: &CaptureOptions,
+    antenna: &AntennaAt<'_>,
+    seed: u64,
+) -> io::Result<CaptureSummary> {
+    let mut summary = CaptureSummary::default();
+    header(w, opts.format)?;
+    let n = lidar.packet_count();
+    let period = lidar.packet_period_ns();
+    let mut frame = Vec::with_capacity(1300);
+    let mut k0 = 0;
+    while k0 < n {
+        let k1 = (k0 + BATCH).min(n);
+        let packets: Vec<Option<Box<[u8; layout::DATA_PACKET_LEN]>>> = (k0..k1)
+            .into_par_iter()
+            .map(|k| {
+                if lidar.lost(k) {
+                    return None;
+                }
+                let mut p = Box::new([0u8; layout::DATA_PACKET_LEN]);
+                let t = start.add_nanos(lidar.packet_time_ns(k));
+                lidar.data_packet(k, micros_past_hour(t), &mut p, None);
+                Some(p)
+            })
+            .collect();
+        for (i, p) in packets.into_iter().enumerate() {
+            let k = k0 + i as u64;
+            let sent = start.add_nanos(lidar.packet_time_ns(k) + period);
+            if let Some(p) = p {
+                let host = host_time(sent, opts, seed, 2 * k);
+                udp_frame(&mut frame, DATA_PORT, &p[..]);
+                record(w, opts.format, host, &frame)?;
+                summary.data_packets += 1;
+            } else {
+                summary.lost_packets += 1;
+            }
+            if opts.position_packets && k % 10 == 5 {
+                let t_s = (lidar.packet_time_ns(k) + period) as f64 * 1e-9;
+                let payload = position_packet(sent, antenna(t_s));
+                let host = host_time(sent, opts, seed, 2 * k + 1);
+                udp_frame(&mut frame, POSITION_PORT, &payload);
+                record(w, opts.format, host, &frame)?;
+                summary.position_packets += 1;
+            }
+        }
+        k0 = k1;
+    }
+    Ok(summary)
+}
+
+/// Sensor clock: UTC microseconds past the hour.
+pub fn micros_past_hour(t: UtcTime) -> u32 {
+    (t.as_nanos()
+        .div_euclid(1000)
+        .rem_euclid(i64::from(MICROS_PER_HOUR))) as u32
+}
+
+fn host_time(sent: UtcTime, opts: &CaptureOptions, seed: u64, key: u64) -> UtcTime {
+    let jitter = (Rng::keyed(seed ^ 0x7157, key).normal() * opts.host_jitter_s).abs();
+    sent.add_nanos(((opts.host_offset_s + jitter) * 1e9).round() as i64)
+}
+
+/// A position packet (VLP-16 manual, section 9.3): timestamp, PPS locked, `$GPRMC` of the
+/// last whole UTC second.
+fn position_packet(
+    sent: UtcTime,
+    (lat, lon, speed_mps, course_deg): (f64, f64, f64, f64),
+) -> Vec<u8> {
+    let mut p = vec![0u8; layout::POSITION_PACKET_LEN];
+    p[layout::POSITION_TIMESTAMP..layout::POSITION_TIMESTAMP + 4]
+        .copy_from_slice(&micros_past_hour(sent).to_le_bytes());
+    p[layout::POSITION_PPS] = 2;
+    let whole = UtcTime::from_nanos(sent.as_nanos().div_euclid(1_000_000_000) * 1_000_000_000);
+    let text = whole.to_string(); // 2019-10-14T18:40:22.000000Z
+    let (date, time) = (&text[..10], &text[11..19]);
+    let hhmmss = time.replace(':', "");
+    let ddmmyy = format!("{}{}{}", &date[8..10], &date[5..7], &date[2..4]);
+    let body = format!(
+        "GPRMC,{hhmmss},A,{},{},{:.1},{:.1},{ddmmyy},,,A",
+        nmea_angle(lat, 2, ['N', 'S']),
+        nmea_angle(lon, 3, ['E', 'W']),
+        speed_mps * 3600.0 / 1852.0,
+        course_deg.rem_euclid(360.0),
+    );
+    let sentence = format!("${body}*{:02X}\r\n", body.bytes().fold(0u8, |a, b| a ^ b));
+    let n = sentence.len().min(layout::POSITION_NMEA_LEN);
+    p[layout::POSITION_NMEA..layout::POSITION_NMEA + n].copy_from_slice(&sentence.as_bytes()[..n]);
+    p
+}
+
+/// `ddmm.mmmmm,N` (or `dddmm.mmmmm,E`).
+pub fn nmea_angle(deg: f64, width: usize, hemi: [char; 2]) -> String {
+    let h = if deg < 0.0 { hemi[1] } else { hemi[0] };
+    let a = deg.abs();
+    let mut d = a.floor();
+    let mut m = (a - d) * 60.0;
+    if (m * 1e7).round() >= 600_000_000.0 {
+        d += 1.0;
+        m = 0.0;
+    }
+    format!("{:0width$}{:010.7},{h}", d as u32, m, width = width)
+}
+
+/// Ethernet + IPv4 + UDP around `payload`, from the sensor to broadcast.
+fn udp_frame(out: &mut Vec<u8>, port: u16, payload: &[u8]) {
+    out.clear();
+    out.extend_from_slice(&[0xFF; 6]);
+    out.extend_from_slice(&[0x60, 0x76, 0x88, 0x00, 0x00, 0x01]);
+    out.extend_from_slice(&0x0800u16.to_be_bytes());
+    let total = 20 + 8 + payload.len();
+    let ip_start = out.len();
+    out.extend_from_slice(&[0x45, 0x00]);
+    out.extend_from_slice(&(total as u16).to_be_bytes());
+    out.extend_from_slice(&[0, 0, 0x40, 0x00, 64, 17, 0, 0]);
+    out.extend_from_slice(&SENSOR_IP);
+    out.extend_from_slice(&BROADCAST_IP);
+    let sum = ipv4_checksum(&out[ip_start..ip_start + 20]);
+    out[ip_start + 10..ip_start + 12].copy_from_slice(&sum.to_be_bytes());
+    out.extend_from_slice(&port.to_be_bytes());
+    out.extend_from_slice(&port.to_be_bytes());
+    out.extend_from_slice(&((8 + payload.len()) as u16).to_be_bytes());
+    out.extend_from_slice(&[0, 0]);
+    out.extend_from_slice(payload);
+}
+
+fn ipv4_checksum(h: &[u8]) -> u16 {
+    let mut s: u32 = h
+        .chunks(2)
+        .map(|c| u32::from(u16::from_be_bytes([c[0], c[1]])))
+        .sum();
+    while s > 0xFFFF {
+        s = (s & 0xFFFF) + (s >> 16);
+    }
+    !(s as u16)
+}
+
+fn header(w: &mut impl Write, f: CaptureFormat) -> io::Result<()> {
+    match f {
+        CaptureFormat::Pcap => {
+            w.write_all(&0xA1B2_C3D4u32.to_le_bytes())?;
+            w.write_all(&2u16.to_le_bytes())?;
+            w.write_all(&4u16.to_le_bytes())?;
+            w.write_all(&[0; 8])?;
+            w.write_all(&65_535u32.to_le_bytes())?;
+            w.write_all(&1u32.to_le_bytes())
+        }
+        CaptureFormat::Pcapng => {
+            // Section header block.
+            let shb: [u32; 7] = [
+                0x0A0D_0D0A,
+                28,
+                0x1A2B_3C4D,
+                1,
+                0xFFFF_FFFF,
+                0xFFFF_FFFF,
+                28,
+            ];
+            let mut b = Vec::new();
+            b.extend_from_slice(&shb[0].to_le_bytes());
+            b.extend_from_slice(&shb[1].to_le_bytes());
+            b.extend_from_slice(&shb[2].to_le_bytes());
+            b.extend_from_slice(&1u16.to_le_bytes());
+            b.extend_from_slice(&0u16.to_le_bytes());
+            b.extend_from_slice(&u64::MAX.to_le_bytes());
+            b.extend_from_slice(&28u32.to_le_bytes());
+            w.write_all(&b)?;
+            // Interface description block: Ethernet, default microsecond resolution.
+            let mut i = Vec::new();
+            i.extend_from_slice(&1u32.to_le_bytes());
+            i.extend_from_slice(&20u32.to_le_bytes());
+            i.extend_from_slice(&1u16.to_le_bytes());
+            i.extend_from_slice(&0u16.to_le_bytes());
+            i.extend_from_slice(&65_535u32.to_le_bytes());
+            i.extend_from_slice(&20u32.to_le_bytes());
+            w.write_all(&i)
+        }
+    }
+}
+
+fn record(w: &mut impl Write, f: CaptureFormat, t: UtcTime, frame: &[u8]) -> io::Result<()> {
+    let us = t.as_nanos().div_euclid(1000);
+    match f {
+        CaptureFormat::Pcap => {
+            w.write_all(&(us.div_euclid(1_000_000) as u32).to_le_bytes())?;
+            w.write_all(&(us.rem_euclid(1_000_000) as u32).to_le_bytes())?;
+            w.write_all(&(frame.len() as u32).to_le_bytes())?;
+            w.write_all(&(frame.len() as u32).to_le_bytes())?;
+            w.write_all(frame)
+        }
+        CaptureFormat::Pcapng => {
+            let pad = (4 - frame.len() % 4) % 4;
+            let len = 32 + frame.len() + pad;
+            w.write_all(&6u32.to_le_bytes())?;
+            w.write_all(&(len as u32).to_le_bytes())?;
+            w.write_all(&0u32.to_le_bytes())?;
+            w.write_all(&((us as u64 >> 32) as u32).to_le_bytes())?;
+            w.write_all(&(us as u64 as u32).to_le_bytes())?;
+            w.write_all(&(frame.len() as u32).to_le_bytes())?;
+            w.write_all(&(frame.len() as u32).to_le_bytes())?;
+            w.write_all(frame)?;
+            w.write_all(&[0u8; 3][..pad])?;
+            w.write_all(&(len as u32).to_le_bytes())
+        }
+    }
+}

@@ -1,0 +1,651 @@
+//! The scene: analytic primitives in a local ENU frame (metres, x east, y north, z up) with
+//! exact ray intersection and exact point-to-surface distance.
+//!
+//! Every primitive but the cylinder is a set of convex planar faces: a ground patch (a
+//! rectangle in x/y, flat or sloped: a ramp), a wall (a vertical rectangle), a box (six faces,
+//! turned about z: a car). A vertical cylinder (a pole, a trunk) is solved in closed form. Rays
+//! find their first hit through a bounding volume hierarchy over the faces and cylinders.
+
+use serde::{Deserialize, Serialize};
+
+use crate::{Error, Result};
+
+/// A primitive's shape. Lengths in metres, angles in degrees.
+#[derive(Clone, Debug, PartialEq, Serialize, Deserialize)]
+#[serde(tag = "kind", rename_all = "snake_case", deny_unknown_fields)]
+pub enum Shape {
+    /// A ground patch over `x_m[0]..x_m[1]` by `y_m[0]..y_m[1]`, height
+    /// `z_m + slope_x * (x - x_m[0]) + slope_y * (y - y_m[0])`.
+    Ground {
+        /// East extent.
+        x_m: [f64; 2],
+        /// North extent.
+        y_m: [f64; 2],
+        /// Height at the (x_m[0], y_m[0]) corner.
+        z_m: f64,
+        /// Rise per metre east.
+        #[serde(default)]
+        slope_x: f64,
+        /// Rise per metre north.
+        #[serde(default)]
+        slope_y: f64,
+    },
+    /// A vertical rectangle from `from_m` to `to_m` (x/y), `z_m[0]..z_m[1]` high.
+    Wall {
+        /// One end, x/y.
+        from_m: [f64; 2],
+        /// The other end, x/y.
+        to_m: [f64; 2],
+        /// Bottom and top.
+        z_m: [f64; 2],
+    },
+    /// A box with its centre, size (along its own x, y, z) and turn about z (clockwise from
+    /// north to its y axis, as a heading).
+    Box {
+        /// Centre.
+        center_m: [f64; 3],
+        /// Size along the box's own axes.
+        size_m: [f64; 3],
+        /// Heading of the box's y axis, degrees clockwise from north.
+        #[serde(default)]
+        yaw_deg: f64,
+    },
+    /// A vertical cylinder.
+    Cylinder {
+        /// Axis position, x/y.
+        center_m: [f64; 2],
+        /// Radius.
+        radius_m: f64,
+        /// Bottom and top.
+        z_m: [f64; 2],
+    },
+}
+
+/// A named primitive with its reflectivity (the VLP-16's 0..255 scale; 0..100 diffuse).
+#[derive(Clone, Debug, PartialEq, Serialize, Deserialize)]
+#[serde(deny_unknown_fields)]
+pub struct Primitive {
+    /// Name, for per-primitive reports.
+    pub name: String,
+    /// Geometry.
+    #[serde(flatten)]
+    pub shape: Shape,
+    /// Reflectivity the sensor reports for it.
+    #[serde(default = "default_reflectivity")]
+    pub reflectivity: u8,
+}
+
+fn default_reflectivity() -> u8 {
+    40
+}
+
+/// A scene: primitives in a local ENU frame whose origin is a WGS84 position.
+#[derive(Clone, Debug, PartialEq, Serialize, Deserialize)]
+#[serde(deny_unknown_fields)]
+pub struct SceneFile {
+    /// WGS84 position of the ENU origin.
+    pub origin: gnss::Geodetic,
+    /// The primitives.
+    pub primitives: Vec<Primitive>,
+}
+
+/// A ray hit.
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub struct Hit {
+    /// Distance along the (unit) ray, metres.
+    pub range_m: f64,
+    /// Index of the primitive hit.
+    pub primitive: usize,
+}
+
+/// A convex planar polygon with outward normal; vertices counter-clockwise about the normal.
+#[derive(Clone, Debug)]
+struct Face {
+    v: Vec<[f64; 3]>,
+    n: [f64; 3],
+    d: f64,
+    owner: usize,
+}
+
+#[derive(Clone, Debug)]
+struct Cyl {
+    c: [f64; 2],
+    r: f64,
+    z: [f64; 2],
+    owner: usize,
+}
+
+#[derive(Clone, Copy, Debug)]
+enum Item {
+    Face(usize),
+    Cyl(usize),
+}
+
+#[derive(Clone, Copy, Debug)]
+struct Aabb {
+    lo: [f64; 3],
+    hi: [f64; 3],
+}
+
+impl Aabb {
+    fn empty() -> Aabb {
+        Aabb {
+            lo: [f64::INFINITY; 3],
+            hi: [f64::NEG_INFINITY; 3],
+        }
+    }
+    fn grow(&mut self, p: [f64; 3]) {
+        for ((lo, hi), v) in self.lo.iter_mut().zip(self.hi.iter_mut()).zip(p) {
+            *lo = lo.min(v);
+            *hi = hi.max(v);
+        }
+    }
+    fn join(&mut self, o: &Aabb) {
+        self.grow(o.lo);
+        self.grow(o.hi);
+    }
+    /// Entry distance of the ray into the box, if it enters before `t_max`.
+    #[inline]
+    fn enter(&self, o: [f64; 3], inv: [f64; 3], t_max: f64) -> Option<f64> {
+        let (mut t0, mut t1) = (0.0f64, t_max);
+        for i in 0..3 {
+            let a = (self.lo[i] - o[i]) * inv[i];
+            let b = (self.hi[i] - o[i]) * inv[i];
+            let (a, b) = if a < b { (a, b) } else { (b, a) };
+            t0 = t0.max(a);
+            t1 = t1.min(b);
+            if t0 > t1 {
+                return None;
+            }
+        }
+        Some(t0)
+    }
+}
+
+#[derive(Clone, Debug)]
+struct Node {
+    bounds: Aabb,
+    /// Leaf: `items[first..first + count]`; inner: children `first` and `first + 1`.
+    first: usize,
+    count: usize,
+}
+
+/// A compiled scene, ready for rays and distance queries.
+#[derive(Clone, Debug)]
+pub struct Scene {
+    /// The scene as described.
+    pub file: SceneFile,
+    faces: Vec<Face>,
+    cyls: Vec<Cyl>,
+    items: Vec<Item>,
+    nodes: Vec<Node>,
+}
+
+/// Greater than zero (false for NaN).
+fn positive(x: f64) -> bool {
+    x > 0.0
+}
+
+fn sub(a: [f64; 3], b: [f64; 3]) -> [f64; 3] {
+    [a[0] - b[0], a[1] - b[1], a[2] - b[2]]
+}
+fn dot(a: [f64; 3], b: [f64; 3]) -> f64 {
+    a[0] * b[0] + a[1] * b[1] + a[2] * b[2]
+}
+fn cross(a: [f64; 3], b: [f64; 3]) -> [f64; 3] {
+    [
+        a[1] * b[2] - a[2] * b[1],
+        a[2] * b[0] - a[0] * b[2],
+        a[0] * b[1] - a[1] * b[0],
+    ]
+}
+fn norm(a: [f64; 3]) -> f64 {
+    dot(a, a).sqrt()
+}
+
+impl Face {
+    /// A face from vertices in order; the normal follows the right-hand rule.
+    fn new(v: Vec<[f64; 3]>, owner: usize) -> Face {
+        let n = cross(sub(v[1], v[0]), sub(v[2], v[0]));
+        let l = norm(n);
+        let n = [n[0] / l, n[1] / l, n[2] / l];
+        let d = dot(n, v[0]);
+        Face { v, n, d, owner }
+    }
+
+    fn inside(&self, p: [f64; 3]) -> bool {
+        let k = self.v.len();
+        (0..k).all(|i| {
+            let (a, b) = (self.v[i], self.v[(i + 1) % k]);
+            dot(cross(sub(b, a), sub(p, a)), self.n) >= -1e-12
+        })
+    }
+
+    fn intersect(&self, o: [f64; 3], dir: [f64; 3]) -> Option<f64> {
+        let den = dot(self.n, dir);
+        if den.abs() < 1e-15 {
+            return None;
+        }
+        let t = (self.d - dot(self.n, o)) / den;
+        if t <= 1e-9 {
+            return None;
+        }
+        let p = [o[0] + t * dir[0], o[1] + t * dir[1], o[2] + t * dir[2]];
+        self.inside(p).then_some(t)
+    }
+
+    fn distance(&self, p: [f64; 3]) -> f64 {
+        let h = dot(self.n, p) - self.d;
+        let q = [
+            p[0] - h * self.n[0],
+            p[1] - h * self.n[1],
+            p[2] - h * self.n[2],
+        ];
+        if self.inside(q) {
+            return h.abs();
+        }
+        let k = self.v.len();
+        (0..k)
+            .map(|i| segment_distance(p, self.v[i], self.v[(i + 1) % k]))
+            .fold(f64::INFINITY, f64::min)
+    }
+
+    fn bounds(&self) -> Aabb {
+        let mut b = Aabb::empty();
+        for &v in &self.v {
+            b.grow(v);
+        }
+        b
+    }
+}
+
+fn segment_distance(p: [f64; 3], a: [f64; 3], b: [f64; 3]) -> f64 {
+    let ab = sub(b, a);
+    let t = (dot(sub(p, a), ab) / dot(ab, ab)).clamp(0.0, 1.0);
+    norm(sub(
+        p,
+        [a[0] + t * ab[0], a[1] + t * ab[1], a[2] + t * ab[2]],
+    ))
+}
+
+impl Cyl {
+    fn intersect(&self, o: [f64; 3], dir: [f64; 3]) -> Option<f64> {
+        let mut best = f64::INFINITY;
+        let (ox, oy) = (o[0] - self.c[0], o[1] - self.c[1]);
+        let a = dir[0] * dir[0] + dir[1] * dir[1];
+        if a > 1e-15 {
+            let b = ox * dir[0] + oy * dir[1];
+            let c = ox * ox + oy * oy - self.r * self.r;
+            let disc = b * b - a * c;
+            if disc >= 0.0 {
+                let sq = disc.sqrt();
+                for t in [(-b - sq) / a, (-b + sq) / a] {
+                    let z = o[2] + t * dir[2];
+                    if t > 1e-9 && z >= self.z[0] && z <= self.z[1] {
+                        best = best.min(t);
+                    }
+                }
+            }
+        }
+        if dir[2].abs() > 1e-15 {
+            for zc in self.z {
+                let t = (zc - o[2]) / dir[2];
+                let (x, y) = (ox + t * dir[0], oy + t * dir[1]);
+                if t > 1e-9 && x * x + y * y <= self.r * self.r {
+                    best = best.min(t);
+                }
+            }
+        }
+        best.is_finite().then_some(best)
+    }
+
+    fn distance(&self, p: [f64; 3]) -> f64 {
+        let rho = (p[0] - self.c[0]).hypot(p[1] - self.c[1]);
+        let (below, above) = (self.z[0] - p[2], p[2] - self.z[1]);
+        if rho <= self.r && below <= 0.0 && above <= 0.0 {
+            return (self.r - rho).min(-below).min(-above);
+        }
+        let dr = (rho - self.r).max(0.0);
+        let dz = below.max(above).max(0.0);
+        dr.hypot(dz)
+    }
+
+    fn bounds(&self) -> Aabb {
+        Aabb {
+            lo: [self.c[0] - self.r, self.c[1] - self.r, self.z[0]],
+            hi: [self.c[0] + self.r, self.c[1] + self.r, self.z[1]],
+        }
+    }
+}
+
+impl Scene {
+    /// Compiles a scene description, checking every primitive.
+    ///
+    /// ```
+    /// let scene = sim::Scene::new(sim::default_scene()).unwrap();
+    /// // Straight down from 2 m above the start: the ground at z = 0.
+    /// let hit = scene.intersect([0.0, 0.0, 2.0], [0.0, 0.0, -1.0]).unwrap();
+    /// assert!((hit.range_m - 2.0).abs() < 1e-12);
+    /// assert!((scene.distance([0.0, 0.0, 0.3]).0 - 0.3).abs() < 1e-12);
+    /// ```
+    pub fn new(file: SceneFile) -> Result<Scene> {
+        let mut faces = Vec::new();
+        let mut cyls = Vec::new();
+        for (i, p) in file.primitives.iter().enumerate() {
+            let bad = |why: &str| Error::Scene(format!("primitive {} ({:?}): {why}", i, p.name));
+            match p.shape {
+                Shape::Ground {
+                    x_m,
+                    y_m,
+                    z_m,
+                    slope_x,
+                    slope_y,
+                } => {
+                    if !positive(x_m[1] - x_m[0]) || !positive(y_m[1] - y_m[0]) {
+                        return Err(bad("empty extent"));
+                    }
+                    let z = |x: f64, y: f64| z_m + slope_x * (x - x_m[0]) + slope_y * (y - y_m[0]);
+                    let v = vec![
+                        [x_m[0], y_m[0], z(x_m[0], y_m[0])],
+                        [x_m[1], y_m[0], z(x_m[1], y_m[0])],
+                        [x_m[1], y_m[1], z(x_m[1], y_m[1])],
+                        [x_m[0], y_m[1], z(x_m[0], y_m[1])],
+                    ];
+                    faces.push(Face::new(v, i));
+                }
+                Shape::Wall { from_m, to_m, z_m } => {
+                    if !positive(z_m[1] - z_m[0]) || from_m == to_m {
+                        return Err(bad("empty wall"));
+                    }
+                    let v = vec![
+                        [from_m[0], from_m[1], z_m[0]],
+                        [to_m[0], to_m[1], z_m[0]],
+                        [to_m[0], to_m[1], z_m[1]],
+                        [from_m[0], from_m[1], z_m[1]],
+                    ];
+                    faces.push(Face::new(v, i));
+                }
+                Shape::Box {
+                    center_m,
+                    size_m,
+                    yaw_deg,
+                } => {
+                    if !size_m.iter().all(|&s| positive(s)) {
+                        return Err(bad("size must be positive"));
+                    }
+                    let (s, c) = yaw_deg.to_radians().sin_cos();
+                    // Box axes in ENU: its y axis along the heading, x to its right.
+                    let ax = [c, -s, 0.0];
+                    let ay = [s, c, 0.0];
+                    let h = [size_m[0] / 2.0, size_m[1] / 2.0, size_m[2] / 2.0];
+                    let corner = |sx: f64, sy: f64, sz: f64| {
+                        [
+                            center_m[0] + sx * h[0] * ax[0] + sy * h[1] * ay[0],
+                            center_m[1] + sx * h[0] * ax[1] + sy * h[1] * ay[1],
+                            center_m[2] + sz * h[2],
+                        ]
+                    };
+                    // Six faces, each counter-clockwise seen from outside.
+                    let quads = [
+                        [(-1., -1., 1.), (1., -1., 1.), (1., 1., 1.), (-1., 1., 1.)],
+                        [
+                            (-1., -1., -1.),
+                            (-1., 1., -1.),
+                            (1., 1., -1.),
+                            (1., -1., -1.),
+                        ],
+                        [(1., -1., -1.), (1., 1., -1.), (1., 1., 1.), (1., -1., 1.)],
+                        [
+                            (-1., -1., -1.),
+                            (-1., -1., 1.),
+                            (-1., 1., 1.),
+                            (-1., 1., -1.),
+                        ],
+                        [(-1., 1., -1.), (-1., 1., 1.), (1., 1., 1.), (1., 1., -1.)],
+                        [
+                            (-1., -1., -1.),
+                            (1., -1., -1.),
+                            (1., -1., 1.),
+                            (-1., -1., 1.),
+                        ],
+                    ];
+                    for q in quads {
+                        faces.push(Face::new(
+                            q.iter().map(|&(a, b, c)| corner(a, b, c)).collect(),
+                            i,
+                        ));
+                    }
+                }
+                Shape::Cylinder {
+                    center_m,
+                    radius_m,
+                    z_m,
+                } => {
+                    if !positive(radius_m) || !positive(z_m[1] - z_m[0]) {
+                        return Err(bad("radius and height must be positive"));
+                    }
+                    cyls.push(Cyl {
+                        c: center_m,
+                        r: radius_m,
+                        z: z_m,
+                        owner: i,
+                    });
+                }
+            }
+        }
+        let mut items: Vec<Item> = (0..faces.len())
+            .map(Item::Face)
+            .chain((0..cyls.len()).map(Item::Cyl))
+            .collect();
+        let boxes: Vec<Aabb> = items
+            .iter()
+            .map(|it| match *it {
+                Item::Face(f) => faces[f].bounds(),
+                Item::Cyl(c) => cyls[c].bounds(),
+            })
+            .collect();
+        let mut order: Vec<usize> = (0..items.len()).collect();
+        let mut nodes = Vec::new();
+        build(&mut nodes, &mut order, &boxes, 0);
+        items = order.iter().map(|&i| items[i]).collect();
+        Ok(Scene {
+            file,
+            faces,
+            cyls,
+            items,
+            nodes,
+        })
+    }
+
+    /// The first surface a ray from `origin` along the unit vector `dir` meets.
+    pub fn intersect(&self, origin: [f64; 3], dir: [f64; 3]) -> Option<Hit> {
+        let inv = dir.map(|d| 1.0 / d);
+        let mut best: Option<Hit> = None;
+        let mut stack = [0usize; 64];
+        let mut top = 1;
+        while top > 0 {
+            top -= 1;
+            let node = &self.nodes[stack[top]];
+            let limit = best.map_or(f64::INFINITY, |h| h.range_m);
+            if node.bounds.enter(origin, inv, limit).is_none() {
+                continue;
+            }
+            if node.count > 0 {
+                for it in &self.items[node.first..node.first + node.count] {
+                    let (t, owner) = match *it {
+                        Item::Face(f) => {
+                            (self.faces[f].intersect(origin, dir), self.faces[f].owner)
+                        }
+                        Item::Cyl(c) => (self.cyls[c].intersect(origin, dir), self.cyls[c].owner),
+                    };
+                    if let Some(t) =
+                        t.filter(|&t| t < limit.min(best.map_or(f64::INFINITY, |h| h.range_m)))
+                    {
+                        best = Some(Hit {
+                            range_m: t,
+                            primitive: owner,
+                        });
+                    }
+                }
+            } else if top + 2 <= stack.len() {
+                stack[top] = node.first;
+                stack[top + 1] = node.first + 1;
+                top += 2;
+            }
+        }
+        best
+    }
+
+    /// Distance from a point to the nearest surface, metres, and that surface's primitive.
+    pub fn distance(&self, p: [f64; 3]) -> (f64, usize) {
+        let mut best = (f64::INFINITY, usize::MAX);
+        for f in &self.faces {
+            let d = f.distance(p);
+            if d < best.0 {
+                best = (d, f.owner);
+            }
+        }
+        for c in &self.cyls {
+            let d = c.distance(p);
+            if d < best.0 {
+                best = (d, c.owner);
+            }
+        }
+        best
+    }
+
+    /// Ground height at x/y (the highest ground patch there), metres; `None` off the ground.
+    pub fn ground_height(&self, x: f64, y: f64) -> Option<f64> {
+        self.file
+            .primitives
+            .iter()
+            .filter_map(|p| match p.shape {
+                Shape::Ground {
+                    x_m,
+                    y_m,
+                    z_m,
+                    slope_x,
+                    slope_y,
+                } if (x_m[0]..=x_m[1]).contains(&x) && (y_m[0]..=y_m[1]).contains(&y) => {
+                    Some(z_m + slope_x * (x - x_m[0]) + slope_y * (y - y_m[0]))
+                }
+                _ => None,
+            })
+            .reduce(f64::max)
+    }
+}
+
+/// Builds the hierarchy over `order` (indices into `boxes`), returning the node index.
+fn build(nodes: &mut Vec<Node>, order: &mut [usize], boxes: &[Aabb], first: usize) -> usize {
+    let mut bounds = Aabb::empty();
+    for &i in order.iter() {
+        bounds.join(&boxes[i]);
+    }
+    let me = nodes.len();
+    nodes.push(Node {
+        bounds,
+        first,
+        count: order.len(),
+    });
+    if order.len() <= 4 {
+        return me;
+    }
+    let ext: Vec<f64> = (0..3).map(|a| bounds.hi[a] - bounds.lo[a]).collect();
+    let axis = (0..3)
+        .max_by(|&a, &b| ext[a].total_cmp(&ext[b]))
+        .unwrap_or(0);
+    let centre = |i: usize| boxes[i].lo[axis] + boxes[i].hi[axis];
+    order.sort_by(|&a, &b| centre(a).total_cmp(&centre(b)));
+    let mid = order.len() / 2;
+    // Children are pushed next to each other: reserve both slots, then fill them.
+    let left_slot = nodes.len();
+    nodes.push(Node {
+        bounds,
+        first: 0,
+        count: 0,
+    });
+    nodes.push(Node {
+        bounds,
+        first: 0,
+        count: 0,
+    });
+    let (l, r) = order.split_at_mut(mid);
+    let li = build(nodes, l, boxes, first);
+    let ri = build(nodes, r, boxes, first + mid);
+    nodes[left_slot] = nodes[li].clone();
+    nodes[left_slot + 1] = nodes[ri].clone();
+    nodes[me] = Node {
+        bounds,
+        first: left_slot,
+        count: 0,
+    };
+    me
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+    use crate::default_scene;
+
+    /// Ranges and distances worked out by hand from the default scene's numbers.
+    #[test]
+    fn hand_computed_hits_and_distances() {
+        let s = Scene::new(default_scene()).unwrap();
+        let name = |h: Hit| s.file.primitives[h.primitive].name.clone();
+        let hit = |o: [f64; 3], d: [f64; 3]| s.intersect(o, d).unwrap();
+        // pole-1, radius 0.1 at (3, 10): from x = 0 its surface is 2.9 m away.
+        let h = hit([0.0, 10.0, 1.0], [1.0, 0.0, 0.0]);
+        assert!((h.range_m - 2.9).abs() < 1e-12 && name(h) == "pole-1");
+        // car-1 spans x 4.1..5.9; car-3 is turned to face east, so it spans x 87.75..92.25.
+        assert!((hit([0.0, 20.0, 1.0], [1.0, 0.0, 0.0]).range_m - 4.1).abs() < 1e-12);
+        let h = hit([80.0, 58.0, 4.0], [1.0, 0.0, 0.0]);
+        assert!((h.range_m - 7.75).abs() < 1e-12 && name(h) == "car-3");
+        // The ramp rises 0.1 per metre east from x = 20: 1.5 m at x = 35.
+        assert_eq!(s.ground_height(35.0, 60.0), Some(1.5));
+        let h = hit([35.0, 60.0, 10.0], [0.0, 0.0, -1.0]);
+        assert!((h.range_m - 8.5).abs() < 1e-12 && name(h) == "ramp");
+        // A ray along a 45 degree diagonal down onto flat ground from 2 m: 2 * sqrt 2.
+        let k = std::f64::consts::FRAC_1_SQRT_2;
+        assert!((hit([0.0, 5.0, 2.0], [k, 0.0, -k]).range_m - 2.0 * 2f64.sqrt()).abs() < 1e-12);
+        // building-west at x = -12; into the sky nothing.
+        assert!((hit([0.0, 70.0, 5.0], [-1.0, 0.0, 0.0]).range_m - 12.0).abs() < 1e-12);
+        assert!(s.intersect([0.0, 5.0, 2.0], [0.0, 0.0, 1.0]).is_none());
+        // Distances: above a car roof, past a wall's end, inside a pole.
+        let d = |p: [f64; 3]| s.distance(p);
+        assert!((d([5.0, 20.0, 2.0]).0 - 0.5).abs() < 1e-12);
+        assert!((d([-12.0, 105.0, 5.0]).0 - 5.0).abs() < 1e-12);
+        let (dist, prim) = d([3.0, 10.0, 2.5]);
+        assert!((dist - 0.1).abs() < 1e-12 && s.file.primitives[prim].name == "pole-1");
+    }
+
+    /// The hierarchy finds the same first hit as trying every surface.
+    #[test]
+    fn hierarchy_matches_brute_force() {
+        let s = Scene::new(default_scene()).unwrap();
+        let mut rng = crate::rng::Rng::keyed(3, 4);
+        for _ in 0..20_000 {
+            let o = [
+                rng.uniform() * 160.0 - 20.0,
+                rng.uniform() * 150.0 - 20.0,
+                rng.uniform() * 6.0 + 0.5,
+            ];
+            let (a, b) = (
+                rng.uniform() * std::f64::consts::TAU,
+                (rng.uniform() - 0.7) * 1.2,
+            );
+            let d = [b.cos() * a.sin(), b.cos() * a.cos(), b.sin()];
+            let brute = s
+                .faces
+                .iter()
+                .filter_map(|f| f.intersect(o, d).map(|t| (t, f.owner)))
+                .chain(
+                    s.cyls
+                        .iter()
+                        .filter_map(|c| c.intersect(o, d).map(|t| (t, c.owner))),
+                )
+                .min_by(|x, y| x.0.total_cmp(&y.0));
+            let fast = s.intersect(o, d).map(|h| (h.range_m, h.primitive));
+            assert_eq!(fast, brute, "{o:?} {d:?}");
+        }
+    }
+}
