@@ -304,3 +304,118 @@ fn trajectory_proj_backend() {
         assert!(text(&out.stderr).contains("--features proj"));
     }
 }
+
+/// `lidarfuse simulate --help` documents every option; a short default run writes the files
+/// the other commands read; the same seed gives the same bytes with 1 and 2 threads.
+#[test]
+fn simulate_help_files_and_determinism() {
+    let out = lidarfuse(&["simulate", "--help"]);
+    let help = text(&out.stdout);
+    for flag in [
+        "--output",
+        "--scene",
+        "--path",
+        "--seed",
+        "--start",
+        "--duration",
+        "--format",
+        "--range-noise",
+        "--rpm",
+        "--dual-return",
+        "--packet-loss",
+        "--host-offset",
+        "--host-jitter",
+        "--no-position-packets",
+        "--lidar-position",
+        "--boresight",
+        "--lever-arm",
+        "--no-float",
+        "--no-dropout",
+        "--no-resonance",
+        "--stonex-utc-offset",
+    ] {
+        let lines: Vec<&str> = help.lines().collect();
+        let at = lines
+            .iter()
+            .position(|l| {
+                l.trim_start().starts_with('-')
+                    && l.split_whitespace()
+                        .any(|w| w.trim_end_matches(',') == flag)
+            })
+            .unwrap_or_else(|| panic!("{flag} missing from --help"));
+        // The description follows on the flag's line or the lines under it (clap wraps).
+        let mut words = lines[at]
+            .split_whitespace()
+            .filter(|w| !w.starts_with('-') && !w.starts_with('<'))
+            .count();
+        words += lines[at + 1..]
+            .iter()
+            .take_while(|l| !l.trim_start().starts_with('-') && !l.trim().is_empty())
+            .map(|l| l.split_whitespace().count())
+            .sum::<usize>();
+        assert!(words >= 3, "{flag} has no description");
+    }
+    let dir = scratch("cli-simulate");
+    let run = |threads: &str, name: &str| {
+        let out_dir = dir.join(name);
+        let out = Command::new(env!("CARGO_BIN_EXE_lidarfuse"))
+            .args([
+                "simulate",
+                "--duration",
+                "2",
+                "-o",
+                out_dir.to_str().unwrap(),
+            ])
+            .env("RAYON_NUM_THREADS", threads)
+            .output()
+            .unwrap();
+        assert!(out.status.success(), "{}", text(&out.stderr));
+        out_dir
+    };
+    let (a, b) = (run("1", "one"), run("2", "two"));
+    for f in [
+        "capture.pcap",
+        "rtk.nmea",
+        "rtk-stonex.csv",
+        "rtk.pos",
+        "phone.csv",
+        "truth.csv",
+        "scene.json",
+        "path.json",
+    ] {
+        let (x, y) = (
+            std::fs::read(a.join(f)).unwrap(),
+            std::fs::read(b.join(f)).unwrap(),
+        );
+        assert!(
+            !x.is_empty() && x == y,
+            "{f} differs between 1 and 2 threads"
+        );
+    }
+    assert!(!std::fs::read_dir(&a).unwrap().any(|e| e
+        .unwrap()
+        .path()
+        .to_string_lossy()
+        .ends_with(".tmp")));
+    // The capture and logs are what the other commands read.
+    let out = lidarfuse(&["info", a.join("capture.pcap").to_str().unwrap(), "--json"]);
+    let v: serde_json::Value = serde_json::from_slice(&out.stdout).expect("info JSON");
+    assert_eq!(
+        v["frames"]["total"]
+            .as_u64()
+            .map(|n| (20..=21).contains(&n)),
+        Some(true),
+        "{v}"
+    );
+    let traj = dir.join("traj.csv");
+    let out = lidarfuse(&[
+        "trajectory",
+        "--gnss",
+        a.join("rtk.nmea").to_str().unwrap(),
+        "--gnss",
+        a.join("phone.csv").to_str().unwrap(),
+        "-o",
+        traj.to_str().unwrap(),
+    ]);
+    assert!(out.status.success(), "{}", text(&out.stderr));
+}

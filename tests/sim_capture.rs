@@ -199,3 +199,53 @@ fn packet_loss_and_dual_return() {
     assert_eq!(pts.len(), returns.len());
     assert!(pts.iter().all(|p| p.ret.is_identical()));
 }
+
+/// Georeferencing the decoded points with the simulator's true poses puts them on the scene's
+/// surfaces: RMS well under 1 mm with no range noise, no point farther than the 2 mm quantum's
+/// half (plus 5 µm for the microsecond timestamps and f32 coordinates); at the range-noise level
+/// with it (the noise projected on the surface normal, so less at grazing incidence).
+#[test]
+fn true_poses_put_decoded_points_on_the_surfaces() {
+    let dir = scratch("sim_capture_georef");
+    let start = UtcTime::from_civil(2019, 10, 14, 18, 40, 0, 0).unwrap();
+    let scene = Scene::new(sim::default_scene()).unwrap();
+    let path = Path::new(short_path(3.0)).unwrap();
+    let mount = Mount::default();
+    for noise in [0.0, 0.01] {
+        let opts = LidarOptions {
+            range_noise_m: noise,
+            ..Default::default()
+        };
+        let (pcap, _, _) = simulate(&dir, "georef.pcap", CaptureFormat::Pcap, start, opts);
+        let t0 = GpsTime::from_utc(start);
+        let mut sq = 0.0;
+        let mut worst = 0.0f64;
+        let mut n = 0usize;
+        for f in frames(&pcap, &Options::default()) {
+            for p in f.points.iter().step_by(7) {
+                // The decoder's time is the packet's whole microsecond plus the firing offset;
+                // the truth is the same instant to within that microsecond.
+                let t_s = (p.time.as_nanos() - t0.as_nanos()) as f64 * 1e-9;
+                let pose = path.pose(&scene, t_s);
+                let r = pose.rotation * mount.sensor_rotation();
+                let o = pose.position_m + pose.rotation * mount.lidar();
+                let w = o + r * nalgebra::Vector3::new(
+                    f64::from(p.x_m),
+                    f64::from(p.y_m),
+                    f64::from(p.z_m),
+                );
+                let d = scene.distance([w.x, w.y, w.z]).0;
+                sq += d * d;
+                worst = worst.max(d);
+                n += 1;
+            }
+        }
+        let rms = (sq / n as f64).sqrt();
+        eprintln!("range noise {noise} m: {n} points, RMS {rms:.5} m, worst {worst:.5} m");
+        if noise == 0.0 {
+            assert!(rms < 0.5e-3 && worst < 1.005e-3, "rms {rms} worst {worst}");
+        } else {
+            assert!(rms < 1.1 * noise && rms > 0.3 * noise, "rms {rms}");
+        }
+    }
+}

@@ -12,3 +12,4 @@ mod gnss_formats;
 mod gnss_real;
 mod gnss_synthetic;
 mod sim_capture;
+mod sim_logs;

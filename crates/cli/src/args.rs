@@ -26,6 +26,96 @@ pub enum Command {
     Decode(DecodeArgs),
     /// Read GNSS logs, filter and smooth them into one trajectory, write it as CSV or GeoJSON.
     Trajectory(TrajectoryArgs),
+    /// Simulate a drive: a VLP-16 capture, RTK and phone GNSS logs and the truth, into a
+    /// directory the other commands read as it is.
+    Simulate(SimulateArgs),
+}
+
+/// `lidarfuse simulate`. Every option has a default; without any, the built-in campus walk is
+/// simulated into `sim-out/`.
+#[derive(Debug, Args)]
+pub struct SimulateArgs {
+    /// Output directory (created if missing; files of the same names are replaced).
+    #[arg(short, long, default_value = "sim-out")]
+    pub output: PathBuf,
+    /// Scene file (JSON: origin and primitives) instead of the built-in campus.
+    #[arg(long, value_name = "JSON")]
+    pub scene: Option<PathBuf>,
+    /// Drive file (JSON: start, heading, segments, resonance) instead of the built-in walk.
+    #[arg(long, value_name = "JSON")]
+    pub path: Option<PathBuf>,
+    /// Seed of every random draw (same seed, same files).
+    #[arg(long, default_value_t = 1)]
+    pub seed: u64,
+    /// UTC start of the drive, ISO 8601 [default: 2019-10-14T18:40:00Z].
+    #[arg(long, value_name = "UTC", value_parser = parse_utc)]
+    pub start: Option<UtcTime>,
+    /// Length of the drive, seconds: shorter cuts it, longer stands at the end.
+    #[arg(long, value_name = "SECONDS")]
+    pub duration: Option<f64>,
+    /// Capture container: pcap or pcapng.
+    #[arg(long, default_value = "pcap", value_parser = ["pcap", "pcapng"])]
+    pub format: String,
+    /// One-sigma LiDAR range noise, metres (0 for exact ranges).
+    #[arg(long, default_value_t = 0.01, value_name = "M")]
+    pub range_noise: f64,
+    /// LiDAR rotation rate, revolutions per minute.
+    #[arg(long, default_value_t = 600.0)]
+    pub rpm: f64,
+    /// Dual return mode.
+    #[arg(long)]
+    pub dual_return: bool,
+    /// Share of data packets lost, 0..1.
+    #[arg(long, default_value_t = 0.0, value_name = "SHARE")]
+    pub packet_loss: f64,
+    /// Laptop clock minus UTC, seconds (the capture timestamps' offset).
+    #[arg(
+        long,
+        default_value_t = 0.37,
+        value_name = "SECONDS",
+        allow_hyphen_values = true
+    )]
+    pub host_offset: f64,
+    /// One-sigma receive-time jitter of the laptop, seconds.
+    #[arg(long, default_value_t = 0.0002, value_name = "SECONDS")]
+    pub host_jitter: f64,
+    /// Send no position packets (no GPS time in the capture).
+    #[arg(long)]
+    pub no_position_packets: bool,
+    /// LiDAR origin in the vehicle frame (x right, y forward, z up), metres.
+    #[arg(long, default_value = "0,0,1.2", value_parser = parse_triple, value_name = "X,Y,Z", allow_hyphen_values = true)]
+    pub lidar_position: [f64; 3],
+    /// LiDAR boresight against the vehicle: roll, pitch, yaw in degrees.
+    #[arg(long, default_value = "0,0,0", value_parser = parse_triple, value_name = "R,P,Y", allow_hyphen_values = true)]
+    pub boresight: [f64; 3],
+    /// GNSS antenna minus LiDAR origin in the vehicle frame, metres.
+    #[arg(long, default_value = "0,0,0.3", value_parser = parse_triple, value_name = "X,Y,Z", allow_hyphen_values = true)]
+    pub lever_arm: [f64; 3],
+    /// RTK always fixed (no float segment).
+    #[arg(long)]
+    pub no_float: bool,
+    /// RTK without the canopy dropout.
+    #[arg(long)]
+    pub no_dropout: bool,
+    /// No roll and pitch oscillation of the cart.
+    #[arg(long)]
+    pub no_resonance: bool,
+    /// UTC offset of the Stonex CSV's local time, e.g. +02:00.
+    #[arg(long, default_value = "+00:00", value_parser = parse_utc_offset, allow_hyphen_values = true)]
+    pub stonex_utc_offset: i64,
+}
+
+/// Parses `a,b,c` as three numbers.
+fn parse_triple(s: &str) -> Result<[f64; 3], String> {
+    let v: Vec<f64> = s
+        .split(',')
+        .map(|t| t.trim().parse::<f64>())
+        .collect::<Result<_, _>>()
+        .map_err(|_| format!("'{s}' is not three numbers a,b,c"))?;
+    match v.as_slice() {
+        [a, b, c] if v.iter().all(|x| x.is_finite()) => Ok([*a, *b, *c]),
+        _ => Err(format!("'{s}' is not three numbers a,b,c")),
+    }
 }
 
 /// Flags that say how to read GNSS logs.

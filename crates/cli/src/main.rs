@@ -12,6 +12,7 @@ fn main() {
         args::Command::Info(a) => cmd::info::run(&a),
         args::Command::Decode(a) => cmd::decode::run(&a),
         args::Command::Trajectory(a) => cmd::trajectory::run(&a),
+        args::Command::Simulate(a) => cmd::simulate::run(&a),
     };
     if let Err(e) = result {
         eprintln!("lidarfuse: error: {e:#}");

@@ -125,5 +125,6 @@ pub fn default_path() -> PathFile {
         ],
         speed_change_s: 2.0,
         resonance: Resonance::default(),
+        duration_s: None,
     }
 }

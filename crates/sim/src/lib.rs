@@ -27,9 +27,11 @@ pub mod capture;
 mod defaults;
 mod error;
 pub mod lidar;
+pub mod logs;
 pub mod mount;
 pub mod path;
 pub mod rng;
+pub mod run;
 pub mod scene;
 
 pub use capture::{write_capture, CaptureFormat, CaptureOptions, CaptureSummary};
@@ -38,4 +40,5 @@ pub use error::{Error, Result};
 pub use lidar::{Lidar, LidarOptions, Return};
 pub use mount::Mount;
 pub use path::{Path, PathFile, Pose, Resonance, Segment};
+pub use run::{simulate, SimConfig, SimReport};
 pub use scene::{Hit, Primitive, Scene, SceneFile, Shape};

@@ -86,6 +86,10 @@ pub struct PathFile {
     /// Roll and pitch oscillation.
     #[serde(default)]
     pub resonance: Resonance,
+    /// Length of the drive, seconds: shorter cuts it, longer has the vehicle stand at the end;
+    /// `None` is the segments' own length.
+    #[serde(default)]
+    pub duration_s: Option<f64>,
 }
 
 fn default_ramp_s() -> f64 {
@@ -152,7 +156,14 @@ impl Path {
         if plan.is_empty() {
             return Err(Error::Path("no segments".into()));
         }
-        let total: f64 = plan.iter().map(|p| p.0).sum();
+        let planned: f64 = plan.iter().map(|p| p.0).sum();
+        // Past the last segment the vehicle brakes and stands.
+        plan.push((f64::INFINITY, 0.0, 0.0));
+        let total = match file.duration_s {
+            Some(d) if d > 0.0 => d,
+            Some(_) => return Err(Error::Path("duration must be positive".into())),
+            None => planned,
+        };
         let n = (total / STEP_S).ceil() as usize + 1;
         let mut samples = Vec::with_capacity(n);
         let (mut x, mut y, mut h) = (

@@ -21,7 +21,7 @@ pub enum Shape {
         x_m: [f64; 2],
         /// North extent.
         y_m: [f64; 2],
-        /// Height at the (x_m[0], y_m[0]) corner.
+        /// Height at the `(x_m[0], y_m[0])` corner.
         z_m: f64,
         /// Rise per metre east.
         #[serde(default)]

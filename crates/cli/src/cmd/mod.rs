@@ -2,4 +2,5 @@
 
 pub mod decode;
 pub mod info;
+pub mod simulate;
 pub mod trajectory;
