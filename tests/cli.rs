@@ -397,6 +397,24 @@ fn simulate_help_files_and_determinism() {
         .path()
         .to_string_lossy()
         .ends_with(".tmp")));
+    // A run's own scene and drive files reproduce it.
+    let again = dir.join("again");
+    let out = lidarfuse(&[
+        "simulate",
+        "--duration",
+        "2",
+        "-o",
+        again.to_str().unwrap(),
+        "--scene",
+        a.join("scene.json").to_str().unwrap(),
+        "--path",
+        a.join("path.json").to_str().unwrap(),
+    ]);
+    assert!(out.status.success(), "{}", text(&out.stderr));
+    assert!(
+        std::fs::read(again.join("capture.pcap")).unwrap()
+            == std::fs::read(a.join("capture.pcap")).unwrap()
+    );
     // The capture and logs are what the other commands read.
     let out = lidarfuse(&["info", a.join("capture.pcap").to_str().unwrap(), "--json"]);
     let v: serde_json::Value = serde_json::from_slice(&out.stdout).expect("info JSON");

@@ -12,4 +12,5 @@ mod gnss_formats;
 mod gnss_real;
 mod gnss_synthetic;
 mod sim_capture;
+mod sim_eval;
 mod sim_logs;

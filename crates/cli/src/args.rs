@@ -29,6 +29,22 @@ pub enum Command {
     /// Simulate a drive: a VLP-16 capture, RTK and phone GNSS logs and the truth, into a
     /// directory the other commands read as it is.
     Simulate(SimulateArgs),
+    /// Score a LAS/LAZ cloud against a simulated scene: distance of each point to the nearest
+    /// surface, and coverage per primitive.
+    Eval(EvalArgs),
+}
+
+/// `lidarfuse eval`.
+#[derive(Debug, Args)]
+pub struct EvalArgs {
+    /// The cloud (LAS or LAZ with a WKT coordinate system record).
+    pub cloud: PathBuf,
+    /// The scene it was made from (`scene.json` of a `lidarfuse simulate` directory).
+    #[arg(long, value_name = "JSON")]
+    pub scene: PathBuf,
+    /// Print JSON instead of text.
+    #[arg(long)]
+    pub json: bool,
 }
 
 /// `lidarfuse simulate`. Every option has a default; without any, the built-in campus walk is

@@ -181,6 +181,49 @@ impl Crs {
         Ok(Crs::Projected(p))
     }
 
+    /// The CRS an OGC WKT1 string names: a projected CRS by its (last, outermost) EPSG
+    /// authority code, or the `LOCAL_CS` ENU frame [`Crs::wkt`] writes.
+    ///
+    /// ```
+    /// use gnss::{Crs, Geodetic};
+    /// let eov = Crs::from_epsg(23700).unwrap();
+    /// assert_eq!(Crs::from_wkt(&eov.wkt()).unwrap().epsg(), Some(23700));
+    /// let enu = Crs::Enu(gnss::EnuFrame::new(Geodetic { lat_deg: 47.5, lon_deg: 19.0, height_m: 100.0 }));
+    /// let back = Crs::from_wkt(&enu.wkt()).unwrap();
+    /// assert_eq!(back.name(), enu.name());
+    /// ```
+    pub fn from_wkt(wkt: &str) -> Result<Crs> {
+        let err = |reason: &str| Error::Crs {
+            crs: wkt.chars().take(60).collect(),
+            reason: reason.into(),
+        };
+        let t = wkt.trim().trim_end_matches('\0');
+        if let Some(rest) = t.strip_prefix("LOCAL_CS[\"lidarfuse ENU tangent frame at WGS84 lat ") {
+            let nums: Vec<f64> = rest
+                .split('"')
+                .next()
+                .unwrap_or("")
+                .split_whitespace()
+                .filter_map(|w| w.parse().ok())
+                .collect();
+            let [lat, lon, h] = nums[..] else {
+                return Err(err("unreadable ENU origin"));
+            };
+            return Ok(Crs::Enu(EnuFrame::new(Geodetic {
+                lat_deg: lat,
+                lon_deg: lon,
+                height_m: h,
+            })));
+        }
+        let key = "AUTHORITY[\"EPSG\",\"";
+        let at = t.rfind(key).ok_or_else(|| err("no EPSG authority code"))?;
+        let code: String = t[at + key.len()..]
+            .chars()
+            .take_while(char::is_ascii_digit)
+            .collect();
+        Crs::from_epsg(code.parse().map_err(|_| err("unreadable EPSG code"))?)
+    }
+
     /// A short name: `EPSG:23700 (HD72 / EOV)` or `ENU at 47.497900, 19.040200, 120.000`.
     pub fn name(&self) -> String {
         match self {

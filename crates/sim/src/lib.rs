@@ -26,6 +26,7 @@
 pub mod capture;
 mod defaults;
 mod error;
+pub mod eval;
 pub mod lidar;
 pub mod logs;
 pub mod mount;
@@ -37,6 +38,7 @@ pub mod scene;
 pub use capture::{write_capture, CaptureFormat, CaptureOptions, CaptureSummary};
 pub use defaults::{default_path, default_scene};
 pub use error::{Error, Result};
+pub use eval::{CloudScore, PrimitiveScore, Scorer};
 pub use lidar::{Lidar, LidarOptions, Return};
 pub use mount::Mount;
 pub use path::{Path, PathFile, Pose, Resonance, Segment};

@@ -62,8 +62,9 @@ pub enum Shape {
 }
 
 /// A named primitive with its reflectivity (the VLP-16's 0..255 scale; 0..100 diffuse).
+/// (Its shape's fields sit beside the name in the file, so unknown keys are refused by the
+/// shape, not here: serde cannot combine the two.)
 #[derive(Clone, Debug, PartialEq, Serialize, Deserialize)]
-#[serde(deny_unknown_fields)]
 pub struct Primitive {
     /// Name, for per-primitive reports.
     pub name: String,
@@ -87,6 +88,17 @@ pub struct SceneFile {
     pub origin: gnss::Geodetic,
     /// The primitives.
     pub primitives: Vec<Primitive>,
+}
+
+/// Side of a coverage cell on a surface, metres.
+pub(crate) const CELL_M: f64 = 0.5;
+
+/// A coverage cell: a face or cylinder and a 0.5 m cell on it.
+#[derive(Clone, Copy, Debug, PartialEq, Eq, Hash, PartialOrd, Ord)]
+pub(crate) struct Cell {
+    pub item: u32,
+    pub i: i32,
+    pub j: i32,
 }
 
 /// A ray hit.
@@ -144,6 +156,16 @@ impl Aabb {
         self.grow(o.lo);
         self.grow(o.hi);
     }
+    /// Distance from a point to the box (0 inside).
+    fn distance(&self, p: [f64; 3]) -> f64 {
+        let mut s = 0.0;
+        for i in 0..3 {
+            let d = (self.lo[i] - p[i]).max(p[i] - self.hi[i]).max(0.0);
+            s += d * d;
+        }
+        s.sqrt()
+    }
+
     /// Entry distance of the ray into the box, if it enters before `t_max`.
     #[inline]
     fn enter(&self, o: [f64; 3], inv: [f64; 3], t_max: f64) -> Option<f64> {
@@ -256,6 +278,56 @@ impl Face {
             b.grow(v);
         }
         b
+    }
+
+    /// In-plane coordinates of `p`: along the first edge, and across it (normal x edge).
+    fn local(&self, p: [f64; 3]) -> (f64, f64) {
+        let e = sub(self.v[1], self.v[0]);
+        let l = norm(e);
+        let u = [e[0] / l, e[1] / l, e[2] / l];
+        let w = cross(self.n, u);
+        let d = sub(p, self.v[0]);
+        (dot(d, u), dot(d, w))
+    }
+
+    /// Number of 0.5 m cells whose centre lies on the face.
+    fn cell_count(&self) -> usize {
+        let (mut lo, mut hi) = (
+            (f64::INFINITY, f64::INFINITY),
+            (f64::NEG_INFINITY, f64::NEG_INFINITY),
+        );
+        for &v in &self.v {
+            let (u, w) = self.local(v);
+            lo = (lo.0.min(u), lo.1.min(w));
+            hi = (hi.0.max(u), hi.1.max(w));
+        }
+        let e = sub(self.v[1], self.v[0]);
+        let l = norm(e);
+        let u = [e[0] / l, e[1] / l, e[2] / l];
+        let w = cross(self.n, u);
+        let mut n = 0;
+        let (i0, i1) = (
+            (lo.0 / CELL_M).floor() as i64,
+            (hi.0 / CELL_M).ceil() as i64,
+        );
+        let (j0, j1) = (
+            (lo.1 / CELL_M).floor() as i64,
+            (hi.1 / CELL_M).ceil() as i64,
+        );
+        for i in i0..i1 {
+            for j in j0..j1 {
+                let (cu, cw) = ((i as f64 + 0.5) * CELL_M, (j as f64 + 0.5) * CELL_M);
+                let p = [
+                    self.v[0][0] + cu * u[0] + cw * w[0],
+                    self.v[0][1] + cu * u[1] + cw * w[1],
+                    self.v[0][2] + cu * u[2] + cw * w[2],
+                ];
+                if self.inside(p) {
+                    n += 1;
+                }
+            }
+        }
+        n
     }
 }
 
@@ -496,22 +568,99 @@ impl Scene {
         best
     }
 
-    /// Distance from a point to the nearest surface, metres, and that surface's primitive.
+    /// Distance from a point to the nearest surface, metres, and that surface's primitive
+    /// (through the hierarchy: boxes farther than the best so far are skipped).
     pub fn distance(&self, p: [f64; 3]) -> (f64, usize) {
+        let (d, owner, _) = self.nearest(p);
+        (d, owner)
+    }
+
+    /// The nearest surface: distance, primitive, and a key of the face or cylinder plus the
+    /// 0.5 m cell of it the point projects into (for coverage).
+    pub(crate) fn nearest(&self, p: [f64; 3]) -> (f64, usize, Option<Cell>) {
         let mut best = (f64::INFINITY, usize::MAX);
-        for f in &self.faces {
-            let d = f.distance(p);
-            if d < best.0 {
-                best = (d, f.owner);
+        let mut item = None;
+        let mut stack = [0usize; 64];
+        let mut top = 1;
+        while top > 0 {
+            top -= 1;
+            let node = &self.nodes[stack[top]];
+            if node.bounds.distance(p) >= best.0 {
+                continue;
             }
+            if node.count > 0 {
+                for it in &self.items[node.first..node.first + node.count] {
+                    let (d, owner) = match *it {
+                        Item::Face(f) => (self.faces[f].distance(p), self.faces[f].owner),
+                        Item::Cyl(c) => (self.cyls[c].distance(p), self.cyls[c].owner),
+                    };
+                    if d < best.0 {
+                        best = (d, owner);
+                        item = Some(*it);
+                    }
+                }
+            } else if top + 2 <= stack.len() {
+                // Nearer child last, so it is searched first.
+                let (a, b) = (node.first, node.first + 1);
+                let (da, db) = (
+                    self.nodes[a].bounds.distance(p),
+                    self.nodes[b].bounds.distance(p),
+                );
+                let (near, far) = if da <= db { (a, b) } else { (b, a) };
+                stack[top] = far;
+                stack[top + 1] = near;
+                top += 2;
+            }
+        }
+        (best.0, best.1, item.map(|it| self.cell_of(it, p)))
+    }
+
+    /// The coverage cell of `p` on item `it`.
+    fn cell_of(&self, it: Item, p: [f64; 3]) -> Cell {
+        match it {
+            Item::Face(f) => {
+                let (u, w) = self.faces[f].local(p);
+                Cell {
+                    item: f as u32,
+                    i: (u / CELL_M).floor() as i32,
+                    j: (w / CELL_M).floor() as i32,
+                }
+            }
+            Item::Cyl(c) => {
+                let cy = &self.cyls[c];
+                let a = (p[0] - cy.c[0])
+                    .atan2(p[1] - cy.c[1])
+                    .rem_euclid(std::f64::consts::TAU);
+                Cell {
+                    item: (self.faces.len() + c) as u32,
+                    i: (a * cy.r / CELL_M).floor() as i32,
+                    j: ((p[2] - cy.z[0]) / CELL_M).floor() as i32,
+                }
+            }
+        }
+    }
+
+    /// The primitive of each coverage item (faces, then cylinders).
+    pub(crate) fn cell_owners(&self) -> Vec<usize> {
+        self.faces
+            .iter()
+            .map(|f| f.owner)
+            .chain(self.cyls.iter().map(|c| c.owner))
+            .collect()
+    }
+
+    /// Coverage cells of each primitive's surface (cylinder caps not counted).
+    pub(crate) fn cells_per_primitive(&self) -> Vec<usize> {
+        let mut n = vec![0usize; self.file.primitives.len()];
+        for f in &self.faces {
+            n[f.owner] += f.cell_count();
         }
         for c in &self.cyls {
-            let d = c.distance(p);
-            if d < best.0 {
-                best = (d, c.owner);
-            }
+            let around = (std::f64::consts::TAU * c.r / CELL_M).ceil() as usize;
+            let up = ((c.z[1] - c.z[0]) / CELL_M).ceil() as usize;
+            n[c.owner] += around * up;
         }
-        best
+        n
     }
 
     /// Ground height at x/y (the highest ground patch there), metres; `None` off the ground.
@@ -618,7 +767,18 @@ mod tests {
         assert!((dist - 0.1).abs() < 1e-12 && s.file.primitives[prim].name == "pole-1");
     }
 
-    /// The hierarchy finds the same first hit as trying every surface.
+    /// The scene file round-trips through JSON, and a typo is an error.
+    #[test]
+    fn scene_json_round_trip() {
+        let f = default_scene();
+        let text = serde_json::to_string_pretty(&f).unwrap();
+        assert_eq!(serde_json::from_str::<SceneFile>(&text).unwrap(), f);
+        let typo = text.replacen("radius_m", "radius", 1);
+        assert!(serde_json::from_str::<SceneFile>(&typo).is_err());
+    }
+
+    /// The hierarchy finds the same first hit, and the same nearest surface, as trying every
+    /// surface.
     #[test]
     fn hierarchy_matches_brute_force() {
         let s = Scene::new(default_scene()).unwrap();
@@ -646,6 +806,13 @@ mod tests {
                 .min_by(|x, y| x.0.total_cmp(&y.0));
             let fast = s.intersect(o, d).map(|h| (h.range_m, h.primitive));
             assert_eq!(fast, brute, "{o:?} {d:?}");
+            let near = s
+                .faces
+                .iter()
+                .map(|f| f.distance(o))
+                .chain(s.cyls.iter().map(|c| c.distance(o)))
+                .fold(f64::INFINITY, f64::min);
+            assert_eq!(s.distance(o).0, near, "{o:?}");
         }
     }
 }

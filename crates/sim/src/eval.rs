@@ -1,0 +1,246 @@
+//! Scoring a point cloud against the scene it was made from: each point's distance to the
+//! nearest surface (RMSE, median, 95th percentile, share within 5 and 10 cm), and per primitive
+//! the points, their RMSE and the share of its surface covered.
+//!
+//! A [`Scorer`] takes points one at a time in bounded memory (a histogram for the percentiles,
+//! a set of 0.5 m cells per primitive for coverage); scorers of separate chunks merge, in any
+//! order, to the same result.
+
+use std::collections::BTreeSet;
+
+use serde::Serialize;
+
+use crate::scene::{Cell, Scene};
+
+/// Histogram bins: 0.1 mm up to 1 m, then 1 cm up to 100 m, then one overflow bin.
+const FINE_M: f64 = 1e-4;
+const FINE_BINS: usize = 10_000;
+const COARSE_M: f64 = 1e-2;
+const COARSE_BINS: usize = 9_900;
+
+/// A point within this distance of a surface counts toward that surface's coverage, metres.
+pub const COVERAGE_DISTANCE_M: f64 = 0.10;
+
+/// Per-primitive figures.
+#[derive(Clone, Debug, PartialEq, Serialize)]
+pub struct PrimitiveScore {
+    /// Primitive name.
+    pub name: String,
+    /// Points nearest to it.
+    pub points: u64,
+    /// Their RMS distance, metres.
+    pub rmse_m: f64,
+    /// Share of its surface's 0.5 m cells with a point within 10 cm, 0..1.
+    pub coverage: f64,
+}
+
+/// Whole-cloud figures.
+#[derive(Clone, Debug, PartialEq, Serialize)]
+pub struct CloudScore {
+    /// Points scored.
+    pub points: u64,
+    /// RMS distance to the nearest surface, metres.
+    pub rmse_m: f64,
+    /// Median distance, metres (to 0.1 mm below 1 m).
+    pub median_m: f64,
+    /// 95th percentile distance, metres.
+    pub p95_m: f64,
+    /// Share of points within 5 cm.
+    pub within_5cm: f64,
+    /// Share of points within 10 cm.
+    pub within_10cm: f64,
+    /// Per primitive, in scene order.
+    pub primitives: Vec<PrimitiveScore>,
+}
+
+/// Accumulates point distances.
+#[derive(Clone, Debug)]
+pub struct Scorer<'a> {
+    scene: &'a Scene,
+    hist: Vec<u64>,
+    sq: f64,
+    n: u64,
+    within5: u64,
+    within10: u64,
+    prim_n: Vec<u64>,
+    prim_sq: Vec<f64>,
+    cells: BTreeSet<Cell>,
+}
+
+impl<'a> Scorer<'a> {
+    /// An empty scorer.
+    pub fn new(scene: &'a Scene) -> Scorer<'a> {
+        let k = scene.file.primitives.len();
+        Scorer {
+            scene,
+            hist: vec![0; FINE_BINS + COARSE_BINS + 1],
+            sq: 0.0,
+            n: 0,
+            within5: 0,
+            within10: 0,
+            prim_n: vec![0; k],
+            prim_sq: vec![0.0; k],
+            cells: BTreeSet::new(),
+        }
+    }
+
+    /// Scores one point, ENU metres in the scene's frame.
+    pub fn add(&mut self, p: [f64; 3]) {
+        let (d, prim, cell) = self.scene.nearest(p);
+        if prim == usize::MAX {
+            return;
+        }
+        let bin = if d < 1.0 {
+            (d / FINE_M) as usize
+        } else {
+            (FINE_BINS + ((d - 1.0) / COARSE_M) as usize).min(FINE_BINS + COARSE_BINS)
+        };
+        self.hist[bin.min(FINE_BINS + COARSE_BINS)] += 1;
+        self.sq += d * d;
+        self.n += 1;
+        self.within5 += u64::from(d <= 0.05);
+        self.within10 += u64::from(d <= 0.10);
+        self.prim_n[prim] += 1;
+        self.prim_sq[prim] += d * d;
+        if d <= COVERAGE_DISTANCE_M {
+            if let Some(c) = cell {
+                self.cells.insert(c);
+            }
+        }
+    }
+
+    /// Adds another scorer's points.
+    pub fn merge(&mut self, o: Scorer<'_>) {
+        for (a, b) in self.hist.iter_mut().zip(o.hist) {
+            *a += b;
+        }
+        self.sq += o.sq;
+        self.n += o.n;
+        self.within5 += o.within5;
+        self.within10 += o.within10;
+        for i in 0..self.prim_n.len() {
+            self.prim_n[i] += o.prim_n[i];
+            self.prim_sq[i] += o.prim_sq[i];
+        }
+        self.cells.extend(o.cells);
+    }
+
+    fn percentile(&self, q: f64) -> f64 {
+        if self.n == 0 {
+            return f64::NAN;
+        }
+        let target = (q * self.n as f64).ceil().max(1.0) as u64;
+        let mut acc = 0;
+        for (i, &c) in self.hist.iter().enumerate() {
+            acc += c;
+            if acc >= target {
+                return if i < FINE_BINS {
+                    (i as f64 + 0.5) * FINE_M
+                } else {
+                    1.0 + ((i - FINE_BINS) as f64 + 0.5) * COARSE_M
+                };
+            }
+        }
+        f64::INFINITY
+    }
+
+    /// The figures.
+    pub fn finish(&self) -> CloudScore {
+        let total = self.scene.cells_per_primitive();
+        let mut covered = vec![0usize; total.len()];
+        let owners = self.scene.cell_owners();
+        for c in &self.cells {
+            covered[owners[c.item as usize]] += 1;
+        }
+        let share = |a: u64| {
+            if self.n > 0 {
+                a as f64 / self.n as f64
+            } else {
+                0.0
+            }
+        };
+        CloudScore {
+            points: self.n,
+            rmse_m: if self.n > 0 {
+                (self.sq / self.n as f64).sqrt()
+            } else {
+                f64::NAN
+            },
+            median_m: self.percentile(0.5),
+            p95_m: self.percentile(0.95),
+            within_5cm: share(self.within5),
+            within_10cm: share(self.within10),
+            primitives: self
+                .scene
+                .file
+                .primitives
+                .iter()
+                .enumerate()
+                .map(|(i, p)| PrimitiveScore {
+                    name: p.name.clone(),
+                    points: self.prim_n[i],
+                    rmse_m: if self.prim_n[i] > 0 {
+                        (self.prim_sq[i] / self.prim_n[i] as f64).sqrt()
+                    } else {
+                        f64::NAN
+                    },
+                    coverage: if total[i] > 0 {
+                        (covered[i] as f64 / total[i] as f64).min(1.0)
+                    } else {
+                        0.0
+                    },
+                })
+                .collect(),
+        }
+    }
+}
+
+/// Points read and scored per batch from a LAS file (bounded memory).
+const LAS_BATCH: u64 = 1 << 20;
+
+/// Scores a LAS or LAZ cloud against `scene`: its coordinates are taken in the CRS its WKT
+/// record names (see [`gnss::Crs::from_wkt`]), converted to the scene's ENU frame.
+pub fn score_las(path: &std::path::Path, scene: &Scene) -> crate::Result<CloudScore> {
+    use rayon::prelude::*;
+    let err = |m: String| crate::Error::File {
+        path: path.to_path_buf(),
+        message: m,
+    };
+    let mut reader = las::Reader::from_path(path).map_err(|e| err(e.to_string()))?;
+    let wkt = reader
+        .header()
+        .get_wkt_crs_bytes()
+        .ok_or_else(|| err("no WKT coordinate system record (LASF_Projection 2112)".into()))?;
+    let crs = gnss::Crs::from_wkt(&String::from_utf8_lossy(wkt)).map_err(|e| err(e.to_string()))?;
+    let frame = gnss::EnuFrame::new(scene.file.origin);
+    let mut total = Scorer::new(scene);
+    loop {
+        let batch = reader
+            .read_points(LAS_BATCH)
+            .map_err(|e| err(e.to_string()))?;
+        if batch.is_empty() {
+            break;
+        }
+        let xyz: Vec<[f64; 3]> = batch
+            .x()
+            .zip(batch.y())
+            .zip(batch.z())
+            .map(|((x, y), z)| [x, y, z])
+            .collect();
+        let parts: Vec<crate::Result<Scorer<'_>>> = xyz
+            .par_chunks(16_384)
+            .map(|chunk| {
+                let mut s = Scorer::new(scene);
+                for p in chunk {
+                    let g = crs.inverse(*p).map_err(|e| err(e.to_string()))?;
+                    s.add(frame.to_enu(&g));
+                }
+                Ok(s)
+            })
+            .collect();
+        for p in parts {
+            total.merge(p?);
+        }
+    }
+    Ok(total.finish())
+}

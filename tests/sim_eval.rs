@@ -1,0 +1,132 @@
+//! `lidarfuse eval` and `sim::eval` on clouds with known errors: the simulator's own surface
+//! points (error only from the LAS 1 mm scale), and the same lifted by 5 cm.
+
+use lidarfuse::gnss::{Crs, EnuFrame};
+use lidarfuse::sim::{self, Lidar, LidarOptions, Mount, Path, Scene};
+
+use crate::util::scratch;
+
+/// Writes ENU points as a LAS 1.4 file in `crs` (scale 1 mm, offsets at the first point).
+fn write_las(path: &std::path::Path, crs: &Crs, frame: &EnuFrame, points: &[[f64; 3]]) {
+    let xyz: Vec<[f64; 3]> = points
+        .iter()
+        .map(|p| crs.forward(&frame.to_geodetic(*p)).unwrap())
+        .collect();
+    let mut b = las::Builder::from((1, 4));
+    b.point_format = las::point::Format::new(6).unwrap();
+    let t = |o: f64| las::Transform {
+        scale: 0.001,
+        offset: o.round(),
+    };
+    b.transforms = las::Vector {
+        x: t(xyz[0][0]),
+        y: t(xyz[0][1]),
+        z: t(xyz[0][2]),
+    };
+    let mut header = b.into_header().unwrap();
+    header.set_wkt_crs(crs.wkt().into_bytes()).unwrap();
+    let mut w = las::Writer::from_path(path, header).unwrap();
+    for p in &xyz {
+        w.write_point(las::Point {
+            x: p[0],
+            y: p[1],
+            z: p[2],
+            gps_time: Some(0.0),
+            ..Default::default()
+        })
+        .unwrap();
+    }
+    w.close().unwrap();
+}
+
+#[test]
+fn eval_scores_known_errors() {
+    let dir = scratch("sim_eval");
+    let scene = Scene::new(sim::default_scene()).unwrap();
+    let path = Path::new(sim::default_path()).unwrap();
+    let mount = Mount::default();
+    let lidar = Lidar::new(&scene, &path, &mount, LidarOptions::default(), 3);
+    let mut returns = Vec::new();
+    let mut buf = [0u8; 1206];
+    // Half a second standing at the start, then half a second walking (t = 15 s).
+    for k in (0..377).chain(11_300..11_677) {
+        lidar.data_packet(k, 0, &mut buf, Some(&mut returns));
+    }
+    let frame = EnuFrame::new(scene.file.origin);
+    let exact: Vec<[f64; 3]> = returns.iter().map(|r| r.world_m).collect();
+    let utm = Crs::from_epsg(32634).unwrap();
+    let exact_las = dir.join("exact.las");
+    write_las(&exact_las, &utm, &frame, &exact);
+    let s = sim::eval::score_las(&exact_las, &scene).unwrap();
+    assert_eq!(s.points as usize, exact.len());
+    // The LAS scale rounds each coordinate to 1 mm: at most 0.87 mm off a surface.
+    assert!(
+        s.rmse_m < 6e-4 && s.p95_m < 9e-4 && s.within_5cm == 1.0,
+        "{s:?}"
+    );
+    let ground = s
+        .primitives
+        .iter()
+        .find(|p| p.name == "ground-west")
+        .unwrap();
+    assert!(ground.points > 10_000 && ground.coverage > 0.0 && ground.coverage < 1.0);
+    let pole = s.primitives.iter().find(|p| p.name == "pole-1").unwrap();
+    assert!(pole.points > 0, "pole-1 is 3 m beside the start");
+
+    // Lifted by 5 cm in an EOV file: the ground points are 5 cm off, walls and poles barely.
+    let lifted: Vec<[f64; 3]> = exact.iter().map(|p| [p[0], p[1], p[2] + 0.05]).collect();
+    let lifted_las = dir.join("lifted.las");
+    write_las(
+        &lifted_las,
+        &Crs::from_epsg(23700).unwrap(),
+        &frame,
+        &lifted,
+    );
+    let s = sim::eval::score_las(&lifted_las, &scene).unwrap();
+    let ground = s
+        .primitives
+        .iter()
+        .find(|p| p.name == "ground-west")
+        .unwrap();
+    assert!((ground.rmse_m - 0.05).abs() < 1e-3, "{}", ground.rmse_m);
+    assert!(
+        s.rmse_m < 0.05 && s.rmse_m > 0.03 && s.within_10cm == 1.0,
+        "{s:?}"
+    );
+
+    // The command prints the same figures.
+    let out = std::process::Command::new(env!("CARGO_BIN_EXE_lidarfuse"))
+        .args([
+            "eval",
+            lifted_las.to_str().unwrap(),
+            "--scene",
+            dir.join("scene.json").to_str().unwrap(),
+            "--json",
+        ])
+        .output()
+        .unwrap();
+    assert_eq!(out.status.code(), Some(1), "no scene file yet");
+    std::fs::write(
+        dir.join("scene.json"),
+        serde_json::to_string(&scene.file).unwrap(),
+    )
+    .unwrap();
+    let out = std::process::Command::new(env!("CARGO_BIN_EXE_lidarfuse"))
+        .args([
+            "eval",
+            lifted_las.to_str().unwrap(),
+            "--scene",
+            dir.join("scene.json").to_str().unwrap(),
+            "--json",
+        ])
+        .output()
+        .unwrap();
+    assert!(
+        out.status.success(),
+        "{}",
+        String::from_utf8_lossy(&out.stderr)
+    );
+    let v: serde_json::Value = serde_json::from_slice(&out.stdout).unwrap();
+    assert_eq!(v["points"].as_u64(), Some(s.points));
+    assert!((v["rmse_m"].as_f64().unwrap() - s.rmse_m).abs() < 1e-12);
+}
