@@ -159,8 +159,8 @@ impl Aabb {
     /// Distance from a point to the box (0 inside).
     fn distance(&self, p: [f64; 3]) -> f64 {
         let mut s = 0.0;
-        for i in 0..3 {
-            let d = (self.lo[i] - p[i]).max(p[i] - self.hi[i]).max(0.0);
+        for ((lo, hi), v) in self.lo.iter().zip(self.hi).zip(p) {
+            let d = (lo - v).max(v - hi).max(0.0);
             s += d * d;
         }
         s.sqrt()
