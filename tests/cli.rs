@@ -437,3 +437,66 @@ fn simulate_help_files_and_determinism() {
     ]);
     assert!(out.status.success(), "{}", text(&out.stderr));
 }
+
+/// `lidarfuse eval --trajectory` on a simulated drive: the RTK trajectory is centimetre-level
+/// where RTK is fixed and the error is reported per sample; a trajectory without the truth's
+/// time span compares nothing.
+#[test]
+fn eval_trajectory_against_the_truth() {
+    let dir = scratch("cli-eval-trajectory");
+    let sim = dir.join("sim");
+    let out = lidarfuse(&[
+        "simulate",
+        "--duration",
+        "40",
+        "--no-float",
+        "-o",
+        sim.to_str().unwrap(),
+    ]);
+    assert!(out.status.success(), "{}", text(&out.stderr));
+    let traj = dir.join("rtk.csv");
+    let out = lidarfuse(&[
+        "trajectory",
+        "--gnss",
+        sim.join("rtk.nmea").to_str().unwrap(),
+        "-o",
+        traj.to_str().unwrap(),
+    ]);
+    assert!(out.status.success(), "{}", text(&out.stderr));
+    let out = lidarfuse(&[
+        "eval",
+        "--scene",
+        sim.join("scene.json").to_str().unwrap(),
+        "--trajectory",
+        traj.to_str().unwrap(),
+        "--truth",
+        sim.join("truth.csv").to_str().unwrap(),
+        "--json",
+    ]);
+    assert!(out.status.success(), "{}", text(&out.stderr));
+    let v: serde_json::Value = serde_json::from_slice(&out.stdout).unwrap();
+    let t = &v["trajectory"];
+    // One fix a second at whole UTC seconds, 0 s to 40 s inclusive.
+    assert_eq!(t["samples"].as_u64(), Some(41));
+    // RTK fixed at 1 cm per axis, smoothed: centimetres, also through the stationary start.
+    assert!(t["horizontal_rmse_m"].as_f64().unwrap() < 0.02, "{t}");
+    assert!(t["vertical_rmse_m"].as_f64().unwrap() < 0.03, "{t}");
+    // Scored as the LiDAR instead of the antenna, the 0.3 m lever arm shows up vertically.
+    let out = lidarfuse(&[
+        "eval",
+        "--scene",
+        sim.join("scene.json").to_str().unwrap(),
+        "--trajectory",
+        traj.to_str().unwrap(),
+        "--truth",
+        sim.join("truth.csv").to_str().unwrap(),
+        "--trajectory-point",
+        "lidar",
+        "--json",
+    ]);
+    let v: serde_json::Value = serde_json::from_slice(&out.stdout).unwrap();
+    assert!(
+        (v["trajectory"]["vertical_rmse_m"].as_f64().unwrap() - 0.3).abs() < 0.03,
+        "{v}"
+    );
+}

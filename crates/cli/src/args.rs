@@ -36,12 +36,27 @@ pub enum Command {
 
 /// `lidarfuse eval`.
 #[derive(Debug, Args)]
+#[command(group = clap::ArgGroup::new("what").required(true).multiple(true).args(["cloud", "trajectory"]))]
 pub struct EvalArgs {
     /// The cloud (LAS or LAZ with a WKT coordinate system record).
-    pub cloud: PathBuf,
+    pub cloud: Option<PathBuf>,
     /// The scene it was made from (`scene.json` of a `lidarfuse simulate` directory).
     #[arg(long, value_name = "JSON")]
     pub scene: PathBuf,
+    /// A trajectory to score against the truth: `lidarfuse trajectory` CSV or GeoJSON.
+    #[arg(long, value_name = "FILE", requires = "truth")]
+    pub trajectory: Option<PathBuf>,
+    /// The truth (`truth.csv` of the simulation; its `simulation.json` beside it gives the
+    /// lever arm).
+    #[arg(long, value_name = "CSV")]
+    pub truth: Option<PathBuf>,
+    /// CRS of a CSV trajectory's x/y/z: EPSG:N, utm (of the scene origin) or enu (at the scene
+    /// origin).
+    #[arg(long, default_value = "utm")]
+    pub trajectory_crs: gnss::CrsChoice,
+    /// Which point the trajectory follows: antenna (as `lidarfuse trajectory` writes) or lidar.
+    #[arg(long, default_value = "antenna", value_parser = ["antenna", "lidar"])]
+    pub trajectory_point: String,
     /// Print JSON instead of text.
     #[arg(long)]
     pub json: bool,

@@ -244,3 +244,138 @@ pub fn score_las(path: &std::path::Path, scene: &Scene) -> crate::Result<CloudSc
     }
     Ok(total.finish())
 }
+
+/// The simulator's truth trajectory (`truth.csv`): the LiDAR origin's position and attitude.
+#[derive(Clone, Debug)]
+pub struct Truth {
+    /// GPS time of each sample, nanoseconds.
+    t_ns: Vec<i64>,
+    /// LiDAR origin, ENU metres.
+    enu: Vec<[f64; 3]>,
+    /// Sensor heading, pitch, roll, radians (heading unwrapped).
+    hpr: Vec<[f64; 3]>,
+}
+
+impl Truth {
+    /// Reads a `truth.csv` written by [`crate::simulate`].
+    pub fn read(path: &std::path::Path) -> crate::Result<Truth> {
+        let err = |line: usize, m: &str| crate::Error::File {
+            path: path.to_path_buf(),
+            message: format!("line {line}: {m}"),
+        };
+        let text = std::fs::read_to_string(path).map_err(|e| err(0, &e.to_string()))?;
+        let mut t = Truth {
+            t_ns: Vec::new(),
+            enu: Vec::new(),
+            hpr: Vec::new(),
+        };
+        let mut last_h = 0.0f64;
+        for (i, line) in text.lines().enumerate().skip(1) {
+            let f: Vec<&str> = line.split(',').collect();
+            if f.len() < 12 {
+                return Err(err(i + 1, "expected 13 columns"));
+            }
+            let (s, ns) = f[2].split_once('.').unwrap_or((f[2], "0"));
+            let secs: i64 = s.parse().map_err(|_| err(i + 1, "gps_time_s"))?;
+            let nanos: i64 = format!("{ns:0<9}")[..9]
+                .parse()
+                .map_err(|_| err(i + 1, "gps_time_s"))?;
+            let num = |k: usize| f[k].parse::<f64>().map_err(|_| err(i + 1, "number"));
+            let mut h = num(9)?.to_radians();
+            // Unwrap the heading so interpolation never goes the long way round.
+            while h - last_h > std::f64::consts::PI {
+                h -= std::f64::consts::TAU;
+            }
+            while h - last_h < -std::f64::consts::PI {
+                h += std::f64::consts::TAU;
+            }
+            last_h = h;
+            t.t_ns.push(secs * 1_000_000_000 + nanos);
+            t.enu.push([num(3)?, num(4)?, num(5)?]);
+            t.hpr
+                .push([h, num(10)?.to_radians(), num(11)?.to_radians()]);
+        }
+        if t.t_ns.len() < 2 {
+            return Err(err(0, "fewer than two samples"));
+        }
+        Ok(t)
+    }
+
+    /// The LiDAR origin (ENU) and the sensor's rotation at GPS time `t`, interpolated; `None`
+    /// outside the truth.
+    pub fn at(&self, t: timebase::GpsTime) -> Option<([f64; 3], nalgebra::Rotation3<f64>)> {
+        let ns = t.as_nanos();
+        let k = self.t_ns.partition_point(|&x| x <= ns);
+        if k == 0 || (k == self.t_ns.len() && ns > self.t_ns[k - 1]) {
+            return None;
+        }
+        let (a, b) = (k - 1, k.min(self.t_ns.len() - 1));
+        let w = if b > a {
+            (ns - self.t_ns[a]) as f64 / (self.t_ns[b] - self.t_ns[a]) as f64
+        } else {
+            0.0
+        };
+        let lerp = |x: [f64; 3], y: [f64; 3]| std::array::from_fn(|i| x[i] + w * (y[i] - x[i]));
+        let p = lerp(self.enu[a], self.enu[b]);
+        let [h, pi, r] = lerp(self.hpr[a], self.hpr[b]);
+        Some((p, crate::path::vehicle_rotation(h, pi, r)))
+    }
+}
+
+/// Horizontal and vertical error of a trajectory against the truth.
+#[derive(Clone, Debug, PartialEq, Serialize)]
+pub struct TrajectoryScore {
+    /// Samples compared (inside the truth's time span).
+    pub samples: u64,
+    /// Horizontal RMS error, metres.
+    pub horizontal_rmse_m: f64,
+    /// Horizontal 95th percentile error, metres.
+    pub horizontal_p95_m: f64,
+    /// Largest horizontal error, metres.
+    pub horizontal_max_m: f64,
+    /// Vertical RMS error, metres.
+    pub vertical_rmse_m: f64,
+    /// Largest vertical error, metres.
+    pub vertical_max_m: f64,
+}
+
+/// Scores trajectory samples (GPS time, ENU position in the scene frame) against the truth. The
+/// samples are of the point `offset_m` from the LiDAR origin in the sensor frame: zero for a
+/// LiDAR trajectory, the lever arm (rotated by the boresight) for an antenna trajectory.
+pub fn score_trajectory(
+    samples: &[(timebase::GpsTime, [f64; 3])],
+    truth: &Truth,
+    offset_m: [f64; 3],
+) -> TrajectoryScore {
+    let mut h = Vec::new();
+    let mut v = Vec::new();
+    for (t, p) in samples {
+        let Some((o, r)) = truth.at(*t) else { continue };
+        let q = nalgebra::Vector3::from(o) + r * nalgebra::Vector3::from(offset_m);
+        h.push((p[0] - q.x).hypot(p[1] - q.y));
+        v.push((p[2] - q.z).abs());
+    }
+    let rms = |x: &[f64]| {
+        if x.is_empty() {
+            f64::NAN
+        } else {
+            (x.iter().map(|a| a * a).sum::<f64>() / x.len() as f64).sqrt()
+        }
+    };
+    let max = |x: &[f64]| x.iter().copied().fold(f64::NAN, f64::max);
+    let mut sorted = h.clone();
+    sorted.sort_by(f64::total_cmp);
+    let p95 = if sorted.is_empty() {
+        f64::NAN
+    } else {
+        sorted[((sorted.len() - 1) as f64 * 0.95).round() as usize]
+    };
+    TrajectoryScore {
+        samples: h.len() as u64,
+        horizontal_rmse_m: rms(&h),
+        horizontal_p95_m: p95,
+        horizontal_max_m: max(&h),
+        vertical_rmse_m: rms(&v),
+        vertical_max_m: max(&v),
+    }
+}

@@ -42,6 +42,13 @@ impl Mount {
         Vector3::from(self.lidar_m)
     }
 
+    /// The lever arm in the LiDAR's own frame (rotated by the inverse boresight), metres: what
+    /// to add to the LiDAR origin, in sensor axes, to reach the antenna.
+    pub fn lever_arm_sensor_m(&self) -> [f64; 3] {
+        let v = self.sensor_rotation().inverse() * Vector3::from(self.lever_arm_m);
+        [v.x, v.y, v.z]
+    }
+
     /// Antenna phase centre in the vehicle frame.
     pub fn antenna(&self) -> Vector3<f64> {
         Vector3::from(self.lidar_m) + Vector3::from(self.lever_arm_m)
