@@ -6,7 +6,7 @@
 //! a set of 0.5 m cells per primitive for coverage); scorers of separate chunks merge, in any
 //! order, to the same result.
 
-use std::collections::BTreeSet;
+use std::collections::HashSet;
 
 use serde::Serialize;
 
@@ -64,7 +64,7 @@ pub struct Scorer<'a> {
     within10: u64,
     prim_n: Vec<u64>,
     prim_sq: Vec<f64>,
-    cells: BTreeSet<Cell>,
+    cells: HashSet<Cell>,
 }
 
 impl<'a> Scorer<'a> {
@@ -80,7 +80,7 @@ impl<'a> Scorer<'a> {
             within10: 0,
             prim_n: vec![0; k],
             prim_sq: vec![0.0; k],
-            cells: BTreeSet::new(),
+            cells: HashSet::new(),
         }
     }
 
