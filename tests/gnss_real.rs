@@ -247,14 +247,19 @@ fn trimble_r2_gst_and_qualities() {
 }
 
 /// The smoothed Garmin drive agrees with the receiver's own Doppler speed and course (RMC),
-/// which the filter never sees: an independent check of velocity and heading at car speed.
+/// which the filter is told not to use here: an independent check of the velocity and heading
+/// it derives from positions alone, at car speed.
 #[test]
 fn garmin_drive_velocity_matches_receiver_doppler() {
-    use lidarfuse::gnss::{estimate, CrsChoice, EstimateOptions, MotionModel};
+    use lidarfuse::gnss::{estimate, CrsChoice, Doppler, EstimateOptions, MotionModel};
     let log = log("gnss-nmea-nmeaparser/NmeaSampleData.txt");
     let opts = EstimateOptions {
         crs: CrsChoice::Utm,
         motion: MotionModel::CAR,
+        doppler: Doppler {
+            enabled: false,
+            ..Default::default()
+        },
         ..Default::default()
     };
     let (traj, report) = estimate(&[&log.fixes], &opts).unwrap();

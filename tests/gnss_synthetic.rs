@@ -282,7 +282,13 @@ fn fusing_rtk_and_phone_beats_either_through_a_dropout() {
     let truth = Truth::new();
     let (rtk, phone) = (rtk(&truth, 50.0..80.0, 4), phone(&truth, -1.0, 5));
     let run = |sources: &[&Vec<Fix>], fusion| {
-        let (traj, _) = estimate(sources, &EstimateOptions { fusion, ..opts() }).unwrap();
+        let (traj, report) = estimate(sources, &EstimateOptions { fusion, ..opts() }).unwrap();
+        // The phone (2 m sigma) gets bias states; the RTK receiver does not.
+        let phone_at = sources.iter().position(|s| s[0].source == 1);
+        assert_eq!(
+            report.biased_sources,
+            phone_at.into_iter().collect::<Vec<_>>()
+        );
         let errs: Vec<f64> = (0..300)
             .map(|i| error_at(&traj, &truth, 50.0 + i as f64 * 0.1).0)
             .collect();

@@ -127,6 +127,6 @@ fn eval_scores_known_errors() {
         String::from_utf8_lossy(&out.stderr)
     );
     let v: serde_json::Value = serde_json::from_slice(&out.stdout).unwrap();
-    assert_eq!(v["points"].as_u64(), Some(s.points));
-    assert!((v["rmse_m"].as_f64().unwrap() - s.rmse_m).abs() < 1e-12);
+    assert_eq!(v["cloud"]["points"].as_u64(), Some(s.points));
+    assert!((v["cloud"]["rmse_m"].as_f64().unwrap() - s.rmse_m).abs() < 1e-12);
 }

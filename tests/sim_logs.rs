@@ -94,10 +94,10 @@ fn every_simulated_log_reads_back() {
     assert_eq!(c.report.format, Some(Format::GpsLoggerCsv));
     compare("gps logger", &phone, &c.fixes, &frame, 2e-3);
 
-    // The drive crosses UTC midnight; the dropout (110..130 s) has no RTK fix, the phone has 20.
+    // The drive crosses UTC midnight; the dropout (160..180 s) has no RTK fix, the phone has 20.
     let in_dropout = |f: &SimFix, start: f64| {
         let t = (f.time.as_nanos() as f64 * 1e-9) - start;
-        (110.0..130.0).contains(&t)
+        (160.0..180.0).contains(&t)
     };
     let start = UtcTime::from_civil(2019, 10, 14, 23, 58, 30, 250_000_000)
         .unwrap()

@@ -195,6 +195,13 @@ pub struct GnssArgs {
     /// Keep fixes that fail the innovation gate.
     #[arg(long)]
     pub no_gate: bool,
+    /// Ignore the receivers' speed and course (Doppler velocity updates are on by default).
+    #[arg(long)]
+    pub no_doppler: bool,
+    /// Treat every source's errors as white noise (by default phones and other sources of 0.5 m
+    /// sigma or worse get bias states, learned where a better source overlaps).
+    #[arg(long)]
+    pub no_source_bias: bool,
 }
 
 /// `lidarfuse trajectory`.
@@ -351,6 +358,14 @@ impl GnssArgs {
             },
             gating: !self.no_gate,
             smooth: !self.no_smooth,
+            doppler: gnss::Doppler {
+                enabled: !self.no_doppler,
+                ..Default::default()
+            },
+            source_bias: gnss::SourceBias {
+                enabled: !self.no_source_bias,
+                ..Default::default()
+            },
             ..Default::default()
         })
     }

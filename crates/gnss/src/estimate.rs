@@ -6,7 +6,9 @@ use serde::Serialize;
 use timebase::GpsTime;
 
 use crate::crs::{Backend, CrsChoice};
-use crate::filter::{self, FilterConfig, Forward, Measurement, Outcome, GATE_999};
+use crate::filter::{
+    self, BiasModel, FilterConfig, Forward, Measurement, Outcome, GATE_999, MAX_BIASED,
+};
 use crate::fix::{accuracy_percent, Fix, FixQuality};
 use crate::geodesy::{EnuFrame, Geodetic};
 use crate::motion::{Dynamics, MotionModel};
@@ -61,6 +63,66 @@ pub struct EstimateOptions {
     pub select_epoch_s: f64,
     /// UERE, metres, olp multiplied PDOP with for its accuracy percentage (olp: 0.5 m).
     pub olp_uere_m: f64,
+    /// Bias states for low-grade sources.
+    pub source_bias: SourceBias,
+    /// Velocity updates from the receivers' own speed and course (Doppler).
+    pub doppler: Doppler,
+}
+
+/// How reported speed and course over ground (NMEA RMC/VTG, a phone's speed and bearing) enter
+/// the filter: as a horizontal velocity measurement with a one-sigma per axis, while the speed is
+/// high enough for the course to mean something.
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub struct Doppler {
+    /// Use them at all.
+    pub enabled: bool,
+    /// Ignore them below this speed, m/s.
+    pub min_speed_mps: f64,
+    /// One-sigma per axis for RTK, DGPS and PPP receivers, m/s.
+    pub precise_sigma_mps: f64,
+    /// One-sigma per axis for other sources (phones, stand-alone), m/s.
+    pub sigma_mps: f64,
+}
+
+impl Default for Doppler {
+    /// On above 0.5 m/s; 0.05 m/s for survey receivers, 0.3 m/s for others.
+    fn default() -> Self {
+        Doppler {
+            enabled: true,
+            min_speed_mps: 0.5,
+            precise_sigma_mps: 0.05,
+            sigma_mps: 0.3,
+        }
+    }
+}
+
+/// How the filter treats sources whose errors are mostly a slowly varying bias (phones,
+/// stand-alone receivers): their reported sigma is split into a first-order Gauss-Markov bias
+/// (`share` of it) and white noise (the rest, in quadrature), and the bias is estimated as
+/// part of the state, for up to two such sources.
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub struct SourceBias {
+    /// Model biases at all.
+    pub enabled: bool,
+    /// Sources whose median per-axis horizontal sigma is at least this get bias states, metres.
+    pub min_sigma_m: f64,
+    /// Share of the reported sigma that is bias (0..1); the white part is `sqrt(1 - share²)`.
+    pub share: f64,
+    /// Bias correlation time, seconds.
+    pub tau_s: f64,
+}
+
+impl Default for SourceBias {
+    /// On, for sources of 0.5 m per-axis sigma or worse; 80 % of the sigma is bias with a 60 s
+    /// correlation time (phones: field notes section 4, "biased, slowly varying").
+    fn default() -> Self {
+        SourceBias {
+            enabled: true,
+            min_sigma_m: 0.5,
+            share: 0.8,
+            tau_s: 60.0,
+        }
+    }
 }
 
 impl Default for EstimateOptions {
@@ -81,6 +143,8 @@ impl Default for EstimateOptions {
             max_attitude_sigma_rad: 0.1,
             select_epoch_s: 1.0,
             olp_uere_m: 0.5,
+            source_bias: SourceBias::default(),
+            doppler: Doppler::default(),
         }
     }
 }
@@ -119,6 +183,8 @@ pub struct EstimateReport {
     pub restarts: usize,
     /// The output CRS.
     pub crs: String,
+    /// Sources whose errors were modelled with bias states.
+    pub biased_sources: Vec<usize>,
 }
 
 /// Estimates the trajectory from the fixes of each source (`sources[i]` holds the fixes of
@@ -177,15 +243,80 @@ pub fn estimate<S: AsRef<[Fix]>>(
         report.sources[*i].used += 1;
     }
 
+    // Sources with metre-level sigmas (phones, stand-alone receivers) err by a slowly varying
+    // bias more than by white noise: give each (up to two) its own bias states, so the filter
+    // learns the bias where a better source overlaps and carries it through the better one's
+    // gaps, instead of averaging correlated errors as if they were independent.
+    let mut biases = [None; MAX_BIASED];
+    let mut block_of = vec![None; sources.len()];
+    if opts.source_bias.enabled {
+        let mut next_block = 0;
+        for (i, src) in sources.iter().enumerate() {
+            let fixes = src.as_ref();
+            let mut h: Vec<f64> = fixes
+                .iter()
+                .map(|f| f.sigma.east_m.max(f.sigma.north_m))
+                .collect();
+            let mut u: Vec<f64> = fixes
+                .iter()
+                .map(|f| f.sigma.up_m)
+                .filter(|u| u.is_finite())
+                .collect();
+            if h.is_empty() || next_block == MAX_BIASED {
+                continue;
+            }
+            h.sort_by(f64::total_cmp);
+            u.sort_by(f64::total_cmp);
+            let mh = h[h.len() / 2];
+            if mh < opts.source_bias.min_sigma_m {
+                continue;
+            }
+            let mu = u.get(u.len() / 2).copied().unwrap_or(2.0 * mh);
+            let share = opts.source_bias.share;
+            biases[next_block] = Some(BiasModel {
+                tau_s: opts.source_bias.tau_s,
+                sigma_m: [share * mh, share * mh, share * mu],
+            });
+            block_of[i] = Some(next_block);
+            next_block += 1;
+        }
+    }
+    let white = (1.0 - opts.source_bias.share.powi(2)).max(0.0).sqrt();
     let meas: Vec<Measurement> = used
         .iter()
         .enumerate()
-        .map(|(k, (_, f))| Measurement {
-            t_s: secs(f.time),
-            z: frame.to_enu(&f.position),
-            axes: frame.rotation_to_local_at(&f.position),
-            sigma: [f.sigma.east_m, f.sigma.north_m, f.sigma.up_m],
-            fix: k,
+        .map(|(k, (src, f))| {
+            let bias = block_of[*src];
+            let scale = if bias.is_some() { white } else { 1.0 };
+            let velocity = match (f.speed_mps, f.course_deg) {
+                (Some(speed), Some(course))
+                    if opts.doppler.enabled && speed >= opts.doppler.min_speed_mps =>
+                {
+                    let c = course.to_radians();
+                    let sigma = match f.quality {
+                        FixQuality::RtkFixed
+                        | FixQuality::RtkFloat
+                        | FixQuality::Dgps
+                        | FixQuality::Ppp => opts.doppler.precise_sigma_mps,
+                        _ => opts.doppler.sigma_mps,
+                    };
+                    Some(([speed * c.sin(), speed * c.cos()], sigma))
+                }
+                _ => None,
+            };
+            Measurement {
+                t_s: secs(f.time),
+                z: frame.to_enu(&f.position),
+                axes: frame.rotation_to_local_at(&f.position),
+                sigma: [
+                    f.sigma.east_m * scale,
+                    f.sigma.north_m * scale,
+                    f.sigma.up_m * scale,
+                ],
+                fix: k,
+                bias,
+                velocity,
+            }
         })
         .collect();
 
@@ -217,8 +348,14 @@ pub fn estimate<S: AsRef<[Fix]>>(
     report.stationary_epochs = still.iter().filter(|&&s| s).count();
     report.epochs = times.len();
 
+    let order = match opts.motion.dynamics {
+        Dynamics::ConstantVelocity => 2,
+        Dynamics::ConstantAcceleration => 3,
+    };
     let cfg = FilterConfig {
         model: opts.motion,
+        order,
+        biases,
         gate: if opts.gating {
             GATE_999
         } else {
@@ -227,14 +364,19 @@ pub fn estimate<S: AsRef<[Fix]>>(
         restart_after_s: opts.restart_after_s,
         zupt_sigma_mps: 0.005,
     };
-    let (steps, masks) = match opts.motion.dynamics {
-        Dynamics::ConstantVelocity => {
-            run::<6>(cfg, &meas, &times, &still, &used, opts.smooth, &mut report)
-        }
-        Dynamics::ConstantAcceleration => {
-            run::<9>(cfg, &meas, &times, &still, &used, opts.smooth, &mut report)
-        }
+    let blocks = biases.iter().filter(|b| b.is_some()).count();
+    let (steps, masks) = match order + blocks {
+        2 => run::<6>(cfg, &meas, &times, &still, &used, opts.smooth, &mut report),
+        3 => run::<9>(cfg, &meas, &times, &still, &used, opts.smooth, &mut report),
+        4 => run::<12>(cfg, &meas, &times, &still, &used, opts.smooth, &mut report),
+        _ => run::<15>(cfg, &meas, &times, &still, &used, opts.smooth, &mut report),
     };
+    report.biased_sources = block_of
+        .iter()
+        .enumerate()
+        .filter(|(_, b)| b.is_some())
+        .map(|(i, _)| i)
+        .collect();
 
     let knots = knots(&steps, &masks, &still, &frame, &crs, t0, opts)?;
     Ok((
@@ -297,7 +439,7 @@ fn run<const N: usize>(
     }
     let mut steps = fwd.steps;
     if smooth {
-        filter::smooth(&mut steps);
+        filter::smooth(&mut steps, &cfg);
     }
     let out = steps
         .iter()
@@ -305,14 +447,14 @@ fn run<const N: usize>(
             t_s: s.t_s,
             p: Vector3::new(s.x[0], s.x[1], s.x[2]),
             v: Vector3::new(s.x[3], s.x[4], s.x[5]),
-            a: if N >= 9 {
+            a: if cfg.order == 3 {
                 Vector3::new(s.x[6], s.x[7], s.x[8])
             } else {
                 Vector3::zeros()
             },
             cov_p: s.p.fixed_view::<3, 3>(0, 0).into_owned(),
             cov_v: s.p.fixed_view::<3, 3>(3, 3).into_owned(),
-            cov_a: if N >= 9 {
+            cov_a: if cfg.order == 3 {
                 s.p.fixed_view::<3, 3>(6, 6).into_owned()
             } else {
                 Matrix3::zeros()

@@ -32,6 +32,12 @@ pub(crate) struct Measurement {
     pub sigma: [f64; 3],
     /// Index of the fix this came from.
     pub fix: usize,
+    /// The bias block of the fix's source, if its errors are modelled as a slowly varying
+    /// bias plus white noise (then `sigma` is the white part).
+    pub bias: Option<usize>,
+    /// The receiver's Doppler velocity, along the fix's local east and north, m/s, with its
+    /// one-sigma per axis.
+    pub velocity: Option<([f64; 2], f64)>,
 }
 
 /// What happened to one measurement.
@@ -53,10 +59,27 @@ pub(crate) struct Step<const N: usize> {
     pub p: Cov<N>,
 }
 
-/// Filter settings.
+/// A source's slowly varying error: first-order Gauss-Markov per axis (east, north, up).
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub(crate) struct BiasModel {
+    /// Correlation time, seconds.
+    pub tau_s: f64,
+    /// Steady-state one-sigma per axis, metres.
+    pub sigma_m: [f64; 3],
+}
+
+/// Sources whose bias the filter can carry as states.
+pub(crate) const MAX_BIASED: usize = 2;
+
+/// Filter settings and the state layout: `3 * order` kinematic states (position, velocity,
+/// acceleration), then three bias states per biased source.
 #[derive(Clone, Copy, Debug)]
 pub(crate) struct FilterConfig {
     pub model: MotionModel,
+    /// Derivatives per axis: 2 (constant velocity) or 3 (constant acceleration).
+    pub order: usize,
+    /// Bias models of the biased sources, by block.
+    pub biases: [Option<BiasModel>; MAX_BIASED],
     /// Chi-square gate per observed dimension count (1, 2, 3).
     pub gate: [f64; 3],
     /// Restart when no measurement was accepted for this long, seconds.
@@ -68,18 +91,14 @@ pub(crate) struct FilterConfig {
 /// Chi-square quantiles at 99.9 % for 1, 2 and 3 degrees of freedom.
 pub(crate) const GATE_999: [f64; 3] = [10.83, 13.82, 16.27];
 
-/// Derivatives per axis in a state of size `N`: 2 (position, velocity) or 3 (and acceleration).
-const fn order<const N: usize>() -> usize {
-    N / 3
-}
-
 fn factorial(n: usize) -> f64 {
     (1..=n).map(|k| k as f64).product()
 }
 
-/// The exact transition over `dt` seconds: each derivative integrates the ones above it.
-fn transition<const N: usize>(dt: f64) -> Cov<N> {
-    let n = order::<N>();
+/// The exact transition over `dt` seconds: each derivative integrates the ones above it; each
+/// bias decays toward zero with its correlation time.
+fn transition<const N: usize>(dt: f64, cfg: &FilterConfig) -> Cov<N> {
+    let n = cfg.order;
     let mut f = Cov::<N>::zeros();
     for i in 0..3 {
         for a in 0..n {
@@ -88,14 +107,38 @@ fn transition<const N: usize>(dt: f64) -> Cov<N> {
             }
         }
     }
+    for (j, m) in cfg.biases.iter().enumerate() {
+        if let Some(m) = m {
+            let decay = (-dt / m.tau_s).exp();
+            for i in 0..3 {
+                let k = 3 * n + 3 * j + i;
+                f[(k, k)] = decay;
+            }
+        }
+    }
     f
 }
 
 /// The exact process noise over `dt` of white noise of PSD `q` on the highest derivative:
-/// `q dt^k / (k (n-1-a)! (n-1-b)!)` with `k = 2n - 1 - a - b` between derivatives `a` and `b`.
-fn process_noise<const N: usize>(dt: f64, m: &MotionModel) -> Cov<N> {
-    let n = order::<N>();
+/// `q dt^k / (k (n-1-a)! (n-1-b)!)` with `k = 2n - 1 - a - b` between derivatives `a` and `b`;
+/// with `standing`, none (the vehicle does not accelerate). Biases add
+/// `sigma² (1 - exp(-2 dt / tau))` either way.
+fn process_noise<const N: usize>(dt: f64, cfg: &FilterConfig, standing: bool) -> Cov<N> {
+    let n = cfg.order;
     let mut q = Cov::<N>::zeros();
+    for (j, b) in cfg.biases.iter().enumerate() {
+        if let Some(b) = b {
+            let grow = 1.0 - (-2.0 * dt / b.tau_s).exp();
+            for i in 0..3 {
+                let k = 3 * n + 3 * j + i;
+                q[(k, k)] = b.sigma_m[i] * b.sigma_m[i] * grow;
+            }
+        }
+    }
+    if standing {
+        return q;
+    }
+    let m = &cfg.model;
     for i in 0..3 {
         let psd = m.psd(i);
         for a in 0..n {
@@ -139,12 +182,9 @@ impl<const N: usize> Forward<N> {
     pub fn predict_to(&mut self, t_s: f64, standing: bool) {
         if self.started {
             let dt = (t_s - self.t_s).max(0.0);
-            let f = transition::<N>(dt);
+            let f = transition::<N>(dt, &self.cfg);
             self.x = f * self.x;
-            self.p = f * self.p * f.transpose();
-            if !standing {
-                self.p += process_noise::<N>(dt, &self.cfg.model);
-            }
+            self.p = f * self.p * f.transpose() + process_noise::<N>(dt, &self.cfg, standing);
         }
         self.t_s = t_s;
         self.steps.push(Step {
@@ -162,7 +202,7 @@ impl<const N: usize> Forward<N> {
             self.start_at(m);
             return Outcome::Accepted;
         }
-        let (x, p, d2, dims) = position_update(&self.x, &self.p, m);
+        let (x, p, d2, dims) = position_update(&self.x, &self.p, m, 3 * self.cfg.order);
         if dims == 0 {
             return Outcome::Rejected;
         }
@@ -170,6 +210,9 @@ impl<const N: usize> Forward<N> {
             self.x = x;
             self.p = p;
             self.last_accept_s = m.t_s;
+            if let Some((v, sigma)) = m.velocity {
+                self.velocity_update(&m.axes, v, sigma);
+            }
             self.close_step();
             Outcome::Accepted
         } else if m.t_s - self.last_accept_s > self.cfg.restart_after_s {
@@ -180,11 +223,35 @@ impl<const N: usize> Forward<N> {
         }
     }
 
+    /// Applies a Doppler velocity (local east and north, m/s) unless it fails the gate.
+    fn velocity_update(&mut self, axes: &Matrix3<f64>, v: [f64; 2], sigma: f64) {
+        let (mut x, mut p) = (self.x, self.p);
+        let mut d2 = 0.0;
+        for (row, z) in v.iter().enumerate() {
+            let mut h = SVector::<f64, N>::zeros();
+            for c in 0..3 {
+                h[3 + c] = axes[(row, c)];
+            }
+            let ph = p * h;
+            let s = (h.transpose() * ph)[0] + sigma * sigma;
+            let innov = z - (h.transpose() * x)[0];
+            d2 += innov * innov / s;
+            let k = ph / s;
+            x += k * innov;
+            p -= k * ph.transpose();
+        }
+        if d2 <= self.cfg.gate[1] {
+            symmetrize(&mut p);
+            self.x = x;
+            self.p = p;
+        }
+    }
+
     /// Applies a zero-velocity pseudo-measurement (all three axes, and zero acceleration with
     /// constant-acceleration dynamics) at the current step.
     pub fn zero_velocity(&mut self) {
         let r = self.cfg.zupt_sigma_mps.powi(2);
-        for axis in 3..N {
+        for axis in 3..3 * self.cfg.order {
             let s = self.p[(axis, axis)] + r;
             let k = self.p.column(axis) / s;
             let innov = -self.x[axis];
@@ -208,8 +275,23 @@ impl<const N: usize> Forward<N> {
             .copy_from(&nalgebra::Vector3::from(m.z));
         self.p = Cov::zeros();
         self.p.fixed_view_mut::<3, 3>(0, 0).copy_from(&r);
-        for i in 3..N {
+        let kin = 3 * self.cfg.order;
+        for i in 3..kin {
             self.p[(i, i)] = if i < 6 { v } else { a };
+        }
+        for (j, b) in self.cfg.biases.iter().enumerate() {
+            let Some(b) = b else { continue };
+            for i in 0..3 {
+                let k = kin + 3 * j + i;
+                let var = b.sigma_m[i] * b.sigma_m[i];
+                self.p[(k, k)] = var;
+                // Starting from a biased fix: the position is the fix minus the bias.
+                if m.bias == Some(j) {
+                    self.p[(i, i)] += var;
+                    self.p[(i, k)] = -var;
+                    self.p[(k, i)] = -var;
+                }
+            }
         }
         self.started = true;
         self.last_accept_s = m.t_s;
@@ -238,6 +320,7 @@ fn position_update<const N: usize>(
     x: &State<N>,
     p: &Cov<N>,
     m: &Measurement,
+    bias_base: usize,
 ) -> (State<N>, Cov<N>, f64, usize) {
     let (mut x, mut p) = (*x, *p);
     let mut d2 = 0.0;
@@ -252,6 +335,9 @@ fn position_update<const N: usize>(
         let mut h = SVector::<f64, N>::zeros();
         for c in 0..3 {
             h[c] = m.axes[(row, c)];
+            if let Some(j) = m.bias {
+                h[bias_base + 3 * j + c] = m.axes[(row, c)];
+            }
         }
         let predicted = (h.transpose() * x)[0];
         let ph = p * h;
@@ -273,10 +359,10 @@ fn symmetrize<const N: usize>(p: &mut Cov<N>) {
 
 /// Rauch-Tung-Striebel smoothing of the forward steps, in place: each step's `x`/`p` becomes the
 /// estimate given all measurements.
-pub(crate) fn smooth<const N: usize>(steps: &mut [Step<N>]) {
+pub(crate) fn smooth<const N: usize>(steps: &mut [Step<N>], cfg: &FilterConfig) {
     for k in (0..steps.len().saturating_sub(1)).rev() {
         let dt = steps[k + 1].t_s - steps[k].t_s;
-        let f = transition::<N>(dt);
+        let f = transition::<N>(dt, cfg);
         let next = &steps[k + 1];
         let Some(p_pred_inv) = next.p_pred.cholesky().map(|c| c.inverse()) else {
             continue;
@@ -297,6 +383,8 @@ mod tests {
 
     fn cfg() -> FilterConfig {
         FilterConfig {
+            order: 2,
+            biases: [None; MAX_BIASED],
             model: MotionModel::CART,
             gate: GATE_999,
             restart_after_s: 5.0,
@@ -311,6 +399,8 @@ mod tests {
             axes: Matrix3::identity(),
             sigma: [sigma; 3],
             fix: 0,
+            bias: None,
+            velocity: None,
         }
     }
 
@@ -323,7 +413,7 @@ mod tests {
             assert_eq!(f.update(&meas(t, 1.5 * t, 0.01)), Outcome::Accepted);
         }
         let mut steps = f.steps;
-        smooth(&mut steps);
+        smooth(&mut steps, &cfg());
         for s in &steps {
             assert!((s.x[0] - 1.5 * s.t_s).abs() < 0.01, "{} {}", s.t_s, s.x[0]);
             assert!((s.x[3] - 1.5).abs() < 0.05);
@@ -341,14 +431,17 @@ mod tests {
             ..MotionModel::CART
         };
         let dt = 0.7f64;
-        let q6 = process_noise::<6>(dt, &m);
+        let c6 = FilterConfig { model: m, ..cfg() };
+        let q6 = process_noise::<6>(dt, &c6, false);
         assert!((q6[(0, 0)] - 2.0 * dt.powi(3) / 3.0).abs() < 1e-15);
         assert!((q6[(0, 3)] - 2.0 * dt.powi(2) / 2.0).abs() < 1e-15);
         assert!((q6[(3, 3)] - 2.0 * dt).abs() < 1e-15);
-        let q9 = process_noise::<9>(
-            dt,
-            &m.with_dynamics(crate::motion::Dynamics::ConstantAcceleration),
-        );
+        let c9 = FilterConfig {
+            model: m.with_dynamics(crate::motion::Dynamics::ConstantAcceleration),
+            order: 3,
+            ..cfg()
+        };
+        let q9 = process_noise::<9>(dt, &c9, false);
         let want = [
             [dt.powi(5) / 20.0, dt.powi(4) / 8.0, dt.powi(3) / 6.0],
             [dt.powi(4) / 8.0, dt.powi(3) / 3.0, dt * dt / 2.0],
@@ -362,7 +455,7 @@ mod tests {
                 );
             }
         }
-        let f9 = transition::<9>(dt);
+        let f9 = transition::<9>(dt, &c9);
         assert_eq!(
             (f9[(2, 5)], f9[(2, 8)], f9[(5, 8)]),
             (dt, dt * dt / 2.0, dt)

@@ -42,7 +42,9 @@ mod trajectory;
 pub use accuracy::Uere;
 pub use crs::{utm_epsg, Backend, Crs, CrsChoice};
 pub use error::{Error, Result};
-pub use estimate::{estimate, EstimateOptions, EstimateReport, FusionMode, SourceReport};
+pub use estimate::{
+    estimate, Doppler, EstimateOptions, EstimateReport, FusionMode, SourceBias, SourceReport,
+};
 pub use fix::{
     accuracy_percent, Dop, Fix, FixQuality, Reported, Sigma, SigmaOrigin, SourceId, TimeBase,
 };

@@ -34,17 +34,27 @@ pub struct RtkOptions {
     pub float_sigma_m: [f64; 2],
     /// Spans without any output (canopy).
     pub dropouts: Vec<Span>,
+    /// One-sigma per axis of the reported (Doppler) velocity, m/s.
+    #[serde(default = "rtk_doppler")]
+    pub doppler_sigma_mps: f64,
+}
+
+fn rtk_doppler() -> f64 {
+    0.02
 }
 
 impl Default for RtkOptions {
-    /// 1 cm / 2 cm fixed; float from 60 s to 80 s at 0.3 m / 0.5 m; no output from 110 s to
-    /// 130 s (the plateau's trees in the default drive).
+    /// 1 cm / 2 cm fixed; float from 60 s to 80 s at 0.3 m / 0.5 m; no output from 160 s to
+    /// 180 s (the plateau's trees in the default drive, across its stop and second turn: a
+    /// dropout on a straight is easy for any bridge, one across a turn is what fusion is for);
+    /// Doppler velocity to 2 cm/s.
     fn default() -> Self {
         RtkOptions {
             fixed_sigma_m: [0.01, 0.02],
             float_spans: vec![[60.0, 80.0]],
             float_sigma_m: [0.3, 0.5],
-            dropouts: vec![[110.0, 130.0]],
+            dropouts: vec![[160.0, 180.0]],
+            doppler_sigma_mps: rtk_doppler(),
         }
     }
 }
@@ -65,6 +75,8 @@ pub struct PhoneOptions {
     pub outlier_m: f64,
     /// Offset of its fix times from the whole second, seconds.
     pub time_offset_s: f64,
+    /// One-sigma per axis of the reported (Doppler) velocity, m/s.
+    pub doppler_sigma_mps: f64,
 }
 
 impl Default for PhoneOptions {
@@ -76,6 +88,7 @@ impl Default for PhoneOptions {
             outlier_rate: 0.01,
             outlier_m: 20.0,
             time_offset_s: 0.3,
+            doppler_sigma_mps: 0.15,
         }
     }
 }
@@ -103,6 +116,17 @@ pub struct SimFix {
     pub course_deg: f64,
     /// Whether this fix is a deliberate outlier.
     pub outlier: bool,
+}
+
+/// A Doppler velocity as a receiver reports it: the true horizontal velocity plus white noise
+/// of `sigma_mps` per axis, as speed (m/s) and course (degrees).
+fn doppler(speed: f64, course_deg: f64, sigma_mps: f64, rng: &mut Rng) -> (f64, f64) {
+    let c = course_deg.to_radians();
+    let (ve, vn) = (
+        speed * c.sin() + sigma_mps * rng.normal(),
+        speed * c.cos() + sigma_mps * rng.normal(),
+    );
+    (ve.hypot(vn), ve.atan2(vn).to_degrees().rem_euclid(360.0))
 }
 
 fn inside(spans: &[Span], t: f64) -> bool {
@@ -243,6 +267,8 @@ pub fn phone_fixes(
             e[0] += o.outlier_m * dir.sin();
             e[1] += o.outlier_m * dir.cos();
         }
+        let (reported_speed, reported_course) =
+            doppler(speed, course, o.doppler_sigma_mps, &mut rng);
         // Android's accuracy: the 68 % radius of its own error estimate, in whole metres.
         let h = (o.white_sigma_m[0].powi(2) + o.bias_sigma_m[0].powi(2)).sqrt();
         let accuracy = (h * 1.51).round().max(1.0);
@@ -254,8 +280,8 @@ pub fn phone_fixes(
             quality: FixQuality::Unknown,
             accuracy_m: Some(accuracy),
             dop: [0.0; 3],
-            speed_mps: (speed + 0.1 * rng.normal()).max(0.0),
-            course_deg: course,
+            speed_mps: reported_speed,
+            course_deg: reported_course,
             outlier,
         });
         k += 1;
