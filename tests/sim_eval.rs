@@ -70,6 +70,14 @@ fn eval_scores_known_errors() {
         .find(|p| p.name == "ground-west")
         .unwrap();
     assert!(ground.points > 10_000 && ground.coverage > 0.0 && ground.coverage < 1.0);
+    // The same cloud compressed: LAZ reads to the same figures.
+    let exact_laz = dir.join("exact.laz");
+    write_las(&exact_laz, &utm, &frame, &exact);
+    assert!(
+        std::fs::metadata(&exact_laz).unwrap().len()
+            < std::fs::metadata(&exact_las).unwrap().len() / 2
+    );
+    assert_eq!(sim::eval::score_las(&exact_laz, &scene).unwrap(), s);
     let pole = s.primitives.iter().find(|p| p.name == "pole-1").unwrap();
     assert!(pole.points > 0, "pole-1 is 3 m beside the start");
 
@@ -88,7 +96,11 @@ fn eval_scores_known_errors() {
         .iter()
         .find(|p| p.name == "ground-west")
         .unwrap();
-    assert!((ground.rmse_m - 0.05).abs() < 1e-3, "{}", ground.rmse_m);
+    assert!(
+        (ground.rmse_m.unwrap() - 0.05).abs() < 1e-3,
+        "{:?}",
+        ground.rmse_m
+    );
     assert!(
         s.rmse_m < 0.05 && s.rmse_m > 0.03 && s.within_10cm == 1.0,
         "{s:?}"

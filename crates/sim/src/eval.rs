@@ -28,8 +28,8 @@ pub struct PrimitiveScore {
     pub name: String,
     /// Points nearest to it.
     pub points: u64,
-    /// Their RMS distance, metres.
-    pub rmse_m: f64,
+    /// Their RMS distance, metres (`None` without points).
+    pub rmse_m: Option<f64>,
     /// Share of its surface's 0.5 m cells with a point within 10 cm, 0..1.
     pub coverage: f64,
 }
@@ -179,11 +179,8 @@ impl<'a> Scorer<'a> {
                 .map(|(i, p)| PrimitiveScore {
                     name: p.name.clone(),
                     points: self.prim_n[i],
-                    rmse_m: if self.prim_n[i] > 0 {
-                        (self.prim_sq[i] / self.prim_n[i] as f64).sqrt()
-                    } else {
-                        f64::NAN
-                    },
+                    rmse_m: (self.prim_n[i] > 0)
+                        .then(|| (self.prim_sq[i] / self.prim_n[i] as f64).sqrt()),
                     coverage: if total[i] > 0 {
                         (covered[i] as f64 / total[i] as f64).min(1.0)
                     } else {

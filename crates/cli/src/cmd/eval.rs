@@ -48,11 +48,12 @@ pub fn run(a: &EvalArgs) -> anyhow::Result<()> {
             "primitive", "points", "RMSE m", "coverage"
         );
         for p in &score.primitives {
+            let rmse = p.rmse_m.map_or("-".to_string(), |r| format!("{r:.4}"));
             println!(
-                "{:<20} {:>10} {:>10.4} {:>8.1}%",
+                "{:<20} {:>10} {:>10} {:>8.1}%",
                 p.name,
                 p.points,
-                p.rmse_m,
+                rmse,
                 100.0 * p.coverage
             );
         }
