@@ -166,6 +166,16 @@ fn decoder_reads_back_the_simulated_points() {
     for (fa, fb) in a.iter().zip(&b) {
         assert_eq!(fa.points, fb.points);
     }
+    // The person pushing the cart is in the scans, inside olp's 2 m x 2 m column around the
+    // sensor (which the crop stage removes by default), behind it.
+    let op: Vec<_> = returns
+        .iter()
+        .filter(|r| r.primitive == sim::lidar::OPERATOR)
+        .collect();
+    assert!(op.len() > 1000, "{} operator returns", op.len());
+    assert!(op
+        .iter()
+        .all(|r| r.sensor_m[0].abs() < 1.0 && r.sensor_m[1] < 0.0 && r.sensor_m[1] > -1.0 - 0.3));
 }
 
 /// Lost packets are lost to the decoder too (counted on their frames); dual return gives one
@@ -212,8 +222,10 @@ fn true_poses_put_decoded_points_on_the_surfaces() {
     let path = Path::new(short_path(3.0)).unwrap();
     let mount = Mount::default();
     for noise in [0.0, 0.01] {
+        // Without the operator: their returns are on no scene surface.
         let opts = LidarOptions {
             range_noise_m: noise,
+            operator: None,
             ..Default::default()
         };
         let (pcap, _, _) = simulate(&dir, "georef.pcap", CaptureFormat::Pcap, start, opts);

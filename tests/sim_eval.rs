@@ -53,7 +53,12 @@ fn eval_scores_known_errors() {
         lidar.data_packet(k, 0, &mut buf, Some(&mut returns));
     }
     let frame = EnuFrame::new(scene.file.origin);
-    let exact: Vec<[f64; 3]> = returns.iter().map(|r| r.world_m).collect();
+    // The operator's returns are on no scene surface.
+    let exact: Vec<[f64; 3]> = returns
+        .iter()
+        .filter(|r| r.primitive != sim::lidar::OPERATOR)
+        .map(|r| r.world_m)
+        .collect();
     let utm = Crs::from_epsg(32634).unwrap();
     let exact_las = dir.join("exact.las");
     write_las(&exact_las, &utm, &frame, &exact);

@@ -29,8 +29,8 @@ pub enum Command {
     /// Simulate a drive: a VLP-16 capture, RTK and phone GNSS logs and the truth, into a
     /// directory the other commands read as it is.
     Simulate(SimulateArgs),
-    /// Score a LAS/LAZ cloud against a simulated scene: distance of each point to the nearest
-    /// surface, and coverage per primitive.
+    /// Score a LAS/LAZ cloud against a simulated scene (distance of each point to the nearest
+    /// surface, coverage per primitive) and a trajectory against the simulation's truth.
     Eval(EvalArgs),
 }
 
@@ -131,6 +131,10 @@ pub struct SimulateArgs {
     /// No roll and pitch oscillation of the cart.
     #[arg(long)]
     pub no_resonance: bool,
+    /// No operator walking behind the cart (by default the person pushing it is in the scans,
+    /// as in every real cart recording).
+    #[arg(long)]
+    pub no_operator: bool,
     /// UTC offset of the Stonex CSV's local time, e.g. +02:00.
     #[arg(long, default_value = "+00:00", value_parser = parse_utc_offset, allow_hyphen_values = true)]
     pub stonex_utc_offset: i64,

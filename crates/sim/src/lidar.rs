@@ -19,7 +19,7 @@ use vlp16::Model;
 use crate::mount::Mount;
 use crate::path::{Path, Pose};
 use crate::rng::Rng;
-use crate::scene::Scene;
+use crate::scene::{Hit, Scene};
 
 /// VLP-16 distance quantum, metres (manual: 2 mm).
 const DISTANCE_UNIT_M: f64 = 0.002;
@@ -49,7 +49,55 @@ pub struct LidarOptions {
     pub dual_return: bool,
     /// Share of data packets lost, 0..1.
     pub packet_loss: f64,
+    /// The person pushing the cart, moving with it: `None` for none.
+    pub operator: Option<Operator>,
 }
+
+/// A box riding with the vehicle (the person pushing the cart), in the vehicle frame (x right,
+/// y forward, z up), metres. Its returns belong to no scene primitive.
+#[derive(Clone, Copy, Debug, PartialEq, Serialize, Deserialize)]
+#[serde(deny_unknown_fields)]
+pub struct Operator {
+    /// Lowest corner.
+    pub min_m: [f64; 3],
+    /// Highest corner.
+    pub max_m: [f64; 3],
+    /// Reflectivity the sensor reports for it.
+    pub reflectivity: u8,
+}
+
+impl Default for Operator {
+    /// A person 0.5 m wide, 0.35 m deep and 1.8 m tall, a metre behind the LiDAR.
+    fn default() -> Self {
+        Operator {
+            min_m: [-0.25, -1.175, 0.0],
+            max_m: [0.25, -0.825, 1.8],
+            reflectivity: 30,
+        }
+    }
+}
+
+impl Operator {
+    /// Entry distance of a vehicle-frame ray into the box.
+    fn intersect(&self, o: Vector3<f64>, d: Vector3<f64>) -> Option<f64> {
+        let (mut t0, mut t1) = (1e-9f64, f64::INFINITY);
+        for i in 0..3 {
+            if d[i].abs() < 1e-15 {
+                if o[i] < self.min_m[i] || o[i] > self.max_m[i] {
+                    return None;
+                }
+                continue;
+            }
+            let (a, b) = ((self.min_m[i] - o[i]) / d[i], (self.max_m[i] - o[i]) / d[i]);
+            t0 = t0.max(a.min(b));
+            t1 = t1.min(a.max(b));
+        }
+        (t0 <= t1).then_some(t0)
+    }
+}
+
+/// The primitive index [`Return::primitive`] gives the operator's returns.
+pub const OPERATOR: usize = usize::MAX;
 
 impl Default for LidarOptions {
     fn default() -> Self {
@@ -61,6 +109,7 @@ impl Default for LidarOptions {
             min_range_m: 0.4,
             dual_return: false,
             packet_loss: 0.0,
+            operator: Some(Operator::default()),
         }
     }
 }
@@ -76,7 +125,7 @@ pub struct Return {
     pub sensor_m: [f64; 3],
     /// The exact surface point hit, ENU metres.
     pub world_m: [f64; 3],
-    /// Index of the primitive hit.
+    /// Index of the primitive hit ([`OPERATOR`] for the operator).
     pub primitive: usize,
 }
 
@@ -173,9 +222,16 @@ impl<'a> Lidar<'a> {
                 .rem_euclid(36_000) as f64;
             // Exact poses at the block's start and end; between them the motion over 110 µs is
             // linear to well under a micrometre.
-            let (qa, oa) = self.sensor_pose(&self.path.pose(self.scene, tb as f64 * 1e-9));
-            let (qb, ob) =
-                self.sensor_pose(&self.path.pose(self.scene, (tb + BLOCK_NS) as f64 * 1e-9));
+            let pa = self.path.pose(self.scene, tb as f64 * 1e-9);
+            let pb = self.path.pose(self.scene, (tb + BLOCK_NS) as f64 * 1e-9);
+            let (qa, oa) = self.sensor_pose(&pa);
+            let (qb, ob) = self.sensor_pose(&pb);
+            // The vehicle at the block start, for the operator, who moves with it (over 110 µs
+            // the difference is far below the 2 mm quantum).
+            let (veh_q, veh_o) = (
+                UnitQuaternion::from_rotation_matrix(&pa.rotation),
+                pa.position_m,
+            );
             let mut counts = [0u16; layout::CHANNELS];
             let mut refl = [0u8; layout::CHANNELS];
             for (c, (count, r)) in counts.iter_mut().zip(refl.iter_mut()).enumerate() {
@@ -190,8 +246,26 @@ impl<'a> Lidar<'a> {
                 let q = qa.slerp(&qb, w);
                 let o = oa + (ob - oa) * w;
                 let (wo, wd) = (o + q * offset, q * dir);
-                let Some(hit) = self.scene.intersect(wo.into(), wd.into()) else {
-                    continue;
+                let scene_hit = self.scene.intersect(wo.into(), wd.into());
+                let op_hit = self.opts.operator.and_then(|op| {
+                    let (lo, ld) = (veh_q.inverse() * (wo - veh_o), veh_q.inverse() * wd);
+                    op.intersect(lo, ld).map(|t| Hit {
+                        range_m: t,
+                        primitive: OPERATOR,
+                    })
+                });
+                let hit = match (scene_hit, op_hit) {
+                    (Some(s), Some(o)) => {
+                        if o.range_m < s.range_m {
+                            o
+                        } else {
+                            s
+                        }
+                    }
+                    (s, o) => match s.or(o) {
+                        Some(h) => h,
+                        None => continue,
+                    },
                 };
                 let noisy = hit.range_m + self.opts.range_noise_m * rng.normal();
                 if !(self.opts.min_range_m..=self.opts.max_range_m).contains(&noisy) {
@@ -202,7 +276,10 @@ impl<'a> Lidar<'a> {
                     continue;
                 }
                 *count = n as u16;
-                *r = self.scene.file.primitives[hit.primitive].reflectivity;
+                *r = match hit.primitive {
+                    OPERATOR => self.opts.operator.map_or(0, |o| o.reflectivity),
+                    p => self.scene.file.primitives[p].reflectivity,
+                };
                 if let Some(v) = returns.as_deref_mut() {
                     let s = dir * (n * DISTANCE_UNIT_M) + offset;
                     let world = wo + wd * hit.range_m;

@@ -54,6 +54,9 @@ fn inputs(a: &SimulateArgs) -> anyhow::Result<(SceneFile, PathFile, SimConfig)> 
     cfg.lidar.rpm = a.rpm;
     cfg.lidar.dual_return = a.dual_return;
     cfg.lidar.packet_loss = a.packet_loss;
+    if a.no_operator {
+        cfg.lidar.operator = None;
+    }
     cfg.capture.format = if a.format == "pcapng" {
         CaptureFormat::Pcapng
     } else {
