@@ -332,6 +332,7 @@ fn simulate_help_files_and_determinism() {
         "--no-float",
         "--no-dropout",
         "--no-resonance",
+        "--no-operator",
         "--stonex-utc-offset",
     ] {
         let lines: Vec<&str> = help.lines().collect();

@@ -228,10 +228,8 @@ impl<'a> Lidar<'a> {
             let (qb, ob) = self.sensor_pose(&pb);
             // The vehicle at the block start, for the operator, who moves with it (over 110 µs
             // the difference is far below the 2 mm quantum).
-            let (veh_q, veh_o) = (
-                UnitQuaternion::from_rotation_matrix(&pa.rotation),
-                pa.position_m,
-            );
+            let veh_inv = UnitQuaternion::from_rotation_matrix(&pa.rotation).inverse();
+            let veh_o = pa.position_m;
             let mut counts = [0u16; layout::CHANNELS];
             let mut refl = [0u8; layout::CHANNELS];
             for (c, (count, r)) in counts.iter_mut().zip(refl.iter_mut()).enumerate() {
@@ -248,7 +246,7 @@ impl<'a> Lidar<'a> {
                 let (wo, wd) = (o + q * offset, q * dir);
                 let scene_hit = self.scene.intersect(wo.into(), wd.into());
                 let op_hit = self.opts.operator.and_then(|op| {
-                    let (lo, ld) = (veh_q.inverse() * (wo - veh_o), veh_q.inverse() * wd);
+                    let (lo, ld) = (veh_inv * (wo - veh_o), veh_inv * wd);
                     op.intersect(lo, ld).map(|t| Hit {
                         range_m: t,
                         primitive: OPERATOR,
