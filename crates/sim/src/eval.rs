@@ -69,6 +69,17 @@ pub struct Scorer<'a> {
 
 impl<'a> Scorer<'a> {
     /// An empty scorer.
+    ///
+    /// ```
+    /// use sim::{default_scene, Scene, Scorer};
+    /// let scene = Scene::new(default_scene()).unwrap();
+    /// let mut s = Scorer::new(&scene);
+    /// s.add([0.0, 5.0, 0.03]); // 3 cm above flat ground
+    /// s.add([0.0, 6.0, -0.04]); // 4 cm below it
+    /// let score = s.finish();
+    /// assert!((score.rmse_m - (0.03f64.powi(2) / 2.0 + 0.04f64.powi(2) / 2.0).sqrt()).abs() < 1e-12);
+    /// assert_eq!(score.within_5cm, 1.0);
+    /// ```
     pub fn new(scene: &'a Scene) -> Scorer<'a> {
         let k = scene.file.primitives.len();
         Scorer {

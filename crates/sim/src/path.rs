@@ -127,6 +127,17 @@ pub struct Path {
 
 impl Path {
     /// Integrates the segments on a 1 ms grid.
+    ///
+    /// ```
+    /// use sim::{Path, PathFile, Segment};
+    /// let file = PathFile {
+    ///     segments: vec![Segment::Straight { length_m: 12.0, speed_mps: 1.2 }],
+    ///     speed_change_s: 0.0,
+    ///     ..sim::default_path()
+    /// };
+    /// let path = Path::new(file).unwrap();
+    /// assert!((path.duration_s() - 10.0).abs() < 1e-3);
+    /// ```
     pub fn new(file: PathFile) -> Result<Path> {
         // Per segment: duration and target speed.
         let mut plan = Vec::new();
@@ -212,6 +223,16 @@ impl Path {
     }
 
     /// The vehicle pose at `t_s` seconds from the start, on the scene's ground.
+    ///
+    /// ```
+    /// use sim::{default_path, default_scene, Path, Scene};
+    /// let scene = Scene::new(default_scene()).unwrap();
+    /// let path = Path::new(default_path()).unwrap();
+    /// // 20 s in: walking north at 1.2 m/s, on flat ground.
+    /// let pose = path.pose(&scene, 20.0);
+    /// assert!(pose.heading_rad.abs() < 1e-9 && (pose.speed_mps - 1.2).abs() < 1e-9);
+    /// assert_eq!(pose.position_m.z, 0.0);
+    /// ```
     pub fn pose(&self, scene: &Scene, t_s: f64) -> Pose {
         let [x, y, heading, speed] = self.planar(t_s);
         let ground = |x: f64, y: f64| scene.ground_height(x, y).unwrap_or(0.0);

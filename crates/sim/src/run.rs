@@ -138,6 +138,14 @@ pub fn attitude(r: &Rotation3<f64>) -> (f64, f64, f64) {
 }
 
 /// Runs the simulation into `dir` (created if missing).
+///
+/// ```
+/// let dir = std::env::temp_dir().join("sim-doc-example");
+/// let path = sim::PathFile { duration_s: Some(1.0), ..sim::default_path() };
+/// let report = sim::simulate(sim::default_scene(), path, &sim::SimConfig::default(), &dir).unwrap();
+/// assert_eq!(report.capture.data_packets, 753); // 1 s at 1.327 ms a packet
+/// assert!(dir.join("capture.pcap").exists() && dir.join("truth.csv").exists());
+/// ```
 pub fn simulate(
     scene_file: SceneFile,
     path_file: PathFile,
