@@ -11,6 +11,7 @@ mod decode_synthetic;
 mod gnss_formats;
 mod gnss_real;
 mod gnss_synthetic;
+mod las_output;
 mod sim_capture;
 mod sim_eval;
 mod sim_logs;

@@ -22,7 +22,8 @@ pub struct Cli {
 pub enum Command {
     /// Summarise a capture: model, frames, points, time, position packets, what was skipped.
     Info(InfoArgs),
-    /// Decode a capture's points (sensor frame) to CSV.
+    /// Decode a capture's points (sensor frame) to CSV, or LAS/LAZ when the output ends in .las
+    /// or .laz.
     Decode(DecodeArgs),
     /// Read GNSS logs, filter and smooth them into one trajectory, write it as CSV or GeoJSON.
     Trajectory(TrajectoryArgs),
@@ -432,7 +433,7 @@ pub struct DecodeArgs {
     /// What to read.
     #[command(flatten)]
     pub capture: CaptureArgs,
-    /// Output CSV file.
+    /// Output file: .csv, or .las / .laz (LAS 1.4 point format 6, sensor frame).
     #[arg(short, long)]
     pub output: PathBuf,
     /// Frames to write, `A..B` (B excluded), `A..` or `A`.

@@ -4,6 +4,7 @@
 //! the workspace's crates:
 //!
 //! * [`vlp16`]: zero-copy Velodyne capture decoding (pcap/pcapng, frames, absolute time).
+//! * [`fusion`]: from points and a trajectory to a georeferenced cloud; the LAS/LAZ writer.
 //! * [`gnss`]: GNSS logs, coordinate systems, the Kalman filter and smoother, trajectories.
 //! * [`sim`]: the ground-truth simulator (scene, drive, VLP-16 packets, captures).
 //! * [`timebase`]: UTC, GPS time and sensor-clock types.
@@ -13,6 +14,7 @@
 //! assert_eq!(Model::Vlp16.packet_period_ns(ReturnMode::Dual), 663_552);
 //! ```
 
+pub use fusion;
 pub use gnss;
 pub use sim;
 pub use timebase;

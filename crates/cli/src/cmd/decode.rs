@@ -3,6 +3,7 @@
 use std::io::Write;
 
 use anyhow::Context;
+use lidarfuse::fusion::{LasOptions, LasWriter, OutPoint};
 use lidarfuse::output::AtomicFile;
 use lidarfuse::vlp16::{self, FrameReader, Point};
 
@@ -11,11 +12,22 @@ use crate::args::DecodeArgs;
 /// The CSV header; one row per point.
 const HEADER: &str = "frame,x_m,y_m,z_m,intensity,laser_id,azimuth_deg,return_number,number_of_returns,sensor_micros,gps_time_s\n";
 
+/// The sensor frame as a WKT `LOCAL_CS`, for LAS output of undisplaced points.
+const SENSOR_FRAME_WKT: &str = "LOCAL_CS[\"lidarfuse sensor frame (metres; Velodyne manual axes: x right, y forward, z up)\",LOCAL_DATUM[\"sensor\",0],UNIT[\"metre\",1],AXIS[\"X\",EAST],AXIS[\"Y\",NORTH],AXIS[\"Z\",UP]]";
+
 /// Runs `lidarfuse decode`.
 pub fn run(a: &DecodeArgs) -> anyhow::Result<()> {
     let options = vlp16::Options::try_from(&a.capture)?;
     let mut reader = FrameReader::open(&a.capture.capture, &options)?;
     let (first, end) = a.frames.unwrap_or((0, u64::MAX));
+    let las = a
+        .output
+        .extension()
+        .and_then(|e| e.to_str())
+        .is_some_and(|e| e.eq_ignore_ascii_case("las") || e.eq_ignore_ascii_case("laz"));
+    if las {
+        return run_las(a, &mut reader, first, end);
+    }
     let out_err = || format!("writing {}", a.output.display());
     let mut file = AtomicFile::create(&a.output).with_context(out_err)?;
     let w = file.writer();
@@ -37,6 +49,53 @@ pub fn run(a: &DecodeArgs) -> anyhow::Result<()> {
     file.commit().with_context(out_err)?;
     eprintln!(
         "wrote {points} points of {frames} frames to {}",
+        a.output.display()
+    );
+    Ok(())
+}
+
+/// Writes the chosen frames as LAS/LAZ in the sensor frame: point source id = frame index
+/// (modulo 65536), scan angle = the return's elevation above the sensor's horizontal plane.
+fn run_las(
+    a: &DecodeArgs,
+    reader: &mut FrameReader<'_>,
+    first: u64,
+    end: u64,
+) -> anyhow::Result<()> {
+    let opts = LasOptions {
+        wkt: SENSOR_FRAME_WKT.to_string(),
+        offset_m: [0.0; 3],
+        file_source_id: 0,
+        system_identifier: "Velodyne capture, sensor frame".into(),
+    };
+    let mut w = LasWriter::create(&a.output, &opts)?;
+    let mut frames = 0u64;
+    while let Some(frame) = reader.next_frame()? {
+        if frame.index >= end {
+            break;
+        }
+        if frame.index < first {
+            continue;
+        }
+        frames += 1;
+        for p in &frame.points {
+            let (x, y, z) = (f64::from(p.x_m), f64::from(p.y_m), f64::from(p.z_m));
+            w.write(&OutPoint {
+                xyz_m: [x, y, z],
+                time: p.time,
+                intensity: p.intensity,
+                return_number: p.ret.number(),
+                number_of_returns: p.ret.count(),
+                laser_id: p.laser_id,
+                scan_angle_deg: z.atan2(x.hypot(y)).to_degrees() as f32,
+                point_source_id: (frame.index % 65_536) as u16,
+            })?;
+        }
+    }
+    let s = w.finish()?;
+    eprintln!(
+        "wrote {} points of {frames} frames to {}",
+        s.points,
         a.output.display()
     );
     Ok(())
