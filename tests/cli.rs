@@ -501,3 +501,100 @@ fn eval_trajectory_against_the_truth() {
         "{v}"
     );
 }
+
+/// `lidarfuse process` on a simulated walk (RTK only, no resonance): the operator is cropped,
+/// the cloud sits on the scene (median under 8 cm, scored by `eval`; heading from GNSS velocity
+/// at walking pace limits far points), and per-point poses beat olp's one pose per frame on the
+/// wall ahead of the cart (ground and walls along the way hide a shift along the track); GNSS
+/// logs of another day are "no time overlap", exit 1, no cloud left behind.
+#[test]
+fn process_a_simulated_walk() {
+    let dir = scratch("cli-process");
+    let sim = dir.join("sim");
+    let s = |p: &std::path::Path| p.to_str().unwrap().to_string();
+    let out = lidarfuse(&[
+        "simulate",
+        "--duration",
+        "20",
+        "--no-resonance",
+        "--no-float",
+        "--range-noise",
+        "0.005",
+        "-o",
+        &s(&sim),
+    ]);
+    assert!(out.status.success(), "{}", text(&out.stderr));
+    let score = |motion: &str, name: &str| {
+        let cloud = dir.join(name);
+        let out = lidarfuse(&[
+            "process",
+            &s(&sim.join("capture.pcap")),
+            "--gnss",
+            &s(&sim.join("rtk.nmea")),
+            "--motion-compensation",
+            motion,
+            "-o",
+            &s(&cloud),
+        ]);
+        assert!(out.status.success(), "{}", text(&out.stderr));
+        let report = text(&out.stdout);
+        let cropped: u64 = report
+            .split(", ")
+            .find(|t| t.ends_with(" cropped"))
+            .and_then(|t| t.split_whitespace().next()?.parse().ok())
+            .unwrap();
+        assert!(cropped > 10_000, "{report}");
+        let out = lidarfuse(&[
+            "eval",
+            &s(&cloud),
+            "--scene",
+            &s(&sim.join("scene.json")),
+            "--json",
+        ]);
+        let v: serde_json::Value = serde_json::from_slice(&out.stdout).unwrap();
+        let wall = v["cloud"]["primitives"]
+            .as_array()
+            .unwrap()
+            .iter()
+            .find(|p| p["name"] == "building-north")
+            .unwrap()["rmse_m"]
+            .as_f64()
+            .unwrap();
+        (v["cloud"]["median_m"].as_f64().unwrap(), wall)
+    };
+    let (median, wall) = score("per-point", "cloud.laz");
+    let (median_olp, wall_olp) = score("per-frame", "cloud-olp.las");
+    eprintln!("median point-to-surface {median:.4} m (per frame {median_olp:.4}); wall ahead RMSE {wall:.4} m (per frame {wall_olp:.4})");
+    assert!(
+        median < 0.08 && wall < wall_olp,
+        "{median} {wall} {wall_olp}"
+    );
+
+    let other = dir.join("other-day");
+    let out = lidarfuse(&[
+        "simulate",
+        "--duration",
+        "5",
+        "--start",
+        "2019-10-15T18:40:00Z",
+        "-o",
+        &s(&other),
+    ]);
+    assert!(out.status.success());
+    let bad = dir.join("bad.las");
+    let out = lidarfuse(&[
+        "process",
+        &s(&sim.join("capture.pcap")),
+        "--gnss",
+        &s(&other.join("rtk.nmea")),
+        "-o",
+        &s(&bad),
+    ]);
+    assert_eq!(out.status.code(), Some(1));
+    assert!(
+        text(&out.stderr).contains("no time overlap"),
+        "{}",
+        text(&out.stderr)
+    );
+    assert!(!bad.exists() && !dir.join("bad.las.tmp").exists());
+}

@@ -27,6 +27,9 @@ pub enum Command {
     Decode(DecodeArgs),
     /// Read GNSS logs, filter and smooth them into one trajectory, write it as CSV or GeoJSON.
     Trajectory(TrajectoryArgs),
+    /// Georeference a capture with GNSS logs into a LAS/LAZ cloud (first version: per-point
+    /// poses, crop, range limits).
+    Process(ProcessArgs),
     /// Simulate a drive: a VLP-16 capture, RTK and phone GNSS logs and the truth, into a
     /// directory the other commands read as it is.
     Simulate(SimulateArgs),
@@ -61,6 +64,41 @@ pub struct EvalArgs {
     /// Print JSON instead of text.
     #[arg(long)]
     pub json: bool,
+}
+
+/// `lidarfuse process`.
+#[derive(Debug, Args)]
+pub struct ProcessArgs {
+    /// What to read.
+    #[command(flatten)]
+    pub capture: CaptureArgs,
+    /// How to read the GNSS logs and estimate the trajectory.
+    #[command(flatten)]
+    pub gnss: GnssArgs,
+    /// Output CRS: EPSG:N, utm (of the first fix) or enu.
+    #[arg(long, default_value = "utm")]
+    pub crs: gnss::CrsChoice,
+    /// Output cloud: .las, or .laz for compressed.
+    #[arg(short, long)]
+    pub output: PathBuf,
+    /// Poses per point (motion compensation) or one per frame (olp's way).
+    #[arg(long, default_value = "per-point", value_parser = ["per-point", "per-frame"])]
+    pub motion_compensation: String,
+    /// GNSS antenna minus LiDAR origin in the vehicle frame (x right, y forward, z up), metres.
+    #[arg(long, default_value = "0,0,0.3", value_parser = parse_triple, value_name = "X,Y,Z", allow_hyphen_values = true)]
+    pub lever_arm: [f64; 3],
+    /// LiDAR boresight against the vehicle: roll, pitch, yaw in degrees.
+    #[arg(long, default_value = "0,0,0", value_parser = parse_triple, value_name = "R,P,Y", allow_hyphen_values = true)]
+    pub boresight: [f64; 3],
+    /// Keep the points of the 2 m x 2 m column around the sensor (the people pushing the cart).
+    #[arg(long)]
+    pub no_crop: bool,
+    /// Shortest range kept, metres.
+    #[arg(long, default_value_t = 0.5)]
+    pub min_range: f64,
+    /// Longest range kept, metres.
+    #[arg(long, default_value_t = 100.0)]
+    pub max_range: f64,
 }
 
 /// `lidarfuse simulate`. Every option has a default; without any, the built-in campus walk is

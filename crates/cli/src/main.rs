@@ -13,6 +13,7 @@ fn main() {
         args::Command::Decode(a) => cmd::decode::run(&a),
         args::Command::Trajectory(a) => cmd::trajectory::run(&a),
         args::Command::Simulate(a) => cmd::simulate::run(&a),
+        args::Command::Process(a) => cmd::process::run(&a),
         args::Command::Eval(a) => cmd::eval::run(&a),
     };
     if let Err(e) = result {

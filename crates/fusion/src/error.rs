@@ -14,6 +14,22 @@ pub enum Error {
         /// What went wrong.
         message: String,
     },
+    /// The capture could not be read.
+    #[error("{message}")]
+    Input {
+        /// The decoder's error, naming the file and offset.
+        message: String,
+    },
+    /// No frame of the capture falls inside the trajectory.
+    #[error("no time overlap: none of the capture's {frames} frames lies between the trajectory's start {start} and end {end} (check the GNSS logs belong to this capture, or give the LiDAR time offset)")]
+    NoOverlap {
+        /// Frames in the capture.
+        frames: u64,
+        /// Trajectory start, UTC.
+        start: String,
+        /// Trajectory end, UTC.
+        end: String,
+    },
 }
 
 /// Result with this crate's [`Error`].

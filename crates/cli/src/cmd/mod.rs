@@ -3,5 +3,6 @@
 pub mod decode;
 pub mod eval;
 pub mod info;
+pub mod process;
 pub mod simulate;
 pub mod trajectory;

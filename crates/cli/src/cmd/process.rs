@@ -1,0 +1,71 @@
+//! `lidarfuse process`: capture + GNSS logs to a georeferenced LAS/LAZ cloud.
+
+use lidarfuse::fusion::{self, CropBox, Extrinsics, LasOptions, LasWriter, Motion, ProcessOptions};
+use lidarfuse::vlp16::{self, FrameReader};
+
+use crate::args::ProcessArgs;
+
+/// Runs `lidarfuse process`.
+pub fn run(a: &ProcessArgs) -> anyhow::Result<()> {
+    let ext = a
+        .output
+        .extension()
+        .and_then(|e| e.to_str())
+        .map(str::to_ascii_lowercase);
+    if !matches!(ext.as_deref(), Some("las" | "laz")) {
+        anyhow::bail!(
+            "{}: the output must end in .las or .laz",
+            a.output.display()
+        );
+    }
+    if !(a.min_range >= 0.0 && a.max_range > a.min_range) {
+        anyhow::bail!("--min-range must be at least 0 and below --max-range");
+    }
+    let capture_opts = vlp16::Options::try_from(&a.capture)?;
+    let estimate_opts = a.gnss.estimate_options(a.crs, false)?;
+    let (logs, trajectory, report) =
+        crate::cmd::trajectory::read_and_estimate(&a.gnss, &estimate_opts)?;
+    let opts = ProcessOptions {
+        extrinsics: Extrinsics {
+            lever_arm_m: a.lever_arm,
+            boresight_deg: a.boresight,
+        },
+        motion: if a.motion_compensation == "per-frame" {
+            Motion::PerFrame
+        } else {
+            Motion::PerPoint
+        },
+        crop: (!a.no_crop).then(CropBox::default),
+        range_m: [a.min_range, a.max_range],
+    };
+    let first = trajectory
+        .knot_samples()
+        .next()
+        .map(|s| s.position_m)
+        .unwrap_or([0.0; 3]);
+    let las = LasOptions {
+        wkt: trajectory.crs().wkt(),
+        offset_m: first,
+        file_source_id: 1,
+        system_identifier: "lidarfuse mobile LiDAR".into(),
+    };
+    let mut reader = FrameReader::open(&a.capture.capture, &capture_opts)?;
+    let mut writer = LasWriter::create(&a.output, &las)?;
+    let frames = std::iter::from_fn(|| reader.next_frame().transpose());
+    let r = fusion::process(frames, &trajectory, &opts, &mut writer)?;
+    let summary = writer.finish()?;
+    for (i, log) in logs.iter().enumerate() {
+        println!(
+            "gnss {i}: {} ({} fixes, {} warnings)",
+            log.path.display(),
+            log.fixes,
+            log.warning_count()
+        );
+    }
+    println!("trajectory: {} epochs in {}", report.epochs, report.crs);
+    println!(
+        "frames: {} read, {} outside the trajectory; points: {} in, {} cropped, {} out of range, {} without a pose, {} written to {}",
+        r.frames, r.frames_outside, r.points_in, r.cropped, r.out_of_range, r.unposed, summary.points, a.output.display()
+    );
+    Ok(())
+}

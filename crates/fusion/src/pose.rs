@@ -1,0 +1,122 @@
+//! The LiDAR's pose from the GNSS trajectory and the extrinsics.
+//!
+//! Frames: the sensor (Velodyne manual: x right, y forward, z up), the vehicle (x right,
+//! y forward, z up), and the output CRS (x east or easting, y north or northing, z up). The
+//! vehicle's attitude is the trajectory's heading (clockwise from grid north) and pitch (from
+//! the velocity), with no roll (one antenna cannot see it): `R_v = Rz(-heading) Rx(pitch)`.
+//! The boresight turns the sensor against the vehicle the same way
+//! (`Rz(-yaw) Rx(pitch) Ry(roll)`). The LiDAR origin is the antenna minus the lever arm
+//! (antenna minus LiDAR, vehicle frame). Horizontal offsets are scaled by the CRS's grid scale,
+//! so a point 20 m away lands 20 m away on the ground, not 20 m of grid.
+
+use nalgebra::{Matrix3, Rotation3, Vector3};
+
+/// Sensor placement on the vehicle. The default is the thesis cart: LiDAR upright and looking
+/// forward, the antenna 0.3 m above it.
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub struct Extrinsics {
+    /// Antenna phase centre minus LiDAR origin, vehicle frame, metres.
+    pub lever_arm_m: [f64; 3],
+    /// LiDAR against the vehicle: roll, pitch, yaw, degrees.
+    pub boresight_deg: [f64; 3],
+}
+
+impl Default for Extrinsics {
+    fn default() -> Self {
+        Extrinsics {
+            lever_arm_m: [0.0, 0.0, 0.3],
+            boresight_deg: [0.0; 3],
+        }
+    }
+}
+
+/// `Rz(-heading) Rx(pitch) Ry(roll)`: x right, y forward, z up into east, north, up.
+pub fn attitude(heading_rad: f64, pitch_rad: f64, roll_rad: f64) -> Rotation3<f64> {
+    Rotation3::from_axis_angle(&Vector3::z_axis(), -heading_rad)
+        * Rotation3::from_axis_angle(&Vector3::x_axis(), pitch_rad)
+        * Rotation3::from_axis_angle(&Vector3::y_axis(), roll_rad)
+}
+
+/// Where the LiDAR is and how it is turned at one instant, in the output CRS.
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub struct Pose {
+    /// LiDAR origin, CRS metres.
+    pub origin_m: [f64; 3],
+    /// Sensor axes into CRS axes, grid scale applied to the horizontal rows.
+    pub sensor_to_crs: Matrix3<f64>,
+}
+
+impl Pose {
+    /// The pose for an antenna trajectory sample.
+    ///
+    /// ```
+    /// use fusion::pose::{Extrinsics, Pose};
+    /// // Antenna at (100, 200, 50) heading east, level: the LiDAR is 0.3 m below it and a point
+    /// // 10 m ahead of the sensor lies 10 m east.
+    /// let p = Pose::new([100.0, 200.0, 50.0], std::f64::consts::FRAC_PI_2, 0.0, 1.0, &Extrinsics::default());
+    /// let q = p.apply([0.0, 10.0, 0.0]);
+    /// assert!((q[0] - 110.0).abs() < 1e-9 && (q[1] - 200.0).abs() < 1e-9 && (q[2] - 49.7).abs() < 1e-9);
+    /// ```
+    pub fn new(
+        antenna_m: [f64; 3],
+        heading_rad: f64,
+        pitch_rad: f64,
+        grid_scale: f64,
+        ext: &Extrinsics,
+    ) -> Pose {
+        let rv = attitude(heading_rad, pitch_rad, 0.0);
+        let [roll, pitch, yaw] = ext.boresight_deg.map(f64::to_radians);
+        let rs = rv * attitude(yaw, pitch, roll);
+        let scale = Matrix3::from_diagonal(&Vector3::new(grid_scale, grid_scale, 1.0));
+        let lever = scale * (rv * Vector3::from(ext.lever_arm_m));
+        let origin = Vector3::from(antenna_m) - lever;
+        Pose {
+            origin_m: origin.into(),
+            sensor_to_crs: scale * rs.matrix(),
+        }
+    }
+
+    /// A sensor-frame point in the CRS.
+    #[inline]
+    pub fn apply(&self, p: [f64; 3]) -> [f64; 3] {
+        (Vector3::from(self.origin_m) + self.sensor_to_crs * Vector3::from(p)).into()
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    fn dist(a: [f64; 3], b: [f64; 3]) -> f64 {
+        ((a[0] - b[0]).powi(2) + (a[1] - b[1]).powi(2) + (a[2] - b[2]).powi(2)).sqrt()
+    }
+
+    /// Rigid transforms keep distances (grid scale 1), a grid scale shrinks only horizontal
+    /// ones, and the sensor origin maps to the antenna minus the rotated lever arm.
+    #[test]
+    fn properties() {
+        let ext = Extrinsics {
+            lever_arm_m: [0.1, -0.2, 0.35],
+            boresight_deg: [0.5, -1.0, 2.0],
+        };
+        let pts = [[1.0, 2.0, 3.0], [-4.0, 0.5, -1.0], [10.0, -7.0, 0.2]];
+        for (h, p) in [(0.3, 0.05), (2.0, -0.1), (-2.9, 0.0)] {
+            let pose = Pose::new([1000.0, 2000.0, 100.0], h, p, 1.0, &ext);
+            for a in pts {
+                for b in pts {
+                    assert!((dist(pose.apply(a), pose.apply(b)) - dist(a, b)).abs() < 1e-9);
+                }
+            }
+            let rv = attitude(h, p, 0.0);
+            let o = Vector3::new(1000.0, 2000.0, 100.0) - rv * Vector3::new(0.1, -0.2, 0.35);
+            assert!(dist(pose.apply([0.0; 3]), o.into()) < 1e-12);
+            let k = 0.9996;
+            let scaled = Pose::new([0.0; 3], h, p, k, &ext);
+            let unit = Pose::new([0.0; 3], h, p, 1.0, &ext);
+            let (a, b) = (scaled.apply([3.0, 4.0, 5.0]), unit.apply([3.0, 4.0, 5.0]));
+            let (oa, ob) = (scaled.apply([0.0; 3]), unit.apply([0.0; 3]));
+            assert!(((a[0] - oa[0]) - k * (b[0] - ob[0])).abs() < 1e-12);
+            assert!(((a[2] - oa[2]) - (b[2] - ob[2])).abs() < 1e-12);
+        }
+    }
+}
