@@ -1,17 +1,21 @@
 //! The main job, first version: decoded frames placed with the trajectory, point by point,
 //! cropped and range-limited, written to LAS/LAZ.
 //!
-//! Each point gets the pose at its own firing time (`Motion::PerPoint`, motion compensation
-//! inside the sweep), or, as olp did, every point of a frame the pose at the frame's first
+//! Each point gets the pose at its own firing sequence (`Motion::PerPoint`, motion
+//! compensation inside the sweep), or, as olp did, every point of a frame the pose at the frame's first
 //! firing (`Motion::PerFrame`). Frames outside the trajectory's time span are dropped and
 //! counted, never placed at a stale pose; with no overlap at all, processing is an error.
 
 use gnss::Trajectory;
+use timebase::GpsTime;
 use vlp16::Frame;
 
 use crate::pose::{Extrinsics, Pose};
 use crate::writer::{LasWriter, OutPoint};
 use crate::{Error, Result};
+
+/// One VLP-16 firing sequence, nanoseconds (manual: 55.296 µs).
+const SEQUENCE_NS: i64 = 55_296;
 
 /// How poses follow the motion.
 #[derive(Clone, Copy, Debug, Default, PartialEq, Eq)]
@@ -127,6 +131,9 @@ pub fn process(
             Motion::PerFrame => cursor.at(first.max(start)).map(|s| pose_at(&s)),
             Motion::PerPoint => None,
         };
+        // Per point, the pose is queried once per firing sequence (the lasers of one sequence
+        // fire within 37 µs: at 20 m/s that is under a millimetre of travel).
+        let mut cached: Option<(GpsTime, Pose)> = None;
         for p in &frame.points {
             let s = [f64::from(p.x_m), f64::from(p.y_m), f64::from(p.z_m)];
             if opts.crop.is_some_and(|c| c.contains(s)) {
@@ -138,10 +145,19 @@ pub fn process(
                 r.out_of_range += 1;
                 continue;
             }
-            let pose = match frame_pose {
-                Some(p) => p,
-                None => match cursor.at(p.time) {
-                    Some(sample) => pose_at(&sample),
+            let pose = match (frame_pose, cached) {
+                (Some(p), _) => p,
+                (None, Some((t, pose)))
+                    if (p.time.as_nanos() - t.as_nanos()).abs() < SEQUENCE_NS =>
+                {
+                    pose
+                }
+                (None, _) => match cursor.at(p.time) {
+                    Some(sample) => {
+                        let pose = pose_at(&sample);
+                        cached = Some((p.time, pose));
+                        pose
+                    }
                     None => {
                         r.unposed += 1;
                         continue;
