@@ -64,18 +64,11 @@ pub struct LasSummary {
     pub max_m: [f64; 3],
 }
 
-/// Points gathered before a batch goes to the las crate: whole batches are what its parallel
-/// LAZ compressor takes (100 k points or more).
-const BATCH: usize = 131_072;
-
 /// A LAS/LAZ file being written.
 pub struct LasWriter {
     target: PathBuf,
     tmp: PathBuf,
     writer: Option<las::Writer<BufWriter<File>>>,
-    batch: Vec<las::Point>,
-    /// Whether points go through `batch` (LAZ: for the parallel compressor) or straight in.
-    batched: bool,
     summary: LasSummary,
 }
 
@@ -135,8 +128,6 @@ impl LasWriter {
             target: path.to_path_buf(),
             tmp,
             writer: Some(writer),
-            batch: Vec::with_capacity(if compress { BATCH } else { 0 }),
-            batched: compress,
             summary: LasSummary {
                 points: 0,
                 min_m: [f64::INFINITY; 3],
