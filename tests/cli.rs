@@ -598,3 +598,24 @@ fn process_a_simulated_walk() {
     );
     assert!(!bad.exists() && !dir.join("bad.las.tmp").exists());
 }
+
+/// A closed pipe (`lidarfuse ... | head -1`) ends the command quietly with status 0: here the
+/// reading end is closed before the command prints its first line.
+#[test]
+fn closed_stdout_is_not_a_panic() {
+    let cap = real("vlp16-veloview-test/vlp-16-test-90deg-1-50-frames.pcap");
+    let mut child = Command::new(env!("CARGO_BIN_EXE_lidarfuse"))
+        .args(["info", cap.to_str().unwrap()])
+        .stdout(std::process::Stdio::piped())
+        .stderr(std::process::Stdio::piped())
+        .spawn()
+        .unwrap();
+    drop(child.stdout.take());
+    let out = child.wait_with_output().unwrap();
+    assert_eq!(out.status.code(), Some(0), "{}", text(&out.stderr));
+    assert!(
+        !text(&out.stderr).contains("panicked"),
+        "{}",
+        text(&out.stderr)
+    );
+}

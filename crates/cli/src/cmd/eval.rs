@@ -25,7 +25,7 @@ pub fn run(a: &EvalArgs) -> anyhow::Result<()> {
         _ => None,
     };
     if a.json {
-        println!(
+        say!(
             "{}",
             serde_json::to_string_pretty(
                 &serde_json::json!({ "cloud": cloud, "trajectory": traj })
@@ -34,8 +34,8 @@ pub fn run(a: &EvalArgs) -> anyhow::Result<()> {
         return Ok(());
     }
     if let (Some(score), Some(path)) = (&cloud, &a.cloud) {
-        println!("{}: {} points", path.display(), score.points);
-        println!(
+        say!("{}: {} points", path.display(), score.points);
+        say!(
             "distance to the nearest surface: RMSE {:.4} m, median {:.4} m, p95 {:.4} m; {:.1} % within 5 cm, {:.1} % within 10 cm",
             score.rmse_m,
             score.median_m,
@@ -43,13 +43,16 @@ pub fn run(a: &EvalArgs) -> anyhow::Result<()> {
             100.0 * score.within_5cm,
             100.0 * score.within_10cm
         );
-        println!(
+        say!(
             "{:<20} {:>10} {:>10} {:>9}",
-            "primitive", "points", "RMSE m", "coverage"
+            "primitive",
+            "points",
+            "RMSE m",
+            "coverage"
         );
         for p in &score.primitives {
             let rmse = p.rmse_m.map_or("-".to_string(), |r| format!("{r:.4}"));
-            println!(
+            say!(
                 "{:<20} {:>10} {:>10} {:>8.1}%",
                 p.name,
                 p.points,
@@ -59,7 +62,7 @@ pub fn run(a: &EvalArgs) -> anyhow::Result<()> {
         }
     }
     if let Some(t) = &traj {
-        println!(
+        say!(
             "trajectory: {} samples; horizontal RMSE {:.4} m, p95 {:.4} m, max {:.4} m; vertical RMSE {:.4} m, max {:.4} m",
             t.samples, t.horizontal_rmse_m, t.horizontal_p95_m, t.horizontal_max_m, t.vertical_rmse_m, t.vertical_max_m
         );

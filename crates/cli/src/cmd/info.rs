@@ -9,9 +9,9 @@ pub fn run(a: &InfoArgs) -> anyhow::Result<()> {
     let options = vlp16::Options::try_from(&a.capture)?;
     let info = vlp16::info(&a.capture.capture, &options)?;
     if a.json {
-        println!("{}", serde_json::to_string_pretty(&info)?);
+        say!("{}", serde_json::to_string_pretty(&info)?);
     } else {
-        print!("{}", render(&info));
+        say!("{}", render(&info).trim_end_matches('\n'));
     }
     Ok(())
 }

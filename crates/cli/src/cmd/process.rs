@@ -55,15 +55,15 @@ pub fn run(a: &ProcessArgs) -> anyhow::Result<()> {
     let r = fusion::process(frames, &trajectory, &opts, &mut writer)?;
     let summary = writer.finish()?;
     for (i, log) in logs.iter().enumerate() {
-        println!(
+        say!(
             "gnss {i}: {} ({} fixes, {} warnings)",
             log.path.display(),
             log.fixes,
             log.warning_count()
         );
     }
-    println!("trajectory: {} epochs in {}", report.epochs, report.crs);
-    println!(
+    say!("trajectory: {} epochs in {}", report.epochs, report.crs);
+    say!(
         "frames: {} read, {} outside the trajectory; points: {} in, {} cropped, {} out of range, {} without a pose, {} written to {}",
         r.frames, r.frames_outside, r.points_in, r.cropped, r.out_of_range, r.unposed, summary.points, a.output.display()
     );

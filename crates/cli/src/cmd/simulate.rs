@@ -81,13 +81,13 @@ pub fn run(a: &SimulateArgs) -> anyhow::Result<()> {
     let started = Instant::now();
     let report = sim::simulate(scene, path, &cfg, &a.output)?;
     let secs = started.elapsed().as_secs_f64();
-    println!(
+    say!(
         "simulated {:.1} s of drive in {secs:.1} s: {} data packets ({} lost), {} position packets, {} RTK and {} phone fixes",
         report.duration_s, report.capture.data_packets, report.capture.lost_packets, report.capture.position_packets, report.rtk_fixes, report.phone_fixes
     );
-    println!("wrote into {}:", a.output.display());
+    say!("wrote into {}:", a.output.display());
     for f in &report.files {
-        println!("  {}", f.display());
+        say!("  {}", f.display());
     }
     Ok(())
 }

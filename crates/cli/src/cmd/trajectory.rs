@@ -43,10 +43,10 @@ pub fn run(a: &TrajectoryArgs) -> anyhow::Result<()> {
             "logs": logs,
             "estimate": report,
         });
-        println!("{}", serde_json::to_string_pretty(&summary)?);
+        say!("{}", serde_json::to_string_pretty(&summary)?);
     } else {
         print_summary(&logs, &report, &trajectory);
-        println!("wrote {} samples to {}", samples.len(), a.output.display());
+        say!("wrote {} samples to {}", samples.len(), a.output.display());
     }
     Ok(())
 }
@@ -74,7 +74,7 @@ pub fn read_and_estimate(
 fn print_summary(logs: &[gnss::ReadReport], r: &gnss::EstimateReport, t: &gnss::Trajectory) {
     for (i, (log, s)) in logs.iter().zip(&r.sources).enumerate() {
         let format = log.format.map_or("?", |f| f.name());
-        println!(
+        say!(
             "source {i}: {} ({format}): {} fixes read, {} used, {} rejected, {} gaps (longest {:.1} s), sigma_h median {:.3} m p95 {:.3} m, {} warnings",
             log.path.display(),
             s.fixes,
@@ -87,10 +87,10 @@ fn print_summary(logs: &[gnss::ReadReport], r: &gnss::EstimateReport, t: &gnss::
             log.warning_count(),
         );
         for m in log.messages.iter().take(5) {
-            println!("  warning: {m}");
+            say!("  warning: {m}");
         }
     }
-    println!(
+    say!(
         "trajectory: {} epochs, {} standing, {} filter restarts, {} to {} UTC, CRS {}",
         r.epochs,
         r.stationary_epochs,
