@@ -570,6 +570,37 @@ fn process_a_simulated_walk() {
         "{median} {wall} {wall_olp}"
     );
 
+    // Scored within 20 m of the drive only: fewer points, and closer to the surfaces (heading
+    // errors grow with range).
+    let eval = |extra: &[&str]| {
+        let mut args = vec![
+            "eval".to_string(),
+            s(&dir.join("cloud.laz")),
+            "--scene".into(),
+            s(&sim.join("scene.json")),
+            "--json".into(),
+        ];
+        args.extend(extra.iter().map(|x| x.to_string()));
+        let args: Vec<&str> = args.iter().map(String::as_str).collect();
+        let out = lidarfuse(&args);
+        assert!(out.status.success(), "{}", text(&out.stderr));
+        let v: serde_json::Value = serde_json::from_slice(&out.stdout).unwrap();
+        (
+            v["cloud"]["points"].as_u64().unwrap(),
+            v["cloud"]["rmse_m"].as_f64().unwrap(),
+        )
+    };
+    let (all_n, all_rmse) = eval(&[]);
+    let truth = s(&sim.join("truth.csv"));
+    let (near_n, near_rmse) = eval(&["--truth", &truth, "--near-path", "20"]);
+    eprintln!(
+        "RMSE all {all_rmse:.4} m ({all_n} points), within 20 m {near_rmse:.4} m ({near_n} points)"
+    );
+    assert!(
+        near_n < all_n && near_n > all_n / 3 && near_rmse < all_rmse,
+        "{near_n} {all_n} {near_rmse} {all_rmse}"
+    );
+
     let other = dir.join("other-day");
     let out = lidarfuse(&[
         "simulate",

@@ -58,6 +58,10 @@ pub struct EvalArgs {
     /// origin).
     #[arg(long, default_value = "utm")]
     pub trajectory_crs: gnss::CrsChoice,
+    /// Score only cloud points within this horizontal distance of the drive (needs --truth),
+    /// metres.
+    #[arg(long, value_name = "M", requires = "truth")]
+    pub near_path: Option<f64>,
     /// Which point the trajectory follows: antenna (as `lidarfuse trajectory` writes) or lidar.
     #[arg(long, default_value = "antenna", value_parser = ["antenna", "lidar"])]
     pub trajectory_point: String,

@@ -209,6 +209,65 @@ const LAS_BATCH: u64 = 1 << 20;
 /// Scores a LAS or LAZ cloud against `scene`: its coordinates are taken in the CRS its WKT
 /// record names (see [`gnss::Crs::from_wkt`]), converted to the scene's ENU frame.
 pub fn score_las(path: &std::path::Path, scene: &Scene) -> crate::Result<CloudScore> {
+    score_las_near(path, scene, None)
+}
+
+/// Points within a horizontal distance of the drive: the truth path's samples in a grid of
+/// cells as large as the distance, so a point needs only its 3 x 3 neighbouring cells.
+#[derive(Clone, Debug)]
+pub struct NearPath {
+    radius_m: f64,
+    cells: std::collections::HashMap<(i64, i64), Vec<[f64; 2]>>,
+}
+
+impl NearPath {
+    /// Around the truth's LiDAR origin path (ENU), within `radius_m` horizontally.
+    ///
+    /// ```no_run
+    /// let truth = sim::Truth::read("sim-out/truth.csv".as_ref()).unwrap();
+    /// let near = sim::eval::NearPath::new(&truth, 20.0);
+    /// assert!(near.contains([0.0, 5.0, 1.0]));
+    /// ```
+    pub fn new(truth: &Truth, radius_m: f64) -> NearPath {
+        let r = radius_m.max(1e-3);
+        let mut cells: std::collections::HashMap<(i64, i64), Vec<[f64; 2]>> = Default::default();
+        let mut last: Option<[f64; 2]> = None;
+        for p in &truth.enu {
+            let q = [p[0], p[1]];
+            // Samples a quarter metre apart are plenty for a radius of metres.
+            if last.is_some_and(|l| (l[0] - q[0]).hypot(l[1] - q[1]) < 0.25) {
+                continue;
+            }
+            last = Some(q);
+            let key = ((q[0] / r).floor() as i64, (q[1] / r).floor() as i64);
+            cells.entry(key).or_default().push(q);
+        }
+        NearPath { radius_m: r, cells }
+    }
+
+    /// Whether an ENU point is within the radius of the path, horizontally.
+    pub fn contains(&self, p: [f64; 3]) -> bool {
+        let (cx, cy) = (
+            (p[0] / self.radius_m).floor() as i64,
+            (p[1] / self.radius_m).floor() as i64,
+        );
+        (-1..=1).any(|dx| {
+            (-1..=1).any(|dy| {
+                self.cells.get(&(cx + dx, cy + dy)).is_some_and(|v| {
+                    v.iter()
+                        .any(|q| (q[0] - p[0]).hypot(q[1] - p[1]) <= self.radius_m)
+                })
+            })
+        })
+    }
+}
+
+/// As [`score_las`], scoring only the points `near` keeps.
+pub fn score_las_near(
+    path: &std::path::Path,
+    scene: &Scene,
+    near: Option<&NearPath>,
+) -> crate::Result<CloudScore> {
     use rayon::prelude::*;
     let err = |m: String| crate::Error::File {
         path: path.to_path_buf(),
@@ -241,7 +300,10 @@ pub fn score_las(path: &std::path::Path, scene: &Scene) -> crate::Result<CloudSc
                 let mut s = Scorer::new(scene);
                 for p in chunk {
                     let g = crs.inverse(*p).map_err(|e| err(e.to_string()))?;
-                    s.add(frame.to_enu(&g));
+                    let q = frame.to_enu(&g);
+                    if near.is_none_or(|n| n.contains(q)) {
+                        s.add(q);
+                    }
                 }
                 Ok(s)
             })

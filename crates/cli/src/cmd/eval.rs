@@ -15,10 +15,15 @@ pub fn run(a: &EvalArgs) -> anyhow::Result<()> {
     let file: SceneFile = serde_json::from_str(&text)
         .with_context(|| format!("{}: not a scene file", a.scene.display()))?;
     let scene = Scene::new(file)?;
+    // With --near-path, only the points within that distance of the truth's path count.
+    let near = match (a.near_path, &a.truth) {
+        (Some(r), Some(t)) => Some(sim::eval::NearPath::new(&Truth::read(t)?, r)),
+        _ => None,
+    };
     let cloud = a
         .cloud
         .as_ref()
-        .map(|c| sim::eval::score_las(c, &scene))
+        .map(|c| sim::eval::score_las_near(c, &scene, near.as_ref()))
         .transpose()?;
     let traj = match (&a.trajectory, &a.truth) {
         (Some(t), Some(truth)) => Some(score_trajectory(a, t, truth, &scene)?),
