@@ -538,6 +538,20 @@ fn process_a_simulated_walk() {
         ]);
         assert!(out.status.success(), "{}", text(&out.stderr));
         let report = text(&out.stdout);
+        // Beside the cloud: its trajectory and a JSON report with the same counts.
+        let stem = cloud.with_extension("");
+        let side = |suffix: &str| std::path::PathBuf::from(format!("{}{suffix}", stem.display()));
+        assert!(
+            side(".trajectory.csv").exists() && side(".trajectory.geojson").exists(),
+            "{report}"
+        );
+        let json: serde_json::Value =
+            serde_json::from_str(&std::fs::read_to_string(side(".report.json")).unwrap()).unwrap();
+        assert!(
+            json["points"]["written"].as_u64().unwrap() > 100_000
+                && json["gnss"][0]["fixes"].as_u64() == Some(21),
+            "{json}"
+        );
         let cropped: u64 = report
             .split(", ")
             .find(|t| t.ends_with(" cropped"))

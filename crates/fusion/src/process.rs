@@ -77,7 +77,7 @@ impl Default for ProcessOptions {
 }
 
 /// What processing did, in counts.
-#[derive(Clone, Copy, Debug, Default, PartialEq, Eq)]
+#[derive(Clone, Copy, Debug, Default, PartialEq, Eq, serde::Serialize)]
 pub struct ProcessReport {
     /// Frames read.
     pub frames: u64,
