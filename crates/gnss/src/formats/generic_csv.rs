@@ -18,7 +18,6 @@
 use timebase::{GpsTime, UtcTime};
 
 use super::csv::{iso8601, number, separator_of, split};
-use super::lines::Line;
 use super::{FixReader, Format, LineReader, ReadOptions, ReadReport};
 use crate::accuracy::Uere;
 use crate::crs::Crs;
@@ -335,18 +334,10 @@ impl GenericCsvReader {
 impl FixReader for GenericCsvReader {
     fn next_fix(&mut self) -> Result<Option<Fix>> {
         loop {
-            let text = match self.lines.next_line()? {
-                None => return Ok(None),
-                Some(Line::TooLong) => {
-                    let l = self.lines.line_number();
-                    self.report.warn("over-long line", l, || "skipped".into());
-                    continue;
-                }
-                Some(Line::Text(t)) => t.trim().to_string(),
+            let Some((line, text)) = self.lines.next_text(&mut self.report)? else {
+                return Ok(None);
             };
-            let line = self.lines.line_number();
-            self.report.lines = line;
-            if text.is_empty() || text.starts_with('#') {
+            if text.starts_with('#') {
                 continue;
             }
             let sep = *self.sep.get_or_insert_with(|| separator_of(&text));

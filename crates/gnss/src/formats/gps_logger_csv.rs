@@ -12,7 +12,6 @@
 use timebase::GpsTime;
 
 use super::csv::{iso8601, number, separator_of, split};
-use super::lines::Line;
 use super::{FixReader, Format, LineReader, ReadOptions, ReadReport};
 use crate::accuracy::Uere;
 use crate::fix::{Dop, Fix, FixQuality, Reported, SourceId, TimeBase};
@@ -149,20 +148,9 @@ impl GpsLoggerReader {
 impl FixReader for GpsLoggerReader {
     fn next_fix(&mut self) -> Result<Option<Fix>> {
         loop {
-            let text = match self.lines.next_line()? {
-                None => return Ok(None),
-                Some(Line::TooLong) => {
-                    let l = self.lines.line_number();
-                    self.report.warn("over-long line", l, || "skipped".into());
-                    continue;
-                }
-                Some(Line::Text(t)) => t.trim().to_string(),
+            let Some((line, text)) = self.lines.next_text(&mut self.report)? else {
+                return Ok(None);
             };
-            let line = self.lines.line_number();
-            self.report.lines = line;
-            if text.is_empty() {
-                continue;
-            }
             if self.cols.is_none() {
                 self.header(&text, line)?;
                 self.report.ignored_lines += 1;

@@ -3,6 +3,7 @@
 use std::io::{BufRead, Read};
 use std::path::{Path, PathBuf};
 
+use super::ReadReport;
 use crate::{Error, Result};
 
 /// Longest line kept, bytes; anything longer is not a GNSS record and is skipped in bounded
@@ -45,6 +46,25 @@ impl LineReader {
     /// Number of the line last returned, 1-based.
     pub(crate) fn line_number(&self) -> u64 {
         self.line
+    }
+
+    /// The next non-empty line, trimmed, with its number; over-long lines are skipped and
+    /// counted in `report`, whose line count follows the reader. `None` at the end of the file.
+    pub(crate) fn next_text(&mut self, report: &mut ReadReport) -> Result<Option<(u64, String)>> {
+        loop {
+            let text = match self.next_line()? {
+                None => return Ok(None),
+                Some(Line::TooLong) => {
+                    report.warn("over-long line", self.line, || "skipped".into());
+                    continue;
+                }
+                Some(Line::Text(t)) => t.trim().to_string(),
+            };
+            report.lines = self.line;
+            if !text.is_empty() {
+                return Ok(Some((self.line, text)));
+            }
+        }
     }
 
     /// The next line, `None` at the end of the file.

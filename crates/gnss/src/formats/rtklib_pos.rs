@@ -16,7 +16,6 @@ use nalgebra::Matrix3;
 use timebase::{GpsTime, UtcTime};
 
 use super::csv::number;
-use super::lines::Line;
 use super::stonex_csv::dms;
 use super::{gps_from_civil, FixReader, Format, LineReader, ReadOptions, ReadReport};
 use crate::accuracy::Uere;
@@ -262,20 +261,9 @@ impl RtklibReader {
 impl FixReader for RtklibReader {
     fn next_fix(&mut self) -> Result<Option<Fix>> {
         loop {
-            let text = match self.lines.next_line()? {
-                None => return Ok(None),
-                Some(Line::TooLong) => {
-                    let l = self.lines.line_number();
-                    self.report.warn("over-long line", l, || "skipped".into());
-                    continue;
-                }
-                Some(Line::Text(t)) => t.trim().to_string(),
+            let Some((line, text)) = self.lines.next_text(&mut self.report)? else {
+                return Ok(None);
             };
-            let line = self.lines.line_number();
-            self.report.lines = line;
-            if text.is_empty() {
-                continue;
-            }
             if text.starts_with('%') {
                 self.header(&text, line)?;
                 continue;
