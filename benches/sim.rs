@@ -4,6 +4,7 @@
 //! file in UTM (inverse projection included).
 
 use criterion::{criterion_group, criterion_main, Criterion, Throughput};
+use lidarfuse::fusion::{LasOptions, LasWriter, OutPoint};
 use lidarfuse::gnss::{Crs, EnuFrame};
 use lidarfuse::sim::{self, Lidar, LidarOptions, Mount, Path, Scene, Scorer};
 
@@ -58,31 +59,23 @@ fn bench(c: &mut Criterion) {
         .iter()
         .map(|p| utm.forward(&frame.to_geodetic(*p)).unwrap())
         .collect();
-    let mut builder = las::Builder::from((1, 4));
-    builder.point_format = las::point::Format::new(6).unwrap();
-    let t = |o: f64| las::Transform {
-        scale: 0.001,
-        offset: o.round(),
+    let opts = LasOptions {
+        wkt: utm.wkt(),
+        offset_m: xyz[0],
+        file_source_id: 0,
+        system_identifier: "bench".into(),
     };
-    builder.transforms = las::Vector {
-        x: t(xyz[0][0]),
-        y: t(xyz[0][1]),
-        z: t(xyz[0][2]),
-    };
-    let mut header = builder.into_header().unwrap();
-    header.set_wkt_crs(utm.wkt().into_bytes()).unwrap();
-    let mut w = las::Writer::from_path(&las_path, header).unwrap();
+    let mut w = LasWriter::create(&las_path, &opts).unwrap();
     for p in &xyz {
-        w.write_point(las::Point {
-            x: p[0],
-            y: p[1],
-            z: p[2],
-            gps_time: Some(0.0),
+        w.write(&OutPoint {
+            xyz_m: *p,
+            return_number: 1,
+            number_of_returns: 1,
             ..Default::default()
         })
         .unwrap();
     }
-    w.close().unwrap();
+    w.finish().unwrap();
     g.bench_function("score_las_utm", |b| {
         b.iter(|| sim::eval::score_las(&las_path, &scene).unwrap().points)
     });

@@ -1,42 +1,36 @@
 //! `lidarfuse eval` and `sim::eval` on clouds with known errors: the simulator's own surface
 //! points (error only from the LAS 1 mm scale), and the same lifted by 5 cm.
 
+use lidarfuse::fusion::{LasOptions, LasWriter, OutPoint};
 use lidarfuse::gnss::{Crs, EnuFrame};
 use lidarfuse::sim::{self, Lidar, LidarOptions, Mount, Path, Scene};
 
 use crate::util::scratch;
 
-/// Writes ENU points as a LAS 1.4 file in `crs` (scale 1 mm, offsets at the first point).
+/// Writes ENU points as a LAS 1.4 file in `crs` through the project's writer (scale 1 mm,
+/// offsets at the first point).
 fn write_las(path: &std::path::Path, crs: &Crs, frame: &EnuFrame, points: &[[f64; 3]]) {
     let xyz: Vec<[f64; 3]> = points
         .iter()
         .map(|p| crs.forward(&frame.to_geodetic(*p)).unwrap())
         .collect();
-    let mut b = las::Builder::from((1, 4));
-    b.point_format = las::point::Format::new(6).unwrap();
-    let t = |o: f64| las::Transform {
-        scale: 0.001,
-        offset: o.round(),
+    let opts = LasOptions {
+        wkt: crs.wkt(),
+        offset_m: xyz[0],
+        file_source_id: 0,
+        system_identifier: "test".into(),
     };
-    b.transforms = las::Vector {
-        x: t(xyz[0][0]),
-        y: t(xyz[0][1]),
-        z: t(xyz[0][2]),
-    };
-    let mut header = b.into_header().unwrap();
-    header.set_wkt_crs(crs.wkt().into_bytes()).unwrap();
-    let mut w = las::Writer::from_path(path, header).unwrap();
+    let mut w = LasWriter::create(path, &opts).unwrap();
     for p in &xyz {
-        w.write_point(las::Point {
-            x: p[0],
-            y: p[1],
-            z: p[2],
-            gps_time: Some(0.0),
+        w.write(&OutPoint {
+            xyz_m: *p,
+            return_number: 1,
+            number_of_returns: 1,
             ..Default::default()
         })
         .unwrap();
     }
-    w.close().unwrap();
+    w.finish().unwrap();
 }
 
 #[test]
