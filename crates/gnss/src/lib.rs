@@ -49,7 +49,8 @@ pub use fix::{
     accuracy_percent, Dop, Fix, FixQuality, Reported, Sigma, SigmaOrigin, SourceId, TimeBase,
 };
 pub use formats::{
-    detect, open, read_log, ColumnMap, FixReader, Format, Log, ReadOptions, ReadReport,
+    detect, open, parse_iso8601, read_log, ColumnMap, FixReader, Format, Log, ReadOptions,
+    ReadReport,
 };
 pub use geodesy::{geoid_height_m, EnuFrame, Geodetic};
 pub use motion::{Dynamics, MotionModel};

@@ -4,7 +4,7 @@
 use anyhow::Context;
 use lidarfuse::gnss::{self, EnuFrame, Geodetic};
 use lidarfuse::sim::{self, Scene, SceneFile, Truth};
-use lidarfuse::timebase::{GpsTime, UtcTime};
+use lidarfuse::timebase::GpsTime;
 
 use crate::args::EvalArgs;
 
@@ -153,29 +153,9 @@ fn geojson_samples(text: &str, frame: &EnuFrame) -> anyhow::Result<Vec<(GpsTime,
         };
         let utc = f["properties"]["utc"]
             .as_str()
-            .and_then(parse_iso)
+            .and_then(gnss::parse_iso8601)
             .ok_or_else(|| anyhow::anyhow!("a Point without a utc time"))?;
         out.push((GpsTime::from_utc(utc), frame.to_enu(&g)));
     }
     Ok(out)
-}
-
-/// `2019-10-14T18:40:00.123456Z`.
-fn parse_iso(s: &str) -> Option<UtcTime> {
-    let (date, rest) = s.split_once('T')?;
-    let d: Vec<u32> = date
-        .split('-')
-        .map(|x| x.parse().ok())
-        .collect::<Option<_>>()?;
-    let rest = rest.trim_end_matches('Z');
-    let (hms, frac) = rest.split_once('.').unwrap_or((rest, "0"));
-    let h: Vec<u32> = hms
-        .split(':')
-        .map(|x| x.parse().ok())
-        .collect::<Option<_>>()?;
-    let nanos: u32 = format!("{frac:0<9}").get(..9)?.parse().ok()?;
-    if d.len() != 3 || h.len() != 3 {
-        return None;
-    }
-    UtcTime::from_civil(d[0] as i32, d[1], d[2], h[0], h[1], h[2], nanos)
 }

@@ -101,6 +101,18 @@ pub struct ReadOptions {
     pub columns: Option<ColumnMap>,
 }
 
+/// An ISO 8601 UTC time, `YYYY-MM-DD[T ]HH:MM:SS[.fff][Z|±HH[:MM]]` (no zone: UTC), as the
+/// logs and lidarfuse's own GeoJSON write it.
+///
+/// ```
+/// let t = gnss::parse_iso8601("2019-10-14T20:40:22.5+02:00").unwrap();
+/// assert_eq!(t, timebase::UtcTime::from_civil(2019, 10, 14, 18, 40, 22, 500_000_000).unwrap());
+/// assert!(gnss::parse_iso8601("2019-02-30T00:00:00Z").is_none());
+/// ```
+pub fn parse_iso8601(s: &str) -> Option<timebase::UtcTime> {
+    csv::iso8601(s).map(|(t, _)| t)
+}
+
 /// The GPS epoch 1980-01-06 in UNIX nanoseconds.
 pub(crate) const GPS_EPOCH_UNIX_NS: i64 = 315_964_800_000_000_000;
 
