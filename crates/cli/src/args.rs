@@ -62,6 +62,10 @@ pub struct EvalArgs {
     /// metres.
     #[arg(long, value_name = "M", requires = "truth")]
     pub near_path: Option<f64>,
+    /// Also score the cloud in bins of this many seconds of the drive (needs --truth, whose
+    /// `simulation.json` gives the drive's start).
+    #[arg(long, value_name = "S", requires = "truth")]
+    pub time_bins: Option<f64>,
     /// Which point the trajectory follows: antenna (as `lidarfuse trajectory` writes) or lidar.
     #[arg(long, default_value = "antenna", value_parser = ["antenna", "lidar"])]
     pub trajectory_point: String,

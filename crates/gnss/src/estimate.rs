@@ -96,6 +96,10 @@ impl Default for Doppler {
     }
 }
 
+/// Correlation time of an RTK float solution's bias, seconds (it wanders until the
+/// ambiguities are fixed again, tens of seconds).
+const FLOAT_BIAS_TAU_S: f64 = 30.0;
+
 /// How the filter treats sources whose errors are mostly a slowly varying bias (phones,
 /// stand-alone receivers): their reported sigma is split into a first-order Gauss-Markov bias
 /// (`share` of it) and white noise (the rest, in quadrature), and the bias is estimated as
@@ -249,6 +253,7 @@ pub fn estimate<S: AsRef<[Fix]>>(
     // gaps, instead of averaging correlated errors as if they were independent.
     let mut biases = [None; MAX_BIASED];
     let mut block_of = vec![None; sources.len()];
+    let mut float_block = None;
     if opts.source_bias.enabled {
         let mut next_block = 0;
         for (i, src) in sources.iter().enumerate() {
@@ -280,13 +285,50 @@ pub fn estimate<S: AsRef<[Fix]>>(
             block_of[i] = Some(next_block);
             next_block += 1;
         }
+        // RTK float solutions err by a wandering bias too (an unresolved ambiguity), not by
+        // white noise: their own bias block, shared by the float fixes of every source, so the
+        // filter carries the fixed position through a float stretch on Doppler and dynamics
+        // instead of following the float bias, and a float fix cannot pull its fixed
+        // neighbours.
+        let mut h: Vec<f64> = Vec::new();
+        let mut u: Vec<f64> = Vec::new();
+        for (i, src) in sources.iter().enumerate() {
+            if block_of[i].is_some() {
+                continue;
+            }
+            for f in src
+                .as_ref()
+                .iter()
+                .filter(|f| f.quality == FixQuality::RtkFloat)
+            {
+                h.push(f.sigma.east_m.max(f.sigma.north_m));
+                if f.sigma.up_m.is_finite() {
+                    u.push(f.sigma.up_m);
+                }
+            }
+        }
+        if !h.is_empty() && next_block < MAX_BIASED {
+            h.sort_by(f64::total_cmp);
+            u.sort_by(f64::total_cmp);
+            let mh = h[h.len() / 2];
+            let mu = u.get(u.len() / 2).copied().unwrap_or(2.0 * mh);
+            let share = opts.source_bias.share;
+            biases[next_block] = Some(BiasModel {
+                tau_s: FLOAT_BIAS_TAU_S,
+                sigma_m: [share * mh, share * mh, share * mu],
+            });
+            float_block = Some(next_block);
+        }
     }
     let white = (1.0 - opts.source_bias.share.powi(2)).max(0.0).sqrt();
     let meas: Vec<Measurement> = used
         .iter()
         .enumerate()
         .map(|(k, (src, f))| {
-            let bias = block_of[*src];
+            let bias = match (f.quality, float_block) {
+                (FixQuality::RtkFloat, Some(b)) if block_of[*src].is_none() => Some(b),
+                _ => block_of[*src],
+            };
             let scale = if bias.is_some() { white } else { 1.0 };
             let velocity = match (f.speed_mps, f.course_deg) {
                 (Some(speed), Some(course))

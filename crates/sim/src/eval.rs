@@ -268,6 +268,29 @@ pub fn score_las_near(
     scene: &Scene,
     near: Option<&NearPath>,
 ) -> crate::Result<CloudScore> {
+    Ok(score_las_classified(path, scene, near, 0, &|_| Some(0))?.all)
+}
+
+/// Scores of a cloud split by time: all points, and each class.
+#[derive(Clone, Debug, PartialEq, Serialize)]
+pub struct ClassifiedScore {
+    /// Every scored point.
+    pub all: CloudScore,
+    /// The points of each class.
+    pub classes: Vec<CloudScore>,
+}
+
+/// As [`score_las_near`], with the points split into `classes` scores by their time:
+/// `classify` maps a point's GPS time (seconds since the GPS epoch) to its class, or `None` to
+/// skip it (a class at or past `classes` counts in the whole only). Used to score the cloud
+/// while RTK is fixed, floating or lost, or per time bin, in one pass.
+pub fn score_las_classified(
+    path: &std::path::Path,
+    scene: &Scene,
+    near: Option<&NearPath>,
+    classes: usize,
+    classify: &(dyn Fn(f64) -> Option<usize> + Sync),
+) -> crate::Result<ClassifiedScore> {
     use rayon::prelude::*;
     let err = |m: String| crate::Error::File {
         path: path.to_path_buf(),
@@ -279,8 +302,11 @@ pub fn score_las_near(
         .get_wkt_crs_bytes()
         .ok_or_else(|| err("no WKT coordinate system record (LASF_Projection 2112)".into()))?;
     let crs = gnss::Crs::from_wkt(&String::from_utf8_lossy(wkt)).map_err(|e| err(e.to_string()))?;
+    // Adjusted standard GPS time is GPS seconds minus 1e9; week time cannot be classified.
+    let adjusted = matches!(reader.header().gps_time_type(), las::GpsTimeType::Standard);
     let frame = gnss::EnuFrame::new(scene.file.origin);
-    let mut total = Scorer::new(scene);
+    // One scorer per class, and the last for the whole.
+    let mut total: Vec<Scorer<'_>> = (0..=classes).map(|_| Scorer::new(scene)).collect();
     loop {
         let batch = reader
             .read_points(LAS_BATCH)
@@ -288,31 +314,49 @@ pub fn score_las_near(
         if batch.is_empty() {
             break;
         }
-        let xyz: Vec<[f64; 3]> = batch
+        let shift = if adjusted { 1e9 } else { 0.0 };
+        let times: Vec<f64> = match batch.gps_time() {
+            Some(t) => t.map(|t| t + shift).collect(),
+            None => vec![f64::NAN; batch.len()],
+        };
+        let xyzt: Vec<([f64; 3], f64)> = batch
             .x()
             .zip(batch.y())
             .zip(batch.z())
-            .map(|((x, y), z)| [x, y, z])
+            .zip(times)
+            .map(|(((x, y), z), t)| ([x, y, z], t))
             .collect();
-        let parts: Vec<crate::Result<Scorer<'_>>> = xyz
-            .par_chunks(16_384)
+        let parts: Vec<crate::Result<Vec<Scorer<'_>>>> = xyzt
+            .par_chunks(xyzt.len().div_ceil(8).max(16_384))
             .map(|chunk| {
-                let mut s = Scorer::new(scene);
-                for p in chunk {
+                let mut s: Vec<Scorer<'_>> = (0..=classes).map(|_| Scorer::new(scene)).collect();
+                for (p, t) in chunk {
+                    let Some(class) = classify(*t) else {
+                        continue;
+                    };
                     let g = crs.inverse(*p).map_err(|e| err(e.to_string()))?;
                     let q = frame.to_enu(&g);
                     if near.is_none_or(|n| n.contains(q)) {
-                        s.add(q);
+                        if class < classes {
+                            s[class].add(q);
+                        }
+                        s[classes].add(q);
                     }
                 }
                 Ok(s)
             })
             .collect();
         for p in parts {
-            total.merge(p?);
+            for (t, s) in total.iter_mut().zip(p?) {
+                t.merge(s);
+            }
         }
     }
-    Ok(total.finish())
+    let all = total.pop().map(|s| s.finish());
+    Ok(ClassifiedScore {
+        all: all.unwrap_or_else(|| Scorer::new(scene).finish()),
+        classes: total.iter().map(Scorer::finish).collect(),
+    })
 }
 
 /// The simulator's truth trajectory (`truth.csv`): the LiDAR origin's position and attitude.
@@ -369,6 +413,12 @@ impl Truth {
             return Err(err(0, "fewer than two samples"));
         }
         Ok(t)
+    }
+
+    /// GPS times of the first and last samples.
+    pub fn span(&self) -> (timebase::GpsTime, timebase::GpsTime) {
+        let t = |ns: i64| timebase::GpsTime::from_nanos(ns);
+        (t(self.t_ns[0]), t(self.t_ns[self.t_ns.len() - 1]))
     }
 
     /// The LiDAR origin (ENU) and the sensor's rotation at GPS time `t`, interpolated; `None`

@@ -59,6 +59,24 @@ impl Default for RtkOptions {
     }
 }
 
+impl RtkOptions {
+    /// The receiver's state `t_s` seconds after the drive's start: 0 fixed, 1 float, 2 no
+    /// output (a dropout wins over a float span). Indexes [`RTK_STATES`].
+    pub fn state_at(&self, t_s: f64) -> usize {
+        let inside = |spans: &[Span]| spans.iter().any(|s| t_s >= s[0] && t_s < s[1]);
+        if inside(&self.dropouts) {
+            2
+        } else if inside(&self.float_spans) {
+            1
+        } else {
+            0
+        }
+    }
+}
+
+/// Names of the receiver states [`RtkOptions::state_at`] returns.
+pub const RTK_STATES: [&str; 3] = ["RTK fixed", "RTK float", "RTK dropout"];
+
 /// The phone's behaviour.
 #[derive(Clone, Copy, Debug, PartialEq, Serialize, Deserialize)]
 #[serde(deny_unknown_fields)]

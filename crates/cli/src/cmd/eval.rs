@@ -20,11 +20,54 @@ pub fn run(a: &EvalArgs) -> anyhow::Result<()> {
         (Some(r), Some(t)) => Some(sim::eval::NearPath::new(&Truth::read(t)?, r)),
         _ => None,
     };
-    let cloud = a
-        .cloud
+    // With the simulation's config, the cloud is also scored by the RTK receiver's state and,
+    // with --time-bins, per bin of the drive.
+    let config = a.truth.as_deref().map(sim_config).transpose()?.flatten();
+    let start_s = config
         .as_ref()
-        .map(|c| sim::eval::score_las_near(c, &scene, near.as_ref()))
-        .transpose()?;
+        .map(|c| GpsTime::from_utc(c.start).as_nanos() as f64 * 1e-9);
+    // One pass scores the whole cloud and, with the simulation's config, each RTK state.
+    let (cloud, by_state) = match &a.cloud {
+        None => (None, Vec::new()),
+        Some(c) => match (&config, start_s) {
+            (Some(cfg), Some(t0)) => {
+                let classify = |t: f64| Some(cfg.rtk.state_at(t - t0));
+                let s = sim::eval::score_las_classified(
+                    c,
+                    &scene,
+                    near.as_ref(),
+                    sim::logs::RTK_STATES.len(),
+                    &classify,
+                )?;
+                (
+                    Some(s.all),
+                    sim::logs::RTK_STATES.iter().zip(s.classes).collect(),
+                )
+            }
+            _ => (
+                Some(sim::eval::score_las_near(c, &scene, near.as_ref())?),
+                Vec::new(),
+            ),
+        },
+    };
+    let bins = match (&a.cloud, a.time_bins, start_s) {
+        (Some(c), Some(w), Some(t0)) if w > 0.0 => {
+            let truth = Truth::read(a.truth.as_deref().unwrap_or(std::path::Path::new("")))?;
+            let (_, end) = truth.span();
+            let n = ((end.as_nanos() as f64 * 1e-9 - t0) / w).ceil().max(1.0) as usize;
+            let classify = |t: f64| (t >= t0).then(|| ((t - t0) / w) as usize);
+            let scores = sim::eval::score_las_classified(c, &scene, near.as_ref(), n, &classify)?;
+            scores
+                .classes
+                .into_iter()
+                .enumerate()
+                .filter(|(_, s)| s.points > 0)
+                .map(|(i, s)| (i as f64 * w, s))
+                .collect()
+        }
+        (_, Some(_), None) => anyhow::bail!("--time-bins needs the simulation.json beside --truth"),
+        _ => Vec::new(),
+    };
     let traj = match (&a.trajectory, &a.truth) {
         (Some(t), Some(truth)) => Some(score_trajectory(a, t, truth, &scene)?),
         _ => None,
@@ -32,9 +75,12 @@ pub fn run(a: &EvalArgs) -> anyhow::Result<()> {
     if a.json {
         say!(
             "{}",
-            serde_json::to_string_pretty(
-                &serde_json::json!({ "cloud": cloud, "trajectory": traj })
-            )?
+            serde_json::to_string_pretty(&serde_json::json!({
+                "cloud": cloud,
+                "by_rtk_state": by_state.iter().map(|(k, s)| serde_json::json!({"state": k, "score": s})).collect::<Vec<_>>(),
+                "time_bins": bins.iter().map(|(t, s)| serde_json::json!({"start_s": t, "score": s})).collect::<Vec<_>>(),
+                "trajectory": traj,
+            }))?
         );
         return Ok(());
     }
@@ -65,6 +111,30 @@ pub fn run(a: &EvalArgs) -> anyhow::Result<()> {
                 100.0 * p.coverage
             );
         }
+    }
+    let rows = by_state
+        .iter()
+        .map(|(k, s)| (k.to_string(), s))
+        .chain(bins.iter().map(|(t, s)| (format!("from {t:.0} s"), s)));
+    for (i, (name, s)) in rows.enumerate() {
+        if i == 0 {
+            say!(
+                "{:<20} {:>10} {:>10} {:>10} {:>10}",
+                "while",
+                "points",
+                "RMSE m",
+                "median m",
+                "p95 m"
+            );
+        }
+        say!(
+            "{:<20} {:>10} {:>10.4} {:>10.4} {:>10.4}",
+            name,
+            s.points,
+            s.rmse_m,
+            s.median_m,
+            s.p95_m
+        );
     }
     if let Some(t) = &traj {
         say!(
@@ -100,16 +170,7 @@ fn score_trajectory(
             .with_context(|| format!("{}: not a lidarfuse trajectory CSV", path.display()))?
     };
     let offset = if a.trajectory_point == "antenna" {
-        let sim_json = truth_path.with_file_name(sim::run::names::SIMULATION);
-        let mount = match std::fs::read_to_string(&sim_json) {
-            Ok(t) => {
-                let v: serde_json::Value = serde_json::from_str(&t)
-                    .with_context(|| format!("{}: not JSON", sim_json.display()))?;
-                serde_json::from_value::<sim::Mount>(v["config"]["mount"].clone())
-                    .with_context(|| format!("{}: no mount", sim_json.display()))?
-            }
-            Err(_) => sim::Mount::default(),
-        };
+        let mount = sim_config(truth_path)?.map(|c| c.mount).unwrap_or_default();
         mount.lever_arm_sensor_m()
     } else {
         [0.0; 3]
@@ -158,4 +219,17 @@ fn geojson_samples(text: &str, frame: &EnuFrame) -> anyhow::Result<Vec<(GpsTime,
         out.push((GpsTime::from_utc(utc), frame.to_enu(&g)));
     }
     Ok(out)
+}
+
+/// The simulation's config from the `simulation.json` beside `truth.csv`, if there is one.
+fn sim_config(truth_path: &std::path::Path) -> anyhow::Result<Option<sim::SimConfig>> {
+    let path = truth_path.with_file_name(sim::run::names::SIMULATION);
+    let Ok(text) = std::fs::read_to_string(&path) else {
+        return Ok(None);
+    };
+    let v: serde_json::Value =
+        serde_json::from_str(&text).with_context(|| format!("{}: not JSON", path.display()))?;
+    let config = serde_json::from_value(v["config"].clone())
+        .with_context(|| format!("{}: no simulation config", path.display()))?;
+    Ok(Some(config))
 }
