@@ -1,7 +1,8 @@
 #!/usr/bin/env python3
 """Reads a LAS/LAZ file with laspy (an independent reader) and prints what the tests check, as
 JSON: header version and point format, global encoding bits, the WKT record, counts, header
-bounds, scales and offsets, and the first and last points with every field lidarfuse writes.
+bounds, scales and offsets, the points' own bounds, counts by return and GPS time range, and
+the first and last points with every field lidarfuse writes.
 
 Usage: check-las.py FILE.las|FILE.laz   (needs laspy with lazrs: pip install "laspy[lazrs]")
 """
@@ -48,6 +49,10 @@ def main(path):
         "scales": [float(v) for v in h.scales],
         "offsets": [float(v) for v in h.offsets],
         "file_source_id": int(h.file_source_id),
+        "data_mins": [float(min(c)) for c in (las.x, las.y, las.z)] if n else None,
+        "data_maxs": [float(max(c)) for c in (las.x, las.y, las.z)] if n else None,
+        "points_by_return": [int(v) for v in h.number_of_points_by_return],
+        "gps_time_range": [float(min(las.gps_time)), float(max(las.gps_time))] if n else None,
         "first": point(las, 0) if n else None,
         "last": point(las, n - 1) if n else None,
     }

@@ -132,3 +132,115 @@ fn decode_las_and_laz_read_by_laspy() {
     }
     assert_eq!(seen[0], seen[1], "LAS and LAZ read the same");
 }
+
+/// `lidarfuse process -o x.las|x.laz` read back by laspy: LAS 1.4, point format 6, the WKT
+/// (UTM 34N) and standard-GPS-time bits, header count and bounds equal to the points' own
+/// (the header is patched in place for plain LAS), counts by return, GPS times inside the
+/// drive, and sample points' fields (scan angle = the laser's vertical angle of the VLP-16
+/// manual's table; user data = laser id); LAS and LAZ read the same.
+#[test]
+#[ignore = "needs laspy: run ./scripts/test"]
+fn process_las_and_laz_read_by_laspy() {
+    let dir = scratch("las_output_process");
+    let sim = dir.join("sim");
+    let run = |args: &[&str]| {
+        let out = Command::new(env!("CARGO_BIN_EXE_lidarfuse"))
+            .args(args)
+            .output()
+            .unwrap();
+        assert!(
+            out.status.success(),
+            "{}",
+            String::from_utf8_lossy(&out.stderr)
+        );
+    };
+    let p = |x: &std::path::Path| x.to_str().unwrap().to_string();
+    run(&["simulate", "--duration", "4", "-o", &p(&sim)]);
+    // VLP-16 manual: vertical angles by laser id.
+    let vertical = [
+        -15.0, 1.0, -13.0, 3.0, -11.0, 5.0, -9.0, 7.0, -7.0, 9.0, -5.0, 11.0, -3.0, 13.0, -1.0,
+        15.0,
+    ];
+    let mut seen = Vec::new();
+    for name in ["cloud.las", "cloud.laz"] {
+        let cloud = dir.join(name);
+        run(&[
+            "process",
+            &p(&sim.join("capture.pcap")),
+            "--gnss",
+            &p(&sim.join("rtk.nmea")),
+            "-o",
+            &p(&cloud),
+        ]);
+        let report: serde_json::Value = serde_json::from_str(
+            &std::fs::read_to_string(cloud.with_extension("report.json")).unwrap(),
+        )
+        .unwrap();
+        let written = report["points"]["written"].as_u64().unwrap();
+        let v = laspy(&cloud);
+        assert_eq!(v["version"], "1.4");
+        assert_eq!(v["point_format"], 6);
+        assert_eq!(v["global_encoding_gps_standard"], true);
+        assert_eq!(v["global_encoding_wkt"], true);
+        let wkt = v["wkt"].as_str().unwrap();
+        assert!(wkt.contains("UTM zone 34N"), "{wkt}");
+        assert_eq!(v["count"].as_u64(), Some(written));
+        assert_eq!(v["header_count"].as_u64(), Some(written));
+        assert_eq!(v["points_by_return"][0].as_u64(), Some(written));
+        // Plain LAS: the bounds of the points exactly; LAZ (the las crate's header) rounds
+        // them outward by up to the 1 mm scale.
+        let slack = if name.ends_with(".laz") {
+            1e-3 + 1e-6
+        } else {
+            1e-6
+        };
+        for axis in 0..3 {
+            let (lo, hi) = (
+                v["mins"][axis].as_f64().unwrap(),
+                v["maxs"][axis].as_f64().unwrap(),
+            );
+            let (dlo, dhi) = (
+                v["data_mins"][axis].as_f64().unwrap(),
+                v["data_maxs"][axis].as_f64().unwrap(),
+            );
+            assert!(
+                lo <= dlo + 1e-6 && dlo - lo <= slack,
+                "{name} min axis {axis}: {lo} vs {dlo}"
+            );
+            assert!(
+                hi >= dhi - 1e-6 && hi - dhi <= slack,
+                "{name} max axis {axis}: {hi} vs {dhi}"
+            );
+        }
+        // The drive starts 2019-10-14T18:40:00Z = GPS 1255113618 s (18 leap seconds); 4 s long.
+        let t = &v["gps_time_range"];
+        let (t0, t1) = (t[0].as_f64().unwrap(), t[1].as_f64().unwrap());
+        assert!(
+            t0 >= 255_113_618.0 && t1 <= 255_113_622.0 && t1 > t0 + 3.5,
+            "{t}"
+        );
+        for key in ["first", "last"] {
+            let q = &v[key];
+            assert_eq!(q["return_number"], 1);
+            assert_eq!(q["number_of_returns"], 1);
+            let laser = q["user_data"].as_u64().unwrap() as usize;
+            assert!(
+                (q["scan_angle_deg"].as_f64().unwrap() - vertical[laser]).abs() <= 0.006,
+                "{key}: {q}"
+            );
+            let (x, y) = (q["x"].as_f64().unwrap(), q["y"].as_f64().unwrap());
+            // The campus origin (47.4979 N, 19.0402 E) in UTM 34N, within the VLP-16's range.
+            assert!(
+                (x - 352_397.0).abs() < 150.0 && (y - 5_262_358.0).abs() < 150.0,
+                "{q}"
+            );
+        }
+        seen.push(v);
+    }
+    for v in &mut seen {
+        let m = v.as_object_mut().unwrap();
+        m.remove("mins");
+        m.remove("maxs");
+    }
+    assert_eq!(seen[0], seen[1], "LAS and LAZ read the same points");
+}

@@ -12,6 +12,7 @@ mod gnss_formats;
 mod gnss_real;
 mod gnss_synthetic;
 mod las_output;
+mod process;
 mod sim_capture;
 mod sim_eval;
 mod sim_logs;

@@ -27,9 +27,14 @@ pub enum Command {
     Decode(DecodeArgs),
     /// Read GNSS logs, filter and smooth them into one trajectory, write it as CSV or GeoJSON.
     Trajectory(TrajectoryArgs),
-    /// Georeference a capture with GNSS logs into a LAS/LAZ cloud (first version: per-point
-    /// poses, crop, range limits).
-    Process(ProcessArgs),
+    /// Georeference a capture with GNSS logs into a LAS/LAZ cloud, with its trajectory and a
+    /// JSON report beside it.
+    Process(Box<ProcessArgs>),
+    /// Write the default pipeline config, every key commented, as a start for `--config`.
+    Config(ConfigArgs),
+    /// The built-in demo, no input files: simulate a walk, process it, score the cloud and
+    /// the trajectory against the truth.
+    Demo(DemoArgs),
     /// Simulate a drive: a VLP-16 capture, RTK and phone GNSS logs and the truth, into a
     /// directory the other commands read as it is.
     Simulate(SimulateArgs),
@@ -74,7 +79,8 @@ pub struct EvalArgs {
     pub json: bool,
 }
 
-/// `lidarfuse process`.
+/// `lidarfuse process`. Settings come from the defaults, then `--config` (or `--thesis`),
+/// then the flags here.
 #[derive(Debug, Args)]
 pub struct ProcessArgs {
     /// What to read.
@@ -89,24 +95,85 @@ pub struct ProcessArgs {
     /// Output cloud: .las, or .laz for compressed.
     #[arg(short, long)]
     pub output: PathBuf,
-    /// Poses per point (motion compensation) or one per frame (olp's way).
-    #[arg(long, default_value = "per-point", value_parser = ["per-point", "per-frame"])]
-    pub motion_compensation: String,
-    /// GNSS antenna minus LiDAR origin in the vehicle frame (x right, y forward, z up), metres.
-    #[arg(long, default_value = "0,0,0.3", value_parser = parse_triple, value_name = "X,Y,Z", allow_hyphen_values = true)]
-    pub lever_arm: [f64; 3],
-    /// LiDAR boresight against the vehicle: roll, pitch, yaw in degrees.
-    #[arg(long, default_value = "0,0,0", value_parser = parse_triple, value_name = "R,P,Y", allow_hyphen_values = true)]
-    pub boresight: [f64; 3],
+    /// Pipeline config (TOML; `lidarfuse config init` writes the defaults).
+    #[arg(long, value_name = "TOML", conflicts_with = "thesis")]
+    pub config: Option<PathBuf>,
+    /// olp's whole method, for comparison: first sweep of each second, latest fix at or before,
+    /// best source per second, one pose per sweep, 500 points within 3 m.
+    #[arg(long)]
+    pub thesis: bool,
+    /// Seconds added to every LiDAR time after the capture's own sync [config: time.lidar_offset_s].
+    #[arg(long, value_name = "SECONDS", allow_hyphen_values = true)]
+    pub lidar_time_offset: Option<f64>,
+    /// per-point poses (motion compensation) or per-frame (olp's one pose per sweep)
+    /// [config: pose.motion].
+    #[arg(long, value_parser = ["per-point", "per-frame"])]
+    pub motion_compensation: Option<String>,
+    /// GNSS antenna minus LiDAR origin in the vehicle frame (x right, y forward, z up), metres
+    /// [default 0,0,0.3].
+    #[arg(long, value_parser = parse_triple, value_name = "X,Y,Z", allow_hyphen_values = true)]
+    pub lever_arm: Option<[f64; 3]>,
+    /// LiDAR boresight against the vehicle: roll, pitch, yaw in degrees [default 0,0,0].
+    #[arg(long, value_parser = parse_triple, value_name = "R,P,Y", allow_hyphen_values = true)]
+    pub boresight: Option<[f64; 3]>,
+    /// Heading and pitch from the track (chords), the velocity, or olp's latest fix
+    /// [config: pose.attitude].
+    #[arg(long, value_parser = ["track", "velocity", "latest-fix"])]
+    pub attitude: Option<String>,
+    /// Do not level sweeps against the ground they see (roll stays zero).
+    #[arg(long)]
+    pub no_level: bool,
     /// Keep the points of the 2 m x 2 m column around the sensor (the people pushing the cart).
     #[arg(long)]
     pub no_crop: bool,
-    /// Shortest range kept, metres.
-    #[arg(long, default_value_t = 0.5)]
-    pub min_range: f64,
-    /// Longest range kept, metres.
-    #[arg(long, default_value_t = 100.0)]
-    pub max_range: f64,
+    /// Shortest range kept, metres [default 0.5].
+    #[arg(long, value_name = "M")]
+    pub min_range: Option<f64>,
+    /// Longest range kept, metres [default 100].
+    #[arg(long, value_name = "M")]
+    pub max_range: Option<f64>,
+    /// Worker threads (default: all cores); the output is the same for any count.
+    #[arg(long, value_name = "N")]
+    pub threads: Option<usize>,
+    /// Print nothing but errors.
+    #[arg(short, long, conflicts_with = "verbose")]
+    pub quiet: bool,
+    /// Also print the time sync, the stages and their times.
+    #[arg(short, long)]
+    pub verbose: bool,
+}
+
+/// `lidarfuse config`.
+#[derive(Debug, Args)]
+pub struct ConfigArgs {
+    /// What to do.
+    #[command(subcommand)]
+    pub action: ConfigAction,
+}
+
+/// `lidarfuse config` actions.
+#[derive(Debug, Subcommand)]
+pub enum ConfigAction {
+    /// Write the default config with every key documented.
+    Init {
+        /// Where (default: standard output).
+        #[arg(short, long)]
+        output: Option<PathBuf>,
+    },
+}
+
+/// `lidarfuse demo`.
+#[derive(Debug, Args)]
+pub struct DemoArgs {
+    /// Directory for the simulation and the results.
+    #[arg(short, long, default_value = "demo-out")]
+    pub output: PathBuf,
+    /// Length of the walk, seconds (default: the whole 194 s campus walk).
+    #[arg(long, value_name = "SECONDS")]
+    pub duration: Option<f64>,
+    /// Also process with `--thesis` and score it beside.
+    #[arg(long)]
+    pub thesis: bool,
 }
 
 /// `lidarfuse simulate`. Every option has a default; without any, the built-in campus walk is
@@ -201,7 +268,7 @@ fn parse_triple(s: &str) -> Result<[f64; 3], String> {
 }
 
 /// Flags that say how to read GNSS logs.
-#[derive(Debug, Args)]
+#[derive(Clone, Debug, Args)]
 pub struct GnssArgs {
     /// A GNSS log (NMEA, Stonex CSV, GPS Logger CSV, RTKLIB .pos, or CSV with --gnss-columns);
     /// repeat for several receivers. The format is detected from the content.

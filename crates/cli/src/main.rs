@@ -15,6 +15,8 @@ fn main() {
         args::Command::Simulate(a) => cmd::simulate::run(&a),
         args::Command::Process(a) => cmd::process::run(&a),
         args::Command::Eval(a) => cmd::eval::run(&a),
+        args::Command::Config(a) => cmd::config::run(&a),
+        args::Command::Demo(a) => cmd::demo::run(&a),
     };
     if let Err(e) = result {
         eprintln!("lidarfuse: error: {e:#}");

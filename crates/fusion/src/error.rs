@@ -20,6 +20,12 @@ pub enum Error {
         /// The decoder's error, naming the file and offset.
         message: String,
     },
+    /// A setting is out of its range, or the config file cannot be read.
+    #[error("{message}")]
+    Config {
+        /// What is wrong, naming the setting (and the file and line, for a config file).
+        message: String,
+    },
     /// No frame of the capture falls inside the trajectory.
     #[error("no time overlap: none of the capture's {frames} frames lies between the trajectory's start {start} and end {end} (check the GNSS logs belong to this capture, or give the LiDAR time offset)")]
     NoOverlap {

@@ -1,19 +1,50 @@
-//! Fusion for lidarfuse: decoded LiDAR points and a GNSS trajectory made into a georeferenced
-//! cloud: [`pose`] (extrinsics and the LiDAR's pose from a trajectory sample), [`mod@process`]
-//! (frames placed point by point, cropped, range-limited) and [`writer`] (LAS 1.4 / LAZ). The
-//! stage pipeline, density merge, time-offset handling and reports follow (issue 5).
+//! Fusion for lidarfuse: decoded LiDAR sweeps and a GNSS trajectory made into a georeferenced
+//! cloud.
+//!
+//! The pipeline ([`pipeline::process`]) reads like the method: decode, sync time, place each
+//! point with the pose at its firing time ([`place`]: the trajectory, the track attitude of
+//! [`attitude`], the ground tilt of [`level`], the extrinsics of [`pose`]), run the
+//! [`stages`] the [`config`] lists, write LAS/LAZ ([`writer`]).
+//!
+//! ```no_run
+//! # fn main() -> Result<(), Box<dyn std::error::Error>> {
+//! use fusion::{LasOptions, LasWriter, PipelineConfig};
+//! let fixes = gnss::read_log("rtk.nmea".as_ref(), &Default::default())?.fixes;
+//! let (trajectory, _) = gnss::estimate(&[fixes], &Default::default())?;
+//! let mut reader = vlp16::FrameReader::open("capture.pcap".as_ref(), &Default::default())?;
+//! let las = LasOptions { wkt: trajectory.crs().wkt(), offset_m: [0.0; 3], file_source_id: 1, system_identifier: "me".into() };
+//! let mut out = LasWriter::create("cloud.laz".as_ref(), &las)?;
+//! let vertical: Vec<f64> = reader.detection().model.vertical_deg().to_vec();
+//! let frames = std::iter::from_fn(|| reader.next_frame().transpose());
+//! // Without unrocking the GNSS fixes first (see `level::unrock_fixes`), keep `pose.unrock` off.
+//! let mut config = PipelineConfig::default();
+//! config.pose.unrock = false;
+//! let report = fusion::process(frames, &trajectory, &config, &vertical, &mut out, &|_| {})?;
+//! out.finish()?;
+//! println!("{} points written", report.written);
+//! # Ok(()) }
+//! ```
 //!
 //! # Conventions
 //!
 //! Coordinates are metres in the output CRS (x east or easting, y north or northing, z up);
-//! times are [`timebase::GpsTime`], written to LAS as adjusted standard GPS time.
+//! sensor-frame points are the Velodyne manual's frame (x right, y forward, z up); times are
+//! [`timebase::GpsTime`], written to LAS as adjusted standard GPS time.
 
+pub mod attitude;
+pub mod config;
 mod error;
+pub mod level;
+pub mod pipeline;
+pub mod place;
 pub mod pose;
-pub mod process;
+pub mod stages;
+pub mod voxel;
 pub mod writer;
 
+pub use config::PipelineConfig;
 pub use error::{Error, Result};
+pub use pipeline::{process, ProcessReport, Progress, StageReport};
+pub use place::{AttitudeSource, Motion, PoseOptions};
 pub use pose::{Extrinsics, Pose};
-pub use process::{process, CropBox, Motion, ProcessOptions, ProcessReport};
 pub use writer::{LasOptions, LasSummary, LasWriter, OutPoint};

@@ -3,7 +3,8 @@
 //! Frames: the sensor (Velodyne manual: x right, y forward, z up), the vehicle (x right,
 //! y forward, z up), and the output CRS (x east or easting, y north or northing, z up). The
 //! vehicle's attitude is the trajectory's heading (clockwise from grid north) and pitch (from
-//! the velocity), with no roll (one antenna cannot see it): `R_v = Rz(-heading) Rx(pitch)`.
+//! the track, see [`crate::attitude`]) and roll and pitch against the ground
+//! ([`crate::level`]): `R_v = Rz(-heading) Rx(pitch) Ry(roll)`.
 //! The boresight turns the sensor against the vehicle the same way
 //! (`Rz(-yaw) Rx(pitch) Ry(roll)`). The LiDAR origin is the antenna minus the lever arm
 //! (antenna minus LiDAR, vehicle frame). Horizontal offsets are scaled by the CRS's grid scale,
@@ -47,29 +48,56 @@ pub struct Pose {
 }
 
 impl Pose {
-    /// The pose for an antenna trajectory sample.
+    /// The pose for an antenna position and the vehicle's heading (clockwise from grid north),
+    /// pitch (nose up) and roll (right side down), radians.
     ///
     /// ```
     /// use fusion::pose::{Extrinsics, Pose};
     /// // Antenna at (100, 200, 50) heading east, level: the LiDAR is 0.3 m below it and a point
     /// // 10 m ahead of the sensor lies 10 m east.
-    /// let p = Pose::new([100.0, 200.0, 50.0], std::f64::consts::FRAC_PI_2, 0.0, 1.0, &Extrinsics::default());
+    /// let p = Pose::new([100.0, 200.0, 50.0], [std::f64::consts::FRAC_PI_2, 0.0, 0.0], 1.0, &Extrinsics::default());
     /// let q = p.apply([0.0, 10.0, 0.0]);
     /// assert!((q[0] - 110.0).abs() < 1e-9 && (q[1] - 200.0).abs() < 1e-9 && (q[2] - 49.7).abs() < 1e-9);
     /// ```
     pub fn new(
         antenna_m: [f64; 3],
-        heading_rad: f64,
-        pitch_rad: f64,
+        [heading_rad, pitch_rad, roll_rad]: [f64; 3],
         grid_scale: f64,
         ext: &Extrinsics,
     ) -> Pose {
-        let rv = attitude(heading_rad, pitch_rad, 0.0);
+        let rv = attitude(heading_rad, pitch_rad, roll_rad);
         let [roll, pitch, yaw] = ext.boresight_deg.map(f64::to_radians);
         let rs = rv * attitude(yaw, pitch, roll);
         let scale = Matrix3::from_diagonal(&Vector3::new(grid_scale, grid_scale, 1.0));
         let lever = scale * (rv * Vector3::from(ext.lever_arm_m));
         let origin = Vector3::from(antenna_m) - lever;
+        Pose {
+            origin_m: origin.into(),
+            sensor_to_crs: scale * rs.matrix(),
+        }
+    }
+
+    /// The pose when the trajectory is of the antenna without the rocking (fixes moved by
+    /// [`crate::level::unrock_fixes`]): the vehicle at heading and track pitch, then tilted by
+    /// `roll` and `dpitch_rad` about the ground `ground_m` below the sensor (vehicle frame).
+    pub fn rocking(
+        unrocked_antenna_m: [f64; 3],
+        [heading_rad, pitch_rad]: [f64; 2],
+        [roll_rad, dpitch_rad]: [f64; 2],
+        ground_m: f64,
+        grid_scale: f64,
+        ext: &Extrinsics,
+    ) -> Pose {
+        let nominal = attitude(heading_rad, pitch_rad, 0.0);
+        let full = attitude(heading_rad, pitch_rad + dpitch_rad, roll_rad);
+        let [roll, pitch, yaw] = ext.boresight_deg.map(f64::to_radians);
+        let rs = full * attitude(yaw, pitch, roll);
+        let scale = Matrix3::from_diagonal(&Vector3::new(grid_scale, grid_scale, 1.0));
+        let up = Vector3::new(0.0, 0.0, -ground_m);
+        let lever = Vector3::from(ext.lever_arm_m);
+        // Antenna -> ground under the sensor (unrocked), then ground -> sensor (rocked).
+        let origin = Vector3::from(unrocked_antenna_m) - scale * (nominal * (lever + up))
+            + scale * (full * up);
         Pose {
             origin_m: origin.into(),
             sensor_to_crs: scale * rs.matrix(),
@@ -101,7 +129,7 @@ mod tests {
         };
         let pts = [[1.0, 2.0, 3.0], [-4.0, 0.5, -1.0], [10.0, -7.0, 0.2]];
         for (h, p) in [(0.3, 0.05), (2.0, -0.1), (-2.9, 0.0)] {
-            let pose = Pose::new([1000.0, 2000.0, 100.0], h, p, 1.0, &ext);
+            let pose = Pose::new([1000.0, 2000.0, 100.0], [h, p, 0.0], 1.0, &ext);
             for a in pts {
                 for b in pts {
                     assert!((dist(pose.apply(a), pose.apply(b)) - dist(a, b)).abs() < 1e-9);
@@ -111,8 +139,8 @@ mod tests {
             let o = Vector3::new(1000.0, 2000.0, 100.0) - rv * Vector3::new(0.1, -0.2, 0.35);
             assert!(dist(pose.apply([0.0; 3]), o.into()) < 1e-12);
             let k = 0.9996;
-            let scaled = Pose::new([0.0; 3], h, p, k, &ext);
-            let unit = Pose::new([0.0; 3], h, p, 1.0, &ext);
+            let scaled = Pose::new([0.0; 3], [h, p, 0.0], k, &ext);
+            let unit = Pose::new([0.0; 3], [h, p, 0.0], 1.0, &ext);
             let (a, b) = (scaled.apply([3.0, 4.0, 5.0]), unit.apply([3.0, 4.0, 5.0]));
             let (oa, ob) = (scaled.apply([0.0; 3]), unit.apply([0.0; 3]));
             assert!(((a[0] - oa[0]) - k * (b[0] - ob[0])).abs() < 1e-12);

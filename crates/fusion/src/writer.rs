@@ -7,6 +7,12 @@
 //! laser id; scan angle = the laser's vertical angle in degrees (a spinning sensor has no
 //! across-track scan angle; this is what users filter rings by); point source id and file
 //! source id as the caller sets them; the CRS as an OGC WKT record (global encoding bit 4).
+//!
+//! Records are encoded by [`Encoder`] (any thread). LAZ goes through the `las` crate's writer
+//! (laz-parallel compression of whole chunks). Plain LAS is written straight: the `las` crate
+//! writes the header and its VLRs, the records are appended as they come, and at the end the
+//! header's counts, bounds and EVLR start are patched in place (LAS 1.4 R15 table 3 offsets):
+//! the `las` writer's per-point bookkeeping would cost more than the rest of the pipeline.
 
 use std::fs::File;
 use std::io::BufWriter;
@@ -64,12 +70,175 @@ pub struct LasSummary {
     pub max_m: [f64; 3],
 }
 
+/// Bytes of one point format 6 record (ASPRS LAS 1.4 R15, table 17).
+pub const RECORD_LEN: usize = 30;
+
+/// Points encoded as point format 6 records, ready for [`LasWriter::write_encoded`], with
+/// the header figures they add.
+#[derive(Clone, Debug, Default, PartialEq)]
+pub struct Encoded {
+    bytes: Vec<u8>,
+    stats: Stats,
+}
+
+/// Header figures of a run of records: counts per return and integer bounds.
+#[derive(Clone, Copy, Debug, PartialEq, Eq)]
+struct Stats {
+    points: u64,
+    by_return: [u64; 15],
+    min: [i32; 3],
+    max: [i32; 3],
+}
+
+impl Default for Stats {
+    fn default() -> Self {
+        Stats {
+            points: 0,
+            by_return: [0; 15],
+            min: [i32::MAX; 3],
+            max: [i32::MIN; 3],
+        }
+    }
+}
+
+impl Stats {
+    fn add(&mut self, o: &Stats) {
+        self.points += o.points;
+        for i in 0..15 {
+            self.by_return[i] += o.by_return[i];
+        }
+        for i in 0..3 {
+            self.min[i] = self.min[i].min(o.min[i]);
+            self.max[i] = self.max[i].max(o.max[i]);
+        }
+    }
+}
+
+impl Encoded {
+    /// Records held.
+    pub fn len(&self) -> usize {
+        self.bytes.len() / RECORD_LEN
+    }
+
+    /// Whether no record is held.
+    pub fn is_empty(&self) -> bool {
+        self.bytes.is_empty()
+    }
+
+    /// Joins runs of records, in order, into one (a LAZ writer compresses a long run on all
+    /// cores, a short one on one).
+    pub fn concat(runs: Vec<Encoded>) -> Encoded {
+        let mut out = Encoded {
+            bytes: Vec::with_capacity(runs.iter().map(|r| r.bytes.len()).sum()),
+            stats: Stats::default(),
+        };
+        for r in runs {
+            out.bytes.extend_from_slice(&r.bytes);
+            out.stats.add(&r.stats);
+        }
+        out
+    }
+}
+
+/// Turns points into records for one file's offsets; a plain value, so chunks of points are
+/// encoded on any thread.
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub struct Encoder {
+    offset_m: [f64; 3],
+}
+
+impl Encoder {
+    /// An encoder for a file whose offsets are `offset_m` (rounded to whole metres, as the
+    /// file's are).
+    ///
+    /// ```
+    /// use fusion::writer::{Encoder, OutPoint, RECORD_LEN};
+    /// let e = Encoder::new([1000.0, 2000.0, 0.0]);
+    /// let p = OutPoint { xyz_m: [1000.25, 1999.5, 3.0], return_number: 1, number_of_returns: 1, ..Default::default() };
+    /// let enc = e.encode(&[p]).unwrap();
+    /// assert_eq!(enc.len(), 1);
+    /// ```
+    pub fn new(offset_m: [f64; 3]) -> Encoder {
+        Encoder {
+            offset_m: offset_m.map(f64::round),
+        }
+    }
+
+    /// The file's offsets, metres.
+    pub fn offset_m(&self) -> [f64; 3] {
+        self.offset_m
+    }
+
+    /// Encodes `points` in order. A coordinate that does not fit the file's 32-bit integers at
+    /// 1 mm (over 2147 km from the offset) is an error.
+    pub fn encode(&self, points: &[OutPoint]) -> std::result::Result<Encoded, String> {
+        let mut e = Encoded {
+            bytes: Vec::with_capacity(points.len() * RECORD_LEN),
+            stats: Stats::default(),
+        };
+        for p in points {
+            self.push(p, &mut e)?;
+        }
+        Ok(e)
+    }
+
+    /// Appends one point's record to `e`.
+    #[inline]
+    fn push(&self, p: &OutPoint, e: &mut Encoded) -> std::result::Result<(), String> {
+        let mut rec = [0u8; RECORD_LEN];
+        let st = &mut e.stats;
+        for i in 0..3 {
+            let v = ((p.xyz_m[i] - self.offset_m[i]) / SCALE_M).round();
+            if !(v >= f64::from(i32::MIN) && v <= f64::from(i32::MAX)) {
+                return Err(format!(
+                    "coordinate {} m is out of reach of the file's offset {} m",
+                    p.xyz_m[i], self.offset_m[i]
+                ));
+            }
+            let v = v as i32;
+            rec[4 * i..4 * i + 4].copy_from_slice(&v.to_le_bytes());
+            st.min[i] = st.min[i].min(v);
+            st.max[i] = st.max[i].max(v);
+        }
+        rec[12..14].copy_from_slice(&u16::from(p.intensity).to_le_bytes());
+        rec[14] = (p.return_number & 0x0f) | (p.number_of_returns << 4);
+        rec[17] = p.laser_id;
+        // Scan angle in 0.006 degree steps (LAS 1.4 "scan angle", signed).
+        let angle = (f64::from(p.scan_angle_deg) / 0.006)
+            .round()
+            .clamp(-30_000.0, 30_000.0) as i16;
+        rec[18..20].copy_from_slice(&angle.to_le_bytes());
+        rec[20..22].copy_from_slice(&p.point_source_id.to_le_bytes());
+        rec[22..30].copy_from_slice(&p.time.adjusted_standard_s().to_le_bytes());
+        e.bytes.extend_from_slice(&rec);
+        st.points += 1;
+        let r = usize::from(p.return_number & 0x0f);
+        if (1..=15).contains(&r) {
+            st.by_return[r - 1] += 1;
+        }
+        Ok(())
+    }
+}
+
+/// Where records go.
+enum Sink {
+    /// Compressed, through the `las` crate.
+    Laz(Box<las::Writer<BufWriter<File>>>),
+    /// Plain LAS, appended after the header and VLRs the `las` crate wrote.
+    Las(BufWriter<File>),
+}
+
+/// Points buffered by [`LasWriter::write`] before they go out as one run.
+const WRITE_BATCH: usize = 65_536;
+
 /// A LAS/LAZ file being written.
 pub struct LasWriter {
     target: PathBuf,
     tmp: PathBuf,
-    writer: Option<las::Writer<BufWriter<File>>>,
-    summary: LasSummary,
+    sink: Option<Sink>,
+    stats: Stats,
+    offset_m: [f64; 3],
+    pending: Encoded,
 }
 
 impl LasWriter {
@@ -120,75 +289,148 @@ impl LasWriter {
             .set_wkt_crs(opts.wkt.clone().into_bytes())
             .map_err(|e| err(e.to_string()))?;
         let file = File::create(&tmp).map_err(|e| err(e.to_string()))?;
-        let writer = las::Writer::new(BufWriter::new(file), header).map_err(|e| {
+        let fail = |m: String| {
             let _ = std::fs::remove_file(&tmp);
-            err(e.to_string())
-        })?;
+            err(m)
+        };
+        let mut writer =
+            las::Writer::new(BufWriter::new(file), header).map_err(|e| fail(e.to_string()))?;
+        let sink = if compress {
+            Sink::Laz(Box::new(writer))
+        } else {
+            // The header and VLRs, no points yet; records follow them.
+            writer.close().map_err(|e| fail(e.to_string()))?;
+            let mut out = writer.into_inner().map_err(|e| fail(e.to_string()))?;
+            std::io::Seek::seek(&mut out, std::io::SeekFrom::End(0))
+                .map_err(|e| fail(e.to_string()))?;
+            Sink::Las(out)
+        };
         Ok(LasWriter {
             target: path.to_path_buf(),
             tmp,
-            writer: Some(writer),
-            summary: LasSummary {
-                points: 0,
-                min_m: [f64::INFINITY; 3],
-                max_m: [f64::NEG_INFINITY; 3],
-            },
+            sink: Some(sink),
+            stats: Stats::default(),
+            offset_m: opts.offset_m.map(f64::round),
+            pending: Encoded::default(),
         })
     }
 
-    /// Appends one point.
+    /// Appends one point (buffered, written in runs of 65 536).
     pub fn write(&mut self, p: &OutPoint) -> Result<()> {
-        let Some(w) = self.writer.as_mut() else {
-            return Ok(());
-        };
-        let point = las::Point {
-            x: p.xyz_m[0],
-            y: p.xyz_m[1],
-            z: p.xyz_m[2],
-            intensity: u16::from(p.intensity),
-            return_number: p.return_number,
-            number_of_returns: p.number_of_returns,
-            user_data: p.laser_id,
-            scan_angle: p.scan_angle_deg,
-            point_source_id: p.point_source_id,
-            gps_time: Some(p.time.adjusted_standard_s()),
-            ..Default::default()
-        };
-        w.write_point(point).map_err(|e| Error::Output {
+        let enc = self.encoder();
+        enc.push(p, &mut self.pending).map_err(|m| Error::Output {
             path: self.target.clone(),
-            message: e.to_string(),
+            message: m,
         })?;
-        let s = &mut self.summary;
-        s.points += 1;
-        for i in 0..3 {
-            s.min_m[i] = s.min_m[i].min(p.xyz_m[i]);
-            s.max_m[i] = s.max_m[i].max(p.xyz_m[i]);
+        if self.pending.len() >= WRITE_BATCH {
+            let run = std::mem::take(&mut self.pending);
+            self.write_encoded(run)?;
         }
+        Ok(())
+    }
+
+    /// The encoder for this file's offsets.
+    pub fn encoder(&self) -> Encoder {
+        Encoder::new(self.offset_m)
+    }
+
+    /// Appends records made by [`LasWriter::encoder`].
+    pub fn write_encoded(&mut self, chunk: Encoded) -> Result<()> {
+        if chunk.is_empty() {
+            return Ok(());
+        }
+        let target = self.target.clone();
+        let err = |m: String| Error::Output {
+            path: target.clone(),
+            message: m,
+        };
+        match self.sink.as_mut() {
+            None => return Ok(()),
+            Some(Sink::Las(out)) => {
+                std::io::Write::write_all(out, &chunk.bytes).map_err(|e| err(e.to_string()))?
+            }
+            Some(Sink::Laz(w)) => {
+                let mut format = *w.header().point_format();
+                format.is_compressed = false;
+                let data = las::PointDataBuilder::new()
+                    .with_format(format)
+                    .with_transforms(*w.header().transforms())
+                    .build_from_bytes(chunk.bytes)
+                    .map_err(|e| err(e.to_string()))?;
+                w.write_points(&data).map_err(|e| err(e.to_string()))?;
+            }
+        }
+        self.stats.add(&chunk.stats);
         Ok(())
     }
 
     /// Completes the header (counts and bounds), closes the file and gives it its name.
     pub fn finish(mut self) -> Result<LasSummary> {
+        let pending = std::mem::take(&mut self.pending);
+        self.write_encoded(pending)?;
         let err = |m: String| Error::Output {
             path: self.target.clone(),
             message: m,
         };
-        if let Some(mut w) = self.writer.take() {
-            w.close().map_err(|e| err(e.to_string()))?;
+        match self.sink.take() {
+            Some(Sink::Laz(mut w)) => w.close().map_err(|e| err(e.to_string()))?,
+            Some(Sink::Las(out)) => {
+                let file = out.into_inner().map_err(|e| err(e.to_string()))?;
+                patch_header(file, &self.stats, self.offset_m).map_err(|e| err(e.to_string()))?;
+            }
+            None => {}
         }
         std::fs::rename(&self.tmp, &self.target).map_err(|e| err(e.to_string()))?;
-        if self.summary.points == 0 {
-            self.summary.min_m = [0.0; 3];
-            self.summary.max_m = [0.0; 3];
-        }
-        Ok(self.summary)
+        let s = &self.stats;
+        Ok(if s.points == 0 {
+            LasSummary::default()
+        } else {
+            let m =
+                |v: [i32; 3]| std::array::from_fn(|i| f64::from(v[i]) * SCALE_M + self.offset_m[i]);
+            LasSummary {
+                points: s.points,
+                min_m: m(s.min),
+                max_m: m(s.max),
+            }
+        })
     }
+}
+
+/// Writes the counts, bounds and EVLR start of a plain LAS 1.4 file whose records end where
+/// the file ends (LAS 1.4 R15 table 3: legacy counts at 107 and 111, zero for point format 6;
+/// bounds at 179; start of first EVLR at 235; point count at 247; counts by return at 255).
+fn patch_header(mut file: File, s: &Stats, offset_m: [f64; 3]) -> std::io::Result<()> {
+    use std::io::{Seek, SeekFrom, Write};
+    let end = file.seek(SeekFrom::End(0))?;
+    let mut put = |at: u64, bytes: &[u8]| -> std::io::Result<()> {
+        file.seek(SeekFrom::Start(at))?;
+        file.write_all(bytes)
+    };
+    put(107, &[0u8; 24])?;
+    let mut bounds = Vec::with_capacity(48);
+    for (i, offset) in offset_m.iter().enumerate() {
+        let (lo, hi) = if s.points == 0 {
+            (0.0, 0.0)
+        } else {
+            (
+                f64::from(s.min[i]) * SCALE_M + offset,
+                f64::from(s.max[i]) * SCALE_M + offset,
+            )
+        };
+        bounds.extend_from_slice(&hi.to_le_bytes());
+        bounds.extend_from_slice(&lo.to_le_bytes());
+    }
+    put(179, &bounds)?;
+    put(235, &end.to_le_bytes())?;
+    put(247, &s.points.to_le_bytes())?;
+    let by_return: Vec<u8> = s.by_return.iter().flat_map(|c| c.to_le_bytes()).collect();
+    put(255, &by_return)
 }
 
 impl Drop for LasWriter {
     /// An unfinished file is removed, never left under either name.
     fn drop(&mut self) {
-        if self.writer.take().is_some() {
+        if self.sink.take().is_some() {
             let _ = std::fs::remove_file(&self.tmp);
         }
     }

@@ -21,7 +21,9 @@ macro_rules! say {
     };
 }
 
+pub mod config;
 pub mod decode;
+pub mod demo;
 pub mod eval;
 pub mod info;
 pub mod process;

@@ -1,12 +1,75 @@
-//! `lidarfuse process`: capture + GNSS logs to a georeferenced LAS/LAZ cloud.
+//! `lidarfuse process`: capture + GNSS logs to a georeferenced LAS/LAZ cloud, with its
+//! trajectory and a JSON report beside it.
 
-use lidarfuse::fusion::{self, CropBox, Extrinsics, LasOptions, LasWriter, Motion, ProcessOptions};
+use std::io::IsTerminal;
+use std::path::{Path, PathBuf};
+use std::time::Instant;
+
+use anyhow::Context;
+use lidarfuse::fusion::stages::range::RangeOptions;
+use lidarfuse::fusion::stages::StageConfig;
+use lidarfuse::fusion::{self, AttitudeSource, LasOptions, LasWriter, Motion, PipelineConfig};
+use lidarfuse::gnss;
 use lidarfuse::vlp16::{self, FrameReader};
 
 use crate::args::ProcessArgs;
 
+/// Everything a run needs, decided from the flags (defaults < config file or `--thesis` <
+/// flags).
+pub struct Job {
+    /// The capture.
+    pub capture: PathBuf,
+    /// How to read it.
+    pub capture_opts: vlp16::Options,
+    /// The GNSS flags (logs and how to read them).
+    pub gnss: crate::args::GnssArgs,
+    /// The trajectory estimate's settings.
+    pub estimate: gnss::EstimateOptions,
+    /// The pipeline.
+    pub config: PipelineConfig,
+    /// The cloud.
+    pub output: PathBuf,
+    /// Progress bar on standard error.
+    pub progress: bool,
+}
+
+/// What a run produced.
+pub struct Outcome {
+    /// The pipeline's counts and times.
+    pub report: fusion::ProcessReport,
+    /// The time sync, as written to the report.
+    pub time_sync: serde_json::Value,
+    /// The trajectory's summary.
+    pub estimate: gnss::EstimateReport,
+    /// The GNSS logs read.
+    pub logs: Vec<gnss::ReadReport>,
+    /// Fixes moved to take the cart's rocking out.
+    pub unrocked: usize,
+    /// Files written beside the cloud.
+    pub sidecars: Vec<PathBuf>,
+    /// Wall-clock seconds of the whole run.
+    pub seconds: f64,
+}
+
 /// Runs `lidarfuse process`.
 pub fn run(a: &ProcessArgs) -> anyhow::Result<()> {
+    let job = job(a)?;
+    if let Some(n) = a.threads {
+        // One global pool; the output does not depend on its size.
+        rayon::ThreadPoolBuilder::new()
+            .num_threads(n.max(1))
+            .build_global()
+            .context("starting the worker threads")?;
+    }
+    let out = execute(&job)?;
+    if !a.quiet {
+        summarise(&job, &out, a.verbose);
+    }
+    Ok(())
+}
+
+/// The flags made into a [`Job`].
+fn job(a: &ProcessArgs) -> anyhow::Result<Job> {
     let ext = a
         .output
         .extension()
@@ -18,27 +81,112 @@ pub fn run(a: &ProcessArgs) -> anyhow::Result<()> {
             a.output.display()
         );
     }
-    if !(a.min_range >= 0.0 && a.max_range > a.min_range) {
-        anyhow::bail!("--min-range must be at least 0 and below --max-range");
+    let mut config = match (&a.config, a.thesis) {
+        (Some(path), _) => {
+            let text = std::fs::read_to_string(path)
+                .with_context(|| format!("reading {}", path.display()))?;
+            PipelineConfig::from_toml(&text, path)?
+        }
+        (None, true) => PipelineConfig::thesis(),
+        (None, false) => PipelineConfig::default(),
+    };
+    if let Some(s) = a.lidar_time_offset {
+        config.time.lidar_offset_s = s;
     }
-    let started = std::time::Instant::now();
-    let capture_opts = vlp16::Options::try_from(&a.capture)?;
-    let estimate_opts = a.gnss.estimate_options(a.crs, false)?;
-    let (logs, trajectory, report) =
-        crate::cmd::trajectory::read_and_estimate(&a.gnss, &estimate_opts)?;
-    let opts = ProcessOptions {
-        extrinsics: Extrinsics {
-            lever_arm_m: a.lever_arm,
-            boresight_deg: a.boresight,
-        },
-        motion: if a.motion_compensation == "per-frame" {
+    if let Some(m) = &a.motion_compensation {
+        config.pose.motion = if m == "per-frame" {
             Motion::PerFrame
         } else {
             Motion::PerPoint
-        },
-        crop: (!a.no_crop).then(CropBox::default),
-        range_m: [a.min_range, a.max_range],
-    };
+        };
+    }
+    if let Some(v) = &a.attitude {
+        config.pose.attitude = match v.as_str() {
+            "velocity" => AttitudeSource::Velocity,
+            "latest-fix" => AttitudeSource::LatestFix,
+            _ => AttitudeSource::Track,
+        };
+    }
+    if let Some(l) = a.lever_arm {
+        config.pose.lever_arm_m = l;
+    }
+    if let Some(b) = a.boresight {
+        config.pose.boresight_deg = b;
+    }
+    if a.no_level {
+        config.pose.level = false;
+    }
+    if a.no_crop {
+        config.stage.retain(|s| !matches!(s, StageConfig::Crop(_)));
+    }
+    if a.min_range.is_some() || a.max_range.is_some() {
+        // The flags set the first range stage, or add one at the front.
+        let idx = config
+            .stage
+            .iter()
+            .position(|s| matches!(s, StageConfig::Range(_)));
+        let mut r = match idx.map(|i| &config.stage[i]) {
+            Some(StageConfig::Range(r)) => *r,
+            _ => RangeOptions::default(),
+        };
+        r.min_m = a.min_range.unwrap_or(r.min_m);
+        r.max_m = a.max_range.unwrap_or(r.max_m);
+        match idx {
+            Some(i) => config.stage[i] = StageConfig::Range(r),
+            None => config.stage.insert(0, StageConfig::Range(r)),
+        }
+    }
+    let mut estimate = a.gnss.estimate_options(a.crs, false)?;
+    if a.thesis {
+        // olp chose, per second, the source with the best accuracy instead of fusing.
+        estimate.fusion = gnss::FusionMode::Select;
+    }
+    Ok(Job {
+        capture: a.capture.capture.clone(),
+        capture_opts: vlp16::Options::try_from(&a.capture)?,
+        gnss: a.gnss.clone(),
+        estimate,
+        config,
+        output: a.output.clone(),
+        // A bar only for a person watching: not with -q, not into a file or pipe.
+        progress: !a.quiet && std::io::stderr().is_terminal(),
+    })
+}
+
+/// Reads the logs, estimates the trajectory, runs the pipeline and writes the cloud and its
+/// sidecars. Nothing is left under the output's names on an error.
+pub fn execute(job: &Job) -> anyhow::Result<Outcome> {
+    let started = Instant::now();
+    let (mut fixes, logs) = crate::cmd::trajectory::read_logs(&job.gnss)?;
+    let (mut trajectory, mut estimate) = gnss::estimate(&fixes, &job.estimate)?;
+    let pose = &job.config.pose;
+    let mut unrocked = 0;
+    if pose.level && pose.unrock {
+        // A first pass finds the sweeps' tilt at each fix; the fixes lose the rocking and the
+        // trajectory is estimated again.
+        let mut times: Vec<_> = fixes.iter().flatten().map(|f| f.time).collect();
+        times.sort();
+        times.dedup();
+        let mut reader = FrameReader::open(&job.capture, &job.capture_opts)?;
+        let frames = std::iter::from_fn(|| reader.next_frame().transpose());
+        let [r, p, y] = pose.boresight_deg.map(f64::to_radians);
+        let tilts = fusion::level::TiltSeries::survey(
+            frames,
+            &times,
+            job.config.time.lidar_offset_s,
+            &fusion::pose::attitude(y, p, r),
+            &Default::default(),
+        )
+        .with_context(|| format!("levelling {}", job.capture.display()))?;
+        let opts = job.config.pose_options();
+        let track = fusion::attitude::TrackAttitude::new(&trajectory, &opts.chords);
+        let (t0, t1) = (trajectory.start(), trajectory.end());
+        let at = |t| (t >= t0 && t <= t1).then(|| track.at(t));
+        for f in &mut fixes {
+            unrocked += fusion::level::unrock_fixes(f, &tilts, pose.lever_arm_m, at);
+        }
+        (trajectory, estimate) = gnss::estimate(&fixes, &job.estimate)?;
+    }
     let first = trajectory
         .knot_samples()
         .next()
@@ -50,13 +198,95 @@ pub fn run(a: &ProcessArgs) -> anyhow::Result<()> {
         file_source_id: 1,
         system_identifier: "lidarfuse mobile LiDAR".into(),
     };
-    let mut reader = FrameReader::open(&a.capture.capture, &capture_opts)?;
-    let mut writer = LasWriter::create(&a.output, &las)?;
-    let frames = std::iter::from_fn(|| reader.next_frame().transpose());
-    let r = fusion::process(frames, &trajectory, &opts, &mut writer)?;
-    let summary = writer.finish()?;
-    let written = write_sidecars(a, &trajectory, &logs, &report, &r, &started)?;
-    for (i, log) in logs.iter().enumerate() {
+    let mut reader = FrameReader::open(&job.capture, &job.capture_opts)?;
+    let vertical = reader.detection().model.vertical_deg().to_vec();
+    let mut writer = LasWriter::create(&job.output, &las)?;
+    let bar = progress_bar(job.progress);
+    let report = {
+        let frames = std::iter::from_fn(|| reader.next_frame().transpose());
+        let t0 = Instant::now();
+        let tick = |p: fusion::Progress| {
+            if let Some(b) = &bar {
+                b.set_position((p.done * 1000.0) as u64);
+                let rate = p.points_in as f64 / t0.elapsed().as_secs_f64().max(1e-3);
+                b.set_message(format!("{:.1} M points/s", rate * 1e-6));
+            }
+        };
+        fusion::process(
+            frames,
+            &trajectory,
+            &job.config,
+            &vertical,
+            &mut writer,
+            &tick,
+        )
+        .with_context(|| format!("processing {}", job.capture.display()))?
+    };
+    if let Some(b) = bar {
+        b.finish_and_clear();
+    }
+    writer.finish()?;
+    let time_sync = time_sync(&reader, &job.config, &trajectory, &report);
+    let mut out = Outcome {
+        report,
+        time_sync,
+        estimate,
+        logs,
+        unrocked: 0,
+        sidecars: Vec::new(),
+        seconds: 0.0,
+    };
+    out.unrocked = unrocked;
+    out.sidecars = write_sidecars(job, &trajectory, &out, &started)?;
+    out.seconds = started.elapsed().as_secs_f64();
+    Ok(out)
+}
+
+/// An indicatif bar of the trajectory's time covered, with points/s and ETA.
+fn progress_bar(show: bool) -> Option<indicatif::ProgressBar> {
+    show.then(|| {
+        let b = indicatif::ProgressBar::new(1000);
+        let style =
+            indicatif::ProgressStyle::with_template("{bar:40} {percent:>3}%  {msg}  ETA {eta}")
+                .unwrap_or_else(|_| indicatif::ProgressStyle::default_bar());
+        b.set_style(style);
+        b
+    })
+}
+
+/// How LiDAR and GNSS were put on one time base, for the report.
+fn time_sync(
+    reader: &FrameReader<'_>,
+    config: &PipelineConfig,
+    trajectory: &gnss::Trajectory,
+    r: &fusion::ProcessReport,
+) -> serde_json::Value {
+    let span = reader.time_span();
+    let utc = |t: lidarfuse::timebase::GpsTime| t.to_utc().to_string();
+    let overlap_s = span.map(|(a, b)| {
+        let off = (config.time.lidar_offset_s * 1e9) as i64;
+        let lo = (a.as_nanos() + off).max(trajectory.start().as_nanos());
+        let hi = (b.as_nanos() + off).min(trajectory.end().as_nanos());
+        ((hi - lo) as f64 * 1e-9).max(0.0)
+    });
+    serde_json::json!({
+        "lidar_time_source": reader.time_source().to_string(),
+        "gps_lag_s": reader.gps_lag_s(),
+        "capture_clock_minus_utc_s": reader.host_clock_minus_utc_s(),
+        "lidar_offset_s": config.time.lidar_offset_s,
+        "capture_start_utc": span.map(|s| utc(s.0)),
+        "capture_end_utc": span.map(|s| utc(s.1)),
+        "trajectory_start_utc": utc(trajectory.start()),
+        "trajectory_end_utc": utc(trajectory.end()),
+        "overlap_s": overlap_s,
+        "frames_outside": r.frames_outside,
+    })
+}
+
+/// The terminal summary.
+fn summarise(job: &Job, o: &Outcome, verbose: bool) {
+    let r = &o.report;
+    for (i, log) in o.logs.iter().enumerate() {
         say!(
             "gnss {i}: {} ({} fixes, {} warnings)",
             log.path.display(),
@@ -64,36 +294,78 @@ pub fn run(a: &ProcessArgs) -> anyhow::Result<()> {
             log.warning_count()
         );
     }
-    say!("trajectory: {} epochs in {}", report.epochs, report.crs);
     say!(
-        "frames: {} read, {} outside the trajectory; points: {} in, {} cropped, {} out of range, {} without a pose, {} written to {}",
-        r.frames, r.frames_outside, r.points_in, r.cropped, r.out_of_range, r.unposed, summary.points, a.output.display()
+        "trajectory: {} epochs in {}; {} fixes freed of the cart's rocking",
+        o.estimate.epochs,
+        o.estimate.crs,
+        o.unrocked
     );
-    for f in written {
+    let ts = &o.time_sync;
+    say!(
+        "time: LiDAR from {}, offset {} s; overlap with the trajectory {:.1} s",
+        ts["lidar_time_source"].as_str().unwrap_or("?"),
+        job.config.time.lidar_offset_s,
+        ts["overlap_s"].as_f64().unwrap_or(0.0)
+    );
+    say!(
+        "frames: {} read, {} outside the trajectory, {} dropped by stages, {} levelled against the ground",
+        r.frames,
+        r.frames_outside,
+        r.frames_dropped,
+        r.frames_levelled
+    );
+    say!(
+        "points: {} in, {} written to {} ({:.1} s, {:.1} M input points/s)",
+        r.points_in,
+        r.written,
+        job.output.display(),
+        o.seconds,
+        r.points_in as f64 / o.seconds.max(1e-9) * 1e-6
+    );
+    if verbose {
+        say!(
+            "{:<12} {:>7} {:>12} {:>12} {:>8}",
+            "stage",
+            "frame",
+            "in",
+            "out",
+            "s"
+        );
+        for s in &r.stages {
+            say!(
+                "{:<12} {:>7} {:>12} {:>12} {:>8.2}",
+                s.name,
+                s.frame,
+                s.points_in,
+                s.points_out,
+                s.seconds
+            );
+        }
+        say!(
+            "busy seconds: decode {:.2}, place {:.2}, encode {:.2}, write {:.2}; {} points without a pose",
+            r.decode_seconds,
+            r.place_seconds,
+            r.encode_seconds,
+            r.write_seconds,
+            r.unposed
+        );
+    }
+    for f in &o.sidecars {
         say!("wrote {}", f.display());
     }
-    Ok(())
 }
 
 /// Beside the cloud: its trajectory (CSV in the cloud's CRS, GeoJSON in WGS84) and a JSON report
-/// of inputs, estimate and counts. Returns the files written.
+/// of inputs, time sync, estimate, effective config, stages and counts. Returns the files.
 fn write_sidecars(
-    a: &ProcessArgs,
-    trajectory: &lidarfuse::gnss::Trajectory,
-    logs: &[lidarfuse::gnss::ReadReport],
-    estimate: &lidarfuse::gnss::EstimateReport,
-    counts: &fusion::ProcessReport,
-    started: &std::time::Instant,
-) -> anyhow::Result<Vec<std::path::PathBuf>> {
-    use anyhow::Context;
-    use lidarfuse::gnss::export;
+    job: &Job,
+    trajectory: &gnss::Trajectory,
+    o: &Outcome,
+    started: &Instant,
+) -> anyhow::Result<Vec<PathBuf>> {
+    use gnss::export;
     use lidarfuse::output::AtomicFile;
-    let stem = a.output.with_extension("");
-    let name = |suffix: &str| {
-        let mut s = stem.clone().into_os_string();
-        s.push(suffix);
-        std::path::PathBuf::from(s)
-    };
+    let name = |suffix: &str| sidecar(&job.output, suffix);
     let samples = export::samples(trajectory, None);
     let (csv, geojson, report) = (
         name(".trajectory.csv"),
@@ -108,12 +380,19 @@ fn write_sidecars(
     export::write_geojson(f.writer(), trajectory, &samples)?;
     f.commit()?;
     let json = serde_json::json!({
-        "capture": a.capture.capture,
-        "output": a.output,
+        "capture": job.capture,
+        "output": job.output,
         "crs": trajectory.crs().name(),
-        "gnss": logs,
-        "trajectory": estimate,
-        "points": counts,
+        "gnss": o.logs,
+        "trajectory": o.estimate,
+        "gnss_fusion": match job.estimate.fusion {
+            gnss::FusionMode::Select => "select",
+            _ => "fuse",
+        },
+        "unrocked_fixes": o.unrocked,
+        "time_sync": o.time_sync,
+        "config": job.config,
+        "points": o.report,
         "seconds": started.elapsed().as_secs_f64(),
     });
     let mut f =
@@ -121,4 +400,11 @@ fn write_sidecars(
     std::io::Write::write_all(f.writer(), serde_json::to_string_pretty(&json)?.as_bytes())?;
     f.commit()?;
     Ok(vec![csv, geojson, report])
+}
+
+/// `cloud.laz` + `.report.json` = `cloud.report.json`.
+pub fn sidecar(output: &Path, suffix: &str) -> PathBuf {
+    let mut s = output.with_extension("").into_os_string();
+    s.push(suffix);
+    PathBuf::from(s)
 }

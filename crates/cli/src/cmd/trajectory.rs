@@ -60,6 +60,15 @@ pub fn read_and_estimate(
     gnss::Trajectory,
     gnss::EstimateReport,
 )> {
+    let (fixes, reports) = read_logs(g)?;
+    let (trajectory, report) = gnss::estimate(&fixes, opts)?;
+    Ok((reports, trajectory, report))
+}
+
+/// Reads every `--gnss` log: the fixes of each, and what reading found.
+pub fn read_logs(
+    g: &crate::args::GnssArgs,
+) -> anyhow::Result<(Vec<Vec<gnss::Fix>>, Vec<gnss::ReadReport>)> {
     let mut fixes = Vec::new();
     let mut reports = Vec::new();
     for (i, path) in g.gnss.iter().enumerate() {
@@ -67,8 +76,7 @@ pub fn read_and_estimate(
         fixes.push(log.fixes);
         reports.push(log.report);
     }
-    let (trajectory, report) = gnss::estimate(&fixes, opts)?;
-    Ok((reports, trajectory, report))
+    Ok((fixes, reports))
 }
 
 fn print_summary(logs: &[gnss::ReadReport], r: &gnss::EstimateReport, t: &gnss::Trajectory) {

@@ -1,0 +1,59 @@
+//! The pipeline's hot path on one thread: placing a sweep (per-point poses from the trajectory,
+//! track attitude and ground levelling, transform) and encoding its LAS records; and the ground
+//! levelling alone. Input: 2 s of the default simulated walk (walking, 20 sweeps), decoded, and
+//! its RTK trajectory.
+
+use criterion::{criterion_group, criterion_main, Criterion, Throughput};
+use lidarfuse::fusion::level::{ground_tilt, LevelOptions};
+use lidarfuse::fusion::place::{Placer, PoseOptions};
+use lidarfuse::fusion::writer::Encoder;
+use lidarfuse::{gnss, sim, vlp16};
+
+fn bench(c: &mut Criterion) {
+    let dir = std::env::temp_dir().join("lidarfuse-bench-process");
+    let _ = std::fs::remove_dir_all(&dir);
+    let mut path = sim::default_path();
+    path.duration_s = Some(22.0);
+    sim::simulate(sim::default_scene(), path, &sim::SimConfig::default(), &dir).unwrap();
+    let fixes = gnss::read_log(&dir.join("rtk.nmea"), &Default::default())
+        .unwrap()
+        .fixes;
+    let (traj, _) = gnss::estimate(&[fixes], &Default::default()).unwrap();
+    let mut reader =
+        vlp16::FrameReader::open(&dir.join("capture.pcap"), &Default::default()).unwrap();
+    let mut frames = Vec::new();
+    while let Some(f) = reader.next_frame().unwrap() {
+        // Sweeps 20 s into the walk (moving at 1.2 m/s).
+        if f.index >= 200 && f.index < 220 {
+            frames.push(f);
+        }
+    }
+    let points: u64 = frames.iter().map(|f| f.points.len() as u64).sum();
+    let vertical = vlp16::Model::Vlp16.vertical_deg().to_vec();
+    let placer = Placer::new(&traj, &PoseOptions::default(), &vertical);
+    let encoder = Encoder::new(traj.knot_samples().next().unwrap().position_m);
+    let mut g = c.benchmark_group("process");
+    g.sample_size(10);
+    g.throughput(Throughput::Elements(points));
+    g.bench_function("place_and_encode", |b| {
+        b.iter(|| {
+            frames
+                .iter()
+                .map(|f| encoder.encode(&placer.place(f).points).unwrap().len())
+                .sum::<usize>()
+        })
+    });
+    g.bench_function("ground_tilt", |b| {
+        let r = nalgebra::Rotation3::identity();
+        b.iter(|| {
+            frames
+                .iter()
+                .filter_map(|f| ground_tilt(&f.points, &r, &LevelOptions::default()))
+                .count()
+        })
+    });
+    g.finish();
+}
+
+criterion_group!(benches, bench);
+criterion_main!(benches);

@@ -1,0 +1,89 @@
+//! `lidarfuse demo`: the built-in demo, no input files. Simulates the campus walk into a
+//! directory, processes its capture with the RTK and phone logs into a LAZ cloud, and scores
+//! the cloud (points within 20 m of the path, overall and by RTK state) and the trajectory
+//! against the simulation's truth. Each step is the subcommand a user would type, so the demo
+//! also shows how to use them.
+
+use std::ffi::OsString;
+use std::path::Path;
+
+use clap::Parser;
+
+use crate::args::{Cli, Command, DemoArgs};
+
+/// Runs `lidarfuse demo`.
+pub fn run(a: &DemoArgs) -> anyhow::Result<()> {
+    let dir = &a.output;
+    let f = |name: &str| dir.join(name).into_os_string();
+    let mut simulate = vec!["simulate".into(), "-o".into(), dir.clone().into_os_string()];
+    if let Some(d) = a.duration {
+        simulate.extend(["--duration".into(), d.to_string().into()]);
+    }
+    step(&simulate)?;
+    let process = |out: &str, extra: &[&str]| -> Vec<OsString> {
+        let mut v: Vec<OsString> = vec![
+            "process".into(),
+            f("capture.pcap"),
+            "--gnss".into(),
+            f("rtk.nmea"),
+            "--gnss".into(),
+            f("phone.csv"),
+            "-o".into(),
+            f(out),
+        ];
+        v.extend(extra.iter().map(OsString::from));
+        v
+    };
+    let eval = |cloud: &str| -> Vec<OsString> {
+        vec![
+            "eval".into(),
+            f(cloud),
+            "--scene".into(),
+            f("scene.json"),
+            "--truth".into(),
+            f("truth.csv"),
+            "--near-path".into(),
+            "20".into(),
+            "--trajectory".into(),
+            f(&cloud.replace(".laz", ".trajectory.csv")),
+        ]
+    };
+    step(&process("cloud.laz", &[]))?;
+    say!("");
+    say!("== the cloud against the scene (points within 20 m of the path) and the trajectory against the truth ==");
+    step(&eval("cloud.laz"))?;
+    if a.thesis {
+        say!("");
+        say!("== the same input with olp's method (--thesis) ==");
+        step(&process("thesis.laz", &["--thesis"]))?;
+        step(&eval("thesis.laz"))?;
+    }
+    say!("");
+    say!(
+        "files in {}: capture.pcap, rtk.nmea, phone.csv, truth.csv, scene.json (the simulation); cloud.laz, cloud.trajectory.csv, cloud.trajectory.geojson, cloud.report.json (the result)",
+        display(dir)
+    );
+    Ok(())
+}
+
+/// Runs one subcommand as if typed after `lidarfuse`.
+fn step(args: &[OsString]) -> anyhow::Result<()> {
+    let line: Vec<String> = args
+        .iter()
+        .map(|a| a.to_string_lossy().into_owned())
+        .collect();
+    say!("$ lidarfuse {}", line.join(" "));
+    let cli = Cli::try_parse_from(
+        std::iter::once(OsString::from("lidarfuse")).chain(args.iter().cloned()),
+    )?;
+    match cli.command {
+        Command::Simulate(a) => crate::cmd::simulate::run(&a),
+        Command::Process(a) => crate::cmd::process::run(&a),
+        Command::Eval(a) => crate::cmd::eval::run(&a),
+        _ => anyhow::bail!("the demo runs simulate, process and eval only"),
+    }
+}
+
+fn display(p: &Path) -> String {
+    p.display().to_string()
+}

@@ -1,0 +1,313 @@
+//! The pipeline's settings: defaults that work without a file, a TOML file sectioned by concern
+//! over them (every key optional, unknown keys are errors), and flags over both (in the CLI).
+//! [`PipelineConfig::commented_default`] is what `lidarfuse config init` writes.
+
+use serde::{Deserialize, Serialize};
+
+use crate::attitude::ChordOptions;
+use crate::level::LevelOptions;
+use crate::place::{AttitudeSource, Motion, PoseOptions};
+use crate::pose::Extrinsics;
+use crate::stages::crop::CropOptions;
+use crate::stages::density::DensityOptions;
+use crate::stages::range::RangeOptions;
+use crate::stages::sweeps::SweepOptions;
+use crate::stages::StageConfig;
+use crate::{Error, Result};
+
+/// Everything `process` needs besides its inputs.
+#[derive(Clone, Debug, PartialEq, Serialize, Deserialize)]
+#[serde(deny_unknown_fields, default)]
+pub struct PipelineConfig {
+    /// Time sync.
+    pub time: TimeConfig,
+    /// Pose of the LiDAR.
+    pub pose: PoseConfig,
+    /// The stages, in order (`[[stage]]` tables).
+    pub stage: Vec<StageConfig>,
+    /// How the work is cut.
+    pub run: RunConfig,
+}
+
+impl Default for PipelineConfig {
+    /// Crop the cart's pushers, keep ranges 0.5-100 m; per-point poses with track attitude,
+    /// levelled against the ground.
+    fn default() -> Self {
+        PipelineConfig {
+            time: TimeConfig::default(),
+            pose: PoseConfig::default(),
+            stage: vec![
+                StageConfig::Crop(CropOptions::default()),
+                StageConfig::Range(RangeOptions::default()),
+            ],
+            run: RunConfig::default(),
+        }
+    }
+}
+
+/// Time sync settings.
+#[derive(Clone, Copy, Debug, Default, PartialEq, Serialize, Deserialize)]
+#[serde(deny_unknown_fields, default)]
+pub struct TimeConfig {
+    /// Seconds added to every LiDAR time after the capture's own sync (position-packet GPS
+    /// time, else capture times), e.g. a known latency (default 0).
+    pub lidar_offset_s: f64,
+}
+
+/// Pose settings.
+#[derive(Clone, Copy, Debug, PartialEq, Serialize, Deserialize)]
+#[serde(deny_unknown_fields, default)]
+pub struct PoseConfig {
+    /// `per-point` (motion compensation) or `per-frame` (olp's one pose per sweep).
+    pub motion: Motion,
+    /// `track` (chords of the track), `velocity` (instantaneous) or `latest-fix` (olp).
+    pub attitude: AttitudeSource,
+    /// GNSS antenna minus LiDAR origin, vehicle frame (x right, y forward, z up), metres
+    /// (default: the thesis cart, 0, 0, 0.3).
+    pub lever_arm_m: [f64; 3],
+    /// LiDAR against the vehicle: roll, pitch, yaw, degrees (default 0).
+    pub boresight_deg: [f64; 3],
+    /// Roll and pitch against the ground seen in each sweep (default true).
+    pub level: bool,
+    /// With `level`: take the cart's rocking out of the GNSS fixes before the trajectory is
+    /// estimated, from a first pass over the capture (default true). The caller does this
+    /// (see [`crate::level::unrock_fixes`]); the pipeline then rocks each sweep about the
+    /// ground.
+    pub unrock: bool,
+    /// Heading chord, metres of travel (default 8).
+    pub heading_baseline_m: f64,
+    /// Pitch chord, metres of travel (default 10).
+    pub pitch_baseline_m: f64,
+}
+
+impl Default for PoseConfig {
+    fn default() -> Self {
+        let e = Extrinsics::default();
+        let c = ChordOptions::default();
+        PoseConfig {
+            motion: Motion::PerPoint,
+            attitude: AttitudeSource::Track,
+            lever_arm_m: e.lever_arm_m,
+            boresight_deg: e.boresight_deg,
+            level: true,
+            unrock: true,
+            heading_baseline_m: c.heading_baseline_m,
+            pitch_baseline_m: c.pitch_baseline_m,
+        }
+    }
+}
+
+/// How the work is cut.
+#[derive(Clone, Copy, Debug, PartialEq, Serialize, Deserialize)]
+#[serde(deny_unknown_fields, default)]
+pub struct RunConfig {
+    /// Sweeps per chunk handed between threads (default 16; any value gives the same output).
+    pub chunk_frames: usize,
+}
+
+impl Default for RunConfig {
+    fn default() -> Self {
+        RunConfig { chunk_frames: 16 }
+    }
+}
+
+impl PipelineConfig {
+    /// olp's whole method, for comparison on one input: the first sweep of each second, the
+    /// 2 m column cropped, the latest fix at or before the sweep with heading and pitch from
+    /// the fix before, one pose per sweep, no levelling, and 500 points within 3 m. (olp also
+    /// chose the best source per second instead of fusing: the caller sets that on the GNSS
+    /// estimate.)
+    pub fn thesis() -> PipelineConfig {
+        PipelineConfig {
+            time: TimeConfig::default(),
+            pose: PoseConfig {
+                motion: Motion::PerFrame,
+                attitude: AttitudeSource::LatestFix,
+                level: false,
+                unrock: false,
+                ..Default::default()
+            },
+            stage: vec![
+                StageConfig::Sweeps(SweepOptions { every_s: 1.0 }),
+                StageConfig::Crop(CropOptions::default()),
+                StageConfig::Density(DensityOptions::default()),
+            ],
+            run: RunConfig::default(),
+        }
+    }
+
+    /// Reads a TOML file over the defaults. Errors name the file, line and key.
+    ///
+    /// ```
+    /// let c = fusion::PipelineConfig::from_toml("[pose]\nmotion = \"per-frame\"\n", "x.toml".as_ref()).unwrap();
+    /// assert_eq!(c.pose.motion, fusion::Motion::PerFrame);
+    /// assert_eq!(c.stage.len(), 2, "stages not given keep the defaults");
+    /// assert!(fusion::PipelineConfig::from_toml("[pose]\nmotoin = 1\n", "x.toml".as_ref()).is_err());
+    /// ```
+    pub fn from_toml(text: &str, path: &std::path::Path) -> Result<PipelineConfig> {
+        toml::from_str(text).map_err(|e| Error::Config {
+            message: format!("{}: {e}", path.display()),
+        })
+    }
+
+    /// The pose settings as [`PoseOptions`].
+    pub fn pose_options(&self) -> PoseOptions {
+        let p = &self.pose;
+        PoseOptions {
+            extrinsics: Extrinsics {
+                lever_arm_m: p.lever_arm_m,
+                boresight_deg: p.boresight_deg,
+            },
+            motion: p.motion,
+            attitude: p.attitude,
+            chords: ChordOptions {
+                heading_baseline_m: p.heading_baseline_m,
+                pitch_baseline_m: p.pitch_baseline_m,
+            },
+            level: p.level.then(LevelOptions::default),
+            unrocked: p.level && p.unrock,
+        }
+    }
+
+    /// The TOML of the defaults, every key with its doc: what `lidarfuse config init` writes.
+    /// It parses back to [`PipelineConfig::default`] (tested).
+    pub fn commented_default() -> &'static str {
+        DEFAULT_TOML
+    }
+}
+
+/// [`PipelineConfig::commented_default`].
+const DEFAULT_TOML: &str = r#"# lidarfuse process configuration. Every key is optional: a key left out keeps the default
+# shown here. Flags given to `lidarfuse process` override this file.
+
+[time]
+# Seconds added to every LiDAR time after the capture's own sync (position-packet GPS time,
+# else capture times), e.g. a known latency.
+lidar_offset_s = 0.0
+
+[pose]
+# per-point (every point at the pose of its firing time) or per-frame (olp: one pose per sweep).
+motion = "per-point"
+# Heading and pitch: track (chords of the track, low noise), velocity (instantaneous) or
+# latest-fix (olp: the fix at or before the sweep, heading from the fix before).
+attitude = "track"
+# GNSS antenna minus LiDAR origin, vehicle frame (x right, y forward, z up), metres.
+lever_arm_m = [0.0, 0.0, 0.3]
+# LiDAR against the vehicle: roll, pitch, yaw, degrees.
+boresight_deg = [0.0, 0.0, 0.0]
+# Roll and pitch against the ground seen in each sweep (one antenna cannot see them).
+level = true
+# With level: take the cart's rocking out of the GNSS fixes first (a first pass over the
+# capture finds the tilt at each fix), so the track does not weave with the rocking.
+unrock = true
+# Chords of the track attitude, metres of travel.
+heading_baseline_m = 8.0
+pitch_baseline_m = 10.0
+
+[run]
+# Sweeps per chunk handed between threads (any value gives the same output).
+chunk_frames = 16
+
+# The stages, in order. Sensor-frame stages (crop, range, intensity, time-window, sweeps)
+# come before cloud stages (voxel, density, outliers). Giving any [[stage]] replaces the
+# whole default list.
+
+# Remove a box in the sensor frame (x right, y forward, z up), metres: the people pushing the
+# cart. z_m = [low, high] limits the heights; keep_inside = true keeps the box instead.
+[[stage]]
+kind = "crop"
+x_m = [-1.0, 1.0]
+y_m = [-1.0, 1.0]
+
+# Keep ranges from the sensor between min_m and max_m, metres.
+[[stage]]
+kind = "range"
+min_m = 0.5
+max_m = 100.0
+
+# More stages, off by default:
+#
+# Keep reflectivity min..max (0..255):
+#   [[stage]]
+#   kind = "intensity"
+#   min = 0
+#   max = 255
+#
+# Keep a UTC time window (either side may be left out):
+#   [[stage]]
+#   kind = "time-window"
+#   start_utc = "2019-10-14T18:41:00Z"
+#   end_utc = "2019-10-14T18:43:00Z"
+#
+# Keep only the first sweep of each period (olp: 1 s):
+#   [[stage]]
+#   kind = "sweeps"
+#   every_s = 1.0
+#
+# Keep the first point in each cube of size_m metres:
+#   [[stage]]
+#   kind = "voxel"
+#   size_m = 0.05
+#   forget_beyond_m = 150.0
+#
+# olp's density-limited merge: keep a point while fewer than max_points kept points lie in its
+# neighbourhood of radius_m metres; min_spacing_m > 0 also keeps kept points that far apart.
+#   [[stage]]
+#   kind = "density"
+#   radius_m = 3.0
+#   max_points = 500
+#   min_spacing_m = 0.0
+#   forget_beyond_m = 150.0
+#
+# Statistical outliers: remove points whose mean distance to their neighbours is std_ratio
+# standard deviations above the mean, in windows of window_s seconds:
+#   [[stage]]
+#   kind = "outliers"
+#   neighbours = 8
+#   std_ratio = 3.0
+#   window_s = 2
+"#;
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    /// The file `config init` writes is the defaults, and its commented stages parse too.
+    #[test]
+    fn commented_default_is_the_default() {
+        let c = PipelineConfig::from_toml(DEFAULT_TOML, "init.toml".as_ref()).unwrap();
+        assert_eq!(c, PipelineConfig::default());
+        let uncommented: String = DEFAULT_TOML
+            .lines()
+            .map(|l| l.strip_prefix("#   ").unwrap_or(l))
+            .collect::<Vec<_>>()
+            .join("\n");
+        let all = PipelineConfig::from_toml(&uncommented, "all.toml".as_ref()).unwrap();
+        assert_eq!(all.stage.len(), 8);
+        for s in &all.stage {
+            assert!(s.build([0.0; 3]).is_ok(), "{s:?}");
+        }
+    }
+
+    /// A misspelt key is an error naming the file and the line.
+    #[test]
+    fn unknown_keys_are_errors() {
+        let e = PipelineConfig::from_toml(
+            "[pose]\nlevel = true\nlever_arm = [0, 0, 1]\n",
+            "my.toml".as_ref(),
+        )
+        .unwrap_err()
+        .to_string();
+        assert!(
+            e.contains("my.toml") && e.contains("line 3") && e.contains("lever_arm"),
+            "{e}"
+        );
+        let e = PipelineConfig::from_toml(
+            "[[stage]]\nkind = \"crop\"\nx = [0, 1]\n",
+            "my.toml".as_ref(),
+        )
+        .unwrap_err()
+        .to_string();
+        assert!(e.contains("x"), "{e}");
+    }
+}

@@ -1,0 +1,259 @@
+//! Levelling against the ground: the sensor's roll and pitch relative to the ground it stands
+//! on, per sweep, from the sweep's own ground points.
+//!
+//! One antenna sees neither roll nor the cart's rocking on uneven ground (the thesis's
+//! "resonance", about a degree at a couple of hertz), and a degree is 35 cm of height 20 m
+//! away. The ground around the vehicle is seen in every sweep, though: in the vehicle frame it
+//! is the plane `z = a x + b y + c`, and its tilt is the sensor's tilt against it (small angles:
+//! roll = a, pitch = -b for `R = Rz(-heading) Rx(pitch) Ry(roll)`). Because the rocking moves
+//! within the 100 ms sweep, `a` and `b` are fitted as linear in time. The fit is least squares
+//! on the points near the plane, with the band narrowed over a few rounds, so walls, cars and
+//! people fall out. What it measures is the tilt against the local ground: the ground's own
+//! slope along the track comes from the trajectory ([`crate::attitude`]), and its slope across
+//! the track is taken as zero (nothing without an IMU can see it).
+
+use nalgebra::{Matrix5, Rotation3, Vector3, Vector5};
+use timebase::GpsTime;
+use vlp16::Point;
+
+/// Where ground points are looked for and how many make a fit.
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub struct LevelOptions {
+    /// Nearest horizontal distance from the sensor, metres (keeps the cart and its pushers out).
+    pub min_distance_m: f64,
+    /// Farthest horizontal distance, metres (the ground nearby is the ground the wheels are on).
+    pub max_distance_m: f64,
+    /// Fewest ground points for a fit (of every third point); a sweep with fewer keeps the
+    /// trajectory's attitude.
+    pub min_points: usize,
+    /// Largest tilt accepted, radians; a larger fit is taken for a failure (no ground in view).
+    pub max_tilt_rad: f64,
+}
+
+impl Default for LevelOptions {
+    /// Ground 2.5 m to 15 m away, at least 300 points, at most 5 degrees.
+    fn default() -> Self {
+        LevelOptions {
+            min_distance_m: 2.5,
+            max_distance_m: 15.0,
+            min_points: 300,
+            max_tilt_rad: 5f64.to_radians(),
+        }
+    }
+}
+
+/// The sensor's tilt against the ground through one sweep: roll and pitch, radians, linear in
+/// time around the sweep's middle.
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub struct Tilt {
+    /// Middle of the sweep.
+    pub mid: GpsTime,
+    /// Roll (right side down positive) at `mid`, and its rate per second.
+    pub roll_rad: [f64; 2],
+    /// Pitch (nose up positive) at `mid`, and its rate per second.
+    pub pitch_rad: [f64; 2],
+    /// The ground's height at the sensor in the vehicle frame, metres (negative: below it):
+    /// the cart rocks about its wheels, this far below the sensor.
+    pub ground_m: f64,
+    /// Ground points the fit used.
+    pub points: usize,
+    /// RMS distance of those points to the fitted ground, metres.
+    pub rms_m: f64,
+}
+
+impl Tilt {
+    /// Roll and pitch at `t`, radians.
+    #[inline]
+    pub fn at(&self, t: GpsTime) -> (f64, f64) {
+        let tau = (t.as_nanos() - self.mid.as_nanos()) as f64 * 1e-9;
+        (
+            self.roll_rad[0] + self.roll_rad[1] * tau,
+            self.pitch_rad[0] + self.pitch_rad[1] * tau,
+        )
+    }
+}
+
+/// Every this many points of a sweep is a ground candidate.
+const CANDIDATE_STRIDE: usize = 3;
+
+/// Bands of the successive fits around the current plane, metres.
+const BANDS_M: [f64; 4] = [0.4, 0.2, 0.08, 0.05];
+
+/// Fits the ground of one sweep. `sensor_to_vehicle` is the boresight rotation. `None` when
+/// the sweep shows too little ground.
+///
+/// ```
+/// use fusion::level::{ground_tilt, LevelOptions};
+/// # use timebase::GpsTime;
+/// // A sensor 1.2 m above flat ground, pitched 1 degree nose up: the ground ahead (+y) is seen
+/// // lower, the ground behind higher.
+/// let pitch = 1f64.to_radians();
+/// let mut points = Vec::new();
+/// for i in 0..3000 {
+///     let az = i as f64 * 0.0314;
+///     let r = 3.0 + (i % 10) as f64;
+///     let (x, y) = (r * az.sin(), r * az.cos());
+///     let z = -1.2 - pitch * y;
+///     points.push(vlp16::Point { x_m: x as f32, y_m: y as f32, z_m: z as f32,
+///         time: GpsTime::from_nanos(i * 50_000), ..Default::default() });
+/// }
+/// let tilt = ground_tilt(&points, &nalgebra::Rotation3::identity(), &LevelOptions::default()).unwrap();
+/// let (roll, p) = tilt.at(GpsTime::from_nanos(50_000_000));
+/// assert!(roll.abs() < 1e-4 && (p - pitch).abs() < 1e-4);
+/// ```
+pub fn ground_tilt(
+    points: &[Point],
+    sensor_to_vehicle: &Rotation3<f64>,
+    opts: &LevelOptions,
+) -> Option<Tilt> {
+    let (first, last) = (points.first()?.time, points.last()?.time);
+    let mid_ns = first.as_nanos() + (last.as_nanos() - first.as_nanos()) / 2;
+    let (r2_min, r2_max) = (opts.min_distance_m.powi(2), opts.max_distance_m.powi(2));
+    // Candidates below the sensor in the vehicle frame: x, y, z (metres), time from mid (s).
+    // Every third point is plenty (a sweep has thousands on the ground) and a third the cost.
+    let level = *sensor_to_vehicle == Rotation3::identity();
+    let mut cand: Vec<[f64; 4]> = points
+        .iter()
+        .step_by(CANDIDATE_STRIDE)
+        .filter_map(|p| {
+            let s = Vector3::new(f64::from(p.x_m), f64::from(p.y_m), f64::from(p.z_m));
+            let v = if level { s } else { sensor_to_vehicle * s };
+            let r2 = v.x * v.x + v.y * v.y;
+            (v.z < 0.0 && r2 >= r2_min && r2 <= r2_max)
+                .then(|| [v.x, v.y, v.z, (p.time.as_nanos() - mid_ns) as f64 * 1e-9])
+        })
+        .collect();
+    if cand.len() < opts.min_points {
+        return None;
+    }
+    // Start from a level plane at a low height: the ground is the lowest large surface.
+    let k = cand.len() / 5;
+    let mut zs: Vec<f64> = cand.iter().map(|c| c[2]).collect();
+    let (_, &mut z20, _) = zs.select_nth_unstable_by(k, f64::total_cmp);
+    let mut theta = Vector5::new(0.0, 0.0, 0.0, 0.0, z20);
+    let model = |th: &Vector5<f64>, c: &[f64; 4]| {
+        (th[0] + th[1] * c[3]) * c[0] + (th[2] + th[3] * c[3]) * c[1] + th[4]
+    };
+    let mut used = 0;
+    let mut sq = 0.0;
+    for band in BANDS_M {
+        let mut ata = Matrix5::<f64>::zeros();
+        let mut atz = Vector5::<f64>::zeros();
+        used = 0;
+        for c in &cand {
+            if (c[2] - model(&theta, c)).abs() > band {
+                continue;
+            }
+            let row = Vector5::new(c[0], c[3] * c[0], c[1], c[3] * c[1], 1.0);
+            ata += row * row.transpose();
+            atz += row * c[2];
+            used += 1;
+        }
+        if used < opts.min_points {
+            return None;
+        }
+        theta = ata.cholesky()?.solve(&atz);
+        // Only the points of the last band remain candidates for the next.
+        cand.retain(|c| (c[2] - model(&theta, c)).abs() <= band);
+    }
+    for c in &cand {
+        sq += (c[2] - model(&theta, c)).powi(2);
+    }
+    let tilt = Tilt {
+        mid: GpsTime::from_nanos(mid_ns),
+        roll_rad: [theta[0], theta[1]],
+        pitch_rad: [-theta[2], -theta[3]],
+        ground_m: theta[4],
+        points: used,
+        rms_m: (sq / cand.len().max(1) as f64).sqrt(),
+    };
+    let worst = theta[0].abs().max(theta[2].abs());
+    (worst.is_finite() && worst <= opts.max_tilt_rad.tan()).then_some(tilt)
+}
+
+/// The sweeps' tilts at chosen instants (the GNSS fix times), from a first pass over the
+/// capture: what [`unrock_fixes`] needs.
+#[derive(Clone, Debug, Default)]
+pub struct TiltSeries {
+    /// Tilts in time order, one per sweep that spans a wanted instant.
+    pub tilts: Vec<Tilt>,
+}
+
+impl TiltSeries {
+    /// Fits the sweeps of `frames` that span one of `times` (sorted). Fitting only those
+    /// keeps the pass at decoding speed.
+    /// `lidar_offset_s` is added to the sweeps' times first (the pipeline's LiDAR time offset).
+    pub fn survey(
+        frames: impl Iterator<Item = vlp16::Result<vlp16::Frame>>,
+        times: &[GpsTime],
+        lidar_offset_s: f64,
+        sensor_to_vehicle: &Rotation3<f64>,
+        opts: &LevelOptions,
+    ) -> crate::Result<TiltSeries> {
+        let off = (lidar_offset_s * 1e9).round() as i64;
+        let shift = |t: GpsTime| GpsTime::from_nanos(t.as_nanos() + off);
+        let mut tilts = Vec::new();
+        for f in frames {
+            let f = f.map_err(|e| crate::Error::Input {
+                message: e.to_string(),
+            })?;
+            let (Some(a), Some(b)) = (f.first_time.map(shift), f.last_time.map(shift)) else {
+                continue;
+            };
+            let k = times.partition_point(|t| *t < a);
+            if times.get(k).is_some_and(|t| *t <= b) {
+                if let Some(mut t) = ground_tilt(&f.points, sensor_to_vehicle, opts) {
+                    t.mid = shift(t.mid);
+                    tilts.push(t);
+                }
+            }
+        }
+        Ok(TiltSeries { tilts })
+    }
+
+    /// The tilt of the sweep nearest `t`, if one is within 0.1 s.
+    pub fn near(&self, t: GpsTime) -> Option<&Tilt> {
+        let k = self.tilts.partition_point(|x| x.mid < t);
+        let d = |x: &Tilt| (x.mid.as_nanos() - t.as_nanos()).abs();
+        [k.checked_sub(1), Some(k)]
+            .into_iter()
+            .flatten()
+            .filter_map(|i| self.tilts.get(i))
+            .min_by_key(|x| d(x))
+            .filter(|x| d(x) <= 100_000_000)
+    }
+}
+
+/// Takes the cart's rocking out of GNSS fixes. The antenna sits high above the wheels the
+/// cart rocks on (1.5 m on the thesis cart): a 0.6 degree roll moves it 1.6 cm sideways, and
+/// a 1 Hz receiver samples a 1.1 Hz rocking as a slow 0.1 Hz weave of the track, which the
+/// track's heading follows (half a degree at walking pace). Each fix with a sweep tilt at its
+/// instant is moved to where the antenna would be without the tilt: by
+/// `(R(h, p + dp, roll) - R(h, p, 0)) v`, `v` the antenna seen from the ground under the sensor
+/// (vehicle frame), heading and pitch from `attitude_at` (a first trajectory). Returns the
+/// fixes moved.
+pub fn unrock_fixes(
+    fixes: &mut [gnss::Fix],
+    tilts: &TiltSeries,
+    lever_arm_m: [f64; 3],
+    attitude_at: impl Fn(GpsTime) -> Option<(f64, f64)>,
+) -> usize {
+    let mut moved = 0;
+    for f in fixes {
+        let (Some(tilt), Some((h, p))) = (tilts.near(f.time), attitude_at(f.time)) else {
+            continue;
+        };
+        let (roll, dp) = tilt.at(f.time);
+        let v = Vector3::new(
+            lever_arm_m[0],
+            lever_arm_m[1],
+            lever_arm_m[2] - tilt.ground_m,
+        );
+        let d =
+            (crate::pose::attitude(h, p + dp, roll) * v) - (crate::pose::attitude(h, p, 0.0) * v);
+        let frame = gnss::EnuFrame::new(f.position);
+        f.position = frame.to_geodetic([-d.x, -d.y, -d.z]);
+        moved += 1;
+    }
+    moved
+}

@@ -1,0 +1,425 @@
+//! The main job: sweeps decoded from a capture, put on the trajectory's time base, placed, run
+//! through the stages and written, in three threads joined by bounded queues (decode | place
+//! and stages | write), with placing and encoding spread over rayon's pool. Output order is
+//! capture order whatever the thread count, so the bytes are too.
+
+use std::sync::mpsc::{sync_channel, Receiver, SyncSender};
+use std::time::{Duration, Instant};
+
+use gnss::Trajectory;
+use rayon::prelude::*;
+use serde::{Deserialize, Serialize};
+use timebase::GpsTime;
+use vlp16::Frame;
+
+use crate::config::PipelineConfig;
+use crate::place::{Placed, Placer};
+use crate::stages::{Chunk, Stage, StageFrame};
+use crate::writer::{Encoded, LasWriter};
+use crate::{Error, Result};
+
+/// Chunks in flight between two threads: enough to keep every thread busy, few enough that
+/// memory stays a few chunks of points whatever the input's size.
+const QUEUE_CHUNKS: usize = 2;
+
+/// How far the run has got, for a progress bar.
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub struct Progress {
+    /// Input points read so far.
+    pub points_in: u64,
+    /// Share of the trajectory's time span covered so far, 0..1.
+    pub done: f64,
+}
+
+/// Figures of one stage.
+#[derive(Clone, Debug, PartialEq, Serialize, Deserialize)]
+pub struct StageReport {
+    /// The stage's name.
+    pub name: String,
+    /// Which points it filtered.
+    pub frame: String,
+    /// Points that went in.
+    pub points_in: u64,
+    /// Points that came out.
+    pub points_out: u64,
+    /// Wall-clock time spent in it, seconds.
+    pub seconds: f64,
+}
+
+/// What a run did: counts and time per step.
+#[derive(Clone, Debug, Default, PartialEq, Serialize, Deserialize)]
+pub struct ProcessReport {
+    /// Sweeps read.
+    pub frames: u64,
+    /// Sweeps dropped because the trajectory does not cover them (never placed at a stale pose).
+    pub frames_outside: u64,
+    /// Sweeps dropped by stages (sweep selection).
+    pub frames_dropped: u64,
+    /// Points in the sweeps read.
+    pub points_in: u64,
+    /// Points in the sweeps outside the trajectory.
+    pub points_outside: u64,
+    /// Points without a pose (fired outside the trajectory in a sweep straddling its end).
+    pub unposed: u64,
+    /// Sweeps levelled against the ground.
+    pub frames_levelled: u64,
+    /// Points written.
+    pub written: u64,
+    /// The stages, in order.
+    pub stages: Vec<StageReport>,
+    /// Seconds decoding (the decode thread's busy time).
+    pub decode_seconds: f64,
+    /// Seconds placing points (wall clock, in parallel; with no cloud stage, encoding too).
+    pub place_seconds: f64,
+    /// Seconds encoding records (wall clock, in parallel).
+    pub encode_seconds: f64,
+    /// Seconds writing (the write thread's busy time; LAZ compression is here).
+    pub write_seconds: f64,
+}
+
+/// Runs the pipeline: `frames` (a capture's sweeps, in order) placed with `trajectory` and
+/// written through `out`. `vertical_deg` is each laser's vertical angle (the LAS scan angle).
+/// `progress` is called after each chunk.
+///
+/// Sweeps wholly outside the trajectory are dropped and counted; if none overlaps it, the run
+/// is [`Error::NoOverlap`]. A decoding error stops the run with the decoder's message.
+pub fn process<I>(
+    frames: I,
+    trajectory: &Trajectory,
+    config: &PipelineConfig,
+    vertical_deg: &[f64],
+    out: &mut LasWriter,
+    progress: &(dyn Fn(Progress) + Sync),
+) -> Result<ProcessReport>
+where
+    I: Iterator<Item = vlp16::Result<Frame>> + Send,
+{
+    let placer = Placer::new(trajectory, &config.pose_options(), vertical_deg);
+    let origin = out.encoder().offset_m();
+    let mut stages = config
+        .stage
+        .iter()
+        .map(|s| s.build(origin))
+        .collect::<Result<Vec<_>>>()?;
+    check_order(&stages)?;
+    let mut report = ProcessReport {
+        stages: stages
+            .iter()
+            .map(|s| StageReport {
+                name: s.name().into(),
+                frame: format!("{:?}", s.frame()).to_lowercase(),
+                points_in: 0,
+                points_out: 0,
+                seconds: 0.0,
+            })
+            .collect(),
+        ..Default::default()
+    };
+    let offset_ns = (config.time.lidar_offset_s * 1e9).round() as i64;
+    let span = (trajectory.start(), trajectory.end());
+    let chunk_frames = config.run.chunk_frames.max(1);
+    let encoder = out.encoder();
+
+    std::thread::scope(|scope| -> Result<()> {
+        let (chunk_tx, chunk_rx) = sync_channel::<Result<Read>>(QUEUE_CHUNKS);
+        let (enc_tx, enc_rx) = sync_channel::<Vec<Encoded>>(QUEUE_CHUNKS);
+        let decoder = scope.spawn(move || decode(frames, offset_ns, span, chunk_frames, chunk_tx));
+        let writer = scope.spawn(move || write(enc_rx, out));
+        let mut result = Ok(());
+        for read in chunk_rx.iter() {
+            let read = match read {
+                Ok(r) => r,
+                Err(e) => {
+                    result = Err(e);
+                    break;
+                }
+            };
+            report.frames += read.frames;
+            report.frames_outside += read.frames_outside;
+            report.points_in += read.points_in;
+            report.points_outside += read.points_outside;
+            let last_time = read.chunk.frames.last().and_then(|f| f.last_time);
+            let encoded = match run_chunk(read.chunk, &placer, &mut stages, &mut report, &encoder) {
+                Ok(e) => e,
+                Err(e) => {
+                    result = Err(e);
+                    break;
+                }
+            };
+            if enc_tx.send(encoded).is_err() {
+                break;
+            }
+            progress(Progress {
+                points_in: report.points_in,
+                done: last_time.map_or(0.0, |t| share(t, span)),
+            });
+        }
+        if result.is_ok() {
+            // The stages that hold sweeps back hand them out, each through the stages after it.
+            let tail = finish(&mut stages, &mut report, &encoder);
+            match tail {
+                Ok(e) => {
+                    let _ = enc_tx.send(e);
+                }
+                Err(e) => result = Err(e),
+            }
+        }
+        drop(enc_tx);
+        drop(chunk_rx);
+        let decoded = decoder.join().unwrap_or(Duration::ZERO);
+        let written = writer.join().unwrap_or_else(|_| {
+            Err(Error::Input {
+                message: "the write thread failed".into(),
+            })
+        });
+        report.decode_seconds = decoded.as_secs_f64();
+        match written {
+            Ok((points, busy)) => {
+                report.written = points;
+                report.write_seconds = busy.as_secs_f64();
+            }
+            Err(e) => {
+                if result.is_ok() {
+                    result = Err(e);
+                }
+            }
+        }
+        result
+    })?;
+    if report.frames > 0 && report.frames_outside == report.frames {
+        return Err(Error::NoOverlap {
+            frames: report.frames,
+            start: span.0.to_utc().to_string(),
+            end: span.1.to_utc().to_string(),
+        });
+    }
+    Ok(report)
+}
+
+/// Share of `span` before `t`, 0..1.
+fn share(t: GpsTime, (start, end): (GpsTime, GpsTime)) -> f64 {
+    let total = (end.as_nanos() - start.as_nanos()).max(1) as f64;
+    ((t.as_nanos() - start.as_nanos()) as f64 / total).clamp(0.0, 1.0)
+}
+
+/// Sensor-frame stages must come before the cloud stages: they filter points before placing.
+fn check_order(stages: &[Box<dyn Stage>]) -> Result<()> {
+    let mut cloud: Option<&str> = None;
+    for s in stages {
+        match (s.frame(), cloud) {
+            (StageFrame::Cloud, None) => cloud = Some(s.name()),
+            (StageFrame::Sensor, Some(c)) => {
+                return Err(Error::Config {
+                    message: format!(
+                        "stage {} works on sensor-frame points and must come before the cloud stage {c}",
+                        s.name()
+                    ),
+                })
+            }
+            _ => {}
+        }
+    }
+    Ok(())
+}
+
+/// A chunk as the decode thread hands it over, with the counts of what it dropped.
+struct Read {
+    chunk: Chunk,
+    frames: u64,
+    frames_outside: u64,
+    points_in: u64,
+    points_outside: u64,
+}
+
+/// The decode thread: sweeps read, shifted by the LiDAR time offset, those outside the
+/// trajectory dropped, grouped into chunks. Returns its busy time.
+fn decode<I>(
+    frames: I,
+    offset_ns: i64,
+    (start, end): (GpsTime, GpsTime),
+    chunk_frames: usize,
+    tx: SyncSender<Result<Read>>,
+) -> Duration
+where
+    I: Iterator<Item = vlp16::Result<Frame>>,
+{
+    let mut busy = Duration::ZERO;
+    let mut t0 = Instant::now();
+    let new_read = || Read {
+        chunk: Chunk::default(),
+        frames: 0,
+        frames_outside: 0,
+        points_in: 0,
+        points_outside: 0,
+    };
+    let mut read = new_read();
+    for frame in frames {
+        let mut frame = match frame {
+            Ok(f) => f,
+            Err(e) => {
+                let _ = tx.send(Err(Error::Input {
+                    message: e.to_string(),
+                }));
+                return busy;
+            }
+        };
+        if offset_ns != 0 {
+            shift(&mut frame, offset_ns);
+        }
+        read.frames += 1;
+        read.points_in += frame.points.len() as u64;
+        let (Some(first), Some(last)) = (frame.first_time, frame.last_time) else {
+            continue;
+        };
+        if last < start || first > end {
+            read.frames_outside += 1;
+            read.points_outside += frame.points.len() as u64;
+            continue;
+        }
+        read.chunk.frames.push(frame);
+        if read.chunk.frames.len() >= chunk_frames {
+            busy += t0.elapsed();
+            if tx
+                .send(Ok(std::mem::replace(&mut read, new_read())))
+                .is_err()
+            {
+                return busy;
+            }
+            t0 = Instant::now();
+        }
+    }
+    busy += t0.elapsed();
+    let _ = tx.send(Ok(read));
+    busy
+}
+
+/// Moves a sweep's times by `ns` (the LiDAR time offset).
+fn shift(frame: &mut Frame, ns: i64) {
+    let s = |t: GpsTime| GpsTime::from_nanos(t.as_nanos() + ns);
+    frame.first_time = frame.first_time.map(s);
+    frame.last_time = frame.last_time.map(s);
+    for p in &mut frame.points {
+        p.time = s(p.time);
+    }
+}
+
+/// Sensor stages, placing, cloud stages and encoding of one chunk.
+fn run_chunk(
+    mut chunk: Chunk,
+    placer: &Placer<'_>,
+    stages: &mut [Box<dyn Stage>],
+    report: &mut ProcessReport,
+    encoder: &crate::writer::Encoder,
+) -> Result<Vec<Encoded>> {
+    let split = stages
+        .iter()
+        .position(|s| s.frame() == StageFrame::Cloud)
+        .unwrap_or(stages.len());
+    let frames_before = chunk.frames.len();
+    for (i, stage) in stages[..split].iter_mut().enumerate() {
+        let t = Instant::now();
+        let n_in = chunk.sensor_points();
+        stage.process(&mut chunk);
+        let r = &mut report.stages[i];
+        r.points_in += n_in;
+        r.points_out += chunk.sensor_points();
+        r.seconds += t.elapsed().as_secs_f64();
+    }
+    report.frames_dropped += (frames_before - chunk.frames.len()) as u64;
+    let t = Instant::now();
+    if split == stages.len() {
+        // No cloud stage: each sweep is encoded as soon as it is placed, while it is in cache.
+        let done: Vec<(u64, bool, std::result::Result<Encoded, String>)> = chunk
+            .frames
+            .par_iter()
+            .map(|f| {
+                let p = placer.place(f);
+                (p.unposed, p.tilt.is_some(), encoder.encode(&p.points))
+            })
+            .collect();
+        report.place_seconds += t.elapsed().as_secs_f64();
+        let mut out = Vec::with_capacity(done.len());
+        for (unposed, levelled, e) in done {
+            report.unposed += unposed;
+            report.frames_levelled += u64::from(levelled);
+            out.push(e.map_err(|message| Error::Input { message })?);
+        }
+        return Ok(out);
+    }
+    chunk.placed = chunk.frames.par_iter().map(|f| placer.place(f)).collect();
+    chunk.frames.clear();
+    report.place_seconds += t.elapsed().as_secs_f64();
+    for p in &chunk.placed {
+        report.unposed += p.unposed;
+        report.frames_levelled += u64::from(p.tilt.is_some());
+    }
+    run_cloud_stages(&mut chunk, stages, split, report);
+    encode(&chunk.placed, encoder, report)
+}
+
+/// The cloud stages from `first` on.
+fn run_cloud_stages(
+    chunk: &mut Chunk,
+    stages: &mut [Box<dyn Stage>],
+    first: usize,
+    report: &mut ProcessReport,
+) {
+    for (i, stage) in stages.iter_mut().enumerate().skip(first) {
+        let t = Instant::now();
+        let n_in = chunk.placed_points();
+        stage.process(chunk);
+        let r = &mut report.stages[i];
+        r.points_in += n_in;
+        r.points_out += chunk.placed_points();
+        r.seconds += t.elapsed().as_secs_f64();
+    }
+}
+
+/// At the end: each stage's held sweeps through the stages after it, in order.
+fn finish(
+    stages: &mut [Box<dyn Stage>],
+    report: &mut ProcessReport,
+    encoder: &crate::writer::Encoder,
+) -> Result<Vec<Encoded>> {
+    let mut tail: Vec<Placed> = Vec::new();
+    for i in 0..stages.len() {
+        let mut chunk = Chunk::default();
+        stages[i].finish(&mut chunk);
+        let held = chunk.placed_points();
+        report.stages[i].points_out += held;
+        run_cloud_stages(&mut chunk, stages, i + 1, report);
+        tail.extend(chunk.placed);
+    }
+    encode(&tail, encoder, report)
+}
+
+/// Records of each placed sweep, in parallel, in order.
+fn encode(
+    placed: &[Placed],
+    encoder: &crate::writer::Encoder,
+    report: &mut ProcessReport,
+) -> Result<Vec<Encoded>> {
+    let t = Instant::now();
+    let encoded = placed
+        .par_iter()
+        .map(|p| encoder.encode(&p.points))
+        .collect::<std::result::Result<Vec<_>, String>>()
+        .map_err(|message| Error::Input { message })?;
+    report.encode_seconds += t.elapsed().as_secs_f64();
+    Ok(encoded)
+}
+
+/// The write thread: records appended in the order they come. Returns the points written and
+/// its busy time.
+fn write(rx: Receiver<Vec<Encoded>>, out: &mut LasWriter) -> Result<(u64, Duration)> {
+    let mut busy = Duration::ZERO;
+    let mut points = 0;
+    for chunk in rx.iter() {
+        let t = Instant::now();
+        let run = Encoded::concat(chunk);
+        points += run.len() as u64;
+        out.write_encoded(run)?;
+        busy += t.elapsed();
+    }
+    Ok((points, busy))
+}

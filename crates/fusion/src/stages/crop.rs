@@ -1,0 +1,95 @@
+//! Crop: removes the points inside a box in the sensor frame, by default olp's 2 m x 2 m column
+//! around the sensor (the people pushing the cart, the cart itself).
+
+use serde::{Deserialize, Serialize};
+
+use super::{invalid, retain_sensor, Chunk, Stage, StageFrame};
+
+/// The box, sensor frame (x right, y forward, z up), metres. An axis left out is unbounded.
+#[derive(Clone, Debug, PartialEq, Serialize, Deserialize)]
+#[serde(deny_unknown_fields)]
+pub struct CropOptions {
+    /// Lowest and highest x, metres (default -1, 1).
+    #[serde(default = "unit")]
+    pub x_m: [f64; 2],
+    /// Lowest and highest y, metres (default -1, 1).
+    #[serde(default = "unit")]
+    pub y_m: [f64; 2],
+    /// Lowest and highest z, metres (default: all heights).
+    #[serde(default, skip_serializing_if = "Option::is_none")]
+    pub z_m: Option<[f64; 2]>,
+    /// Keep the inside and remove the rest instead (default false).
+    #[serde(default)]
+    pub keep_inside: bool,
+}
+
+fn unit() -> [f64; 2] {
+    [-1.0, 1.0]
+}
+
+impl Default for CropOptions {
+    /// olp's column: 2 m x 2 m around the sensor, all heights, removed.
+    fn default() -> Self {
+        CropOptions {
+            x_m: unit(),
+            y_m: unit(),
+            z_m: None,
+            keep_inside: false,
+        }
+    }
+}
+
+/// The crop stage.
+#[derive(Clone, Debug)]
+pub struct Crop {
+    min: [f32; 3],
+    max: [f32; 3],
+    keep_inside: bool,
+}
+
+impl Crop {
+    /// Checks the box.
+    ///
+    /// ```
+    /// use fusion::stages::crop::{Crop, CropOptions};
+    /// assert!(Crop::new(&CropOptions { x_m: [1.0, -1.0], ..Default::default() }).is_err());
+    /// ```
+    pub fn new(o: &CropOptions) -> crate::Result<Crop> {
+        let z = o.z_m.unwrap_or([f64::NEG_INFINITY, f64::INFINITY]);
+        for (axis, [lo, hi]) in [("x_m", o.x_m), ("y_m", o.y_m), ("z_m", z)] {
+            if lo.is_nan() || hi.is_nan() || lo > hi {
+                return Err(invalid("crop", format!("{axis} must be [low, high]")));
+            }
+        }
+        Ok(Crop {
+            min: [o.x_m[0] as f32, o.y_m[0] as f32, z[0] as f32],
+            max: [o.x_m[1] as f32, o.y_m[1] as f32, z[1] as f32],
+            keep_inside: o.keep_inside,
+        })
+    }
+
+    /// Whether a sensor-frame point is kept.
+    #[inline]
+    pub fn keeps(&self, p: &vlp16::Point) -> bool {
+        let inside = p.x_m >= self.min[0]
+            && p.x_m <= self.max[0]
+            && p.y_m >= self.min[1]
+            && p.y_m <= self.max[1]
+            && p.z_m >= self.min[2]
+            && p.z_m <= self.max[2];
+        inside == self.keep_inside
+    }
+}
+
+impl Stage for Crop {
+    fn name(&self) -> &'static str {
+        "crop"
+    }
+    fn frame(&self) -> StageFrame {
+        StageFrame::Sensor
+    }
+    fn process(&mut self, chunk: &mut Chunk) {
+        let me = self.clone();
+        retain_sensor(chunk, move |p| me.keeps(p));
+    }
+}

@@ -1,0 +1,54 @@
+//! Intensity: keeps the points whose reflectivity (the VLP-16's 0..255 calibrated value) lies
+//! within limits, e.g. to drop weak returns of rain or to keep only retro-reflectors.
+
+use serde::{Deserialize, Serialize};
+
+use super::{invalid, retain_sensor, Chunk, Stage, StageFrame};
+
+/// The limits, reflectivity 0..255, inclusive.
+#[derive(Clone, Copy, Debug, PartialEq, Serialize, Deserialize)]
+#[serde(deny_unknown_fields, default)]
+pub struct IntensityOptions {
+    /// Lowest kept (default 0).
+    pub min: u8,
+    /// Highest kept (default 255).
+    pub max: u8,
+}
+
+impl Default for IntensityOptions {
+    fn default() -> Self {
+        IntensityOptions { min: 0, max: 255 }
+    }
+}
+
+/// The intensity stage.
+#[derive(Clone, Copy, Debug)]
+pub struct Intensity(IntensityOptions);
+
+impl Intensity {
+    /// Checks the limits.
+    ///
+    /// ```
+    /// use fusion::stages::intensity::{Intensity, IntensityOptions};
+    /// assert!(Intensity::new(&IntensityOptions { min: 9, max: 3 }).is_err());
+    /// ```
+    pub fn new(o: &IntensityOptions) -> crate::Result<Intensity> {
+        if o.min > o.max {
+            return Err(invalid("intensity", "needs min <= max"));
+        }
+        Ok(Intensity(*o))
+    }
+}
+
+impl Stage for Intensity {
+    fn name(&self) -> &'static str {
+        "intensity"
+    }
+    fn frame(&self) -> StageFrame {
+        StageFrame::Sensor
+    }
+    fn process(&mut self, chunk: &mut Chunk) {
+        let IntensityOptions { min, max } = self.0;
+        retain_sensor(chunk, move |p| p.intensity >= min && p.intensity <= max);
+    }
+}

@@ -1,0 +1,248 @@
+//! The stages of the pipeline, one file each: what runs on the points between decoding and
+//! writing, in the order the config gives.
+//!
+//! A stage works on a [`Chunk`], a run of consecutive sweeps. Sensor-frame stages (crop, range,
+//! intensity, time window, sweep selection) filter the sweeps' sensor points before they are
+//! placed; cloud stages (voxel, density, outliers) filter the placed points, in capture order,
+//! keeping what they need between chunks (voxel maps), so accepted points are written as they
+//! come. All sensor-frame stages run before the cloud stages.
+
+use serde::{Deserialize, Serialize};
+use vlp16::Frame;
+
+use crate::place::Placed;
+
+pub mod crop;
+pub mod density;
+pub mod intensity;
+pub mod outliers;
+pub mod range;
+pub mod sweeps;
+pub mod time_window;
+pub mod voxel;
+
+/// A run of consecutive sweeps going through the pipeline.
+#[derive(Debug, Default)]
+pub struct Chunk {
+    /// The sweeps with their sensor-frame points, in capture order.
+    pub frames: Vec<Frame>,
+    /// The placed sweeps, one per frame once placed, in the same order.
+    pub placed: Vec<Placed>,
+}
+
+impl Chunk {
+    /// Sensor-frame points held.
+    pub fn sensor_points(&self) -> u64 {
+        self.frames.iter().map(|f| f.points.len() as u64).sum()
+    }
+
+    /// Placed points held.
+    pub fn placed_points(&self) -> u64 {
+        self.placed.iter().map(|p| p.points.len() as u64).sum()
+    }
+}
+
+/// Which points a stage sees.
+#[derive(Clone, Copy, Debug, PartialEq, Eq, Serialize)]
+#[serde(rename_all = "kebab-case")]
+pub enum StageFrame {
+    /// The sweeps' points in the sensor frame, before placing.
+    Sensor,
+    /// The placed points in the output CRS.
+    Cloud,
+}
+
+/// One step of the pipeline.
+pub trait Stage: Send {
+    /// Its name in reports.
+    fn name(&self) -> &'static str;
+    /// Which points it filters.
+    fn frame(&self) -> StageFrame;
+    /// Filters one chunk in place, keeping the order of what stays. A stage that needs a
+    /// window of sweeps may hold some back and hand them out with a later chunk.
+    fn process(&mut self, chunk: &mut Chunk);
+    /// At the end of the input: hands out what the stage still holds (appended to `chunk`).
+    fn finish(&mut self, _chunk: &mut Chunk) {}
+}
+
+/// A stage as written in the config file (`[[stage]]` tables with a `kind`).
+#[derive(Clone, Debug, PartialEq, Serialize, Deserialize)]
+#[serde(tag = "kind", rename_all = "kebab-case")]
+pub enum StageConfig {
+    /// [`crop::Crop`].
+    Crop(crop::CropOptions),
+    /// [`range::Range`].
+    Range(range::RangeOptions),
+    /// [`intensity::Intensity`].
+    Intensity(intensity::IntensityOptions),
+    /// [`time_window::TimeWindow`].
+    TimeWindow(time_window::TimeWindowOptions),
+    /// [`sweeps::Sweeps`].
+    Sweeps(sweeps::SweepOptions),
+    /// [`voxel::Voxel`].
+    Voxel(voxel::VoxelOptions),
+    /// [`density::Density`].
+    Density(density::DensityOptions),
+    /// [`outliers::Outliers`].
+    Outliers(outliers::OutlierOptions),
+}
+
+impl StageConfig {
+    /// The stage. `origin_m` anchors voxel grids (the LAS offset, CRS metres).
+    pub fn build(&self, origin_m: [f64; 3]) -> crate::Result<Box<dyn Stage>> {
+        Ok(match self {
+            StageConfig::Crop(o) => Box::new(crop::Crop::new(o)?),
+            StageConfig::Range(o) => Box::new(range::Range::new(o)?),
+            StageConfig::Intensity(o) => Box::new(intensity::Intensity::new(o)?),
+            StageConfig::TimeWindow(o) => Box::new(time_window::TimeWindow::new(o)?),
+            StageConfig::Sweeps(o) => Box::new(sweeps::Sweeps::new(o)?),
+            StageConfig::Voxel(o) => Box::new(voxel::Voxel::new(o, origin_m)?),
+            StageConfig::Density(o) => Box::new(density::Density::new(o, origin_m)?),
+            StageConfig::Outliers(o) => Box::new(outliers::Outliers::new(o)?),
+        })
+    }
+}
+
+/// A configuration error of a stage.
+pub(crate) fn invalid(stage: &str, message: impl Into<String>) -> crate::Error {
+    crate::Error::Config {
+        message: format!("stage {stage}: {}", message.into()),
+    }
+}
+
+/// Keeps the sensor points `keep` accepts, sweep by sweep in parallel.
+pub(crate) fn retain_sensor(chunk: &mut Chunk, keep: impl Fn(&vlp16::Point) -> bool + Sync) {
+    use rayon::prelude::*;
+    chunk
+        .frames
+        .par_iter_mut()
+        .for_each(|f| f.points.retain(|p| keep(p)));
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+    use crate::writer::OutPoint;
+    use timebase::GpsTime;
+
+    /// One placed sweep per list of points, sensor at the origin.
+    fn chunk(sweeps: Vec<Vec<[f64; 3]>>, t0_s: f64) -> Chunk {
+        let placed = sweeps
+            .into_iter()
+            .enumerate()
+            .map(|(k, pts)| Placed {
+                points: pts
+                    .into_iter()
+                    .map(|p| OutPoint {
+                        xyz_m: p,
+                        time: GpsTime::from_nanos(((t0_s + 0.1 * k as f64) * 1e9) as i64),
+                        ..Default::default()
+                    })
+                    .collect(),
+                origin_m: Some([0.0; 3]),
+                ..Default::default()
+            })
+            .collect();
+        Chunk {
+            frames: Vec::new(),
+            placed,
+        }
+    }
+
+    /// olp's rule: in one neighbourhood-sized cube no more than `max_points` are kept, whatever
+    /// how many arrive; with a minimum spacing, no two kept points share a spacing cell.
+    #[test]
+    fn density_caps_each_neighbourhood() {
+        let mut rng = 12345u64;
+        let mut next = || {
+            rng ^= rng << 13;
+            rng ^= rng >> 7;
+            rng ^= rng << 17;
+            (rng >> 11) as f64 / (1u64 << 53) as f64
+        };
+        // 10 000 points inside one 4.84 m cube (radius 3 m), in 10 sweeps.
+        let sweeps: Vec<Vec<[f64; 3]>> = (0..10)
+            .map(|_| {
+                (0..1000)
+                    .map(|_| [4.0 * next(), 4.0 * next(), 4.0 * next()])
+                    .collect()
+            })
+            .collect();
+        let mut d = density::Density::new(&density::DensityOptions::default(), [0.0; 3]).unwrap();
+        let mut c = chunk(sweeps.clone(), 0.0);
+        d.process(&mut c);
+        assert_eq!(c.placed_points(), 500);
+        let o = density::DensityOptions {
+            min_spacing_m: 1.0,
+            max_points: 10_000,
+            ..Default::default()
+        };
+        let mut d = density::Density::new(&o, [0.0; 3]).unwrap();
+        let mut c = chunk(sweeps, 0.0);
+        d.process(&mut c);
+        // 4 x 4 x 4 cells of 1 m: at most one kept point each.
+        let mut cells = std::collections::HashSet::new();
+        for p in c.placed.iter().flat_map(|s| &s.points) {
+            assert!(cells.insert(crate::voxel::VoxelKey::of(p.xyz_m, 1.0)));
+        }
+        assert_eq!(c.placed_points(), 64);
+    }
+
+    /// Voxel downsampling keeps the first point of each cube, in order.
+    #[test]
+    fn voxel_keeps_first_per_cube() {
+        let line: Vec<[f64; 3]> = (0..1000).map(|i| [i as f64 * 0.001, 0.01, 0.01]).collect();
+        let mut v = voxel::Voxel::new(&voxel::VoxelOptions::default(), [0.0; 3]).unwrap();
+        let mut c = chunk(vec![line.clone(), line], 0.0);
+        v.process(&mut c);
+        let kept: Vec<f64> = c
+            .placed
+            .iter()
+            .flat_map(|s| &s.points)
+            .map(|p| p.xyz_m[0])
+            .collect();
+        assert_eq!(kept.len(), 20);
+        assert!((kept[1] - 0.05).abs() < 1e-9 && c.placed[1].points.is_empty());
+    }
+
+    /// A point far from a dense plane is an outlier; the plane stays. Sweeps held back for a
+    /// window come out at `finish`.
+    #[test]
+    fn outliers_leave_the_plane() {
+        let mut plane: Vec<[f64; 3]> = (0..2500)
+            .map(|i| [(i % 50) as f64 * 0.05, (i / 50) as f64 * 0.05, 0.0])
+            .collect();
+        plane.push([1.0, 1.0, 3.0]);
+        plane.push([-2.0, 0.5, 1.0]);
+        let mut o = outliers::Outliers::new(&outliers::OutlierOptions::default()).unwrap();
+        let mut c = chunk(vec![plane], 0.0);
+        o.process(&mut c);
+        assert!(c.placed.is_empty(), "held until its window ends");
+        o.finish(&mut c);
+        let kept = &c.placed[0].points;
+        assert!(kept.iter().all(|p| p.xyz_m[2] == 0.0));
+        assert!(kept.len() >= 2400, "{}", kept.len());
+    }
+
+    /// The first sweep starting in each second is kept.
+    #[test]
+    fn sweeps_first_of_each_second() {
+        let mut s = sweeps::Sweeps::new(&sweeps::SweepOptions::default()).unwrap();
+        let frames = (0..25)
+            .map(|k| Frame {
+                index: k,
+                first_time: Some(GpsTime::from_nanos(
+                    1_000_000_000_000 + k as i64 * 100_000_000,
+                )),
+                ..Default::default()
+            })
+            .collect();
+        let mut c = Chunk {
+            frames,
+            placed: Vec::new(),
+        };
+        s.process(&mut c);
+        let kept: Vec<u64> = c.frames.iter().map(|f| f.index).collect();
+        assert_eq!(kept, vec![0, 10, 20]);
+    }
+}

@@ -1,0 +1,333 @@
+//! `lidarfuse process`, `config init` and `demo` on simulated walks: accuracy against the
+//! scene, motion compensation, the stages and the `--thesis` preset, the same bytes for any
+//! thread count and chunk size, and bad input (a clear error, exit 1, nothing left behind).
+
+use std::path::{Path, PathBuf};
+use std::process::{Command, Output};
+
+use crate::util::scratch;
+
+fn lidarfuse(args: &[&str]) -> Output {
+    Command::new(env!("CARGO_BIN_EXE_lidarfuse"))
+        .args(args)
+        .output()
+        .expect("run lidarfuse")
+}
+
+fn text(b: &[u8]) -> String {
+    String::from_utf8_lossy(b).into_owned()
+}
+
+fn s(p: &Path) -> String {
+    p.to_str().unwrap().to_string()
+}
+
+/// A simulated walk of `seconds` (extra flags for `simulate`) in `dir/sim`.
+fn simulate(dir: &Path, seconds: &str, extra: &[&str]) -> PathBuf {
+    let sim = dir.join("sim");
+    let mut args = vec!["simulate", "--duration", seconds, "-o"];
+    let out_dir = s(&sim);
+    args.push(&out_dir);
+    args.extend_from_slice(extra);
+    let out = lidarfuse(&args);
+    assert!(out.status.success(), "{}", text(&out.stderr));
+    sim
+}
+
+/// `process` of `sim` into `cloud` with RTK (and the phone with `phone`), extra flags after.
+fn process(sim: &Path, cloud: &Path, phone: bool, extra: &[&str]) -> Output {
+    let (cap, rtk, ph, out) = (
+        s(&sim.join("capture.pcap")),
+        s(&sim.join("rtk.nmea")),
+        s(&sim.join("phone.csv")),
+        s(cloud),
+    );
+    let mut args = vec!["process", &cap, "--gnss", &rtk];
+    if phone {
+        args.extend(["--gnss", &ph]);
+    }
+    args.extend(["-o", &out]);
+    args.extend_from_slice(extra);
+    lidarfuse(&args)
+}
+
+/// `eval --json` of a cloud within 20 m of the path.
+fn eval(sim: &Path, cloud: &Path) -> serde_json::Value {
+    eval_with(
+        sim,
+        cloud,
+        &["--truth", &s(&sim.join("truth.csv")), "--near-path", "20"],
+    )
+}
+
+/// `eval --json` of a cloud with extra flags.
+fn eval_with(sim: &Path, cloud: &Path, extra: &[&str]) -> serde_json::Value {
+    let (c, scene) = (s(cloud), s(&sim.join("scene.json")));
+    let mut args = vec!["eval", &c, "--scene", &scene, "--json"];
+    args.extend_from_slice(extra);
+    let out = lidarfuse(&args);
+    assert!(out.status.success(), "{}", text(&out.stderr));
+    serde_json::from_slice(&out.stdout).unwrap()
+}
+
+fn report(cloud: &Path) -> serde_json::Value {
+    let path = cloud.with_extension("report.json");
+    serde_json::from_str(&std::fs::read_to_string(path).unwrap()).unwrap()
+}
+
+fn stage<'a>(r: &'a serde_json::Value, name: &str) -> &'a serde_json::Value {
+    r["points"]["stages"]
+        .as_array()
+        .unwrap()
+        .iter()
+        .find(|s| s["name"] == name)
+        .unwrap()
+}
+
+/// The default walk's first 30 s (standing, then walking north with the cart rocking, RTK
+/// fixed): within 20 m of the path the cloud sits on the scene to 4 cm RMSE; without levelling
+/// and unrocking (roll unseen, the track weaving with the rocking) it is at least 1.5 times
+/// worse; and per-point poses beat olp's one pose per sweep on the wall ahead. The operator is
+/// cropped, the report has the stages, the time sync and the effective config.
+#[test]
+fn process_a_simulated_walk() {
+    let dir = scratch("process-walk");
+    let sim = simulate(&dir, "30", &["--no-float"]);
+    let cloud = dir.join("cloud.laz");
+    let out = process(&sim, &cloud, false, &[]);
+    assert!(out.status.success(), "{}", text(&out.stderr));
+    let r = report(&cloud);
+    assert!(r["points"]["written"].as_u64().unwrap() > 1_000_000, "{r}");
+    assert!(stage(&r, "crop")["points_in"].as_u64() > stage(&r, "crop")["points_out"].as_u64());
+    assert_eq!(
+        r["time_sync"]["lidar_time_source"],
+        "GPS ($GPRMC with PPS locked)"
+    );
+    assert_eq!(r["config"]["pose"]["motion"], "per-point");
+    assert!(r["unrocked_fixes"].as_u64().unwrap() >= 20, "{r}");
+    let good = eval(&sim, &cloud)["cloud"]["rmse_m"].as_f64().unwrap();
+
+    let plain = dir.join("plain.las");
+    let out = process(
+        &sim,
+        &plain,
+        false,
+        &["--no-level", "--attitude", "velocity"],
+    );
+    assert!(out.status.success(), "{}", text(&out.stderr));
+    let worse = eval(&sim, &plain)["cloud"]["rmse_m"].as_f64().unwrap();
+
+    let olp = dir.join("per-frame.las");
+    let out = process(&sim, &olp, false, &["--motion-compensation", "per-frame"]);
+    assert!(out.status.success(), "{}", text(&out.stderr));
+    let wall = |v: &serde_json::Value| {
+        v["cloud"]["primitives"]
+            .as_array()
+            .unwrap()
+            .iter()
+            .find(|p| p["name"] == "building-north")
+            .unwrap()["rmse_m"]
+            .as_f64()
+            .unwrap()
+    };
+    let (wall_pp, wall_pf) = (
+        wall(&eval_with(&sim, &cloud, &[])),
+        wall(&eval_with(&sim, &olp, &[])),
+    );
+    eprintln!("RMSE within 20 m: {good:.4} m levelled, {worse:.4} m plain; wall ahead {wall_pp:.4} m per point, {wall_pf:.4} m per frame");
+    assert!(good < 0.04, "{good}");
+    assert!(worse > 1.5 * good, "{worse} {good}");
+    assert!(wall_pp < wall_pf, "{wall_pp} {wall_pf}");
+}
+
+/// The same input gives the same bytes with 1 and 2 threads and with chunks of 3 or 16 sweeps,
+/// with every kind of stage in the pipeline (the outlier windows and voxel maps run across
+/// chunk edges); and `config init` writes a config that is the defaults.
+#[test]
+fn same_bytes_any_threads_and_chunks() {
+    let dir = scratch("process-determinism");
+    let sim = simulate(&dir, "6", &[]);
+    let config = |chunk: usize| {
+        let path = dir.join(format!("c{chunk}.toml"));
+        std::fs::write(
+            &path,
+            format!(
+                "[run]\nchunk_frames = {chunk}\n\n[[stage]]\nkind = \"crop\"\n\n[[stage]]\nkind = \"range\"\nmax_m = 60.0\n\n\
+                 [[stage]]\nkind = \"outliers\"\nwindow_s = 1\n\n[[stage]]\nkind = \"voxel\"\nsize_m = 0.05\n\n\
+                 [[stage]]\nkind = \"density\"\nradius_m = 1.0\nmax_points = 200\n"
+            ),
+        )
+        .unwrap();
+        path
+    };
+    let mut files = Vec::new();
+    for (threads, chunk) in [("1", 16), ("2", 16), ("2", 3), ("1", 3)] {
+        let cloud = dir.join(format!("t{threads}-c{chunk}.las"));
+        let cfg = s(&config(chunk));
+        let out = process(
+            &sim,
+            &cloud,
+            true,
+            &["--threads", threads, "--config", &cfg],
+        );
+        assert!(out.status.success(), "{}", text(&out.stderr));
+        files.push(std::fs::read(&cloud).unwrap());
+    }
+    assert!(files[0].len() > 100_000);
+    for f in &files[1..] {
+        assert!(f == &files[0], "outputs differ");
+    }
+
+    // `config init` gives the defaults: the same cloud as no config at all.
+    let init = dir.join("init.toml");
+    let out = lidarfuse(&["config", "init", "-o", &s(&init)]);
+    assert!(out.status.success(), "{}", text(&out.stderr));
+    let (a, b) = (dir.join("default.las"), dir.join("init.las"));
+    assert!(process(&sim, &a, true, &[]).status.success());
+    assert!(process(&sim, &b, true, &["--config", &s(&init)])
+        .status
+        .success());
+    assert_eq!(std::fs::read(&a).unwrap(), std::fs::read(&b).unwrap());
+}
+
+/// `--thesis` (olp's method) on the same walk: one sweep per second, the density limit, one
+/// pose per sweep; and a clearly worse cloud than the default.
+#[test]
+fn thesis_preset() {
+    let dir = scratch("process-thesis");
+    let sim = simulate(&dir, "30", &["--no-float"]);
+    let (ours, olp) = (dir.join("ours.las"), dir.join("thesis.las"));
+    assert!(process(&sim, &ours, true, &[]).status.success());
+    let out = process(&sim, &olp, true, &["--thesis"]);
+    assert!(out.status.success(), "{}", text(&out.stderr));
+    let r = report(&olp);
+    let frames = r["points"]["frames"].as_u64().unwrap();
+    let dropped = r["points"]["frames_dropped"].as_u64().unwrap();
+    // 600 rpm: 10 sweeps a second, one kept.
+    assert!(
+        (frames - dropped) * 10 >= frames - 20 && (frames - dropped) * 10 <= frames + 20,
+        "{frames} {dropped}"
+    );
+    let d = stage(&r, "density");
+    assert!(d["points_out"].as_u64() < d["points_in"].as_u64(), "{r}");
+    assert_eq!(r["config"]["pose"]["motion"], "per-frame");
+    assert_eq!(r["gnss_fusion"], "select");
+    let (a, b) = (
+        eval(&sim, &ours)["cloud"]["rmse_m"].as_f64().unwrap(),
+        eval(&sim, &olp)["cloud"]["rmse_m"].as_f64().unwrap(),
+    );
+    eprintln!("RMSE within 20 m: ours {a:.4} m, --thesis {b:.4} m");
+    assert!(b > 2.0 * a, "{a} {b}");
+}
+
+/// Bad input: no overlap, an empty GNSS log, a missing GNSS log, a corrupt capture, an unknown
+/// EPSG code, a misspelt config key: each an error naming the problem, a non-zero exit, and no
+/// cloud, temporary file or sidecar left.
+#[test]
+fn bad_input_leaves_nothing() {
+    let dir = scratch("process-bad");
+    let sim = simulate(&dir, "4", &[]);
+    let other = dir.join("other");
+    let out = lidarfuse(&[
+        "simulate",
+        "--duration",
+        "3",
+        "--start",
+        "2019-10-15T18:40:00Z",
+        "-o",
+        &s(&other),
+    ]);
+    assert!(out.status.success());
+    let empty = dir.join("empty.nmea");
+    std::fs::write(&empty, "").unwrap();
+    let corrupt = dir.join("corrupt.pcap");
+    let mut bytes = std::fs::read(sim.join("capture.pcap")).unwrap();
+    bytes.truncate(bytes.len() / 2);
+    bytes[24..40].copy_from_slice(&[0xff; 16]);
+    std::fs::write(&corrupt, &bytes).unwrap();
+    let junk = dir.join("junk.pcap");
+    std::fs::write(&junk, b"this is not a capture").unwrap();
+    let typo = dir.join("typo.toml");
+    std::fs::write(&typo, "[pose]\nlevle = true\n").unwrap();
+    let (cap, rtk) = (s(&sim.join("capture.pcap")), s(&sim.join("rtk.nmea")));
+    // Exit 1 for bad input, 2 for a flag value clap refuses (the unknown EPSG code).
+    let cases: Vec<(Vec<String>, &str, i32)> = vec![
+        (
+            vec![cap.clone(), "--gnss".into(), s(&other.join("rtk.nmea"))],
+            "no time overlap",
+            1,
+        ),
+        (
+            vec![cap.clone(), "--gnss".into(), s(&empty)],
+            "empty.nmea",
+            1,
+        ),
+        (
+            vec![cap.clone(), "--gnss".into(), s(&dir.join("missing.nmea"))],
+            "missing.nmea",
+            1,
+        ),
+        (
+            vec![s(&corrupt), "--gnss".into(), rtk.clone()],
+            "corrupt.pcap",
+            1,
+        ),
+        (vec![s(&junk), "--gnss".into(), rtk.clone()], "junk.pcap", 1),
+        (
+            vec![
+                cap.clone(),
+                "--gnss".into(),
+                rtk.clone(),
+                "--crs".into(),
+                "EPSG:99999".into(),
+            ],
+            "EPSG:99999",
+            2,
+        ),
+        (
+            vec![
+                cap.clone(),
+                "--gnss".into(),
+                rtk.clone(),
+                "--config".into(),
+                s(&typo),
+            ],
+            "levle",
+            1,
+        ),
+    ];
+    for (i, (args, needle, code)) in cases.iter().enumerate() {
+        let cloud = dir.join(format!("bad{i}.laz"));
+        let mut all: Vec<&str> = vec!["process"];
+        all.extend(args.iter().map(String::as_str));
+        let c = s(&cloud);
+        all.extend(["-o", &c]);
+        let out = lidarfuse(&all);
+        let err = text(&out.stderr);
+        assert_eq!(out.status.code(), Some(*code), "case {i}: {err}");
+        assert!(
+            err.contains(needle) && !err.contains("panicked"),
+            "case {i}: {err}"
+        );
+        let left: Vec<_> = std::fs::read_dir(&dir)
+            .unwrap()
+            .map(|e| e.unwrap().file_name().to_string_lossy().into_owned())
+            .filter(|n| n.starts_with(&format!("bad{i}")))
+            .collect();
+        assert!(left.is_empty(), "case {i} left {left:?}");
+    }
+}
+
+/// `lidarfuse demo --duration 12` runs every step and says where the files are.
+#[test]
+fn demo_runs() {
+    let dir = scratch("process-demo").join("out");
+    let out = lidarfuse(&["demo", "--duration", "12", "-o", &s(&dir)]);
+    assert!(out.status.success(), "{}", text(&out.stderr));
+    let t = text(&out.stdout);
+    assert!(
+        t.contains("$ lidarfuse process") && t.contains("RTK fixed") && t.contains("files in"),
+        "{t}"
+    );
+    assert!(dir.join("cloud.laz").exists() && dir.join("cloud.report.json").exists());
+}
