@@ -271,3 +271,100 @@ fn wrap(a: f64) -> f64 {
         r
     }
 }
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+    use gnss::{CrsChoice, EnuFrame, EstimateOptions, Fix, FixQuality, Geodetic, Sigma};
+
+    /// A trajectory through noise-free 1 Hz RTK fixes of `path(t)` (ENU metres), `n` seconds.
+    fn trajectory(n: i64, path: impl Fn(f64) -> [f64; 3]) -> Trajectory {
+        let frame = EnuFrame::new(Geodetic {
+            lat_deg: 47.5,
+            lon_deg: 19.0,
+            height_m: 100.0,
+        });
+        let fixes: Vec<Fix> = (0..=n)
+            .map(|i| Fix {
+                time: GpsTime::from_nanos(1_300_000_000_000_000_000 + i * 1_000_000_000),
+                time_base: gnss::TimeBase::Gps,
+                position: frame.to_geodetic(path(i as f64)),
+                quality: FixQuality::RtkFixed,
+                sigma: Sigma {
+                    east_m: 0.01,
+                    north_m: 0.01,
+                    up_m: 0.02,
+                    origin: gnss::SigmaOrigin::Receiver,
+                },
+                dop: Default::default(),
+                reported: Default::default(),
+                satellites: None,
+                speed_mps: None,
+                course_deg: None,
+                source: 0,
+                line: 0,
+            })
+            .collect();
+        let opts = EstimateOptions {
+            crs: CrsChoice::Enu,
+            ..Default::default()
+        };
+        gnss::estimate(&[fixes], &opts).unwrap().0
+    }
+
+    fn at(att: &TrackAttitude, t_s: f64) -> (f64, f64) {
+        att.at(GpsTime::from_nanos(
+            1_300_000_000_000_000_000 + (t_s * 1e9) as i64,
+        ))
+    }
+
+    /// On a circle of 10 m radius at 1.2 m/s, and up a 5 % slope, the track attitude is the
+    /// tangent (the window is symmetric): to 0.3 degrees of heading (the smoothed 1 Hz track
+    /// cuts the circle's corners a little) and 0.05 degrees of pitch.
+    #[test]
+    fn circle_and_slope() {
+        let (r, w) = (10.0, 0.12);
+        let traj = trajectory(60, |t| {
+            [
+                r * (w * t).sin(),
+                r * (1.0 - (w * t).cos()),
+                0.05 * r * w * t,
+            ]
+        });
+        let att = TrackAttitude::new(&traj, &ChordOptions::default());
+        for t in [15.0, 25.0, 35.0, 45.0] {
+            let (h, p) = at(&att, t);
+            let want = (w * t).rem_euclid(std::f64::consts::TAU);
+            let err = wrap(h - (std::f64::consts::FRAC_PI_2 - want));
+            assert!(
+                err.abs() < 0.3f64.to_radians(),
+                "t {t}: {}",
+                err.to_degrees()
+            );
+            assert!(
+                (p - 0.05f64.atan()).abs() < 0.05f64.to_radians(),
+                "t {t}: {}",
+                p.to_degrees()
+            );
+        }
+    }
+
+    /// A straight north, then a turn east: a metre before the turn the heading is still north
+    /// (the half window behind is the line), where the plain 8 m line would be turned already.
+    #[test]
+    fn turn_start_does_not_turn_early() {
+        let v = 1.2;
+        let (t_turn, r) = (30.0, 5.0);
+        let traj = trajectory(50, |t| {
+            if t <= t_turn {
+                [0.0, v * t, 0.0]
+            } else {
+                let a = v * (t - t_turn) / r;
+                [r * (1.0 - a.cos()), v * t_turn + r * a.sin(), 0.0]
+            }
+        });
+        let att = TrackAttitude::new(&traj, &ChordOptions::default());
+        let (h, _) = at(&att, t_turn - 1.0 / v);
+        assert!(h.to_degrees().abs() < 0.5, "{}", h.to_degrees());
+    }
+}

@@ -257,3 +257,42 @@ pub fn unrock_fixes(
     }
     moved
 }
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    /// A sweep of ground rocking in roll through the sweep (0.5 degrees at its middle, 8
+    /// degrees per second) with a wall in view: the fit finds the roll, its rate and the
+    /// ground's height, and ignores the wall.
+    #[test]
+    fn rocking_sweep_with_a_wall() {
+        let (r0, r1) = (0.5f64.to_radians(), 8f64.to_radians());
+        let n = 20_000;
+        let mut points = Vec::new();
+        for i in 0..n {
+            let tau = (i as f64 / n as f64 - 0.5) * 0.1;
+            let az = i as f64 / n as f64 * std::f64::consts::TAU;
+            let r = 3.0 + (i % 7) as f64 * 1.5;
+            let (x, y) = (r * az.sin(), r * az.cos());
+            // Half the points with x > 6 m are on a wall, 0.3 m to 3.3 m above the ground.
+            let z = if x > 6.0 && i % 2 == 0 {
+                -0.9 + (i % 30) as f64 * 0.1
+            } else {
+                -1.2 + (r0 + r1 * tau) * x
+            };
+            points.push(Point {
+                x_m: x as f32,
+                y_m: y as f32,
+                z_m: z as f32,
+                time: GpsTime::from_nanos(1_000_000_000 + (tau * 1e9) as i64),
+                ..Default::default()
+            });
+        }
+        let t = ground_tilt(&points, &Rotation3::identity(), &LevelOptions::default()).unwrap();
+        assert!((t.roll_rad[0] - r0).abs() < 0.01f64.to_radians(), "{:?}", t);
+        assert!((t.roll_rad[1] - r1).abs() < 0.2f64.to_radians(), "{:?}", t);
+        assert!(t.pitch_rad[0].abs() < 0.01f64.to_radians(), "{:?}", t);
+        assert!((t.ground_m + 1.2).abs() < 0.005, "{:?}", t);
+    }
+}

@@ -147,4 +147,22 @@ mod tests {
             assert!(((a[2] - oa[2]) - (b[2] - ob[2])).abs() < 1e-12);
         }
     }
+
+    /// Rocking about the ground: without tilt it is the plain pose; with tilt the ground under
+    /// the sensor (the pivot) stays where it is, and the sensor moves by the tilt times its
+    /// height (1.2 m x 1 degree of roll = 2.1 cm sideways).
+    #[test]
+    fn rocking_pivots_on_the_ground() {
+        let ext = Extrinsics::default();
+        let (a, hp, ground) = ([500.0, 600.0, 50.0], [0.7, 0.02], -1.2);
+        let plain = Pose::new(a, [hp[0], hp[1], 0.0], 1.0, &ext);
+        let still = Pose::rocking(a, hp, [0.0, 0.0], ground, 1.0, &ext);
+        assert!(dist(plain.origin_m, still.origin_m) < 1e-12);
+        let roll = 1f64.to_radians();
+        let rocked = Pose::rocking(a, hp, [roll, 0.0], ground, 1.0, &ext);
+        let pivot = [0.0, 0.0, ground];
+        assert!(dist(rocked.apply(pivot), still.apply(pivot)) < 1e-9);
+        let moved = dist(rocked.origin_m, still.origin_m);
+        assert!((moved - 1.2 * roll).abs() < 1e-4, "{moved}");
+    }
 }
