@@ -30,7 +30,7 @@ fn bench(c: &mut Criterion) {
     }
     let points: u64 = frames.iter().map(|f| f.points.len() as u64).sum();
     let vertical = vlp16::Model::Vlp16.vertical_deg().to_vec();
-    let placer = Placer::new(&traj, &PoseOptions::default(), &vertical);
+    let placer = Placer::new(&traj, &PoseOptions::default(), &vertical, None);
     let encoder = Encoder::new(traj.knot_samples().next().unwrap().position_m);
     let mut g = c.benchmark_group("process");
     g.sample_size(10);

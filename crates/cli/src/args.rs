@@ -123,6 +123,9 @@ pub struct ProcessArgs {
     /// Do not level sweeps against the ground they see (roll stays zero).
     #[arg(long)]
     pub no_level: bool,
+    /// Experimental: bridge RTK gaps with LiDAR odometry (not yet better than the GNSS bridge).
+    #[arg(long)]
+    pub odometry: bool,
     /// Keep the points of the 2 m x 2 m column around the sensor (the people pushing the cart).
     #[arg(long)]
     pub no_crop: bool,

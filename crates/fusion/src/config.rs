@@ -74,6 +74,12 @@ pub struct PoseConfig {
     /// (see [`crate::level::unrock_fixes`]); the pipeline then rocks each sweep about the
     /// ground.
     pub unrock: bool,
+    /// Experimental, default false: inside RTK gaps (no fixed solution for over 1.5 s:
+    /// dropouts, float), horizontal position and heading from LiDAR odometry anchored at both
+    /// ends. On the simulated walk it still drifts about 15 degrees across a 20 s gap and makes
+    /// the dropout worse (RMSE 0.32 -> 0.75 m), so it is off. Like `unrock`, the caller builds
+    /// it (see [`crate::odometry::Bridge`]).
+    pub odometry: bool,
     /// Heading chord, metres of travel (default 8).
     pub heading_baseline_m: f64,
     /// Pitch chord, metres of travel (default 10).
@@ -91,6 +97,7 @@ impl Default for PoseConfig {
             boresight_deg: e.boresight_deg,
             level: true,
             unrock: true,
+            odometry: false,
             heading_baseline_m: c.heading_baseline_m,
             pitch_baseline_m: c.pitch_baseline_m,
         }
@@ -125,6 +132,7 @@ impl PipelineConfig {
                 attitude: AttitudeSource::LatestFix,
                 level: false,
                 unrock: false,
+                odometry: false,
                 ..Default::default()
             },
             stage: vec![
@@ -200,6 +208,10 @@ level = true
 # With level: take the cart's rocking out of the GNSS fixes first (a first pass over the
 # capture finds the tilt at each fix), so the track does not weave with the rocking.
 unrock = true
+# Experimental: inside RTK gaps (no fixed solution for over 1.5 s: dropouts, float), horizontal
+# position and heading from LiDAR odometry (consecutive sweeps aligned), anchored at both ends
+# of the gap. Not yet better than the GNSS bridge, so off.
+odometry = false
 # Chords of the track attitude, metres of travel.
 heading_baseline_m = 8.0
 pitch_baseline_m = 10.0

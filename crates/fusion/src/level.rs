@@ -181,18 +181,21 @@ pub struct TiltSeries {
 
 impl TiltSeries {
     /// Fits the sweeps of `frames` that span one of `times` (sorted). Fitting only those
-    /// keeps the pass at decoding speed.
+    /// keeps the pass at decoding speed. Sweeps inside one of `windows` (GNSS gaps, sorted)
+    /// are also fitted and kept as odometry keyframes, one list per window.
     /// `lidar_offset_s` is added to the sweeps' times first (the pipeline's LiDAR time offset).
     pub fn survey(
         frames: impl Iterator<Item = vlp16::Result<vlp16::Frame>>,
         times: &[GpsTime],
+        windows: &[(GpsTime, GpsTime)],
         lidar_offset_s: f64,
         sensor_to_vehicle: &Rotation3<f64>,
         opts: &LevelOptions,
-    ) -> crate::Result<TiltSeries> {
+    ) -> crate::Result<(TiltSeries, Vec<Vec<crate::odometry::Keyframe>>)> {
         let off = (lidar_offset_s * 1e9).round() as i64;
         let shift = |t: GpsTime| GpsTime::from_nanos(t.as_nanos() + off);
         let mut tilts = Vec::new();
+        let mut keys: Vec<Vec<crate::odometry::Keyframe>> = vec![Vec::new(); windows.len()];
         for f in frames {
             let f = f.map_err(|e| crate::Error::Input {
                 message: e.to_string(),
@@ -201,14 +204,26 @@ impl TiltSeries {
                 continue;
             };
             let k = times.partition_point(|t| *t < a);
-            if times.get(k).is_some_and(|t| *t <= b) {
-                if let Some(mut t) = ground_tilt(&f.points, sensor_to_vehicle, opts) {
-                    t.mid = shift(t.mid);
-                    tilts.push(t);
-                }
+            let at_fix = times.get(k).is_some_and(|t| *t <= b);
+            let w = windows.partition_point(|w| w.1 < a);
+            let in_gap = windows.get(w).is_some_and(|w| w.0 <= b);
+            if !(at_fix || in_gap) {
+                continue;
+            }
+            let Some(mut t) = ground_tilt(&f.points, sensor_to_vehicle, opts) else {
+                continue;
+            };
+            if in_gap {
+                let mut key = crate::odometry::Keyframe::new(&f.points, sensor_to_vehicle, &t);
+                key.mid = shift(key.mid);
+                keys[w].push(key);
+            }
+            t.mid = shift(t.mid);
+            if at_fix {
+                tilts.push(t);
             }
         }
-        Ok(TiltSeries { tilts })
+        Ok((TiltSeries { tilts }, keys))
     }
 
     /// The tilt of the sweep nearest `t`, if one is within 0.1 s.

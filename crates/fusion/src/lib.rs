@@ -19,7 +19,7 @@
 //! // Without unrocking the GNSS fixes first (see `level::unrock_fixes`), keep `pose.unrock` off.
 //! let mut config = PipelineConfig::default();
 //! config.pose.unrock = false;
-//! let report = fusion::process(frames, &trajectory, &config, &vertical, &mut out, &|_| {})?;
+//! let report = fusion::process(frames, &trajectory, None, &config, &vertical, &mut out, &|_| {})?;
 //! out.finish()?;
 //! println!("{} points written", report.written);
 //! # Ok(()) }
@@ -35,6 +35,7 @@ pub mod attitude;
 pub mod config;
 mod error;
 pub mod level;
+pub mod odometry;
 pub mod pipeline;
 pub mod place;
 pub mod pose;

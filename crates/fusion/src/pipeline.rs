@@ -13,6 +13,7 @@ use timebase::GpsTime;
 use vlp16::Frame;
 
 use crate::config::PipelineConfig;
+use crate::odometry::Bridge;
 use crate::place::{Placed, Placer};
 use crate::stages::{Chunk, Stage, StageFrame};
 use crate::writer::{Encoded, LasWriter};
@@ -77,8 +78,8 @@ pub struct ProcessReport {
     pub write_seconds: f64,
 }
 
-/// Runs the pipeline: `frames` (a capture's sweeps, in order) placed with `trajectory` and
-/// written through `out`. `vertical_deg` is each laser's vertical angle (the LAS scan angle).
+/// Runs the pipeline: `frames` (a capture's sweeps, in order) placed with `trajectory` (and,
+/// inside GNSS gaps, the LiDAR odometry `bridge`) and written through `out`. `vertical_deg` is each laser's vertical angle (the LAS scan angle).
 /// `progress` is called after each chunk.
 ///
 /// Sweeps wholly outside the trajectory are dropped and counted; if none overlaps it, the run
@@ -86,6 +87,7 @@ pub struct ProcessReport {
 pub fn process<I>(
     frames: I,
     trajectory: &Trajectory,
+    bridge: Option<&Bridge>,
     config: &PipelineConfig,
     vertical_deg: &[f64],
     out: &mut LasWriter,
@@ -94,7 +96,7 @@ pub fn process<I>(
 where
     I: Iterator<Item = vlp16::Result<Frame>> + Send,
 {
-    let placer = Placer::new(trajectory, &config.pose_options(), vertical_deg);
+    let placer = Placer::new(trajectory, &config.pose_options(), vertical_deg, bridge);
     let origin = out.encoder().offset_m();
     let mut stages = config
         .stage

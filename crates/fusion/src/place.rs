@@ -14,6 +14,7 @@ use vlp16::Frame;
 
 use crate::attitude::{ChordOptions, TrackAttitude};
 use crate::level::{ground_tilt, LevelOptions, Tilt};
+use crate::odometry::Bridge;
 use crate::pose::{attitude, Extrinsics, Pose};
 use crate::writer::OutPoint;
 
@@ -100,12 +101,19 @@ pub struct Placer<'a> {
     knots: Vec<Sample>,
     /// Vertical angle per laser id, degrees (the LAS scan angle).
     vertical_deg: Vec<f32>,
+    /// LiDAR odometry inside GNSS gaps.
+    bridge: Option<&'a Bridge>,
 }
 
 impl<'a> Placer<'a> {
     /// A placer for `trajectory`. `vertical_deg` holds each laser's vertical angle (the
     /// sensor's calibration), written as the LAS scan angle.
-    pub fn new(trajectory: &'a Trajectory, opts: &PoseOptions, vertical_deg: &[f64]) -> Self {
+    pub fn new(
+        trajectory: &'a Trajectory,
+        opts: &PoseOptions,
+        vertical_deg: &[f64],
+        bridge: Option<&'a Bridge>,
+    ) -> Self {
         Placer {
             trajectory,
             opts: *opts,
@@ -117,6 +125,7 @@ impl<'a> Placer<'a> {
                 Vec::new()
             },
             vertical_deg: vertical_deg.iter().map(|&d| d as f32).collect(),
+            bridge,
         }
     }
 
@@ -139,14 +148,23 @@ impl<'a> Placer<'a> {
             };
             return Some((s, [h, p]));
         }
-        let s = cursor.at(t)?;
-        let hp = match &self.track {
+        let mut s = cursor.at(t)?;
+        let mut hp = match &self.track {
             Some(track) => {
                 let (h, p) = track.at(t);
                 [h, p]
             }
             None => [s.heading_rad, s.pitch_rad],
         };
+        if let Some((lidar, h)) = self.bridge.and_then(|b| b.at(t)) {
+            // Inside a GNSS gap: the odometry's LiDAR position and heading; the antenna is the
+            // lever arm away from it.
+            let l = self.opts.extrinsics.lever_arm_m;
+            let (c, sn) = (h.cos(), h.sin());
+            s.position_m[0] = lidar[0] + (l[0] * c + l[1] * sn) * s.grid_scale;
+            s.position_m[1] = lidar[1] + (-l[0] * sn + l[1] * c) * s.grid_scale;
+            hp[0] = h;
+        }
         Some((s, hp))
     }
 

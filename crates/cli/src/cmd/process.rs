@@ -45,6 +45,8 @@ pub struct Outcome {
     pub logs: Vec<gnss::ReadReport>,
     /// Fixes moved to take the cart's rocking out.
     pub unrocked: usize,
+    /// RTK gaps bridged by LiDAR odometry.
+    pub bridged_gaps: usize,
     /// Files written beside the cloud.
     pub sidecars: Vec<PathBuf>,
     /// Wall-clock seconds of the whole run.
@@ -116,6 +118,9 @@ fn job(a: &ProcessArgs) -> anyhow::Result<Job> {
     if a.no_level {
         config.pose.level = false;
     }
+    if a.odometry {
+        config.pose.odometry = true;
+    }
     if a.no_crop {
         config.stage.retain(|s| !matches!(s, StageConfig::Crop(_)));
     }
@@ -161,31 +166,60 @@ pub fn execute(job: &Job) -> anyhow::Result<Outcome> {
     let (mut trajectory, mut estimate) = gnss::estimate(&fixes, &job.estimate)?;
     let pose = &job.config.pose;
     let mut unrocked = 0;
-    if pose.level && pose.unrock {
-        // A first pass finds the sweeps' tilt at each fix; the fixes lose the rocking and the
-        // trajectory is estimated again.
+    let mut bridge = None;
+    let unrock = pose.level && pose.unrock;
+    if unrock || pose.odometry {
+        // A first pass finds the sweeps' tilt at each fix (the fixes lose the rocking and the
+        // trajectory is estimated again) and keeps the sweeps inside RTK gaps for odometry.
         let mut times: Vec<_> = fixes.iter().flatten().map(|f| f.time).collect();
         times.sort();
         times.dedup();
+        let windows = if pose.odometry {
+            rtk_gaps(&fixes)
+        } else {
+            Vec::new()
+        };
         let mut reader = FrameReader::open(&job.capture, &job.capture_opts)?;
         let frames = std::iter::from_fn(|| reader.next_frame().transpose());
         let [r, p, y] = pose.boresight_deg.map(f64::to_radians);
-        let tilts = fusion::level::TiltSeries::survey(
+        let (tilts, keys) = fusion::level::TiltSeries::survey(
             frames,
             &times,
+            &windows,
             job.config.time.lidar_offset_s,
             &fusion::pose::attitude(y, p, r),
             &Default::default(),
         )
         .with_context(|| format!("levelling {}", job.capture.display()))?;
         let opts = job.config.pose_options();
-        let track = fusion::attitude::TrackAttitude::new(&trajectory, &opts.chords);
-        let (t0, t1) = (trajectory.start(), trajectory.end());
-        let at = |t| (t >= t0 && t <= t1).then(|| track.at(t));
-        for f in &mut fixes {
-            unrocked += fusion::level::unrock_fixes(f, &tilts, pose.lever_arm_m, at);
+        if unrock {
+            let track = fusion::attitude::TrackAttitude::new(&trajectory, &opts.chords);
+            let (t0, t1) = (trajectory.start(), trajectory.end());
+            let at = |t| (t >= t0 && t <= t1).then(|| track.at(t));
+            for f in &mut fixes {
+                unrocked += fusion::level::unrock_fixes(f, &tilts, pose.lever_arm_m, at);
+            }
+            (trajectory, estimate) = gnss::estimate(&fixes, &job.estimate)?;
         }
-        (trajectory, estimate) = gnss::estimate(&fixes, &job.estimate)?;
+        if pose.odometry {
+            // Anchors: the LiDAR's horizontal position and heading where RTK holds.
+            let track = fusion::attitude::TrackAttitude::new(&trajectory, &opts.chords);
+            let l = pose.lever_arm_m;
+            let at = |t| {
+                let s = trajectory.at(t)?;
+                let (h, _) = track.at(t);
+                let (c, sn) = (h.cos(), h.sin());
+                let k = s.grid_scale;
+                Some((
+                    [
+                        s.position_m[0] - (l[0] * c + l[1] * sn) * k,
+                        s.position_m[1] - (-l[0] * sn + l[1] * c) * k,
+                    ],
+                    h,
+                ))
+            };
+            bridge = Some(fusion::odometry::Bridge::new(keys, at));
+        }
     }
     let first = trajectory
         .knot_samples()
@@ -215,6 +249,7 @@ pub fn execute(job: &Job) -> anyhow::Result<Outcome> {
         fusion::process(
             frames,
             &trajectory,
+            bridge.as_ref(),
             &job.config,
             &vertical,
             &mut writer,
@@ -233,13 +268,33 @@ pub fn execute(job: &Job) -> anyhow::Result<Outcome> {
         estimate,
         logs,
         unrocked: 0,
+        bridged_gaps: 0,
         sidecars: Vec::new(),
         seconds: 0.0,
     };
     out.unrocked = unrocked;
+    out.bridged_gaps = bridge.as_ref().map_or(0, |b| b.gaps());
     out.sidecars = write_sidecars(job, &trajectory, &out, &started)?;
     out.seconds = started.elapsed().as_secs_f64();
     Ok(out)
+}
+
+/// Spans without an RTK fixed solution for over 1.5 s, from the last fixed fix before to the
+/// first after (dropouts and float stretches), in time order.
+fn rtk_gaps(
+    fixes: &[Vec<gnss::Fix>],
+) -> Vec<(lidarfuse::timebase::GpsTime, lidarfuse::timebase::GpsTime)> {
+    let mut t: Vec<_> = fixes
+        .iter()
+        .flatten()
+        .filter(|f| f.quality == gnss::FixQuality::RtkFixed)
+        .map(|f| f.time)
+        .collect();
+    t.sort();
+    t.windows(2)
+        .filter(|w| w[1].as_nanos() - w[0].as_nanos() > 1_500_000_000)
+        .map(|w| (w[0], w[1]))
+        .collect()
 }
 
 /// An indicatif bar of the trajectory's time covered, with points/s and ETA.
@@ -295,10 +350,11 @@ fn summarise(job: &Job, o: &Outcome, verbose: bool) {
         );
     }
     say!(
-        "trajectory: {} epochs in {}; {} fixes freed of the cart's rocking",
+        "trajectory: {} epochs in {}; {} fixes freed of the cart's rocking; {} RTK gaps bridged by LiDAR odometry",
         o.estimate.epochs,
         o.estimate.crs,
-        o.unrocked
+        o.unrocked,
+        o.bridged_gaps
     );
     let ts = &o.time_sync;
     say!(
@@ -390,6 +446,7 @@ fn write_sidecars(
             _ => "fuse",
         },
         "unrocked_fixes": o.unrocked,
+        "odometry_bridged_gaps": o.bridged_gaps,
         "time_sync": o.time_sync,
         "config": job.config,
         "points": o.report,
