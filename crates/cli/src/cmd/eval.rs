@@ -15,14 +15,16 @@ pub fn run(a: &EvalArgs) -> anyhow::Result<()> {
     let file: SceneFile = serde_json::from_str(&text)
         .with_context(|| format!("{}: not a scene file", a.scene.display()))?;
     let scene = Scene::new(file)?;
+    // The truth and the simulation's config beside it, read once for every use below.
+    let truth = a.truth.as_deref().map(Truth::read).transpose()?;
+    let config = a.truth.as_deref().map(sim_config).transpose()?.flatten();
     // With --near-path, only the points within that distance of the truth's path count.
-    let near = match (a.near_path, &a.truth) {
-        (Some(r), Some(t)) => Some(sim::eval::NearPath::new(&Truth::read(t)?, r)),
+    let near = match (a.near_path, &truth) {
+        (Some(r), Some(t)) => Some(sim::eval::NearPath::new(t, r)),
         _ => None,
     };
     // With the simulation's config, the cloud is also scored by the RTK receiver's state and,
     // with --time-bins, per bin of the drive.
-    let config = a.truth.as_deref().map(sim_config).transpose()?.flatten();
     let start_s = config
         .as_ref()
         .map(|c| GpsTime::from_utc(c.start).as_nanos() as f64 * 1e-9);
@@ -50,9 +52,8 @@ pub fn run(a: &EvalArgs) -> anyhow::Result<()> {
             ),
         },
     };
-    let bins = match (&a.cloud, a.time_bins, start_s) {
-        (Some(c), Some(w), Some(t0)) if w > 0.0 => {
-            let truth = Truth::read(a.truth.as_deref().unwrap_or(std::path::Path::new("")))?;
+    let bins = match (&a.cloud, a.time_bins, start_s, &truth) {
+        (Some(c), Some(w), Some(t0), Some(truth)) if w > 0.0 => {
             let (_, end) = truth.span();
             let n = ((end.as_nanos() as f64 * 1e-9 - t0) / w).ceil().max(1.0) as usize;
             let classify = |t: f64| (t >= t0).then(|| ((t - t0) / w) as usize);
@@ -65,11 +66,13 @@ pub fn run(a: &EvalArgs) -> anyhow::Result<()> {
                 .map(|(i, s)| (i as f64 * w, s))
                 .collect()
         }
-        (_, Some(_), None) => anyhow::bail!("--time-bins needs the simulation.json beside --truth"),
+        (_, Some(_), None, _) => {
+            anyhow::bail!("--time-bins needs the simulation.json beside --truth")
+        }
         _ => Vec::new(),
     };
-    let traj = match (&a.trajectory, &a.truth) {
-        (Some(t), Some(truth)) => Some(score_trajectory(a, t, truth, &scene)?),
+    let traj = match (&a.trajectory, &truth) {
+        (Some(t), Some(truth)) => Some(score_trajectory(a, t, truth, config.as_ref(), &scene)?),
         _ => None,
     };
     if a.json {
@@ -145,14 +148,15 @@ pub fn run(a: &EvalArgs) -> anyhow::Result<()> {
     Ok(())
 }
 
-/// Reads the trajectory and the truth (and the mount from `simulation.json` beside it).
+/// Reads the trajectory and scores it against the truth (the mount from the simulation's
+/// config, when there is one).
 fn score_trajectory(
     a: &EvalArgs,
     path: &std::path::Path,
-    truth_path: &std::path::Path,
+    truth: &Truth,
+    config: Option<&sim::SimConfig>,
     scene: &Scene,
 ) -> anyhow::Result<sim::TrajectoryScore> {
-    let truth = Truth::read(truth_path)?;
     let frame = EnuFrame::new(scene.file.origin);
     let text =
         std::fs::read_to_string(path).with_context(|| format!("reading {}", path.display()))?;
@@ -170,12 +174,12 @@ fn score_trajectory(
             .with_context(|| format!("{}: not a lidarfuse trajectory CSV", path.display()))?
     };
     let offset = if a.trajectory_point == "antenna" {
-        let mount = sim_config(truth_path)?.map(|c| c.mount).unwrap_or_default();
+        let mount = config.map(|c| c.mount).unwrap_or_default();
         mount.lever_arm_sensor_m()
     } else {
         [0.0; 3]
     };
-    Ok(sim::eval::score_trajectory(&samples, &truth, offset))
+    Ok(sim::eval::score_trajectory(&samples, truth, offset))
 }
 
 /// Samples of a `lidarfuse trajectory` CSV: GPS seconds and CRS x/y/z.
