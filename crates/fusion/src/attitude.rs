@@ -140,7 +140,7 @@ impl TrackAttitude {
             });
             let h = fit.unwrap_or(samples[i].heading_rad);
             let h = match heading_rad.last() {
-                Some(&prev) => prev + wrap(h - prev),
+                Some(&prev) => prev + crate::pose::wrap_rad(h - prev),
                 None => h,
             };
             heading_rad.push(h);
@@ -251,24 +251,14 @@ fn kink_aware(
             .filter(|&(_, ms)| ms <= LINE_RMS_M * LINE_RMS_M)
     };
     let (before, after) = (half(a, i), half(i, b));
-    let differ = |x: f64| (wrap(x - whole)).abs() > kink;
+    let differ = |x: f64| (crate::pose::wrap_rad(x - whole)).abs() > kink;
     match (before, after) {
-        (Some((x, rx)), Some((y, ry))) if (wrap(x - y)).abs() > kink => {
+        (Some((x, rx)), Some((y, ry))) if (crate::pose::wrap_rad(x - y)).abs() > kink => {
             Some(if rx <= ry { x } else { y })
         }
         (Some((x, _)), None) if differ(x) && s[b] - s[i] >= min_half_m => Some(x),
         (None, Some((y, _))) if differ(y) && s[i] - s[a] >= min_half_m => Some(y),
         _ => Some(whole),
-    }
-}
-
-/// An angle difference into (-pi, pi].
-fn wrap(a: f64) -> f64 {
-    let r = a.rem_euclid(std::f64::consts::TAU);
-    if r > std::f64::consts::PI {
-        r - std::f64::consts::TAU
-    } else {
-        r
     }
 }
 
@@ -335,7 +325,7 @@ mod tests {
         for t in [15.0, 25.0, 35.0, 45.0] {
             let (h, p) = at(&att, t);
             let want = (w * t).rem_euclid(std::f64::consts::TAU);
-            let err = wrap(h - (std::f64::consts::FRAC_PI_2 - want));
+            let err = crate::pose::wrap_rad(h - (std::f64::consts::FRAC_PI_2 - want));
             assert!(
                 err.abs() < 0.3f64.to_radians(),
                 "t {t}: {}",

@@ -250,9 +250,9 @@ impl Bridge {
                     .zip(poses.windows(2))
                     .map(|(k, p)| {
                         let ((pa, ha), (pb, hb)) = (p[0], p[1]);
-                        let (e, n) = (pb[0] - pa[0], pb[1] - pa[1]);
-                        let (c, s) = (ha.cos(), ha.sin());
-                        let prior = ([e * c - n * s, e * s + n * c], -wrap(hb - ha));
+                        // Grid to sensor: the inverse turn, to_grid at minus the heading.
+                        let d = crate::pose::to_grid(-ha, [pb[0] - pa[0], pb[1] - pa[1]]);
+                        let prior = (d, -crate::pose::wrap_rad(hb - ha));
                         // Too little to match (an open field, a passing truck's shadow):
                         // the trajectory's motion for this step.
                         let dt = (k[1].mid.as_nanos() - k[0].mid.as_nanos()) as f64 * 1e-9;
@@ -265,15 +265,13 @@ impl Bridge {
                 let mut chain = vec![(start, p0, h0)];
                 let (mut p, mut h) = (p0, h0);
                 for (k, (d, th)) in steps.iter().enumerate() {
-                    // Sensor (x right, y forward) to grid: east = x cos h + y sin h,
-                    // north = -x sin h + y cos h.
-                    let (c, s) = (h.cos(), h.sin());
-                    p = [p[0] + d[0] * c + d[1] * s, p[1] - d[0] * s + d[1] * c];
+                    let g = crate::pose::to_grid(h, *d);
+                    p = [p[0] + g[0], p[1] + g[1]];
                     h -= th;
                     chain.push((keys[k + 1].mid, p, h));
                 }
                 let dp = [p1[0] - p[0], p1[1] - p[1]];
-                let dh = wrap(h1 - h);
+                let dh = crate::pose::wrap_rad(h1 - h);
                 if dp[0].hypot(dp[1]) > MAX_MISMATCH.0 || dh.abs() > MAX_MISMATCH.1 {
                     return None;
                 }
@@ -310,18 +308,46 @@ impl Bridge {
                 a.1[0] + w * (b.1[0] - a.1[0]),
                 a.1[1] + w * (b.1[1] - a.1[1]),
             ],
-            a.2 + w * wrap(b.2 - a.2),
+            a.2 + w * crate::pose::wrap_rad(b.2 - a.2),
         ))
     }
 }
 
-/// An angle difference into (-pi, pi].
-fn wrap(a: f64) -> f64 {
-    let r = a.rem_euclid(std::f64::consts::TAU);
-    if r > std::f64::consts::PI {
-        r - std::f64::consts::TAU
-    } else {
-        r
+/// Spans without an RTK fixed solution for over 1.5 s in `fixes` (all sources), from the last
+/// fixed fix before to the first after (dropouts and float stretches), in time order: the
+/// windows [`crate::level::TiltSeries::survey`] keeps keyframes for.
+pub fn rtk_gaps(fixes: &[Vec<gnss::Fix>]) -> Vec<(GpsTime, GpsTime)> {
+    let mut t: Vec<_> = fixes
+        .iter()
+        .flatten()
+        .filter(|f| f.quality == gnss::FixQuality::RtkFixed)
+        .map(|f| f.time)
+        .collect();
+    t.sort();
+    t.windows(2)
+        .filter(|w| w[1].as_nanos() - w[0].as_nanos() > 1_500_000_000)
+        .map(|w| (w[0], w[1]))
+        .collect()
+}
+
+/// The anchors of a [`Bridge`]: the LiDAR's horizontal position (the trajectory's antenna less
+/// the lever arm, CRS metres) and the track heading at `t`.
+pub fn lidar_track<'a>(
+    trajectory: &'a gnss::Trajectory,
+    track: &'a crate::attitude::TrackAttitude,
+    lever_arm_m: [f64; 3],
+) -> impl Fn(GpsTime) -> Option<([f64; 2], f64)> + Sync + 'a {
+    move |t| {
+        let s = trajectory.at(t)?;
+        let (h, _) = track.at(t);
+        let l = crate::pose::to_grid(h, [lever_arm_m[0], lever_arm_m[1]]);
+        Some((
+            [
+                s.position_m[0] - l[0] * s.grid_scale,
+                s.position_m[1] - l[1] * s.grid_scale,
+            ],
+            h,
+        ))
     }
 }
 

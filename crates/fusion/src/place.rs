@@ -160,9 +160,9 @@ impl<'a> Placer<'a> {
             // Inside a GNSS gap: the odometry's LiDAR position and heading; the antenna is the
             // lever arm away from it.
             let l = self.opts.extrinsics.lever_arm_m;
-            let (c, sn) = (h.cos(), h.sin());
-            s.position_m[0] = lidar[0] + (l[0] * c + l[1] * sn) * s.grid_scale;
-            s.position_m[1] = lidar[1] + (-l[0] * sn + l[1] * c) * s.grid_scale;
+            let g = crate::pose::to_grid(h, [l[0], l[1]]);
+            s.position_m[0] = lidar[0] + g[0] * s.grid_scale;
+            s.position_m[1] = lidar[1] + g[1] * s.grid_scale;
             hp[0] = h;
         }
         Some((s, hp))

@@ -38,6 +38,23 @@ pub fn attitude(heading_rad: f64, pitch_rad: f64, roll_rad: f64) -> Rotation3<f6
         * Rotation3::from_axis_angle(&Vector3::y_axis(), roll_rad)
 }
 
+/// An angle difference into (-pi, pi], radians.
+pub(crate) fn wrap_rad(a: f64) -> f64 {
+    let r = a.rem_euclid(std::f64::consts::TAU);
+    if r > std::f64::consts::PI {
+        r - std::f64::consts::TAU
+    } else {
+        r
+    }
+}
+
+/// A horizontal vehicle-frame vector (x right, y forward, metres) in grid axes (east, north)
+/// at `heading_rad` (clockwise from grid north): `Rz(-heading)` in the plane.
+pub(crate) fn to_grid(heading_rad: f64, [x, y]: [f64; 2]) -> [f64; 2] {
+    let (c, s) = (heading_rad.cos(), heading_rad.sin());
+    [x * c + y * s, -x * s + y * c]
+}
+
 /// Where the LiDAR is and how it is turned at one instant, in the output CRS.
 #[derive(Clone, Copy, Debug, PartialEq)]
 pub struct Pose {

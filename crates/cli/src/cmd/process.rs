@@ -175,7 +175,7 @@ pub fn execute(job: &Job) -> anyhow::Result<Outcome> {
         times.sort();
         times.dedup();
         let windows = if pose.odometry {
-            rtk_gaps(&fixes)
+            fusion::odometry::rtk_gaps(&fixes)
         } else {
             Vec::new()
         };
@@ -204,20 +204,7 @@ pub fn execute(job: &Job) -> anyhow::Result<Outcome> {
         if pose.odometry {
             // Anchors: the LiDAR's horizontal position and heading where RTK holds.
             let track = fusion::attitude::TrackAttitude::new(&trajectory, &opts.chords);
-            let l = pose.lever_arm_m;
-            let at = |t| {
-                let s = trajectory.at(t)?;
-                let (h, _) = track.at(t);
-                let (c, sn) = (h.cos(), h.sin());
-                let k = s.grid_scale;
-                Some((
-                    [
-                        s.position_m[0] - (l[0] * c + l[1] * sn) * k,
-                        s.position_m[1] - (-l[0] * sn + l[1] * c) * k,
-                    ],
-                    h,
-                ))
-            };
+            let at = fusion::odometry::lidar_track(&trajectory, &track, pose.lever_arm_m);
             bridge = Some(fusion::odometry::Bridge::new(keys, at));
         }
     }
@@ -277,24 +264,6 @@ pub fn execute(job: &Job) -> anyhow::Result<Outcome> {
     out.sidecars = write_sidecars(job, &trajectory, &out, &started)?;
     out.seconds = started.elapsed().as_secs_f64();
     Ok(out)
-}
-
-/// Spans without an RTK fixed solution for over 1.5 s, from the last fixed fix before to the
-/// first after (dropouts and float stretches), in time order.
-fn rtk_gaps(
-    fixes: &[Vec<gnss::Fix>],
-) -> Vec<(lidarfuse::timebase::GpsTime, lidarfuse::timebase::GpsTime)> {
-    let mut t: Vec<_> = fixes
-        .iter()
-        .flatten()
-        .filter(|f| f.quality == gnss::FixQuality::RtkFixed)
-        .map(|f| f.time)
-        .collect();
-    t.sort();
-    t.windows(2)
-        .filter(|w| w[1].as_nanos() - w[0].as_nanos() > 1_500_000_000)
-        .map(|w| (w[0], w[1]))
-        .collect()
 }
 
 /// An indicatif bar of the trajectory's time covered, with points/s and ETA.
