@@ -1,20 +1,9 @@
 //! The `lidarfuse` binary: exit codes, one-line errors naming the file, no output left behind
 //! on failure.
 
-use std::process::{Command, Output};
+use std::process::Command;
 
-use crate::util::{pcap, real, scratch};
-
-fn lidarfuse(args: &[&str]) -> Output {
-    Command::new(env!("CARGO_BIN_EXE_lidarfuse"))
-        .args(args)
-        .output()
-        .expect("run lidarfuse")
-}
-
-fn text(b: &[u8]) -> String {
-    String::from_utf8_lossy(b).into_owned()
-}
+use crate::util::{lidarfuse, pcap, real, scratch, text};
 
 #[test]
 fn info_text_and_json() {

@@ -3,20 +3,9 @@
 //! thread count and chunk size, and bad input (a clear error, exit 1, nothing left behind).
 
 use std::path::{Path, PathBuf};
-use std::process::{Command, Output};
+use std::process::Output;
 
-use crate::util::scratch;
-
-fn lidarfuse(args: &[&str]) -> Output {
-    Command::new(env!("CARGO_BIN_EXE_lidarfuse"))
-        .args(args)
-        .output()
-        .expect("run lidarfuse")
-}
-
-fn text(b: &[u8]) -> String {
-    String::from_utf8_lossy(b).into_owned()
-}
+use crate::util::{lidarfuse, scratch, text};
 
 fn s(p: &Path) -> String {
     p.to_str().unwrap().to_string()

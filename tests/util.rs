@@ -4,6 +4,19 @@ use std::path::PathBuf;
 
 use lidarfuse::vlp16::{Frame, FrameReader, Options};
 
+/// Runs the `lidarfuse` binary with `args`.
+pub fn lidarfuse(args: &[&str]) -> std::process::Output {
+    std::process::Command::new(env!("CARGO_BIN_EXE_lidarfuse"))
+        .args(args)
+        .output()
+        .expect("run lidarfuse")
+}
+
+/// Captured output as text.
+pub fn text(b: &[u8]) -> String {
+    String::from_utf8_lossy(b).into_owned()
+}
+
 /// A file under `../shared/data/real/`.
 pub fn real(rel: &str) -> PathBuf {
     let p = PathBuf::from(env!("CARGO_MANIFEST_DIR"))
