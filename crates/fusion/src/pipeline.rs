@@ -318,15 +318,7 @@ fn run_chunk(
         .position(|s| s.frame() == StageFrame::Cloud)
         .unwrap_or(stages.len());
     let frames_before = chunk.frames.len();
-    for (i, stage) in stages[..split].iter_mut().enumerate() {
-        let t = Instant::now();
-        let n_in = chunk.sensor_points();
-        stage.process(&mut chunk);
-        let r = &mut report.stages[i];
-        r.points_in += n_in;
-        r.points_out += chunk.sensor_points();
-        r.seconds += t.elapsed().as_secs_f64();
-    }
+    run_stages(&mut chunk, stages, 0..split, Chunk::sensor_points, report);
     report.frames_dropped += (frames_before - chunk.frames.len()) as u64;
     let t = Instant::now();
     if split == stages.len() {
@@ -355,24 +347,27 @@ fn run_chunk(
         report.unposed += p.unposed;
         report.frames_levelled += u64::from(p.tilt.is_some());
     }
-    run_cloud_stages(&mut chunk, stages, split, report);
+    let all = stages.len();
+    run_stages(&mut chunk, stages, split..all, Chunk::placed_points, report);
     encode(&chunk.placed, encoder, report)
 }
 
-/// The cloud stages from `first` on.
-fn run_cloud_stages(
+/// The stages `which` on `chunk`, each timed and its points counted in and out with `count`
+/// (sensor points for sensor-frame stages, placed points for cloud stages).
+fn run_stages(
     chunk: &mut Chunk,
     stages: &mut [Box<dyn Stage>],
-    first: usize,
+    which: std::ops::Range<usize>,
+    count: fn(&Chunk) -> u64,
     report: &mut ProcessReport,
 ) {
-    for (i, stage) in stages.iter_mut().enumerate().skip(first) {
+    for i in which {
         let t = Instant::now();
-        let n_in = chunk.placed_points();
-        stage.process(chunk);
+        let n_in = count(chunk);
+        stages[i].process(chunk);
         let r = &mut report.stages[i];
         r.points_in += n_in;
-        r.points_out += chunk.placed_points();
+        r.points_out += count(chunk);
         r.seconds += t.elapsed().as_secs_f64();
     }
 }
@@ -389,7 +384,8 @@ fn finish(
         stages[i].finish(&mut chunk);
         let held = chunk.placed_points();
         report.stages[i].points_out += held;
-        run_cloud_stages(&mut chunk, stages, i + 1, report);
+        let all = stages.len();
+        run_stages(&mut chunk, stages, i + 1..all, Chunk::placed_points, report);
         tail.extend(chunk.placed);
     }
     encode(&tail, encoder, report)
