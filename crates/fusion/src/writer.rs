@@ -102,6 +102,19 @@ impl Default for Stats {
 }
 
 impl Stats {
+    /// Count and bounds in metres of a file with offsets `offset_m` (zero bounds when empty).
+    fn summary(&self, offset_m: [f64; 3]) -> LasSummary {
+        if self.points == 0 {
+            return LasSummary::default();
+        }
+        let m = |v: [i32; 3]| std::array::from_fn(|i| f64::from(v[i]) * SCALE_M + offset_m[i]);
+        LasSummary {
+            points: self.points,
+            min_m: m(self.min),
+            max_m: m(self.max),
+        }
+    }
+
     fn add(&mut self, o: &Stats) {
         self.points += o.points;
         for i in 0..15 {
@@ -376,30 +389,20 @@ impl LasWriter {
             Some(Sink::Laz(mut w)) => w.close().map_err(|e| err(e.to_string()))?,
             Some(Sink::Las(out)) => {
                 let file = out.into_inner().map_err(|e| err(e.to_string()))?;
-                patch_header(file, &self.stats, self.offset_m).map_err(|e| err(e.to_string()))?;
+                patch_header(file, &self.stats, &self.stats.summary(self.offset_m))
+                    .map_err(|e| err(e.to_string()))?;
             }
             None => {}
         }
         std::fs::rename(&self.tmp, &self.target).map_err(|e| err(e.to_string()))?;
-        let s = &self.stats;
-        Ok(if s.points == 0 {
-            LasSummary::default()
-        } else {
-            let m =
-                |v: [i32; 3]| std::array::from_fn(|i| f64::from(v[i]) * SCALE_M + self.offset_m[i]);
-            LasSummary {
-                points: s.points,
-                min_m: m(s.min),
-                max_m: m(s.max),
-            }
-        })
+        Ok(self.stats.summary(self.offset_m))
     }
 }
 
 /// Writes the counts, bounds and EVLR start of a plain LAS 1.4 file whose records end where
 /// the file ends (LAS 1.4 R15 table 3: legacy counts at 107 and 111, zero for point format 6;
 /// bounds at 179; start of first EVLR at 235; point count at 247; counts by return at 255).
-fn patch_header(mut file: File, s: &Stats, offset_m: [f64; 3]) -> std::io::Result<()> {
+fn patch_header(mut file: File, s: &Stats, bounds_m: &LasSummary) -> std::io::Result<()> {
     use std::io::{Seek, SeekFrom, Write};
     let end = file.seek(SeekFrom::End(0))?;
     let mut put = |at: u64, bytes: &[u8]| -> std::io::Result<()> {
@@ -408,15 +411,7 @@ fn patch_header(mut file: File, s: &Stats, offset_m: [f64; 3]) -> std::io::Resul
     };
     put(107, &[0u8; 24])?;
     let mut bounds = Vec::with_capacity(48);
-    for (i, offset) in offset_m.iter().enumerate() {
-        let (lo, hi) = if s.points == 0 {
-            (0.0, 0.0)
-        } else {
-            (
-                f64::from(s.min[i]) * SCALE_M + offset,
-                f64::from(s.max[i]) * SCALE_M + offset,
-            )
-        };
+    for (lo, hi) in bounds_m.min_m.iter().zip(&bounds_m.max_m) {
         bounds.extend_from_slice(&hi.to_le_bytes());
         bounds.extend_from_slice(&lo.to_le_bytes());
     }
