@@ -41,11 +41,12 @@ pub struct MotionModel {
 
 impl MotionModel {
     /// A pushed survey cart or a walker: gentle accelerations (velocity wanders about
-    /// 0.3 m/s in a second).
+    /// 0.3 m/s in a second), and gentler still vertically (0.07 m/s in a second: it follows
+    /// the ground, so a phone's height noise through an RTK gap is not taken for motion).
     pub const CART: MotionModel = MotionModel {
         dynamics: Dynamics::ConstantVelocity,
         accel_psd_horizontal: 0.1,
-        accel_psd_vertical: 0.05,
+        accel_psd_vertical: 0.005,
         jerk_psd_horizontal: 0.1,
         jerk_psd_vertical: 0.02,
         initial_speed_sigma_mps: 3.0,
