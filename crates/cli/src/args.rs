@@ -123,9 +123,10 @@ pub struct ProcessArgs {
     /// Do not level sweeps against the ground they see (roll stays zero).
     #[arg(long)]
     pub no_level: bool,
-    /// Experimental: bridge RTK gaps with LiDAR odometry (not yet better than the GNSS bridge).
+    /// Keep the GNSS heading inside RTK gaps instead of LiDAR odometry's [config:
+    /// pose.odometry].
     #[arg(long)]
-    pub odometry: bool,
+    pub no_odometry: bool,
     /// Keep the points of the 2 m x 2 m column around the sensor (the people pushing the cart).
     #[arg(long)]
     pub no_crop: bool,

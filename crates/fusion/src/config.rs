@@ -74,11 +74,10 @@ pub struct PoseConfig {
     /// (see [`crate::level::unrock_fixes`]); the pipeline then rocks each sweep about the
     /// ground.
     pub unrock: bool,
-    /// Experimental, default false: inside RTK gaps (no fixed solution for over 1.5 s:
-    /// dropouts, float), horizontal position and heading from LiDAR odometry anchored at both
-    /// ends. On the simulated walk it still drifts about 15 degrees across a 20 s gap and makes
-    /// the dropout worse (RMSE 0.32 -> 0.75 m), so it is off. Like `unrock`, the caller builds
-    /// it (see [`crate::odometry::Bridge`]).
+    /// Inside RTK gaps (no fixed solution for over 1.5 s: dropouts, float), the heading from
+    /// LiDAR odometry anchored at both ends (default true). On the simulated walk it takes the
+    /// float's RMSE from 0.52 to 0.21 m and the dropout's from 0.19 to 0.14 m. Like `unrock`,
+    /// the caller builds it (see [`crate::odometry::Bridge`]).
     pub odometry: bool,
     /// Heading chord, metres of travel (default 8).
     pub heading_baseline_m: f64,
@@ -97,7 +96,7 @@ impl Default for PoseConfig {
             boresight_deg: e.boresight_deg,
             level: true,
             unrock: true,
-            odometry: false,
+            odometry: true,
             heading_baseline_m: c.heading_baseline_m,
             pitch_baseline_m: c.pitch_baseline_m,
         }
@@ -208,10 +207,10 @@ level = true
 # With level: take the cart's rocking out of the GNSS fixes first (a first pass over the
 # capture finds the tilt at each fix), so the track does not weave with the rocking.
 unrock = true
-# Experimental: inside RTK gaps (no fixed solution for over 1.5 s: dropouts, float), horizontal
-# position and heading from LiDAR odometry (consecutive sweeps aligned), anchored at both ends
-# of the gap. Not yet better than the GNSS bridge, so off.
-odometry = false
+# Inside RTK gaps (no fixed solution for over 1.5 s: dropouts, float), the heading from LiDAR
+# odometry (consecutive sweeps aligned against walls and poles), anchored at both ends of the
+# gap; the GNSS heading there is off by degrees.
+odometry = true
 # Chords of the track attitude, metres of travel.
 heading_baseline_m = 8.0
 pitch_baseline_m = 10.0

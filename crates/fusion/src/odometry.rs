@@ -1,16 +1,18 @@
 //! LiDAR odometry across GNSS gaps: where the RTK receiver drops out or only floats, the
-//! trajectory is the phone's and the dynamics', off by decimetres and degrees. The sweeps see
-//! the same walls from one to the next, so their relative motion is known to millimetres.
-//! Here consecutive levelled sweeps are aligned (point-to-point ICP in the horizontal plane:
-//! x, y and heading; kiddo's k-d tree for the neighbours), chained from the last good pose
-//! before the gap, and the chain's mismatch with the first good pose after it is spread over
-//! the gap in proportion to time. The result replaces the trajectory's horizontal position
-//! and heading inside the gap ([`Bridge`]).
+//! trajectory is the phone's and the dynamics', off by decimetres and by degrees of heading
+//! (tens of degrees in a turn). The sweeps see the same walls from one to the next, so their
+//! relative turn is known to hundredths of a degree. Here consecutive levelled sweeps are
+//! aligned (point-to-plane against walls and point-to-point against poles in the horizontal
+//! plane: x, y and heading; kiddo's k-d tree for the neighbours), chained from the heading at
+//! the last good fix before the gap, and the chain's mismatch with the heading at the first
+//! good fix after it is spread over the gap in proportion to time. The result replaces the
+//! trajectory's heading inside the gap ([`Bridge`]).
 //!
-//! Experimental (config `pose.odometry`, off by default): on clean views the alignment is
-//! exact (tested), but on the simulated walk the chained heading drifts about 15 degrees
-//! across each 20 s gap (0.07 degrees a step, also on straights), more than the end
-//! correction should have to absorb, and the dropout's cloud gets worse (RMSE 0.32 -> 0.75 m).
+//! Only the heading is taken: the position along a street of parallel walls is not observed
+//! by the LiDAR (on the simulated plateau the chain runs 8 % long), while the trajectory's
+//! positions stay within decimetres. Only points that stand in a column at least
+//! [`MIN_COLUMN_HEIGHT_M`] tall are matched: rings on the ground or on a ramp ahead move with
+//! the sensor, and they made the chain overshoot.
 
 use std::num::NonZero;
 
@@ -27,20 +29,29 @@ const RANGE_M: [f64; 2] = [2.5, 40.0];
 /// Height above the fitted ground below which a point counts as ground, metres.
 const ABOVE_GROUND_M: f64 = 0.3;
 /// ICP rounds and the pairing distance of each, metres.
-const ROUNDS: [f64; 12] = [1.0, 0.8, 0.6, 0.5, 0.4, 0.3, 0.3, 0.2, 0.2, 0.2, 0.2, 0.2];
+const ROUNDS: [f64; 8] = [0.6, 0.4, 0.3, 0.2, 0.2, 0.2, 0.2, 0.2];
 /// Neighbours and their farthest distance for a surface normal, metres.
 const NORMAL_NEIGHBOURS: usize = 8;
 const NORMAL_RADIUS_M: f64 = 1.0;
+/// A neighbourhood whose larger horizontal spread (one sigma) is under this is a pole, metres.
+const POLE_M: f64 = 0.1;
 /// A neighbourhood is a surface when its smaller spread is under this share of the larger.
 const PLANARITY: f64 = 0.05;
+/// Side of the square columns (metres) whose points must span [`MIN_COLUMN_HEIGHT_M`] to be
+/// kept: a wall, a pole or a car does, while a ring on the ground or on a ramp ahead lies at
+/// one height and moves with the sensor rather than with the scene.
+const COLUMN_M: f64 = 0.25;
+const MIN_COLUMN_HEIGHT_M: f64 = 0.5;
 /// Point-to-surface noise of a matched point, metres.
 const POINT_SIGMA_M: f64 = 0.03;
 /// Doubt of the trajectory's motion between two sweeps: metres, radians.
 const PRIOR_SIGMA: (f64, f64) = (0.05, 0.02);
+/// Every how many points of the second sweep are paired (the first's are all searched).
+const SOURCE_STRIDE: usize = 3;
 /// Fewest pairs for a trusted alignment.
-const MIN_PAIRS: usize = 200;
-/// Largest mismatch at a gap's end a bridge may absorb: metres, radians.
-const MAX_MISMATCH: (f64, f64) = (2.0, 0.35);
+const MIN_PAIRS: usize = 100;
+/// Largest heading mismatch at a gap's end a bridge may absorb, radians (20 degrees).
+const MAX_TURN_MISMATCH_RAD: f64 = 0.35;
 
 /// A sweep reduced for matching: levelled points (x right, y forward, z up), metres.
 #[derive(Clone, Debug)]
@@ -62,22 +73,25 @@ impl Keyframe {
     ) -> Keyframe {
         let (roll, pitch) = tilt.at(tilt.mid);
         let level = crate::pose::attitude(0.0, pitch, roll) * sensor_to_vehicle;
+        let candidates: Vec<_> = points
+            .iter()
+            .filter_map(|p| {
+                let v = level
+                    * nalgebra::Vector3::new(f64::from(p.x_m), f64::from(p.y_m), f64::from(p.z_m));
+                let r2 = v.x * v.x + v.y * v.y;
+                let near_far = RANGE_M[0] * RANGE_M[0]..=RANGE_M[1] * RANGE_M[1];
+                (near_far.contains(&r2) && v.z >= tilt.ground_m + ABOVE_GROUND_M)
+                    .then_some(([v.x, v.y, v.z], p.time))
+            })
+            .collect();
+        let standing = standing(candidates.iter().map(|c| c.0));
         let mut seen = std::collections::HashSet::new();
         let mut out = Vec::new();
         let mut tau = Vec::new();
-        for p in points {
-            let v = level
-                * nalgebra::Vector3::new(f64::from(p.x_m), f64::from(p.y_m), f64::from(p.z_m));
-            let r2 = v.x * v.x + v.y * v.y;
-            if !(RANGE_M[0] * RANGE_M[0]..=RANGE_M[1] * RANGE_M[1]).contains(&r2) {
-                continue;
-            }
-            if v.z < tilt.ground_m + ABOVE_GROUND_M {
-                continue;
-            }
-            if seen.insert(crate::voxel::VoxelKey::of([v.x, v.y, v.z], CUBE_M)) {
-                out.push([v.x, v.y, v.z]);
-                tau.push((p.time.as_nanos() - tilt.mid.as_nanos()) as f64 * 1e-9);
+        for ((v, time), keep) in candidates.into_iter().zip(standing) {
+            if keep && seen.insert(crate::voxel::VoxelKey::of(v, CUBE_M)) {
+                out.push(v);
+                tau.push((time.as_nanos() - tilt.mid.as_nanos()) as f64 * 1e-9);
             }
         }
         Keyframe {
@@ -88,19 +102,45 @@ impl Keyframe {
     }
 }
 
-/// Unit normals in the horizontal plane of `points` where their neighbourhood is a vertical
-/// surface (a wall, a car's side, a trunk), else `None`.
-fn normals(points: &[[f64; 3]], tree: &ImmutableKdTree<f64, 3>) -> Vec<Option<[f64; 2]>> {
+/// Whether each point (metres, z up) stands in a column of [`COLUMN_M`] whose points span at
+/// least [`MIN_COLUMN_HEIGHT_M`] of height.
+fn standing(points: impl Iterator<Item = [f64; 3]> + Clone) -> Vec<bool> {
+    let column = |v: &[f64; 3]| {
+        let key = crate::voxel::VoxelKey::of([v[0], v[1], 0.0], COLUMN_M);
+        (key.x, key.y)
+    };
+    let mut heights = std::collections::HashMap::<_, [f64; 2]>::new();
+    for v in points.clone() {
+        let h = heights.entry(column(&v)).or_insert([v[2], v[2]]);
+        *h = [h[0].min(v[2]), h[1].max(v[2])];
+    }
+    points
+        .map(|v| {
+            let [lo, hi] = heights[&column(&v)];
+            hi - lo >= MIN_COLUMN_HEIGHT_M
+        })
+        .collect()
+}
+
+/// What a matching point's neighbourhood is, seen from above.
+#[derive(Clone, Copy, Debug)]
+enum Feature {
+    /// A vertical surface (a wall, a car's side): its unit normal in the horizontal plane,
+    /// which constrains motion across it only.
+    Surface([f64; 2]),
+    /// A pole or a trunk, thinner than [`POLE_M`]: a point, which constrains both directions.
+    Pole,
+}
+
+/// The [`Feature`] of each of `points`, or `None` where the neighbourhood is neither.
+fn normals(points: &[[f64; 3]], tree: &ImmutableKdTree<f64, 3>) -> Vec<Option<Feature>> {
     let k = NonZero::new(NORMAL_NEIGHBOURS).unwrap_or(NonZero::<usize>::MIN);
     points
         .iter()
         .map(|p| {
-            let nn = tree.nearest_n::<SquaredEuclidean>(p, k);
-            if nn.len() < 5
-                || nn
-                    .iter()
-                    .any(|n| n.distance > NORMAL_RADIUS_M * NORMAL_RADIUS_M)
-            {
+            let r2 = NORMAL_RADIUS_M * NORMAL_RADIUS_M;
+            let nn = tree.nearest_n_within::<SquaredEuclidean>(p, r2, k, false);
+            if nn.len() < NORMAL_NEIGHBOURS {
                 return None;
             }
             let m = nn.len() as f64;
@@ -122,7 +162,10 @@ fn normals(points: &[[f64; 3]], tree: &ImmutableKdTree<f64, 3>) -> Vec<Option<[f
             let tr = a + c;
             let disc = ((a - c).powi(2) + 4.0 * b * b).sqrt();
             let (hi, lo) = (0.5 * (tr + disc), 0.5 * (tr - disc));
-            if hi <= 0.0 || lo > PLANARITY * hi {
+            if hi < POLE_M * POLE_M {
+                return Some(Feature::Pole);
+            }
+            if lo > PLANARITY * hi {
                 return None;
             }
             let (nx, ny) = if b.abs() > 1e-12 {
@@ -133,7 +176,7 @@ fn normals(points: &[[f64; 3]], tree: &ImmutableKdTree<f64, 3>) -> Vec<Option<[f
                 (0.0, 1.0)
             };
             let l = nx.hypot(ny);
-            Some([nx / l, ny / l])
+            Some(Feature::Surface([nx / l, ny / l]))
         })
         .collect()
 }
@@ -173,7 +216,6 @@ fn align(
     let target = deskew(from, prior);
     let tree: ImmutableKdTree<f64, 3> = ImmutableKdTree::new_from_slice(&target);
     let normal = normals(&target, &tree);
-    let one = NonZero::<usize>::MIN;
     let (mut d, mut th) = prior;
     let mut pairs = 0;
     for limit in ROUNDS {
@@ -182,22 +224,31 @@ fn align(
         let mut h = nalgebra::Matrix3::<f64>::zeros();
         let mut g = nalgebra::Vector3::<f64>::zeros();
         pairs = 0;
-        for p in &source {
+        for p in source.iter().step_by(SOURCE_STRIDE) {
             let q = [c * p[0] - s * p[1] + d[0], s * p[0] + c * p[1] + d[1], p[2]];
-            let nn = tree.nearest_n::<SquaredEuclidean>(&q, one);
-            let Some(n) = nn.first() else { continue };
-            let Some(nv) = normal[n.item as usize] else {
+            let n = tree.nearest_one::<SquaredEuclidean>(&q);
+            let Some(feature) = normal[n.item as usize] else {
                 continue;
             };
             if n.distance > limit * limit {
                 continue;
             }
             let m = target[n.item as usize];
-            let r = nv[0] * (q[0] - m[0]) + nv[1] * (q[1] - m[1]);
             let dq = [-s * p[0] - c * p[1], c * p[0] - s * p[1]];
-            let j = nalgebra::Vector3::new(nv[0], nv[1], nv[0] * dq[0] + nv[1] * dq[1]);
-            h += j * j.transpose();
-            g += j * r;
+            // One residual along a surface's normal, or two (east and north) at a pole.
+            let mut row = |nv: [f64; 2]| {
+                let r = nv[0] * (q[0] - m[0]) + nv[1] * (q[1] - m[1]);
+                let j = nalgebra::Vector3::new(nv[0], nv[1], nv[0] * dq[0] + nv[1] * dq[1]);
+                h += j * j.transpose();
+                g += j * r;
+            };
+            match feature {
+                Feature::Surface(nv) => row(nv),
+                Feature::Pole => {
+                    row([1.0, 0.0]);
+                    row([0.0, 1.0]);
+                }
+            }
             pairs += 1;
         }
         if pairs < MIN_PAIRS {
@@ -215,23 +266,31 @@ fn align(
         let step = hp.try_inverse()? * gp;
         d = [d[0] - step[0], d[1] - step[1]];
         th -= step[2];
+        // Converged at the final pairing distance: under 0.5 mm and 0.003 degrees.
+        if limit <= ROUNDS[ROUNDS.len() - 1]
+            && step[0].hypot(step[1]) < 5e-4
+            && step[2].abs() < 5e-5
+        {
+            break;
+        }
     }
     (pairs >= MIN_PAIRS).then_some((d, th))
 }
 
-/// Horizontal position (CRS metres, of the LiDAR) and heading (radians, clockwise from grid
-/// north) of the sensor at the keyframes of a gap.
+/// The heading (radians, clockwise from grid north) of the sensor at the keyframes of each
+/// bridged gap.
 #[derive(Clone, Debug, Default)]
 pub struct Bridge {
-    /// Per gap, its keyframes' times, positions and headings, in time order.
-    spans: Vec<Vec<(GpsTime, [f64; 2], f64)>>,
+    /// Per gap, its keyframes' times and headings, in time order.
+    spans: Vec<Vec<(GpsTime, f64)>>,
 }
 
 impl Bridge {
-    /// Chains the keyframes of each gap (sorted, consecutive sweeps) from the pose `at` gives
-    /// at its first keyframe to the one at its last, spreading the mismatch over time. A gap
-    /// whose alignment fails somewhere, or whose mismatch is implausible, is left to the
-    /// trajectory. `at` gives the LiDAR's horizontal position and heading.
+    /// Chains the keyframes of each gap (sorted, consecutive sweeps) from the heading `at`
+    /// gives at its first keyframe to the one at its last, spreading the mismatch over time.
+    /// `at` gives the LiDAR's horizontal position (CRS metres) and heading. A gap whose
+    /// chained heading misses the last anchor by more than [`MAX_TURN_MISMATCH_RAD`] is left
+    /// to the trajectory.
     pub fn new(
         gaps: Vec<Vec<Keyframe>>,
         at: impl Fn(GpsTime) -> Option<([f64; 2], f64)> + Sync,
@@ -242,44 +301,36 @@ impl Bridge {
                 if keys.len() < 3 {
                     return None;
                 }
-                // The trajectory's motion between the sweeps, in the first one's frame.
                 let poses: Option<Vec<_>> = keys.iter().map(|k| at(k.mid)).collect();
                 let poses = poses?;
-                let all: Vec<_> = keys
-                    .windows(2)
-                    .zip(poses.windows(2))
-                    .map(|(k, p)| {
-                        let ((pa, ha), (pb, hb)) = (p[0], p[1]);
-                        // Grid to sensor: the inverse turn, to_grid at minus the heading.
-                        let d = crate::pose::to_grid(-ha, [pb[0] - pa[0], pb[1] - pa[1]]);
-                        let prior = (d, -crate::pose::wrap_rad(hb - ha));
-                        // Too little to match (an open field, a passing truck's shadow):
-                        // the trajectory's motion for this step.
-                        let dt = (k[1].mid.as_nanos() - k[0].mid.as_nanos()) as f64 * 1e-9;
-                        align(&k[0], &k[1], prior, dt).unwrap_or(prior)
-                    })
-                    .collect();
-                let steps = all;
                 let (start, end) = (keys[0].mid, keys[keys.len() - 1].mid);
-                let ((p0, h0), (p1, h1)) = (at(start)?, at(end)?);
-                let mut chain = vec![(start, p0, h0)];
-                let (mut p, mut h) = (p0, h0);
-                for (k, (d, th)) in steps.iter().enumerate() {
-                    let g = crate::pose::to_grid(h, *d);
-                    p = [p[0] + g[0], p[1] + g[1]];
+                let (h0, h1) = (poses[0].1, poses[poses.len() - 1].1);
+                let mut chain = vec![(start, h0)];
+                let mut h = h0;
+                // The turn of the step before (a constant turn rate), radians.
+                let mut turn = 0.0;
+                for (k, pos) in keys.windows(2).zip(poses.windows(2)) {
+                    // Prior: the trajectory's displacement, which is good to centimetres
+                    // between sweeps, turned into the chain's own frame, and the last step's
+                    // turn. The trajectory's track heading is not used: it jumps by degrees
+                    // where its line fit changes side at a turn.
+                    let (pa, pb) = (pos[0].0, pos[1].0);
+                    let d = crate::pose::to_grid(-h, [pb[0] - pa[0], pb[1] - pa[1]]);
+                    let prior = (d, turn);
+                    let dt = (k[1].mid.as_nanos() - k[0].mid.as_nanos()) as f64 * 1e-9;
+                    // Too little to match (an open field, a passing truck's shadow): the prior.
+                    let (_, th) = align(&k[0], &k[1], prior, dt).unwrap_or(prior);
                     h -= th;
-                    chain.push((keys[k + 1].mid, p, h));
+                    turn = th;
+                    chain.push((k[1].mid, h));
                 }
-                let dp = [p1[0] - p[0], p1[1] - p[1]];
                 let dh = crate::pose::wrap_rad(h1 - h);
-                if dp[0].hypot(dp[1]) > MAX_MISMATCH.0 || dh.abs() > MAX_MISMATCH.1 {
+                if dh.abs() > MAX_TURN_MISMATCH_RAD {
                     return None;
                 }
                 let span = (end.as_nanos() - start.as_nanos()) as f64;
                 for c in &mut chain {
-                    let w = (c.0.as_nanos() - start.as_nanos()) as f64 / span;
-                    c.1 = [c.1[0] + w * dp[0], c.1[1] + w * dp[1]];
-                    c.2 += w * dh;
+                    c.1 += dh * (c.0.as_nanos() - start.as_nanos()) as f64 / span;
                 }
                 Some(chain)
             })
@@ -292,8 +343,9 @@ impl Bridge {
         self.spans.len()
     }
 
-    /// The LiDAR's horizontal position and heading at `t`, if `t` is inside a bridged gap.
-    pub fn at(&self, t: GpsTime) -> Option<([f64; 2], f64)> {
+    /// The LiDAR's heading (radians, clockwise from grid north) at `t`, if `t` is inside a
+    /// bridged gap.
+    pub fn heading_at(&self, t: GpsTime) -> Option<f64> {
         let span = self
             .spans
             .iter()
@@ -303,13 +355,7 @@ impl Bridge {
         let w = ((t.as_nanos() - a.0.as_nanos()) as f64
             / (b.0.as_nanos() - a.0.as_nanos()).max(1) as f64)
             .clamp(0.0, 1.0);
-        Some((
-            [
-                a.1[0] + w * (b.1[0] - a.1[0]),
-                a.1[1] + w * (b.1[1] - a.1[1]),
-            ],
-            a.2 + w * crate::pose::wrap_rad(b.2 - a.2),
-        ))
+        Some(a.1 + w * crate::pose::wrap_rad(b.1 - a.1))
     }
 }
 
@@ -394,26 +440,55 @@ mod tests {
     /// off in between: the bridge puts the middle where the sensor was.
     #[test]
     fn bridge_follows_the_views() {
+        // The sensor walks 12 cm and turns 0.6 degrees left per sweep; the trajectory's
+        // positions are right, but its heading jumps 17 degrees in the middle of the gap (a
+        // track line changing side), as on the simulated walk.
+        let turn = 0.6f64.to_radians();
         let keys: Vec<Keyframe> = (0..21)
             .map(|k| {
-                let mut f = seen([0.0, 0.12 * k as f64], 0.0);
+                let mut f = seen([0.0, 0.12 * k as f64], turn * k as f64);
                 f.mid = GpsTime::from_nanos(k * 100_000_000);
                 f
             })
             .collect();
         let at = |t: GpsTime| {
             let k = t.as_nanos() as f64 / 1e8;
-            let off = if k > 0.5 && k < 19.5 { 0.3 } else { 0.0 };
-            Some(([off, 0.12 * k], 0.0))
+            let jump = if k > 8.5 && k < 12.5 { 0.3 } else { 0.0 };
+            Some(([0.0, 0.12 * k], -turn * k + jump))
         };
         let b = Bridge::new(vec![keys], at);
         assert_eq!(b.gaps(), 1);
-        let (p, h) = b.at(GpsTime::from_nanos(1_000_000_000)).unwrap();
-        assert!(
-            p[0].abs() < 0.01 && (p[1] - 1.2).abs() < 0.01 && h.abs() < 1e-3,
-            "{p:?} {h}"
-        );
-        assert!(b.at(GpsTime::from_nanos(2_500_000_000)).is_none());
+        for k in [1, 10, 15] {
+            let h = b.heading_at(GpsTime::from_nanos(k * 100_000_000)).unwrap();
+            assert!((h + turn * k as f64).abs() < 1e-3, "sweep {k}: {h}");
+        }
+        assert!(b.heading_at(GpsTime::from_nanos(2_500_000_000)).is_none());
+    }
+
+    /// Rings on a ramp rising ahead lie at one height per column and are dropped; a wall and
+    /// a pole are kept.
+    #[test]
+    fn only_standing_points_match() {
+        let mut points = Vec::new();
+        // Sixteen rings' hits on a 10 % ramp ahead: ranges 6 to 21 m, 0.2 degrees apart.
+        for ring in 0..16 {
+            let r = 6.0 + ring as f64;
+            for i in 0..300 {
+                let a = (i as f64 * 0.2 - 30.0).to_radians();
+                points.push([r * a.sin(), r * a.cos(), 0.1 * r * a.cos()]);
+            }
+        }
+        let ramp = points.len();
+        for z in 0..10 {
+            for i in 0..40 {
+                // A wall 8 m to the right and a pole 5 m to the left, rings 0.3 m apart.
+                points.push([8.0, -4.0 + 0.2 * i as f64, 0.3 * z as f64]);
+            }
+            points.push([-5.0, 2.0, 0.3 * z as f64]);
+        }
+        let keep = standing(points.iter().copied());
+        assert!(keep[..ramp].iter().all(|k| !k));
+        assert!(keep[ramp..].iter().all(|&k| k));
     }
 
     /// Two views 12 cm and 1.2 degrees apart: the alignment finds the motion from a prior

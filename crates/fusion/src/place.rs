@@ -148,7 +148,7 @@ impl<'a> Placer<'a> {
             };
             return Some((s, [h, p]));
         }
-        let mut s = cursor.at(t)?;
+        let s = cursor.at(t)?;
         let mut hp = match &self.track {
             Some(track) => {
                 let (h, p) = track.at(t);
@@ -156,13 +156,8 @@ impl<'a> Placer<'a> {
             }
             None => [s.heading_rad, s.pitch_rad],
         };
-        if let Some((lidar, h)) = self.bridge.and_then(|b| b.at(t)) {
-            // Inside a GNSS gap: the odometry's LiDAR position and heading; the antenna is the
-            // lever arm away from it.
-            let l = self.opts.extrinsics.lever_arm_m;
-            let g = crate::pose::to_grid(h, [l[0], l[1]]);
-            s.position_m[0] = lidar[0] + g[0] * s.grid_scale;
-            s.position_m[1] = lidar[1] + g[1] * s.grid_scale;
+        if let Some(h) = self.bridge.and_then(|b| b.heading_at(t)) {
+            // Inside a GNSS gap: the odometry's heading.
             hp[0] = h;
         }
         Some((s, hp))

@@ -118,8 +118,8 @@ fn job(a: &ProcessArgs) -> anyhow::Result<Job> {
     if a.no_level {
         config.pose.level = false;
     }
-    if a.odometry {
-        config.pose.odometry = true;
+    if a.no_odometry {
+        config.pose.odometry = false;
     }
     if a.no_crop {
         config.stage.retain(|s| !matches!(s, StageConfig::Crop(_)));
