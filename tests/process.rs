@@ -129,6 +129,40 @@ fn process_a_simulated_walk() {
     assert!(wall_pp < wall_pf, "{wall_pp} {wall_pf}");
 }
 
+/// Over the top of the ramp (10 % onto the flat plateau) with RTK fixed: a 10 m track chord
+/// smears the change of slope, and the ground profile's pitch takes most of that out. Measured
+/// 0.061 m RMSE within 20 m with it, 0.069 m without.
+#[test]
+fn ground_profile_sharpens_the_top_of_the_ramp() {
+    let dir = scratch("process-ramp");
+    let path = dir.join("path.json");
+    std::fs::write(
+        &path,
+        r#"{"start_m": [35.0, 65.0], "heading_deg": 90.0,
+            "segments": [{"kind": "stop", "duration_s": 3.0},
+                         {"kind": "straight", "length_m": 30.0, "speed_mps": 1.2}],
+            "speed_change_s": 2.0,
+            "resonance": {"pitch_deg": 0.8, "pitch_hz": 1.6, "roll_deg": 0.6, "roll_hz": 1.1,
+                          "reference_speed_mps": 1.2}}"#,
+    )
+    .unwrap();
+    let sim = simulate(&dir, "30", &["--no-float", "--path", &s(&path)]);
+    let off = dir.join("off.toml");
+    std::fs::write(&off, "[pose]\nground_profile = false\n").unwrap();
+    let rmse = |name: &str, extra: &[&str]| {
+        let cloud = dir.join(name);
+        let out = process(&sim, &cloud, false, extra);
+        assert!(out.status.success(), "{}", text(&out.stderr));
+        eval(&sim, &cloud)["cloud"]["rmse_m"].as_f64().unwrap()
+    };
+    let (with, without) = (
+        rmse("on.las", &[]),
+        rmse("off.las", &["--config", &s(&off)]),
+    );
+    eprintln!("RMSE within 20 m over the ramp's top: {with:.4} m with the ground profile, {without:.4} m without");
+    assert!(with < 0.95 * without && with < 0.07, "{with} {without}");
+}
+
 /// The same input gives the same bytes with 1 and 2 threads and with chunks of 3 or 16 sweeps,
 /// with every kind of stage in the pipeline (the outlier windows and voxel maps run across
 /// chunk edges); and `config init` writes a config that is the defaults.

@@ -265,42 +265,7 @@ fn kink_aware(
 #[cfg(test)]
 mod tests {
     use super::*;
-    use gnss::{CrsChoice, EnuFrame, EstimateOptions, Fix, FixQuality, Geodetic, Sigma};
-
-    /// A trajectory through noise-free 1 Hz RTK fixes of `path(t)` (ENU metres), `n` seconds.
-    fn trajectory(n: i64, path: impl Fn(f64) -> [f64; 3]) -> Trajectory {
-        let frame = EnuFrame::new(Geodetic {
-            lat_deg: 47.5,
-            lon_deg: 19.0,
-            height_m: 100.0,
-        });
-        let fixes: Vec<Fix> = (0..=n)
-            .map(|i| Fix {
-                time: GpsTime::from_nanos(1_300_000_000_000_000_000 + i * 1_000_000_000),
-                time_base: gnss::TimeBase::Gps,
-                position: frame.to_geodetic(path(i as f64)),
-                quality: FixQuality::RtkFixed,
-                sigma: Sigma {
-                    east_m: 0.01,
-                    north_m: 0.01,
-                    up_m: 0.02,
-                    origin: gnss::SigmaOrigin::Receiver,
-                },
-                dop: Default::default(),
-                reported: Default::default(),
-                satellites: None,
-                speed_mps: None,
-                course_deg: None,
-                source: 0,
-                line: 0,
-            })
-            .collect();
-        let opts = EstimateOptions {
-            crs: CrsChoice::Enu,
-            ..Default::default()
-        };
-        gnss::estimate(&[fixes], &opts).unwrap().0
-    }
+    use crate::test_util::trajectory;
 
     fn at(att: &TrackAttitude, t_s: f64) -> (f64, f64) {
         att.at(GpsTime::from_nanos(

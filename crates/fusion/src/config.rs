@@ -79,6 +79,10 @@ pub struct PoseConfig {
     /// float's RMSE from 0.52 to 0.21 m and the dropout's from 0.19 to 0.14 m. Like `unrock`,
     /// the caller builds it (see [`crate::odometry::Bridge`]).
     pub odometry: bool,
+    /// With `level`: each sweep's pitch set so that the ground it sees near the track lies at
+    /// the track's heights (default true), sharp where the slope changes (see
+    /// [`crate::profile`]).
+    pub ground_profile: bool,
     /// Heading chord, metres of travel (default 8).
     pub heading_baseline_m: f64,
     /// Pitch chord, metres of travel (default 10).
@@ -97,6 +101,7 @@ impl Default for PoseConfig {
             level: true,
             unrock: true,
             odometry: true,
+            ground_profile: true,
             heading_baseline_m: c.heading_baseline_m,
             pitch_baseline_m: c.pitch_baseline_m,
         }
@@ -132,6 +137,7 @@ impl PipelineConfig {
                 level: false,
                 unrock: false,
                 odometry: false,
+                ground_profile: false,
                 ..Default::default()
             },
             stage: vec![
@@ -173,6 +179,7 @@ impl PipelineConfig {
             },
             level: p.level.then(LevelOptions::default),
             unrocked: p.level && p.unrock,
+            ground_profile: p.level && p.ground_profile,
         }
     }
 
@@ -211,6 +218,9 @@ unrock = true
 # odometry (consecutive sweeps aligned against walls and poles), anchored at both ends of the
 # gap; the GNSS heading there is off by degrees.
 odometry = true
+# With level: each sweep's pitch set so that the ground it sees near the track lies at the
+# track's heights, sharp where the slope changes (a 10 m chord smears the foot of a ramp).
+ground_profile = true
 # Chords of the track attitude, metres of travel.
 heading_baseline_m = 8.0
 pitch_baseline_m = 10.0

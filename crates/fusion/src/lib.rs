@@ -39,7 +39,10 @@ pub mod odometry;
 pub mod pipeline;
 pub mod place;
 pub mod pose;
+pub mod profile;
 pub mod stages;
+#[cfg(test)]
+mod test_util;
 pub mod voxel;
 pub mod writer;
 

@@ -11,7 +11,7 @@
 //! Only the heading is taken: the position along a street of parallel walls is not observed
 //! by the LiDAR (on the simulated plateau the chain runs 8 % long), while the trajectory's
 //! positions stay within decimetres. Only points that stand in a column at least
-//! [`MIN_COLUMN_HEIGHT_M`] tall are matched: rings on the ground or on a ramp ahead move with
+//! 0.5 m tall are matched: rings on the ground or on a ramp ahead move with
 //! the sensor, and they made the chain overshoot.
 
 use std::num::NonZero;
@@ -289,7 +289,7 @@ impl Bridge {
     /// Chains the keyframes of each gap (sorted, consecutive sweeps) from the heading `at`
     /// gives at its first keyframe to the one at its last, spreading the mismatch over time.
     /// `at` gives the LiDAR's horizontal position (CRS metres) and heading. A gap whose
-    /// chained heading misses the last anchor by more than [`MAX_TURN_MISMATCH_RAD`] is left
+    /// chained heading misses the last anchor by more than 20 degrees is left
     /// to the trajectory.
     pub fn new(
         gaps: Vec<Vec<Keyframe>>,

@@ -4,7 +4,8 @@
 //!
 //! The pose comes from the trajectory (antenna position, grid scale), the track attitude
 //! ([`crate::attitude`]: heading and pitch from chords of the track), the sweep's tilt against
-//! the ground ([`crate::level`]: roll and the rocking in pitch) and the extrinsics. olp's
+//! the ground ([`crate::level`]: roll and the rocking in pitch), the pitch that lays the
+//! ground it sees on the track's heights ([`crate::profile`]) and the extrinsics. olp's
 //! method is kept for comparison: the latest trajectory knot at or before the sweep, heading
 //! and pitch from the difference to the knot before.
 
@@ -16,11 +17,22 @@ use crate::attitude::{ChordOptions, TrackAttitude};
 use crate::level::{ground_tilt, LevelOptions, Tilt};
 use crate::odometry::Bridge;
 use crate::pose::{attitude, Extrinsics, Pose};
+use crate::profile::TrackGround;
 use crate::writer::OutPoint;
 
 /// One VLP-16 firing sequence, nanoseconds (manual: 55.296 µs). Points of one sequence share a
 /// pose: its lasers fire within 37 µs, under a millimetre of travel at 20 m/s.
 const SEQUENCE_NS: i64 = 55_296;
+
+/// Every how many points of a sweep is tried as ground for the pitch against the ground
+/// profile; nearest and farthest horizontal distance of those points, metres; and how far
+/// (metres) the height under the antenna there may differ from the sensor's own.
+/// ([`crate::profile`])
+const PROFILE_STRIDE: usize = 2;
+const PROFILE_RANGE_M: [f64; 2] = [3.0, 20.0];
+/// Half width of the strip along the vehicle where points are tried, metres.
+const PROFILE_HALF_WIDTH_M: f64 = 3.0;
+const PROFILE_BAND_M: f64 = 1.0;
 
 /// How poses follow the motion.
 #[derive(Clone, Copy, Debug, Default, PartialEq, Eq, serde::Serialize, serde::Deserialize)]
@@ -63,6 +75,9 @@ pub struct PoseOptions {
     /// The trajectory is of the antenna without the rocking (its fixes moved by
     /// [`crate::level::unrock_fixes`]), so levelled sweeps rock about the ground.
     pub unrocked: bool,
+    /// With `level`: each sweep's pitch corrected so that the ground it sees near the track
+    /// lies at the track's heights ([`crate::profile`]).
+    pub ground_profile: bool,
 }
 
 impl Default for PoseOptions {
@@ -75,6 +90,7 @@ impl Default for PoseOptions {
             chords: ChordOptions::default(),
             level: Some(LevelOptions::default()),
             unrocked: false,
+            ground_profile: true,
         }
     }
 }
@@ -90,6 +106,8 @@ pub struct Placed {
     pub tilt: Option<Tilt>,
     /// The LiDAR origin at the sweep's first firing, CRS metres.
     pub origin_m: Option<[f64; 3]>,
+    /// Pitch added against the ground profile, radians (0 without one).
+    pub dpitch_rad: f64,
 }
 
 /// Places sweeps with one trajectory; shared by all threads.
@@ -103,6 +121,8 @@ pub struct Placer<'a> {
     vertical_deg: Vec<f32>,
     /// LiDAR odometry inside GNSS gaps.
     bridge: Option<&'a Bridge>,
+    /// The track's heights, for the pitch against the ground profile.
+    ground: Option<TrackGround>,
 }
 
 impl<'a> Placer<'a> {
@@ -126,6 +146,8 @@ impl<'a> Placer<'a> {
             },
             vertical_deg: vertical_deg.iter().map(|&d| d as f32).collect(),
             bridge,
+            ground: (opts.level.is_some() && opts.ground_profile)
+                .then(|| TrackGround::new(trajectory)),
         }
     }
 
@@ -177,8 +199,10 @@ impl<'a> Placer<'a> {
             .level
             .and_then(|o| ground_tilt(&frame.points, &boresight, &o));
         let mut cursor = self.trajectory.cursor();
-        let pose_at = |cursor: &mut gnss::Cursor<'_>, t: GpsTime| {
+        // `dpitch`: radians added to the pitch (the ground profile's correction).
+        let pose_at = |cursor: &mut gnss::Cursor<'_>, t: GpsTime, dpitch: f64| {
             let (s, [h, p]) = self.vehicle_at(cursor, t)?;
+            let p = p + dpitch;
             Some(match out.tilt {
                 Some(tilt) if self.opts.unrocked => {
                     let (roll, dp) = tilt.at(t);
@@ -198,10 +222,53 @@ impl<'a> Placer<'a> {
                 None => Pose::new(s.position_m, [h, p, 0.0], s.grid_scale, ext),
             })
         };
+        let dpitch = match (&self.ground, out.tilt) {
+            (Some(ground), Some(_)) => {
+                let mut pairs = Vec::new();
+                let mut cursor = self.trajectory.cursor();
+                let h_ag = ext.lever_arm_m[2] - out.tilt.map_or(0.0, |t| t.ground_m);
+                let mut cached: Option<(i64, Pose)> = None;
+                for p in frame.points.iter().step_by(PROFILE_STRIDE) {
+                    let s = [f64::from(p.x_m), f64::from(p.y_m), f64::from(p.z_m)];
+                    let v = boresight * nalgebra::Vector3::from(s);
+                    let r = v.x.hypot(v.y);
+                    // Beside the way ahead or behind cannot be near the track (but in a
+                    // tight turn, where fewer points remain).
+                    let beside = v.x.abs() > PROFILE_HALF_WIDTH_M;
+                    if !(PROFILE_RANGE_M[0]..=PROFILE_RANGE_M[1]).contains(&r)
+                        || v.z > 0.0
+                        || beside
+                    {
+                        continue;
+                    }
+                    let t_ns = p.time.as_nanos();
+                    let pose = match cached {
+                        Some((t0, pose)) if (t_ns - t0).abs() < SEQUENCE_NS => pose,
+                        _ => match pose_at(&mut cursor, p.time, 0.0) {
+                            Some(pose) => {
+                                cached = Some((t_ns, pose));
+                                pose
+                            }
+                            None => continue,
+                        },
+                    };
+                    let w = pose.apply(s);
+                    if let Some(z) = ground.antenna_z_near([w[0], w[1]]) {
+                        let d = z - w[2];
+                        if (d - h_ag).abs() < PROFILE_BAND_M {
+                            pairs.push((v.y, d));
+                        }
+                    }
+                }
+                crate::profile::pitch_correction(&pairs).unwrap_or(0.0)
+            }
+            _ => 0.0,
+        };
+        out.dpitch_rad = dpitch;
         let frame_pose = match (self.opts.motion, frame.first_time) {
             (Motion::PerFrame, Some(t)) => {
                 let t = t.max(self.trajectory.start());
-                match pose_at(&mut cursor, t) {
+                match pose_at(&mut cursor, t, dpitch) {
                     Some(p) => Some(p),
                     None => {
                         out.unposed = frame.points.len() as u64;
@@ -217,7 +284,7 @@ impl<'a> Placer<'a> {
             let pose = match (frame_pose, cached) {
                 (Some(pose), _) => pose,
                 (None, Some((t0, pose))) if (t_ns - t0).abs() < SEQUENCE_NS => pose,
-                (None, _) => match pose_at(&mut cursor, p.time) {
+                (None, _) => match pose_at(&mut cursor, p.time, dpitch) {
                     Some(pose) => {
                         cached = Some((t_ns, pose));
                         pose
