@@ -13,6 +13,7 @@
 //! the track is taken as zero (nothing without an IMU can see it).
 
 use nalgebra::{Matrix5, Rotation3, Vector3, Vector5};
+use rayon::prelude::*;
 use timebase::GpsTime;
 use vlp16::Point;
 
@@ -72,6 +73,9 @@ impl Tilt {
         )
     }
 }
+
+/// Sweeps fitted together on the worker threads in the first pass.
+const SURVEY_BATCH: usize = 32;
 
 /// Every this many points of a sweep is a ground candidate.
 const CANDIDATE_STRIDE: usize = 3;
@@ -196,6 +200,32 @@ impl TiltSeries {
         let shift = |t: GpsTime| GpsTime::from_nanos(t.as_nanos() + off);
         let mut tilts = Vec::new();
         let mut keys: Vec<Vec<crate::odometry::Keyframe>> = vec![Vec::new(); windows.len()];
+        // The wanted sweeps are decoded here and fitted on the worker threads, a batch at a
+        // time (bounded memory); results are kept in capture order.
+        let mut batch: Vec<(vlp16::Frame, bool, Option<usize>)> = Vec::new();
+        let mut flush = |batch: &mut Vec<(vlp16::Frame, bool, Option<usize>)>| {
+            let fitted: Vec<_> = batch
+                .par_iter()
+                .map(|(f, at_fix, gap)| {
+                    let mut t = ground_tilt(&f.points, sensor_to_vehicle, opts)?;
+                    let key = gap.map(|w| {
+                        let mut key =
+                            crate::odometry::Keyframe::new(&f.points, sensor_to_vehicle, &t);
+                        key.mid = shift(key.mid);
+                        (w, key)
+                    });
+                    t.mid = shift(t.mid);
+                    Some((at_fix.then_some(t), key))
+                })
+                .collect();
+            for (tilt, key) in fitted.into_iter().flatten() {
+                tilts.extend(tilt);
+                if let Some((w, key)) = key {
+                    keys[w].push(key);
+                }
+            }
+            batch.clear();
+        };
         for f in frames {
             let f = f.map_err(|e| crate::Error::Input {
                 message: e.to_string(),
@@ -207,22 +237,14 @@ impl TiltSeries {
             let at_fix = times.get(k).is_some_and(|t| *t <= b);
             let w = windows.partition_point(|w| w.1 < a);
             let in_gap = windows.get(w).is_some_and(|w| w.0 <= b);
-            if !(at_fix || in_gap) {
-                continue;
-            }
-            let Some(mut t) = ground_tilt(&f.points, sensor_to_vehicle, opts) else {
-                continue;
-            };
-            if in_gap {
-                let mut key = crate::odometry::Keyframe::new(&f.points, sensor_to_vehicle, &t);
-                key.mid = shift(key.mid);
-                keys[w].push(key);
-            }
-            t.mid = shift(t.mid);
-            if at_fix {
-                tilts.push(t);
+            if at_fix || in_gap {
+                batch.push((f, at_fix, in_gap.then_some(w)));
+                if batch.len() == SURVEY_BATCH {
+                    flush(&mut batch);
+                }
             }
         }
+        flush(&mut batch);
         Ok((TiltSeries { tilts }, keys))
     }
 

@@ -132,11 +132,10 @@ enum Feature {
     Pole,
 }
 
-/// The [`Feature`] of each of `points`, or `None` where the neighbourhood is neither.
-fn normals(points: &[[f64; 3]], tree: &ImmutableKdTree<f64, 3>) -> Vec<Option<Feature>> {
+/// The [`Feature`] of point `i` of `points`, or `None` where its neighbourhood is neither.
+fn feature(points: &[[f64; 3]], tree: &ImmutableKdTree<f64, 3>, i: usize) -> Option<Feature> {
     let k = NonZero::new(NORMAL_NEIGHBOURS).unwrap_or(NonZero::<usize>::MIN);
-    points
-        .iter()
+    std::iter::once(&points[i])
         .map(|p| {
             let r2 = NORMAL_RADIUS_M * NORMAL_RADIUS_M;
             let nn = tree.nearest_n_within::<SquaredEuclidean>(p, r2, k, false);
@@ -178,7 +177,8 @@ fn normals(points: &[[f64; 3]], tree: &ImmutableKdTree<f64, 3>) -> Vec<Option<Fe
             let l = nx.hypot(ny);
             Some(Feature::Surface([nx / l, ny / l]))
         })
-        .collect()
+        .next()
+        .flatten()
 }
 
 /// The motion from one keyframe to the next in the first's frame: `[dx, dy]` metres and the
@@ -215,7 +215,8 @@ fn align(
     };
     let target = deskew(from, prior);
     let tree: ImmutableKdTree<f64, 3> = ImmutableKdTree::new_from_slice(&target);
-    let normal = normals(&target, &tree);
+    // Features are found only for the target points that get matched, once each.
+    let mut features: Vec<Option<Option<Feature>>> = vec![None; target.len()];
     let (mut d, mut th) = prior;
     let mut pairs = 0;
     for limit in ROUNDS {
@@ -227,13 +228,15 @@ fn align(
         for p in source.iter().step_by(SOURCE_STRIDE) {
             let q = [c * p[0] - s * p[1] + d[0], s * p[0] + c * p[1] + d[1], p[2]];
             let n = tree.nearest_one::<SquaredEuclidean>(&q);
-            let Some(feature) = normal[n.item as usize] else {
-                continue;
-            };
             if n.distance > limit * limit {
                 continue;
             }
-            let m = target[n.item as usize];
+            let i = n.item as usize;
+            let Some(feature) = *features[i].get_or_insert_with(|| feature(&target, &tree, i))
+            else {
+                continue;
+            };
+            let m = target[i];
             let dq = [-s * p[0] - c * p[1], c * p[0] - s * p[1]];
             // One residual along a surface's normal, or two (east and north) at a pole.
             let mut row = |nv: [f64; 2]| {
