@@ -106,8 +106,6 @@ pub struct Placed {
     pub tilt: Option<Tilt>,
     /// The LiDAR origin at the sweep's first firing, CRS metres.
     pub origin_m: Option<[f64; 3]>,
-    /// Pitch added against the ground profile, radians (0 without one).
-    pub dpitch_rad: f64,
 }
 
 /// Places sweeps with one trajectory; shared by all threads.
@@ -185,6 +183,53 @@ impl<'a> Placer<'a> {
         Some((s, hp))
     }
 
+    /// The pitch to add to `frame`'s poses (radians) so that the ground it sees near the track
+    /// lies at the track's heights ([`crate::profile`]); 0 where that cannot be told.
+    /// `pose_at` gives the pose at a time with a pitch added.
+    fn profile_pitch(
+        &self,
+        frame: &Frame,
+        ground: &TrackGround,
+        tilt: &Tilt,
+        boresight: &nalgebra::Rotation3<f64>,
+        pose_at: impl Fn(&mut gnss::Cursor<'_>, GpsTime, f64) -> Option<Pose>,
+    ) -> f64 {
+        let mut pairs = Vec::new();
+        let mut cursor = self.trajectory.cursor();
+        let h_ag = self.opts.extrinsics.lever_arm_m[2] - tilt.ground_m;
+        let mut cached: Option<(i64, Pose)> = None;
+        for p in frame.points.iter().step_by(PROFILE_STRIDE) {
+            let s = [f64::from(p.x_m), f64::from(p.y_m), f64::from(p.z_m)];
+            let v = boresight * nalgebra::Vector3::from(s);
+            let r = v.x.hypot(v.y);
+            // Beside the way ahead or behind cannot be near the track (but in a
+            // tight turn, where fewer points remain).
+            let beside = v.x.abs() > PROFILE_HALF_WIDTH_M;
+            if !(PROFILE_RANGE_M[0]..=PROFILE_RANGE_M[1]).contains(&r) || v.z > 0.0 || beside {
+                continue;
+            }
+            let t_ns = p.time.as_nanos();
+            let pose = match cached {
+                Some((t0, pose)) if (t_ns - t0).abs() < SEQUENCE_NS => pose,
+                _ => match pose_at(&mut cursor, p.time, 0.0) {
+                    Some(pose) => {
+                        cached = Some((t_ns, pose));
+                        pose
+                    }
+                    None => continue,
+                },
+            };
+            let w = pose.apply(s);
+            if let Some(z) = ground.antenna_z_near([w[0], w[1]]) {
+                let d = z - w[2];
+                if (d - h_ag).abs() < PROFILE_BAND_M {
+                    pairs.push((v.y, d));
+                }
+            }
+        }
+        crate::profile::pitch_correction(&pairs).unwrap_or(0.0)
+    }
+
     /// Places one sweep's (sensor-frame) points.
     pub fn place(&self, frame: &Frame) -> Placed {
         let mut out = Placed {
@@ -222,49 +267,12 @@ impl<'a> Placer<'a> {
                 None => Pose::new(s.position_m, [h, p, 0.0], s.grid_scale, ext),
             })
         };
-        let dpitch = match (&self.ground, out.tilt) {
-            (Some(ground), Some(_)) => {
-                let mut pairs = Vec::new();
-                let mut cursor = self.trajectory.cursor();
-                let h_ag = ext.lever_arm_m[2] - out.tilt.map_or(0.0, |t| t.ground_m);
-                let mut cached: Option<(i64, Pose)> = None;
-                for p in frame.points.iter().step_by(PROFILE_STRIDE) {
-                    let s = [f64::from(p.x_m), f64::from(p.y_m), f64::from(p.z_m)];
-                    let v = boresight * nalgebra::Vector3::from(s);
-                    let r = v.x.hypot(v.y);
-                    // Beside the way ahead or behind cannot be near the track (but in a
-                    // tight turn, where fewer points remain).
-                    let beside = v.x.abs() > PROFILE_HALF_WIDTH_M;
-                    if !(PROFILE_RANGE_M[0]..=PROFILE_RANGE_M[1]).contains(&r)
-                        || v.z > 0.0
-                        || beside
-                    {
-                        continue;
-                    }
-                    let t_ns = p.time.as_nanos();
-                    let pose = match cached {
-                        Some((t0, pose)) if (t_ns - t0).abs() < SEQUENCE_NS => pose,
-                        _ => match pose_at(&mut cursor, p.time, 0.0) {
-                            Some(pose) => {
-                                cached = Some((t_ns, pose));
-                                pose
-                            }
-                            None => continue,
-                        },
-                    };
-                    let w = pose.apply(s);
-                    if let Some(z) = ground.antenna_z_near([w[0], w[1]]) {
-                        let d = z - w[2];
-                        if (d - h_ag).abs() < PROFILE_BAND_M {
-                            pairs.push((v.y, d));
-                        }
-                    }
-                }
-                crate::profile::pitch_correction(&pairs).unwrap_or(0.0)
+        let dpitch = match (&self.ground, &out.tilt) {
+            (Some(ground), Some(tilt)) => {
+                self.profile_pitch(frame, ground, tilt, &boresight, pose_at)
             }
             _ => 0.0,
         };
-        out.dpitch_rad = dpitch;
         let frame_pose = match (self.opts.motion, frame.first_time) {
             (Motion::PerFrame, Some(t)) => {
                 let t = t.max(self.trajectory.start());
