@@ -350,3 +350,32 @@ fn nebula_vlp32c_field_of_view_limited_within_1cm() {
     assert!(within >= 0.74, "{within}");
     assert!(median <= 0.007, "{median}");
 }
+
+/// `decode_only` a window around the third scan of the MRPT capture: the same frames with the
+/// same times and packet counts, the third one's points identical, the others' points only
+/// from the two packets they share with it (none for the first and the last).
+#[test]
+fn decode_only_a_window() {
+    let path = real("mrpt-velodyne/sample_velodyne_vlp16_gps.pcap");
+    let all = frames(&path, &Options::default());
+    let (a, b) = (all[2].first_time.unwrap(), all[2].last_time.unwrap());
+    let mut r = lidarfuse::vlp16::FrameReader::open(&path, &Options::default()).unwrap();
+    // From one packet period (1.33 ms) early: the packet that holds the wrap into the scan.
+    r.decode_only(vec![(a.add_nanos(-1_400_000), b)]);
+    let mut some = Vec::new();
+    while let Some(f) = r.next_frame().unwrap() {
+        some.push(f);
+    }
+    assert_eq!(some.len(), all.len());
+    for (x, y) in some.iter().zip(&all) {
+        assert_eq!((x.first_time, x.packets), (y.first_time, y.packets));
+        // Without its last points a frame ends at its last block's first firing.
+        let late = |f: &lidarfuse::vlp16::Frame| f.last_time.unwrap().as_nanos();
+        assert!((0..100_000).contains(&(late(y) - late(x))));
+        assert!(x.points.iter().all(|p| p.time >= a.add_nanos(-1_400_000)));
+    }
+    assert_eq!(some[2].points, all[2].points);
+    assert!(some[0].points.is_empty() && some[4].points.is_empty());
+    assert!(some[1].points.len() < all[1].points.len() / 10);
+    assert!(some[3].points.len() < all[3].points.len() / 10);
+}

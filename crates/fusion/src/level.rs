@@ -248,6 +248,29 @@ impl TiltSeries {
         Ok((TiltSeries { tilts }, keys))
     }
 
+    /// The capture times (GPS, before `lidar_offset_s`) whose sweeps [`TiltSeries::survey`]
+    /// fits for `times` and `windows`: 0.15 s around each instant, the windows 0.2 s wider.
+    /// Pass them to [`vlp16::FrameReader::decode_only`] so that the first pass decodes only
+    /// those sweeps (about 3 in 10 on a walk with two RTK gaps).
+    pub fn wanted(
+        times: &[GpsTime],
+        windows: &[(GpsTime, GpsTime)],
+        lidar_offset_s: f64,
+    ) -> Vec<(GpsTime, GpsTime)> {
+        let off = (lidar_offset_s * 1e9).round() as i64;
+        let span = |a: GpsTime, b: GpsTime, pad: i64| {
+            (
+                GpsTime::from_nanos(a.as_nanos() - off - pad),
+                GpsTime::from_nanos(b.as_nanos() - off + pad),
+            )
+        };
+        times
+            .iter()
+            .map(|&t| span(t, t, 150_000_000))
+            .chain(windows.iter().map(|&(a, b)| span(a, b, 200_000_000)))
+            .collect()
+    }
+
     /// The tilt of the sweep nearest `t`, if one is within 0.1 s.
     pub fn near(&self, t: GpsTime) -> Option<&Tilt> {
         let k = self.tilts.partition_point(|x| x.mid < t);

@@ -153,6 +153,8 @@ struct Decoder {
     last_time: Option<GpsTime>,
     azimuth_turns_cdeg: u64,
     azimuth_time_ns: u64,
+    /// Sorted, disjoint time windows whose packets are decoded; empty: all.
+    wanted: Vec<(GpsTime, GpsTime)>,
 }
 
 /// A data packet held back until the next one shows its azimuth.
@@ -209,6 +211,7 @@ impl<'a> FrameReader<'a> {
                 last_time: None,
                 azimuth_turns_cdeg: 0,
                 azimuth_time_ns: 0,
+                wanted: Vec::new(),
             },
         })
     }
@@ -263,6 +266,36 @@ impl<'a> FrameReader<'a> {
             self.dec.azimuth_turns_cdeg as f64 / 36_000.0 / (self.dec.azimuth_time_ns as f64 * 1e-9)
                 * 60.0
         })
+    }
+
+    /// From now on, decodes the points of only those data packets whose time (GPS, the
+    /// sensor's synchronised clock) falls inside one of `windows`; the others still cut and
+    /// time frames (`first_time`, `last_time`, `packets`) but add no points, at a fraction of
+    /// the cost. For a first pass that needs a few sweeps of a long capture.
+    ///
+    /// ```no_run
+    /// # fn main() -> vlp16::Result<()> {
+    /// use timebase::GpsTime;
+    /// let mut reader = vlp16::FrameReader::open("capture.pcap".as_ref(), &Default::default())?;
+    /// let t = GpsTime::from_nanos(1_255_113_700_000_000_000);
+    /// reader.decode_only(vec![(t, t.add_nanos(200_000_000))]);
+    /// while let Some(frame) = reader.next_frame()? {
+    ///     // Only the sweeps around t have points.
+    ///     let _ = frame.points.len();
+    /// }
+    /// # Ok(())
+    /// # }
+    /// ```
+    pub fn decode_only(&mut self, mut windows: Vec<(GpsTime, GpsTime)>) {
+        windows.sort();
+        let mut merged: Vec<(GpsTime, GpsTime)> = Vec::with_capacity(windows.len());
+        for w in windows {
+            match merged.last_mut() {
+                Some(last) if w.0 <= last.1 => last.1 = last.1.max(w.1),
+                _ => merged.push(w),
+            }
+        }
+        self.dec.wanted = merged;
     }
 
     /// The next frame, or `None` after the last one.
@@ -382,11 +415,17 @@ impl Decoder {
         if !self.options.interpolate_across_packets {
             next_az = None;
         }
+        let wanted = self.wanted.is_empty() || {
+            let k = self.wanted.partition_point(|w| w.1 < p.time);
+            self.wanted.get(k).is_some_and(|w| w.0 <= p.time)
+        };
         let frame = self.splitter.current();
         let before = frame.points.len();
-        let mut starts = [0usize; 12];
-        self.geometry
-            .decode(&packet, p.time, next_az, &mut frame.points, &mut starts);
+        let mut starts = [before; 12];
+        if wanted {
+            self.geometry
+                .decode(&packet, p.time, next_az, &mut frame.points, &mut starts);
+        }
         self.stats.points += (frame.points.len() - before) as u64;
         let az: [u16; 12] = std::array::from_fn(|b| packet.block(b).azimuth_cdeg());
         let per = mode.blocks_per_firing();

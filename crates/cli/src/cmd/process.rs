@@ -180,6 +180,11 @@ pub fn execute(job: &Job) -> anyhow::Result<Outcome> {
             Vec::new()
         };
         let mut reader = FrameReader::open(&job.capture, &job.capture_opts)?;
+        reader.decode_only(fusion::level::TiltSeries::wanted(
+            &times,
+            &windows,
+            job.config.time.lidar_offset_s,
+        ));
         let frames = std::iter::from_fn(|| reader.next_frame().transpose());
         let [r, p, y] = pose.boresight_deg.map(f64::to_radians);
         let (tilts, keys) = fusion::level::TiltSeries::survey(
