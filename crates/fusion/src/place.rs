@@ -34,6 +34,24 @@ const PROFILE_RANGE_M: [f64; 2] = [3.0, 20.0];
 const PROFILE_HALF_WIDTH_M: f64 = 3.0;
 const PROFILE_BAND_M: f64 = 1.0;
 
+/// The pose for a point fired at `t`: the `cached` one if it is of the same firing sequence
+/// (within [`SEQUENCE_NS`]), else `pose()`, which is then cached.
+fn sequence_pose(
+    cached: &mut Option<(i64, Pose)>,
+    t: GpsTime,
+    pose: impl FnOnce() -> Option<Pose>,
+) -> Option<Pose> {
+    let t_ns = t.as_nanos();
+    match *cached {
+        Some((t0, p)) if (t_ns - t0).abs() < SEQUENCE_NS => Some(p),
+        _ => {
+            let p = pose()?;
+            *cached = Some((t_ns, p));
+            Some(p)
+        }
+    }
+}
+
 /// How poses follow the motion.
 #[derive(Clone, Copy, Debug, Default, PartialEq, Eq, serde::Serialize, serde::Deserialize)]
 #[serde(rename_all = "kebab-case")]
@@ -208,16 +226,10 @@ impl<'a> Placer<'a> {
             if !(PROFILE_RANGE_M[0]..=PROFILE_RANGE_M[1]).contains(&r) || v.z > 0.0 || beside {
                 continue;
             }
-            let t_ns = p.time.as_nanos();
-            let pose = match cached {
-                Some((t0, pose)) if (t_ns - t0).abs() < SEQUENCE_NS => pose,
-                _ => match pose_at(&mut cursor, p.time, 0.0) {
-                    Some(pose) => {
-                        cached = Some((t_ns, pose));
-                        pose
-                    }
-                    None => continue,
-                },
+            let Some(pose) =
+                sequence_pose(&mut cached, p.time, || pose_at(&mut cursor, p.time, 0.0))
+            else {
+                continue;
             };
             let w = pose.apply(s);
             if let Some(z) = ground.antenna_z_near([w[0], w[1]]) {
@@ -288,20 +300,12 @@ impl<'a> Placer<'a> {
         };
         let mut cached: Option<(i64, Pose)> = None;
         for p in &frame.points {
-            let t_ns = p.time.as_nanos();
-            let pose = match (frame_pose, cached) {
-                (Some(pose), _) => pose,
-                (None, Some((t0, pose))) if (t_ns - t0).abs() < SEQUENCE_NS => pose,
-                (None, _) => match pose_at(&mut cursor, p.time, dpitch) {
-                    Some(pose) => {
-                        cached = Some((t_ns, pose));
-                        pose
-                    }
-                    None => {
-                        out.unposed += 1;
-                        continue;
-                    }
-                },
+            let pose = frame_pose.or_else(|| {
+                sequence_pose(&mut cached, p.time, || pose_at(&mut cursor, p.time, dpitch))
+            });
+            let Some(pose) = pose else {
+                out.unposed += 1;
+                continue;
             };
             let s = [f64::from(p.x_m), f64::from(p.y_m), f64::from(p.z_m)];
             if out.origin_m.is_none() {
