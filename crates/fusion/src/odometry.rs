@@ -135,57 +135,52 @@ enum Feature {
 /// The [`Feature`] of point `i` of `points`, or `None` where its neighbourhood is neither.
 fn feature(points: &[[f64; 3]], tree: &ImmutableKdTree<f64, 3>, i: usize) -> Option<Feature> {
     let k = NonZero::new(NORMAL_NEIGHBOURS).unwrap_or(NonZero::<usize>::MIN);
-    std::iter::once(&points[i])
-        .map(|p| {
-            let r2 = NORMAL_RADIUS_M * NORMAL_RADIUS_M;
-            let nn = tree.nearest_n_within::<SquaredEuclidean>(p, r2, k, false);
-            if nn.len() < NORMAL_NEIGHBOURS {
-                return None;
-            }
-            let m = nn.len() as f64;
-            let (mut mx, mut my) = (0.0, 0.0);
-            for n in &nn {
-                let q = points[n.item as usize];
-                mx += q[0] / m;
-                my += q[1] / m;
-            }
-            let (mut a, mut b, mut c) = (0.0, 0.0, 0.0);
-            for n in &nn {
-                let q = points[n.item as usize];
-                let (dx, dy) = (q[0] - mx, q[1] - my);
-                a += dx * dx;
-                b += dx * dy;
-                c += dy * dy;
-            }
-            // Eigen of [[a, b], [b, c]]: the normal is the smaller one's vector.
-            let tr = a + c;
-            let disc = ((a - c).powi(2) + 4.0 * b * b).sqrt();
-            let (hi, lo) = (0.5 * (tr + disc), 0.5 * (tr - disc));
-            if hi < POLE_M * POLE_M {
-                return Some(Feature::Pole);
-            }
-            if lo > PLANARITY * hi {
-                return None;
-            }
-            let (nx, ny) = if b.abs() > 1e-12 {
-                (lo - c, b)
-            } else if a < c {
-                (1.0, 0.0)
-            } else {
-                (0.0, 1.0)
-            };
-            let l = nx.hypot(ny);
-            Some(Feature::Surface([nx / l, ny / l]))
-        })
-        .next()
-        .flatten()
+    let r2 = NORMAL_RADIUS_M * NORMAL_RADIUS_M;
+    let nn = tree.nearest_n_within::<SquaredEuclidean>(&points[i], r2, k, false);
+    if nn.len() < NORMAL_NEIGHBOURS {
+        return None;
+    }
+    let m = nn.len() as f64;
+    let (mut mx, mut my) = (0.0, 0.0);
+    for n in &nn {
+        let q = points[n.item as usize];
+        mx += q[0] / m;
+        my += q[1] / m;
+    }
+    let (mut a, mut b, mut c) = (0.0, 0.0, 0.0);
+    for n in &nn {
+        let q = points[n.item as usize];
+        let (dx, dy) = (q[0] - mx, q[1] - my);
+        a += dx * dx;
+        b += dx * dy;
+        c += dy * dy;
+    }
+    // Eigen of [[a, b], [b, c]]: the normal is the smaller one's vector.
+    let tr = a + c;
+    let disc = ((a - c).powi(2) + 4.0 * b * b).sqrt();
+    let (hi, lo) = (0.5 * (tr + disc), 0.5 * (tr - disc));
+    if hi < POLE_M * POLE_M {
+        return Some(Feature::Pole);
+    }
+    if lo > PLANARITY * hi {
+        return None;
+    }
+    let (nx, ny) = if b.abs() > 1e-12 {
+        (lo - c, b)
+    } else if a < c {
+        (1.0, 0.0)
+    } else {
+        (0.0, 1.0)
+    };
+    let l = nx.hypot(ny);
+    Some(Feature::Surface([nx / l, ny / l]))
 }
 
 /// The motion from one keyframe to the next in the first's frame: `[dx, dy]` metres and the
 /// turn `dtheta` (counter-clockwise, radians), maps the second's points onto the first's.
-/// Point-to-plane Gauss-Newton from `prior` (the trajectory's motion), which also holds the
-/// directions the scene does not constrain (along a corridor of walls). `None` with too
-/// little to match.
+/// Point-to-plane (point-to-point at poles) Gauss-Newton from `prior` (the trajectory's
+/// displacement and the last step's turn), which also holds the directions the scene does not
+/// constrain (along a corridor of walls). `None` with too little to match.
 fn align(
     from: &Keyframe,
     to: &Keyframe,
