@@ -171,7 +171,12 @@ pub fn execute(job: &Job) -> anyhow::Result<Outcome> {
     if unrock || pose.odometry {
         // A first pass finds the sweeps' tilt at each fix (the fixes lose the rocking and the
         // trajectory is estimated again) and keeps the sweeps inside RTK gaps for odometry.
-        let mut times: Vec<_> = fixes.iter().flatten().map(|f| f.time).collect();
+        // Tilts at the fixes only for unrocking; odometry needs only the gaps' sweeps.
+        let mut times: Vec<_> = if unrock {
+            fixes.iter().flatten().map(|f| f.time).collect()
+        } else {
+            Vec::new()
+        };
         times.sort();
         times.dedup();
         let windows = if pose.odometry {
