@@ -7,7 +7,7 @@ use std::process::Command;
 
 use lidarfuse::vlp16::Options;
 
-use crate::util::{frames, real, scratch};
+use crate::util::{frames, lidarfuse, real, scratch, text};
 
 /// laspy's view of a file.
 fn laspy(path: &std::path::Path) -> serde_json::Value {
@@ -45,20 +45,13 @@ fn decode_las_and_laz_read_by_laspy() {
     let mut seen = Vec::new();
     for name in ["points.las", "points.laz"] {
         let out_path = dir.join(name);
-        let out = Command::new(env!("CARGO_BIN_EXE_lidarfuse"))
-            .args([
-                "decode",
-                cap.to_str().unwrap(),
-                "-o",
-                out_path.to_str().unwrap(),
-            ])
-            .output()
-            .unwrap();
-        assert!(
-            out.status.success(),
-            "{}",
-            String::from_utf8_lossy(&out.stderr)
-        );
+        let out = lidarfuse(&[
+            "decode",
+            cap.to_str().unwrap(),
+            "-o",
+            out_path.to_str().unwrap(),
+        ]);
+        assert!(out.status.success(), "{}", text(&out.stderr));
         let v = laspy(&out_path);
         assert_eq!(v["version"], "1.4");
         assert_eq!(v["point_format"], 6);
@@ -144,15 +137,8 @@ fn process_las_and_laz_read_by_laspy() {
     let dir = scratch("las_output_process");
     let sim = dir.join("sim");
     let run = |args: &[&str]| {
-        let out = Command::new(env!("CARGO_BIN_EXE_lidarfuse"))
-            .args(args)
-            .output()
-            .unwrap();
-        assert!(
-            out.status.success(),
-            "{}",
-            String::from_utf8_lossy(&out.stderr)
-        );
+        let out = lidarfuse(args);
+        assert!(out.status.success(), "{}", text(&out.stderr));
     };
     let p = |x: &std::path::Path| x.to_str().unwrap().to_string();
     run(&["simulate", "--duration", "4", "-o", &p(&sim)]);

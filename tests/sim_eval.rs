@@ -5,7 +5,7 @@ use lidarfuse::fusion::{LasOptions, LasWriter, OutPoint};
 use lidarfuse::gnss::{Crs, EnuFrame};
 use lidarfuse::sim::{self, Lidar, LidarOptions, Mount, Path, Scene};
 
-use crate::util::scratch;
+use crate::util::{lidarfuse, scratch, text};
 
 /// Writes ENU points as a LAS 1.4 file in `crs` through the project's writer (scale 1 mm,
 /// offsets at the first point).
@@ -106,37 +106,24 @@ fn eval_scores_known_errors() {
     );
 
     // The command prints the same figures.
-    let out = std::process::Command::new(env!("CARGO_BIN_EXE_lidarfuse"))
-        .args([
+    let eval = || {
+        lidarfuse(&[
             "eval",
             lifted_las.to_str().unwrap(),
             "--scene",
             dir.join("scene.json").to_str().unwrap(),
             "--json",
         ])
-        .output()
-        .unwrap();
+    };
+    let out = eval();
     assert_eq!(out.status.code(), Some(1), "no scene file yet");
     std::fs::write(
         dir.join("scene.json"),
         serde_json::to_string(&scene.file).unwrap(),
     )
     .unwrap();
-    let out = std::process::Command::new(env!("CARGO_BIN_EXE_lidarfuse"))
-        .args([
-            "eval",
-            lifted_las.to_str().unwrap(),
-            "--scene",
-            dir.join("scene.json").to_str().unwrap(),
-            "--json",
-        ])
-        .output()
-        .unwrap();
-    assert!(
-        out.status.success(),
-        "{}",
-        String::from_utf8_lossy(&out.stderr)
-    );
+    let out = eval();
+    assert!(out.status.success(), "{}", text(&out.stderr));
     let v: serde_json::Value = serde_json::from_slice(&out.stdout).unwrap();
     assert_eq!(v["cloud"]["points"].as_u64(), Some(s.points));
     assert!((v["cloud"]["rmse_m"].as_f64().unwrap() - s.rmse_m).abs() < 1e-12);
