@@ -6,7 +6,7 @@
 use criterion::{criterion_group, criterion_main, Criterion, Throughput};
 use lidarfuse::fusion::level::{ground_tilt, LevelOptions};
 use lidarfuse::fusion::place::{Placer, PoseOptions};
-use lidarfuse::fusion::writer::Encoder;
+use lidarfuse::fusion::writer::{Encoded, Encoder};
 use lidarfuse::{gnss, sim, vlp16};
 
 fn bench(c: &mut Criterion) {
@@ -39,7 +39,12 @@ fn bench(c: &mut Criterion) {
         b.iter(|| {
             frames
                 .iter()
-                .map(|f| encoder.encode(&placer.place(f).points).unwrap().len())
+                .map(|f| {
+                    // As the pipeline does without cloud stages: records as points are placed.
+                    let mut records = Encoded::with_capacity(f.points.len());
+                    placer.place_each(f, |p| encoder.push(p, &mut records).unwrap());
+                    records.len()
+                })
                 .sum::<usize>()
         })
     });

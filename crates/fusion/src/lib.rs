@@ -31,6 +31,7 @@
 //! sensor-frame points are the Velodyne manual's frame (x right, y forward, z up); times are
 //! [`timebase::GpsTime`], written to LAS as adjusted standard GPS time.
 
+mod append;
 pub mod attitude;
 pub mod config;
 mod error;

@@ -15,7 +15,7 @@ use vlp16::Frame;
 use crate::config::PipelineConfig;
 use crate::odometry::Bridge;
 use crate::place::{Placed, Placer};
-use crate::stages::{Chunk, Stage, StageFrame};
+use crate::stages::{Chunk, PointTest, Stage, StageFrame};
 use crate::writer::{Encoded, LasWriter};
 use crate::{Error, Result};
 
@@ -43,7 +43,9 @@ pub struct StageReport {
     pub points_in: u64,
     /// Points that came out.
     pub points_out: u64,
-    /// Wall-clock time spent in it, seconds.
+    /// Time spent in it, seconds: wall clock for a stage run on its own; for the per-point
+    /// sensor stages run fused, sweep by sweep, in the placing tasks ([`Stage::point_test`]),
+    /// an equal share of that pass's busy time summed over the worker threads.
     pub seconds: f64,
 }
 
@@ -317,39 +319,106 @@ fn run_chunk(
         .iter()
         .position(|s| s.frame() == StageFrame::Cloud)
         .unwrap_or(stages.len());
+    // The per-point sensor stages that end the sensor stages run fused, sweep by sweep, in
+    // the placing tasks ([`Stage::point_test`]).
+    let fused = stages[..split]
+        .iter()
+        .rev()
+        .take_while(|s| s.point_test().is_some())
+        .count();
+    let tests: Vec<PointTest> = stages[split - fused..split]
+        .iter()
+        .filter_map(|s| s.point_test())
+        .collect();
     let frames_before = chunk.frames.len();
-    run_stages(&mut chunk, stages, 0..split, Chunk::sensor_points, report);
+    run_stages(
+        &mut chunk,
+        stages,
+        0..split - fused,
+        Chunk::sensor_points,
+        report,
+    );
     report.frames_dropped += (frames_before - chunk.frames.len()) as u64;
     let t = Instant::now();
     if split == stages.len() {
         // No cloud stage: each sweep is encoded as soon as it is placed, while it is in cache.
-        let done: Vec<(u64, bool, std::result::Result<Encoded, String>)> = chunk
+        let done: Vec<_> = chunk
             .frames
-            .par_iter()
+            .par_iter_mut()
             .map(|f| {
-                let p = placer.place(f);
-                (p.unposed, p.tilt.is_some(), encoder.encode(&p.points))
+                let tested = Tested::run(&tests, f);
+                let mut records = Encoded::with_capacity(f.points.len());
+                let mut failed = Ok(());
+                let p = placer.place_each(f, |o| {
+                    if failed.is_ok() {
+                        failed = encoder.push(o, &mut records);
+                    }
+                });
+                (tested, p, failed.map(|()| records))
             })
             .collect();
         report.place_seconds += t.elapsed().as_secs_f64();
         let mut out = Vec::with_capacity(done.len());
-        for (unposed, levelled, e) in done {
-            report.unposed += unposed;
-            report.frames_levelled += u64::from(levelled);
+        for (tested, placed, e) in done {
+            tested.add_to(&mut report.stages[split - fused..split]);
+            report.unposed += placed.unposed;
+            report.frames_levelled += u64::from(placed.tilt.is_some());
             out.push(e.map_err(|message| Error::Input { message })?);
         }
         return Ok(out);
     }
-    chunk.placed = chunk.frames.par_iter().map(|f| placer.place(f)).collect();
+    let done: Vec<_> = chunk
+        .frames
+        .par_iter_mut()
+        .map(|f| (Tested::run(&tests, f), placer.place(f)))
+        .collect();
     chunk.frames.clear();
     report.place_seconds += t.elapsed().as_secs_f64();
-    for p in &chunk.placed {
+    for (tested, p) in done {
+        tested.add_to(&mut report.stages[split - fused..split]);
         report.unposed += p.unposed;
         report.frames_levelled += u64::from(p.tilt.is_some());
+        chunk.placed.push(p);
     }
     let all = stages.len();
     run_stages(&mut chunk, stages, split..all, Chunk::placed_points, report);
     encode(&chunk.placed, encoder, report)
+}
+
+/// What the fused per-point sensor stages did to one sweep.
+struct Tested {
+    points_in: u64,
+    dropped: Vec<u64>,
+    busy: Duration,
+}
+
+impl Tested {
+    /// Runs `tests` on `frame`'s points.
+    fn run(tests: &[PointTest], frame: &mut Frame) -> Tested {
+        let t = Instant::now();
+        let points_in = frame.points.len() as u64;
+        let mut dropped = vec![0; tests.len()];
+        if !tests.is_empty() {
+            PointTest::retain(tests, &mut frame.points, &mut dropped);
+        }
+        Tested {
+            points_in,
+            dropped,
+            busy: t.elapsed(),
+        }
+    }
+
+    /// Adds the counts to the fused stages' reports, and to each an equal share of the time.
+    fn add_to(&self, reports: &mut [StageReport]) {
+        let mut n = self.points_in;
+        let share = self.busy.as_secs_f64() / reports.len().max(1) as f64;
+        for (r, d) in reports.iter_mut().zip(&self.dropped) {
+            r.points_in += n;
+            n -= d;
+            r.points_out += n;
+            r.seconds += share;
+        }
+    }
 }
 
 /// The stages `which` on `chunk`, each timed and its points counted in and out with `count`
@@ -414,9 +483,8 @@ fn write(rx: Receiver<Vec<Encoded>>, out: &mut LasWriter) -> Result<(u64, Durati
     let mut points = 0;
     for chunk in rx.iter() {
         let t = Instant::now();
-        let run = Encoded::concat(chunk);
-        points += run.len() as u64;
-        out.write_encoded(run)?;
+        points += chunk.iter().map(|e| e.len() as u64).sum::<u64>();
+        out.write_runs(chunk)?;
         busy += t.elapsed();
     }
     Ok((points, busy))

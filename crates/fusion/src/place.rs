@@ -34,6 +34,63 @@ const PROFILE_RANGE_M: [f64; 2] = [3.0, 20.0];
 const PROFILE_HALF_WIDTH_M: f64 = 3.0;
 const PROFILE_BAND_M: f64 = 1.0;
 
+/// Spacing of the exact poses a sweep is placed with, nanoseconds; each point's pose is
+/// interpolated between the two around its firing time. In 1 ms a cart or car turns well
+/// under a milliradian and its acceleration moves it by micrometres, so the interpolation
+/// is exact to well under the file's millimetre; evaluating the trajectory, the attitude
+/// and the tilt once per firing sequence (18 times as often) had been most of the
+/// placing's cost.
+const POSE_STEP_NS: i64 = 1_000_000;
+
+/// The same for the ground-profile pass, which fits centimetres.
+const PROFILE_POSE_STEP_NS: i64 = 5_000_000;
+
+/// Most exact poses per sweep; a longer sweep (a clock jump inside it) is posed sequence by
+/// sequence instead.
+const MAX_POSE_KNOTS: i64 = 4_096;
+
+/// Exact poses every `step_ns` from a sweep's first firing past its last, `None` where the
+/// trajectory has none.
+struct SweepPoses {
+    t0_ns: i64,
+    per_ns: f64,
+    knots: Vec<Option<Pose>>,
+}
+
+impl SweepPoses {
+    fn new(frame: &Frame, step_ns: i64, mut pose: impl FnMut(GpsTime) -> Option<Pose>) -> Self {
+        let mut s = SweepPoses {
+            t0_ns: 0,
+            per_ns: 1.0 / step_ns as f64,
+            knots: Vec::new(),
+        };
+        if let (Some(a), Some(b)) = (frame.first_time, frame.last_time) {
+            let n = (b.as_nanos() - a.as_nanos()).max(0) / step_ns + 2;
+            if n <= MAX_POSE_KNOTS {
+                s.t0_ns = a.as_nanos();
+                s.knots = (0..n)
+                    .map(|k| pose(GpsTime::from_nanos(s.t0_ns + k * step_ns)))
+                    .collect();
+            }
+        }
+        s
+    }
+
+    /// The pose at `t`, interpolated; `None` outside the knots or next to one without a pose.
+    #[inline]
+    fn at(&self, t: GpsTime) -> Option<Pose> {
+        let x = (t.as_nanos() - self.t0_ns) as f64 * self.per_ns;
+        if x < 0.0 {
+            return None;
+        }
+        let k = x as usize;
+        match (self.knots.get(k), self.knots.get(k + 1)) {
+            (Some(Some(a)), Some(Some(b))) => Some(a.lerp(b, x - k as f64)),
+            _ => None,
+        }
+    }
+}
+
 /// The pose for a point fired at `t`: the `cached` one if it is of the same firing sequence
 /// (within [`SEQUENCE_NS`]), else `pose()`, which is then cached.
 fn sequence_pose(
@@ -214,8 +271,10 @@ impl<'a> Placer<'a> {
     ) -> f64 {
         let mut pairs = Vec::new();
         let mut cursor = self.trajectory.cursor();
+        let poses = SweepPoses::new(frame, PROFILE_POSE_STEP_NS, |t| {
+            pose_at(&mut cursor, t, 0.0)
+        });
         let h_ag = self.opts.extrinsics.lever_arm_m[2] - tilt.ground_m;
-        let mut cached: Option<(i64, Pose)> = None;
         for p in frame.points.iter().step_by(PROFILE_STRIDE) {
             let s = [f64::from(p.x_m), f64::from(p.y_m), f64::from(p.z_m)];
             let v = boresight * nalgebra::Vector3::from(s);
@@ -226,9 +285,7 @@ impl<'a> Placer<'a> {
             if !(PROFILE_RANGE_M[0]..=PROFILE_RANGE_M[1]).contains(&r) || v.z > 0.0 || beside {
                 continue;
             }
-            let Some(pose) =
-                sequence_pose(&mut cached, p.time, || pose_at(&mut cursor, p.time, 0.0))
-            else {
+            let Some(pose) = poses.at(p.time) else {
                 continue;
             };
             let w = pose.apply(s);
@@ -244,10 +301,17 @@ impl<'a> Placer<'a> {
 
     /// Places one sweep's (sensor-frame) points.
     pub fn place(&self, frame: &Frame) -> Placed {
-        let mut out = Placed {
-            points: Vec::with_capacity(frame.points.len()),
-            ..Default::default()
-        };
+        let mut points = Vec::with_capacity(frame.points.len());
+        let mut out = self.place_each(frame, |p| points.push(*p));
+        out.points = points;
+        out
+    }
+
+    /// Places one sweep's points and hands each to `emit` in firing order, instead of
+    /// collecting them (the returned [`Placed`] has no points): a sweep with no stage after
+    /// placing goes straight into records.
+    pub fn place_each(&self, frame: &Frame, mut emit: impl FnMut(&OutPoint)) -> Placed {
+        let mut out = Placed::default();
         let ext = &self.opts.extrinsics;
         let [roll_b, pitch_b, yaw_b] = ext.boresight_deg.map(f64::to_radians);
         let boresight = attitude(yaw_b, pitch_b, roll_b);
@@ -298,9 +362,14 @@ impl<'a> Placer<'a> {
             }
             _ => None,
         };
+        let poses = frame_pose
+            .is_none()
+            .then(|| SweepPoses::new(frame, POSE_STEP_NS, |t| pose_at(&mut cursor, t, dpitch)));
         let mut cached: Option<(i64, Pose)> = None;
         for p in &frame.points {
-            let pose = frame_pose.or_else(|| {
+            // Interpolated; exact by firing sequence at the trajectory's ends.
+            let interpolated = || poses.as_ref().and_then(|s| s.at(p.time));
+            let pose = frame_pose.or_else(interpolated).or_else(|| {
                 sequence_pose(&mut cached, p.time, || pose_at(&mut cursor, p.time, dpitch))
             });
             let Some(pose) = pose else {
@@ -315,7 +384,7 @@ impl<'a> Placer<'a> {
                 Some(&d) => d,
                 None => s[2].atan2(s[0].hypot(s[1])).to_degrees() as f32,
             };
-            out.points.push(OutPoint {
+            emit(&OutPoint {
                 xyz_m: pose.apply(s),
                 time: p.time,
                 intensity: p.intensity,

@@ -20,10 +20,18 @@ use std::path::{Path, PathBuf};
 
 use timebase::GpsTime;
 
+use crate::append::Appender;
 use crate::{Error, Result};
 
 /// LAS coordinate resolution, metres.
 pub const SCALE_M: f64 = 0.001;
+
+/// LAS coordinate steps per metre (the inverse of [`SCALE_M`]; a product is cheaper than a
+/// quotient in the encoder).
+const STEPS_PER_M: f64 = 1000.0;
+
+/// Steps from the offset a coordinate may lie: what rounds into the i32 range.
+const REACH_STEPS: [f64; 2] = [-2_147_483_648.5, 2_147_483_647.5];
 
 /// One point as it goes into the file.
 #[derive(Clone, Copy, Debug, Default, PartialEq)]
@@ -128,6 +136,14 @@ impl Stats {
 }
 
 impl Encoded {
+    /// No records yet, room for `points`.
+    pub fn with_capacity(points: usize) -> Encoded {
+        Encoded {
+            bytes: Vec::with_capacity(points * RECORD_LEN),
+            stats: Stats::default(),
+        }
+    }
+
     /// Records held.
     pub fn len(&self) -> usize {
         self.bytes.len() / RECORD_LEN
@@ -140,7 +156,7 @@ impl Encoded {
 
     /// Joins runs of records, in order, into one (a LAZ writer compresses a long run on all
     /// cores, a short one on one).
-    pub fn concat(runs: Vec<Encoded>) -> Encoded {
+    fn concat(runs: Vec<Encoded>) -> Encoded {
         let mut out = Encoded {
             bytes: Vec::with_capacity(runs.iter().map(|r| r.bytes.len()).sum()),
             stats: Stats::default(),
@@ -185,41 +201,38 @@ impl Encoder {
     /// Encodes `points` in order. A coordinate that does not fit the file's 32-bit integers at
     /// 1 mm (over 2147 km from the offset) is an error.
     pub fn encode(&self, points: &[OutPoint]) -> std::result::Result<Encoded, String> {
-        let mut e = Encoded {
-            bytes: Vec::with_capacity(points.len() * RECORD_LEN),
-            stats: Stats::default(),
-        };
+        let mut e = Encoded::with_capacity(points.len());
         for p in points {
             self.push(p, &mut e)?;
         }
         Ok(e)
     }
 
-    /// Appends one point's record to `e`.
+    /// Appends one point's record to `e` (for placing and encoding in one pass, see
+    /// [`Encoded::with_capacity`]). A coordinate out of the file's reach is an error.
     #[inline]
-    fn push(&self, p: &OutPoint, e: &mut Encoded) -> std::result::Result<(), String> {
-        let mut rec = [0u8; RECORD_LEN];
-        let st = &mut e.stats;
-        for i in 0..3 {
-            let v = ((p.xyz_m[i] - self.offset_m[i]) / SCALE_M).round();
-            if !(v >= f64::from(i32::MIN) && v <= f64::from(i32::MAX)) {
-                return Err(format!(
-                    "coordinate {} m is out of reach of the file's offset {} m",
-                    p.xyz_m[i], self.offset_m[i]
-                ));
-            }
-            let v = v as i32;
-            rec[4 * i..4 * i + 4].copy_from_slice(&v.to_le_bytes());
-            st.min[i] = st.min[i].min(v);
-            st.max[i] = st.max[i].max(v);
+    pub fn push(&self, p: &OutPoint, e: &mut Encoded) -> std::result::Result<(), String> {
+        let v: [f64; 3] = std::array::from_fn(|i| (p.xyz_m[i] - self.offset_m[i]) * STEPS_PER_M);
+        // Half a step of margin: what rounds into the i32 range is in reach (NaN is not).
+        if !v.iter().all(|&v| v > REACH_STEPS[0] && v < REACH_STEPS[1]) {
+            return Err(self.out_of_reach(p));
         }
+        let xyz = v.map(|v| round_i64(v) as i32);
+        let st = &mut e.stats;
+        for ((lo, hi), v) in st.min.iter_mut().zip(&mut st.max).zip(xyz) {
+            *lo = (*lo).min(v);
+            *hi = (*hi).max(v);
+        }
+        let mut rec = [0u8; RECORD_LEN];
+        rec[0..4].copy_from_slice(&xyz[0].to_le_bytes());
+        rec[4..8].copy_from_slice(&xyz[1].to_le_bytes());
+        rec[8..12].copy_from_slice(&xyz[2].to_le_bytes());
         rec[12..14].copy_from_slice(&u16::from(p.intensity).to_le_bytes());
         rec[14] = (p.return_number & 0x0f) | (p.number_of_returns << 4);
         rec[17] = p.laser_id;
         // Scan angle in 0.006 degree steps (LAS 1.4 "scan angle", signed).
-        let angle = (f64::from(p.scan_angle_deg) / 0.006)
-            .round()
-            .clamp(-30_000.0, 30_000.0) as i16;
+        let angle =
+            round_i64((f64::from(p.scan_angle_deg) / 0.006).clamp(-30_000.0, 30_000.0)) as i16;
         rec[18..20].copy_from_slice(&angle.to_le_bytes());
         rec[20..22].copy_from_slice(&p.point_source_id.to_le_bytes());
         rec[22..30].copy_from_slice(&p.time.adjusted_standard_s().to_le_bytes());
@@ -231,14 +244,34 @@ impl Encoder {
         }
         Ok(())
     }
+
+    /// The error for a point [`Encoder::push`] cannot write.
+    #[cold]
+    fn out_of_reach(&self, p: &OutPoint) -> String {
+        format!(
+            "coordinate {:?} m is out of reach of the file's offset {:?} m",
+            p.xyz_m, self.offset_m
+        )
+    }
+}
+
+/// `v` rounded half away from zero, as `f64::round`, for `|v|` under 2^52 (larger values
+/// saturate). Without SSE4.1 in the baseline x86-64 target `round` is a library call, and it
+/// was a tenth of the encoding's time.
+#[inline]
+fn round_i64(v: f64) -> i64 {
+    let t = v as i64;
+    let frac = v - t as f64;
+    t + i64::from(frac >= 0.5) - i64::from(frac <= -0.5)
 }
 
 /// Where records go.
 enum Sink {
     /// Compressed, through the `las` crate.
     Laz(Box<las::Writer<BufWriter<File>>>),
-    /// Plain LAS, appended after the header and VLRs the `las` crate wrote.
-    Las(BufWriter<File>),
+    /// Plain LAS: the header and VLRs the `las` crate made, then the records, past the page
+    /// cache ([`crate::append`]).
+    Las(Appender),
 }
 
 /// Points buffered by [`LasWriter::write`] before they go out as one run.
@@ -301,20 +334,23 @@ impl LasWriter {
         header
             .set_wkt_crs(opts.wkt.clone().into_bytes())
             .map_err(|e| err(e.to_string()))?;
-        let file = File::create(&tmp).map_err(|e| err(e.to_string()))?;
         let fail = |m: String| {
             let _ = std::fs::remove_file(&tmp);
             err(m)
         };
-        let mut writer =
-            las::Writer::new(BufWriter::new(file), header).map_err(|e| fail(e.to_string()))?;
         let sink = if compress {
+            let file = File::create(&tmp).map_err(|e| err(e.to_string()))?;
+            let writer =
+                las::Writer::new(BufWriter::new(file), header).map_err(|e| fail(e.to_string()))?;
             Sink::Laz(Box::new(writer))
         } else {
             // The header and VLRs, no points yet; records follow them.
-            writer.close().map_err(|e| fail(e.to_string()))?;
-            let mut out = writer.into_inner().map_err(|e| fail(e.to_string()))?;
-            std::io::Seek::seek(&mut out, std::io::SeekFrom::End(0))
+            let mut writer = las::Writer::new(std::io::Cursor::new(Vec::new()), header)
+                .map_err(|e| err(e.to_string()))?;
+            writer.close().map_err(|e| err(e.to_string()))?;
+            let head = writer.into_inner().map_err(|e| err(e.to_string()))?;
+            let mut out = Appender::create(&tmp).map_err(|e| err(e.to_string()))?;
+            out.write_all(&head.into_inner())
                 .map_err(|e| fail(e.to_string()))?;
             Sink::Las(out)
         };
@@ -347,6 +383,15 @@ impl LasWriter {
         Encoder::new(self.offset_m)
     }
 
+    /// Appends runs of records made by [`LasWriter::encoder`], in order: as they are to a
+    /// LAS file, joined into one to be compressed on all cores for LAZ.
+    pub fn write_runs(&mut self, runs: Vec<Encoded>) -> Result<()> {
+        if let Some(Sink::Laz(_)) = self.sink {
+            return self.write_encoded(Encoded::concat(runs));
+        }
+        runs.into_iter().try_for_each(|r| self.write_encoded(r))
+    }
+
     /// Appends records made by [`LasWriter::encoder`].
     pub fn write_encoded(&mut self, chunk: Encoded) -> Result<()> {
         if chunk.is_empty() {
@@ -359,9 +404,9 @@ impl LasWriter {
         };
         match self.sink.as_mut() {
             None => return Ok(()),
-            Some(Sink::Las(out)) => {
-                std::io::Write::write_all(out, &chunk.bytes).map_err(|e| err(e.to_string()))?
-            }
+            Some(Sink::Las(out)) => out
+                .write_all(&chunk.bytes)
+                .map_err(|e| err(e.to_string()))?,
             Some(Sink::Laz(w)) => {
                 let mut format = *w.header().point_format();
                 format.is_compressed = false;
@@ -388,7 +433,7 @@ impl LasWriter {
         match self.sink.take() {
             Some(Sink::Laz(mut w)) => w.close().map_err(|e| err(e.to_string()))?,
             Some(Sink::Las(out)) => {
-                let file = out.into_inner().map_err(|e| err(e.to_string()))?;
+                let file = out.finish().map_err(|e| err(e.to_string()))?;
                 patch_header(file, &self.stats, &self.stats.summary(self.offset_m))
                     .map_err(|e| err(e.to_string()))?;
             }
@@ -428,5 +473,57 @@ impl Drop for LasWriter {
         if self.sink.take().is_some() {
             let _ = std::fs::remove_file(&self.tmp);
         }
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    /// The integer rounding agrees with `f64::round` on halves, near-halves, both signs and
+    /// a spread of magnitudes (a seeded walk over 1e5 values).
+    #[test]
+    fn rounding_matches_f64_round() {
+        let mut v = vec![
+            0.0,
+            -0.0,
+            0.5,
+            -0.5,
+            1.5,
+            -1.5,
+            2.5,
+            -2.5,
+            0.49999999999999994,
+        ];
+        v.extend([
+            -0.49999999999999994,
+            4503599627370495.5,
+            -4503599627370495.5,
+        ]);
+        let mut x: u64 = 0x9E37_79B9_7F4A_7C15;
+        for _ in 0..100_000 {
+            x ^= x << 13;
+            x ^= x >> 7;
+            x ^= x << 17;
+            let mag = 10f64.powi((x % 13) as i32);
+            v.push(((x >> 11) as f64 / (1u64 << 53) as f64 - 0.5) * mag);
+        }
+        for &a in &v {
+            assert_eq!(round_i64(a), a.round() as i64, "{a}");
+        }
+    }
+
+    /// A coordinate just inside the file's reach is written, one just beyond it is an error.
+    #[test]
+    fn reach_of_the_offset() {
+        let e = Encoder::new([0.0; 3]);
+        let at = |x: f64| OutPoint {
+            xyz_m: [x, 0.0, 0.0],
+            ..Default::default()
+        };
+        assert!(e.encode(&[at(2_147_483.647)]).is_ok());
+        assert!(e.encode(&[at(-2_147_483.648)]).is_ok());
+        assert!(e.encode(&[at(2_147_483.648)]).is_err());
+        assert!(e.encode(&[at(f64::NAN)]).is_err());
     }
 }

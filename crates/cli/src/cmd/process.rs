@@ -51,6 +51,11 @@ pub struct Outcome {
     pub sidecars: Vec<PathBuf>,
     /// Wall-clock seconds of the whole run.
     pub seconds: f64,
+    /// Wall-clock seconds of each phase, in order: GNSS (logs read, trajectory estimated),
+    /// first pass (the capture read for sweep tilts at the fixes and the sweeps in RTK
+    /// gaps, the trajectory estimated again), odometry (the gaps bridged), pipeline, sidecars
+    /// (the JSON report, written during that last one, lists the others).
+    pub phases: Vec<(&'static str, f64)>,
 }
 
 /// Runs `lidarfuse process`.
@@ -162,8 +167,15 @@ fn job(a: &ProcessArgs) -> anyhow::Result<Job> {
 /// sidecars. Nothing is left under the output's names on an error.
 pub fn execute(job: &Job) -> anyhow::Result<Outcome> {
     let started = Instant::now();
+    let mut phases = Vec::new();
+    let mut lap = Instant::now();
+    let mut phase = |name, phases: &mut Vec<_>| {
+        phases.push((name, lap.elapsed().as_secs_f64()));
+        lap = Instant::now();
+    };
     let (mut fixes, logs) = crate::cmd::trajectory::read_logs(&job.gnss)?;
     let (mut trajectory, mut estimate) = gnss::estimate(&fixes, &job.estimate)?;
+    phase("gnss", &mut phases);
     let pose = &job.config.pose;
     let mut unrocked = 0;
     let mut bridge = None;
@@ -211,11 +223,13 @@ pub fn execute(job: &Job) -> anyhow::Result<Outcome> {
             }
             (trajectory, estimate) = gnss::estimate(&fixes, &job.estimate)?;
         }
+        phase("first pass", &mut phases);
         if pose.odometry {
             // Anchors: the LiDAR's horizontal position and heading where RTK holds.
             let track = fusion::attitude::TrackAttitude::new(&trajectory, &opts.chords);
             let at = fusion::odometry::lidar_track(&trajectory, &track, pose.lever_arm_m);
             bridge = Some(fusion::odometry::Bridge::new(keys, at));
+            phase("odometry", &mut phases);
         }
     }
     let first = trajectory
@@ -258,6 +272,7 @@ pub fn execute(job: &Job) -> anyhow::Result<Outcome> {
         b.finish_and_clear();
     }
     writer.finish()?;
+    phase("pipeline", &mut phases);
     let time_sync = time_sync(&reader, &job.config, &trajectory, &report);
     let mut out = Outcome {
         report,
@@ -268,10 +283,13 @@ pub fn execute(job: &Job) -> anyhow::Result<Outcome> {
         bridged_gaps: 0,
         sidecars: Vec::new(),
         seconds: 0.0,
+        phases: Vec::new(),
     };
     out.unrocked = unrocked;
     out.bridged_gaps = bridge.as_ref().map_or(0, |b| b.gaps());
+    out.phases = phases;
     out.sidecars = write_sidecars(job, &trajectory, &out, &started)?;
+    phase("sidecars", &mut out.phases);
     out.seconds = started.elapsed().as_secs_f64();
     Ok(out)
 }
@@ -384,6 +402,12 @@ fn summarise(job: &Job, o: &Outcome, verbose: bool) {
             r.write_seconds,
             r.unposed
         );
+        let phases: Vec<String> = o
+            .phases
+            .iter()
+            .map(|(k, v)| format!("{k} {v:.2}"))
+            .collect();
+        say!("phase seconds: {}", phases.join(", "));
     }
     for f in &o.sidecars {
         say!("wrote {}", f.display());
@@ -430,6 +454,7 @@ fn write_sidecars(
         "config": job.config,
         "points": o.report,
         "seconds": started.elapsed().as_secs_f64(),
+        "seconds_by_phase": o.phases.iter().map(|(k, v)| (k.to_string(), serde_json::json!(v))).collect::<serde_json::Map<_, _>>(),
     });
     let mut f =
         AtomicFile::create(&report).with_context(|| format!("writing {}", report.display()))?;

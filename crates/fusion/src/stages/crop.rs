@@ -3,7 +3,7 @@
 
 use serde::{Deserialize, Serialize};
 
-use super::{invalid, retain_sensor, Chunk, Stage, StageFrame};
+use super::{invalid, retain_sensor, Chunk, PointTest, Stage, StageFrame};
 
 /// The box, sensor frame (x right, y forward, z up), metres. An axis left out is unbounded.
 #[derive(Clone, Debug, PartialEq, Serialize, Deserialize)]
@@ -40,7 +40,7 @@ impl Default for CropOptions {
 }
 
 /// The crop stage.
-#[derive(Clone, Debug)]
+#[derive(Clone, Copy, Debug)]
 pub struct Crop {
     min: [f32; 3],
     max: [f32; 3],
@@ -89,7 +89,10 @@ impl Stage for Crop {
         StageFrame::Sensor
     }
     fn process(&mut self, chunk: &mut Chunk) {
-        let me = self.clone();
+        let me = *self;
         retain_sensor(chunk, move |p| me.keeps(p));
+    }
+    fn point_test(&self) -> Option<PointTest> {
+        Some(PointTest::Crop(*self))
     }
 }

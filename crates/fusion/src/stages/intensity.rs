@@ -3,7 +3,7 @@
 
 use serde::{Deserialize, Serialize};
 
-use super::{invalid, retain_sensor, Chunk, Stage, StageFrame};
+use super::{invalid, retain_sensor, Chunk, PointTest, Stage, StageFrame};
 
 /// The limits, reflectivity 0..255, inclusive.
 #[derive(Clone, Copy, Debug, PartialEq, Serialize, Deserialize)]
@@ -38,6 +38,12 @@ impl Intensity {
         }
         Ok(Intensity(*o))
     }
+
+    /// Whether `p` is kept.
+    #[inline]
+    pub fn keeps(&self, p: &vlp16::Point) -> bool {
+        p.intensity >= self.0.min && p.intensity <= self.0.max
+    }
 }
 
 impl Stage for Intensity {
@@ -48,7 +54,10 @@ impl Stage for Intensity {
         StageFrame::Sensor
     }
     fn process(&mut self, chunk: &mut Chunk) {
-        let IntensityOptions { min, max } = self.0;
-        retain_sensor(chunk, move |p| p.intensity >= min && p.intensity <= max);
+        let me = *self;
+        retain_sensor(chunk, move |p| me.keeps(p));
+    }
+    fn point_test(&self) -> Option<PointTest> {
+        Some(PointTest::Intensity(*self))
     }
 }

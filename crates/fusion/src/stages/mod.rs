@@ -63,6 +63,50 @@ pub trait Stage: Send {
     fn process(&mut self, chunk: &mut Chunk);
     /// At the end of the input: hands out what the stage still holds (appended to `chunk`).
     fn finish(&mut self, _chunk: &mut Chunk) {}
+    /// For a sensor-frame stage that keeps or drops each point on its own, without state:
+    /// its test. The pipeline runs a row of such stages as one pass over each sweep, just
+    /// before placing it, instead of one pass over the chunk per stage.
+    fn point_test(&self) -> Option<PointTest> {
+        None
+    }
+}
+
+/// The test of a per-point sensor-frame stage ([`Stage::point_test`]).
+#[derive(Clone, Copy, Debug)]
+pub enum PointTest {
+    /// [`crop::Crop`].
+    Crop(crop::Crop),
+    /// [`range::Range`].
+    Range(range::Range),
+    /// [`intensity::Intensity`].
+    Intensity(intensity::Intensity),
+    /// [`time_window::TimeWindow`].
+    TimeWindow(time_window::TimeWindow),
+}
+
+impl PointTest {
+    /// Whether the stage keeps `p`.
+    #[inline]
+    pub fn keeps(&self, p: &vlp16::Point) -> bool {
+        match self {
+            PointTest::Crop(s) => s.keeps(p),
+            PointTest::Range(s) => s.keeps(p),
+            PointTest::Intensity(s) => s.keeps(p),
+            PointTest::TimeWindow(s) => s.keeps(p),
+        }
+    }
+
+    /// Keeps the points of `points` that pass every test, in order, and counts those each
+    /// test dropped (`dropped[i]` for `tests[i]`; a point is dropped by the first it fails).
+    pub fn retain(tests: &[PointTest], points: &mut Vec<vlp16::Point>, dropped: &mut [u64]) {
+        points.retain(|p| match tests.iter().position(|t| !t.keeps(p)) {
+            Some(i) => {
+                dropped[i] += 1;
+                false
+            }
+            None => true,
+        });
+    }
 }
 
 /// A stage as written in the config file (`[[stage]]` tables with a `kind`).

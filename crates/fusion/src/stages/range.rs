@@ -3,7 +3,7 @@
 
 use serde::{Deserialize, Serialize};
 
-use super::{invalid, retain_sensor, Chunk, Stage, StageFrame};
+use super::{invalid, retain_sensor, Chunk, PointTest, Stage, StageFrame};
 
 /// The limits, metres.
 #[derive(Clone, Copy, Debug, PartialEq, Serialize, Deserialize)]
@@ -66,5 +66,8 @@ impl Stage for Range {
     fn process(&mut self, chunk: &mut Chunk) {
         let me = *self;
         retain_sensor(chunk, move |p| me.keeps(p));
+    }
+    fn point_test(&self) -> Option<PointTest> {
+        Some(PointTest::Range(*self))
     }
 }

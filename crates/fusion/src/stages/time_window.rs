@@ -4,7 +4,7 @@
 use serde::{Deserialize, Serialize};
 use timebase::GpsTime;
 
-use super::{invalid, retain_sensor, Chunk, Stage, StageFrame};
+use super::{invalid, retain_sensor, Chunk, PointTest, Stage, StageFrame};
 
 /// The window, ISO 8601 UTC (e.g. `2019-10-14T18:41:00Z`); a side left out is open.
 #[derive(Clone, Debug, Default, PartialEq, Serialize, Deserialize)]
@@ -54,6 +54,14 @@ impl TimeWindow {
     }
 }
 
+impl TimeWindow {
+    /// Whether `p` is kept.
+    #[inline]
+    pub fn keeps(&self, p: &vlp16::Point) -> bool {
+        p.time >= self.start && p.time <= self.end
+    }
+}
+
 impl Stage for TimeWindow {
     fn name(&self) -> &'static str {
         "time-window"
@@ -62,7 +70,10 @@ impl Stage for TimeWindow {
         StageFrame::Sensor
     }
     fn process(&mut self, chunk: &mut Chunk) {
-        let (start, end) = (self.start, self.end);
-        retain_sensor(chunk, move |p| p.time >= start && p.time <= end);
+        let me = *self;
+        retain_sensor(chunk, move |p| me.keeps(p));
+    }
+    fn point_test(&self) -> Option<PointTest> {
+        Some(PointTest::TimeWindow(*self))
     }
 }
