@@ -189,7 +189,7 @@ impl TiltSeries {
     /// are also fitted and kept as odometry keyframes, one list per window.
     /// `lidar_offset_s` is added to the sweeps' times first (the pipeline's LiDAR time offset).
     pub fn survey(
-        frames: impl Iterator<Item = vlp16::Result<vlp16::Frame>>,
+        frames: impl Iterator<Item = vlp16::Result<vlp16::Frame>> + Send,
         times: &[GpsTime],
         windows: &[(GpsTime, GpsTime)],
         lidar_offset_s: f64,
@@ -226,25 +226,43 @@ impl TiltSeries {
             }
             batch.clear();
         };
-        for f in frames {
-            let f = f.map_err(|e| crate::Error::Input {
-                message: e.to_string(),
-            })?;
-            let (Some(a), Some(b)) = (f.first_time.map(shift), f.last_time.map(shift)) else {
-                continue;
-            };
-            let k = times.partition_point(|t| *t < a);
-            let at_fix = times.get(k).is_some_and(|t| *t <= b);
-            let w = windows.partition_point(|w| w.1 < a);
-            let in_gap = windows.get(w).is_some_and(|w| w.0 <= b);
-            if at_fix || in_gap {
-                batch.push((f, at_fix, in_gap.then_some(w)));
+        // Decoding runs on its own thread, ahead of the fits.
+        std::thread::scope(|scope| -> crate::Result<()> {
+            let (tx, rx) = std::sync::mpsc::sync_channel(2 * SURVEY_BATCH);
+            scope.spawn(move || {
+                for f in frames {
+                    let f = match f {
+                        Ok(f) => f,
+                        Err(e) => {
+                            let _ = tx.send(Err(crate::Error::Input {
+                                message: e.to_string(),
+                            }));
+                            return;
+                        }
+                    };
+                    let (Some(a), Some(b)) = (f.first_time.map(shift), f.last_time.map(shift))
+                    else {
+                        continue;
+                    };
+                    let k = times.partition_point(|t| *t < a);
+                    let at_fix = times.get(k).is_some_and(|t| *t <= b);
+                    let w = windows.partition_point(|w| w.1 < a);
+                    let in_gap = windows.get(w).is_some_and(|w| w.0 <= b);
+                    if (at_fix || in_gap) && tx.send(Ok((f, at_fix, in_gap.then_some(w)))).is_err()
+                    {
+                        return;
+                    }
+                }
+            });
+            for wanted in rx {
+                batch.push(wanted?);
                 if batch.len() == SURVEY_BATCH {
                     flush(&mut batch);
                 }
             }
-        }
-        flush(&mut batch);
+            flush(&mut batch);
+            Ok(())
+        })?;
         Ok((TiltSeries { tilts }, keys))
     }
 
@@ -284,14 +302,24 @@ impl TiltSeries {
     }
 }
 
+/// Horizontal sigma (metres) under which a fix is [`worth_unrocking`].
+pub const UNROCK_MAX_SIGMA_M: f64 = 1.0;
+
+/// Whether taking the rocking (centimetres) out of `f` matters: its horizontal sigma is
+/// under [`UNROCK_MAX_SIGMA_M`], as RTK's is and a phone's (metres) is not. The first pass
+/// fits sweeps only at these fixes' instants.
+pub fn worth_unrocking(f: &gnss::Fix) -> bool {
+    f.sigma.horizontal_m() < UNROCK_MAX_SIGMA_M
+}
+
 /// Takes the cart's rocking out of GNSS fixes. The antenna sits high above the wheels the
 /// cart rocks on (1.5 m on the thesis cart): a 0.6 degree roll moves it 1.6 cm sideways, and
 /// a 1 Hz receiver samples a 1.1 Hz rocking as a slow 0.1 Hz weave of the track, which the
 /// track's heading follows (half a degree at walking pace). Each fix with a sweep tilt at its
 /// instant is moved to where the antenna would be without the tilt: by
 /// `(R(h, p + dp, roll) - R(h, p, 0)) v`, `v` the antenna seen from the ground under the sensor
-/// (vehicle frame), heading and pitch from `attitude_at` (a first trajectory). Returns the
-/// fixes moved.
+/// (vehicle frame), heading and pitch from `attitude_at` (a first trajectory). Only fixes
+/// [`worth_unrocking`] are moved. Returns the fixes moved.
 pub fn unrock_fixes(
     fixes: &mut [gnss::Fix],
     tilts: &TiltSeries,
@@ -299,7 +327,7 @@ pub fn unrock_fixes(
     attitude_at: impl Fn(GpsTime) -> Option<(f64, f64)>,
 ) -> usize {
     let mut moved = 0;
-    for f in fixes {
+    for f in fixes.iter_mut().filter(|f| worth_unrocking(f)) {
         let (Some(tilt), Some((h, p))) = (tilts.near(f.time), attitude_at(f.time)) else {
             continue;
         };

@@ -278,11 +278,12 @@ impl<'a> Placer<'a> {
         for p in frame.points.iter().step_by(PROFILE_STRIDE) {
             let s = [f64::from(p.x_m), f64::from(p.y_m), f64::from(p.z_m)];
             let v = boresight * nalgebra::Vector3::from(s);
-            let r = v.x.hypot(v.y);
+            let r2 = v.x * v.x + v.y * v.y;
             // Beside the way ahead or behind cannot be near the track (but in a
             // tight turn, where fewer points remain).
             let beside = v.x.abs() > PROFILE_HALF_WIDTH_M;
-            if !(PROFILE_RANGE_M[0]..=PROFILE_RANGE_M[1]).contains(&r) || v.z > 0.0 || beside {
+            let [near, far] = PROFILE_RANGE_M.map(|r| r * r);
+            if !(near..=far).contains(&r2) || v.z > 0.0 || beside {
                 continue;
             }
             let Some(pose) = poses.at(p.time) else {

@@ -217,7 +217,7 @@ impl Encoder {
         if !v.iter().all(|&v| v > REACH_STEPS[0] && v < REACH_STEPS[1]) {
             return Err(self.out_of_reach(p));
         }
-        let xyz = v.map(|v| round_i64(v) as i32);
+        let xyz = v.map(round_i32);
         let st = &mut e.stats;
         for ((lo, hi), v) in st.min.iter_mut().zip(&mut st.max).zip(xyz) {
             *lo = (*lo).min(v);
@@ -232,7 +232,7 @@ impl Encoder {
         rec[17] = p.laser_id;
         // Scan angle in 0.006 degree steps (LAS 1.4 "scan angle", signed).
         let angle =
-            round_i64((f64::from(p.scan_angle_deg) / 0.006).clamp(-30_000.0, 30_000.0)) as i16;
+            round_i32((f64::from(p.scan_angle_deg) / 0.006).clamp(-30_000.0, 30_000.0)) as i16;
         rec[18..20].copy_from_slice(&angle.to_le_bytes());
         rec[20..22].copy_from_slice(&p.point_source_id.to_le_bytes());
         rec[22..30].copy_from_slice(&p.time.adjusted_standard_s().to_le_bytes());
@@ -255,14 +255,13 @@ impl Encoder {
     }
 }
 
-/// `v` rounded half away from zero, as `f64::round`, for `|v|` under 2^52 (larger values
-/// saturate). Without SSE4.1 in the baseline x86-64 target `round` is a library call, and it
-/// was a tenth of the encoding's time.
+/// `v` rounded to the nearest integer, halves to even (`f64::round_ties_even`), for `|v|`
+/// under 2^31, which the caller checks. Adding 1.5 x 2^52 leaves the integer in the low bits
+/// of the sum's mantissa, in two's complement: one addition, where `round` is a library call
+/// in the baseline x86-64 target (no SSE4.1) and was a tenth of the encoding's time.
 #[inline]
-fn round_i64(v: f64) -> i64 {
-    let t = v as i64;
-    let frac = v - t as f64;
-    t + i64::from(frac >= 0.5) - i64::from(frac <= -0.5)
+fn round_i32(v: f64) -> i32 {
+    (v + 6_755_399_441_055_744.0).to_bits() as u32 as i32
 }
 
 /// Where records go.
@@ -480,36 +479,23 @@ impl Drop for LasWriter {
 mod tests {
     use super::*;
 
-    /// The integer rounding agrees with `f64::round` on halves, near-halves, both signs and
-    /// a spread of magnitudes (a seeded walk over 1e5 values).
+    /// The integer rounding agrees with `f64::round_ties_even` on halves, near-halves, both
+    /// signs, the ends of the i32 range and a spread of magnitudes (1e5 seeded values).
     #[test]
-    fn rounding_matches_f64_round() {
-        let mut v = vec![
-            0.0,
-            -0.0,
-            0.5,
-            -0.5,
-            1.5,
-            -1.5,
-            2.5,
-            -2.5,
-            0.49999999999999994,
-        ];
-        v.extend([
-            -0.49999999999999994,
-            4503599627370495.5,
-            -4503599627370495.5,
-        ]);
+    fn rounding_matches_round_ties_even() {
+        let mut v = vec![0.0, -0.0, 0.5, -0.5, 1.5, -1.5, 2.5, -2.5, 1e6 + 0.5];
+        v.extend([0.49999999999999994, -0.49999999999999994]);
+        v.extend([2_147_483_647.4, -2_147_483_648.4]);
         let mut x: u64 = 0x9E37_79B9_7F4A_7C15;
         for _ in 0..100_000 {
             x ^= x << 13;
             x ^= x >> 7;
             x ^= x << 17;
-            let mag = 10f64.powi((x % 13) as i32);
+            let mag = 10f64.powi((x % 10) as i32);
             v.push(((x >> 11) as f64 / (1u64 << 53) as f64 - 0.5) * mag);
         }
         for &a in &v {
-            assert_eq!(round_i64(a), a.round() as i64, "{a}");
+            assert_eq!(round_i32(a), a.round_ties_even() as i32, "{a}");
         }
     }
 

@@ -185,7 +185,12 @@ pub fn execute(job: &Job) -> anyhow::Result<Outcome> {
         // trajectory is estimated again) and keeps the sweeps inside RTK gaps for odometry.
         // Tilts at the fixes only for unrocking; odometry needs only the gaps' sweeps.
         let mut times: Vec<_> = if unrock {
-            fixes.iter().flatten().map(|f| f.time).collect()
+            fixes
+                .iter()
+                .flatten()
+                .filter(|f| fusion::level::worth_unrocking(f))
+                .map(|f| f.time)
+                .collect()
         } else {
             Vec::new()
         };
