@@ -89,7 +89,7 @@ impl Keyframe {
             })
             .collect();
         let standing = standing(candidates.iter().map(|c| c.0));
-        let mut seen = std::collections::HashSet::new();
+        let mut seen = rustc_hash::FxHashSet::default();
         let mut out = Vec::new();
         let mut tau = Vec::new();
         for ((v, time), keep) in candidates.into_iter().zip(standing) {
@@ -113,7 +113,7 @@ fn standing(points: impl Iterator<Item = [f64; 3]> + Clone) -> Vec<bool> {
         let key = crate::voxel::VoxelKey::of([v[0], v[1], 0.0], COLUMN_M);
         (key.x, key.y)
     };
-    let mut heights = std::collections::HashMap::<_, [f64; 2]>::new();
+    let mut heights = rustc_hash::FxHashMap::<_, [f64; 2]>::default();
     for v in points.clone() {
         let h = heights.entry(column(&v)).or_insert([v[2], v[2]]);
         *h = [h[0].min(v[2]), h[1].max(v[2])];

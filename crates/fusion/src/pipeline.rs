@@ -44,8 +44,8 @@ pub struct StageReport {
     /// Points that came out.
     pub points_out: u64,
     /// Time spent in it, seconds: wall clock for a stage run on its own; for the per-point
-    /// sensor stages run fused, sweep by sweep, in the placing tasks ([`Stage::point_test`]),
-    /// an equal share of that pass's busy time summed over the worker threads.
+    /// sensor stages run as one pass in the decode thread ([`Stage::point_test`]), an equal
+    /// share of that pass's time.
     pub seconds: f64,
 }
 
@@ -106,6 +106,9 @@ where
         .map(|s| s.build(origin))
         .collect::<Result<Vec<_>>>()?;
     check_order(&stages)?;
+    // The per-point stages that open the list run in the decode thread, on each sweep while
+    // it is still in that core's cache, instead of as passes over whole chunks.
+    let tests: Vec<PointTest> = stages.iter().map_while(|s| s.point_test()).collect();
     let mut report = ProcessReport {
         stages: stages
             .iter()
@@ -127,7 +130,9 @@ where
     std::thread::scope(|scope| -> Result<()> {
         let (chunk_tx, chunk_rx) = sync_channel::<Result<Read>>(QUEUE_CHUNKS);
         let (enc_tx, enc_rx) = sync_channel::<Vec<Encoded>>(QUEUE_CHUNKS);
-        let decoder = scope.spawn(move || decode(frames, offset_ns, span, chunk_frames, chunk_tx));
+        let tests = &tests;
+        let decoder =
+            scope.spawn(move || decode(frames, offset_ns, span, chunk_frames, tests, chunk_tx));
         let writer = scope.spawn(move || write(enc_rx, out));
         let mut result = Ok(());
         for read in chunk_rx.iter() {
@@ -142,8 +147,17 @@ where
             report.frames_outside += read.frames_outside;
             report.points_in += read.points_in;
             report.points_outside += read.points_outside;
+            read.tested.add_to(&mut report.stages[..tests.len()]);
             let last_time = read.chunk.frames.last().and_then(|f| f.last_time);
-            let encoded = match run_chunk(read.chunk, &placer, &mut stages, &mut report, &encoder) {
+            let tested = tests.len();
+            let encoded = match run_chunk(
+                read.chunk,
+                &placer,
+                &mut stages,
+                tested,
+                &mut report,
+                &encoder,
+            ) {
                 Ok(e) => e,
                 Err(e) => {
                     result = Err(e);
@@ -233,6 +247,8 @@ struct Read {
     frames_outside: u64,
     points_in: u64,
     points_outside: u64,
+    /// What the leading per-point stages did to its sweeps.
+    tested: Tested,
 }
 
 /// The decode thread: sweeps read, shifted by the LiDAR time offset, those outside the
@@ -242,6 +258,7 @@ fn decode<I>(
     offset_ns: i64,
     (start, end): (GpsTime, GpsTime),
     chunk_frames: usize,
+    tests: &[PointTest],
     tx: SyncSender<Result<Read>>,
 ) -> Duration
 where
@@ -255,6 +272,7 @@ where
         frames_outside: 0,
         points_in: 0,
         points_outside: 0,
+        tested: Tested::new(tests.len()),
     };
     let mut read = new_read();
     for frame in frames {
@@ -280,6 +298,8 @@ where
             read.points_outside += frame.points.len() as u64;
             continue;
         }
+        // While the sweep is in this core's cache.
+        read.tested.run(tests, &mut frame);
         read.chunk.frames.push(frame);
         if read.chunk.frames.len() >= chunk_frames {
             busy += t0.elapsed();
@@ -307,11 +327,13 @@ fn shift(frame: &mut Frame, ns: i64) {
     }
 }
 
-/// Sensor stages, placing, cloud stages and encoding of one chunk.
+/// Sensor stages, placing, cloud stages and encoding of one chunk. The first `tested`
+/// stages (per-point tests) already ran in the decode thread.
 fn run_chunk(
     mut chunk: Chunk,
     placer: &Placer<'_>,
     stages: &mut [Box<dyn Stage>],
+    tested: usize,
     report: &mut ProcessReport,
     encoder: &crate::writer::Encoder,
 ) -> Result<Vec<Encoded>> {
@@ -319,22 +341,11 @@ fn run_chunk(
         .iter()
         .position(|s| s.frame() == StageFrame::Cloud)
         .unwrap_or(stages.len());
-    // The per-point sensor stages that end the sensor stages run fused, sweep by sweep, in
-    // the placing tasks ([`Stage::point_test`]).
-    let fused = stages[..split]
-        .iter()
-        .rev()
-        .take_while(|s| s.point_test().is_some())
-        .count();
-    let tests: Vec<PointTest> = stages[split - fused..split]
-        .iter()
-        .filter_map(|s| s.point_test())
-        .collect();
     let frames_before = chunk.frames.len();
     run_stages(
         &mut chunk,
         stages,
-        0..split - fused,
+        tested..split,
         Chunk::sensor_points,
         report,
     );
@@ -344,9 +355,8 @@ fn run_chunk(
         // No cloud stage: each sweep is encoded as soon as it is placed, while it is in cache.
         let done: Vec<_> = chunk
             .frames
-            .par_iter_mut()
+            .par_iter()
             .map(|f| {
-                let tested = Tested::run(&tests, f);
                 let mut records = Encoded::with_capacity(f.points.len());
                 let mut failed = Ok(());
                 let p = placer.place_each(f, |o| {
@@ -354,38 +364,32 @@ fn run_chunk(
                         failed = encoder.push(o, &mut records);
                     }
                 });
-                (tested, p, failed.map(|()| records))
+                (p, failed.map(|()| records))
             })
             .collect();
         report.place_seconds += t.elapsed().as_secs_f64();
         let mut out = Vec::with_capacity(done.len());
-        for (tested, placed, e) in done {
-            tested.add_to(&mut report.stages[split - fused..split]);
+        for (placed, e) in done {
             report.unposed += placed.unposed;
             report.frames_levelled += u64::from(placed.tilt.is_some());
             out.push(e.map_err(|message| Error::Input { message })?);
         }
         return Ok(out);
     }
-    let done: Vec<_> = chunk
-        .frames
-        .par_iter_mut()
-        .map(|f| (Tested::run(&tests, f), placer.place(f)))
-        .collect();
+    chunk.placed = chunk.frames.par_iter().map(|f| placer.place(f)).collect();
     chunk.frames.clear();
     report.place_seconds += t.elapsed().as_secs_f64();
-    for (tested, p) in done {
-        tested.add_to(&mut report.stages[split - fused..split]);
+    for p in &chunk.placed {
         report.unposed += p.unposed;
         report.frames_levelled += u64::from(p.tilt.is_some());
-        chunk.placed.push(p);
     }
     let all = stages.len();
     run_stages(&mut chunk, stages, split..all, Chunk::placed_points, report);
     encode(&chunk.placed, encoder, report)
 }
 
-/// What the fused per-point sensor stages did to one sweep.
+/// What the leading per-point sensor stages ([`Stage::point_test`]), run in the decode
+/// thread, did to a run of sweeps.
 struct Tested {
     points_in: u64,
     dropped: Vec<u64>,
@@ -393,22 +397,27 @@ struct Tested {
 }
 
 impl Tested {
-    /// Runs `tests` on `frame`'s points.
-    fn run(tests: &[PointTest], frame: &mut Frame) -> Tested {
-        let t = Instant::now();
-        let points_in = frame.points.len() as u64;
-        let mut dropped = vec![0; tests.len()];
-        if !tests.is_empty() {
-            PointTest::retain(tests, &mut frame.points, &mut dropped);
-        }
+    /// Nothing yet, for `stages` tests.
+    fn new(stages: usize) -> Tested {
         Tested {
-            points_in,
-            dropped,
-            busy: t.elapsed(),
+            points_in: 0,
+            dropped: vec![0; stages],
+            busy: Duration::ZERO,
         }
     }
 
-    /// Adds the counts to the fused stages' reports, and to each an equal share of the time.
+    /// Runs `tests` on `frame`'s points.
+    fn run(&mut self, tests: &[PointTest], frame: &mut Frame) {
+        if tests.is_empty() {
+            return;
+        }
+        let t = Instant::now();
+        self.points_in += frame.points.len() as u64;
+        PointTest::retain(tests, &mut frame.points, &mut self.dropped);
+        self.busy += t.elapsed();
+    }
+
+    /// Adds the counts to the stages' reports, and to each an equal share of the time.
     fn add_to(&self, reports: &mut [StageReport]) {
         let mut n = self.points_in;
         let share = self.busy.as_secs_f64() / reports.len().max(1) as f64;

@@ -2,7 +2,7 @@
 //! space, and a [`VoxelMap`] holding a value per occupied cube that forgets cubes far behind
 //! the vehicle, so memory follows the area around the sensor, not the length of the drive.
 
-use std::collections::HashMap;
+use rustc_hash::FxHashMap;
 
 /// A cube of space: its integer coordinates on a grid of `size_m` cubes anchored at a fixed
 /// origin (the LAS offset, never the first point).
@@ -26,7 +26,13 @@ impl VoxelKey {
     /// ```
     #[inline]
     pub fn of(p_m: [f64; 3], size_m: f64) -> VoxelKey {
-        let k = |v: f64| (v / size_m).floor().clamp(i32::MIN as f64, i32::MAX as f64) as i32;
+        let k = |v: f64| {
+            // floor without the library call (no SSE4.1 in the baseline target): truncate,
+            // then one down where that went up (the negative side).
+            let q = (v / size_m).clamp(i32::MIN as f64, i32::MAX as f64);
+            let t = q as i32;
+            t - i32::from(f64::from(t) > q)
+        };
         VoxelKey {
             x: k(p_m[0]),
             y: k(p_m[1]),
@@ -43,7 +49,7 @@ pub struct VoxelMap<V> {
     forget_beyond_m: f64,
     /// Where the sensor was at the last sweep of far cubes.
     last_forget_m: Option<[f64; 2]>,
-    cells: HashMap<VoxelKey, V>,
+    cells: FxHashMap<VoxelKey, V>,
 }
 
 impl<V: Default> VoxelMap<V> {
@@ -55,7 +61,7 @@ impl<V: Default> VoxelMap<V> {
             origin_m,
             forget_beyond_m,
             last_forget_m: None,
-            cells: HashMap::new(),
+            cells: FxHashMap::default(),
         }
     }
 
@@ -156,5 +162,24 @@ mod tests {
         m.forget_far([101.5, 200.0, 0.0]);
         assert_eq!(m.len(), 1);
         assert_eq!(*m.entry(m.key([100.5, 200.5, 0.5])), 2);
+    }
+
+    /// The key is `floor` on whole cubes, exact multiples, both signs and the clamped ends
+    /// (a seeded spread of 1e5 values).
+    #[test]
+    fn keys_match_floor() {
+        let mut v = vec![0.0, -0.0, 1.0, -1.0, -0.2, 0.2, 4e9, -4e9, f64::NAN];
+        let mut x: u64 = 0x2545_F491_4F6C_DD1D;
+        for _ in 0..100_000 {
+            x ^= x << 13;
+            x ^= x >> 7;
+            x ^= x << 17;
+            let mag = 10f64.powi((x % 8) as i32);
+            v.push(((x >> 11) as f64 / (1u64 << 53) as f64 - 0.5) * mag);
+        }
+        for &a in &v {
+            let want = (a / 0.2).floor().clamp(i32::MIN as f64, i32::MAX as f64) as i32;
+            assert_eq!(VoxelKey::of([a, 0.0, 0.0], 0.2).x, want, "{a}");
+        }
     }
 }
