@@ -88,6 +88,21 @@ fn process_a_simulated_walk() {
     let r = report(&cloud);
     assert!(r["points"]["written"].as_u64().unwrap() > 1_000_000, "{r}");
     assert!(stage(&r, "crop")["points_in"].as_u64() > stage(&r, "crop")["points_out"].as_u64());
+    // Crop and range run as one pass in the decode thread; their counts still chain.
+    let n = |v: &serde_json::Value| v.as_u64().unwrap();
+    let p = &r["points"];
+    assert_eq!(
+        n(&stage(&r, "crop")["points_in"]),
+        n(&p["points_in"]) - n(&p["points_outside"])
+    );
+    assert_eq!(
+        n(&stage(&r, "range")["points_in"]),
+        n(&stage(&r, "crop")["points_out"])
+    );
+    assert_eq!(
+        n(&p["written"]),
+        n(&stage(&r, "range")["points_out"]) - n(&p["unposed"])
+    );
     assert_eq!(
         r["time_sync"]["lidar_time_source"],
         "GPS ($GPRMC with PPS locked)"

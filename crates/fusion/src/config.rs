@@ -212,7 +212,7 @@ boresight_deg = [0.0, 0.0, 0.0]
 # Roll and pitch against the ground seen in each sweep (one antenna cannot see them).
 level = true
 # With level: take the cart's rocking out of the GNSS fixes first (a first pass over the
-# capture finds the tilt at each fix), so the track does not weave with the rocking.
+# capture finds the tilt at each fix under 1 m sigma), so the track does not weave with it.
 unrock = true
 # Inside RTK gaps (no fixed solution for over 1.5 s: dropouts, float), the heading from LiDAR
 # odometry (consecutive sweeps aligned against walls and poles), anchored at both ends of the

@@ -181,9 +181,9 @@ pub fn execute(job: &Job) -> anyhow::Result<Outcome> {
     let mut bridge = None;
     let unrock = pose.level && pose.unrock;
     if unrock || pose.odometry {
-        // A first pass finds the sweeps' tilt at each fix (the fixes lose the rocking and the
-        // trajectory is estimated again) and keeps the sweeps inside RTK gaps for odometry.
-        // Tilts at the fixes only for unrocking; odometry needs only the gaps' sweeps.
+        // A first pass finds the sweeps' tilt at each fix worth unrocking (the fixes lose the
+        // rocking and the trajectory is estimated again) and keeps the sweeps inside RTK gaps
+        // for odometry. Tilts at the fixes only for unrocking; odometry needs only the gaps'.
         let mut times: Vec<_> = if unrock {
             fixes
                 .iter()
