@@ -20,8 +20,9 @@ use crate::pose::{attitude, Extrinsics, Pose};
 use crate::profile::TrackGround;
 use crate::writer::OutPoint;
 
-/// One VLP-16 firing sequence, nanoseconds (manual: 55.296 µs). Points of one sequence share a
-/// pose: its lasers fire within 37 µs, under a millimetre of travel at 20 m/s.
+/// One VLP-16 firing sequence, nanoseconds (manual: 55.296 µs). Where no interpolated pose
+/// exists (the trajectory's ends), points of one sequence share an exact pose: its lasers fire
+/// within 37 µs, under a millimetre of travel at 20 m/s.
 const SEQUENCE_NS: i64 = 55_296;
 
 /// Every how many points of a sweep is tried as ground for the pitch against the ground
@@ -397,5 +398,47 @@ impl<'a> Placer<'a> {
             });
         }
         out
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+    use crate::pose::Extrinsics;
+
+    /// On a cart turning at 1 rad/s while pitching and rocking, at 1.5 m/s, the pose
+    /// interpolated between exact ones 1 ms apart places a point 20 m away within 0.05 mm of
+    /// the exact pose, all through a sweep; before the first knot, and next to a knot with no
+    /// pose, there is none.
+    #[test]
+    fn interpolated_poses_match_exact_ones() {
+        let ext = Extrinsics::default();
+        let t0 = 1_300_000_000_000_000_000i64;
+        let exact = |t: GpsTime| {
+            let s = (t.as_nanos() - t0) as f64 * 1e-9;
+            let at = [1.5 * s.sin(), 1.5 * s, 50.0 + 0.1 * s];
+            let hpr = [s, 0.05 * (3.0 * s).sin(), 0.01 * (7.0 * s).cos()];
+            Some(Pose::new(at, hpr, 0.9996, &ext))
+        };
+        let frame = Frame {
+            first_time: Some(GpsTime::from_nanos(t0)),
+            last_time: Some(GpsTime::from_nanos(t0 + 99_999_000)),
+            ..Default::default()
+        };
+        let poses = SweepPoses::new(&frame, POSE_STEP_NS, exact);
+        let mut worst: f64 = 0.0;
+        for k in 0..2000 {
+            let t = GpsTime::from_nanos(t0 + k * 49_999 + 7);
+            let (a, b) = (poses.at(t).unwrap(), exact(t).unwrap());
+            let (p, q) = (a.apply([3.0, 20.0, -1.0]), b.apply([3.0, 20.0, -1.0]));
+            worst = worst.max((0..3).map(|i| (p[i] - q[i]).abs()).fold(0.0, f64::max));
+        }
+        assert!(worst < 5e-5, "{worst} m");
+        assert!(poses.at(GpsTime::from_nanos(t0 - 1)).is_none());
+        let holed = SweepPoses::new(&frame, POSE_STEP_NS, |t| {
+            (t.as_nanos() < t0 + 50_000_000).then(|| exact(t)).flatten()
+        });
+        assert!(holed.at(GpsTime::from_nanos(t0 + 49_500_000)).is_none());
+        assert!(holed.at(GpsTime::from_nanos(t0 + 48_500_000)).is_some());
     }
 }
