@@ -108,7 +108,8 @@ fn process_a_simulated_walk() {
         "GPS ($GPRMC with PPS locked)"
     );
     assert_eq!(r["config"]["pose"]["motion"], "per-point");
-    assert!(r["unrocked_fixes"].as_u64().unwrap() >= 20, "{r}");
+    // Every RTK fix (31) gets the rotation of points around it; the phone's are not worth it.
+    assert!(r["unrocked_fixes"].as_u64().unwrap() >= 30, "{r}");
     let good = eval(&sim, &cloud)["cloud"]["rmse_m"].as_f64().unwrap();
 
     let plain = dir.join("plain.las");

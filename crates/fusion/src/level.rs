@@ -74,6 +74,18 @@ impl Tilt {
     }
 }
 
+/// Half the span of points fitted at a fix instant in the first pass, nanoseconds: one
+/// rotation of a 600 rpm sensor centred on the fix (at 300 rpm half of one, which still
+/// spans 180 degrees of azimuth and so both tilts).
+pub const FIX_HALF_SPAN_NS: i64 = 50_000_000;
+
+/// Points the first pass fits: one rotation's worth around a fix instant, or a whole sweep
+/// in a GNSS gap (`gap`: which), also kept as an odometry keyframe.
+struct Wanted {
+    points: Vec<Point>,
+    gap: Option<usize>,
+}
+
 /// Sweeps fitted together on the worker threads in the first pass.
 const SURVEY_BATCH: usize = 32;
 
@@ -184,10 +196,12 @@ pub struct TiltSeries {
 }
 
 impl TiltSeries {
-    /// Fits the sweeps of `frames` that span one of `times` (sorted). Fitting only those
-    /// keeps the pass at decoding speed. Sweeps inside one of `windows` (GNSS gaps, sorted)
-    /// are also fitted and kept as odometry keyframes, one list per window.
-    /// `lidar_offset_s` is added to the sweeps' times first (the pipeline's LiDAR time offset).
+    /// Fits, for each of `times` (sorted), the points fired within [`FIX_HALF_SPAN_NS`] of it:
+    /// one rotation of a 600 rpm sensor centred on the instant, whichever sweeps it falls in.
+    /// Fitting only those keeps the pass at decoding speed. Sweeps inside one of `windows`
+    /// (GNSS gaps, sorted) are fitted whole and kept as odometry keyframes, one list per
+    /// window. `lidar_offset_s` is added to the sweeps' times first (the pipeline's LiDAR
+    /// time offset).
     pub fn survey(
         frames: impl Iterator<Item = vlp16::Result<vlp16::Frame>> + Send,
         times: &[GpsTime],
@@ -200,28 +214,28 @@ impl TiltSeries {
         let shift = |t: GpsTime| GpsTime::from_nanos(t.as_nanos() + off);
         let mut tilts = Vec::new();
         let mut keys: Vec<Vec<crate::odometry::Keyframe>> = vec![Vec::new(); windows.len()];
-        // The wanted sweeps are decoded here and fitted on the worker threads, a batch at a
+        // The wanted points are decoded here and fitted on the worker threads, a batch at a
         // time (bounded memory); results are kept in capture order.
-        let mut batch: Vec<(vlp16::Frame, bool, Option<usize>)> = Vec::new();
-        let mut flush = |batch: &mut Vec<(vlp16::Frame, bool, Option<usize>)>| {
+        let mut batch: Vec<Wanted> = Vec::new();
+        let mut flush = |batch: &mut Vec<Wanted>| {
             let fitted: Vec<_> = batch
                 .par_iter()
-                .map(|(f, at_fix, gap)| {
-                    let mut t = ground_tilt(&f.points, sensor_to_vehicle, opts)?;
-                    let key = gap.map(|w| {
+                .map(|w| {
+                    let mut t = ground_tilt(&w.points, sensor_to_vehicle, opts)?;
+                    let key = w.gap.map(|g| {
                         let mut key =
-                            crate::odometry::Keyframe::new(&f.points, sensor_to_vehicle, &t);
+                            crate::odometry::Keyframe::new(&w.points, sensor_to_vehicle, &t);
                         key.mid = shift(key.mid);
-                        (w, key)
+                        (g, key)
                     });
                     t.mid = shift(t.mid);
-                    Some((at_fix.then_some(t), key))
+                    Some((w.gap.is_none().then_some(t), key))
                 })
                 .collect();
             for (tilt, key) in fitted.into_iter().flatten() {
                 tilts.extend(tilt);
-                if let Some((w, key)) = key {
-                    keys[w].push(key);
+                if let Some((g, key)) = key {
+                    keys[g].push(key);
                 }
             }
             batch.clear();
@@ -230,6 +244,8 @@ impl TiltSeries {
         std::thread::scope(|scope| -> crate::Result<()> {
             let (tx, rx) = std::sync::mpsc::sync_channel(2 * SURVEY_BATCH);
             scope.spawn(move || {
+                // The points gathered for the fix instant `times[next]`.
+                let (mut next, mut around) = (0, Vec::new());
                 for f in frames {
                     let f = match f {
                         Ok(f) => f,
@@ -244,14 +260,39 @@ impl TiltSeries {
                     else {
                         continue;
                     };
-                    let k = times.partition_point(|t| *t < a);
-                    let at_fix = times.get(k).is_some_and(|t| *t <= b);
-                    let w = windows.partition_point(|w| w.1 < a);
-                    let in_gap = windows.get(w).is_some_and(|w| w.0 <= b);
-                    if (at_fix || in_gap) && tx.send(Ok((f, at_fix, in_gap.then_some(w)))).is_err()
+                    let near = |k: usize, t: GpsTime| {
+                        (t.as_nanos() - times[k].as_nanos()).abs() <= FIX_HALF_SPAN_NS
+                    };
+                    let mut out = Vec::new();
+                    while next < times.len()
+                        && times[next].as_nanos() - FIX_HALF_SPAN_NS <= b.as_nanos()
                     {
+                        around.extend(f.points.iter().filter(|p| near(next, shift(p.time))));
+                        if times[next].as_nanos() + FIX_HALF_SPAN_NS > b.as_nanos() {
+                            break; // the span goes on into the next sweep
+                        }
+                        out.push(Wanted {
+                            points: std::mem::take(&mut around),
+                            gap: None,
+                        });
+                        next += 1;
+                    }
+                    let w = windows.partition_point(|w| w.1 < a);
+                    if windows.get(w).is_some_and(|w| w.0 <= b) {
+                        out.push(Wanted {
+                            points: f.points,
+                            gap: Some(w),
+                        });
+                    }
+                    if out.into_iter().any(|w| tx.send(Ok(w)).is_err()) {
                         return;
                     }
+                }
+                if !around.is_empty() {
+                    let _ = tx.send(Ok(Wanted {
+                        points: around,
+                        gap: None,
+                    }));
                 }
             });
             for wanted in rx {
@@ -266,10 +307,11 @@ impl TiltSeries {
         Ok((TiltSeries { tilts }, keys))
     }
 
-    /// The capture times (GPS, before `lidar_offset_s`) whose sweeps [`TiltSeries::survey`]
-    /// fits for `times` and `windows`: 0.15 s around each instant, the windows 0.2 s wider.
-    /// Pass them to [`vlp16::FrameReader::decode_only`] so that the first pass decodes only
-    /// those sweeps (about 3 in 10 on a walk with two RTK gaps).
+    /// The capture times (GPS, before `lidar_offset_s`) whose points [`TiltSeries::survey`]
+    /// fits for `times` and `windows`: [`FIX_HALF_SPAN_NS`] around each instant (a margin of
+    /// 5 ms on top), the windows 0.2 s wider. Pass them to
+    /// [`vlp16::FrameReader::decode_only`] so that the first pass decodes only those points
+    /// (about 1 sweep in 4 on a walk with two RTK gaps).
     pub fn wanted(
         times: &[GpsTime],
         windows: &[(GpsTime, GpsTime)],
@@ -284,7 +326,7 @@ impl TiltSeries {
         };
         times
             .iter()
-            .map(|&t| span(t, t, 150_000_000))
+            .map(|&t| span(t, t, FIX_HALF_SPAN_NS + 5_000_000))
             .chain(windows.iter().map(|&(a, b)| span(a, b, 200_000_000)))
             .collect()
     }
