@@ -370,6 +370,66 @@ impl Bridge {
     }
 }
 
+/// A [`Bridge`] that another thread may still be computing when the pipeline starts. Only
+/// sweeps near a gap need it: the pipeline waits for it (on its own thread, never on a worker
+/// of the pool the bridge may be computed on) before it places such a sweep, so the sweeps
+/// before the first gap are placed meanwhile. The output is the same as with the bridge
+/// ready beforehand.
+#[derive(Debug, Default)]
+pub struct PendingBridge {
+    /// The gaps the keyframes were kept for, a second wider each side (keyframes reach 0.25 s
+    /// past them).
+    near: Vec<(GpsTime, GpsTime)>,
+    bridge: std::sync::OnceLock<Bridge>,
+}
+
+impl PendingBridge {
+    /// A bridge to come for `gaps` (as given to [`crate::level::TiltSeries::survey`]).
+    ///
+    /// ```
+    /// use fusion::odometry::{Bridge, PendingBridge};
+    /// use timebase::GpsTime;
+    /// let t = |s: i64| GpsTime::from_nanos(1_300_000_000_000_000_000 + s * 1_000_000_000);
+    /// let p = PendingBridge::new(&[(t(60), t(80))]);
+    /// assert!(!p.needed(t(10), t(11)) && p.needed(t(59), t(60)));
+    /// assert_eq!(p.heading_at(t(10)), None, "far from the gap: not waited for");
+    /// p.set(Bridge::default());
+    /// assert_eq!(p.wait().gaps(), 0);
+    /// ```
+    pub fn new(gaps: &[(GpsTime, GpsTime)]) -> PendingBridge {
+        let s = |t: GpsTime, d: i64| GpsTime::from_nanos(t.as_nanos() + d);
+        PendingBridge {
+            near: gaps
+                .iter()
+                .map(|&(a, b)| (s(a, -1_000_000_000), s(b, 1_000_000_000)))
+                .collect(),
+            bridge: std::sync::OnceLock::new(),
+        }
+    }
+
+    /// Hands over the bridge (the first call counts).
+    pub fn set(&self, bridge: Bridge) {
+        let _ = self.bridge.set(bridge);
+    }
+
+    /// Whether a sweep fired from `first` to `last` needs the bridge.
+    pub fn needed(&self, first: GpsTime, last: GpsTime) -> bool {
+        self.near.iter().any(|&(a, b)| first <= b && last >= a)
+    }
+
+    /// The bridge, once it is set (blocks until then).
+    pub fn wait(&self) -> &Bridge {
+        self.bridge.wait()
+    }
+
+    /// [`Bridge::heading_at`]; away from the gaps `None` without waiting.
+    pub fn heading_at(&self, t: GpsTime) -> Option<f64> {
+        self.needed(t, t)
+            .then(|| self.wait().heading_at(t))
+            .flatten()
+    }
+}
+
 /// Spans without an RTK fixed solution for over 1.5 s in `fixes` (all sources), from the last
 /// fixed fix before to the first after (dropouts and float stretches), in time order: the
 /// windows [`crate::level::TiltSeries::survey`] keeps keyframes for.

@@ -13,7 +13,7 @@ use timebase::GpsTime;
 use vlp16::Frame;
 
 use crate::config::PipelineConfig;
-use crate::odometry::Bridge;
+use crate::odometry::PendingBridge;
 use crate::place::{Placed, Placer};
 use crate::stages::{Chunk, PointTest, Stage, StageFrame};
 use crate::writer::{Encoded, LasWriter};
@@ -89,7 +89,7 @@ pub struct ProcessReport {
 pub fn process<I>(
     frames: I,
     trajectory: &Trajectory,
-    bridge: Option<&Bridge>,
+    bridge: Option<&PendingBridge>,
     config: &PipelineConfig,
     vertical_deg: &[f64],
     out: &mut LasWriter,
@@ -150,6 +150,18 @@ where
             read.tested.add_to(&mut report.stages[..tests.len()]);
             let last_time = read.chunk.frames.last().and_then(|f| f.last_time);
             let tested = tests.len();
+            if let Some(b) = bridge {
+                // Here, not on a worker of the pool the bridge may be computed on; a second
+                // early, for the poses a little past a sweep's ends.
+                let near = |t: GpsTime, d: i64| GpsTime::from_nanos(t.as_nanos() + d);
+                let needed = |f: &Frame| match (f.first_time, f.last_time) {
+                    (Some(a), Some(z)) => b.needed(near(a, -1_000_000_000), near(z, 1_000_000_000)),
+                    _ => false,
+                };
+                if read.chunk.frames.iter().any(needed) {
+                    b.wait();
+                }
+            }
             let encoded = match run_chunk(
                 read.chunk,
                 &placer,

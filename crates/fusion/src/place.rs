@@ -15,7 +15,7 @@ use vlp16::Frame;
 
 use crate::attitude::{ChordOptions, TrackAttitude};
 use crate::level::{ground_tilt, LevelOptions, Tilt};
-use crate::odometry::Bridge;
+use crate::odometry::PendingBridge;
 use crate::pose::{attitude, Extrinsics, Pose};
 use crate::profile::TrackGround;
 use crate::writer::OutPoint;
@@ -194,7 +194,7 @@ pub struct Placer<'a> {
     /// Vertical angle per laser id, degrees (the LAS scan angle).
     vertical_deg: Vec<f32>,
     /// LiDAR odometry inside GNSS gaps.
-    bridge: Option<&'a Bridge>,
+    bridge: Option<&'a PendingBridge>,
     /// The track's heights, for the pitch against the ground profile.
     ground: Option<TrackGround>,
 }
@@ -206,7 +206,7 @@ impl<'a> Placer<'a> {
         trajectory: &'a Trajectory,
         opts: &PoseOptions,
         vertical_deg: &[f64],
-        bridge: Option<&'a Bridge>,
+        bridge: Option<&'a PendingBridge>,
     ) -> Self {
         Placer {
             trajectory,

@@ -53,8 +53,9 @@ pub struct Outcome {
     pub seconds: f64,
     /// Wall-clock seconds of each phase, in order: GNSS (logs read, trajectory estimated),
     /// first pass (the capture read for sweep tilts at the fixes and the sweeps in RTK
-    /// gaps, the trajectory estimated again), odometry (the gaps bridged), pipeline, sidecars
-    /// (the JSON report, written during that last one, lists the others).
+    /// gaps, the trajectory estimated again), pipeline, odometry (the gaps bridged, on a thread
+    /// of its own while the pipeline runs), sidecars (the JSON report, written during that
+    /// last one, lists the others).
     pub phases: Vec<(&'static str, f64)>,
 }
 
@@ -178,6 +179,8 @@ pub fn execute(job: &Job) -> anyhow::Result<Outcome> {
     phase("gnss", &mut phases);
     let pose = &job.config.pose;
     let mut unrocked = 0;
+    // The RTK gaps' keyframes, and the bridge across the gaps to come from them.
+    let mut keyframes = Vec::new();
     let mut bridge = None;
     let unrock = pose.level && pose.unrock;
     if unrock || pose.odometry {
@@ -230,11 +233,8 @@ pub fn execute(job: &Job) -> anyhow::Result<Outcome> {
         }
         phase("first pass", &mut phases);
         if pose.odometry {
-            // Anchors: the LiDAR's horizontal position and heading where RTK holds.
-            let track = fusion::attitude::TrackAttitude::new(&trajectory, &opts.chords);
-            let at = fusion::odometry::lidar_track(&trajectory, &track, pose.lever_arm_m);
-            bridge = Some(fusion::odometry::Bridge::new(keys, at));
-            phase("odometry", &mut phases);
+            keyframes = keys;
+            bridge = Some(fusion::odometry::PendingBridge::new(&windows));
         }
     }
     let first = trajectory
@@ -252,7 +252,20 @@ pub fn execute(job: &Job) -> anyhow::Result<Outcome> {
     let vertical = reader.detection().model.vertical_deg().to_vec();
     let mut writer = LasWriter::create(&job.output, &las)?;
     let bar = progress_bar(job.progress);
-    let report = {
+    let (report, odometry_s) = std::thread::scope(|scope| -> anyhow::Result<_> {
+        // The gaps are bridged beside the pipeline, which waits for it only at a gap.
+        let bridging = bridge.as_ref().map(|pending| {
+            let (trajectory, keys) = (&trajectory, std::mem::take(&mut keyframes));
+            let chords = job.config.pose_options().chords;
+            scope.spawn(move || {
+                let t = Instant::now();
+                // Anchors: the LiDAR's horizontal position and heading where RTK holds.
+                let track = fusion::attitude::TrackAttitude::new(trajectory, &chords);
+                let at = fusion::odometry::lidar_track(trajectory, &track, pose.lever_arm_m);
+                pending.set(fusion::odometry::Bridge::new(keys, at));
+                t.elapsed().as_secs_f64()
+            })
+        });
         let frames = std::iter::from_fn(|| reader.next_frame().transpose());
         let t0 = Instant::now();
         let tick = |p: fusion::Progress| {
@@ -262,7 +275,7 @@ pub fn execute(job: &Job) -> anyhow::Result<Outcome> {
                 b.set_message(format!("{:.1} M points/s", rate * 1e-6));
             }
         };
-        fusion::process(
+        let report = fusion::process(
             frames,
             &trajectory,
             bridge.as_ref(),
@@ -271,13 +284,18 @@ pub fn execute(job: &Job) -> anyhow::Result<Outcome> {
             &mut writer,
             &tick,
         )
-        .with_context(|| format!("processing {}", job.capture.display()))?
-    };
+        .with_context(|| format!("processing {}", job.capture.display()));
+        let odometry_s = bridging.map(|h| h.join().unwrap_or(0.0));
+        Ok((report?, odometry_s))
+    })?;
     if let Some(b) = bar {
         b.finish_and_clear();
     }
     writer.finish()?;
     phase("pipeline", &mut phases);
+    if let Some(s) = odometry_s {
+        phases.push(("odometry, beside the pipeline", s));
+    }
     let time_sync = time_sync(&reader, &job.config, &trajectory, &report);
     let mut out = Outcome {
         report,
@@ -291,7 +309,7 @@ pub fn execute(job: &Job) -> anyhow::Result<Outcome> {
         phases: Vec::new(),
     };
     out.unrocked = unrocked;
-    out.bridged_gaps = bridge.as_ref().map_or(0, |b| b.gaps());
+    out.bridged_gaps = bridge.as_ref().map_or(0, |b| b.wait().gaps());
     out.phases = phases;
     out.sidecars = write_sidecars(job, &trajectory, &out, &started)?;
     phase("sidecars", &mut out.phases);
