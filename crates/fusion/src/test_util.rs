@@ -42,3 +42,18 @@ pub fn trajectory_with_up_sigma(n: i64, path: impl Fn(f64) -> [f64; 3], up_m: f6
     };
     gnss::estimate(&[fixes], &opts).unwrap().0
 }
+
+/// `n` values spread over magnitudes from 1 to 10^(`decades` - 1), both signs, from a seeded
+/// xorshift: inputs for checking a fast numeric path against the standard one.
+pub fn spread(seed: u64, n: usize, decades: u64) -> Vec<f64> {
+    let mut x = seed;
+    (0..n)
+        .map(|_| {
+            x ^= x << 13;
+            x ^= x >> 7;
+            x ^= x << 17;
+            let mag = 10f64.powi((x % decades) as i32);
+            ((x >> 11) as f64 / (1u64 << 53) as f64 - 0.5) * mag
+        })
+        .collect()
+}

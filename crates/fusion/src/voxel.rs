@@ -169,14 +169,7 @@ mod tests {
     #[test]
     fn keys_match_floor() {
         let mut v = vec![0.0, -0.0, 1.0, -1.0, -0.2, 0.2, 4e9, -4e9, f64::NAN];
-        let mut x: u64 = 0x2545_F491_4F6C_DD1D;
-        for _ in 0..100_000 {
-            x ^= x << 13;
-            x ^= x >> 7;
-            x ^= x << 17;
-            let mag = 10f64.powi((x % 8) as i32);
-            v.push(((x >> 11) as f64 / (1u64 << 53) as f64 - 0.5) * mag);
-        }
+        v.extend(crate::test_util::spread(0x2545_F491_4F6C_DD1D, 100_000, 8));
         for &a in &v {
             let want = (a / 0.2).floor().clamp(i32::MIN as f64, i32::MAX as f64) as i32;
             assert_eq!(VoxelKey::of([a, 0.0, 0.0], 0.2).x, want, "{a}");

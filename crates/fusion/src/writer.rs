@@ -486,14 +486,7 @@ mod tests {
         let mut v = vec![0.0, -0.0, 0.5, -0.5, 1.5, -1.5, 2.5, -2.5, 1e6 + 0.5];
         v.extend([0.49999999999999994, -0.49999999999999994]);
         v.extend([2_147_483_647.4, -2_147_483_648.4]);
-        let mut x: u64 = 0x9E37_79B9_7F4A_7C15;
-        for _ in 0..100_000 {
-            x ^= x << 13;
-            x ^= x >> 7;
-            x ^= x << 17;
-            let mag = 10f64.powi((x % 10) as i32);
-            v.push(((x >> 11) as f64 / (1u64 << 53) as f64 - 0.5) * mag);
-        }
+        v.extend(crate::test_util::spread(0x9E37_79B9_7F4A_7C15, 100_000, 10));
         for &a in &v {
             assert_eq!(round_i32(a), a.round_ties_even() as i32, "{a}");
         }
