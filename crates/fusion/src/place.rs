@@ -276,6 +276,7 @@ impl<'a> Placer<'a> {
             pose_at(&mut cursor, t, 0.0)
         });
         let h_ag = self.opts.extrinsics.lever_arm_m[2] - tilt.ground_m;
+        let [near, far] = PROFILE_RANGE_M.map(|r| r * r);
         for p in frame.points.iter().step_by(PROFILE_STRIDE) {
             let s = [f64::from(p.x_m), f64::from(p.y_m), f64::from(p.z_m)];
             let v = boresight * nalgebra::Vector3::from(s);
@@ -283,7 +284,6 @@ impl<'a> Placer<'a> {
             // Beside the way ahead or behind cannot be near the track (but in a
             // tight turn, where fewer points remain).
             let beside = v.x.abs() > PROFILE_HALF_WIDTH_M;
-            let [near, far] = PROFILE_RANGE_M.map(|r| r * r);
             if !(near..=far).contains(&r2) || v.z > 0.0 || beside {
                 continue;
             }
