@@ -128,17 +128,15 @@ pub fn ground_tilt(
     // Candidates below the sensor in the vehicle frame: x, y, z (metres), time from mid (s).
     // Every third point is plenty (a sweep has thousands on the ground) and a third the cost.
     let level = *sensor_to_vehicle == Rotation3::identity();
-    let mut cand: Vec<[f64; 4]> = points
-        .iter()
-        .step_by(CANDIDATE_STRIDE)
-        .filter_map(|p| {
-            let s = Vector3::new(f64::from(p.x_m), f64::from(p.y_m), f64::from(p.z_m));
-            let v = if level { s } else { sensor_to_vehicle * s };
-            let r2 = v.x * v.x + v.y * v.y;
-            (v.z < 0.0 && r2 >= r2_min && r2 <= r2_max)
-                .then(|| [v.x, v.y, v.z, (p.time.as_nanos() - mid_ns) as f64 * 1e-9])
-        })
-        .collect();
+    let mut cand: Vec<[f64; 4]> = Vec::with_capacity(points.len() / CANDIDATE_STRIDE + 1);
+    for p in points.iter().step_by(CANDIDATE_STRIDE) {
+        let s = Vector3::new(f64::from(p.x_m), f64::from(p.y_m), f64::from(p.z_m));
+        let v = if level { s } else { sensor_to_vehicle * s };
+        let r2 = v.x * v.x + v.y * v.y;
+        if v.z < 0.0 && r2 >= r2_min && r2 <= r2_max {
+            cand.push([v.x, v.y, v.z, (p.time.as_nanos() - mid_ns) as f64 * 1e-9]);
+        }
+    }
     if cand.len() < opts.min_points {
         return None;
     }
@@ -153,17 +151,33 @@ pub fn ground_tilt(
     let mut used = 0;
     let mut sq = 0.0;
     for band in BANDS_M {
-        let mut ata = Matrix5::<f64>::zeros();
+        // The normal equations' upper triangle (`ata` is symmetric) and right-hand side.
+        let mut upper = [0.0f64; 15];
         let mut atz = Vector5::<f64>::zeros();
         used = 0;
         for c in &cand {
             if (c[2] - model(&theta, c)).abs() > band {
                 continue;
             }
-            let row = Vector5::new(c[0], c[3] * c[0], c[1], c[3] * c[1], 1.0);
-            ata += row * row.transpose();
-            atz += row * c[2];
+            let row = [c[0], c[3] * c[0], c[1], c[3] * c[1], 1.0];
+            let mut k = 0;
+            for i in 0..5 {
+                for j in i..5 {
+                    upper[k] += row[i] * row[j];
+                    k += 1;
+                }
+                atz[i] += row[i] * c[2];
+            }
             used += 1;
+        }
+        let mut ata = Matrix5::<f64>::zeros();
+        let mut k = 0;
+        for i in 0..5 {
+            for j in i..5 {
+                ata[(i, j)] = upper[k];
+                ata[(j, i)] = upper[k];
+                k += 1;
+            }
         }
         if used < opts.min_points {
             return None;
