@@ -34,6 +34,10 @@ const PROFILE_RANGE_M: [f64; 2] = [3.0, 20.0];
 /// Half width of the strip along the vehicle where points are tried, metres.
 const PROFILE_HALF_WIDTH_M: f64 = 3.0;
 const PROFILE_BAND_M: f64 = 1.0;
+/// How far from the sensor's position at mid-sweep the track's heights are binned for the
+/// sweep, metres: the farthest point tried, plus the sensor's travel in half a sweep and the
+/// grid scale with room to spare (points beyond are still answered, more slowly).
+const PROFILE_REACH_M: f64 = 25.0;
 
 /// Spacing of the exact poses a sweep is placed with, nanoseconds; each point's pose is
 /// interpolated between the two around its firing time. In 1 ms a cart or car turns well
@@ -75,6 +79,13 @@ impl SweepPoses {
             }
         }
         s
+    }
+
+    /// The exact pose nearest the sweep's middle, if any knot has one.
+    fn middle(&self) -> Option<&Pose> {
+        let mid = self.knots.len() / 2;
+        let (early, late) = self.knots.split_at(mid);
+        late.iter().chain(early.iter().rev()).find_map(Option::as_ref)
     }
 
     /// The pose at `t`, interpolated; `None` outside the knots or next to one without a pose.
@@ -275,6 +286,10 @@ impl<'a> Placer<'a> {
         let poses = SweepPoses::new(frame, PROFILE_POSE_STEP_NS, |t| {
             pose_at(&mut cursor, t, 0.0)
         });
+        let Some(mid) = poses.middle() else {
+            return 0.0;
+        };
+        let ground = ground.near([mid.origin_m[0], mid.origin_m[1]], PROFILE_REACH_M);
         let h_ag = self.opts.extrinsics.lever_arm_m[2] - tilt.ground_m;
         let [near, far] = PROFILE_RANGE_M.map(|r| r * r);
         for p in frame.points.iter().step_by(PROFILE_STRIDE) {

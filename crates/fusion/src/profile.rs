@@ -26,6 +26,8 @@ const MAX_CORRECTION_RAD: f64 = 0.105;
 /// The antenna's height along its track, found by horizontal position.
 pub struct TrackGround {
     tree: ImmutableKdTree<f64, 2>,
+    /// Horizontal position of each sample, CRS metres.
+    xy: Vec<[f64; 2]>,
     /// Antenna height of each sample, CRS metres.
     z_m: Vec<f64>,
 }
@@ -57,6 +59,7 @@ impl TrackGround {
         }
         TrackGround {
             tree: ImmutableKdTree::new_from_slice(&xy),
+            xy,
             z_m,
         }
     }
@@ -69,6 +72,101 @@ impl TrackGround {
         }
         let n = self.tree.nearest_one::<SquaredEuclidean>(&xy);
         (n.distance <= NEAR_TRACK_M * NEAR_TRACK_M).then(|| self.z_m[n.item as usize])
+    }
+
+    /// The samples that can answer [`Self::antenna_z_near`] within `reach_m` (metres) of
+    /// `centre_m` (CRS metres), binned for one sweep.
+    pub fn near(&self, centre_m: [f64; 2], reach_m: f64) -> GroundNear<'_> {
+        // One cell of margin each side of the box the grid answers, and one more so that
+        // the cells around a query on the box's edge exist.
+        let half = reach_m + 2.0 * NEAR_TRACK_M;
+        let cells = (2.0 * half / NEAR_TRACK_M).ceil() as usize + 1;
+        let min_m = [centre_m[0] - half, centre_m[1] - half];
+        let inner_m = [
+            [centre_m[0] - reach_m, centre_m[1] - reach_m],
+            [centre_m[0] + reach_m, centre_m[1] + reach_m],
+        ];
+        let mut near = GroundNear {
+            ground: self,
+            min_m,
+            inner_m,
+            dims: [cells, cells],
+            head: vec![u32::MAX; cells * cells],
+            next: Vec::new(),
+            samples: Vec::new(),
+        };
+        if self.z_m.is_empty() {
+            return near;
+        }
+        // Every sample in the grid's square lies within its half diagonal.
+        let r = half * std::f64::consts::SQRT_2;
+        let mut found = self.tree.within_unsorted::<SquaredEuclidean>(&centre_m, r * r);
+        // Binned in the tree's item order, whatever order the search returned them in.
+        found.sort_unstable_by_key(|n| n.item);
+        for n in found {
+            let p = self.xy[n.item as usize];
+            let i = ((p[0] - min_m[0]) / NEAR_TRACK_M).floor();
+            let j = ((p[1] - min_m[1]) / NEAR_TRACK_M).floor();
+            if i < 0.0 || j < 0.0 || i >= cells as f64 || j >= cells as f64 {
+                continue;
+            }
+            let cell = j as usize * cells + i as usize;
+            near.next.push(near.head[cell]);
+            near.head[cell] = near.samples.len() as u32;
+            near.samples.push((p, self.z_m[n.item as usize]));
+        }
+        near
+    }
+}
+
+/// The track samples within reach of one sweep's sensor, binned in a dense grid of cells
+/// 0.75 m wide: [`TrackGround::antenna_z_near`]'s answer for the sweep's points from the 3 x 3
+/// cells around each, instead of a tree search per point. Points beyond the reach are
+/// answered by the tree, so the answers are the same everywhere.
+pub struct GroundNear<'a> {
+    ground: &'a TrackGround,
+    /// South-west corner of the grid, CRS metres.
+    min_m: [f64; 2],
+    /// Queries inside this box are answered from the grid, CRS metres.
+    inner_m: [[f64; 2]; 2],
+    /// Cells east and north.
+    dims: [usize; 2],
+    /// First sample of each cell (`u32::MAX`: none), then the next in the same cell.
+    head: Vec<u32>,
+    next: Vec<u32>,
+    /// The binned samples: horizontal position (CRS metres) and antenna height.
+    samples: Vec<([f64; 2], f64)>,
+}
+
+impl GroundNear<'_> {
+    /// As [`TrackGround::antenna_z_near`].
+    #[inline]
+    pub fn antenna_z_near(&self, xy: [f64; 2]) -> Option<f64> {
+        let [lo, hi] = self.inner_m;
+        let inside = (xy[0] >= lo[0]) & (xy[0] <= hi[0]) & (xy[1] >= lo[1]) & (xy[1] <= hi[1]);
+        if !inside {
+            return self.ground.antenna_z_near(xy);
+        }
+        // Inside the box, the 3 x 3 cells around `xy` exist and hold every sample within
+        // NEAR_TRACK_M of it.
+        let i = ((xy[0] - self.min_m[0]) / NEAR_TRACK_M) as usize;
+        let j = ((xy[1] - self.min_m[1]) / NEAR_TRACK_M) as usize;
+        let mut best: Option<(f64, f64)> = None;
+        for row in j - 1..=j + 1 {
+            for col in i - 1..=i + 1 {
+                let mut k = self.head[row * self.dims[0] + col];
+                while k != u32::MAX {
+                    let (p, z) = self.samples[k as usize];
+                    let (dx, dy) = (p[0] - xy[0], p[1] - xy[1]);
+                    let d2 = dx * dx + dy * dy;
+                    if best.is_none_or(|b| d2 < b.0) {
+                        best = Some((d2, z));
+                    }
+                    k = self.next[k as usize];
+                }
+            }
+        }
+        best.and_then(|(d2, z)| (d2 <= NEAR_TRACK_M * NEAR_TRACK_M).then_some(z))
     }
 }
 
@@ -118,6 +216,35 @@ mod tests {
         assert_eq!(ground.antenna_z_near([1.0, 30.0]), None);
         let float = crate::test_util::trajectory_with_up_sigma(40, path, 0.3);
         assert_eq!(TrackGround::new(&float).antenna_z_near([0.0, 30.0]), None);
+    }
+
+    /// The grid of one sweep answers exactly as the tree, inside its reach, on its edges and
+    /// beyond it, on a track that loops back over itself (two passes near the same point).
+    #[test]
+    fn sweep_grid_answers_as_the_tree() {
+        // A circle of 15 m radius walked at 1.2 m/s for 120 s: one and a half laps.
+        let path = |t: f64| {
+            let a = 1.2 * t / 15.0;
+            [15.0 * a.sin(), 15.0 - 15.0 * a.cos(), 0.02 * t]
+        };
+        let ground = TrackGround::new(&crate::test_util::trajectory(120, path));
+        let dx = crate::test_util::spread(7, 4000, 2);
+        let dy = crate::test_util::spread(11, 4000, 2);
+        for centre in [[0.0, 0.0], [15.0, 15.0], [-40.0, 3.0]] {
+            let near = ground.near(centre, 10.0);
+            let mut answered = 0;
+            for (x, y) in dx.iter().zip(&dy) {
+                // Up to 50 m from the centre, so inside and outside the 10 m reach.
+                let q = [centre[0] + 5.0 * x, centre[1] + 5.0 * y];
+                assert_eq!(near.antenna_z_near(q), ground.antenna_z_near(q), "{q:?}");
+                answered += usize::from(near.antenna_z_near(q).is_some());
+            }
+            let edge = [centre[0] + 10.0, centre[1]];
+            assert_eq!(near.antenna_z_near(edge), ground.antenna_z_near(edge));
+            if centre[0] == 0.0 {
+                assert!(answered > 100, "{answered}");
+            }
+        }
     }
 
     /// Ground 2 m below the antenna on the track; the sweep as placed is pitched 1 degree
