@@ -32,13 +32,23 @@ pub struct Geometry {
     vert_off_m: [f32; 32],
     horiz_off_m: [f32; 32],
     dist_off_m: [f32; 32],
-    az_off_rad: [f32; 32],
-    /// Share of the block's azimuth step at each channel's firing.
-    step_share: [f32; 32],
     channel_offset_ns: [u32; 32],
     laser_id: [u8; 32],
-    /// A calibration azimuth offset is too large for the series expansion.
-    exact_trig: bool,
+    by_step: StepTable,
+}
+
+/// For each azimuth step a block can have (0 to [`MAX_AZIMUTH_STEP_CDEG`], 0.01 degree) and
+/// each channel: the sine and cosine of the channel's azimuth past the block's (its share of
+/// the step plus its calibration offset, radians), and its share of the step in 0.01 degree.
+/// Steps are whole 0.01 degrees and a spinning sensor shows two or three of them, so this is
+/// the per-point trigonometry done once, with the same operations and so the same values.
+#[derive(Clone)]
+struct StepTable(Vec<[[f32; 3]; 32]>);
+
+impl std::fmt::Debug for StepTable {
+    fn fmt(&self, f: &mut std::fmt::Formatter<'_>) -> std::fmt::Result {
+        write!(f, "StepTable({} steps x 32 channels)", self.0.len())
+    }
 }
 
 impl Geometry {
@@ -60,12 +70,16 @@ impl Geometry {
             vert_off_m: [0.0; 32],
             horiz_off_m: [0.0; 32],
             dist_off_m: [0.0; 32],
-            az_off_rad: [0.0; 32],
-            step_share: [0.0; 32],
             channel_offset_ns: [0; 32],
             laser_id: [0; 32],
-            exact_trig: false,
+            by_step: StepTable(Vec::new()),
         };
+        // Share of the block's azimuth step at each channel's firing.
+        let mut step_share = [0f32; 32];
+        // Calibration azimuth offset of each channel, radians.
+        let mut az_off_rad = [0f32; 32];
+        // A calibration azimuth offset too large for the series expansion.
+        let mut exact_trig = false;
         for c in 0..layout::CHANNELS {
             let l = model.laser_of_channel(c);
             let cal = calibration.lasers.get(l).copied().unwrap_or_default();
@@ -74,14 +88,31 @@ impl Geometry {
             g.vert_off_m[c] = cal.vertical_offset_m as f32;
             g.horiz_off_m[c] = cal.horizontal_offset_m as f32;
             g.dist_off_m[c] = cal.distance_offset_m as f32;
-            g.az_off_rad[c] = cal.azimuth_offset_rad as f32;
+            az_off_rad[c] = cal.azimuth_offset_rad as f32;
             g.channel_offset_ns[c] = model.channel_offset_ns(c);
-            g.step_share[c] = model.channel_offset_ns(c) as f32 / model.block_period_ns() as f32;
+            step_share[c] = model.channel_offset_ns(c) as f32 / model.block_period_ns() as f32;
             g.laser_id[c] = l as u8;
             if cal.azimuth_offset_rad.abs() > 0.3 {
-                g.exact_trig = true;
+                exact_trig = true;
             }
         }
+        g.by_step = StepTable(
+            (0..=MAX_AZIMUTH_STEP_CDEG)
+                .map(|step| {
+                    let step_rad = (f64::from(step) * CDEG_TO_RAD) as f32;
+                    let step_cdeg = f32::from(step);
+                    std::array::from_fn(|c| {
+                        let theta = step_rad * step_share[c] + az_off_rad[c];
+                        let (sin_t, cos_t) = if exact_trig {
+                            theta.sin_cos()
+                        } else {
+                            small_sin_cos(theta)
+                        };
+                        [sin_t, cos_t, step_cdeg * step_share[c]]
+                    })
+                })
+                .collect(),
+        );
         g
     }
 
@@ -182,8 +213,8 @@ impl Geometry {
             let az_cdeg = block.azimuth_cdeg();
             let (sin_b, cos_b) = (f64::from(az_cdeg) * CDEG_TO_RAD).sin_cos();
             let (sin_b, cos_b) = (sin_b as f32, cos_b as f32);
-            let step_rad = (f64::from(steps[b]) * CDEG_TO_RAD) as f32;
-            let step_cdeg = f32::from(steps[b]);
+            // Steps are at most MAX_AZIMUTH_STEP_CDEG (`azimuth_steps`).
+            let by_channel = &self.by_step.0[usize::from(steps[b])];
             let firing_ns = (b / per) as u32 * block_ns;
             let ch = block.channel_bytes();
             // Dual mode: blocks 2k (last echo) and 2k+1 (strongest echo) share a firing.
@@ -191,7 +222,7 @@ impl Geometry {
                 ReturnMode::Dual => Some(packet.block(b ^ 1).channel_bytes()),
                 _ => None,
             };
-            for c in 0..layout::CHANNELS {
+            for (c, &[sin_t, cos_t, share_cdeg]) in by_channel.iter().enumerate() {
                 let o = c * layout::CHANNEL_LEN;
                 let counts = u16::from_le_bytes([ch[o], ch[o + 1]]);
                 if counts == 0 {
@@ -221,12 +252,6 @@ impl Geometry {
                         }
                     }
                 };
-                let theta = step_rad * self.step_share[c] + self.az_off_rad[c];
-                let (sin_t, cos_t) = if self.exact_trig {
-                    theta.sin_cos()
-                } else {
-                    small_sin_cos(theta)
-                };
                 let sin_a = sin_b * cos_t + cos_b * sin_t;
                 let cos_a = cos_b * cos_t - sin_b * sin_t;
                 let r = f32::from(counts) * self.unit_m + self.dist_off_m[c];
@@ -240,7 +265,7 @@ impl Geometry {
                 };
                 let offset_ns = firing_ns + self.channel_offset_ns[c];
                 let micros = packet_us + offset_ns / 1000;
-                let azimuth = (f32::from(az_cdeg) + step_cdeg * self.step_share[c]) as u32;
+                let azimuth = (f32::from(az_cdeg) + share_cdeg) as u32;
                 out.push(Point {
                     x_m: x,
                     y_m: y,
