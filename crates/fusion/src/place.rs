@@ -16,7 +16,7 @@ use vlp16::Frame;
 use crate::attitude::{ChordOptions, TrackAttitude};
 use crate::level::{ground_tilt, LevelOptions, Tilt};
 use crate::odometry::PendingBridge;
-use crate::pose::{attitude, Extrinsics, Pose};
+use crate::pose::{attitude, Extrinsics, Pose, PoseInterval};
 use crate::profile::TrackGround;
 use crate::writer::OutPoint;
 
@@ -54,12 +54,21 @@ const PROFILE_POSE_STEP_NS: i64 = 5_000_000;
 /// sequence instead.
 const MAX_POSE_KNOTS: i64 = 4_096;
 
-/// Exact poses every `step_ns` from a sweep's first firing past its last, `None` where the
-/// trajectory has none.
+/// Exact poses every `step_ns` from a sweep's first firing past its last, kept as the
+/// intervals between them: `None` where either end has no pose (off the trajectory).
 struct SweepPoses {
     t0_ns: i64,
     per_ns: f64,
-    knots: Vec<Option<Pose>>,
+    intervals: Vec<Option<PoseInterval>>,
+}
+
+/// Where the last [`SweepPoses::at`] found its interval: points come in time order, so the
+/// next is most likely in the same one.
+#[derive(Clone, Copy, Default)]
+struct Hint {
+    k: usize,
+    /// `k` as a float: the interval's start, in steps from the first knot.
+    start: f64,
 }
 
 impl SweepPoses {
@@ -67,39 +76,50 @@ impl SweepPoses {
         let mut s = SweepPoses {
             t0_ns: 0,
             per_ns: 1.0 / step_ns as f64,
-            knots: Vec::new(),
+            intervals: Vec::new(),
         };
         if let (Some(a), Some(b)) = (frame.first_time, frame.last_time) {
             let n = (b.as_nanos() - a.as_nanos()).max(0) / step_ns + 2;
             if n <= MAX_POSE_KNOTS {
                 s.t0_ns = a.as_nanos();
-                s.knots = (0..n)
+                let knots: Vec<Option<Pose>> = (0..n)
                     .map(|k| pose(GpsTime::from_nanos(s.t0_ns + k * step_ns)))
+                    .collect();
+                s.intervals = knots
+                    .windows(2)
+                    .map(|w| match w {
+                        [Some(a), Some(b)] => Some(PoseInterval::new(a, b)),
+                        _ => None,
+                    })
                     .collect();
             }
         }
         s
     }
 
-    /// The exact pose nearest the sweep's middle, if any knot has one.
+    /// The exact pose nearest the sweep's middle that starts an interval, if any does.
     fn middle(&self) -> Option<&Pose> {
-        let mid = self.knots.len() / 2;
-        let (early, late) = self.knots.split_at(mid);
-        late.iter().chain(early.iter().rev()).find_map(Option::as_ref)
+        let mid = self.intervals.len() / 2;
+        let (early, late) = self.intervals.split_at(mid);
+        late.iter()
+            .chain(early.iter().rev())
+            .find_map(|i| i.as_ref().map(PoseInterval::start))
     }
 
     /// The pose at `t`, interpolated; `None` outside the knots or next to one without a pose.
+    /// `hint`'s interval is tried first, and moved to `t`'s.
     #[inline]
-    fn at(&self, t: GpsTime) -> Option<Pose> {
+    fn at(&self, t: GpsTime, hint: &mut Hint) -> Option<Pose> {
         let x = (t.as_nanos() - self.t0_ns) as f64 * self.per_ns;
-        if x < 0.0 {
-            return None;
+        if !(x >= hint.start && x < hint.start + 1.0) {
+            if x < 0.0 {
+                return None;
+            }
+            let k = x as usize;
+            *hint = Hint { k, start: k as f64 };
         }
-        let k = x as usize;
-        match (self.knots.get(k), self.knots.get(k + 1)) {
-            (Some(Some(a)), Some(Some(b))) => Some(a.lerp(b, x - k as f64)),
-            _ => None,
-        }
+        let interval = self.intervals.get(hint.k)?.as_ref()?;
+        Some(interval.at(x - hint.start))
     }
 }
 
@@ -292,6 +312,7 @@ impl<'a> Placer<'a> {
         let ground = ground.near([mid.origin_m[0], mid.origin_m[1]], PROFILE_REACH_M);
         let h_ag = self.opts.extrinsics.lever_arm_m[2] - tilt.ground_m;
         let [near, far] = PROFILE_RANGE_M.map(|r| r * r);
+        let mut hint = Hint::default();
         for p in frame.points.iter().step_by(PROFILE_STRIDE) {
             let s = [f64::from(p.x_m), f64::from(p.y_m), f64::from(p.z_m)];
             let v = boresight * nalgebra::Vector3::from(s);
@@ -302,7 +323,7 @@ impl<'a> Placer<'a> {
             if !(near..=far).contains(&r2) || v.z > 0.0 || beside {
                 continue;
             }
-            let Some(pose) = poses.at(p.time) else {
+            let Some(pose) = poses.at(p.time, &mut hint) else {
                 continue;
             };
             let w = pose.apply(s);
@@ -383,9 +404,10 @@ impl<'a> Placer<'a> {
             .is_none()
             .then(|| SweepPoses::new(frame, POSE_STEP_NS, |t| pose_at(&mut cursor, t, dpitch)));
         let mut cached: Option<(i64, Pose)> = None;
+        let mut hint = Hint::default();
         for p in &frame.points {
             // Interpolated; exact by firing sequence at the trajectory's ends.
-            let interpolated = || poses.as_ref().and_then(|s| s.at(p.time));
+            let interpolated = || poses.as_ref().and_then(|s| s.at(p.time, &mut hint));
             let pose = frame_pose.or_else(interpolated).or_else(|| {
                 sequence_pose(&mut cached, p.time, || pose_at(&mut cursor, p.time, dpitch))
             });
@@ -442,18 +464,32 @@ mod tests {
         };
         let poses = SweepPoses::new(&frame, POSE_STEP_NS, exact);
         let mut worst: f64 = 0.0;
-        for k in 0..2000 {
-            let t = GpsTime::from_nanos(t0 + k * 49_999 + 7);
-            let (a, b) = (poses.at(t).unwrap(), exact(t).unwrap());
+        let mut hint = Hint::default();
+        let times: Vec<GpsTime> = (0..2000)
+            .map(|k| GpsTime::from_nanos(t0 + k * 49_999 + 7))
+            .collect();
+        for &t in &times {
+            let (a, b) = (poses.at(t, &mut hint).unwrap(), exact(t).unwrap());
             let (p, q) = (a.apply([3.0, 20.0, -1.0]), b.apply([3.0, 20.0, -1.0]));
             worst = worst.max((0..3).map(|i| (p[i] - q[i]).abs()).fold(0.0, f64::max));
         }
         assert!(worst < 5e-5, "{worst} m");
-        assert!(poses.at(GpsTime::from_nanos(t0 - 1)).is_none());
+        // Out of order (a time going back), the hint is only a guess: the same poses as
+        // found from no hint, bit for bit.
+        for &t in times.iter().rev().step_by(7) {
+            let fresh = poses.at(t, &mut Hint::default());
+            assert_eq!(poses.at(t, &mut hint), fresh);
+        }
+        assert!(poses.at(GpsTime::from_nanos(t0 - 1), &mut hint).is_none());
         let holed = SweepPoses::new(&frame, POSE_STEP_NS, |t| {
             (t.as_nanos() < t0 + 50_000_000).then(|| exact(t)).flatten()
         });
-        assert!(holed.at(GpsTime::from_nanos(t0 + 49_500_000)).is_none());
-        assert!(holed.at(GpsTime::from_nanos(t0 + 48_500_000)).is_some());
+        let mut hint = Hint::default();
+        assert!(holed
+            .at(GpsTime::from_nanos(t0 + 49_500_000), &mut hint)
+            .is_none());
+        assert!(holed
+            .at(GpsTime::from_nanos(t0 + 48_500_000), &mut hint)
+            .is_some());
     }
 }

@@ -121,33 +121,60 @@ impl Pose {
         }
     }
 
-    /// The pose a share `w` (0 to 1) of the way from `self` to `to`, origin and matrix
-    /// interpolated linearly. For poses a millisecond apart (a milliradian of turn at most)
-    /// the matrix stays a rotation to within 1e-6, 0.02 mm at 20 m.
-    ///
-    /// ```
-    /// use fusion::pose::{Extrinsics, Pose};
-    /// let e = Extrinsics::default();
-    /// let a = Pose::new([0.0, 0.0, 10.0], [0.0, 0.0, 0.0], 1.0, &e);
-    /// let b = Pose::new([0.002, 0.0, 10.0], [0.001, 0.0, 0.0], 1.0, &e);
-    /// let mid = a.lerp(&b, 0.5);
-    /// let exact = Pose::new([0.001, 0.0, 10.0], [0.0005, 0.0, 0.0], 1.0, &e);
-    /// let (p, q) = (mid.apply([0.0, 20.0, 0.0]), exact.apply([0.0, 20.0, 0.0]));
-    /// assert!((0..3).all(|i| (p[i] - q[i]).abs() < 1e-5));
-    /// ```
-    #[inline]
-    pub fn lerp(&self, to: &Pose, w: f64) -> Pose {
-        let o = |i: usize| self.origin_m[i] + w * (to.origin_m[i] - self.origin_m[i]);
-        Pose {
-            origin_m: [o(0), o(1), o(2)],
-            sensor_to_crs: self.sensor_to_crs + (to.sensor_to_crs - self.sensor_to_crs) * w,
-        }
-    }
-
     /// A sensor-frame point in the CRS.
     #[inline]
     pub fn apply(&self, p: [f64; 3]) -> [f64; 3] {
         (Vector3::from(self.origin_m) + self.sensor_to_crs * Vector3::from(p)).into()
+    }
+}
+
+/// The poses between two exact ones a short time apart, origin and matrix interpolated
+/// linearly: the first pose and the difference to the second are kept, so that each pose in
+/// between is one multiply-add per element. For poses a millisecond apart (a milliradian of
+/// turn at most) the matrix stays a rotation to within 1e-6, 0.02 mm at 20 m.
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub struct PoseInterval {
+    start: Pose,
+    /// The second pose's origin less the first's, CRS metres.
+    origin_m: [f64; 3],
+    /// The second pose's matrix less the first's.
+    matrix: Matrix3<f64>,
+}
+
+impl PoseInterval {
+    /// From pose `a` to pose `b`.
+    ///
+    /// ```
+    /// use fusion::pose::{Extrinsics, Pose, PoseInterval};
+    /// let e = Extrinsics::default();
+    /// let a = Pose::new([0.0, 0.0, 10.0], [0.0, 0.0, 0.0], 1.0, &e);
+    /// let b = Pose::new([0.002, 0.0, 10.0], [0.001, 0.0, 0.0], 1.0, &e);
+    /// let mid = PoseInterval::new(&a, &b).at(0.5);
+    /// let exact = Pose::new([0.001, 0.0, 10.0], [0.0005, 0.0, 0.0], 1.0, &e);
+    /// let (p, q) = (mid.apply([0.0, 20.0, 0.0]), exact.apply([0.0, 20.0, 0.0]));
+    /// assert!((0..3).all(|i| (p[i] - q[i]).abs() < 1e-5));
+    /// ```
+    pub fn new(a: &Pose, b: &Pose) -> PoseInterval {
+        PoseInterval {
+            start: *a,
+            origin_m: std::array::from_fn(|i| b.origin_m[i] - a.origin_m[i]),
+            matrix: b.sensor_to_crs - a.sensor_to_crs,
+        }
+    }
+
+    /// The first pose.
+    pub fn start(&self) -> &Pose {
+        &self.start
+    }
+
+    /// The pose a share `w` (0 to 1) of the way through.
+    #[inline]
+    pub fn at(&self, w: f64) -> Pose {
+        let o = |i: usize| self.start.origin_m[i] + w * self.origin_m[i];
+        Pose {
+            origin_m: [o(0), o(1), o(2)],
+            sensor_to_crs: self.start.sensor_to_crs + self.matrix * w,
+        }
     }
 }
 

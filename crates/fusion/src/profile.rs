@@ -100,7 +100,9 @@ impl TrackGround {
         }
         // Every sample in the grid's square lies within its half diagonal.
         let r = half * std::f64::consts::SQRT_2;
-        let mut found = self.tree.within_unsorted::<SquaredEuclidean>(&centre_m, r * r);
+        let mut found = self
+            .tree
+            .within_unsorted::<SquaredEuclidean>(&centre_m, r * r);
         // Binned in the tree's item order, whatever order the search returned them in.
         found.sort_unstable_by_key(|n| n.item);
         for n in found {

@@ -210,7 +210,7 @@ impl Encoder {
 
     /// Appends one point's record to `e` (for placing and encoding in one pass, see
     /// [`Encoded::with_capacity`]). A coordinate out of the file's reach is an error.
-    #[inline]
+    #[inline(always)]
     pub fn push(&self, p: &OutPoint, e: &mut Encoded) -> std::result::Result<(), String> {
         let v: [f64; 3] = std::array::from_fn(|i| (p.xyz_m[i] - self.offset_m[i]) * STEPS_PER_M);
         // Half a step of margin: what rounds into the i32 range is in reach (NaN is not).
