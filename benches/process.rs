@@ -1,11 +1,15 @@
 //! The pipeline's hot path on one thread: placing a sweep (per-point poses from the trajectory,
-//! track attitude and ground levelling, transform) and encoding its LAS records; and the ground
-//! levelling alone. Input: 2 s of the default simulated walk (walking, 20 sweeps), decoded, and
+//! track attitude and ground levelling, transform) and encoding its LAS records; the ground
+//! levelling alone; the sensor-frame point tests (crop and range); and an odometry keyframe. Input: 2 s of the default simulated walk (walking, 20 sweeps), decoded, and
 //! its RTK trajectory.
 
 use criterion::{criterion_group, criterion_main, Criterion, Throughput};
 use lidarfuse::fusion::level::{ground_tilt, LevelOptions};
+use lidarfuse::fusion::odometry::Keyframe;
 use lidarfuse::fusion::place::{Placer, PoseOptions};
+use lidarfuse::fusion::stages::crop::Crop;
+use lidarfuse::fusion::stages::range::Range;
+use lidarfuse::fusion::stages::PointTest;
 use lidarfuse::fusion::writer::{Encoded, Encoder};
 use lidarfuse::{gnss, sim, vlp16};
 
@@ -55,6 +59,39 @@ fn bench(c: &mut Criterion) {
                 .iter()
                 .filter_map(|f| ground_tilt(&f.points, &r, &LevelOptions::default()))
                 .count()
+        })
+    });
+    g.bench_function("sensor_tests", |b| {
+        // The default crop (the cart's pushers) and range tests, as the decode thread runs
+        // them on each sweep.
+        let tests = [
+            PointTest::Crop(Crop::new(&Default::default()).unwrap()),
+            PointTest::Range(Range::new(&Default::default()).unwrap()),
+        ];
+        b.iter_batched_ref(
+            || frames.clone(),
+            |frames| {
+                let mut dropped = [0u64; 2];
+                for f in frames.iter_mut() {
+                    PointTest::retain(&tests, &mut f.points, &mut dropped);
+                }
+                dropped
+            },
+            criterion::BatchSize::LargeInput,
+        )
+    });
+    g.bench_function("keyframe", |b| {
+        // As the first pass does for each sweep inside an RTK gap: its ground fit, then the
+        // odometry's matching points.
+        let r = nalgebra::Rotation3::identity();
+        let tilts: Vec<_> = frames
+            .iter()
+            .map(|f| ground_tilt(&f.points, &r, &LevelOptions::default()).unwrap())
+            .collect();
+        b.iter(|| {
+            for (f, t) in frames.iter().zip(&tilts) {
+                std::hint::black_box(Keyframe::new(&f.points, &r, t));
+            }
         })
     });
     g.finish();

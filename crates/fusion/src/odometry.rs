@@ -89,7 +89,9 @@ impl Keyframe {
             })
             .collect();
         let standing = standing(candidates.iter().map(|c| c.0));
-        let mut seen = rustc_hash::FxHashSet::default();
+        // Sized up front: growing by doubling rehashes every cube seen so far.
+        let mut seen =
+            rustc_hash::FxHashSet::with_capacity_and_hasher(candidates.len(), Default::default());
         let mut out = Vec::new();
         let mut tau = Vec::new();
         for ((v, time), keep) in candidates.into_iter().zip(standing) {
@@ -108,12 +110,15 @@ impl Keyframe {
 
 /// Whether each point (metres, z up) stands in a column of [`COLUMN_M`] whose points span at
 /// least [`MIN_COLUMN_HEIGHT_M`] of height.
-fn standing(points: impl Iterator<Item = [f64; 3]> + Clone) -> Vec<bool> {
+fn standing(points: impl ExactSizeIterator<Item = [f64; 3]> + Clone) -> Vec<bool> {
     let column = |v: &[f64; 3]| {
         let key = crate::voxel::VoxelKey::of([v[0], v[1], 0.0], COLUMN_M);
         (key.x, key.y)
     };
-    let mut heights = rustc_hash::FxHashMap::<_, [f64; 2]>::default();
+    let mut heights = rustc_hash::FxHashMap::<_, [f64; 2]>::with_capacity_and_hasher(
+        points.len(),
+        Default::default(),
+    );
     for v in points.clone() {
         let h = heights.entry(column(&v)).or_insert([v[2], v[2]]);
         *h = [h[0].min(v[2]), h[1].max(v[2])];
