@@ -379,3 +379,55 @@ fn decode_only_a_window() {
     assert!(some[1].points.len() < all[1].points.len() / 10);
     assert!(some[3].points.len() < all[3].points.len() / 10);
 }
+
+/// A test run inside the decoder (`next_frame_keeping`) gives the frames of decoding all
+/// points and dropping the rejected after: the same frames, times and flags, the same points
+/// in the same order, every point tested once.
+#[test]
+fn filtered_decoding_equals_retain_after() {
+    for (file, model_range_m) in [
+        (
+            "vlp16-veloview-test/vlp-16-test-90deg-1-50-frames.pcap",
+            6.0f32,
+        ),
+        ("mrpt-velodyne/sample_velodyne_vlp16_gps.pcap", 4.0),
+        (
+            "hdl32e-veloview-monterey/monterey-first-100-packets.pcap",
+            5.0,
+        ),
+    ] {
+        let path = real(file);
+        let all = frames(&path, &Options::default());
+        // Points beyond a range, and not in the quarter of azimuths before the frames' cut
+        // at 0 degrees (x left of the forward y axis): every frame loses its last points.
+        let keep = |p: &Point| {
+            let r2 = p.x_m * p.x_m + p.y_m * p.y_m + p.z_m * p.z_m;
+            r2 > model_range_m * model_range_m && !(p.x_m < 0.0 && p.y_m > 0.0)
+        };
+        let mut reader = lidarfuse::vlp16::FrameReader::open(&path, &Options::default()).unwrap();
+        let mut tested = 0u64;
+        let mut counting = |p: &Point| {
+            tested += 1;
+            keep(p)
+        };
+        let mut filtered = Vec::new();
+        while let Some(f) = reader.next_frame_keeping(&mut counting).unwrap() {
+            filtered.push(f);
+        }
+        assert_eq!(filtered.len(), all.len(), "{file}");
+        let decoded: usize = all.iter().map(|f| f.points.len()).sum();
+        assert_eq!(tested, decoded as u64, "{file}");
+        assert_eq!(reader.stats().points, decoded as u64, "{file}");
+        let mut dropped = 0;
+        for (f, a) in filtered.iter().zip(&all) {
+            let mut want = a.clone();
+            want.points.retain(keep);
+            dropped += a.points.len() - want.points.len();
+            assert_eq!(f, &want, "{file}: frame {}", a.index);
+        }
+        assert!(
+            dropped > decoded / 10,
+            "{file}: the test dropped only {dropped}"
+        );
+    }
+}

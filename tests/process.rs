@@ -88,20 +88,18 @@ fn process_a_simulated_walk() {
     let r = report(&cloud);
     assert!(r["points"]["written"].as_u64().unwrap() > 1_000_000, "{r}");
     assert!(stage(&r, "crop")["points_in"].as_u64() > stage(&r, "crop")["points_out"].as_u64());
-    // Crop and range run as one pass in the decode thread; their counts still chain.
+    // Crop and range run inside the decoder, on every point; the counts still chain: the
+    // sweeps outside the trajectory and the points without a pose go after them.
     let n = |v: &serde_json::Value| v.as_u64().unwrap();
     let p = &r["points"];
-    assert_eq!(
-        n(&stage(&r, "crop")["points_in"]),
-        n(&p["points_in"]) - n(&p["points_outside"])
-    );
+    assert_eq!(n(&stage(&r, "crop")["points_in"]), n(&p["points_in"]));
     assert_eq!(
         n(&stage(&r, "range")["points_in"]),
         n(&stage(&r, "crop")["points_out"])
     );
     assert_eq!(
         n(&p["written"]),
-        n(&stage(&r, "range")["points_out"]) - n(&p["unposed"])
+        n(&stage(&r, "range")["points_out"]) - n(&p["points_outside"]) - n(&p["unposed"])
     );
     assert_eq!(
         r["time_sync"]["lidar_time_source"],

@@ -1,7 +1,7 @@
 //! Fusion for lidarfuse: decoded LiDAR sweeps and a GNSS trajectory made into a georeferenced
 //! cloud.
 //!
-//! The pipeline ([`pipeline::process`]) reads like the method: decode, sync time, place each
+//! The pipeline ([`pipeline::process`]) reads like the method: decode ([`source`]), sync time, place each
 //! point with the pose at its firing time ([`place`]: the trajectory, the track attitude of
 //! [`attitude`], the ground tilt of [`level`], the extrinsics of [`pose`]), run the
 //! [`stages`] the [`config`] lists, write LAS/LAZ ([`writer`]).
@@ -15,11 +15,10 @@
 //! let las = LasOptions { wkt: trajectory.crs().wkt(), offset_m: [0.0; 3], file_source_id: 1, system_identifier: "me".into() };
 //! let mut out = LasWriter::create("cloud.laz".as_ref(), &las)?;
 //! let vertical: Vec<f64> = reader.detection().model.vertical_deg().to_vec();
-//! let frames = std::iter::from_fn(|| reader.next_frame().transpose());
 //! // Without unrocking the GNSS fixes first (see `level::unrock_fixes`), keep `pose.unrock` off.
 //! let mut config = PipelineConfig::default();
 //! config.pose.unrock = false;
-//! let report = fusion::process(frames, &trajectory, None, &config, &vertical, &mut out, &|_| {})?;
+//! let report = fusion::process(&mut reader, &trajectory, None, &config, &vertical, &mut out, &|_| {})?;
 //! out.finish()?;
 //! println!("{} points written", report.written);
 //! # Ok(()) }
@@ -41,6 +40,7 @@ pub mod pipeline;
 pub mod place;
 pub mod pose;
 pub mod profile;
+pub mod source;
 pub mod stages;
 #[cfg(test)]
 mod test_util;

@@ -15,6 +15,7 @@ use vlp16::Frame;
 use crate::config::PipelineConfig;
 use crate::odometry::PendingBridge;
 use crate::place::{Placed, Placer};
+use crate::source::SweepSource;
 use crate::stages::{Chunk, PointTest, Stage, StageFrame};
 use crate::writer::{Encoded, LasWriter};
 use crate::{Error, Result};
@@ -22,6 +23,10 @@ use crate::{Error, Result};
 /// Chunks in flight between two threads: enough to keep every thread busy, few enough that
 /// memory stays a few chunks of points whatever the input's size.
 const QUEUE_CHUNKS: usize = 2;
+
+/// Encoded chunks queued for the write thread: more than [`QUEUE_CHUNKS`], so that the other
+/// threads go on through a stall of the disk (a chunk of records is about 8 MB).
+const WRITE_QUEUE_CHUNKS: usize = 8;
 
 /// How far the run has got, for a progress bar.
 #[derive(Clone, Copy, Debug, PartialEq)]
@@ -43,9 +48,9 @@ pub struct StageReport {
     pub points_in: u64,
     /// Points that came out.
     pub points_out: u64,
-    /// Time spent in it, seconds: wall clock for a stage run on its own; for the per-point
-    /// sensor stages run as one pass in the decode thread ([`Stage::point_test`]), an equal
-    /// share of that pass's time.
+    /// Time spent in it, seconds: wall clock for a stage run on its own; 0 for the per-point
+    /// sensor stages that open the list ([`Stage::point_test`]), which the decoder runs on
+    /// each point as it decodes it: their time is part of the decoding's.
     pub seconds: f64,
 }
 
@@ -60,7 +65,8 @@ pub struct ProcessReport {
     pub frames_dropped: u64,
     /// Points in the sweeps read.
     pub points_in: u64,
-    /// Points in the sweeps outside the trajectory.
+    /// Points in the sweeps outside the trajectory, of those the sensor-frame point tests
+    /// that open the stage list kept (they run on every point as it is decoded).
     pub points_outside: u64,
     /// Points without a pose (fired outside the trajectory in a sweep straddling its end).
     pub unposed: u64,
@@ -80,14 +86,15 @@ pub struct ProcessReport {
     pub write_seconds: f64,
 }
 
-/// Runs the pipeline: `frames` (a capture's sweeps, in order) placed with `trajectory` (and,
+/// Runs the pipeline: `frames` (a capture's sweeps, in order: a [`vlp16::FrameReader`], or
+/// any iterator of sweeps through [`crate::source::FromFrames`]) placed with `trajectory` (and,
 /// inside GNSS gaps, the LiDAR odometry `bridge`) and written through `out`. `vertical_deg` is each laser's vertical angle (the LAS scan angle).
 /// `progress` is called after each chunk.
 ///
 /// Sweeps wholly outside the trajectory are dropped and counted; if none overlaps it, the run
 /// is [`Error::NoOverlap`]. A decoding error stops the run with the decoder's message.
-pub fn process<I>(
-    frames: I,
+pub fn process<S>(
+    frames: S,
     trajectory: &Trajectory,
     bridge: Option<&PendingBridge>,
     config: &PipelineConfig,
@@ -96,7 +103,7 @@ pub fn process<I>(
     progress: &(dyn Fn(Progress) + Sync),
 ) -> Result<ProcessReport>
 where
-    I: Iterator<Item = vlp16::Result<Frame>> + Send,
+    S: SweepSource,
 {
     let placer = Placer::new(trajectory, &config.pose_options(), vertical_deg, bridge);
     let origin = out.encoder().offset_m();
@@ -106,8 +113,8 @@ where
         .map(|s| s.build(origin))
         .collect::<Result<Vec<_>>>()?;
     check_order(&stages)?;
-    // The per-point stages that open the list run in the decode thread, on each sweep while
-    // it is still in that core's cache, instead of as passes over whole chunks.
+    // The per-point stages that open the list run inside the decoder, on each point before it
+    // is stored, instead of as passes over whole sweeps or chunks.
     let tests: Vec<PointTest> = stages.iter().map_while(|s| s.point_test()).collect();
     let mut report = ProcessReport {
         stages: stages
@@ -129,7 +136,7 @@ where
 
     std::thread::scope(|scope| -> Result<()> {
         let (chunk_tx, chunk_rx) = sync_channel::<Result<Read>>(QUEUE_CHUNKS);
-        let (enc_tx, enc_rx) = sync_channel::<Vec<Encoded>>(QUEUE_CHUNKS);
+        let (enc_tx, enc_rx) = sync_channel::<Vec<Encoded>>(WRITE_QUEUE_CHUNKS);
         let tests = &tests;
         let decoder =
             scope.spawn(move || decode(frames, offset_ns, span, chunk_frames, tests, chunk_tx));
@@ -263,10 +270,11 @@ struct Read {
     tested: Tested,
 }
 
-/// The decode thread: sweeps read, shifted by the LiDAR time offset, those outside the
-/// trajectory dropped, grouped into chunks. Returns its busy time.
-fn decode<I>(
-    frames: I,
+/// The decode thread: sweeps read (their points tested by `tests` as they are decoded),
+/// shifted by the LiDAR time offset, those outside the trajectory dropped, grouped into
+/// chunks. Returns its busy time.
+fn decode<S>(
+    mut frames: S,
     offset_ns: i64,
     (start, end): (GpsTime, GpsTime),
     chunk_frames: usize,
@@ -274,7 +282,7 @@ fn decode<I>(
     tx: SyncSender<Result<Read>>,
 ) -> Duration
 where
-    I: Iterator<Item = vlp16::Result<Frame>>,
+    S: SweepSource,
 {
     let mut busy = Duration::ZERO;
     let mut t0 = Instant::now();
@@ -287,7 +295,21 @@ where
         tested: Tested::new(tests.len()),
     };
     let mut read = new_read();
-    for frame in frames {
+    // What the tests did since the last chunk was handed over: a chunk is complete when the
+    // next begins, but its counts may hold a few points decoded ahead for the next.
+    let mut tested = Tested::new(tests.len());
+    let hand_over = |read: &mut Read, tested: &mut Tested| {
+        let t = std::mem::replace(tested, Tested::new(tests.len()));
+        read.points_in += t.dropped.iter().sum::<u64>();
+        read.tested.add(&t);
+    };
+    loop {
+        let next = if tests.is_empty() {
+            frames.next_sweep(&mut |_| true)
+        } else {
+            frames.next_sweep(&mut |p| tested.test(tests, p, offset_ns))
+        };
+        let Some(frame) = next else { break };
         let mut frame = match frame {
             Ok(f) => f,
             Err(e) => {
@@ -310,10 +332,9 @@ where
             read.points_outside += frame.points.len() as u64;
             continue;
         }
-        // While the sweep is in this core's cache.
-        read.tested.run(tests, &mut frame);
         read.chunk.frames.push(frame);
         if read.chunk.frames.len() >= chunk_frames {
+            hand_over(&mut read, &mut tested);
             busy += t0.elapsed();
             if tx
                 .send(Ok(std::mem::replace(&mut read, new_read())))
@@ -324,6 +345,7 @@ where
             t0 = Instant::now();
         }
     }
+    hand_over(&mut read, &mut tested);
     busy += t0.elapsed();
     let _ = tx.send(Ok(read));
     busy
@@ -400,12 +422,13 @@ fn run_chunk(
     encode(&chunk.placed, encoder, report)
 }
 
-/// What the leading per-point sensor stages ([`Stage::point_test`]), run in the decode
-/// thread, did to a run of sweeps.
+/// What the leading per-point sensor stages ([`Stage::point_test`]), run inside the decoder,
+/// did to a run of sweeps.
 struct Tested {
+    /// Points tested.
     points_in: u64,
+    /// Points each test dropped (the first it failed).
     dropped: Vec<u64>,
-    busy: Duration,
 }
 
 impl Tested {
@@ -414,30 +437,48 @@ impl Tested {
         Tested {
             points_in: 0,
             dropped: vec![0; stages],
-            busy: Duration::ZERO,
         }
     }
 
-    /// Runs `tests` on `frame`'s points.
-    fn run(&mut self, tests: &[PointTest], frame: &mut Frame) {
-        if tests.is_empty() {
-            return;
+    /// Whether `tests` keep `p`, a point as decoded (before the LiDAR time offset
+    /// `offset_ns`).
+    #[inline]
+    fn test(&mut self, tests: &[PointTest], p: &vlp16::Point, offset_ns: i64) -> bool {
+        self.points_in += 1;
+        let failed = if offset_ns == 0 {
+            PointTest::first_failed(tests, p)
+        } else {
+            // The time window is on the trajectory's time base.
+            let shifted = vlp16::Point {
+                time: GpsTime::from_nanos(p.time.as_nanos() + offset_ns),
+                ..*p
+            };
+            PointTest::first_failed(tests, &shifted)
+        };
+        match failed {
+            Some(i) => {
+                self.dropped[i] += 1;
+                false
+            }
+            None => true,
         }
-        let t = Instant::now();
-        self.points_in += frame.points.len() as u64;
-        PointTest::retain(tests, &mut frame.points, &mut self.dropped);
-        self.busy += t.elapsed();
     }
 
-    /// Adds the counts to the stages' reports, and to each an equal share of the time.
+    /// Adds `other`'s counts to these.
+    fn add(&mut self, other: &Tested) {
+        self.points_in += other.points_in;
+        for (d, o) in self.dropped.iter_mut().zip(&other.dropped) {
+            *d += o;
+        }
+    }
+
+    /// Adds the counts to the stages' reports.
     fn add_to(&self, reports: &mut [StageReport]) {
         let mut n = self.points_in;
-        let share = self.busy.as_secs_f64() / reports.len().max(1) as f64;
         for (r, d) in reports.iter_mut().zip(&self.dropped) {
             r.points_in += n;
             n -= d;
             r.points_out += n;
-            r.seconds += share;
         }
     }
 }

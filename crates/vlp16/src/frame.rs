@@ -38,6 +38,8 @@ pub struct FrameSplitter {
     started_at_cut: bool,
     next_index: u64,
     last_block_time: Option<GpsTime>,
+    /// The current frame's last return, kept by the decoder's filter or not.
+    last_return_time: Option<GpsTime>,
 }
 
 impl FrameSplitter {
@@ -50,6 +52,7 @@ impl FrameSplitter {
             started_at_cut: false,
             next_index: 0,
             last_block_time: None,
+            last_return_time: None,
         }
     }
 
@@ -66,12 +69,15 @@ impl FrameSplitter {
     /// Feeds one packet whose points were just appended to `current().points`.
     /// `block_azimuths` are its raw block azimuths, `block_start` the index in
     /// `current().points` of each block's first point, `block_times` each block's first firing
-    /// time. Frames completed by this packet are appended to `done`.
+    /// time, `block_last` each block's last return time (kept or not, as
+    /// [`crate::Geometry::decode_keeping`] gives it). Frames completed by this packet are
+    /// appended to `done`.
     pub fn push_packet(
         &mut self,
         block_azimuths: &[u16; 12],
         block_start: &[usize; 12],
         block_times: &[GpsTime; 12],
+        block_last: &[Option<GpsTime>; 12],
         done: &mut Vec<Frame>,
     ) {
         // Points already moved into a new frame by an earlier cut in this packet.
@@ -97,6 +103,7 @@ impl FrameSplitter {
                 self.current.first_time = Some(block_times[b]);
             }
             self.last_block_time = Some(block_times[b]);
+            self.last_return_time = self.last_return_time.max(block_last[b]);
             self.last_phase = Some(phase);
             contributed = true;
         }
@@ -106,12 +113,8 @@ impl FrameSplitter {
     }
 
     fn finish_current(&mut self, ended_at_cut: bool, tail: Vec<Point>) -> Frame {
-        self.current.last_time = self
-            .current
-            .points
-            .last()
-            .map(|p| p.time)
-            .max(self.last_block_time);
+        self.current.last_time = self.last_return_time.max(self.last_block_time);
+        self.last_return_time = None;
         let mut f = std::mem::replace(
             &mut self.current,
             Frame {

@@ -45,6 +45,20 @@ pub struct Geometry {
 #[derive(Clone)]
 struct StepTable(Vec<[[f32; 3]; 32]>);
 
+/// The sine and cosine of every whole 0.01 degree azimuth a block can report (0 to 35 999),
+/// as f32, computed once per process in f64 as the decoder did per block (same values).
+fn block_trig() -> &'static [[f32; 2]] {
+    static TABLE: std::sync::OnceLock<Vec<[f32; 2]>> = std::sync::OnceLock::new();
+    TABLE.get_or_init(|| {
+        (0..36_000u16)
+            .map(|az| {
+                let (s, c) = (f64::from(az) * CDEG_TO_RAD).sin_cos();
+                [s as f32, c as f32]
+            })
+            .collect()
+    })
+}
+
 impl std::fmt::Debug for StepTable {
     fn fmt(&self, f: &mut std::fmt::Formatter<'_>) -> std::fmt::Result {
         write!(f, "StepTable({} steps x 32 channels)", self.0.len())
@@ -201,18 +215,77 @@ impl Geometry {
         out: &mut Vec<Point>,
         block_start: &mut [usize; 12],
     ) {
+        let mut last = [None; 12];
+        self.decode_keeping(
+            packet,
+            packet_time,
+            next_azimuth_cdeg,
+            out,
+            block_start,
+            &mut last,
+            &mut |_| true,
+        );
+    }
+
+    /// As [`Geometry::decode`], appending only the points `keep` accepts: a filter run while
+    /// each point is in a register instead of as a pass over the sweep after. `block_last` is
+    /// each block's last return time, kept or not (`None` for a block without returns), so
+    /// that a frame's time span does not depend on the filter.
+    ///
+    /// ```
+    /// use vlp16::{Calibration, Geometry, Model, SensorFrame};
+    /// let mut payload = [0u8; 1206];
+    /// for b in 0..12 {
+    ///     payload[b * 100..b * 100 + 2].copy_from_slice(&[0xFF, 0xEE]);
+    ///     payload[b * 100 + 2..b * 100 + 4].copy_from_slice(&(9000u16 + 40 * b as u16).to_le_bytes());
+    ///     // Channel 0 of every block at 10 m, channel 1 at 2 m.
+    ///     payload[b * 100 + 4..b * 100 + 6].copy_from_slice(&5000u16.to_le_bytes());
+    ///     payload[b * 100 + 7..b * 100 + 9].copy_from_slice(&1000u16.to_le_bytes());
+    /// }
+    /// payload[1204] = 0x37;
+    /// payload[1205] = 0x22;
+    /// let packet = vlp16::raw::DataPacket::new(&payload).unwrap();
+    /// let g = Geometry::new(&Calibration::factory(Model::Vlp16), SensorFrame::Velodyne);
+    /// let (mut pts, mut starts, mut last) = (Vec::new(), [0; 12], [None; 12]);
+    /// let t0 = timebase::GpsTime::from_nanos(0);
+    /// let mut far = |p: &vlp16::Point| p.x_m.hypot(p.y_m) > 5.0;
+    /// g.decode_keeping(&packet, t0, None, &mut pts, &mut starts, &mut last, &mut far);
+    /// assert_eq!(pts.len(), 12);
+    /// // Block 0's last return is channel 1's (fired 2.304 µs after channel 0), dropped.
+    /// assert_eq!(last[0].unwrap().as_nanos(), 2_304);
+    /// ```
+    #[allow(clippy::too_many_arguments)]
+    #[inline]
+    pub fn decode_keeping(
+        &self,
+        packet: &DataPacket<'_>,
+        packet_time: GpsTime,
+        next_azimuth_cdeg: Option<u16>,
+        out: &mut Vec<Point>,
+        block_start: &mut [usize; 12],
+        block_last: &mut [Option<GpsTime>; 12],
+        keep: &mut impl FnMut(&Point) -> bool,
+    ) {
         let mode = packet.return_mode();
         let per = mode.blocks_per_firing();
         let steps = self.azimuth_steps(packet, next_azimuth_cdeg);
         let packet_us = packet.timestamp().0;
         let block_ns = self.model.block_period_ns();
         out.reserve(layout::BLOCKS * layout::CHANNELS);
-        for (b, start) in block_start.iter_mut().enumerate() {
+        let trig = block_trig();
+        for (b, (start, last)) in block_start.iter_mut().zip(block_last).enumerate() {
             *start = out.len();
+            *last = None;
             let block = packet.block(b);
             let az_cdeg = block.azimuth_cdeg();
-            let (sin_b, cos_b) = (f64::from(az_cdeg) * CDEG_TO_RAD).sin_cos();
-            let (sin_b, cos_b) = (sin_b as f32, cos_b as f32);
+            let [sin_b, cos_b] = match trig.get(usize::from(az_cdeg)) {
+                Some(&t) => t,
+                None => {
+                    // Past 359.99 degrees: a damaged azimuth, decoded as it reads.
+                    let (s, c) = (f64::from(az_cdeg) * CDEG_TO_RAD).sin_cos();
+                    [s as f32, c as f32]
+                }
+            };
             // Steps are at most MAX_AZIMUTH_STEP_CDEG (`azimuth_steps`).
             let by_channel = &self.by_step.0[usize::from(steps[b])];
             let firing_ns = (b / per) as u32 * block_ns;
@@ -266,7 +339,7 @@ impl Geometry {
                 let offset_ns = firing_ns + self.channel_offset_ns[c];
                 let micros = packet_us + offset_ns / 1000;
                 let azimuth = (f32::from(az_cdeg) + share_cdeg) as u32;
-                out.push(Point {
+                let p = Point {
                     x_m: x,
                     y_m: y,
                     z_m: z,
@@ -276,7 +349,11 @@ impl Geometry {
                     intensity: ch[o + 2],
                     laser_id: self.laser_id[c],
                     ret,
-                });
+                };
+                *last = Some(p.time);
+                if keep(&p) {
+                    out.push(p);
+                }
             }
         }
     }

@@ -16,6 +16,7 @@ use crate::error::{Error, Result};
 use crate::frame::{Frame, FrameSplitter};
 use crate::geometry::Geometry;
 use crate::nmea::{self, Rmc, Sentence};
+use crate::point::Point;
 use crate::point::SensorFrame;
 use crate::raw::{layout, DataPacket, PositionPacket, PpsStatus, ReturnMode};
 use crate::Model;
@@ -300,6 +301,35 @@ impl<'a> FrameReader<'a> {
 
     /// The next frame, or `None` after the last one.
     pub fn next_frame(&mut self) -> Result<Option<Frame>> {
+        self.next_frame_keeping(&mut |_| true)
+    }
+
+    /// The next frame with only the points `keep` accepts, tested as they are decoded (see
+    /// [`Geometry::decode_keeping`](crate::Geometry::decode_keeping)): a crop or range
+    /// limit without a second pass over each sweep. Frames are decoded a packet ahead, so a
+    /// call may test points of the frame after the one it returns: pass the same test on
+    /// every call. [`Stats::points`] counts the points decoded, kept or not.
+    ///
+    /// ```no_run
+    /// # fn main() -> vlp16::Result<()> {
+    /// let path = std::path::Path::new("capture.pcap");
+    /// let mut reader = vlp16::FrameReader::open(path, &Default::default())?;
+    /// let mut near = 0u64;
+    /// let mut beyond_2m = |p: &vlp16::Point| {
+    ///     let far = p.x_m * p.x_m + p.y_m * p.y_m + p.z_m * p.z_m > 4.0;
+    ///     near += u64::from(!far);
+    ///     far
+    /// };
+    /// while let Some(frame) = reader.next_frame_keeping(&mut beyond_2m)? {
+    ///     let _ = frame.points.len();
+    /// }
+    /// # Ok(())
+    /// # }
+    /// ```
+    pub fn next_frame_keeping(
+        &mut self,
+        keep: &mut impl FnMut(&Point) -> bool,
+    ) -> Result<Option<Frame>> {
         loop {
             if let Some(f) = self.dec.ready.pop_front() {
                 return Ok(Some(f));
@@ -307,14 +337,14 @@ impl<'a> FrameReader<'a> {
             if self.dec.finished {
                 return Ok(None);
             }
-            self.step()?;
+            self.step(keep)?;
         }
     }
 
     /// Reads one datagram (or ends the stream).
-    fn step(&mut self) -> Result<()> {
+    fn step(&mut self, keep: &mut impl FnMut(&Point) -> bool) -> Result<()> {
         let Some(d) = self.reader.next_datagram()? else {
-            self.dec.flush_pending(None);
+            self.dec.flush_pending(None, keep);
             self.dec.finished = true;
             let mut done = Vec::new();
             if let Some(f) = self.dec.splitter.finish() {
@@ -333,7 +363,7 @@ impl<'a> FrameReader<'a> {
             return Ok(());
         }
         if d.dst_port == self.dec.options.data_port {
-            self.dec.on_data(d);
+            self.dec.on_data(d, keep);
         } else if d.dst_port == self.dec.options.position_port {
             self.dec.on_position(d);
         } else {
@@ -344,7 +374,7 @@ impl<'a> FrameReader<'a> {
 }
 
 impl Decoder {
-    fn on_data(&mut self, d: Datagram<'_>) {
+    fn on_data(&mut self, d: Datagram<'_>, keep: &mut impl FnMut(&Point) -> bool) {
         if d.payload.len() != layout::DATA_PACKET_LEN {
             self.stats.wrong_length += 1;
             return;
@@ -372,7 +402,7 @@ impl Decoder {
         let time = GpsTime::from_utc(utc);
         self.stats.data_packets += 1;
         let next_az = packet.block(0).azimuth_cdeg();
-        self.flush_pending(Some((time, next_az)));
+        self.flush_pending(Some((time, next_az)), keep);
         self.first_time.get_or_insert(time);
         self.last_time = Some(time);
         self.pending = Some(Pending {
@@ -383,7 +413,11 @@ impl Decoder {
 
     /// Decodes the held-back packet now that the next packet's time and first azimuth (if any)
     /// are known.
-    fn flush_pending(&mut self, next: Option<(GpsTime, u16)>) {
+    fn flush_pending(
+        &mut self,
+        next: Option<(GpsTime, u16)>,
+        keep: &mut impl FnMut(&Point) -> bool,
+    ) {
         let Some(p) = self.pending.take() else {
             return;
         };
@@ -422,18 +456,32 @@ impl Decoder {
         let frame = self.splitter.current();
         let before = frame.points.len();
         let mut starts = [before; 12];
+        let mut last = [None; 12];
+        let mut decoded = 0u64;
         if wanted {
-            self.geometry
-                .decode(&packet, p.time, next_az, &mut frame.points, &mut starts);
+            let mut counted = |q: &Point| {
+                decoded += 1;
+                keep(q)
+            };
+            self.geometry.decode_keeping(
+                &packet,
+                p.time,
+                next_az,
+                &mut frame.points,
+                &mut starts,
+                &mut last,
+                &mut counted,
+            );
         }
-        self.stats.points += (frame.points.len() - before) as u64;
+        self.stats.points += decoded;
         let az: [u16; 12] = std::array::from_fn(|b| packet.block(b).azimuth_cdeg());
         let per = mode.blocks_per_firing();
         let block_ns = i64::from(self.geometry.model().block_period_ns());
         let times: [GpsTime; 12] =
             std::array::from_fn(|b| p.time.add_nanos((b / per) as i64 * block_ns));
         let mut done = Vec::new();
-        self.splitter.push_packet(&az, &starts, &times, &mut done);
+        self.splitter
+            .push_packet(&az, &starts, &times, &last, &mut done);
         self.ready.extend(done);
     }
 

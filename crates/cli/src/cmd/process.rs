@@ -266,7 +266,6 @@ pub fn execute(job: &Job) -> anyhow::Result<Outcome> {
                 t.elapsed().as_secs_f64()
             })
         });
-        let frames = std::iter::from_fn(|| reader.next_frame().transpose());
         let t0 = Instant::now();
         let tick = |p: fusion::Progress| {
             if let Some(b) = &bar {
@@ -276,7 +275,7 @@ pub fn execute(job: &Job) -> anyhow::Result<Outcome> {
             }
         };
         let report = fusion::process(
-            frames,
+            &mut reader,
             &trajectory,
             bridge.as_ref(),
             &job.config,
