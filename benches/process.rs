@@ -1,6 +1,7 @@
 //! The pipeline's hot path on one thread: placing a sweep (per-point poses from the trajectory,
 //! track attitude and ground levelling, transform) and encoding its LAS records; the ground
-//! levelling alone; the sensor-frame point tests (crop and range); and an odometry keyframe. Input: 2 s of the default simulated walk (walking, 20 sweeps), decoded, and
+//! levelling alone; the sensor-frame point tests (crop and range) per point; and an odometry
+//! keyframe. Input: 2 s of the default simulated walk (walking, 20 sweeps), decoded, and
 //! its RTK trajectory.
 
 use criterion::{criterion_group, criterion_main, Criterion, Throughput};
@@ -62,23 +63,19 @@ fn bench(c: &mut Criterion) {
         })
     });
     g.bench_function("sensor_tests", |b| {
-        // The default crop (the cart's pushers) and range tests, as the decode thread runs
-        // them on each sweep.
+        // The default crop (the cart's pushers) and range tests on each point, as the decoder
+        // runs them before storing it (`fusion::source`).
         let tests = [
             PointTest::Crop(Crop::new(&Default::default()).unwrap()),
             PointTest::Range(Range::new(&Default::default()).unwrap()),
         ];
-        b.iter_batched_ref(
-            || frames.clone(),
-            |frames| {
-                let mut dropped = [0u64; 2];
-                for f in frames.iter_mut() {
-                    PointTest::retain(&tests, &mut f.points, &mut dropped);
-                }
-                dropped
-            },
-            criterion::BatchSize::LargeInput,
-        )
+        b.iter(|| {
+            frames
+                .iter()
+                .flat_map(|f| &f.points)
+                .filter(|p| PointTest::first_failed(&tests, p).is_none())
+                .count()
+        })
     });
     g.bench_function("keyframe", |b| {
         // As the first pass does for each sweep inside an RTK gap: its ground fit, then the

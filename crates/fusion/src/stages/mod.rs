@@ -102,18 +102,6 @@ impl PointTest {
     pub fn first_failed(tests: &[PointTest], p: &vlp16::Point) -> Option<usize> {
         tests.iter().position(|t| !t.keeps(p))
     }
-
-    /// Keeps the points of `points` that pass every test, in order, and counts those each
-    /// test dropped (`dropped[i]` for `tests[i]`; a point is dropped by the first it fails).
-    pub fn retain(tests: &[PointTest], points: &mut Vec<vlp16::Point>, dropped: &mut [u64]) {
-        points.retain(|p| match PointTest::first_failed(tests, p) {
-            Some(i) => {
-                dropped[i] += 1;
-                false
-            }
-            None => true,
-        });
-    }
 }
 
 /// A stage as written in the config file (`[[stage]]` tables with a `kind`).
