@@ -362,7 +362,7 @@ fn shift(frame: &mut Frame, ns: i64) {
 }
 
 /// Sensor stages, placing, cloud stages and encoding of one chunk. The first `tested`
-/// stages (per-point tests) already ran in the decode thread.
+/// stages (per-point tests) already ran inside the decoder.
 fn run_chunk(
     mut chunk: Chunk,
     placer: &Placer<'_>,

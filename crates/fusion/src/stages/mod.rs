@@ -64,9 +64,9 @@ pub trait Stage: Send {
     /// At the end of the input: hands out what the stage still holds (appended to `chunk`).
     fn finish(&mut self, _chunk: &mut Chunk) {}
     /// For a sensor-frame stage that keeps or drops each point on its own, without state:
-    /// its test. The pipeline runs the such stages that open the list as one pass over each
-    /// sweep in its decode thread, while the sweep is in that core's cache, instead of one
-    /// pass over the chunk per stage.
+    /// its test. The pipeline runs such stages that open the list inside the decoder, on each
+    /// point before it is stored ([`crate::source::SweepSource`]), instead of one pass over
+    /// the chunk per stage.
     fn point_test(&self) -> Option<PointTest> {
         None
     }
