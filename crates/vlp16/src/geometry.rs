@@ -45,18 +45,17 @@ pub struct Geometry {
 #[derive(Clone)]
 struct StepTable(Vec<[[f32; 3]; 32]>);
 
-/// The sine and cosine of every whole 0.01 degree azimuth a block can report (0 to 35 999),
-/// as f32, computed once per process in f64 as the decoder did per block (same values).
+/// The sine and cosine of a block azimuth (0.01 degree), computed in f64, as f32.
+fn block_sin_cos(az_cdeg: u16) -> [f32; 2] {
+    let (s, c) = (f64::from(az_cdeg) * CDEG_TO_RAD).sin_cos();
+    [s as f32, c as f32]
+}
+
+/// [`block_sin_cos`] of every whole 0.01 degree azimuth a block can report (0 to 35 999),
+/// computed once per process.
 fn block_trig() -> &'static [[f32; 2]] {
     static TABLE: std::sync::OnceLock<Vec<[f32; 2]>> = std::sync::OnceLock::new();
-    TABLE.get_or_init(|| {
-        (0..36_000u16)
-            .map(|az| {
-                let (s, c) = (f64::from(az) * CDEG_TO_RAD).sin_cos();
-                [s as f32, c as f32]
-            })
-            .collect()
-    })
+    TABLE.get_or_init(|| (0..36_000u16).map(block_sin_cos).collect())
 }
 
 impl std::fmt::Debug for StepTable {
@@ -206,6 +205,12 @@ impl Geometry {
     /// assert!((pts[0].x_m as f64 - 10.0 * 1f64.to_radians().cos() * az.sin()).abs() < 1e-5);
     /// assert!((pts[0].z_m as f64 - 10.0 * 1f64.to_radians().sin()).abs() < 1e-5);
     /// assert_eq!(pts[0].time.as_nanos(), 2_304);
+    /// // Through a filter that drops it, the block still reports its last return's time.
+    /// let (mut kept, mut last) = (Vec::new(), [None; 12]);
+    /// let t0 = timebase::GpsTime::from_nanos(0);
+    /// g.decode_keeping(&packet, t0, None, &mut kept, &mut starts, &mut last, &mut |_| false);
+    /// assert!(kept.is_empty());
+    /// assert_eq!(last[0].unwrap().as_nanos(), 2_304);
     /// ```
     pub fn decode(
         &self,
@@ -230,30 +235,7 @@ impl Geometry {
     /// As [`Geometry::decode`], appending only the points `keep` accepts: a filter run while
     /// each point is in a register instead of as a pass over the sweep after. `block_last` is
     /// each block's last return time, kept or not (`None` for a block without returns), so
-    /// that a frame's time span does not depend on the filter.
-    ///
-    /// ```
-    /// use vlp16::{Calibration, Geometry, Model, SensorFrame};
-    /// let mut payload = [0u8; 1206];
-    /// for b in 0..12 {
-    ///     payload[b * 100..b * 100 + 2].copy_from_slice(&[0xFF, 0xEE]);
-    ///     payload[b * 100 + 2..b * 100 + 4].copy_from_slice(&(9000u16 + 40 * b as u16).to_le_bytes());
-    ///     // Channel 0 of every block at 10 m, channel 1 at 2 m.
-    ///     payload[b * 100 + 4..b * 100 + 6].copy_from_slice(&5000u16.to_le_bytes());
-    ///     payload[b * 100 + 7..b * 100 + 9].copy_from_slice(&1000u16.to_le_bytes());
-    /// }
-    /// payload[1204] = 0x37;
-    /// payload[1205] = 0x22;
-    /// let packet = vlp16::raw::DataPacket::new(&payload).unwrap();
-    /// let g = Geometry::new(&Calibration::factory(Model::Vlp16), SensorFrame::Velodyne);
-    /// let (mut pts, mut starts, mut last) = (Vec::new(), [0; 12], [None; 12]);
-    /// let t0 = timebase::GpsTime::from_nanos(0);
-    /// let mut far = |p: &vlp16::Point| p.x_m.hypot(p.y_m) > 5.0;
-    /// g.decode_keeping(&packet, t0, None, &mut pts, &mut starts, &mut last, &mut far);
-    /// assert_eq!(pts.len(), 12);
-    /// // Block 0's last return is channel 1's (fired 2.304 µs after channel 0), dropped.
-    /// assert_eq!(last[0].unwrap().as_nanos(), 2_304);
-    /// ```
+    /// that a frame's time span does not depend on the filter. Example: [`Geometry::decode`].
     #[allow(clippy::too_many_arguments)]
     #[inline]
     pub fn decode_keeping(
@@ -278,14 +260,11 @@ impl Geometry {
             *last = None;
             let block = packet.block(b);
             let az_cdeg = block.azimuth_cdeg();
-            let [sin_b, cos_b] = match trig.get(usize::from(az_cdeg)) {
-                Some(&t) => t,
-                None => {
-                    // Past 359.99 degrees: a damaged azimuth, decoded as it reads.
-                    let (s, c) = (f64::from(az_cdeg) * CDEG_TO_RAD).sin_cos();
-                    [s as f32, c as f32]
-                }
-            };
+            // Past 359.99 degrees (a damaged azimuth), decoded as it reads.
+            let [sin_b, cos_b] = trig
+                .get(usize::from(az_cdeg))
+                .copied()
+                .unwrap_or_else(|| block_sin_cos(az_cdeg));
             // Steps are at most MAX_AZIMUTH_STEP_CDEG (`azimuth_steps`).
             let by_channel = &self.by_step.0[usize::from(steps[b])];
             let firing_ns = (b / per) as u32 * block_ns;
