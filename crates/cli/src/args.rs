@@ -74,6 +74,10 @@ pub struct EvalArgs {
     /// Which point the trajectory follows: antenna (as `lidarfuse trajectory` writes) or lidar.
     #[arg(long, default_value = "antenna", value_parser = ["antenna", "lidar"])]
     pub trajectory_point: String,
+    /// Score only every Nth point of the cloud (1: all). The figures of a long drive hold to a
+    /// few tenths of a millimetre at 10, in a tenth of the time.
+    #[arg(long, default_value_t = 1, value_name = "N", value_parser = clap::value_parser!(u64).range(1..))]
+    pub stride: u64,
     /// Print JSON instead of text.
     #[arg(long)]
     pub json: bool,
@@ -187,6 +191,13 @@ pub struct SimulateArgs {
     /// Output directory (created if missing; files of the same names are replaced).
     #[arg(short, long, default_value = "sim-out")]
     pub output: PathBuf,
+    /// One of the accuracy suite's scenarios (scene, drive, rig and receiver together; see
+    /// --list-scenarios) instead of the built-in walk. Only --duration and --format still apply.
+    #[arg(long, value_name = "NAME", conflicts_with_all = ["scene", "path", "seed", "lidar_position", "boresight", "lever_arm", "no_float", "no_dropout", "no_operator", "no_resonance"])]
+    pub scenario: Option<String>,
+    /// List the accuracy suite's scenarios (name and what each tests) and exit.
+    #[arg(long)]
+    pub list_scenarios: bool,
     /// Scene file (JSON: origin and primitives) instead of the built-in campus.
     #[arg(long, value_name = "JSON")]
     pub scene: Option<PathBuf>,

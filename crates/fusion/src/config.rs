@@ -79,6 +79,11 @@ pub struct PoseConfig {
     /// float's RMSE from 0.52 to 0.21 m and the dropout's from 0.19 to 0.14 m. Like `unrock`,
     /// the caller builds it (see [`crate::odometry::Bridge`]).
     pub odometry: bool,
+    /// With `odometry`: every turn of the track (heading changing faster than 0.5 degrees a
+    /// metre, widened by 5 m of travel) bridged the same way, anchored on the straights either
+    /// side (default true): the chord heading is off by degrees where a turn's curvature
+    /// changes. See [`crate::odometry::turn_windows`].
+    pub odometry_turns: bool,
     /// With `level`: each sweep's pitch set so that the ground it sees near the track lies at
     /// the track's heights (default true), sharp where the slope changes (see
     /// [`crate::profile`]).
@@ -101,6 +106,7 @@ impl Default for PoseConfig {
             level: true,
             unrock: true,
             odometry: true,
+            odometry_turns: true,
             ground_profile: true,
             heading_baseline_m: c.heading_baseline_m,
             pitch_baseline_m: c.pitch_baseline_m,
@@ -137,6 +143,7 @@ impl PipelineConfig {
                 level: false,
                 unrock: false,
                 odometry: false,
+                odometry_turns: false,
                 ground_profile: false,
                 ..Default::default()
             },
@@ -218,6 +225,9 @@ unrock = true
 # odometry (consecutive sweeps aligned against walls and poles), anchored at both ends of the
 # gap; the GNSS heading there is off by degrees.
 odometry = true
+# With odometry: every turn of the track bridged the same way, anchored on the straights either
+# side (the chord heading is off by degrees where a turn's curvature changes).
+odometry_turns = true
 # With level: each sweep's pitch set so that the ground it sees near the track lies at the
 # track's heights, sharp where the slope changes (a 10 m chord smears the foot of a ramp).
 ground_profile = true

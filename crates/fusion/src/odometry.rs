@@ -293,86 +293,162 @@ fn align(
     (pairs >= MIN_PAIRS).then_some((d, th))
 }
 
-/// The heading (radians, clockwise from grid north) of the sensor at the keyframes of each
-/// bridged gap.
+/// The sensor's pose from LiDAR odometry at the keyframes of each bridged window: its heading
+/// (radians, clockwise from grid north) everywhere in the window, and inside the RTK gaps its
+/// horizontal position as a correction to the trajectory's.
 #[derive(Clone, Debug, Default)]
 pub struct Bridge {
-    /// Per gap, its keyframes' times and headings, in time order.
-    spans: Vec<Vec<(GpsTime, f64)>>,
+    /// Per window, its keyframes in time order.
+    spans: Vec<Vec<Knot>>,
+}
+
+/// One keyframe of a bridged window.
+#[derive(Clone, Copy, Debug)]
+struct Knot {
+    time: GpsTime,
+    /// Heading, radians clockwise from grid north.
+    heading_rad: f64,
+    /// The odometry's LiDAR position minus the trajectory's, CRS metres (east, north); zero
+    /// outside the RTK gaps.
+    correction_m: [f64; 2],
 }
 
 impl Bridge {
-    /// Chains the keyframes of each gap (sorted, consecutive sweeps) from the heading `at`
-    /// gives at its first keyframe to the one at its last, spreading the mismatch over time.
-    /// `at` gives the LiDAR's horizontal position (CRS metres) and heading. A gap whose
-    /// chained heading misses the last anchor by more than 20 degrees is left
-    /// to the trajectory.
+    /// Chains the keyframes of each window (sorted, consecutive sweeps) from the pose `at`
+    /// gives at its first keyframe to the one at its last, spreading the heading mismatch over
+    /// time. `at` gives the LiDAR's horizontal position (CRS metres) and heading. Inside each
+    /// of `rtk_gaps` (sorted) the chained positions are kept too, as a correction to the
+    /// trajectory's that is zero at the gap's ends and spread linearly between them. A window
+    /// whose chained heading misses the last anchor by more than 20 degrees is left to the
+    /// trajectory.
     pub fn new(
-        gaps: Vec<Vec<Keyframe>>,
+        windows: Vec<Vec<Keyframe>>,
+        rtk_gaps: &[(GpsTime, GpsTime)],
         at: impl Fn(GpsTime) -> Option<([f64; 2], f64)> + Sync,
     ) -> Bridge {
-        let spans = gaps
+        let spans = windows
             .into_par_iter()
-            .filter_map(|keys| {
-                if keys.len() < 3 {
-                    return None;
-                }
-                let poses: Option<Vec<_>> = keys.iter().map(|k| at(k.mid)).collect();
-                let poses = poses?;
-                let (start, end) = (keys[0].mid, keys[keys.len() - 1].mid);
-                let (h0, h1) = (poses[0].1, poses[poses.len() - 1].1);
-                let mut chain = vec![(start, h0)];
-                let mut h = h0;
-                // The turn of the step before (a constant turn rate), radians.
-                let mut turn = 0.0;
-                for (k, pos) in keys.windows(2).zip(poses.windows(2)) {
-                    // Prior: the trajectory's displacement, which is good to centimetres
-                    // between sweeps, turned into the chain's own frame, and the last step's
-                    // turn. The trajectory's track heading is not used: it jumps by degrees
-                    // where its line fit changes side at a turn.
-                    let (pa, pb) = (pos[0].0, pos[1].0);
-                    let d = crate::pose::to_grid(-h, [pb[0] - pa[0], pb[1] - pa[1]]);
-                    let prior = (d, turn);
-                    let dt = (k[1].mid.as_nanos() - k[0].mid.as_nanos()) as f64 * 1e-9;
-                    // Too little to match (an open field, a passing truck's shadow): the prior.
-                    let (_, th) = align(&k[0], &k[1], prior, dt).unwrap_or(prior);
-                    h -= th;
-                    turn = th;
-                    chain.push((k[1].mid, h));
-                }
-                let dh = crate::pose::wrap_rad(h1 - h);
-                if dh.abs() > MAX_TURN_MISMATCH_RAD {
-                    return None;
-                }
-                let span = (end.as_nanos() - start.as_nanos()) as f64;
-                for c in &mut chain {
-                    c.1 += dh * (c.0.as_nanos() - start.as_nanos()) as f64 / span;
-                }
-                Some(chain)
-            })
+            .filter_map(|keys| chain(&keys, rtk_gaps, &at))
             .collect();
         Bridge { spans }
     }
 
-    /// Gaps bridged.
+    /// Windows bridged.
     pub fn gaps(&self) -> usize {
         self.spans.len()
     }
 
-    /// The LiDAR's heading (radians, clockwise from grid north) at `t`, if `t` is inside a
-    /// bridged gap.
-    pub fn heading_at(&self, t: GpsTime) -> Option<f64> {
+    /// The LiDAR's heading (radians, clockwise from grid north) at `t`, and the correction
+    /// (CRS metres, east and north) to add to the trajectory's position there, if `t` is inside
+    /// a bridged window.
+    pub fn pose_at(&self, t: GpsTime) -> Option<(f64, [f64; 2])> {
         let span = self
             .spans
             .iter()
-            .find(|s| s[0].0 <= t && t <= s[s.len() - 1].0)?;
-        let k = span.partition_point(|x| x.0 <= t).clamp(1, span.len() - 1);
+            .find(|s| s[0].time <= t && t <= s[s.len() - 1].time)?;
+        let k = span
+            .partition_point(|x| x.time <= t)
+            .clamp(1, span.len() - 1);
         let (a, b) = (&span[k - 1], &span[k]);
-        let w = ((t.as_nanos() - a.0.as_nanos()) as f64
-            / (b.0.as_nanos() - a.0.as_nanos()).max(1) as f64)
+        let w = ((t.as_nanos() - a.time.as_nanos()) as f64
+            / (b.time.as_nanos() - a.time.as_nanos()).max(1) as f64)
             .clamp(0.0, 1.0);
-        Some(a.1 + w * crate::pose::wrap_rad(b.1 - a.1))
+        let c = std::array::from_fn(|i| {
+            a.correction_m[i] + w * (b.correction_m[i] - a.correction_m[i])
+        });
+        Some((
+            a.heading_rad + w * crate::pose::wrap_rad(b.heading_rad - a.heading_rad),
+            c,
+        ))
     }
+
+    /// [`Bridge::pose_at`]'s heading alone.
+    pub fn heading_at(&self, t: GpsTime) -> Option<f64> {
+        self.pose_at(t).map(|p| p.0)
+    }
+}
+
+/// One window's chain (see [`Bridge::new`]).
+fn chain(
+    keys: &[Keyframe],
+    rtk_gaps: &[(GpsTime, GpsTime)],
+    at: &(impl Fn(GpsTime) -> Option<([f64; 2], f64)> + Sync),
+) -> Option<Vec<Knot>> {
+    if keys.len() < 3 {
+        return None;
+    }
+    let poses: Vec<_> = keys.iter().map(|k| at(k.mid)).collect::<Option<_>>()?;
+    let (start, end) = (keys[0].mid, keys[keys.len() - 1].mid);
+    let (h0, h1) = (poses[0].1, poses[poses.len() - 1].1);
+    // Headings and steps (metres, in the earlier sweep's frame) from one sweep to the next.
+    let mut headings = vec![h0];
+    let mut steps = Vec::with_capacity(keys.len());
+    let mut h = h0;
+    // The turn of the step before (a constant turn rate), radians.
+    let mut turn = 0.0;
+    for (k, pos) in keys.windows(2).zip(poses.windows(2)) {
+        // Prior: the trajectory's displacement, which is good to centimetres between sweeps,
+        // turned into the chain's own frame, and the last step's turn. The trajectory's track
+        // heading is not used: it jumps by degrees where its line fit changes side at a turn.
+        let (pa, pb) = (pos[0].0, pos[1].0);
+        let d = crate::pose::to_grid(-h, [pb[0] - pa[0], pb[1] - pa[1]]);
+        let prior = (d, turn);
+        let dt = (k[1].mid.as_nanos() - k[0].mid.as_nanos()) as f64 * 1e-9;
+        // Too little to match (an open field, a passing truck's shadow): the prior.
+        let (step, th) = align(&k[0], &k[1], prior, dt).unwrap_or(prior);
+        h -= th;
+        turn = th;
+        headings.push(h);
+        steps.push(step);
+    }
+    let dh = crate::pose::wrap_rad(h1 - h);
+    if dh.abs() > MAX_TURN_MISMATCH_RAD {
+        return None;
+    }
+    let span = (end.as_nanos() - start.as_nanos()) as f64;
+    let share = |t: GpsTime| (t.as_nanos() - start.as_nanos()) as f64 / span;
+    for (h, k) in headings.iter_mut().zip(keys) {
+        *h += dh * share(k.mid);
+    }
+    // Positions chained with the corrected headings, from the trajectory's at the start.
+    let mut p = poses[0].0;
+    let mut chained = vec![p];
+    for (step, h) in steps.iter().zip(&headings) {
+        let g = crate::pose::to_grid(*h, *step);
+        p = [p[0] + g[0], p[1] + g[1]];
+        chained.push(p);
+    }
+    let mut knots: Vec<Knot> = keys
+        .iter()
+        .zip(&headings)
+        .map(|(k, &heading_rad)| Knot {
+            time: k.mid,
+            heading_rad,
+            correction_m: [0.0; 2],
+        })
+        .collect();
+    // Inside each RTK gap: the chain's offset from the trajectory, less the line through its
+    // values at the gap's ends (where RTK holds the trajectory).
+    let offset = |i: usize| [chained[i][0] - poses[i].0[0], chained[i][1] - poses[i].0[1]];
+    for &(g0, g1) in rtk_gaps {
+        let inside: Vec<usize> = (0..knots.len())
+            .filter(|&i| knots[i].time >= g0 && knots[i].time <= g1)
+            .collect();
+        let (Some(&a), Some(&b)) = (inside.first(), inside.last()) else {
+            continue;
+        };
+        if b <= a {
+            continue;
+        }
+        let (oa, ob) = (offset(a), offset(b));
+        let (ta, tb) = (knots[a].time.as_nanos(), knots[b].time.as_nanos());
+        for i in a..=b {
+            let w = (knots[i].time.as_nanos() - ta) as f64 / (tb - ta) as f64;
+            let o = offset(i);
+            knots[i].correction_m = std::array::from_fn(|c| o[c] - (oa[c] + w * (ob[c] - oa[c])));
+        }
+    }
+    Some(knots)
 }
 
 /// A [`Bridge`] that another thread may still be computing when the pipeline starts. Only
@@ -397,7 +473,7 @@ impl PendingBridge {
     /// let t = |s: i64| GpsTime::from_nanos(1_300_000_000_000_000_000 + s * 1_000_000_000);
     /// let p = PendingBridge::new(&[(t(60), t(80))]);
     /// assert!(!p.needed(t(10), t(11)) && p.needed(t(59), t(60)));
-    /// assert_eq!(p.heading_at(t(10)), None, "far from the gap: not waited for");
+    /// assert_eq!(p.pose_at(t(10)), None, "far from the gap: not waited for");
     /// p.set(Bridge::default());
     /// assert_eq!(p.wait().gaps(), 0);
     /// ```
@@ -427,11 +503,9 @@ impl PendingBridge {
         self.bridge.wait()
     }
 
-    /// [`Bridge::heading_at`]; away from the gaps `None` without waiting.
-    pub fn heading_at(&self, t: GpsTime) -> Option<f64> {
-        self.needed(t, t)
-            .then(|| self.wait().heading_at(t))
-            .flatten()
+    /// [`Bridge::pose_at`]; away from the windows `None` without waiting.
+    pub fn pose_at(&self, t: GpsTime) -> Option<(f64, [f64; 2])> {
+        self.needed(t, t).then(|| self.wait().pose_at(t)).flatten()
     }
 }
 
@@ -450,6 +524,87 @@ pub fn rtk_gaps(fixes: &[Vec<gnss::Fix>]) -> Vec<(GpsTime, GpsTime)> {
         .filter(|w| w[1].as_nanos() - w[0].as_nanos() > 1_500_000_000)
         .map(|w| (w[0], w[1]))
         .collect()
+}
+
+/// Heading change per metre of travel above which the track counts as turning, radians
+/// (0.5 degrees a metre: a radius under 115 m). The chord heading of a turn is off by
+/// degrees wherever the turn's curvature changes; on a straight it is good to a tenth.
+const TURNING_RAD_PER_M: f64 = 0.5 * std::f64::consts::PI / 180.0;
+/// Travel a turn's window reaches past it on either side, metres: half the heading chord,
+/// so that its anchors' chords lie on the straights.
+const TURN_MARGIN_M: f64 = 5.0;
+/// Step of the turn search along the trajectory, seconds.
+const TURN_STEP_S: f64 = 0.1;
+
+/// Spans where the track turns (heading changing faster than 0.5 degrees a metre, between
+/// samples of the chord heading `track` one metre of travel apart), widened by 5 m of travel
+/// each side: the windows odometry bridges besides the RTK gaps, anchored on the straights
+/// either side. Times in the trajectory's time base, in time order, not overlapping.
+pub fn turn_windows(
+    trajectory: &gnss::Trajectory,
+    track: &crate::attitude::TrackAttitude,
+) -> Vec<(GpsTime, GpsTime)> {
+    let (t0, t1) = (trajectory.start().as_nanos(), trajectory.end().as_nanos());
+    let step = (TURN_STEP_S * 1e9) as i64;
+    let mut cursor = trajectory.cursor();
+    // (time, travel from the start in metres, heading) every step.
+    let mut along: Vec<(i64, f64, f64)> = Vec::new();
+    let mut t = t0;
+    let mut last: Option<[f64; 3]> = None;
+    while t <= t1 {
+        if let Some(s) = cursor.at(GpsTime::from_nanos(t)) {
+            let p = s.position_m;
+            let ds = last.map_or(0.0, |q| (p[0] - q[0]).hypot(p[1] - q[1]));
+            let d = along.last().map_or(0.0, |&(_, d, _)| d) + ds;
+            last = Some(p);
+            along.push((t, d, track.at(GpsTime::from_nanos(t)).0));
+        }
+        t += step;
+    }
+    let mut windows: Vec<(GpsTime, GpsTime)> = Vec::new();
+    let mut j = 0;
+    for i in 0..along.len() {
+        while j + 1 < along.len() && along[j].1 < along[i].1 + 1.0 {
+            j += 1;
+        }
+        let ds = along[j].1 - along[i].1;
+        if ds < 0.5 {
+            continue;
+        }
+        let dh = crate::pose::wrap_rad(along[j].2 - along[i].2).abs();
+        if dh / ds <= TURNING_RAD_PER_M {
+            continue;
+        }
+        // Widen by the margin of travel each side.
+        let lo = along[..=i].partition_point(|a| a.1 < along[i].1 - TURN_MARGIN_M);
+        let hi = along[j..].partition_point(|a| a.1 <= along[j].1 + TURN_MARGIN_M) + j - 1;
+        let w = (
+            GpsTime::from_nanos(along[lo].0),
+            GpsTime::from_nanos(along[hi].0),
+        );
+        match windows.last_mut() {
+            Some(last) if last.1 >= w.0 => last.1 = last.1.max(w.1),
+            _ => windows.push(w),
+        }
+    }
+    windows
+}
+
+/// `a` and `b` (each sorted, not overlapping) merged into one such list.
+pub fn merge_windows(
+    a: &[(GpsTime, GpsTime)],
+    b: &[(GpsTime, GpsTime)],
+) -> Vec<(GpsTime, GpsTime)> {
+    let mut all: Vec<_> = a.iter().chain(b).copied().collect();
+    all.sort();
+    let mut out: Vec<(GpsTime, GpsTime)> = Vec::new();
+    for w in all {
+        match out.last_mut() {
+            Some(last) if last.1 >= w.0 => last.1 = last.1.max(w.1),
+            _ => out.push(w),
+        }
+    }
+    out
 }
 
 /// The anchors of a [`Bridge`]: the LiDAR's horizontal position (the trajectory's antenna less
@@ -532,7 +687,7 @@ mod tests {
             let jump = if k > 8.5 && k < 12.5 { 0.3 } else { 0.0 };
             Some(([0.0, 0.12 * k], -turn * k + jump))
         };
-        let b = Bridge::new(vec![keys], at);
+        let b = Bridge::new(vec![keys], &[], at);
         assert_eq!(b.gaps(), 1);
         for k in [1, 10, 15] {
             let h = b.heading_at(GpsTime::from_nanos(k * 100_000_000)).unwrap();
@@ -565,6 +720,36 @@ mod tests {
         let keep = standing(points.iter().copied());
         assert!(keep[..ramp].iter().all(|k| !k));
         assert!(keep[ramp..].iter().all(|&k| k));
+    }
+
+    /// North for 30 s at 1.2 m/s, a 90 degree right turn of 5 m radius, east: one window, from
+    /// about 5 m of travel before the turn (4 s) to 5 m after it; none on the straights.
+    #[test]
+    fn turn_windows_cover_the_turn() {
+        use crate::attitude::{ChordOptions, TrackAttitude};
+        let (v, t_turn, r) = (1.2, 30.0, 5.0);
+        let t_end = t_turn + std::f64::consts::FRAC_PI_2 * r / v;
+        let traj = crate::test_util::trajectory(70, |t| {
+            if t <= t_turn {
+                [0.0, v * t, 0.0]
+            } else if t <= t_end {
+                let a = v * (t - t_turn) / r;
+                [r * (1.0 - a.cos()), v * t_turn + r * a.sin(), 0.0]
+            } else {
+                [r + v * (t - t_end), v * t_turn + r, 0.0]
+            }
+        });
+        let track = TrackAttitude::new(&traj, &ChordOptions::default());
+        let w = turn_windows(&traj, &track);
+        let s = |t: GpsTime| (t.as_nanos() - traj.start().as_nanos()) as f64 * 1e-9;
+        assert_eq!(w.len(), 1, "{w:?}");
+        let (a, b) = (s(w[0].0), s(w[0].1));
+        // The chord heading starts turning half a chord (4 m) before the turn.
+        assert!(a > t_turn - 10.0 && a < t_turn - 4.0, "from {a} s");
+        assert!(b > t_end + 4.0 && b < t_end + 12.0, "to {b} s");
+        let at = |t: f64| GpsTime::from_nanos(traj.start().as_nanos() + (t * 1e9) as i64);
+        let merged = merge_windows(&w, &[(at(10.0), at(12.0)), (at(a - 1.0), at(a + 1.0))]);
+        assert_eq!(merged, vec![(at(10.0), at(12.0)), (at(a - 1.0), w[0].1)]);
     }
 
     /// Two views 12 cm and 1.2 degrees apart: the alignment finds the motion from a prior

@@ -275,7 +275,7 @@ impl<'a> Placer<'a> {
             };
             return Some((s, [h, p]));
         }
-        let s = cursor.at(t)?;
+        let mut s = cursor.at(t)?;
         let mut hp = match &self.track {
             Some(track) => {
                 let (h, p) = track.at(t);
@@ -283,9 +283,12 @@ impl<'a> Placer<'a> {
             }
             None => [s.heading_rad, s.pitch_rad],
         };
-        if let Some(h) = self.bridge.and_then(|b| b.heading_at(t)) {
-            // Inside a GNSS gap: the odometry's heading.
+        if let Some((h, c)) = self.bridge.and_then(|b| b.pose_at(t)) {
+            // Inside a bridged window: the odometry's heading, and inside an RTK gap its
+            // position too (the correction moves the antenna with the LiDAR).
             hp[0] = h;
+            s.position_m[0] += c[0];
+            s.position_m[1] += c[1];
         }
         Some((s, hp))
     }

@@ -45,6 +45,8 @@ pub struct CloudScore {
     pub median_m: f64,
     /// 95th percentile distance, metres.
     pub p95_m: f64,
+    /// 99th percentile distance, metres: the doubled walls and smeared poles a user sees.
+    pub p99_m: f64,
     /// Share of points within 5 cm.
     pub within_5cm: f64,
     /// Share of points within 10 cm.
@@ -179,6 +181,7 @@ impl<'a> Scorer<'a> {
             },
             median_m: self.percentile(0.5),
             p95_m: self.percentile(0.95),
+            p99_m: self.percentile(0.99),
             within_5cm: share(self.within5),
             within_10cm: share(self.within10),
             primitives: self
@@ -268,7 +271,7 @@ pub fn score_las_near(
     scene: &Scene,
     near: Option<&NearPath>,
 ) -> crate::Result<CloudScore> {
-    Ok(score_las_classified(path, scene, near, 0, &|_| Some(0))?.all)
+    Ok(score_las_classified(path, scene, near, 1, 0, &|_| Some(0))?.all)
 }
 
 /// Scores of a cloud split by time: all points, and each class.
@@ -283,11 +286,14 @@ pub struct ClassifiedScore {
 /// As [`score_las_near`], with the points split into `classes` scores by their time:
 /// `classify` maps a point's GPS time (seconds since the GPS epoch) to its class, or `None` to
 /// skip it (a class at or past `classes` counts in the whole only). Used to score the cloud
-/// while RTK is fixed, floating or lost, or per time bin, in one pass.
+/// while RTK is fixed, floating or lost, or per time bin, in one pass. Only every `stride`-th
+/// point of the file is scored (1 for all): a long drive's tens of millions of points give the
+/// same figures to a few tenths of a millimetre from a tenth of them.
 pub fn score_las_classified(
     path: &std::path::Path,
     scene: &Scene,
     near: Option<&NearPath>,
+    stride: usize,
     classes: usize,
     classify: &(dyn Fn(f64) -> Option<usize> + Sync),
 ) -> crate::Result<ClassifiedScore> {
@@ -307,6 +313,9 @@ pub fn score_las_classified(
     let frame = gnss::EnuFrame::new(scene.file.origin);
     // One scorer per class, and the last for the whole.
     let mut total: Vec<Scorer<'_>> = (0..=classes).map(|_| Scorer::new(scene)).collect();
+    let stride = stride.max(1) as u64;
+    // Index in the file of the batch's first point.
+    let mut first = 0u64;
     loop {
         let batch = reader
             .read_points(LAS_BATCH)
@@ -319,12 +328,16 @@ pub fn score_las_classified(
             Some(t) => t.map(|t| t + shift).collect(),
             None => vec![f64::NAN; batch.len()],
         };
+        let skip = (stride - first % stride) % stride;
+        first += batch.len() as u64;
         let xyzt: Vec<([f64; 3], f64)> = batch
             .x()
             .zip(batch.y())
             .zip(batch.z())
             .zip(times)
             .map(|(((x, y), z), t)| ([x, y, z], t))
+            .skip(skip as usize)
+            .step_by(stride as usize)
             .collect();
         let parts: Vec<crate::Result<Vec<Scorer<'_>>>> = xyzt
             .par_chunks(xyzt.len().div_ceil(8).max(16_384))

@@ -34,6 +34,7 @@ pub mod path;
 pub mod rng;
 pub mod run;
 pub mod scene;
+pub mod suite;
 
 pub use capture::{write_capture, CaptureFormat, CaptureOptions, CaptureSummary};
 pub use defaults::{default_path, default_scene};

@@ -38,6 +38,75 @@ pub enum Segment {
         /// Speed, m/s.
         speed_mps: f64,
     },
+    /// A curvature-continuous turn, as roads and people steer: the curvature ramps linearly
+    /// from zero to `1 / radius_m` over `ramp_m` of travel (a clothoid), holds, and ramps back
+    /// to zero over the last `ramp_m`. Positive angles turn right. When the angle is too small
+    /// for the ramps at that radius, the turn is all ramp and peaks at a smaller radius.
+    Curve {
+        /// Degrees of heading change.
+        angle_deg: f64,
+        /// Radius of the middle arc, metres.
+        radius_m: f64,
+        /// Travel over which the curvature ramps in (and again out), metres.
+        ramp_m: f64,
+        /// Speed, m/s.
+        speed_mps: f64,
+    },
+}
+
+/// How a segment's curvature (1/m, positive right) runs over its share of time `f` (0 to 1).
+#[derive(Clone, Copy, Debug)]
+enum Curvature {
+    /// The same all through: straights, stops, circular turns.
+    Constant(f64),
+    /// Zero, ramping to `peak` over the first `ramp` share, holding, ramping back over the
+    /// last `ramp` share.
+    Ramped { peak: f64, ramp: f64 },
+}
+
+impl Curvature {
+    fn at(&self, f: f64) -> f64 {
+        match *self {
+            Curvature::Constant(k) => k,
+            Curvature::Ramped { peak, ramp } => {
+                let edge = f.min(1.0 - f).max(0.0);
+                if ramp > 0.0 && edge < ramp {
+                    peak * edge / ramp
+                } else {
+                    peak
+                }
+            }
+        }
+    }
+}
+
+/// Length (metres) and curvature profile of a [`Segment::Curve`]: the arc between the ramps
+/// has length `angle / k - ramp`; with no room for it, the ramps meet at a peak of
+/// `angle / ramp`.
+fn curve_plan(angle_rad: f64, radius_m: f64, ramp_m: f64) -> (f64, Curvature) {
+    let k = 1.0 / radius_m;
+    let sign = angle_rad.signum();
+    let arc = angle_rad.abs() / k - ramp_m;
+    if arc >= 0.0 {
+        let len = arc + 2.0 * ramp_m;
+        let ramp = if len > 0.0 { ramp_m / len } else { 0.0 };
+        (
+            len,
+            Curvature::Ramped {
+                peak: sign * k,
+                ramp,
+            },
+        )
+    } else {
+        let peak = angle_rad.abs() / ramp_m;
+        (
+            2.0 * ramp_m,
+            Curvature::Ramped {
+                peak: sign * peak,
+                ramp: 0.5,
+            },
+        )
+    }
 }
 
 /// The oscillation of a cart on uneven ground: roll and pitch sinusoids whose amplitude grows
@@ -145,13 +214,13 @@ impl Path {
             let bad = |w: &str| Error::Path(format!("segment {i}: {w}"));
             match *s {
                 Segment::Stop { duration_s } if duration_s > 0.0 => {
-                    plan.push((duration_s, 0.0, 0.0))
+                    plan.push((duration_s, 0.0, Curvature::Constant(0.0)))
                 }
                 Segment::Straight {
                     length_m,
                     speed_mps,
                 } if length_m > 0.0 && speed_mps > 0.0 => {
-                    plan.push((length_m / speed_mps, speed_mps, 0.0))
+                    plan.push((length_m / speed_mps, speed_mps, Curvature::Constant(0.0)))
                 }
                 Segment::Turn {
                     angle_deg,
@@ -159,7 +228,17 @@ impl Path {
                     speed_mps,
                 } if radius_m > 0.0 && speed_mps > 0.0 => {
                     let len = angle_deg.abs().to_radians() * radius_m;
-                    plan.push((len / speed_mps, speed_mps, angle_deg.signum() / radius_m))
+                    let k = Curvature::Constant(angle_deg.signum() / radius_m);
+                    plan.push((len / speed_mps, speed_mps, k))
+                }
+                Segment::Curve {
+                    angle_deg,
+                    radius_m,
+                    ramp_m,
+                    speed_mps,
+                } if radius_m > 0.0 && speed_mps > 0.0 && ramp_m > 0.0 && angle_deg != 0.0 => {
+                    let (len, k) = curve_plan(angle_deg.to_radians(), radius_m, ramp_m);
+                    plan.push((len / speed_mps, speed_mps, k))
                 }
                 _ => return Err(bad("durations, lengths, radii and speeds must be positive")),
             }
@@ -169,7 +248,7 @@ impl Path {
         }
         let planned: f64 = plan.iter().map(|p| p.0).sum();
         // Past the last segment the vehicle brakes and stands.
-        plan.push((f64::INFINITY, 0.0, 0.0));
+        plan.push((f64::INFINITY, 0.0, Curvature::Constant(0.0)));
         let total = match file.duration_s {
             Some(d) if d > 0.0 => d,
             Some(_) => return Err(Error::Path("duration must be positive".into())),
@@ -190,8 +269,9 @@ impl Path {
                 seg_start += plan[seg].0;
                 seg += 1;
             }
-            let (_, target, curvature) = plan[seg];
+            let (duration, target, profile) = plan[seg];
             let into = t - seg_start;
+            let curvature = profile.at(into / duration);
             // The speed ramps from the previous segment's over `speed_change_s` (the segment's
             // time is its length at the target speed; the ramp's lost or gained distance is
             // small and only shifts where the drive ends).
@@ -211,6 +291,13 @@ impl Path {
     /// Duration of the drive, seconds.
     pub fn duration_s(&self) -> f64 {
         (self.samples.len() - 1) as f64 * STEP_S
+    }
+
+    /// The vehicle's horizontal position at `t_s` seconds from the start (clamped), ENU metres:
+    /// what a scene is laid out around (see [`crate::suite`]).
+    pub fn position_xy(&self, t_s: f64) -> [f64; 2] {
+        let [x, y, ..] = self.planar(t_s);
+        [x, y]
     }
 
     /// Horizontal state at `t_s` seconds from the start (clamped): x, y, heading, speed.

@@ -38,6 +38,7 @@ pub fn run(a: &EvalArgs) -> anyhow::Result<()> {
                     c,
                     &scene,
                     near.as_ref(),
+                    a.stride as usize,
                     sim::logs::RTK_STATES.len(),
                     &classify,
                 )?;
@@ -46,10 +47,17 @@ pub fn run(a: &EvalArgs) -> anyhow::Result<()> {
                     sim::logs::RTK_STATES.iter().zip(s.classes).collect(),
                 )
             }
-            _ => (
-                Some(sim::eval::score_las_near(c, &scene, near.as_ref())?),
-                Vec::new(),
-            ),
+            _ => {
+                let s = sim::eval::score_las_classified(
+                    c,
+                    &scene,
+                    near.as_ref(),
+                    a.stride as usize,
+                    0,
+                    &|_| Some(0),
+                )?;
+                (Some(s.all), Vec::new())
+            }
         },
     };
     let bins = match (&a.cloud, a.time_bins, start_s, &truth) {
@@ -57,7 +65,14 @@ pub fn run(a: &EvalArgs) -> anyhow::Result<()> {
             let (_, end) = truth.span();
             let n = ((end.as_nanos() as f64 * 1e-9 - t0) / w).ceil().max(1.0) as usize;
             let classify = |t: f64| (t >= t0).then(|| ((t - t0) / w) as usize);
-            let scores = sim::eval::score_las_classified(c, &scene, near.as_ref(), n, &classify)?;
+            let scores = sim::eval::score_las_classified(
+                c,
+                &scene,
+                near.as_ref(),
+                a.stride as usize,
+                n,
+                &classify,
+            )?;
             scores
                 .classes
                 .into_iter()
@@ -90,10 +105,11 @@ pub fn run(a: &EvalArgs) -> anyhow::Result<()> {
     if let (Some(score), Some(path)) = (&cloud, &a.cloud) {
         say!("{}: {} points", path.display(), score.points);
         say!(
-            "distance to the nearest surface: RMSE {:.4} m, median {:.4} m, p95 {:.4} m; {:.1} % within 5 cm, {:.1} % within 10 cm",
+            "distance to the nearest surface: RMSE {:.4} m, median {:.4} m, p95 {:.4} m, p99 {:.4} m; {:.1} % within 5 cm, {:.1} % within 10 cm",
             score.rmse_m,
             score.median_m,
             score.p95_m,
+            score.p99_m,
             100.0 * score.within_5cm,
             100.0 * score.within_10cm
         );
@@ -122,21 +138,23 @@ pub fn run(a: &EvalArgs) -> anyhow::Result<()> {
     for (i, (name, s)) in rows.enumerate() {
         if i == 0 {
             say!(
-                "{:<20} {:>10} {:>10} {:>10} {:>10}",
+                "{:<20} {:>10} {:>10} {:>10} {:>10} {:>10}",
                 "while",
                 "points",
                 "RMSE m",
                 "median m",
-                "p95 m"
+                "p95 m",
+                "p99 m"
             );
         }
         say!(
-            "{:<20} {:>10} {:>10.4} {:>10.4} {:>10.4}",
+            "{:<20} {:>10} {:>10.4} {:>10.4} {:>10.4} {:>10.4}",
             name,
             s.points,
             s.rmse_m,
             s.median_m,
-            s.p95_m
+            s.p95_m,
+            s.p99_m
         );
     }
     if let Some(t) = &traj {

@@ -182,6 +182,8 @@ pub fn execute(job: &Job) -> anyhow::Result<Outcome> {
     // The RTK gaps' keyframes, and the bridge across the gaps to come from them.
     let mut keyframes = Vec::new();
     let mut bridge = None;
+    // The RTK gaps, where the odometry's positions are used too.
+    let mut gaps = Vec::new();
     let unrock = pose.level && pose.unrock;
     if unrock || pose.odometry {
         // A first pass finds the sweeps' tilt at each fix worth unrocking (the fixes lose the
@@ -199,8 +201,17 @@ pub fn execute(job: &Job) -> anyhow::Result<Outcome> {
         };
         times.sort();
         times.dedup();
+        // Odometry bridges the RTK gaps and, with `pose.odometry_turns`, every turn.
+        gaps = fusion::odometry::rtk_gaps(&fixes);
         let windows = if pose.odometry {
-            fusion::odometry::rtk_gaps(&fixes)
+            if pose.odometry_turns {
+                let chords = job.config.pose_options().chords;
+                let track = fusion::attitude::TrackAttitude::new(&trajectory, &chords);
+                let turns = fusion::odometry::turn_windows(&trajectory, &track);
+                fusion::odometry::merge_windows(&gaps, &turns)
+            } else {
+                gaps.clone()
+            }
         } else {
             Vec::new()
         };
@@ -255,14 +266,14 @@ pub fn execute(job: &Job) -> anyhow::Result<Outcome> {
     let (report, odometry_s) = std::thread::scope(|scope| -> anyhow::Result<_> {
         // The gaps are bridged beside the pipeline, which waits for it only at a gap.
         let bridging = bridge.as_ref().map(|pending| {
-            let (trajectory, keys) = (&trajectory, std::mem::take(&mut keyframes));
+            let (trajectory, keys, gaps) = (&trajectory, std::mem::take(&mut keyframes), &gaps);
             let chords = job.config.pose_options().chords;
             scope.spawn(move || {
                 let t = Instant::now();
                 // Anchors: the LiDAR's horizontal position and heading where RTK holds.
                 let track = fusion::attitude::TrackAttitude::new(trajectory, &chords);
                 let at = fusion::odometry::lidar_track(trajectory, &track, pose.lever_arm_m);
-                pending.set(fusion::odometry::Bridge::new(keys, at));
+                pending.set(fusion::odometry::Bridge::new(keys, gaps, at));
                 t.elapsed().as_secs_f64()
             })
         });

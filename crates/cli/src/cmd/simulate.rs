@@ -16,6 +16,17 @@ fn json<T: serde::de::DeserializeOwned>(path: &std::path::Path) -> anyhow::Resul
 
 /// The scene, drive and settings the flags describe.
 fn inputs(a: &SimulateArgs) -> anyhow::Result<(SceneFile, PathFile, SimConfig)> {
+    if let Some(name) = &a.scenario {
+        let Some(s) = sim::suite::scenarios().into_iter().find(|s| s.name == name) else {
+            anyhow::bail!("no scenario '{name}' (lidarfuse simulate --list-scenarios names them)");
+        };
+        let (mut path, mut cfg) = (s.path, s.config);
+        if a.duration.is_some() {
+            path.duration_s = a.duration;
+        }
+        cfg.capture.format = capture_format(&a.format);
+        return Ok((s.scene, path, cfg));
+    }
     let scene = match &a.scene {
         Some(p) => json(p)?,
         None => sim::default_scene(),
@@ -57,11 +68,7 @@ fn inputs(a: &SimulateArgs) -> anyhow::Result<(SceneFile, PathFile, SimConfig)> 
     if a.no_operator {
         cfg.lidar.operator = None;
     }
-    cfg.capture.format = if a.format == "pcapng" {
-        CaptureFormat::Pcapng
-    } else {
-        CaptureFormat::Pcap
-    };
+    cfg.capture.format = capture_format(&a.format);
     cfg.capture.host_offset_s = a.host_offset;
     cfg.capture.host_jitter_s = a.host_jitter.abs();
     cfg.capture.position_packets = !a.no_position_packets;
@@ -75,8 +82,24 @@ fn inputs(a: &SimulateArgs) -> anyhow::Result<(SceneFile, PathFile, SimConfig)> 
     Ok((scene, path, cfg))
 }
 
+/// The container the `--format` flag names.
+fn capture_format(name: &str) -> CaptureFormat {
+    if name == "pcapng" {
+        CaptureFormat::Pcapng
+    } else {
+        CaptureFormat::Pcap
+    }
+}
+
 /// Runs `lidarfuse simulate`.
 pub fn run(a: &SimulateArgs) -> anyhow::Result<()> {
+    if a.list_scenarios {
+        for s in sim::suite::scenarios() {
+            // Tab-separated for scripts (scripts/accuracy-suite reads it).
+            say!("{}\t{}\t{}", s.name, s.process_flags(), s.about);
+        }
+        return Ok(());
+    }
     let (scene, path, cfg) = inputs(a)?;
     let started = Instant::now();
     let report = sim::simulate(scene, path, &cfg, &a.output)?;
