@@ -58,6 +58,12 @@ impl WithDuration for PathFile {
                     radius_m,
                     speed_mps,
                 } => angle_deg.abs().to_radians() * radius_m / speed_mps,
+                Segment::Curve { .. } => {
+                    // A clothoid is not cut by hand: the drive's own duration cuts it.
+                    kept.push(seg);
+                    self.duration_s = Some(s);
+                    break;
+                }
             };
             if d >= left {
                 kept.push(match seg {
@@ -75,6 +81,7 @@ impl WithDuration for PathFile {
                         radius_m,
                         speed_mps,
                     },
+                    curve @ Segment::Curve { .. } => curve,
                 });
                 break;
             }

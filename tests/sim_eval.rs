@@ -58,6 +58,10 @@ fn eval_scores_known_errors() {
     write_las(&exact_las, &utm, &frame, &exact);
     let s = sim::eval::score_las(&exact_las, &scene).unwrap();
     assert_eq!(s.points as usize, exact.len());
+    // Every third point: the first, the fourth, ... of the file (across read batches).
+    let third =
+        sim::eval::score_las_classified(&exact_las, &scene, None, 3, 0, &|_| Some(0)).unwrap();
+    assert_eq!(third.all.points as usize, exact.len().div_ceil(3));
     // The LAS scale rounds each coordinate to 1 mm: at most 0.87 mm off a surface.
     assert!(
         s.rmse_m < 6e-4 && s.p95_m < 9e-4 && s.within_5cm == 1.0,

@@ -16,3 +16,4 @@ mod process;
 mod sim_capture;
 mod sim_eval;
 mod sim_logs;
+mod suite;

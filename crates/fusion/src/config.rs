@@ -74,10 +74,10 @@ pub struct PoseConfig {
     /// (see [`crate::level::unrock_fixes`]); the pipeline then rocks each sweep about the
     /// ground.
     pub unrock: bool,
-    /// Inside RTK gaps (no fixed solution for over 1.5 s: dropouts, float), the heading from
-    /// LiDAR odometry anchored at both ends (default true). On the simulated walk it takes the
-    /// float's RMSE from 0.52 to 0.21 m and the dropout's from 0.19 to 0.14 m. Like `unrock`,
-    /// the caller builds it (see [`crate::odometry::Bridge`]).
+    /// Inside RTK gaps (no fixed solution for over 1.5 s: dropouts, float), the heading and
+    /// horizontal position from LiDAR odometry anchored at both ends (default true). On the
+    /// simulated walk it takes the float's RMSE from 0.52 to 0.17 m and the dropout's from 0.19
+    /// to 0.15 m. Like `unrock`, the caller builds it (see [`crate::odometry::Bridge`]).
     pub odometry: bool,
     /// With `odometry`: every turn of the track (heading changing faster than 0.5 degrees a
     /// metre, widened by 5 m of travel) bridged the same way, anchored on the straights either
@@ -221,9 +221,9 @@ level = true
 # With level: take the cart's rocking out of the GNSS fixes first (a first pass over the
 # capture finds the tilt at each fix under 1 m sigma), so the track does not weave with it.
 unrock = true
-# Inside RTK gaps (no fixed solution for over 1.5 s: dropouts, float), the heading from LiDAR
-# odometry (consecutive sweeps aligned against walls and poles), anchored at both ends of the
-# gap; the GNSS heading there is off by degrees.
+# Inside RTK gaps (no fixed solution for over 1.5 s: dropouts, float), the heading and position
+# from LiDAR odometry (consecutive sweeps aligned against walls, poles and trunks), anchored at
+# both ends of the gap; the GNSS heading there is off by degrees.
 odometry = true
 # With odometry: every turn of the track bridged the same way, anchored on the straights either
 # side (the chord heading is off by degrees where a turn's curvature changes).

@@ -3,8 +3,10 @@
 //!
 //! The pipeline ([`pipeline::process`]) reads like the method: decode ([`source`]), sync time, place each
 //! point with the pose at its firing time ([`place`]: the trajectory, the track attitude of
-//! [`attitude`], the ground tilt of [`level`], the extrinsics of [`pose`]), run the
-//! [`stages`] the [`config`] lists, write LAS/LAZ ([`writer`]).
+//! [`attitude`], the ground tilt of [`level`], the extrinsics of [`pose`], the LiDAR
+//! [`odometry`] through turns and RTK gaps), run the [`stages`] the [`config`] lists, write
+//! LAS/LAZ ([`writer`]), and measure how well the placed sweeps agree with each other
+//! ([`consistency`]).
 //!
 //! ```no_run
 //! # fn main() -> Result<(), Box<dyn std::error::Error>> {
@@ -33,6 +35,7 @@
 mod append;
 pub mod attitude;
 pub mod config;
+pub mod consistency;
 mod error;
 pub mod level;
 pub mod odometry;

@@ -1,18 +1,20 @@
-//! LiDAR odometry across GNSS gaps: where the RTK receiver drops out or only floats, the
-//! trajectory is the phone's and the dynamics', off by decimetres and by degrees of heading
-//! (tens of degrees in a turn). The sweeps see the same walls from one to the next, so their
-//! relative turn is known to hundredths of a degree. Here consecutive levelled sweeps are
-//! aligned (point-to-plane against walls and point-to-point against poles in the horizontal
-//! plane: x, y and heading; kiddo's k-d tree for the neighbours), chained from the heading at
-//! the last good fix before the gap, and the chain's mismatch with the heading at the first
-//! good fix after it is spread over the gap in proportion to time. The result replaces the
-//! trajectory's heading inside the gap ([`Bridge`]).
+//! LiDAR odometry across GNSS gaps and turns. Where the RTK receiver drops out or only
+//! floats, the trajectory is the phone's and the dynamics', off by decimetres and by degrees of
+//! heading (tens of degrees in a turn); in a turn whose curvature changes, the chord heading of
+//! [`crate::attitude`] is off by degrees even with RTK fixed. The sweeps see the same walls from
+//! one to the next, so their relative turn is known to hundredths of a degree. Here consecutive
+//! levelled sweeps are aligned (point-to-plane against walls and point-to-point against poles
+//! and trunks in the horizontal plane: x, y and heading; kiddo's k-d tree for the neighbours),
+//! chained from the pose at the window's start (the last good fix before a gap, or a straight
+//! before a turn: [`turn_windows`]), and the chain's heading mismatch with the pose at its end
+//! is spread over the window in proportion to time. The result replaces the trajectory's
+//! heading inside the window ([`Bridge`]).
 //!
-//! Only the heading is taken: the position along a street of parallel walls is not observed
-//! by the LiDAR (on the simulated plateau the chain runs 8 % long), while the trajectory's
-//! positions stay within decimetres. Only points that stand in a column at least
-//! 0.5 m tall are matched: rings on the ground or on a ramp ahead move with
-//! the sensor, and they made the chain overshoot.
+//! Inside the RTK gaps the chained position is used too, as a correction to the trajectory's
+//! that is zero at the gap's ends: across the walls it is the LiDAR's, along a street of
+//! parallel walls (which do not observe it) the trajectory's motion, which the alignment's
+//! prior holds. Only points that stand in a column at least 0.5 m tall are matched: rings on
+//! the ground or on a ramp ahead move with the sensor, and they made the chain overshoot.
 
 use std::num::NonZero;
 
@@ -35,8 +37,9 @@ const ROUNDS: [f64; 7] = [0.5, 0.3, 0.2, 0.2, 0.2, 0.2, 0.2];
 /// Neighbours and their farthest distance for a surface normal, metres.
 const NORMAL_NEIGHBOURS: usize = 8;
 const NORMAL_RADIUS_M: f64 = 1.0;
-/// A neighbourhood whose larger horizontal spread (one sigma) is under this is a pole, metres.
-const POLE_M: f64 = 0.1;
+/// A neighbourhood whose larger horizontal spread (one sigma) is under this is a pole or a
+/// trunk, metres (a trunk of 0.4 m radius seen from one side spreads about 0.25 m).
+const POLE_M: f64 = 0.3;
 /// A neighbourhood is a surface when its smaller spread is under this share of the larger.
 const PLANARITY: f64 = 0.05;
 /// Side of the square columns (metres) whose points must span [`MIN_COLUMN_HEIGHT_M`] to be
@@ -48,10 +51,12 @@ const MIN_COLUMN_HEIGHT_M: f64 = 0.5;
 const POINT_SIGMA_M: f64 = 0.03;
 /// Doubt of the trajectory's motion between two sweeps: metres, radians.
 const PRIOR_SIGMA: (f64, f64) = (0.05, 0.02);
-/// Every how many points of the second sweep are paired (the first's are all searched):
-/// 1 in 6 leaves some 400 pairs, and the default walk's dropout scores the same as with
-/// 1 in 3 (0.1416 m against 0.1417 m) for half the searches.
+/// Every how many points of the second sweep are paired at most (the first's are all
+/// searched): 1 in 6 leaves some 400 pairs, and the default walk's dropout scores the same as
+/// with 1 in 3 (0.1416 m against 0.1417 m) for half the searches. A sparser sweep (trunks in a
+/// wood) is paired more densely, down to every point, for about [`SOURCE_POINTS`].
 const SOURCE_STRIDE: usize = 6;
+const SOURCE_POINTS: usize = 400;
 /// Fewest pairs for a trusted alignment.
 const MIN_PAIRS: usize = 100;
 /// Largest heading mismatch at a gap's end a bridge may absorb, radians (20 degrees).
@@ -225,8 +230,11 @@ fn align(
             .collect()
     };
     let target = deskew(&with_tau(from, 1), prior);
-    // Only every SOURCE_STRIDE-th source point is paired, so only those are deskewed.
-    let to = with_tau(to, SOURCE_STRIDE);
+    // Only every stride-th source point is paired, so only those are deskewed.
+    let to = with_tau(
+        to,
+        (to.points.len() / SOURCE_POINTS).clamp(1, SOURCE_STRIDE),
+    );
     let tree: ImmutableKdTree<f64, 3> = ImmutableKdTree::new_from_slice(&target);
     // Features are found only for the target points that get matched, once each.
     let mut features: Vec<Option<Option<Feature>>> = vec![None; target.len()];
@@ -300,6 +308,10 @@ fn align(
 pub struct Bridge {
     /// Per window, its keyframes in time order.
     spans: Vec<Vec<Knot>>,
+    /// Steps between consecutive keyframes, and those of them the odometry could not
+    /// register (too little to match: the trajectory's motion stands in).
+    steps: usize,
+    unregistered: usize,
 }
 
 /// One keyframe of a bridged window.
@@ -326,16 +338,26 @@ impl Bridge {
         rtk_gaps: &[(GpsTime, GpsTime)],
         at: impl Fn(GpsTime) -> Option<([f64; 2], f64)> + Sync,
     ) -> Bridge {
-        let spans = windows
+        let chains: Vec<Chain> = windows
             .into_par_iter()
             .filter_map(|keys| chain(&keys, rtk_gaps, &at))
             .collect();
-        Bridge { spans }
+        Bridge {
+            steps: chains.iter().map(|c| c.steps).sum(),
+            unregistered: chains.iter().map(|c| c.unregistered).sum(),
+            spans: chains.into_iter().map(|c| c.knots).collect(),
+        }
     }
 
     /// Windows bridged.
     pub fn gaps(&self) -> usize {
         self.spans.len()
+    }
+
+    /// Sweep-to-sweep steps in the bridged windows, and how many of them the odometry could
+    /// not register (the trajectory's motion was used there).
+    pub fn registrations(&self) -> (usize, usize) {
+        (self.steps, self.unregistered)
     }
 
     /// The LiDAR's heading (radians, clockwise from grid north) at `t`, and the correction
@@ -373,7 +395,7 @@ fn chain(
     keys: &[Keyframe],
     rtk_gaps: &[(GpsTime, GpsTime)],
     at: &(impl Fn(GpsTime) -> Option<([f64; 2], f64)> + Sync),
-) -> Option<Vec<Knot>> {
+) -> Option<Chain> {
     if keys.len() < 3 {
         return None;
     }
@@ -386,6 +408,7 @@ fn chain(
     let mut h = h0;
     // The turn of the step before (a constant turn rate), radians.
     let mut turn = 0.0;
+    let mut unregistered = 0;
     for (k, pos) in keys.windows(2).zip(poses.windows(2)) {
         // Prior: the trajectory's displacement, which is good to centimetres between sweeps,
         // turned into the chain's own frame, and the last step's turn. The trajectory's track
@@ -394,8 +417,12 @@ fn chain(
         let d = crate::pose::to_grid(-h, [pb[0] - pa[0], pb[1] - pa[1]]);
         let prior = (d, turn);
         let dt = (k[1].mid.as_nanos() - k[0].mid.as_nanos()) as f64 * 1e-9;
-        // Too little to match (an open field, a passing truck's shadow): the prior.
-        let (step, th) = align(&k[0], &k[1], prior, dt).unwrap_or(prior);
+        // Too little to match (an open field, a passing truck's shadow): the trajectory's
+        // displacement and the turn of its track heading, counted.
+        let registered = align(&k[0], &k[1], prior, dt);
+        unregistered += usize::from(registered.is_none());
+        let (step, th) =
+            registered.unwrap_or_else(|| (d, -crate::pose::wrap_rad(pos[1].1 - pos[0].1)));
         h -= th;
         turn = th;
         headings.push(h);
@@ -448,7 +475,19 @@ fn chain(
             knots[i].correction_m = std::array::from_fn(|c| o[c] - (oa[c] + w * (ob[c] - oa[c])));
         }
     }
-    Some(knots)
+    Some(Chain {
+        knots,
+        steps: keys.len() - 1,
+        unregistered,
+    })
+}
+
+/// One window's chain: its keyframes, and how many of the steps between them the odometry
+/// registered.
+struct Chain {
+    knots: Vec<Knot>,
+    steps: usize,
+    unregistered: usize,
 }
 
 /// A [`Bridge`] that another thread may still be computing when the pipeline starts. Only
@@ -694,6 +733,39 @@ mod tests {
             assert!((h + turn * k as f64).abs() < 1e-3, "sweep {k}: {h}");
         }
         assert!(b.heading_at(GpsTime::from_nanos(2_500_000_000)).is_none());
+    }
+
+    /// The same walk inside an RTK gap, the trajectory's heading right but its position 30 cm
+    /// east in the middle (a phone's error): the bridge's correction takes it back, and is
+    /// zero where the gap ends.
+    #[test]
+    fn bridge_corrects_positions_in_a_gap() {
+        let turn = 0.6f64.to_radians();
+        let t = |k: i64| GpsTime::from_nanos(k * 100_000_000);
+        let keys: Vec<Keyframe> = (0..21)
+            .map(|k| {
+                let mut f = seen([0.0, 0.12 * k as f64], turn * k as f64);
+                f.mid = t(k);
+                f
+            })
+            .collect();
+        let off = |k: f64| if k > 8.5 && k < 12.5 { 0.3 } else { 0.0 };
+        let at = |time: GpsTime| {
+            let k = time.as_nanos() as f64 / 1e8;
+            Some(([off(k), 0.12 * k], -turn * k))
+        };
+        let b = Bridge::new(vec![keys], &[(t(0), t(20))], at);
+        for k in [0, 4, 10, 16, 20] {
+            let (h, c) = b.pose_at(t(k)).unwrap();
+            assert!((h + turn * k as f64).abs() < 1e-3, "sweep {k}: {h}");
+            let want = -off(k as f64);
+            assert!(
+                (c[0] - want).abs() < 0.02 && c[1].abs() < 0.02,
+                "sweep {k}: {c:?}"
+            );
+        }
+        let (steps, unregistered) = b.registrations();
+        assert_eq!((steps, unregistered), (20, 0));
     }
 
     /// Rings on a ramp rising ahead lie at one height per column and are dropped; a wall and

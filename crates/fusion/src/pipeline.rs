@@ -84,6 +84,9 @@ pub struct ProcessReport {
     pub encode_seconds: f64,
     /// Seconds writing (the write thread's busy time; LAZ compression is here).
     pub write_seconds: f64,
+    /// How well the placed sweeps agree with those a second before (see
+    /// [`crate::consistency`]): a figure of trust that needs no truth.
+    pub consistency: crate::consistency::Consistency,
 }
 
 /// Runs the pipeline: `frames` (a capture's sweeps, in order: a [`vlp16::FrameReader`], or
@@ -133,6 +136,7 @@ where
     let span = (trajectory.start(), trajectory.end());
     let chunk_frames = config.run.chunk_frames.max(1);
     let encoder = out.encoder();
+    let mut tracker = crate::consistency::Tracker::default();
 
     std::thread::scope(|scope| -> Result<()> {
         let (chunk_tx, chunk_rx) = sync_channel::<Result<Read>>(QUEUE_CHUNKS);
@@ -176,6 +180,7 @@ where
                 tested,
                 &mut report,
                 &encoder,
+                &mut tracker,
             ) {
                 Ok(e) => e,
                 Err(e) => {
@@ -223,6 +228,7 @@ where
         }
         result
     })?;
+    report.consistency = tracker.finish();
     if report.frames > 0 && report.frames_outside == report.frames {
         return Err(Error::NoOverlap {
             frames: report.frames,
@@ -370,7 +376,9 @@ fn run_chunk(
     tested: usize,
     report: &mut ProcessReport,
     encoder: &crate::writer::Encoder,
+    tracker: &mut crate::consistency::Tracker,
 ) -> Result<Vec<Encoded>> {
+    use crate::consistency::Sample;
     let split = stages
         .iter()
         .position(|s| s.frame() == StageFrame::Cloud)
@@ -393,24 +401,47 @@ fn run_chunk(
             .map(|f| {
                 let mut records = Encoded::with_capacity(f.points.len());
                 let mut failed = Ok(());
+                // The points of a sweep the self-consistency samples, kept as placed.
+                let sampled = match (f.first_time, f.last_time) {
+                    (Some(a), Some(b)) => crate::consistency::sampled(a, b),
+                    _ => false,
+                };
+                let mut kept = Vec::new();
                 let p = placer.place_each(f, |o| {
                     if failed.is_ok() {
                         failed = encoder.push(o, &mut records);
                     }
+                    if sampled {
+                        kept.push(o.xyz_m);
+                    }
                 });
-                (p, failed.map(|()| records))
+                let sample = match (f.first_time, f.last_time, p.origin_m) {
+                    (Some(a), Some(b), Some(o)) if sampled => Sample::of(a, b, o, kept.into_iter()),
+                    _ => None,
+                };
+                (p, failed.map(|()| records), sample)
             })
             .collect();
         report.place_seconds += t.elapsed().as_secs_f64();
         let mut out = Vec::with_capacity(done.len());
-        for (placed, e) in done {
+        let mut samples = Vec::new();
+        for (placed, e, sample) in done {
             report.unposed += placed.unposed;
             report.frames_levelled += u64::from(placed.tilt.is_some());
             out.push(e.map_err(|message| Error::Input { message })?);
+            samples.extend(sample);
         }
+        tracker.add_all(samples);
         return Ok(out);
     }
     chunk.placed = chunk.frames.par_iter().map(|f| placer.place(f)).collect();
+    let samples = chunk
+        .frames
+        .iter()
+        .zip(&chunk.placed)
+        .filter_map(|(f, p)| Sample::of_placed(f.first_time?, f.last_time?, p))
+        .collect();
+    tracker.add_all(samples);
     chunk.frames.clear();
     report.place_seconds += t.elapsed().as_secs_f64();
     for p in &chunk.placed {

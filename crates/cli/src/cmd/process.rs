@@ -45,8 +45,10 @@ pub struct Outcome {
     pub logs: Vec<gnss::ReadReport>,
     /// Fixes moved to take the cart's rocking out.
     pub unrocked: usize,
-    /// RTK gaps bridged by LiDAR odometry.
+    /// RTK gaps and turns bridged by LiDAR odometry.
     pub bridged_gaps: usize,
+    /// Sweep-to-sweep steps in the bridged windows, and those the odometry could not register.
+    pub registrations: (usize, usize),
     /// Files written beside the cloud.
     pub sidecars: Vec<PathBuf>,
     /// Wall-clock seconds of the whole run.
@@ -314,12 +316,14 @@ pub fn execute(job: &Job) -> anyhow::Result<Outcome> {
         logs,
         unrocked: 0,
         bridged_gaps: 0,
+        registrations: (0, 0),
         sidecars: Vec::new(),
         seconds: 0.0,
         phases: Vec::new(),
     };
     out.unrocked = unrocked;
     out.bridged_gaps = bridge.as_ref().map_or(0, |b| b.wait().gaps());
+    out.registrations = bridge.as_ref().map_or((0, 0), |b| b.wait().registrations());
     out.phases = phases;
     out.sidecars = write_sidecars(job, &trajectory, &out, &started)?;
     phase("sidecars", &mut out.phases);
@@ -380,11 +384,13 @@ fn summarise(job: &Job, o: &Outcome, verbose: bool) {
         );
     }
     say!(
-        "trajectory: {} epochs in {}; {} fixes freed of the cart's rocking; {} RTK gaps bridged by LiDAR odometry",
+        "trajectory: {} epochs in {}; {} fixes freed of the cart's rocking; {} RTK gaps and turns bridged by LiDAR odometry ({} of {} sweep steps registered)",
         o.estimate.epochs,
         o.estimate.crs,
         o.unrocked,
-        o.bridged_gaps
+        o.bridged_gaps,
+        o.registrations.0 - o.registrations.1,
+        o.registrations.0
     );
     let ts = &o.time_sync;
     say!(
@@ -408,6 +414,32 @@ fn summarise(job: &Job, o: &Outcome, verbose: bool) {
         o.seconds,
         r.points_in as f64 / o.seconds.max(1e-9) * 1e-6
     );
+    let c = &r.consistency;
+    if let (Some(m), Some(p90)) = (c.median_m, c.p90_m) {
+        let flagged: Vec<String> = c
+            .spans
+            .iter()
+            .filter(|s| s.flagged)
+            .map(|s| {
+                let t = lidarfuse::timebase::GpsTime::from_nanos(s.start_gps_s * 1_000_000_000);
+                t.to_utc().to_string()
+            })
+            .collect();
+        say!(
+            "self-consistency (each sweep against the one {} s before): median {:.3} m, p90 {:.3} m; {} of {} 5 s spans above {} m{}",
+            c.lag_s,
+            m,
+            p90,
+            c.flagged_spans,
+            c.spans.len(),
+            fusion::consistency::FLAG_P90_M,
+            if flagged.is_empty() {
+                String::new()
+            } else {
+                format!(" (from {})", flagged.join(", "))
+            }
+        );
+    }
     if verbose {
         say!(
             "{:<12} {:>7} {:>12} {:>12} {:>8}",
@@ -483,6 +515,8 @@ fn write_sidecars(
         },
         "unrocked_fixes": o.unrocked,
         "odometry_bridged_gaps": o.bridged_gaps,
+        "odometry_steps": o.registrations.0,
+        "odometry_steps_unregistered": o.registrations.1,
         "time_sync": o.time_sync,
         "config": job.config,
         "points": o.report,
