@@ -222,7 +222,7 @@ level = true
 # capture finds the tilt at each fix under 1 m sigma), so the track does not weave with it.
 unrock = true
 # Inside RTK gaps (no fixed solution for over 1.5 s: dropouts, float), the heading and position
-# from LiDAR odometry (consecutive sweeps aligned against walls, poles and trunks), anchored at
+# from LiDAR odometry (consecutive sweeps aligned against walls and poles), anchored at
 # both ends of the gap; the GNSS heading there is off by degrees.
 odometry = true
 # With odometry: every turn of the track bridged the same way, anchored on the straights either

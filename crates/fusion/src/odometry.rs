@@ -4,7 +4,7 @@
 //! [`crate::attitude`] is off by degrees even with RTK fixed. The sweeps see the same walls from
 //! one to the next, so their relative turn is known to hundredths of a degree. Here consecutive
 //! levelled sweeps are aligned (point-to-plane against walls and point-to-point against poles
-//! and trunks in the horizontal plane: x, y and heading; kiddo's k-d tree for the neighbours),
+//! in the horizontal plane: x, y and heading; kiddo's k-d tree for the neighbours),
 //! chained from the pose at the window's start (the last good fix before a gap, or a straight
 //! before a turn: [`turn_windows`]), and the chain's heading mismatch with the pose at its end
 //! is spread over the window in proportion to time. The result replaces the trajectory's
@@ -37,9 +37,10 @@ const ROUNDS: [f64; 7] = [0.5, 0.3, 0.2, 0.2, 0.2, 0.2, 0.2];
 /// Neighbours and their farthest distance for a surface normal, metres.
 const NORMAL_NEIGHBOURS: usize = 8;
 const NORMAL_RADIUS_M: f64 = 1.0;
-/// A neighbourhood whose larger horizontal spread (one sigma) is under this is a pole or a
-/// trunk, metres (a trunk of 0.4 m radius seen from one side spreads about 0.25 m).
-const POLE_M: f64 = 0.3;
+/// A neighbourhood whose larger horizontal spread (one sigma) is under this is a pole, metres.
+/// (0.3 m, to take trunks as poles too, made the suite's street scenarios worse: corners and
+/// car ends became poles, street-dropout-60s 0.022 -> 0.044 m while RTK is fixed.)
+const POLE_M: f64 = 0.1;
 /// A neighbourhood is a surface when its smaller spread is under this share of the larger.
 const PLANARITY: f64 = 0.05;
 /// Side of the square columns (metres) whose points must span [`MIN_COLUMN_HEIGHT_M`] to be
@@ -331,8 +332,8 @@ impl Bridge {
     /// time. `at` gives the LiDAR's horizontal position (CRS metres) and heading. Inside each
     /// of `rtk_gaps` (sorted) the chained positions are kept too, as a correction to the
     /// trajectory's that is zero at the gap's ends and spread linearly between them. A window
-    /// whose chained heading misses the last anchor by more than 20 degrees is left to the
-    /// trajectory.
+    /// whose chained heading misses the last anchor by more than 20 degrees, or more than half
+    /// of whose steps the odometry could not register, is left to the trajectory.
     pub fn new(
         windows: Vec<Vec<Keyframe>>,
         rtk_gaps: &[(GpsTime, GpsTime)],
@@ -417,19 +418,20 @@ fn chain(
         let d = crate::pose::to_grid(-h, [pb[0] - pa[0], pb[1] - pa[1]]);
         let prior = (d, turn);
         let dt = (k[1].mid.as_nanos() - k[0].mid.as_nanos()) as f64 * 1e-9;
-        // Too little to match (an open field, a passing truck's shadow): the trajectory's
-        // displacement and the turn of its track heading, counted.
+        // Too little to match (a passing truck's shadow): the prior, counted. (Not the track's
+        // turn: its heading jumps by degrees where its line fit changes side at a turn.)
         let registered = align(&k[0], &k[1], prior, dt);
         unregistered += usize::from(registered.is_none());
-        let (step, th) =
-            registered.unwrap_or_else(|| (d, -crate::pose::wrap_rad(pos[1].1 - pos[0].1)));
+        let (step, th) = registered.unwrap_or(prior);
         h -= th;
         turn = th;
         headings.push(h);
         steps.push(step);
     }
     let dh = crate::pose::wrap_rad(h1 - h);
-    if dh.abs() > MAX_TURN_MISMATCH_RAD {
+    // Mostly unregistered (an open field: little to hold on to) or far off at its end: the
+    // window is left to the trajectory.
+    if dh.abs() > MAX_TURN_MISMATCH_RAD || unregistered * 2 > keys.len() - 1 {
         return None;
     }
     let span = (end.as_nanos() - start.as_nanos()) as f64;
@@ -469,10 +471,10 @@ fn chain(
         }
         let (oa, ob) = (offset(a), offset(b));
         let (ta, tb) = (knots[a].time.as_nanos(), knots[b].time.as_nanos());
-        for i in a..=b {
-            let w = (knots[i].time.as_nanos() - ta) as f64 / (tb - ta) as f64;
+        for (i, knot) in knots.iter_mut().enumerate().take(b + 1).skip(a) {
+            let w = (knot.time.as_nanos() - ta) as f64 / (tb - ta) as f64;
             let o = offset(i);
-            knots[i].correction_m = std::array::from_fn(|c| o[c] - (oa[c] + w * (ob[c] - oa[c])));
+            knot.correction_m = std::array::from_fn(|c| o[c] - (oa[c] + w * (ob[c] - oa[c])));
         }
     }
     Some(Chain {
