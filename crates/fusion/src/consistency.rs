@@ -20,11 +20,11 @@ const SAMPLE_EVERY_NS: i64 = 1_000_000_000;
 /// to it, within a third of a second).
 const LAG_NS: i64 = 1_000_000_000;
 /// Cube side of the voxel subsample of a sampled sweep, metres.
-const CUBE_M: f64 = 0.2;
+const CUBE_M: f64 = 0.25;
 /// Points of a sampled sweep kept: this horizontal distance from the sensor, metres.
 const RANGE_M: [f64; 2] = [3.0, 30.0];
 /// Every how many of the later sweep's subsampled points are compared.
-const QUERY_STRIDE: usize = 8;
+const QUERY_STRIDE: usize = 12;
 /// Neighbours and their farthest distance for a plane, metres.
 const NEIGHBOURS: usize = 8;
 const NEIGHBOUR_RADIUS_M: f64 = 0.6;

@@ -492,21 +492,22 @@ struct Chain {
     unregistered: usize,
 }
 
-/// A [`Bridge`] that another thread may still be computing when the pipeline starts. Only
-/// sweeps near a gap need it: the pipeline waits for it (on its own thread, never on a worker
-/// of the pool the bridge may be computed on) before it places such a sweep, so the sweeps
-/// before the first gap are placed meanwhile. The output is the same as with the bridge
-/// ready beforehand.
+/// A [`Bridge`] that another thread may still be computing when the pipeline starts, one
+/// window at a time in time order. Only sweeps near a window need it: the pipeline waits for
+/// that window (on its own thread, never on a worker of the pool the bridge may be computed
+/// on) before it places such a sweep, so the sweeps before it are placed meanwhile. The output
+/// is the same as with the bridge ready beforehand.
 #[derive(Debug, Default)]
 pub struct PendingBridge {
-    /// The gaps the keyframes were kept for, a second wider each side (keyframes reach 0.25 s
-    /// past them).
+    /// The windows the keyframes were kept for, a second wider each side (keyframes reach
+    /// 0.25 s past them).
     near: Vec<(GpsTime, GpsTime)>,
-    bridge: std::sync::OnceLock<Bridge>,
+    /// Each window's bridge, once computed.
+    windows: Vec<std::sync::OnceLock<Bridge>>,
 }
 
 impl PendingBridge {
-    /// A bridge to come for `gaps` (as given to [`crate::level::TiltSeries::survey`]).
+    /// A bridge to come for `windows` (as given to [`crate::level::TiltSeries::survey`]).
     ///
     /// ```
     /// use fusion::odometry::{Bridge, PendingBridge};
@@ -514,39 +515,62 @@ impl PendingBridge {
     /// let t = |s: i64| GpsTime::from_nanos(1_300_000_000_000_000_000 + s * 1_000_000_000);
     /// let p = PendingBridge::new(&[(t(60), t(80))]);
     /// assert!(!p.needed(t(10), t(11)) && p.needed(t(59), t(60)));
-    /// assert_eq!(p.pose_at(t(10)), None, "far from the gap: not waited for");
-    /// p.set(Bridge::default());
-    /// assert_eq!(p.wait().gaps(), 0);
+    /// assert_eq!(p.pose_at(t(10)), None, "far from the window: not waited for");
+    /// p.set(0, Bridge::default());
+    /// assert_eq!(p.gaps(), 0);
     /// ```
-    pub fn new(gaps: &[(GpsTime, GpsTime)]) -> PendingBridge {
+    pub fn new(windows: &[(GpsTime, GpsTime)]) -> PendingBridge {
         let s = |t: GpsTime, d: i64| GpsTime::from_nanos(t.as_nanos() + d);
         PendingBridge {
-            near: gaps
+            near: windows
                 .iter()
                 .map(|&(a, b)| (s(a, -1_000_000_000), s(b, 1_000_000_000)))
                 .collect(),
-            bridge: std::sync::OnceLock::new(),
+            windows: windows.iter().map(|_| std::sync::OnceLock::new()).collect(),
         }
     }
 
-    /// Hands over the bridge (the first call counts).
-    pub fn set(&self, bridge: Bridge) {
-        let _ = self.bridge.set(bridge);
+    /// Hands over window `i`'s bridge (the first call counts).
+    pub fn set(&self, i: usize, bridge: Bridge) {
+        if let Some(w) = self.windows.get(i) {
+            let _ = w.set(bridge);
+        }
+    }
+
+    /// The windows a sweep fired from `first` to `last` needs.
+    fn near(&self, first: GpsTime, last: GpsTime) -> impl Iterator<Item = usize> + '_ {
+        (0..self.near.len()).filter(move |&i| first <= self.near[i].1 && last >= self.near[i].0)
     }
 
     /// Whether a sweep fired from `first` to `last` needs the bridge.
     pub fn needed(&self, first: GpsTime, last: GpsTime) -> bool {
-        self.near.iter().any(|&(a, b)| first <= b && last >= a)
+        self.near(first, last).next().is_some()
     }
 
-    /// The bridge, once it is set (blocks until then).
-    pub fn wait(&self) -> &Bridge {
-        self.bridge.wait()
+    /// Blocks until the windows a sweep fired from `first` to `last` needs are set.
+    pub fn wait_near(&self, first: GpsTime, last: GpsTime) {
+        for i in self.near(first, last) {
+            self.windows[i].wait();
+        }
     }
 
     /// [`Bridge::pose_at`]; away from the windows `None` without waiting.
     pub fn pose_at(&self, t: GpsTime) -> Option<(f64, [f64; 2])> {
-        self.needed(t, t).then(|| self.wait().pose_at(t)).flatten()
+        self.near(t, t)
+            .find_map(|i| self.windows[i].wait().pose_at(t))
+    }
+
+    /// [`Bridge::gaps`] over all windows (blocks until all are set).
+    pub fn gaps(&self) -> usize {
+        self.windows.iter().map(|w| w.wait().gaps()).sum()
+    }
+
+    /// [`Bridge::registrations`] over all windows (blocks until all are set).
+    pub fn registrations(&self) -> (usize, usize) {
+        self.windows.iter().fold((0, 0), |(s, u), w| {
+            let (a, b) = w.wait().registrations();
+            (s + a, u + b)
+        })
     }
 }
 

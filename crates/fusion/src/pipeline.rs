@@ -165,12 +165,10 @@ where
                 // Here, not on a worker of the pool the bridge may be computed on; a second
                 // early, for the poses a little past a sweep's ends.
                 let near = |t: GpsTime, d: i64| GpsTime::from_nanos(t.as_nanos() + d);
-                let needed = |f: &Frame| match (f.first_time, f.last_time) {
-                    (Some(a), Some(z)) => b.needed(near(a, -1_000_000_000), near(z, 1_000_000_000)),
-                    _ => false,
-                };
-                if read.chunk.frames.iter().any(needed) {
-                    b.wait();
+                for f in &read.chunk.frames {
+                    if let (Some(a), Some(z)) = (f.first_time, f.last_time) {
+                        b.wait_near(near(a, -1_000_000_000), near(z, 1_000_000_000));
+                    }
                 }
             }
             let encoded = match run_chunk(

@@ -275,7 +275,10 @@ pub fn execute(job: &Job) -> anyhow::Result<Outcome> {
                 // Anchors: the LiDAR's horizontal position and heading where RTK holds.
                 let track = fusion::attitude::TrackAttitude::new(trajectory, &chords);
                 let at = fusion::odometry::lidar_track(trajectory, &track, pose.lever_arm_m);
-                pending.set(fusion::odometry::Bridge::new(keys, gaps, at));
+                // One window at a time, in time order: the pipeline waits only for the next.
+                for (i, window) in keys.into_iter().enumerate() {
+                    pending.set(i, fusion::odometry::Bridge::new(vec![window], gaps, &at));
+                }
                 t.elapsed().as_secs_f64()
             })
         });
@@ -322,8 +325,8 @@ pub fn execute(job: &Job) -> anyhow::Result<Outcome> {
         phases: Vec::new(),
     };
     out.unrocked = unrocked;
-    out.bridged_gaps = bridge.as_ref().map_or(0, |b| b.wait().gaps());
-    out.registrations = bridge.as_ref().map_or((0, 0), |b| b.wait().registrations());
+    out.bridged_gaps = bridge.as_ref().map_or(0, |b| b.gaps());
+    out.registrations = bridge.as_ref().map_or((0, 0), |b| b.registrations());
     out.phases = phases;
     out.sidecars = write_sidecars(job, &trajectory, &out, &started)?;
     phase("sidecars", &mut out.phases);
