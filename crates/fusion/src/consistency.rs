@@ -174,19 +174,19 @@ pub struct Tracker {
     by_span: std::collections::BTreeMap<i64, Vec<f64>>,
 }
 
-impl Tracker {
-    /// The earlier sample `later` is compared with, if one is held.
-    pub fn partner(&self, later: &Sample) -> Option<&Sample> {
-        let want = later.mid.as_nanos() - LAG_NS;
-        self.recent
-            .iter()
-            .filter(|s| (s.mid.as_nanos() - want).abs() < LAG_NS / 3)
-            .min_by_key(|s| (s.mid.as_nanos() - want).abs())
-    }
+/// The sample `all[i]` is compared with: the one of `all[..i]` nearest to a lag before it,
+/// within a third of the lag.
+fn partner(all: &[&Sample], i: usize) -> Option<usize> {
+    let want = all[i].mid.as_nanos() - LAG_NS;
+    (0..i)
+        .filter(|&j| (all[j].mid.as_nanos() - want).abs() < LAG_NS / 3)
+        .min_by_key(|&j| (all[j].mid.as_nanos() - want).abs())
+}
 
-    /// Records `later`'s residuals (from [`residuals`] against [`Tracker::partner`]) and keeps
-    /// it as a partner for those to come. Samples must come in time order.
-    pub fn push(&mut self, later: Sample, residuals: Vec<f64>) {
+impl Tracker {
+    /// Records `later`'s residuals and keeps it as a partner for those to come. Samples must
+    /// come in time order.
+    fn push(&mut self, later: Sample, residuals: Vec<f64>) {
         let span = (later.mid.as_nanos().div_euclid(1_000_000_000)).div_euclid(SPAN_S) * SPAN_S;
         if !residuals.is_empty() {
             self.by_span.entry(span).or_default().extend(residuals);
@@ -202,22 +202,16 @@ impl Tracker {
         self.recent.push_back(later);
     }
 
-    /// Adds a run of samples (in time order, after those pushed before), each compared with
-    /// its partner among the held samples and those before it in the run, on the worker
+    /// Adds a run of samples (in time order, after those added before), each compared with
+    /// its [`partner`] among the held samples and those before it in the run, on the worker
     /// threads.
     pub fn add_all(&mut self, samples: Vec<Sample>) {
         use rayon::prelude::*;
         let held = self.recent.len();
         let all: Vec<&Sample> = self.recent.iter().chain(&samples).collect();
-        let pick = |i: usize| {
-            let want = all[i].mid.as_nanos() - LAG_NS;
-            (0..i)
-                .filter(|&j| (all[j].mid.as_nanos() - want).abs() < LAG_NS / 3)
-                .min_by_key(|&j| (all[j].mid.as_nanos() - want).abs())
-        };
         let found: Vec<Vec<f64>> = (held..all.len())
             .into_par_iter()
-            .map(|i| pick(i).map_or_else(Vec::new, |j| residuals(all[j], all[i])))
+            .map(|i| partner(&all, i).map_or_else(Vec::new, |j| residuals(all[j], all[i])))
             .collect();
         for (s, r) in samples.into_iter().zip(found) {
             self.push(s, r);
@@ -318,8 +312,16 @@ mod tests {
             .enumerate()
         {
             let later = s(*ms);
-            let partner = t.partner(&later).map(|p| p.mid);
-            assert_eq!(partner.is_some(), i > 0);
+            let all: Vec<&Sample> = t.recent.iter().chain([&later]).collect();
+            let found = partner(&all, all.len() - 1).map(|j| all[j].mid);
+            assert_eq!(found.is_some(), i > 0);
+            if let Some(mid) = found {
+                assert_eq!(
+                    mid.as_nanos(),
+                    (*ms - 1000) * 1_000_000,
+                    "the one a second before"
+                );
+            }
             t.push(later, vec![0.01 * (i + 1) as f64]);
         }
         let c = t.finish();

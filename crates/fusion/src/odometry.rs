@@ -384,11 +384,6 @@ impl Bridge {
             c,
         ))
     }
-
-    /// [`Bridge::pose_at`]'s heading alone.
-    pub fn heading_at(&self, t: GpsTime) -> Option<f64> {
-        self.pose_at(t).map(|p| p.0)
-    }
 }
 
 /// One window's chain (see [`Bridge::new`]).
@@ -514,8 +509,9 @@ impl PendingBridge {
     /// use timebase::GpsTime;
     /// let t = |s: i64| GpsTime::from_nanos(1_300_000_000_000_000_000 + s * 1_000_000_000);
     /// let p = PendingBridge::new(&[(t(60), t(80))]);
-    /// assert!(!p.needed(t(10), t(11)) && p.needed(t(59), t(60)));
     /// assert_eq!(p.pose_at(t(10)), None, "far from the window: not waited for");
+    /// p.wait_near(t(10), t(11)); // nothing to wait for
+    /// // p.wait_near(t(59), t(60)) would block here until window 0 is set.
     /// p.set(0, Bridge::default());
     /// assert_eq!(p.gaps(), 0);
     /// ```
@@ -540,11 +536,6 @@ impl PendingBridge {
     /// The windows a sweep fired from `first` to `last` needs.
     fn near(&self, first: GpsTime, last: GpsTime) -> impl Iterator<Item = usize> + '_ {
         (0..self.near.len()).filter(move |&i| first <= self.near[i].1 && last >= self.near[i].0)
-    }
-
-    /// Whether a sweep fired from `first` to `last` needs the bridge.
-    pub fn needed(&self, first: GpsTime, last: GpsTime) -> bool {
-        self.near(first, last).next().is_some()
     }
 
     /// Blocks until the windows a sweep fired from `first` to `last` needs are set.
@@ -647,12 +638,18 @@ pub fn turn_windows(
             GpsTime::from_nanos(along[lo].0),
             GpsTime::from_nanos(along[hi].0),
         );
-        match windows.last_mut() {
-            Some(last) if last.1 >= w.0 => last.1 = last.1.max(w.1),
-            _ => windows.push(w),
-        }
+        push_merged(&mut windows, w);
     }
     windows
+}
+
+/// Appends `w` to `windows` (sorted by start, not overlapping), joined with the last one where
+/// they overlap. `w` must not start before the last one does.
+fn push_merged(windows: &mut Vec<(GpsTime, GpsTime)>, w: (GpsTime, GpsTime)) {
+    match windows.last_mut() {
+        Some(last) if last.1 >= w.0 => last.1 = last.1.max(w.1),
+        _ => windows.push(w),
+    }
 }
 
 /// `a` and `b` (each sorted, not overlapping) merged into one such list.
@@ -664,10 +661,7 @@ pub fn merge_windows(
     all.sort();
     let mut out: Vec<(GpsTime, GpsTime)> = Vec::new();
     for w in all {
-        match out.last_mut() {
-            Some(last) if last.1 >= w.0 => last.1 = last.1.max(w.1),
-            _ => out.push(w),
-        }
+        push_merged(&mut out, w);
     }
     out
 }
@@ -755,10 +749,10 @@ mod tests {
         let b = Bridge::new(vec![keys], &[], at);
         assert_eq!(b.gaps(), 1);
         for k in [1, 10, 15] {
-            let h = b.heading_at(GpsTime::from_nanos(k * 100_000_000)).unwrap();
+            let (h, _) = b.pose_at(GpsTime::from_nanos(k * 100_000_000)).unwrap();
             assert!((h + turn * k as f64).abs() < 1e-3, "sweep {k}: {h}");
         }
-        assert!(b.heading_at(GpsTime::from_nanos(2_500_000_000)).is_none());
+        assert!(b.pose_at(GpsTime::from_nanos(2_500_000_000)).is_none());
     }
 
     /// The same walk inside an RTK gap, the trajectory's heading right but its position 30 cm
