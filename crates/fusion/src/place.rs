@@ -384,14 +384,8 @@ impl<'a> Placer<'a> {
                 None => Pose::new(s.position_m, [h, p, 0.0], s.grid_scale, ext),
             })
         };
-        // Not while standing: the same track heights ahead then give every sweep the same
-        // correction, and its noise (a few RTK heights) becomes a tilt of the whole stop's
-        // points (4.2 cm RMSE at the default walk's standing start, 2.1 cm without).
-        let standing = frame
-            .first_time
-            .is_some_and(|t| self.trajectory.cursor().at(t).is_some_and(|s| s.stationary));
         let dpitch = match (&self.ground, &out.tilt) {
-            (Some(ground), Some(tilt)) if !standing => {
+            (Some(ground), Some(tilt)) => {
                 self.profile_pitch(frame, ground, tilt, &boresight, pose_at)
             }
             _ => 0.0,
