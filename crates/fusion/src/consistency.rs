@@ -203,7 +203,7 @@ impl Tracker {
     }
 
     /// Adds a run of samples (in time order, after those added before), each compared with
-    /// its [`partner`] among the held samples and those before it in the run, on the worker
+    /// its partner (the sample nearest a lag before it) among the held samples and those before it in the run, on the worker
     /// threads.
     pub fn add_all(&mut self, samples: Vec<Sample>) {
         use rayon::prelude::*;
