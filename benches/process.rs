@@ -35,7 +35,12 @@ fn bench(c: &mut Criterion) {
     }
     let points: u64 = frames.iter().map(|f| f.points.len() as u64).sum();
     let vertical = vlp16::Model::Vlp16.vertical_deg().to_vec();
-    let placer = Placer::new(&traj, &PoseOptions::default(), &vertical, None);
+    let placer = Placer::new(
+        &traj,
+        &PoseOptions::default(),
+        &vertical,
+        lidarfuse::fusion::Odometry::None,
+    );
     let encoder = Encoder::new(traj.knot_samples().next().unwrap().position_m);
     let mut g = c.benchmark_group("process");
     g.sample_size(10);

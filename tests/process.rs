@@ -74,8 +74,9 @@ fn stage<'a>(r: &'a serde_json::Value, name: &str) -> &'a serde_json::Value {
 }
 
 /// The default walk's first 30 s (standing, then walking north with the cart rocking, RTK
-/// fixed): within 20 m of the path the cloud sits on the scene to 4 cm RMSE; without levelling
-/// and unrocking (roll unseen, the track weaving with the rocking) it is at least 1.5 times
+/// fixed): within 20 m of the path the cloud sits on the scene to 4 cm RMSE, nearly every
+/// sweep registered by the estimator's odometry; without the estimator, levelling and
+/// unrocking (roll unseen, the track weaving with the rocking) it is at least 1.5 times
 /// worse; and per-point poses beat olp's one pose per sweep on the wall ahead. The operator is
 /// cropped, the report has the stages, the time sync and the effective config.
 #[test]
@@ -106,8 +107,13 @@ fn process_a_simulated_walk() {
         "GPS ($GPRMC with PPS locked)"
     );
     assert_eq!(r["config"]["pose"]["motion"], "per-point");
-    // Every RTK fix (31) gets the rotation of points around it; the phone's are not worth it.
-    assert!(r["unrocked_fixes"].as_u64().unwrap() >= 30, "{r}");
+    // Every sweep but the first is registered against the map of those before.
+    let poses = &r["poses"];
+    assert!(n(&poses["sweeps"]) >= 290, "{poses}");
+    assert!(
+        n(&poses["registered"]) + 3 >= n(&poses["sweeps"]),
+        "{poses}"
+    );
     let good = eval(&sim, &cloud)["cloud"]["rmse_m"].as_f64().unwrap();
 
     let plain = dir.join("plain.las");
@@ -115,7 +121,7 @@ fn process_a_simulated_walk() {
         &sim,
         &plain,
         false,
-        &["--no-level", "--attitude", "velocity"],
+        &["--no-estimator", "--no-level", "--attitude", "velocity"],
     );
     assert!(out.status.success(), "{}", text(&out.stderr));
     let worse = eval(&sim, &plain)["cloud"]["rmse_m"].as_f64().unwrap();
@@ -143,9 +149,10 @@ fn process_a_simulated_walk() {
     assert!(wall_pp < wall_pf, "{wall_pp} {wall_pf}");
 }
 
-/// Over the top of the ramp (10 % onto the flat plateau) with RTK fixed: a 10 m track chord
-/// smears the change of slope, and the ground profile's pitch takes most of that out. Measured
-/// 0.061 m RMSE within 20 m with it, 0.069 m without.
+/// Over the top of the ramp (10 % onto the flat plateau) with RTK fixed, without the
+/// estimator: a 10 m track chord smears the change of slope, and the ground profile's pitch
+/// takes most of that out (measured 0.061 m RMSE within 20 m with it, 0.069 m without). The
+/// estimator, whose pitch comes from the odometry and the GNSS heights, holds there too.
 #[test]
 fn ground_profile_sharpens_the_top_of_the_ramp() {
     let dir = scratch("process-ramp");
@@ -162,19 +169,21 @@ fn ground_profile_sharpens_the_top_of_the_ramp() {
     .unwrap();
     let sim = simulate(&dir, "30", &["--no-float", "--path", &s(&path)]);
     let off = dir.join("off.toml");
-    std::fs::write(&off, "[pose]\nground_profile = false\n").unwrap();
+    std::fs::write(&off, "[pose]\nground_profile = false\nestimator = false\n").unwrap();
     let rmse = |name: &str, extra: &[&str]| {
         let cloud = dir.join(name);
         let out = process(&sim, &cloud, false, extra);
         assert!(out.status.success(), "{}", text(&out.stderr));
         eval(&sim, &cloud)["cloud"]["rmse_m"].as_f64().unwrap()
     };
-    let (with, without) = (
-        rmse("on.las", &[]),
+    let (with, without, estimated) = (
+        rmse("on.las", &["--no-estimator"]),
         rmse("off.las", &["--config", &s(&off)]),
+        rmse("estimated.las", &[]),
     );
-    eprintln!("RMSE within 20 m over the ramp's top: {with:.4} m with the ground profile, {without:.4} m without");
+    eprintln!("RMSE within 20 m over the ramp's top: {with:.4} m with the ground profile, {without:.4} m without, {estimated:.4} m with the estimator");
     assert!(with < 0.95 * without && with < 0.07, "{with} {without}");
+    assert!(estimated < 0.07, "{estimated}");
 }
 
 /// The same input gives the same bytes with 1 and 2 threads and with chunks of 3 or 16 sweeps,

@@ -22,10 +22,11 @@ fn scenarios_are_listed_with_their_flags() {
     assert!(text(&bad.stderr).contains("no scenario 'nowhere'"));
 }
 
-/// The S-bend street (80 s): the bends (8 m radius, curvature ramping in over 5 m) and the
-/// 15 s dropout in one of them are bridged by the odometry, so the cloud stays within
-/// centimetres of the scene while RTK is fixed (the chord heading alone put it at 0.29 m RMSE,
-/// and 1.2 m through the dropout); the report's self-consistency agrees that it holds.
+/// The S-bend street (80 s) without the estimator (`--no-estimator`): the bends (8 m radius,
+/// curvature ramping in over 5 m) and the 15 s dropout in one of them are bridged by the
+/// odometry, so the cloud stays within centimetres of the scene while RTK is fixed (the chord
+/// heading alone put it at 0.29 m RMSE, and 1.2 m through the dropout); the report's
+/// self-consistency agrees that it holds.
 #[test]
 fn s_bends_hold_and_say_so() {
     let dir = scratch("suite_s_bends");
@@ -41,6 +42,7 @@ fn s_bends_hold_and_say_so() {
         &d("phone.csv"),
         "--crs",
         "EPSG:23700",
+        "--no-estimator",
         "-o",
         &d("cloud.las"),
     ]);
@@ -79,4 +81,108 @@ fn s_bends_hold_and_say_so() {
     assert_eq!(e["by_rtk_state"][2]["state"], "RTK dropout");
     let dropout = e["by_rtk_state"][2]["score"]["rmse_m"].as_f64().unwrap();
     assert!(dropout < 0.12, "RTK dropout RMSE {dropout} m");
+}
+
+/// The same S-bend street with every pose from the one estimator (the default: LiDAR
+/// odometry on every sweep, solved with the GNSS): nearly every sweep registers, the sensor's heading follows
+/// the simulator's truth to a tenth of a degree through the bends and the dropout, the cloud
+/// holds to centimetres in every RTK state, and one worker thread gives the same bytes.
+#[test]
+fn s_bends_with_the_estimator() {
+    let dir = scratch("suite_s_bends_estimator");
+    let d = |f: &str| dir.join(f).to_string_lossy().into_owned();
+    let sim = lidarfuse(&["simulate", "--scenario", "street-s-bends", "-o", &d("")]);
+    assert!(sim.status.success(), "{}", text(&sim.stderr));
+    let run = |out: &str, threads: Option<&str>| {
+        let (capture, rtk, phone, out) = (d("capture.pcap"), d("rtk.nmea"), d("phone.csv"), d(out));
+        let mut args = vec![
+            "process",
+            &capture,
+            "--gnss",
+            &rtk,
+            "--gnss",
+            &phone,
+            "--crs",
+            "EPSG:23700",
+            "-o",
+            &out,
+        ];
+        if let Some(n) = threads {
+            args.extend(["--threads", n]);
+        }
+        let o = lidarfuse(&args);
+        assert!(o.status.success(), "{}", text(&o.stderr));
+    };
+    run("cloud.las", None);
+    run("one.las", Some("1"));
+    assert!(
+        std::fs::read(d("cloud.las")).unwrap() == std::fs::read(d("one.las")).unwrap(),
+        "--threads 1 changed the cloud"
+    );
+    let report: serde_json::Value =
+        serde_json::from_str(&std::fs::read_to_string(d("cloud.report.json")).unwrap()).unwrap();
+    let poses = &report["poses"];
+    let sweeps = poses["sweeps"].as_u64().unwrap();
+    assert!(sweeps > 800, "{poses}");
+    assert!(
+        poses["registered"].as_u64().unwrap() * 100 >= sweeps * 98,
+        "{poses}"
+    );
+    // The heading of each sweep against the truth's at its time (the sensor is not yawed on
+    // this rig, so the two are the same angle).
+    let table = |path: String| -> Vec<Vec<String>> {
+        std::fs::read_to_string(path)
+            .unwrap()
+            .lines()
+            .map(|l| l.split(',').map(str::to_owned).collect())
+            .collect()
+    };
+    let (est, truth) = (table(d("cloud.poses.csv")), table(d("truth.csv")));
+    let col = |t: &[Vec<String>], name: &str| t[0].iter().position(|c| c == name).unwrap();
+    let (et, eh) = (col(&est, "gps_time_s"), col(&est, "heading_deg"));
+    let (tt, th) = (col(&truth, "gps_time_s"), col(&truth, "heading_deg"));
+    let truth_rows: Vec<(f64, f64)> = truth[1..]
+        .iter()
+        .map(|r| (r[tt].parse().unwrap(), r[th].parse().unwrap()))
+        .collect();
+    let mut sq = Vec::new();
+    for r in &est[1..] {
+        let t: f64 = r[et].parse().unwrap();
+        let i = truth_rows.partition_point(|&(x, _)| x < t);
+        let Some(&(_, want)) = truth_rows.get(i) else {
+            continue;
+        };
+        let got: f64 = r[eh].parse().unwrap();
+        sq.push(((got - want + 540.0).rem_euclid(360.0) - 180.0).powi(2));
+    }
+    let rms = (sq.iter().sum::<f64>() / sq.len() as f64).sqrt();
+    assert!(
+        sq.len() > 800 && rms < 0.1,
+        "heading RMS {rms} degrees over {}",
+        sq.len()
+    );
+    let eval = lidarfuse(&[
+        "eval",
+        &d("cloud.las"),
+        "--scene",
+        &d("scene.json"),
+        "--truth",
+        &d("truth.csv"),
+        "--near-path",
+        "20",
+        "--stride",
+        "10",
+        "--json",
+    ]);
+    assert!(eval.status.success(), "{}", text(&eval.stderr));
+    let e: serde_json::Value = serde_json::from_str(&text(&eval.stdout)).unwrap();
+    for (i, state, bound) in [
+        (0, "RTK fixed", 0.02),
+        (1, "RTK float", 0.06),
+        (2, "RTK dropout", 0.05),
+    ] {
+        assert_eq!(e["by_rtk_state"][i]["state"], state);
+        let rmse = e["by_rtk_state"][i]["score"]["rmse_m"].as_f64().unwrap();
+        assert!(rmse < bound, "{state} RMSE {rmse} m");
+    }
 }

@@ -131,6 +131,11 @@ pub struct ProcessArgs {
     /// pose.odometry].
     #[arg(long)]
     pub no_odometry: bool,
+    /// Poses from the track attitude, unrocking and odometry bridges through turns and gaps,
+    /// instead of the one estimator (LiDAR odometry on every sweep solved with the GNSS and
+    /// the ground) [config: pose.estimator].
+    #[arg(long)]
+    pub no_estimator: bool,
     /// Keep the points of the 2 m x 2 m column around the sensor (the people pushing the cart).
     #[arg(long)]
     pub no_crop: bool,

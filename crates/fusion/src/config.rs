@@ -88,6 +88,12 @@ pub struct PoseConfig {
     /// the track's heights (default true), sharp where the slope changes (see
     /// [`crate::profile`]).
     pub ground_profile: bool,
+    /// Every pose from the one estimator ([`crate::poses`]): each sweep registered against a
+    /// local map (LiDAR odometry), solved with the GNSS and the ground (default true). The
+    /// caller runs the first pass ([`crate::poses::estimate_poses`]); the track attitude and
+    /// the ground tilt then only seed it, and unrocking, the odometry bridges and the ground
+    /// profile (the keys above) apply only with `estimator = false`.
+    pub estimator: bool,
     /// Heading chord, metres of travel (default 8).
     pub heading_baseline_m: f64,
     /// Pitch chord, metres of travel (default 10).
@@ -108,6 +114,7 @@ impl Default for PoseConfig {
             odometry: true,
             odometry_turns: true,
             ground_profile: true,
+            estimator: true,
             heading_baseline_m: c.heading_baseline_m,
             pitch_baseline_m: c.pitch_baseline_m,
         }
@@ -145,6 +152,7 @@ impl PipelineConfig {
                 odometry: false,
                 odometry_turns: false,
                 ground_profile: false,
+                estimator: false,
                 ..Default::default()
             },
             stage: vec![
@@ -231,6 +239,10 @@ odometry_turns = true
 # With level: each sweep's pitch set so that the ground it sees near the track lies at the
 # track's heights, sharp where the slope changes (a 10 m chord smears the foot of a ramp).
 ground_profile = true
+# Every pose from one estimator: each sweep registered against a local map of the sweeps
+# before it (LiDAR odometry, 6 degrees of freedom), solved together with the GNSS and the
+# ground (false: the track attitude, unrocking, odometry bridges and ground profile above).
+estimator = true
 # Chords of the track attitude, metres of travel.
 heading_baseline_m = 8.0
 pitch_baseline_m = 10.0

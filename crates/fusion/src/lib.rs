@@ -1,12 +1,16 @@
 //! Fusion for lidarfuse: decoded LiDAR sweeps and a GNSS trajectory made into a georeferenced
 //! cloud.
 //!
-//! The pipeline ([`pipeline::process`]) reads like the method: decode ([`source`]), sync time, place each
-//! point with the pose at its firing time ([`place`]: the trajectory, the track attitude of
-//! [`attitude`], the ground tilt of [`level`], the extrinsics of [`pose`], the LiDAR
-//! [`odometry`] through turns and RTK gaps), run the [`stages`] the [`config`] lists, write
-//! LAS/LAZ ([`writer`]), and measure how well the placed sweeps agree with each other
-//! ([`consistency`]).
+//! Two passes over the capture. The first ([`poses::estimate_poses`]) registers every sweep
+//! against a local map of the sweeps before it ([`local_map`], [`register`]: LiDAR odometry,
+//! 6 degrees of freedom) and solves the LiDAR's pose at every sweep from the GNSS, the
+//! odometry and the ground together ([`estimator`]). The second, the pipeline
+//! ([`pipeline::process`]), reads like the method: decode ([`source`]), sync time, place each
+//! point with the pose at its firing time ([`place`]; without the estimator, the trajectory,
+//! the track attitude of [`attitude`], the ground tilt of [`level`], the extrinsics of
+//! [`pose`] and the odometry bridges of [`odometry`]), run the [`stages`] the [`config`]
+//! lists, write LAS/LAZ ([`writer`]), and measure how well the placed sweeps agree with each
+//! other ([`consistency`]).
 //!
 //! ```no_run
 //! # fn main() -> Result<(), Box<dyn std::error::Error>> {
@@ -17,10 +21,12 @@
 //! let las = LasOptions { wkt: trajectory.crs().wkt(), offset_m: [0.0; 3], file_source_id: 1, system_identifier: "me".into() };
 //! let mut out = LasWriter::create("cloud.laz".as_ref(), &las)?;
 //! let vertical: Vec<f64> = reader.detection().model.vertical_deg().to_vec();
-//! // Without unrocking the GNSS fixes first (see `level::unrock_fixes`), keep `pose.unrock` off.
-//! let mut config = PipelineConfig::default();
-//! config.pose.unrock = false;
-//! let report = fusion::process(&mut reader, &trajectory, None, &config, &vertical, &mut out, &|_| {})?;
+//! // The first pass: every sweep's pose from the odometry and the GNSS.
+//! let config = PipelineConfig::default();
+//! let mut first = vlp16::FrameReader::open("capture.pcap".as_ref(), &Default::default())?;
+//! let (poses, _) = fusion::poses::estimate_poses(&mut first, &trajectory, &config)?;
+//! let odometry = fusion::Odometry::Poses(&poses);
+//! let report = fusion::process(&mut reader, &trajectory, odometry, &config, &vertical, &mut out, &|_| {})?;
 //! out.finish()?;
 //! println!("{} points written", report.written);
 //! # Ok(()) }
@@ -37,12 +43,16 @@ pub mod attitude;
 pub mod config;
 pub mod consistency;
 mod error;
+pub mod estimator;
 pub mod level;
+pub mod local_map;
 pub mod odometry;
 pub mod pipeline;
 pub mod place;
 pub mod pose;
+pub mod poses;
 pub mod profile;
+pub mod register;
 pub mod source;
 pub mod stages;
 #[cfg(test)]
@@ -53,6 +63,6 @@ pub mod writer;
 pub use config::PipelineConfig;
 pub use error::{Error, Result};
 pub use pipeline::{process, ProcessReport, Progress, StageReport};
-pub use place::{AttitudeSource, Motion, PoseOptions};
+pub use place::{AttitudeSource, Motion, Odometry, PoseOptions};
 pub use pose::{Extrinsics, Pose};
 pub use writer::{LasOptions, LasSummary, LasWriter, OutPoint};

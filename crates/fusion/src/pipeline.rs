@@ -13,8 +13,7 @@ use timebase::GpsTime;
 use vlp16::Frame;
 
 use crate::config::PipelineConfig;
-use crate::odometry::PendingBridge;
-use crate::place::{Placed, Placer};
+use crate::place::{Odometry, Placed, Placer};
 use crate::source::SweepSource;
 use crate::stages::{Chunk, PointTest, Stage, StageFrame};
 use crate::writer::{Encoded, LasWriter};
@@ -90,8 +89,8 @@ pub struct ProcessReport {
 }
 
 /// Runs the pipeline: `frames` (a capture's sweeps, in order: a [`vlp16::FrameReader`], or
-/// any iterator of sweeps through [`crate::source::FromFrames`]) placed with `trajectory` (and,
-/// inside GNSS gaps, the LiDAR odometry `bridge`) and written through `out`. `vertical_deg` is each laser's vertical angle (the LAS scan angle).
+/// any iterator of sweeps through [`crate::source::FromFrames`]) placed with `trajectory` and what
+/// the LiDAR `odometry` adds to it and written through `out`. `vertical_deg` is each laser's vertical angle (the LAS scan angle).
 /// `progress` is called after each chunk.
 ///
 /// Sweeps wholly outside the trajectory are dropped and counted; if none overlaps it, the run
@@ -99,7 +98,7 @@ pub struct ProcessReport {
 pub fn process<S>(
     frames: S,
     trajectory: &Trajectory,
-    bridge: Option<&PendingBridge>,
+    odometry: Odometry<'_>,
     config: &PipelineConfig,
     vertical_deg: &[f64],
     out: &mut LasWriter,
@@ -108,7 +107,7 @@ pub fn process<S>(
 where
     S: SweepSource,
 {
-    let placer = Placer::new(trajectory, &config.pose_options(), vertical_deg, bridge);
+    let placer = Placer::new(trajectory, &config.pose_options(), vertical_deg, odometry);
     let origin = out.encoder().offset_m();
     let mut stages = config
         .stage
@@ -161,7 +160,7 @@ where
             read.tested.add_to(&mut report.stages[..tests.len()]);
             let last_time = read.chunk.frames.last().and_then(|f| f.last_time);
             let tested = tests.len();
-            if let Some(b) = bridge {
+            if let Odometry::Bridge(b) = odometry {
                 // Here, not on a worker of the pool the bridge may be computed on; a second
                 // early, for the poses a little past a sweep's ends.
                 let near = |t: GpsTime, d: i64| GpsTime::from_nanos(t.as_nanos() + d);
@@ -356,7 +355,7 @@ where
 }
 
 /// Moves a sweep's times by `ns` (the LiDAR time offset).
-fn shift(frame: &mut Frame, ns: i64) {
+pub(crate) fn shift(frame: &mut Frame, ns: i64) {
     let s = |t: GpsTime| GpsTime::from_nanos(t.as_nanos() + ns);
     frame.first_time = frame.first_time.map(s);
     frame.last_time = frame.last_time.map(s);

@@ -17,6 +17,7 @@ use crate::attitude::{ChordOptions, TrackAttitude};
 use crate::level::{ground_tilt, LevelOptions, Tilt};
 use crate::odometry::PendingBridge;
 use crate::pose::{attitude, Extrinsics, Pose, PoseInterval};
+use crate::poses::PoseTrack;
 use crate::profile::TrackGround;
 use crate::writer::OutPoint;
 
@@ -215,6 +216,18 @@ pub struct Placed {
     pub origin_m: Option<[f64; 3]>,
 }
 
+/// What LiDAR odometry adds to the poses from the trajectory.
+#[derive(Clone, Copy, Debug, Default)]
+pub enum Odometry<'a> {
+    /// Nothing: the trajectory, the track attitude and the ground.
+    #[default]
+    None,
+    /// Heading (and inside RTK gaps position) from odometry bridges across turns and gaps.
+    Bridge(&'a PendingBridge),
+    /// Every pose from the one estimator ([`crate::poses`]).
+    Poses(&'a PoseTrack),
+}
+
 /// Places sweeps with one trajectory; shared by all threads.
 pub struct Placer<'a> {
     trajectory: &'a Trajectory,
@@ -226,6 +239,8 @@ pub struct Placer<'a> {
     vertical_deg: Vec<f32>,
     /// LiDAR odometry inside GNSS gaps.
     bridge: Option<&'a PendingBridge>,
+    /// The estimated poses, which replace all the rest.
+    poses: Option<&'a PoseTrack>,
     /// The track's heights, for the pitch against the ground profile.
     ground: Option<TrackGround>,
 }
@@ -237,8 +252,13 @@ impl<'a> Placer<'a> {
         trajectory: &'a Trajectory,
         opts: &PoseOptions,
         vertical_deg: &[f64],
-        bridge: Option<&'a PendingBridge>,
+        odometry: Odometry<'a>,
     ) -> Self {
+        let (bridge, poses) = match odometry {
+            Odometry::None => (None, None),
+            Odometry::Bridge(b) => (Some(b), None),
+            Odometry::Poses(p) => (None, Some(p)),
+        };
         Placer {
             trajectory,
             opts: *opts,
@@ -251,7 +271,8 @@ impl<'a> Placer<'a> {
             },
             vertical_deg: vertical_deg.iter().map(|&d| d as f32).collect(),
             bridge,
-            ground: (opts.level.is_some() && opts.ground_profile)
+            poses,
+            ground: (poses.is_none() && opts.level.is_some() && opts.ground_profile)
                 .then(|| TrackGround::new(trajectory)),
         }
     }
@@ -340,6 +361,25 @@ impl<'a> Placer<'a> {
         crate::profile::pitch_correction(&pairs).unwrap_or(0.0)
     }
 
+    /// The pose at `t` from the trajectory, the track attitude and, where given, the sweep's
+    /// ground tilt (no unrocking, no ground profile, no odometry): the seed of the LiDAR
+    /// odometry ([`crate::poses`]).
+    pub(crate) fn prior_pose(
+        &self,
+        cursor: &mut gnss::Cursor<'_>,
+        t: GpsTime,
+        tilt: Option<&Tilt>,
+    ) -> Option<Pose> {
+        let (s, [h, p]) = self.vehicle_at(cursor, t)?;
+        let (roll, dp) = tilt.map_or((0.0, 0.0), |tilt| tilt.at(t));
+        Some(Pose::new(
+            s.position_m,
+            [h, p + dp, roll],
+            s.grid_scale,
+            &self.opts.extrinsics,
+        ))
+    }
+
     /// Places one sweep's (sensor-frame) points.
     pub fn place(&self, frame: &Frame) -> Placed {
         let mut points = Vec::with_capacity(frame.points.len());
@@ -356,13 +396,19 @@ impl<'a> Placer<'a> {
         let ext = &self.opts.extrinsics;
         let [roll_b, pitch_b, yaw_b] = ext.boresight_deg.map(f64::to_radians);
         let boresight = attitude(yaw_b, pitch_b, roll_b);
-        out.tilt = self
-            .opts
-            .level
-            .and_then(|o| ground_tilt(&frame.points, &boresight, &o));
+        out.tilt = match self.poses {
+            Some(_) => None,
+            None => self
+                .opts
+                .level
+                .and_then(|o| ground_tilt(&frame.points, &boresight, &o)),
+        };
         let mut cursor = self.trajectory.cursor();
         // `dpitch`: radians added to the pitch (the ground profile's correction).
         let pose_at = |cursor: &mut gnss::Cursor<'_>, t: GpsTime, dpitch: f64| {
+            if let Some(track) = self.poses {
+                return track.pose_at(t, cursor.at(t)?.grid_scale);
+            }
             let (s, [h, p]) = self.vehicle_at(cursor, t)?;
             let p = p + dpitch;
             Some(match out.tilt {

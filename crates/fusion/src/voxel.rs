@@ -78,10 +78,26 @@ impl<V: Default> VoxelMap<V> {
         )
     }
 
+    /// The CRS position of a cube's lowest corner, metres.
+    #[inline]
+    pub fn corner_m(&self, key: VoxelKey) -> [f64; 3] {
+        [
+            self.origin_m[0] + f64::from(key.x) * self.size_m,
+            self.origin_m[1] + f64::from(key.y) * self.size_m,
+            self.origin_m[2] + f64::from(key.z) * self.size_m,
+        ]
+    }
+
     /// The value of a cube, created empty on first use.
     #[inline]
     pub fn entry(&mut self, key: VoxelKey) -> &mut V {
         self.cells.entry(key).or_default()
+    }
+
+    /// The value of a cube, if it is held.
+    #[inline]
+    pub fn get(&self, key: VoxelKey) -> Option<&V> {
+        self.cells.get(&key)
     }
 
     /// Marks a cube occupied; `true` if it was not.

@@ -49,6 +49,8 @@ pub struct Outcome {
     pub bridged_gaps: usize,
     /// Sweep-to-sweep steps in the bridged windows, and those the odometry could not register.
     pub registrations: (usize, usize),
+    /// What the estimator's first pass did, when it ran.
+    pub poses: Option<fusion::poses::PoseReport>,
     /// Files written beside the cloud.
     pub sidecars: Vec<PathBuf>,
     /// Wall-clock seconds of the whole run.
@@ -129,6 +131,9 @@ fn job(a: &ProcessArgs) -> anyhow::Result<Job> {
     if a.no_odometry {
         config.pose.odometry = false;
     }
+    if a.no_estimator {
+        config.pose.estimator = false;
+    }
     if a.no_crop {
         config.stage.retain(|s| !matches!(s, StageConfig::Crop(_)));
     }
@@ -186,8 +191,16 @@ pub fn execute(job: &Job) -> anyhow::Result<Outcome> {
     let mut bridge = None;
     // The RTK gaps, where the odometry's positions are used too.
     let mut gaps = Vec::new();
-    let unrock = pose.level && pose.unrock;
-    if unrock || pose.odometry {
+    let unrock = pose.level && pose.unrock && !pose.estimator;
+    // The estimator's first pass: every sweep registered, solved with the GNSS.
+    let mut estimated = None;
+    if pose.estimator {
+        let mut reader = FrameReader::open(&job.capture, &job.capture_opts)?;
+        let (track, report) = fusion::poses::estimate_poses(&mut reader, &trajectory, &job.config)
+            .with_context(|| format!("estimating the poses of {}", job.capture.display()))?;
+        estimated = Some((track, report));
+        phase("first pass", &mut phases);
+    } else if unrock || pose.odometry {
         // A first pass finds the sweeps' tilt at each fix worth unrocking (the fixes lose the
         // rocking and the trajectory is estimated again) and keeps the sweeps inside RTK gaps
         // for odometry. Tilts at the fixes only for unrocking; odometry needs only the gaps'.
@@ -290,10 +303,15 @@ pub fn execute(job: &Job) -> anyhow::Result<Outcome> {
                 b.set_message(format!("{:.1} M points/s", rate * 1e-6));
             }
         };
+        let odometry = match (&estimated, &bridge) {
+            (Some((track, _)), _) => fusion::Odometry::Poses(track),
+            (None, Some(b)) => fusion::Odometry::Bridge(b),
+            (None, None) => fusion::Odometry::None,
+        };
         let report = fusion::process(
             &mut reader,
             &trajectory,
-            bridge.as_ref(),
+            odometry,
             &job.config,
             &vertical,
             &mut writer,
@@ -320,6 +338,7 @@ pub fn execute(job: &Job) -> anyhow::Result<Outcome> {
         unrocked: 0,
         bridged_gaps: 0,
         registrations: (0, 0),
+        poses: None,
         sidecars: Vec::new(),
         seconds: 0.0,
         phases: Vec::new(),
@@ -327,8 +346,13 @@ pub fn execute(job: &Job) -> anyhow::Result<Outcome> {
     out.unrocked = unrocked;
     out.bridged_gaps = bridge.as_ref().map_or(0, |b| b.gaps());
     out.registrations = bridge.as_ref().map_or((0, 0), |b| b.registrations());
+    if let Some((_, r)) = &estimated {
+        out.registrations = (r.sweeps as usize, r.unregistered as usize);
+        out.poses = Some(r.clone());
+    }
     out.phases = phases;
-    out.sidecars = write_sidecars(job, &trajectory, &out, &started)?;
+    let track = estimated.as_ref().map(|(t, _)| t);
+    out.sidecars = write_sidecars(job, &trajectory, track, &out, &started)?;
     phase("sidecars", &mut out.phases);
     out.seconds = started.elapsed().as_secs_f64();
     Ok(out)
@@ -487,6 +511,7 @@ fn summarise(job: &Job, o: &Outcome, verbose: bool) {
 fn write_sidecars(
     job: &Job,
     trajectory: &gnss::Trajectory,
+    poses: Option<&fusion::poses::PoseTrack>,
     o: &Outcome,
     started: &Instant,
 ) -> anyhow::Result<Vec<PathBuf>> {
@@ -506,6 +531,15 @@ fn write_sidecars(
         AtomicFile::create(&geojson).with_context(|| format!("writing {}", geojson.display()))?;
     export::write_geojson(f.writer(), trajectory, &samples)?;
     f.commit()?;
+    let mut files = vec![csv.clone(), geojson.clone()];
+    if let Some(track) = poses {
+        let path = name(".poses.csv");
+        let mut f =
+            AtomicFile::create(&path).with_context(|| format!("writing {}", path.display()))?;
+        track.write_csv(f.writer())?;
+        f.commit()?;
+        files.push(path);
+    }
     let json = serde_json::json!({
         "capture": job.capture,
         "output": job.output,
@@ -520,6 +554,7 @@ fn write_sidecars(
         "odometry_bridged_gaps": o.bridged_gaps,
         "odometry_steps": o.registrations.0,
         "odometry_steps_unregistered": o.registrations.1,
+        "poses": o.poses,
         "time_sync": o.time_sync,
         "config": job.config,
         "points": o.report,
@@ -530,7 +565,8 @@ fn write_sidecars(
         AtomicFile::create(&report).with_context(|| format!("writing {}", report.display()))?;
     std::io::Write::write_all(f.writer(), serde_json::to_string_pretty(&json)?.as_bytes())?;
     f.commit()?;
-    Ok(vec![csv, geojson, report])
+    files.push(report);
+    Ok(files)
 }
 
 /// `cloud.laz` + `.report.json` = `cloud.report.json`.

@@ -1,0 +1,609 @@
+//! The LiDAR's pose at every sweep: each sweep registered against the local map (LiDAR
+//! odometry, [`crate::register`]), then the GNSS, the odometry and the ground solved together
+//! ([`crate::estimator`]). The result, [`PoseTrack`], places every point of the second pass.
+//!
+//! The first pass reads the capture once: per sweep, its ground tilt ([`crate::level`]), its
+//! points placed with the GNSS trajectory's pose (the seed: deskewed by the trajectory's
+//! motion), thinned to one per 25 cm cube, then registered against the map of the sweeps
+//! before it and added to it. Sweeps are prepared in parallel and registered in capture
+//! order, so the result does not depend on the thread count. What is kept per sweep is a pose
+//! and a few factors, never its points: memory is a few hundred bytes a sweep.
+
+use std::sync::mpsc::sync_channel;
+
+use gnss::Trajectory;
+use nalgebra::{Matrix3, Matrix6, Rotation3, Vector3, Vector6};
+use rayon::prelude::*;
+use rustc_hash::FxHashSet;
+use serde::{Deserialize, Serialize};
+use timebase::GpsTime;
+use vlp16::Frame;
+
+use crate::config::PipelineConfig;
+use crate::estimator::{
+    self, GnssFactor, GravityFactor, HeadingFactor, Knot, Problem, RelativeFactor,
+};
+use crate::level::{ground_tilt, Tilt};
+use crate::local_map::LocalMap;
+use crate::place::{Odometry, Placer};
+use crate::pose::{attitude, Pose};
+use crate::register::register;
+use crate::source::SweepSource;
+use crate::voxel::VoxelKey;
+use crate::{Error, Result};
+
+/// Every how many points the first pass decodes into its sweeps.
+const POINT_STRIDE: u32 = 3;
+
+/// Horizontal distance from the sensor of the points registered, metres: beyond the cart and
+/// the people pushing it (olp's 2 m column), within the range where a VLP-16's rings are
+/// still close enough to make surfaces.
+const RANGE_M: [f64; 2] = [3.0, 60.0];
+
+/// Side of the cubes a sweep's points are thinned to for the map (one point each), metres.
+const THIN_CUBE_M: f64 = 0.25;
+
+/// Side of the cubes of the points registered (one each), metres: a point per cube of the
+/// map.
+const REGISTER_CUBE_M: f64 = 0.5;
+
+/// Sweeps decoded and prepared together.
+const BATCH: usize = 16;
+
+/// How many times the registration's own covariance the odometry's relative poses are
+/// trusted to: its points are not independent (the map is built from the sweeps before).
+const ODOMETRY_INFLATE: f64 = 4.0;
+
+/// Doubt of the GNSS trajectory's motion from one sweep to the next (rotation radians,
+/// translation metres): the chain's fallback where a sweep is not registered.
+const MOTION_SIGMA: (f64, f64) = (0.017, 0.05);
+
+/// Doubt of up from a sweep's ground, radians (the ground's own slope across the track is
+/// taken as zero); where a sweep shows no ground, up from the track's pitch.
+const GRAVITY_SIGMA_RAD: (f64, f64) = (0.009, 0.05);
+
+/// Doubt of the track's heading, radians (20 degrees): it only holds the heading where
+/// nothing else does (standing still in an open field).
+const HEADING_SIGMA_RAD: f64 = 0.35;
+
+/// Least doubt of a GNSS epoch, metres (horizontal, vertical).
+const GNSS_FLOOR_M: (f64, f64) = (0.01, 0.02);
+
+/// How far before the first sweep or after the last a pose is extrapolated, nanoseconds.
+const EDGE_NS: i64 = 100_000_000;
+
+/// The LiDAR's pose at each sweep's middle, and between them by interpolation.
+#[derive(Clone, Debug, Default)]
+pub struct PoseTrack {
+    times_ns: Vec<i64>,
+    rotations: Vec<Rotation3<f64>>,
+    origins_m: Vec<Vector3<f64>>,
+    /// Each pose's covariance, `[δθ, δp]` (rad², m²; see [`crate::estimator`]).
+    covariances: Vec<Matrix6<f64>>,
+}
+
+impl PoseTrack {
+    /// From solved knots and their covariances.
+    fn new(knots: &[Knot], covariances: Vec<Matrix6<f64>>) -> PoseTrack {
+        PoseTrack {
+            times_ns: knots.iter().map(|k| k.time.as_nanos()).collect(),
+            rotations: knots.iter().map(|k| k.rotation).collect(),
+            origins_m: knots.iter().map(|k| k.origin_m).collect(),
+            covariances,
+        }
+    }
+
+    /// Knots held.
+    pub fn len(&self) -> usize {
+        self.times_ns.len()
+    }
+
+    /// Whether no knot is held.
+    pub fn is_empty(&self) -> bool {
+        self.times_ns.is_empty()
+    }
+
+    /// The pose at `t` with the CRS's grid scale there: origin interpolated linearly, rotation
+    /// along the geodesic, between the knots around `t`; `None` before the first knot or
+    /// after the last by more than 0.1 s.
+    pub fn pose_at(&self, t: GpsTime, grid_scale: f64) -> Option<Pose> {
+        let n = self.times_ns.len();
+        if n < 2 {
+            return None;
+        }
+        let t = t.as_nanos();
+        if t < self.times_ns[0] - EDGE_NS || t > self.times_ns[n - 1] + EDGE_NS {
+            return None;
+        }
+        let k = self.times_ns.partition_point(|&x| x <= t).clamp(1, n - 1) - 1;
+        let (a, b) = (self.times_ns[k], self.times_ns[k + 1]);
+        let w = (t - a) as f64 / (b - a).max(1) as f64;
+        let turn = crate::estimator::log(&(self.rotations[k].inverse() * self.rotations[k + 1]));
+        let rotation = self.rotations[k] * Rotation3::new(turn * w);
+        let origin = self.origins_m[k] + (self.origins_m[k + 1] - self.origins_m[k]) * w;
+        let scale = Matrix3::from_diagonal(&Vector3::new(grid_scale, grid_scale, 1.0));
+        Some(Pose {
+            origin_m: origin.into(),
+            sensor_to_crs: scale * rotation.matrix(),
+        })
+    }
+
+    /// Writes the knots as CSV: GPS time (seconds), LiDAR origin (CRS metres), roll, pitch and
+    /// heading of the sensor's axes (degrees) and the one-sigma doubts of each.
+    pub fn write_csv(&self, mut out: impl std::io::Write) -> std::io::Result<()> {
+        writeln!(
+            out,
+            "gps_time_s,x_m,y_m,z_m,roll_deg,pitch_deg,heading_deg,sd_x_m,sd_y_m,sd_z_m,sd_roll_deg,sd_pitch_deg,sd_heading_deg"
+        )?;
+        for k in 0..self.len() {
+            let (a, sd) = self.attitude_at_knot(k);
+            let p = self.origins_m[k];
+            let c = &self.covariances[k];
+            let t = GpsTime::from_nanos(self.times_ns[k]);
+            writeln!(
+                out,
+                "{:.6},{:.4},{:.4},{:.4},{:.5},{:.5},{:.5},{:.4},{:.4},{:.4},{:.5},{:.5},{:.5}",
+                t.as_seconds_f64(),
+                p.x,
+                p.y,
+                p.z,
+                a[0].to_degrees(),
+                a[1].to_degrees(),
+                a[2].to_degrees(),
+                c[(3, 3)].max(0.0).sqrt(),
+                c[(4, 4)].max(0.0).sqrt(),
+                c[(5, 5)].max(0.0).sqrt(),
+                sd[0].to_degrees(),
+                sd[1].to_degrees(),
+                sd[2].to_degrees(),
+            )?;
+        }
+        Ok(())
+    }
+
+    /// Roll, pitch and heading of the sensor's axes at knot `k` (radians; heading clockwise
+    /// from grid north, `Rz(-heading) Rx(pitch) Ry(roll)` as [`crate::pose::attitude`]) and
+    /// their one-sigma doubts.
+    pub fn attitude_at_knot(&self, k: usize) -> ([f64; 3], [f64; 3]) {
+        let m = self.rotations[k].matrix();
+        // Columns: sensor x (right), y (forward), z (up) in CRS axes.
+        let (fwd, right) = (m.column(1), m.column(0));
+        let heading = fwd.x.atan2(fwd.y);
+        let pitch = fwd.z.clamp(-1.0, 1.0).asin();
+        let roll = (-right.z).clamp(-1.0, 1.0).asin();
+        let c = &self.covariances[k];
+        // Small angles: heading about -z, pitch about the right axis, roll about forward.
+        let sd = |axis: Vector3<f64>| {
+            let a = axis.normalize();
+            (a.transpose() * c.fixed_view::<3, 3>(0, 0) * a)[0]
+                .max(0.0)
+                .sqrt()
+        };
+        let up = Vector3::z();
+        (
+            [roll, pitch, heading],
+            [sd(fwd.into_owned()), sd(right.into_owned()), sd(up)],
+        )
+    }
+}
+
+/// What the first pass did.
+#[derive(Clone, Debug, Default, PartialEq, Serialize, Deserialize)]
+pub struct PoseReport {
+    /// Sweeps given a pose.
+    pub sweeps: u64,
+    /// Sweeps registered against the local map.
+    pub registered: u64,
+    /// Of those, sweeps where the scene left some direction weak (a corridor, an open
+    /// field): those directions came from the GNSS.
+    pub degenerate: u64,
+    /// Sweeps the odometry could not register (too little in view, the first sweep): their
+    /// motion is the GNSS trajectory's.
+    pub unregistered: u64,
+    /// Sweeps skipped: their middle was not after the sweep before.
+    pub skipped: u64,
+    /// Sweeps that showed no ground (up from the track's pitch).
+    pub without_ground: u64,
+    /// Gauss-Newton rounds of the estimator.
+    pub rounds: usize,
+}
+
+/// A sweep made ready for registration on a worker thread.
+struct Prepared {
+    mid: GpsTime,
+    /// The seed pose at the sweep's middle (trajectory, track attitude, ground tilt).
+    seed: Pose,
+    tilt: Option<Tilt>,
+    /// Points for the map, sensor frame (metres), with their firing time from the middle
+    /// (seconds), for deskewing; those registered first.
+    points: Vec<(Vector3<f64>, f64)>,
+    /// How many of `points` are registered.
+    registered: usize,
+}
+
+/// A rate of motion in the sensor frame: turn (radians per second about the sensor axes)
+/// and velocity (metres per second).
+#[derive(Clone, Copy, Debug, Default)]
+struct Rate {
+    turn: Vector3<f64>,
+    velocity: Vector3<f64>,
+}
+
+impl Rate {
+    /// The motion from pose `a` to pose `b`, `dt_s` apart.
+    fn between(
+        a: &(Rotation3<f64>, Vector3<f64>),
+        b: &(Rotation3<f64>, Vector3<f64>),
+        dt_s: f64,
+    ) -> Rate {
+        let inv = a.0.inverse();
+        Rate {
+            turn: crate::estimator::log(&(inv * b.0)) / dt_s,
+            velocity: inv * (b.1 - a.1) / dt_s,
+        }
+    }
+
+    /// Pose `a` moved on at this rate for `dt_s` seconds.
+    fn advance(
+        &self,
+        a: &(Rotation3<f64>, Vector3<f64>),
+        dt_s: f64,
+    ) -> (Rotation3<f64>, Vector3<f64>) {
+        (
+            a.0 * Rotation3::new(self.turn * dt_s),
+            a.1 + a.0 * (self.velocity * dt_s),
+        )
+    }
+}
+
+/// Poses through a sweep at a constant rate, as exact knots every [`DESKEW_STEP_S`] with the
+/// matrix and origin interpolated linearly between them (a rotation to 1e-6 over such a
+/// step), so that deskewing a point costs a few multiply-adds, not an exponential.
+struct Deskew {
+    knots: Vec<(Matrix3<f64>, Vector3<f64>)>,
+}
+
+/// Spacing of the deskew knots, seconds, and how far they reach either side of the middle.
+const DESKEW_STEP_S: f64 = 0.01;
+const DESKEW_REACH_S: f64 = 0.08;
+
+impl Deskew {
+    fn new(rate: &Rate, mid: &(Rotation3<f64>, Vector3<f64>)) -> Deskew {
+        let n = (2.0 * DESKEW_REACH_S / DESKEW_STEP_S).round() as usize + 1;
+        let knots = (0..n)
+            .map(|i| {
+                let (r, o) = rate.advance(mid, i as f64 * DESKEW_STEP_S - DESKEW_REACH_S);
+                (r.into_inner(), o)
+            })
+            .collect();
+        Deskew { knots }
+    }
+
+    /// The sensor-frame point `v` fired `tau_s` from the middle, in the map frame.
+    #[inline]
+    fn apply(&self, v: &Vector3<f64>, tau_s: f64) -> Vector3<f64> {
+        let x =
+            ((tau_s + DESKEW_REACH_S) / DESKEW_STEP_S).clamp(0.0, (self.knots.len() - 1) as f64);
+        let k = (x as usize).min(self.knots.len() - 2);
+        let w = x - k as f64;
+        let (a, b) = (&self.knots[k], &self.knots[k + 1]);
+        let pa = crate::register::mul(&a.0, v) + a.1;
+        let pb = crate::register::mul(&b.0, v) + b.1;
+        pa + (pb - pa) * w
+    }
+}
+
+/// The sensor rotation (without grid scale) and origin of a pose.
+fn unscaled(p: &Pose) -> (Rotation3<f64>, Vector3<f64>) {
+    let m = p.sensor_to_crs;
+    let (k0, k1) = (m.row(0).norm(), m.row(1).norm());
+    let mut u = m;
+    u.row_mut(0).scale_mut(1.0 / k0);
+    u.row_mut(1).scale_mut(1.0 / k1);
+    (Rotation3::from_matrix(&u), Vector3::from(p.origin_m))
+}
+
+/// Runs the first pass over `frames` and solves the chain: the pose track every point is then
+/// placed with. `trajectory` is the GNSS estimate, `config` the run's (time offset,
+/// extrinsics, levelling).
+pub fn estimate_poses<S>(
+    frames: S,
+    trajectory: &Trajectory,
+    config: &PipelineConfig,
+) -> Result<(PoseTrack, PoseReport)>
+where
+    S: SweepSource,
+{
+    let mut opts = config.pose_options();
+    opts.unrocked = false;
+    opts.ground_profile = false;
+    let level = opts.level.unwrap_or_default();
+    let placer = Placer::new(trajectory, &opts, &[], Odometry::None);
+    let [roll_b, pitch_b, yaw_b] = opts.extrinsics.boresight_deg.map(f64::to_radians);
+    let boresight = attitude(yaw_b, pitch_b, roll_b);
+    let offset_ns = (config.time.lidar_offset_s * 1e9).round() as i64;
+    let span = (trajectory.start(), trajectory.end());
+    let origin = trajectory
+        .knot_samples()
+        .next()
+        .map_or([0.0; 3], |s| s.position_m);
+    let prepare = |frame: &Frame| -> Option<Prepared> {
+        let (a, b) = (frame.first_time?, frame.last_time?);
+        if b < span.0 || a > span.1 {
+            return None;
+        }
+        let mid = GpsTime::from_nanos(a.as_nanos() + (b.as_nanos() - a.as_nanos()) / 2);
+        let tilt = ground_tilt(&frame.points, &boresight, &level);
+        let seed = placer.prior_pose(&mut trajectory.cursor(), mid, tilt.as_ref())?;
+        let [r0, r1] = RANGE_M.map(|r| r * r);
+        let (mut seen, mut coarse) = (FxHashSet::default(), FxHashSet::default());
+        let (mut points, mut rest) = (Vec::new(), Vec::new());
+        for p in &frame.points {
+            let v = Vector3::new(f64::from(p.x_m), f64::from(p.y_m), f64::from(p.z_m));
+            let r2 = v.x * v.x + v.y * v.y;
+            if !(r0..=r1).contains(&r2) || !seen.insert(VoxelKey::of(v.into(), THIN_CUBE_M)) {
+                continue;
+            }
+            let tau = (p.time.as_nanos() - mid.as_nanos()) as f64 * 1e-9;
+            if coarse.insert(VoxelKey::of(v.into(), REGISTER_CUBE_M)) {
+                points.push((v, tau));
+            } else {
+                rest.push((v, tau));
+            }
+        }
+        let registered = points.len();
+        points.append(&mut rest);
+        Some(Prepared {
+            mid,
+            seed,
+            tilt,
+            points,
+            registered,
+        })
+    };
+    let mut chain = Chain::new(origin);
+    std::thread::scope(|scope| -> Result<()> {
+        let (tx, rx) = sync_channel::<vlp16::Result<Vec<Frame>>>(2);
+        scope.spawn(move || {
+            let mut frames = frames;
+            let mut count = 0u32;
+            let mut keep = |_: &vlp16::Point| {
+                count = count.wrapping_add(1);
+                count.is_multiple_of(POINT_STRIDE)
+            };
+            loop {
+                let mut batch = Vec::with_capacity(BATCH);
+                while batch.len() < BATCH {
+                    match frames.next_sweep(&mut keep) {
+                        Some(Ok(mut f)) => {
+                            if offset_ns != 0 {
+                                crate::pipeline::shift(&mut f, offset_ns);
+                            }
+                            batch.push(f);
+                        }
+                        Some(Err(e)) => {
+                            let _ = tx.send(Err(e));
+                            return;
+                        }
+                        None => break,
+                    }
+                }
+                let last = batch.len() < BATCH;
+                if (!batch.is_empty() && tx.send(Ok(batch)).is_err()) || last {
+                    return;
+                }
+            }
+        });
+        for batch in rx {
+            let batch = batch.map_err(|e| Error::Input {
+                message: e.to_string(),
+            })?;
+            let prepared: Vec<Option<Prepared>> = batch.par_iter().map(prepare).collect();
+            for p in prepared.into_iter().flatten() {
+                chain.push(p);
+            }
+        }
+        Ok(())
+    })?;
+    chain.solve(trajectory, &placer, &boresight, opts.extrinsics.lever_arm_m)
+}
+
+/// The first pass's state: the local map, the odometry's last pose and rate, and what each
+/// sweep contributed to the chain.
+struct Chain {
+    map: LocalMap,
+    knots: Vec<Knot>,
+    /// Per knot: the registration's information over its correction, if the sweep was
+    /// registered.
+    registered: Vec<Option<Matrix6<f64>>>,
+    /// Odometry pose per knot (the map's frame): rotation and origin.
+    odometry: Vec<(Rotation3<f64>, Vector3<f64>)>,
+    /// The odometry's rate at the last knot (constant-velocity prediction and deskew).
+    rate: Rate,
+    tilts: Vec<Option<Tilt>>,
+    report: PoseReport,
+}
+
+/// Longest time between consecutive sweeps over which the odometry's rate is carried on,
+/// seconds; after a longer gap the trajectory's motion seeds the next sweep.
+const MAX_STEP_S: f64 = 0.3;
+
+impl Chain {
+    fn new(origin_m: [f64; 3]) -> Chain {
+        Chain {
+            map: LocalMap::new(origin_m),
+            knots: Vec::new(),
+            registered: Vec::new(),
+            odometry: Vec::new(),
+            rate: Rate::default(),
+            tilts: Vec::new(),
+            report: PoseReport::default(),
+        }
+    }
+
+    /// Registers one prepared sweep and adds it to the map. A sweep whose middle is not after
+    /// the last one's (a partial sweep, a clock step back) is skipped.
+    fn push(&mut self, p: Prepared) {
+        if self.knots.last().is_some_and(|k| k.time >= p.mid) {
+            self.report.skipped += 1;
+            return;
+        }
+        let seed = unscaled(&p.seed);
+        // The predicted pose: from the last sweep's odometry pose, the trajectory's motion
+        // (GNSS translation, the ground's roll and pitch) with the odometry's own turn rate
+        // about the sensor's z carried on (the track's heading lags where a turn tightens);
+        // at the start and after a gap, the trajectory's motion alone.
+        let (predicted, rate) = match (self.knots.last(), self.odometry.last()) {
+            (Some(last), Some(odo)) => {
+                let dt = (p.mid.as_nanos() - last.time.as_nanos()) as f64 * 1e-9;
+                let mut rate = Rate::between(&(last.rotation, last.origin_m), &seed, dt);
+                if dt <= MAX_STEP_S && self.registered.last().is_some_and(Option::is_some) {
+                    rate.turn.z = self.rate.turn.z;
+                }
+                (rate.advance(odo, dt), rate)
+            }
+            _ => (seed, Rate::default()),
+        };
+        let deskew = Deskew::new(&rate, &predicted);
+        let deskewed: Vec<Vector3<f64>> = p
+            .points
+            .iter()
+            .map(|&(v, tau)| deskew.apply(&v, tau))
+            .collect();
+        let pivot = predicted.1;
+        let reg = register(&self.map, &deskewed[..p.registered], pivot);
+        let (pose, points, info) = match &reg {
+            Some(r) => {
+                let c = |q: &Vector3<f64>| r.rotation * (q - pivot) + pivot + r.translation_m;
+                self.report.registered += 1;
+                if r.weak > 0 {
+                    self.report.degenerate += 1;
+                }
+                let pose = (r.rotation * predicted.0, pivot + r.translation_m);
+                (pose, deskewed.iter().map(c).collect(), Some(r.info))
+            }
+            None => {
+                self.report.unregistered += 1;
+                (predicted, deskewed, None)
+            }
+        };
+        self.map.insert(&points, pose.1.into());
+        if let (Some(last), Some(odo)) = (self.knots.last(), self.odometry.last()) {
+            let dt = (p.mid.as_nanos() - last.time.as_nanos()) as f64 * 1e-9;
+            if dt > 0.0 {
+                self.rate = Rate::between(odo, &pose, dt);
+            }
+        }
+        self.odometry.push(pose);
+        self.registered.push(info);
+        self.knots.push(Knot {
+            time: p.mid,
+            rotation: seed.0,
+            origin_m: seed.1,
+        });
+        self.tilts.push(p.tilt);
+        self.report.sweeps += 1;
+    }
+
+    /// The factors of the chain, solved.
+    fn solve(
+        mut self,
+        trajectory: &Trajectory,
+        placer: &Placer<'_>,
+        boresight: &Rotation3<f64>,
+        lever_arm_m: [f64; 3],
+    ) -> Result<(PoseTrack, PoseReport)> {
+        let n = self.knots.len();
+        if n < 2 {
+            return Ok((PoseTrack::default(), self.report));
+        }
+        let mut problem = Problem {
+            lever_sensor_m: boresight.inverse() * Vector3::from(lever_arm_m),
+            ..Default::default()
+        };
+        let motion_info = Matrix6::from_diagonal(&Vector6::new(
+            MOTION_SIGMA.0.powi(-2),
+            MOTION_SIGMA.0.powi(-2),
+            MOTION_SIGMA.0.powi(-2),
+            MOTION_SIGMA.1.powi(-2),
+            MOTION_SIGMA.1.powi(-2),
+            MOTION_SIGMA.1.powi(-2),
+        ));
+        for k in 0..n - 1 {
+            let (a, b) = (&self.knots[k], &self.knots[k + 1]);
+            problem.relative.push(RelativeFactor {
+                k,
+                rotation: a.rotation.inverse() * b.rotation,
+                translation_m: a.rotation.inverse() * (b.origin_m - a.origin_m),
+                info: motion_info,
+            });
+            if let Some(h) = &self.registered[k + 1] {
+                let ((ra, pa), (rb, pb)) = (self.odometry[k], self.odometry[k + 1]);
+                let mut m = Matrix6::zeros();
+                m.fixed_view_mut::<3, 3>(0, 0)
+                    .copy_from(&rb.matrix().transpose());
+                m.fixed_view_mut::<3, 3>(3, 3)
+                    .copy_from(&ra.matrix().transpose());
+                problem.relative.push(RelativeFactor {
+                    k,
+                    rotation: ra.inverse() * rb,
+                    translation_m: ra.inverse() * (pb - pa),
+                    info: m * h * m.transpose() / ODOMETRY_INFLATE,
+                });
+            }
+        }
+        let forward = boresight.inverse() * Vector3::y();
+        let mut cursor = trajectory.cursor();
+        for (k, knot) in self.knots.iter().enumerate() {
+            let (up, sigma) = match &self.tilts[k] {
+                Some(_) => (knot.rotation.inverse() * Vector3::z(), GRAVITY_SIGMA_RAD.0),
+                None => {
+                    self.report.without_ground += 1;
+                    let flat = placer.prior_pose(&mut cursor, knot.time, None);
+                    let r = flat.as_ref().map_or(knot.rotation, |p| unscaled(p).0);
+                    (r.inverse() * Vector3::z(), GRAVITY_SIGMA_RAD.1)
+                }
+            };
+            problem.gravity.push(GravityFactor {
+                k,
+                up_sensor: up,
+                info: sigma.powi(-2),
+            });
+            let v = knot.rotation * forward;
+            problem.heading.push(HeadingFactor {
+                k,
+                forward_sensor: forward,
+                heading_rad: v.x.atan2(v.y),
+                info: HEADING_SIGMA_RAD.powi(-2),
+            });
+        }
+        let times: Vec<i64> = self.knots.iter().map(|k| k.time.as_nanos()).collect();
+        for s in trajectory.knot_samples() {
+            let t = s.time.as_nanos();
+            let i = times.partition_point(|&x| x <= t);
+            if i == 0 || i >= n {
+                continue;
+            }
+            let k = i - 1;
+            let w = (t - times[k]) as f64 / (times[k + 1] - times[k]).max(1) as f64;
+            let sd = |v: f64, floor: f64| v.max(floor).powi(-2);
+            problem.gnss.push(GnssFactor {
+                k,
+                w,
+                antenna_m: Vector3::from(s.position_m),
+                info: Matrix3::from_diagonal(&Vector3::new(
+                    sd(s.sigma_position_m[0], GNSS_FLOOR_M.0),
+                    sd(s.sigma_position_m[1], GNSS_FLOOR_M.0),
+                    sd(s.sigma_position_m[2], GNSS_FLOOR_M.1),
+                )),
+            });
+        }
+        problem.knots = std::mem::take(&mut self.knots);
+        let solution = estimator::solve(&problem)?;
+        self.report.rounds = solution.rounds;
+        Ok((
+            PoseTrack::new(&solution.knots, solution.covariance),
+            self.report,
+        ))
+    }
+}

@@ -1,0 +1,412 @@
+//! Registering one sweep against the local map ([`crate::local_map`]): the rigid correction,
+//! 6 degrees of freedom, that lays the sweep's points (already placed with a seed pose and
+//! deskewed) on the map's surfaces, by Gauss-Newton on each point's distance to the surface of
+//! its cube, in sigmas (point-to-plane at walls and ground, point-to-line at poles).
+//!
+//! The normal equations say how well the scene pins each direction of the correction. Their
+//! eigenvalues find what it leaves free (the length of a corridor of parallel walls; in an open
+//! field x, y and heading; everything on a sweep of sky); those directions are neither moved
+//! nor reported as known, and the estimator ([`crate::estimator`]) takes them from the GNSS.
+//!
+//! The correction is a left perturbation about a pivot (the sensor at mid-sweep): a point `q`
+//! (CRS metres) goes to `Exp(θ) (q - pivot) + pivot + t`, with `θ` radians about the CRS axes
+//! and `t` metres; its parameters are ordered `[θ, t]`.
+
+use nalgebra::{Matrix3, Matrix3x6, Matrix6, Rotation3, SymmetricEigen, Vector3, Vector6};
+
+use crate::local_map::LocalMap;
+
+/// Most Gauss-Newton rounds; the seed is the GNSS trajectory's motion, good to centimetres,
+/// so a few suffice.
+const MAX_ROUNDS: usize = 8;
+
+/// A round that moves less than this ends the iteration: radians, metres.
+const CONVERGED: (f64, f64) = (2e-5, 2e-4);
+
+/// A point farther than this from its cube's surface is not matched, sigmas.
+const GATE_SIGMAS: f64 = 4.0;
+
+/// Scale of the robust (Cauchy) weight, sigmas.
+const CAUCHY_SIGMAS: f64 = 2.0;
+
+/// The first rounds also match points up to this far, metres (with a Cauchy scale a third
+/// of it): a seed a degree off moves a point 20 m away by 35 cm, and its cube's surface
+/// still says which way to go.
+const WIDE_GATE_M: f64 = 0.6;
+
+/// Rounds with the wide gate.
+const WIDE_ROUNDS: usize = 2;
+
+/// Fewest matched points for a registration.
+const MIN_MATCHED: usize = 50;
+
+/// Lever that makes rotations comparable with translations in the eigenvalue test, metres: a
+/// radian counts as this many metres of a point's travel.
+pub const LEVER_M: f64 = 10.0;
+
+/// A direction is weak when the scene pins it less than this many points 2 cm thin facing it
+/// squarely would: information in 1/m² (rotations scaled by [`LEVER_M`]).
+const STRONG_INFO: f64 = 20.0 / (0.02 * 0.02);
+
+/// A registered sweep.
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub struct Registration {
+    /// The correction's rotation (about the pivot).
+    pub rotation: Rotation3<f64>,
+    /// The correction's translation, CRS metres.
+    pub translation_m: Vector3<f64>,
+    /// Information of the correction's parameters `[θ, t]` (1/rad², 1/m²), from the normal
+    /// equations, with the weak directions left out.
+    pub info: Matrix6<f64>,
+    /// How many directions the scene leaves weak (0 to 5; a sweep with all six weak is not
+    /// registered).
+    pub weak: usize,
+    /// Points matched to a surface in the last round.
+    pub matched: usize,
+    /// RMS distance of the matched points to their surfaces, sigmas.
+    pub rms_sigmas: f64,
+}
+
+/// Where the correction `x = [θ, t]` takes the point `q` (CRS metres).
+pub fn apply(x: &Vector6<f64>, q: &Vector3<f64>, pivot: &Vector3<f64>) -> Vector3<f64> {
+    let rot = Rotation3::new(Vector3::new(x[0], x[1], x[2]));
+    rot * (q - pivot) + pivot + Vector3::new(x[3], x[4], x[5])
+}
+
+/// Derivative of [`apply`] at `x = 0` for the point now at `q`: `[-[q - pivot]×, I]`.
+pub fn jacobian(q: &Vector3<f64>, pivot: &Vector3<f64>) -> Matrix3x6<f64> {
+    let d = q - pivot;
+    let mut j = Matrix3x6::zeros();
+    j.fixed_view_mut::<3, 3>(0, 0)
+        .copy_from(&(-d.cross_matrix()));
+    j.fixed_view_mut::<3, 3>(0, 3)
+        .copy_from(&Matrix3::identity());
+    j
+}
+
+/// `m v`, written out: nalgebra's general product is several times slower in the loops over
+/// points.
+#[inline]
+pub(crate) fn mul(m: &Matrix3<f64>, v: &Vector3<f64>) -> Vector3<f64> {
+    Vector3::new(
+        m[(0, 0)] * v.x + m[(0, 1)] * v.y + m[(0, 2)] * v.z,
+        m[(1, 0)] * v.x + m[(1, 1)] * v.y + m[(1, 2)] * v.z,
+        m[(2, 0)] * v.x + m[(2, 1)] * v.y + m[(2, 2)] * v.z,
+    )
+}
+
+/// The row `nᵀ J` of [`jacobian`] along a direction `n`, for a point `d` from the pivot:
+/// `[(d × n)ᵀ, nᵀ]`.
+#[inline]
+pub fn jacobian_row(d: &Vector3<f64>, n: &Vector3<f64>) -> [f64; 6] {
+    let dn = d.cross(n);
+    [dn.x, dn.y, dn.z, n.x, n.y, n.z]
+}
+
+/// The information split into the directions the scene pins and those it leaves weak.
+struct Split {
+    /// Eigenvectors (columns) and eigenvalues of the scaled information.
+    eig: SymmetricEigen<f64, nalgebra::U6>,
+    weak: usize,
+}
+
+/// `diag(1/LEVER_M for θ, 1 for t)`: parameters into lever-scaled ones.
+fn scale() -> Matrix6<f64> {
+    let s = 1.0 / LEVER_M;
+    Matrix6::from_diagonal(&Vector6::new(s, s, s, 1.0, 1.0, 1.0))
+}
+
+impl Split {
+    fn new(h: &Matrix6<f64>) -> Split {
+        let s = scale();
+        let eig = SymmetricEigen::new(s * h * s);
+        let weak = eig.eigenvalues.iter().filter(|&&l| l < STRONG_INFO).count();
+        Split { eig, weak }
+    }
+
+    /// `-H⁻¹ g` within the strong directions.
+    fn step(&self, g: &Vector6<f64>) -> Vector6<f64> {
+        let s = scale();
+        let gs = s * g;
+        let mut x = Vector6::zeros();
+        for i in 0..6 {
+            let l = self.eig.eigenvalues[i];
+            if l >= STRONG_INFO {
+                let v = self.eig.eigenvectors.column(i);
+                x -= v * (v.dot(&gs) / l);
+            }
+        }
+        s * x
+    }
+
+    /// The information within the strong directions, unscaled.
+    fn strong_info(&self) -> Matrix6<f64> {
+        let mut h = Matrix6::zeros();
+        for i in 0..6 {
+            let l = self.eig.eigenvalues[i];
+            if l >= STRONG_INFO {
+                let v = self.eig.eigenvectors.column(i);
+                h += v * v.transpose() * l;
+            }
+        }
+        let inv = Matrix6::from_diagonal(&Vector6::new(LEVER_M, LEVER_M, LEVER_M, 1.0, 1.0, 1.0));
+        inv * h * inv
+    }
+}
+
+/// Registers `points` (CRS metres, placed with the seed pose) against `map`, the correction
+/// about `pivot` (the sensor at mid-sweep). `None` when too few points find a surface or the
+/// scene pins no direction.
+///
+/// ```
+/// use fusion::local_map::LocalMap;
+/// use fusion::register::register;
+/// use nalgebra::Vector3;
+/// // A room: floor and four walls, 1 cm grid points. The sweep is the same room seen 3 cm
+/// // too far east.
+/// let mut room = Vec::new();
+/// for i in 0..200 {
+///     for j in 0..200 {
+///         let (u, v) = (i as f64 * 0.05 - 5.0, j as f64 * 0.05 - 5.0);
+///         room.push(Vector3::new(u, v, -1.5));
+///         if j < 60 {
+///             let z = v / 2.0 + 1.0;
+///             room.extend([Vector3::new(u, 5.0, z), Vector3::new(u, -5.0, z), Vector3::new(5.0, u, z), Vector3::new(-5.0, u, z)]);
+///         }
+///     }
+/// }
+/// let mut map = LocalMap::new([0.0; 3]);
+/// map.insert(&room, [0.0; 3]);
+/// let sweep: Vec<_> = room.iter().step_by(7).map(|p| p + Vector3::new(0.03, 0.0, 0.0)).collect();
+/// let r = register(&map, &sweep, Vector3::zeros()).unwrap();
+/// assert_eq!(r.weak, 0);
+/// assert!((r.translation_m - Vector3::new(-0.03, 0.0, 0.0)).norm() < 1e-3);
+/// ```
+pub fn register(
+    map: &LocalMap,
+    points: &[Vector3<f64>],
+    pivot: Vector3<f64>,
+) -> Option<Registration> {
+    if map.is_empty() || points.len() < MIN_MATCHED {
+        return None;
+    }
+    let mut x = Vector6::zeros();
+    let mut best = None;
+    for round in 0..MAX_ROUNDS {
+        let wide = (round < WIDE_ROUNDS).then_some(WIDE_GATE_M);
+        let (h, g, matched, cost) = normal_equations(map, points, &pivot, &x, wide);
+        if matched < MIN_MATCHED {
+            return None;
+        }
+        let split = Split::new(&h);
+        if split.weak == 6 {
+            return None;
+        }
+        let step = split.step(&g);
+        // Compose the step (about the pivot, after the current correction) with it.
+        let rot = Rotation3::new(Vector3::new(step[0], step[1], step[2]))
+            * Rotation3::new(Vector3::new(x[0], x[1], x[2]));
+        let t = Rotation3::new(Vector3::new(step[0], step[1], step[2]))
+            * Vector3::new(x[3], x[4], x[5])
+            + Vector3::new(step[3], step[4], step[5]);
+        let r = crate::estimator::log(&rot);
+        x = Vector6::new(r[0], r[1], r[2], t[0], t[1], t[2]);
+        best = Some((split, matched, cost));
+        let (dr, dt) = (
+            Vector3::new(step[0], step[1], step[2]).norm(),
+            Vector3::new(step[3], step[4], step[5]).norm(),
+        );
+        if wide.is_none() && dr < CONVERGED.0 && dt < CONVERGED.1 {
+            break;
+        }
+    }
+    let (split, matched, cost) = best?;
+    Some(Registration {
+        rotation: Rotation3::new(Vector3::new(x[0], x[1], x[2])),
+        translation_m: Vector3::new(x[3], x[4], x[5]),
+        info: split.strong_info(),
+        weak: split.weak,
+        matched,
+        rms_sigmas: (cost / matched as f64).sqrt(),
+    })
+}
+
+/// Gauss-Newton normal equations of the points moved by `x`: information `H` and gradient `g`
+/// of the robust cost (perturbations about the moved points), matched count, and the sum of
+/// squared distances of the matched points, sigmas². `wide`: a gate in metres instead of
+/// sigmas, with a Cauchy scale of a third of it.
+fn normal_equations(
+    map: &LocalMap,
+    points: &[Vector3<f64>],
+    pivot: &Vector3<f64>,
+    x: &Vector6<f64>,
+    wide: Option<f64>,
+) -> (Matrix6<f64>, Vector6<f64>, usize, f64) {
+    let rot = Rotation3::new(Vector3::new(x[0], x[1], x[2]));
+    let t = Vector3::new(x[3], x[4], x[5]);
+    let mut h = Matrix6::zeros();
+    let mut g = Vector6::zeros();
+    let (mut matched, mut cost) = (0, 0.0);
+    let gate = GATE_SIGMAS * GATE_SIGMAS;
+    let c2 = CAUCHY_SIGMAS * CAUCHY_SIGMAS;
+    // The upper triangle of H, row by row, accumulated as plain arrays (rank-one updates per
+    // thin direction: nalgebra's general products were most of the time).
+    let mut hu = [0.0f64; 21];
+    let mut gv = [0.0f64; 6];
+    let m = rot.into_inner();
+    let shift = pivot + t - m * pivot;
+    for p in points {
+        let q = mul(&m, p) + shift;
+        let Some((s, e)) = map.nearest_surface(q) else {
+            continue;
+        };
+        let w = match wide {
+            Some(gate_m) => {
+                // Distance in metres along the thin directions: each sigma times its spread.
+                let r = q - s.mean_m;
+                let d2: f64 = s.scaled_normals[..usize::from(s.thin)]
+                    .iter()
+                    .map(|n| {
+                        let n2 = n.norm_squared();
+                        n.dot(&r).powi(2) / n2
+                    })
+                    .sum();
+                if d2 > gate_m * gate_m {
+                    continue;
+                }
+                1.0 / (1.0 + 9.0 * d2 / (gate_m * gate_m))
+            }
+            None if e > gate => continue,
+            None => 1.0 / (1.0 + e / c2),
+        };
+        let d = q - pivot;
+        let r = q - s.mean_m;
+        for n in &s.scaled_normals[..usize::from(s.thin)] {
+            let j = jacobian_row(&d, n);
+            let rn = n.dot(&r) * w;
+            let mut idx = 0;
+            for a in 0..6 {
+                let ja = j[a] * w;
+                for jb in &j[a..] {
+                    hu[idx] += ja * jb;
+                    idx += 1;
+                }
+                gv[a] += j[a] * rn;
+            }
+        }
+        matched += 1;
+        cost += e;
+    }
+    let mut idx = 0;
+    for a in 0..6 {
+        for b in a..6 {
+            h[(a, b)] = hu[idx];
+            h[(b, a)] = hu[idx];
+            idx += 1;
+        }
+    }
+    g.copy_from_slice(&gv);
+    (h, g, matched, cost)
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    /// The Jacobian of the correction is its finite difference, for points far from and near
+    /// the pivot.
+    #[test]
+    fn jacobian_matches_finite_differences() {
+        let pivot = Vector3::new(100.0, 200.0, 10.0);
+        for q in [
+            Vector3::new(112.0, 195.0, 8.5),
+            Vector3::new(100.5, 200.2, 10.0),
+        ] {
+            let j = jacobian(&q, &pivot);
+            for k in 0..6 {
+                let mut e = Vector6::zeros();
+                e[k] = 1e-6;
+                let fd = (apply(&e, &q, &pivot) - apply(&-e, &q, &pivot)) / 2e-6;
+                assert!(
+                    (fd - j.column(k)).norm() < 1e-6,
+                    "column {k}: {fd} vs {}",
+                    j.column(k)
+                );
+            }
+            // The row along a normal that the normal equations use is nᵀ J.
+            let n = Vector3::new(0.3, -0.5, 0.8);
+            let (row, want) = (jacobian_row(&(q - pivot), &n), n.transpose() * j);
+            assert!((0..6).all(|k| (row[k] - want[k]).abs() < 1e-12));
+        }
+    }
+
+    /// Walls and floor of a room around the sensor, points every 5 cm.
+    fn room(half_m: [f64; 2], walls: [bool; 2]) -> Vec<Vector3<f64>> {
+        let mut pts = Vec::new();
+        let (nx, ny) = ((half_m[0] * 40.0) as i32, (half_m[1] * 40.0) as i32);
+        for i in -nx..nx {
+            for j in -ny..ny {
+                let (u, v) = (f64::from(i) * 0.025, f64::from(j) * 0.025);
+                if (i + j) % 2 == 0 {
+                    pts.push(Vector3::new(u, v, -1.5));
+                }
+            }
+        }
+        for k in 0..120 {
+            let z = f64::from(k) * 0.025 - 1.5;
+            for i in -nx..nx {
+                let u = f64::from(i) * 0.025;
+                if walls[0] {
+                    pts.push(Vector3::new(u, half_m[1], z));
+                    pts.push(Vector3::new(u, -half_m[1], z));
+                }
+            }
+            for j in -ny..ny {
+                let v = f64::from(j) * 0.025;
+                if walls[1] {
+                    pts.push(Vector3::new(half_m[0], v, z));
+                    pts.push(Vector3::new(-half_m[0], v, z));
+                }
+            }
+        }
+        pts
+    }
+
+    /// In a closed room a small turn and shift are undone exactly; in a corridor (walls along
+    /// x only, and the floor) the one direction the scene leaves free is found, and it is the
+    /// corridor's length, x: the correction neither moves along it nor claims to know it.
+    #[test]
+    fn room_and_corridor() {
+        let pivot = Vector3::new(0.3, -0.2, 0.0);
+        let moved = Vector6::new(0.0, 0.0, 0.004, 0.04, -0.03, 0.01);
+        for (walls, weak) in [([true, true], 0), ([true, false], 1)] {
+            let scene = room([6.0, 4.0], walls);
+            let mut map = LocalMap::new([0.0; 3]);
+            map.insert(&scene, [0.0; 3]);
+            let sweep: Vec<_> = scene
+                .iter()
+                .step_by(5)
+                .map(|p| apply(&moved, p, &pivot))
+                .collect();
+            let r = register(&map, &sweep, pivot).unwrap();
+            assert_eq!(r.weak, weak, "{walls:?}");
+            let back: Vec<_> = sweep
+                .iter()
+                .map(|p| r.rotation * (p - pivot) + pivot + r.translation_m)
+                .collect();
+            // Each point back on its surface within a millimetre, except along the corridor.
+            for (b, s) in back.iter().zip(scene.iter().step_by(5)) {
+                let mut d = b - s;
+                if weak == 1 {
+                    d.x = 0.0;
+                }
+                assert!(d.norm() < 2e-3, "{walls:?}: {d}");
+            }
+            if weak == 1 {
+                assert!(r.translation_m.x.abs() < 1e-4, "moved along the corridor");
+                let along = Vector6::new(0.0, 0.0, 0.0, 1.0, 0.0, 0.0);
+                assert!((r.info * along).norm() < 1e-5 * r.info.norm());
+            }
+        }
+    }
+}
