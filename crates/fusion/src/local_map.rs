@@ -114,8 +114,8 @@ impl Surface {
     }
 }
 
-/// One cube: running sums of its points (about the cube's first point, for precision) and
-/// its last fitted surface.
+/// One cube: running sums of its points (about the cube's first point, for precision; of the
+/// squares only the upper triangle) and its last fitted surface.
 #[derive(Clone, Debug, Default)]
 struct Cell {
     count: u32,
@@ -135,7 +135,14 @@ impl Cell {
         }
         let d = p - self.anchor_m;
         self.sum += d;
-        self.sum_sq += d * d.transpose();
+        // The outer product d dᵀ written out (its lower triangle is filled at the fit).
+        let s = &mut self.sum_sq;
+        s[(0, 0)] += d.x * d.x;
+        s[(0, 1)] += d.x * d.y;
+        s[(0, 2)] += d.x * d.z;
+        s[(1, 1)] += d.y * d.y;
+        s[(1, 2)] += d.y * d.z;
+        s[(2, 2)] += d.z * d.z;
         self.count += 1;
     }
 
@@ -145,7 +152,11 @@ impl Cell {
             return;
         }
         let mean = self.sum / n;
-        let cov = self.sum_sq / n - mean * mean.transpose();
+        let mut sq = self.sum_sq;
+        sq[(1, 0)] = sq[(0, 1)];
+        sq[(2, 0)] = sq[(0, 2)];
+        sq[(2, 1)] = sq[(1, 2)];
+        let cov = sq / n - mean * mean.transpose();
         self.surface = Surface::from_spread(self.anchor_m + mean, cov);
         self.fitted = self.count;
     }

@@ -407,7 +407,7 @@ impl<'a> Placer<'a> {
         // `dpitch`: radians added to the pitch (the ground profile's correction).
         let pose_at = |cursor: &mut gnss::Cursor<'_>, t: GpsTime, dpitch: f64| {
             if let Some(track) = self.poses {
-                return track.pose_at(t, cursor.at(t)?.grid_scale);
+                return track.pose_at(t);
             }
             let (s, [h, p]) = self.vehicle_at(cursor, t)?;
             let p = p + dpitch;

@@ -78,17 +78,37 @@ pub struct PoseTrack {
     times_ns: Vec<i64>,
     rotations: Vec<Rotation3<f64>>,
     origins_m: Vec<Vector3<f64>>,
+    /// The CRS's grid scale at each knot (grid metres per metre).
+    grid_scales: Vec<f64>,
+    /// Vehicle axes into sensor axes (the boresight, inverted), for the vehicle's attitude.
+    vehicle_to_sensor: Rotation3<f64>,
+    /// The odometry's own heading of the vehicle at each knot (radians, its map's frame,
+    /// which starts on the trajectory's): what the LiDAR alone says, for judging its drift.
+    odometry_heading_rad: Vec<f64>,
     /// Each pose's covariance, `[δθ, δp]` (rad², m²; see [`crate::estimator`]).
     covariances: Vec<Matrix6<f64>>,
 }
 
 impl PoseTrack {
     /// From solved knots and their covariances.
-    fn new(knots: &[Knot], covariances: Vec<Matrix6<f64>>) -> PoseTrack {
+    fn new(
+        knots: &[Knot],
+        covariances: Vec<Matrix6<f64>>,
+        grid_scales: Vec<f64>,
+        boresight: &Rotation3<f64>,
+        odometry: &[(Rotation3<f64>, Vector3<f64>)],
+    ) -> PoseTrack {
+        let vehicle_to_sensor = boresight.inverse();
         PoseTrack {
             times_ns: knots.iter().map(|k| k.time.as_nanos()).collect(),
             rotations: knots.iter().map(|k| k.rotation).collect(),
             origins_m: knots.iter().map(|k| k.origin_m).collect(),
+            grid_scales,
+            odometry_heading_rad: odometry
+                .iter()
+                .map(|(r, _)| heading(&(r * vehicle_to_sensor)))
+                .collect(),
+            vehicle_to_sensor,
             covariances,
         }
     }
@@ -103,10 +123,10 @@ impl PoseTrack {
         self.times_ns.is_empty()
     }
 
-    /// The pose at `t` with the CRS's grid scale there: origin interpolated linearly, rotation
-    /// along the geodesic, between the knots around `t`; `None` before the first knot or
-    /// after the last by more than 0.1 s.
-    pub fn pose_at(&self, t: GpsTime, grid_scale: f64) -> Option<Pose> {
+    /// The pose at `t`: origin and grid scale interpolated linearly, rotation along the
+    /// geodesic, between the knots around `t`; `None` before the first knot or after the last
+    /// by more than 0.1 s.
+    pub fn pose_at(&self, t: GpsTime) -> Option<Pose> {
         let n = self.times_ns.len();
         if n < 2 {
             return None;
@@ -121,6 +141,7 @@ impl PoseTrack {
         let turn = crate::estimator::log(&(self.rotations[k].inverse() * self.rotations[k + 1]));
         let rotation = self.rotations[k] * Rotation3::new(turn * w);
         let origin = self.origins_m[k] + (self.origins_m[k + 1] - self.origins_m[k]) * w;
+        let grid_scale = self.grid_scales[k] + (self.grid_scales[k + 1] - self.grid_scales[k]) * w;
         let scale = Matrix3::from_diagonal(&Vector3::new(grid_scale, grid_scale, 1.0));
         Some(Pose {
             origin_m: origin.into(),
@@ -129,11 +150,12 @@ impl PoseTrack {
     }
 
     /// Writes the knots as CSV: GPS time (seconds), LiDAR origin (CRS metres), roll, pitch and
-    /// heading of the sensor's axes (degrees) and the one-sigma doubts of each.
+    /// heading of the vehicle (degrees), the one-sigma doubts of each, and the heading the
+    /// odometry alone gives (degrees; it drifts, the estimate does not).
     pub fn write_csv(&self, mut out: impl std::io::Write) -> std::io::Result<()> {
         writeln!(
             out,
-            "gps_time_s,x_m,y_m,z_m,roll_deg,pitch_deg,heading_deg,sd_x_m,sd_y_m,sd_z_m,sd_roll_deg,sd_pitch_deg,sd_heading_deg"
+            "gps_time_s,x_m,y_m,z_m,roll_deg,pitch_deg,heading_deg,sd_x_m,sd_y_m,sd_z_m,sd_roll_deg,sd_pitch_deg,sd_heading_deg,odometry_heading_deg"
         )?;
         for k in 0..self.len() {
             let (a, sd) = self.attitude_at_knot(k);
@@ -142,7 +164,7 @@ impl PoseTrack {
             let t = GpsTime::from_nanos(self.times_ns[k]);
             writeln!(
                 out,
-                "{:.6},{:.4},{:.4},{:.4},{:.5},{:.5},{:.5},{:.4},{:.4},{:.4},{:.5},{:.5},{:.5}",
+                "{:.6},{:.4},{:.4},{:.4},{:.5},{:.5},{:.5},{:.4},{:.4},{:.4},{:.5},{:.5},{:.5},{:.5}",
                 t.as_seconds_f64(),
                 p.x,
                 p.y,
@@ -156,16 +178,18 @@ impl PoseTrack {
                 sd[0].to_degrees(),
                 sd[1].to_degrees(),
                 sd[2].to_degrees(),
+                self.odometry_heading_rad[k].to_degrees(),
             )?;
         }
         Ok(())
     }
 
-    /// Roll, pitch and heading of the sensor's axes at knot `k` (radians; heading clockwise
-    /// from grid north, `Rz(-heading) Rx(pitch) Ry(roll)` as [`crate::pose::attitude`]) and
-    /// their one-sigma doubts.
+    /// Roll, pitch and heading of the vehicle at knot `k` (radians; heading clockwise from
+    /// grid north, `Rz(-heading) Rx(pitch) Ry(roll)` as [`crate::pose::attitude`]) and their
+    /// one-sigma doubts.
     pub fn attitude_at_knot(&self, k: usize) -> ([f64; 3], [f64; 3]) {
-        let m = self.rotations[k].matrix();
+        let vehicle = self.rotations[k] * self.vehicle_to_sensor;
+        let m = vehicle.matrix();
         // Columns: sensor x (right), y (forward), z (up) in CRS axes.
         let (fwd, right) = (m.column(1), m.column(0));
         let heading = fwd.x.atan2(fwd.y);
@@ -185,6 +209,12 @@ impl PoseTrack {
             [sd(fwd.into_owned()), sd(right.into_owned()), sd(up)],
         )
     }
+}
+
+/// Heading of a rotation's y axis (the vehicle's forward), radians clockwise from grid north.
+fn heading(r: &Rotation3<f64>) -> f64 {
+    let f = r.matrix().column(1);
+    f.x.atan2(f.y)
 }
 
 /// What the first pass did.
@@ -421,6 +451,8 @@ struct Chain {
     /// The odometry's rate at the last knot (constant-velocity prediction and deskew).
     rate: Rate,
     tilts: Vec<Option<Tilt>>,
+    /// The CRS's grid scale at each knot.
+    grid_scales: Vec<f64>,
     report: PoseReport,
 }
 
@@ -437,6 +469,7 @@ impl Chain {
             odometry: Vec::new(),
             rate: Rate::default(),
             tilts: Vec::new(),
+            grid_scales: Vec::new(),
             report: PoseReport::default(),
         }
     }
@@ -502,6 +535,7 @@ impl Chain {
             origin_m: seed.1,
         });
         self.tilts.push(p.tilt);
+        self.grid_scales.push(p.seed.sensor_to_crs.row(0).norm());
         self.report.sweeps += 1;
     }
 
@@ -602,8 +636,67 @@ impl Chain {
         let solution = estimator::solve(&problem)?;
         self.report.rounds = solution.rounds;
         Ok((
-            PoseTrack::new(&solution.knots, solution.covariance),
+            PoseTrack::new(
+                &solution.knots,
+                solution.covariance,
+                self.grid_scales,
+                boresight,
+                &self.odometry,
+            ),
             self.report,
         ))
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    fn track() -> PoseTrack {
+        let t = |k: i64| GpsTime::from_nanos(1_300_000_000_000_000_000 + k * 100_000_000);
+        let knots: Vec<Knot> = (0..3)
+            .map(|k| Knot {
+                time: t(k),
+                rotation: Rotation3::from_axis_angle(&Vector3::z_axis(), -0.1 * k as f64),
+                origin_m: Vector3::new(0.0, 0.15 * k as f64, 2.0),
+            })
+            .collect();
+        let odometry: Vec<_> = knots.iter().map(|k| (k.rotation, k.origin_m)).collect();
+        PoseTrack::new(
+            &knots,
+            vec![Matrix6::identity() * 1e-4; 3],
+            vec![1.0, 1.0, 0.9996],
+            &Rotation3::identity(),
+            &odometry,
+        )
+    }
+
+    /// At a knot the pose is the knot's; halfway, the turn and the travel are halved (the
+    /// geodesic, not a blend of matrices), with the grid scale in the horizontal rows; past
+    /// the ends by more than 0.1 s there is none. The CSV gives the vehicle's heading
+    /// clockwise from north (a turn of -0.1 rad about up is 0.1 rad clockwise).
+    #[test]
+    fn poses_between_knots() {
+        let tr = track();
+        let t0 = tr.times_ns[0];
+        let at = |dt_ms: i64| tr.pose_at(GpsTime::from_nanos(t0 + dt_ms * 1_000_000));
+        let p = at(100).unwrap();
+        assert!((Vector3::from(p.origin_m) - Vector3::new(0.0, 0.15, 2.0)).norm() < 1e-12);
+        let mid = at(50).unwrap();
+        let want = Rotation3::from_axis_angle(&Vector3::z_axis(), -0.05);
+        assert!((mid.sensor_to_crs - want.matrix()).norm() < 1e-12);
+        let late = at(150).unwrap();
+        assert!((late.sensor_to_crs.row(0).norm() - 0.9998).abs() < 1e-9);
+        assert!(late.sensor_to_crs.row(2).norm() - 1.0 < 1e-12);
+        assert!(at(-99).is_some() && at(-101).is_none() && at(301).is_none());
+        let (att, sd) = tr.attitude_at_knot(2);
+        assert!((att[2] - 0.2).abs() < 1e-12 && att[0].abs() < 1e-12 && att[1].abs() < 1e-12);
+        assert!(sd.iter().all(|&s| (s - 0.01).abs() < 1e-9));
+        let mut csv = Vec::new();
+        tr.write_csv(&mut csv).unwrap();
+        let text = String::from_utf8(csv).unwrap();
+        let last: Vec<&str> = text.lines().nth(3).unwrap().split(',').collect();
+        assert_eq!(last[6], "11.45916");
+        assert_eq!(last[13], "11.45916");
     }
 }
