@@ -38,6 +38,17 @@ pub fn attitude(heading_rad: f64, pitch_rad: f64, roll_rad: f64) -> Rotation3<f6
         * Rotation3::from_axis_angle(&Vector3::y_axis(), roll_rad)
 }
 
+/// `m v`, written out: nalgebra's general matrix-vector product was a tenth of the run's time
+/// in the loops over points.
+#[inline]
+pub(crate) fn mul(m: &Matrix3<f64>, v: &Vector3<f64>) -> Vector3<f64> {
+    Vector3::new(
+        m[(0, 0)] * v.x + m[(0, 1)] * v.y + m[(0, 2)] * v.z,
+        m[(1, 0)] * v.x + m[(1, 1)] * v.y + m[(1, 2)] * v.z,
+        m[(2, 0)] * v.x + m[(2, 1)] * v.y + m[(2, 2)] * v.z,
+    )
+}
+
 /// An angle difference into (-pi, pi], radians.
 pub(crate) fn wrap_rad(a: f64) -> f64 {
     let r = a.rem_euclid(std::f64::consts::TAU);
@@ -124,7 +135,12 @@ impl Pose {
     /// A sensor-frame point in the CRS.
     #[inline]
     pub fn apply(&self, p: [f64; 3]) -> [f64; 3] {
-        (Vector3::from(self.origin_m) + self.sensor_to_crs * Vector3::from(p)).into()
+        let q = mul(&self.sensor_to_crs, &Vector3::from(p));
+        [
+            self.origin_m[0] + q.x,
+            self.origin_m[1] + q.y,
+            self.origin_m[2] + q.z,
+        ]
     }
 }
 

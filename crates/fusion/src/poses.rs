@@ -236,6 +236,11 @@ pub struct PoseReport {
     pub without_ground: u64,
     /// Gauss-Newton rounds of the estimator.
     pub rounds: usize,
+    /// Seconds registering sweeps and growing the map (one thread, in capture order, while
+    /// the next sweeps are prepared on the others).
+    pub register_seconds: f64,
+    /// Seconds solving the chain.
+    pub solve_seconds: f64,
 }
 
 /// A sweep made ready for registration on a worker thread.
@@ -317,8 +322,8 @@ impl Deskew {
         let k = (x as usize).min(self.knots.len() - 2);
         let w = x - k as f64;
         let (a, b) = (&self.knots[k], &self.knots[k + 1]);
-        let pa = crate::register::mul(&a.0, v) + a.1;
-        let pb = crate::register::mul(&b.0, v) + b.1;
+        let pa = crate::pose::mul(&a.0, v) + a.1;
+        let pb = crate::pose::mul(&b.0, v) + b.1;
         pa + (pb - pa) * w
     }
 }
@@ -424,15 +429,27 @@ where
                 }
             }
         });
+        // Each batch is prepared on the pool while the one before is registered (in capture
+        // order, on this thread).
+        let mut pending: Vec<Option<Prepared>> = Vec::new();
+        let register_all = |chain: &mut Chain, batch: Vec<Option<Prepared>>| {
+            let t = std::time::Instant::now();
+            for p in batch.into_iter().flatten() {
+                chain.push(p);
+            }
+            chain.report.register_seconds += t.elapsed().as_secs_f64();
+        };
         for batch in rx {
             let batch = batch.map_err(|e| Error::Input {
                 message: e.to_string(),
             })?;
-            let prepared: Vec<Option<Prepared>> = batch.par_iter().map(prepare).collect();
-            for p in prepared.into_iter().flatten() {
-                chain.push(p);
-            }
+            let (prepared, ()) = rayon::join(
+                || batch.par_iter().map(prepare).collect::<Vec<_>>(),
+                || register_all(&mut chain, std::mem::take(&mut pending)),
+            );
+            pending = prepared;
         }
+        register_all(&mut chain, pending);
         Ok(())
     })?;
     chain.solve(trajectory, &placer, &boresight, opts.extrinsics.lever_arm_m)
@@ -507,7 +524,9 @@ impl Chain {
         let reg = register(&self.map, &deskewed[..p.registered], pivot);
         let (pose, points, info) = match &reg {
             Some(r) => {
-                let c = |q: &Vector3<f64>| r.rotation * (q - pivot) + pivot + r.translation_m;
+                let m = r.rotation.into_inner();
+                let c =
+                    |q: &Vector3<f64>| crate::pose::mul(&m, &(q - pivot)) + pivot + r.translation_m;
                 self.report.registered += 1;
                 if r.weak > 0 {
                     self.report.degenerate += 1;
@@ -633,7 +652,9 @@ impl Chain {
             });
         }
         problem.knots = std::mem::take(&mut self.knots);
+        let t = std::time::Instant::now();
         let solution = estimator::solve(&problem)?;
+        self.report.solve_seconds = t.elapsed().as_secs_f64();
         self.report.rounds = solution.rounds;
         Ok((
             PoseTrack::new(

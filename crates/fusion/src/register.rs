@@ -14,7 +14,7 @@
 
 use nalgebra::{Matrix3, Matrix3x6, Matrix6, Rotation3, SymmetricEigen, Vector3, Vector6};
 
-use crate::local_map::LocalMap;
+use crate::local_map::{LocalMap, Surface};
 
 /// Most Gauss-Newton rounds; the seed is the GNSS trajectory's motion, good to centimetres,
 /// so a few suffice.
@@ -36,6 +36,10 @@ const WIDE_GATE_M: f64 = 0.6;
 
 /// Rounds with the wide gate.
 const WIDE_ROUNDS: usize = 2;
+
+/// Rounds that look each point's surface up afresh; later rounds keep the last one found
+/// (the correction by then moves points by millimetres, within their cube).
+const ASSOCIATE_ROUNDS: usize = 3;
 
 /// Fewest matched points for a registration.
 const MIN_MATCHED: usize = 50;
@@ -82,17 +86,6 @@ pub fn jacobian(q: &Vector3<f64>, pivot: &Vector3<f64>) -> Matrix3x6<f64> {
     j.fixed_view_mut::<3, 3>(0, 3)
         .copy_from(&Matrix3::identity());
     j
-}
-
-/// `m v`, written out: nalgebra's general product is several times slower in the loops over
-/// points.
-#[inline]
-pub(crate) fn mul(m: &Matrix3<f64>, v: &Vector3<f64>) -> Vector3<f64> {
-    Vector3::new(
-        m[(0, 0)] * v.x + m[(0, 1)] * v.y + m[(0, 2)] * v.z,
-        m[(1, 0)] * v.x + m[(1, 1)] * v.y + m[(1, 2)] * v.z,
-        m[(2, 0)] * v.x + m[(2, 1)] * v.y + m[(2, 2)] * v.z,
-    )
 }
 
 /// The row `nᵀ J` of [`jacobian`] along a direction `n`, for a point `d` from the pivot:
@@ -192,9 +185,12 @@ pub fn register(
     }
     let mut x = Vector6::zeros();
     let mut best = None;
+    let mut found: Vec<Option<&Surface>> = vec![None; points.len()];
     for round in 0..MAX_ROUNDS {
         let wide = (round < WIDE_ROUNDS).then_some(WIDE_GATE_M);
-        let (h, g, matched, cost) = normal_equations(map, points, &pivot, &x, wide);
+        let fresh = round < ASSOCIATE_ROUNDS;
+        let (h, g, matched, cost) =
+            normal_equations(map, points, &pivot, &x, wide, fresh, &mut found);
         if matched < MIN_MATCHED {
             return None;
         }
@@ -234,13 +230,16 @@ pub fn register(
 /// Gauss-Newton normal equations of the points moved by `x`: information `H` and gradient `g`
 /// of the robust cost (perturbations about the moved points), matched count, and the sum of
 /// squared distances of the matched points, sigmas². `wide`: a gate in metres instead of
-/// sigmas, with a Cauchy scale of a third of it.
-fn normal_equations(
-    map: &LocalMap,
+/// sigmas, with a Cauchy scale of a third of it. `fresh`: each point's surface looked up in
+/// `map` and kept in `found`; else the one in `found` is used.
+fn normal_equations<'m>(
+    map: &'m LocalMap,
     points: &[Vector3<f64>],
     pivot: &Vector3<f64>,
     x: &Vector6<f64>,
     wide: Option<f64>,
+    fresh: bool,
+    found: &mut [Option<&'m Surface>],
 ) -> (Matrix6<f64>, Vector6<f64>, usize, f64) {
     let rot = Rotation3::new(Vector3::new(x[0], x[1], x[2]));
     let t = Vector3::new(x[3], x[4], x[5]);
@@ -255,10 +254,19 @@ fn normal_equations(
     let mut gv = [0.0f64; 6];
     let m = rot.into_inner();
     let shift = pivot + t - m * pivot;
-    for p in points {
-        let q = mul(&m, p) + shift;
-        let Some((s, e)) = map.nearest_surface(q) else {
-            continue;
+    for (p, known) in points.iter().zip(found.iter_mut()) {
+        let q = crate::pose::mul(&m, p) + shift;
+        let (s, e) = if fresh {
+            *known = map.nearest_surface(q).map(|(s, _)| s);
+            match *known {
+                Some(s) => (s, s.distance2(&q)),
+                None => continue,
+            }
+        } else {
+            match *known {
+                Some(s) => (s, s.distance2(&q)),
+                None => continue,
+            }
         };
         let w = match wide {
             Some(gate_m) => {
