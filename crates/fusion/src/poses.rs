@@ -2,12 +2,15 @@
 //! odometry, [`crate::register`]), then the GNSS, the odometry and the ground solved together
 //! ([`crate::estimator`]). The result, [`PoseTrack`], places every point of the second pass.
 //!
-//! The first pass reads the capture once: per sweep, its ground tilt ([`crate::level`]), its
-//! points placed with the GNSS trajectory's pose (the seed: deskewed by the trajectory's
-//! motion), thinned to one per 25 cm cube, then registered against the map of the sweeps
-//! before it and added to it. Sweeps are prepared in parallel and registered in capture
-//! order, so the result does not depend on the thread count. What is kept per sweep is a pose
-//! and a few factors, never its points: memory is a few hundred bytes a sweep.
+//! The first pass reads the capture once (every third point): per sweep, its ground tilt
+//! ([`crate::level`]), the seed pose from the GNSS trajectory, the track attitude and that
+//! tilt, and its points thinned to one per 25 cm cube (one per 50 cm cube of those
+//! registered). The sweep is then predicted from the last one (the trajectory's motion, with
+//! the odometry's own turn rate), deskewed at that rate, registered against the map of the
+//! sweeps before it and added to it. Sweeps are prepared in parallel, a batch ahead, and
+//! registered in capture order, so the result does not depend on the thread count. What is
+//! kept per sweep is a pose and a few factors, never its points: memory is a few hundred bytes
+//! a sweep.
 
 use std::sync::mpsc::sync_channel;
 
@@ -43,8 +46,8 @@ const RANGE_M: [f64; 2] = [3.0, 60.0];
 /// Side of the cubes a sweep's points are thinned to for the map (one point each), metres.
 const THIN_CUBE_M: f64 = 0.25;
 
-/// Side of the cubes of the points registered (one each), metres: a point per cube of the
-/// map.
+/// Side of the cubes of the points registered (one each), metres: about 2200 a sweep on a
+/// street (one per 1 m cube halved the time and lost a centimetre in the woodland).
 const REGISTER_CUBE_M: f64 = 0.5;
 
 /// Sweeps decoded and prepared together.
