@@ -455,7 +455,7 @@ where
         register_all(&mut chain, pending);
         Ok(())
     })?;
-    chain.solve(trajectory, &placer, &boresight, opts.extrinsics.lever_arm_m)
+    chain.solve(trajectory, &boresight, opts.extrinsics.lever_arm_m)
 }
 
 /// The first pass's state: the local map, the odometry's last pose and rate, and what each
@@ -470,7 +470,9 @@ struct Chain {
     odometry: Vec<(Rotation3<f64>, Vector3<f64>)>,
     /// The odometry's rate at the last knot (constant-velocity prediction and deskew).
     rate: Rate,
-    tilts: Vec<Option<Tilt>>,
+    /// Per knot: whether the sweep showed ground (its seed then holds the ground's roll and
+    /// pitch).
+    grounded: Vec<bool>,
     /// The CRS's grid scale at each knot.
     grid_scales: Vec<f64>,
     report: PoseReport,
@@ -488,7 +490,7 @@ impl Chain {
             registered: Vec::new(),
             odometry: Vec::new(),
             rate: Rate::default(),
-            tilts: Vec::new(),
+            grounded: Vec::new(),
             grid_scales: Vec::new(),
             report: PoseReport::default(),
         }
@@ -502,13 +504,17 @@ impl Chain {
             return;
         }
         let seed = unscaled(&p.seed);
+        // Seconds since the last sweep, if there is one.
+        let dt = self
+            .knots
+            .last()
+            .map(|last| (p.mid.as_nanos() - last.time.as_nanos()) as f64 * 1e-9);
         // The predicted pose: from the last sweep's odometry pose, the trajectory's motion
         // (GNSS translation, the ground's roll and pitch) with the odometry's own turn rate
         // about the sensor's z carried on (the track's heading lags where a turn tightens);
         // at the start and after a gap, the trajectory's motion alone.
-        let (predicted, rate) = match (self.knots.last(), self.odometry.last()) {
-            (Some(last), Some(odo)) => {
-                let dt = (p.mid.as_nanos() - last.time.as_nanos()) as f64 * 1e-9;
+        let (predicted, rate) = match (self.knots.last(), self.odometry.last(), dt) {
+            (Some(last), Some(odo), Some(dt)) => {
                 let mut rate = Rate::between(&(last.rotation, last.origin_m), &seed, dt);
                 if dt <= MAX_STEP_S && self.registered.last().is_some_and(Option::is_some) {
                     rate.turn.z = self.rate.turn.z;
@@ -543,11 +549,8 @@ impl Chain {
             }
         };
         self.map.insert(&points, pose.1.into());
-        if let (Some(last), Some(odo)) = (self.knots.last(), self.odometry.last()) {
-            let dt = (p.mid.as_nanos() - last.time.as_nanos()) as f64 * 1e-9;
-            if dt > 0.0 {
-                self.rate = Rate::between(odo, &pose, dt);
-            }
+        if let (Some(odo), Some(dt)) = (self.odometry.last(), dt) {
+            self.rate = Rate::between(odo, &pose, dt);
         }
         self.odometry.push(pose);
         self.registered.push(info);
@@ -556,7 +559,7 @@ impl Chain {
             rotation: seed.0,
             origin_m: seed.1,
         });
-        self.tilts.push(p.tilt);
+        self.grounded.push(p.tilt.is_some());
         self.grid_scales.push(p.seed.sensor_to_crs.row(0).norm());
         self.report.sweeps += 1;
     }
@@ -565,7 +568,6 @@ impl Chain {
     fn solve(
         mut self,
         trajectory: &Trajectory,
-        placer: &Placer<'_>,
         boresight: &Rotation3<f64>,
         lever_arm_m: [f64; 3],
     ) -> Result<(PoseTrack, PoseReport)> {
@@ -609,20 +611,18 @@ impl Chain {
             }
         }
         let forward = boresight.inverse() * Vector3::y();
-        let mut cursor = trajectory.cursor();
         for (k, knot) in self.knots.iter().enumerate() {
-            let (up, sigma) = match &self.tilts[k] {
-                Some(_) => (knot.rotation.inverse() * Vector3::z(), GRAVITY_SIGMA_RAD.0),
-                None => {
-                    self.report.without_ground += 1;
-                    let flat = placer.prior_pose(&mut cursor, knot.time, None);
-                    let r = flat.as_ref().map_or(knot.rotation, |p| unscaled(p).0);
-                    (r.inverse() * Vector3::z(), GRAVITY_SIGMA_RAD.1)
-                }
+            // Up as the seed has it: from the ground the sweep saw, else (no tilt in the seed)
+            // from the track's pitch alone, and doubted more.
+            let sigma = if self.grounded[k] {
+                GRAVITY_SIGMA_RAD.0
+            } else {
+                self.report.without_ground += 1;
+                GRAVITY_SIGMA_RAD.1
             };
             problem.gravity.push(GravityFactor {
                 k,
-                up_sensor: up,
+                up_sensor: knot.rotation.inverse() * Vector3::z(),
                 info: sigma.powi(-2),
             });
             let v = knot.rotation * forward;
