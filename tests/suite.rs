@@ -2,7 +2,43 @@
 //! curvature-ramped S-bend on a street, processed with the rig's flags, scored against its
 //! scene, with the self-consistency the report gives a user who has no truth.
 
+use std::path::{Path, PathBuf};
+use std::sync::OnceLock;
+
 use crate::util::{lidarfuse, scratch, text};
+
+/// The street-s-bends scenario, simulated once for the tests that process it.
+fn s_bends() -> &'static Path {
+    static SIM: OnceLock<PathBuf> = OnceLock::new();
+    SIM.get_or_init(|| {
+        let dir = scratch("suite_s_bends_sim");
+        let out = dir.to_string_lossy().into_owned();
+        let sim = lidarfuse(&["simulate", "--scenario", "street-s-bends", "-o", &out]);
+        assert!(sim.status.success(), "{}", text(&sim.stderr));
+        dir
+    })
+}
+
+/// `lidarfuse eval` of `cloud` against the scenario in `sim`: points within 20 m of the path,
+/// every 10th, as JSON.
+fn scored(sim: &Path, cloud: &Path) -> serde_json::Value {
+    let s = |p: &Path| p.to_string_lossy().into_owned();
+    let eval = lidarfuse(&[
+        "eval",
+        &s(cloud),
+        "--scene",
+        &s(&sim.join("scene.json")),
+        "--truth",
+        &s(&sim.join("truth.csv")),
+        "--near-path",
+        "20",
+        "--stride",
+        "10",
+        "--json",
+    ]);
+    assert!(eval.status.success(), "{}", text(&eval.stderr));
+    serde_json::from_str(&text(&eval.stdout)).unwrap()
+}
 
 /// The list names every scenario once, each with the flags for `process` and a description.
 #[test]
@@ -29,17 +65,16 @@ fn scenarios_are_listed_with_their_flags() {
 /// self-consistency agrees that it holds.
 #[test]
 fn s_bends_hold_and_say_so() {
-    let dir = scratch("suite_s_bends");
+    let (sim, dir) = (s_bends(), scratch("suite_s_bends"));
     let d = |f: &str| dir.join(f).to_string_lossy().into_owned();
-    let sim = lidarfuse(&["simulate", "--scenario", "street-s-bends", "-o", &d("")]);
-    assert!(sim.status.success(), "{}", text(&sim.stderr));
+    let input = |f: &str| sim.join(f).to_string_lossy().into_owned();
     let out = lidarfuse(&[
         "process",
-        &d("capture.pcap"),
+        &input("capture.pcap"),
         "--gnss",
-        &d("rtk.nmea"),
+        &input("rtk.nmea"),
         "--gnss",
-        &d("phone.csv"),
+        &input("phone.csv"),
         "--crs",
         "EPSG:23700",
         "--no-estimator",
@@ -58,21 +93,7 @@ fn s_bends_hold_and_say_so() {
     let steps = report["odometry_steps"].as_u64().unwrap();
     assert!(steps > 300, "{report}");
     assert!(report["odometry_steps_unregistered"].as_u64().unwrap() * 20 < steps);
-    let eval = lidarfuse(&[
-        "eval",
-        &d("cloud.las"),
-        "--scene",
-        &d("scene.json"),
-        "--truth",
-        &d("truth.csv"),
-        "--near-path",
-        "20",
-        "--stride",
-        "10",
-        "--json",
-    ]);
-    assert!(eval.status.success(), "{}", text(&eval.stderr));
-    let e: serde_json::Value = serde_json::from_str(&text(&eval.stdout)).unwrap();
+    let e = scored(sim, &dir.join("cloud.las"));
     let fixed = &e["by_rtk_state"][0]["score"];
     assert_eq!(e["by_rtk_state"][0]["state"], "RTK fixed");
     let rmse = fixed["rmse_m"].as_f64().unwrap();
@@ -89,12 +110,16 @@ fn s_bends_hold_and_say_so() {
 /// holds to centimetres in every RTK state, and one worker thread gives the same bytes.
 #[test]
 fn s_bends_with_the_estimator() {
-    let dir = scratch("suite_s_bends_estimator");
+    let (sim, dir) = (s_bends(), scratch("suite_s_bends_estimator"));
     let d = |f: &str| dir.join(f).to_string_lossy().into_owned();
-    let sim = lidarfuse(&["simulate", "--scenario", "street-s-bends", "-o", &d("")]);
-    assert!(sim.status.success(), "{}", text(&sim.stderr));
+    let input = |f: &str| sim.join(f).to_string_lossy().into_owned();
     let run = |out: &str, threads: Option<&str>| {
-        let (capture, rtk, phone, out) = (d("capture.pcap"), d("rtk.nmea"), d("phone.csv"), d(out));
+        let (capture, rtk, phone, out) = (
+            input("capture.pcap"),
+            input("rtk.nmea"),
+            input("phone.csv"),
+            d(out),
+        );
         let mut args = vec![
             "process",
             &capture,
@@ -137,7 +162,7 @@ fn s_bends_with_the_estimator() {
             .map(|l| l.split(',').map(str::to_owned).collect())
             .collect()
     };
-    let (est, truth) = (table(d("cloud.poses.csv")), table(d("truth.csv")));
+    let (est, truth) = (table(d("cloud.poses.csv")), table(input("truth.csv")));
     let col = |t: &[Vec<String>], name: &str| t[0].iter().position(|c| c == name).unwrap();
     let (et, eh) = (col(&est, "gps_time_s"), col(&est, "heading_deg"));
     let (tt, th) = (col(&truth, "gps_time_s"), col(&truth, "heading_deg"));
@@ -161,21 +186,7 @@ fn s_bends_with_the_estimator() {
         "heading RMS {rms} degrees over {}",
         sq.len()
     );
-    let eval = lidarfuse(&[
-        "eval",
-        &d("cloud.las"),
-        "--scene",
-        &d("scene.json"),
-        "--truth",
-        &d("truth.csv"),
-        "--near-path",
-        "20",
-        "--stride",
-        "10",
-        "--json",
-    ]);
-    assert!(eval.status.success(), "{}", text(&eval.stderr));
-    let e: serde_json::Value = serde_json::from_str(&text(&eval.stdout)).unwrap();
+    let e = scored(sim, &dir.join("cloud.las"));
     for (i, state, bound) in [
         (0, "RTK fixed", 0.02),
         (1, "RTK float", 0.06),
