@@ -185,6 +185,9 @@ pub struct EstimateReport {
     pub stationary_epochs: usize,
     /// Filter restarts after runs of rejected fixes.
     pub restarts: usize,
+    /// Sharp fixes that failed the gate but were explained by a harder manoeuvre than the
+    /// motion model's typical one (its noise widened over that interval), and accepted.
+    pub manoeuvres: usize,
     /// The output CRS.
     pub crs: String,
     /// Sources whose errors were modelled with bias states.
@@ -219,14 +222,22 @@ pub fn estimate<S: AsRef<[Fix]>>(
     if sources.len() > 32 {
         return Err(Error::Config("at most 32 GNSS sources".into()));
     }
-    // All fixes in time order, ties by source; each remembers its source index.
+    // All fixes in time order; at one instant the sharpest first (the filter gates, restarts
+    // and widens for a manoeuvre on the first fix it meets), then by source. Each remembers
+    // its source index.
     let mut all: Vec<(usize, &Fix)> = sources
         .iter()
         .enumerate()
         .flat_map(|(i, v)| v.as_ref().iter().map(move |f| (i, f)))
         .filter(|(_, f)| f.position.is_valid())
         .collect();
-    all.sort_by_key(|(i, f)| (f.time, *i));
+    all.sort_by(|(i, f), (j, g)| {
+        let sharp = |f: &Fix| f.sigma.east_m.max(f.sigma.north_m);
+        f.time
+            .cmp(&g.time)
+            .then(sharp(f).total_cmp(&sharp(g)))
+            .then(i.cmp(j))
+    });
     let first = all.first().ok_or(Error::NoData)?.1;
     let crs = opts.crs.resolve(&first.position, opts.backend)?;
     let frame = EnuFrame::new(first.position);
@@ -469,6 +480,10 @@ fn run<const N: usize>(
                 Outcome::Restart => {
                     mask |= 1 << src;
                     report.restarts += 1;
+                }
+                Outcome::Manoeuvre => {
+                    mask |= 1 << src;
+                    report.manoeuvres += 1;
                 }
                 Outcome::Rejected => report.sources[src].rejected += 1,
             }

@@ -7,7 +7,10 @@
 //! with its own covariance; it is applied as scalar updates along the fix's own east/north/up
 //! axes (where its sigmas are independent), which also lets a fix without height observe only
 //! the horizontal. A fix whose innovation is implausible (Mahalanobis distance above the gate)
-//! is rejected; if nothing is accepted for a while although fixes keep coming, the filter
+//! is rejected, unless the fix is sharper than the prediction and a harder manoeuvre (the
+//! motion model's noise widened up to [`MANOEUVRE_SCALES`]) explains it: then the innovation
+//! says the model was wrong, not the fix (a car cornering at 1 g, far above the model's
+//! typical 2-3 m/s²). If nothing is accepted for a while although fixes keep coming, the filter
 //! restarts at the next fix rather than rejecting the truth forever.
 
 use nalgebra::{Matrix3, SMatrix, SVector};
@@ -47,7 +50,14 @@ pub(crate) enum Outcome {
     Rejected,
     /// Accepted by restarting the filter at it.
     Restart,
+    /// Accepted after widening the motion model's noise over the last interval.
+    Manoeuvre,
 }
+
+/// The factors by which the motion model's kinematic noise may be widened, smallest first,
+/// to explain a sharp fix that failed the gate: up to 8 times the model's acceleration (or
+/// jerk) one-sigma.
+pub(crate) const MANOEUVRE_SCALES: [f64; 3] = [4.0, 16.0, 64.0];
 
 /// One filter step: the prediction to `t_s` and the estimate after its measurements.
 #[derive(Clone, Debug)]
@@ -160,6 +170,11 @@ pub(crate) struct Forward<const N: usize> {
     t_s: f64,
     last_accept_s: f64,
     started: bool,
+    /// The state and covariance before the last prediction, its length in seconds, and whether
+    /// it was a standing interval: what a manoeuvre re-predicts from.
+    before: Option<(State<N>, Cov<N>, f64, bool)>,
+    /// Whether a measurement was accepted at the current step.
+    accepted_here: bool,
     pub steps: Vec<Step<N>>,
 }
 
@@ -172,6 +187,8 @@ impl<const N: usize> Forward<N> {
             t_s: 0.0,
             last_accept_s: 0.0,
             started: false,
+            before: None,
+            accepted_here: false,
             steps: Vec::new(),
         }
     }
@@ -180,8 +197,11 @@ impl<const N: usize> Forward<N> {
     /// `standing` says the antenna stood still over the whole interval: no acceleration, so no
     /// process noise, and the standing fixes average into one position.
     pub fn predict_to(&mut self, t_s: f64, standing: bool) {
+        self.before = None;
+        self.accepted_here = false;
         if self.started {
             let dt = (t_s - self.t_s).max(0.0);
+            self.before = Some((self.x, self.p, dt, standing));
             let f = transition::<N>(dt, &self.cfg);
             self.x = f * self.x;
             self.p = f * self.p * f.transpose() + process_noise::<N>(dt, &self.cfg, standing);
@@ -207,20 +227,59 @@ impl<const N: usize> Forward<N> {
             return Outcome::Rejected;
         }
         if d2 <= self.cfg.gate[dims - 1] {
-            self.x = x;
-            self.p = p;
-            self.last_accept_s = m.t_s;
-            if let Some((v, sigma)) = m.velocity {
-                self.velocity_update(&m.axes, v, sigma);
-            }
-            self.close_step();
+            self.accept(m, x, p);
             Outcome::Accepted
+        } else if let Some((x, p)) = self.manoeuvre(m) {
+            self.accept(m, x, p);
+            Outcome::Manoeuvre
         } else if m.t_s - self.last_accept_s > self.cfg.restart_after_s {
             self.start_at(m);
             Outcome::Restart
         } else {
             Outcome::Rejected
         }
+    }
+
+    fn accept(&mut self, m: &Measurement, x: State<N>, p: Cov<N>) {
+        self.x = x;
+        self.p = p;
+        self.last_accept_s = m.t_s;
+        self.accepted_here = true;
+        if let Some((v, sigma)) = m.velocity {
+            self.velocity_update(&m.axes, v, sigma);
+        }
+        self.close_step();
+    }
+
+    /// Re-predicts the current step with the kinematic noise widened by the smallest of
+    /// [`MANOEUVRE_SCALES`] under which `m` passes the gate, and returns the state updated by
+    /// it. Only for the step's first accepted fix, after a moving interval, and for a fix
+    /// whose horizontal one-sigma is below what the model's own noise moves the position by
+    /// over that interval: only such a fix can tell a manoeuvre from its own error (a phone
+    /// fix failing the gate, or any fix inside a gap, is more likely wrong itself).
+    fn manoeuvre(&mut self, m: &Measurement) -> Option<(State<N>, Cov<N>)> {
+        let (x0, p0, dt, standing) = self.before?;
+        let kinematic =
+            process_noise::<N>(dt, &self.cfg, false) - process_noise::<N>(dt, &self.cfg, true);
+        let motion_h_m = (0.5 * (kinematic[(0, 0)] + kinematic[(1, 1)])).sqrt();
+        if self.accepted_here || standing || !(m.sigma[0].max(m.sigma[1]) < motion_h_m) {
+            return None;
+        }
+        let f = transition::<N>(dt, &self.cfg);
+        let x_pred = f * x0;
+        let p_base = f * p0 * f.transpose() + process_noise::<N>(dt, &self.cfg, true);
+        for scale in MANOEUVRE_SCALES {
+            let p_pred = p_base + kinematic * scale;
+            let (x, p, d2, dims) = position_update(&x_pred, &p_pred, m, 3 * self.cfg.order);
+            if dims > 0 && d2 <= self.cfg.gate[dims - 1] {
+                if let Some(step) = self.steps.last_mut() {
+                    step.x_pred = x_pred;
+                    step.p_pred = p_pred;
+                }
+                return Some((x, p));
+            }
+        }
+        None
     }
 
     /// Applies a Doppler velocity (local east and north, m/s) unless it fails the gate.
@@ -295,6 +354,7 @@ impl<const N: usize> Forward<N> {
         }
         self.started = true;
         self.last_accept_s = m.t_s;
+        self.accepted_here = true;
         self.t_s = m.t_s;
         if let Some(step) = self.steps.last_mut() {
             // A restart cuts the chain: the smoother must not pull the new start toward the
@@ -478,5 +538,47 @@ mod tests {
             f.update(&meas(i as f64, 20.0, 0.02));
         }
         assert!((f.x[0] - 20.0).abs() < 0.1, "{}", f.x[0]);
+    }
+
+    /// A car entering a 15 m corner at 12 m/s (9.6 m/s², four times what the car model
+    /// expects), RTK fixes each second: every fix is kept, the corner ones as manoeuvres, and the
+    /// filter ends on the track; a vague fix 20 m off in the corner is still rejected.
+    #[test]
+    fn a_hard_corner_is_a_manoeuvre_and_a_vague_outlier_still_fails() {
+        let car = FilterConfig {
+            model: MotionModel::CAR,
+            ..cfg()
+        };
+        let (v, r) = (12.0, 15.0);
+        let at = |t: f64| -> [f64; 2] {
+            if t <= 5.0 {
+                [v * t, 0.0]
+            } else {
+                let a = v * (t - 5.0) / r;
+                [5.0 * v + r * a.sin(), r - r * a.cos()]
+            }
+        };
+        let fix = |t: f64, offset: f64, sigma: f64| {
+            let p = at(t);
+            Measurement {
+                z: [p[0] + offset, p[1], 0.0],
+                ..meas(t, 0.0, sigma)
+            }
+        };
+        let mut f = Forward::<6>::new(car);
+        let mut outcomes = Vec::new();
+        for i in 0..10 {
+            let t = i as f64;
+            f.predict_to(t, false);
+            outcomes.push(f.update(&fix(t, 0.0, 0.01)));
+            if i == 7 {
+                assert_eq!(f.update(&fix(t, 20.0, 3.0)), Outcome::Rejected);
+            }
+        }
+        assert!(!outcomes.contains(&Outcome::Rejected), "{outcomes:?}");
+        assert!(!outcomes.contains(&Outcome::Restart), "{outcomes:?}");
+        assert!(outcomes[6..].contains(&Outcome::Manoeuvre), "{outcomes:?}");
+        let end = at(9.0);
+        assert!((f.x[0] - end[0]).hypot(f.x[1] - end[1]) < 0.05);
     }
 }
