@@ -50,7 +50,14 @@ pub struct TrackAttitude {
     /// Heading, unwrapped (no jump of 2 pi between neighbours), radians.
     heading_rad: Vec<f64>,
     pitch_rad: Vec<f64>,
+    /// Per sample, the pitch's one-sigma (radians) and the seconds of track its chord spans:
+    /// every instant inside shares the chord's error.
+    pitch_doubt: Vec<(f64, f64)>,
 }
+
+/// Doubt of a pitch where the track is too short for a chord (the trajectory's own pitch,
+/// from its vertical velocity), radians: 3 degrees.
+const NO_CHORD_PITCH_SIGMA_RAD: f64 = 0.05;
 
 impl TrackAttitude {
     /// The chord attitude of `trajectory`. Where the track is too short for a chord (less than
@@ -145,20 +152,44 @@ impl TrackAttitude {
             };
             heading_rad.push(h);
         }
-        let pitch_rad = windows(opts.pitch_baseline_m)
-            .into_iter()
-            .enumerate()
-            .map(|(i, w)| {
-                w.and_then(|(a, b)| pitch_fit(a, b).map(|(p, _)| p))
-                    .unwrap_or(samples[i].pitch_rad)
-            })
-            .collect();
+        let mut pitch_rad = Vec::with_capacity(samples.len());
+        let mut pitch_doubt = Vec::with_capacity(samples.len());
+        for (i, w) in windows(opts.pitch_baseline_m).into_iter().enumerate() {
+            let fit = w.and_then(|(a, b)| Some((pitch_fit(a, b)?.0, a, b)));
+            match fit {
+                Some((p, a, b)) => {
+                    // The chord's ends err independently by the track's vertical doubt.
+                    let sigma =
+                        std::f64::consts::SQRT_2 * samples[i].sigma_position_m[2] / (s[b] - s[a]);
+                    let shared_s = (b - a) as f64 * step_ns as f64 * 1e-9;
+                    pitch_rad.push(p);
+                    pitch_doubt.push((sigma, shared_s));
+                }
+                None => {
+                    pitch_rad.push(samples[i].pitch_rad);
+                    pitch_doubt.push((NO_CHORD_PITCH_SIGMA_RAD, 0.0));
+                }
+            }
+        }
         TrackAttitude {
             start_ns,
             step_ns,
             heading_rad,
             pitch_rad,
+            pitch_doubt,
         }
+    }
+
+    /// The doubt of the pitch at `t` (the nearest sample's): one-sigma, radians, and the seconds
+    /// of track whose instants share its error (one chord spans them; zero where there is no
+    /// chord). A chord over 10 m of a 2 cm track doubts its pitch by 0.16 degrees.
+    pub fn pitch_doubt(&self, t: GpsTime) -> (f64, f64) {
+        let x = ((t.as_nanos() - self.start_ns) as f64 / self.step_ns as f64).max(0.0);
+        let i = (x.round() as usize).min(self.pitch_doubt.len().saturating_sub(1));
+        self.pitch_doubt
+            .get(i)
+            .copied()
+            .unwrap_or((NO_CHORD_PITCH_SIGMA_RAD, 0.0))
     }
 
     /// Heading and pitch at `t`, radians, interpolated; clamped to the track's ends.
@@ -321,5 +352,24 @@ mod tests {
         let att = TrackAttitude::new(&traj, &ChordOptions::default());
         let (h, _) = at(&att, t_turn - 1.0 / v);
         assert!(h.to_degrees().abs() < 0.5, "{}", h.to_degrees());
+    }
+
+    /// The pitch's doubt follows its chord: on the move, the track's vertical doubt over 10 m
+    /// of travel, shared by the 10 m's seconds; standing before setting off, one chord serves
+    /// the whole stop and what follows, so its seconds cover the stop.
+    #[test]
+    fn pitch_doubt_is_the_chords() {
+        let v = 1.0;
+        let traj = trajectory(60, |t| [0.0, v * (t - 10.0).max(0.0), 0.0]);
+        let att = TrackAttitude::new(&traj, &ChordOptions::default());
+        let t = |s: f64| GpsTime::from_nanos(1_300_000_000_000_000_000 + (s * 1e9) as i64);
+        let (sigma, shared_s) = att.pitch_doubt(t(35.0));
+        let up_m = traj.at(t(35.0)).unwrap().sigma_position_m[2];
+        let want = std::f64::consts::SQRT_2 * up_m / 10.0;
+        assert!((sigma / want - 1.0).abs() < 0.05, "{sigma} {want}");
+        assert!((shared_s - 10.0 / v).abs() < 0.2, "{shared_s}");
+        let (standing, shared_s) = att.pitch_doubt(t(2.0));
+        assert!(standing.is_finite() && standing > 0.0);
+        assert!(shared_s > 10.0, "{shared_s}");
     }
 }

@@ -84,8 +84,10 @@ pub struct GravityFactor {
     pub k: usize,
     /// Up in the sensor frame (unit vector).
     pub up_sensor: Vector3<f64>,
-    /// Information of each component, 1/rad².
-    pub info: f64,
+    /// Information of the residual (the estimated up minus `up_sensor`, sensor frame),
+    /// 1/rad²: pitch and roll may be known differently well (the track's slope is shared by
+    /// many sweeps, the ground's roll is each sweep's own).
+    pub info: Matrix3<f64>,
 }
 
 /// The heading of the vehicle's forward axis at knot `k`.
@@ -331,7 +333,7 @@ fn linearise(p: &Problem, at: &[Knot]) -> Normal {
     }
     for f in &p.gravity {
         let (r, j) = gravity_terms(f, &at[f.k]);
-        n.unary(f.k, &j, &(Matrix3::identity() * f.info), &r);
+        n.unary(f.k, &j, &f.info, &r);
     }
     for f in &p.heading {
         let (r, j) = heading_terms(f, &at[f.k]);
@@ -352,7 +354,7 @@ fn linearise(p: &Problem, at: &[Knot]) -> Normal {
 /// let knots = (0..10).map(|k| Knot { time: t(k), rotation: Rotation3::from_euler_angles(0.0, 0.0, 0.1), origin_m: Vector3::new(2.0, k as f64, 0.0) }).collect();
 /// let relative = (0..9).map(|k| RelativeFactor { k, rotation: Rotation3::identity(), translation_m: Vector3::new(0.0, 1.0, 0.0), info: Matrix6::identity() * 1e4 }).collect();
 /// let gnss = (0..9).map(|k| GnssFactor { k, w: 0.0, antenna_m: Vector3::new(0.0, k as f64, 0.3), info: Matrix3::identity() * 1e4 }).collect();
-/// let gravity = (0..10).map(|k| GravityFactor { k, up_sensor: Vector3::z(), info: 1e4 }).collect();
+/// let gravity = (0..10).map(|k| GravityFactor { k, up_sensor: Vector3::z(), info: Matrix3::identity() * 1e4 }).collect();
 /// let p = Problem { knots, lever_sensor_m: Vector3::new(0.0, 0.0, 0.3), gnss, relative, gravity, heading: vec![] };
 /// let s = solve(&p).unwrap();
 /// assert!(s.knots.iter().enumerate().all(|(k, n)| (n.origin_m - Vector3::new(0.0, k as f64, 0.0)).norm() < 1e-6));
@@ -485,7 +487,7 @@ mod tests {
         let grav = GravityFactor {
             k: 0,
             up_sensor: Vector3::new(0.01, -0.02, 1.0).normalize(),
-            info: 1.0,
+            info: Matrix3::identity(),
         };
         let (_, j) = gravity_terms(&grav, &a);
         close(
@@ -597,7 +599,7 @@ mod tests {
             .map(|k| GravityFactor {
                 k,
                 up_sensor: Vector3::z(),
-                info: 1e6,
+                info: Matrix3::identity() * 1e6,
             })
             .collect();
         let heading = vec![HeadingFactor {

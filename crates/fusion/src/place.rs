@@ -361,6 +361,14 @@ impl<'a> Placer<'a> {
         crate::profile::pitch_correction(&pairs).unwrap_or(0.0)
     }
 
+    /// The doubt of [`Placer::prior_pose`]'s pitch from the track at `t`: one-sigma, radians,
+    /// and the seconds of track sharing its error ([`TrackAttitude::pitch_doubt`]).
+    pub(crate) fn pitch_doubt(&self, t: GpsTime) -> (f64, f64) {
+        self.track
+            .as_ref()
+            .map_or((0.05, 0.0), |track| track.pitch_doubt(t))
+    }
+
     /// The pose at `t` from the trajectory, the track attitude and, where given, the sweep's
     /// ground tilt (no unrocking, no ground profile, no odometry): the seed of the LiDAR
     /// odometry ([`crate::poses`]).

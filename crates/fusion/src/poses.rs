@@ -61,8 +61,9 @@ const ODOMETRY_INFLATE: f64 = 4.0;
 /// translation metres): the chain's fallback where a sweep is not registered.
 const MOTION_SIGMA: (f64, f64) = (0.017, 0.05);
 
-/// Doubt of up from a sweep's ground, radians (the ground's own slope across the track is
-/// taken as zero); where a sweep shows no ground, up from the track's pitch.
+/// Doubt of a sweep's roll and pitch against the ground it shows, radians (the ground's own
+/// slope across the track is taken as zero); where a sweep shows no ground, of its roll taken
+/// as zero. The pitch adds the doubt of the track's slope ([`crate::attitude::TrackAttitude::pitch_doubt`]).
 const GRAVITY_SIGMA_RAD: (f64, f64) = (0.009, 0.05);
 
 /// Doubt of the track's heading, radians (20 degrees): it only holds the heading where
@@ -252,6 +253,9 @@ struct Prepared {
     /// The seed pose at the sweep's middle (trajectory, track attitude, ground tilt).
     seed: Pose,
     tilt: Option<Tilt>,
+    /// The doubt of the seed's pitch from the track: one-sigma (radians) and the seconds of
+    /// track that share its error.
+    pitch_doubt: (f64, f64),
     /// Points for the map, sensor frame (metres), with their firing time from the middle
     /// (seconds), for deskewing; those registered first.
     points: Vec<(Vector3<f64>, f64)>,
@@ -395,6 +399,7 @@ where
             mid,
             seed,
             tilt,
+            pitch_doubt: placer.pitch_doubt(mid),
             points,
             registered,
         })
@@ -473,6 +478,8 @@ struct Chain {
     /// Per knot: whether the sweep showed ground (its seed then holds the ground's roll and
     /// pitch).
     grounded: Vec<bool>,
+    /// Per knot: the doubt of the seed's pitch from the track (see [`Prepared`]).
+    pitch_doubts: Vec<(f64, f64)>,
     /// The CRS's grid scale at each knot.
     grid_scales: Vec<f64>,
     report: PoseReport,
@@ -491,6 +498,7 @@ impl Chain {
             odometry: Vec::new(),
             rate: Rate::default(),
             grounded: Vec::new(),
+            pitch_doubts: Vec::new(),
             grid_scales: Vec::new(),
             report: PoseReport::default(),
         }
@@ -560,6 +568,7 @@ impl Chain {
             origin_m: seed.1,
         });
         self.grounded.push(p.tilt.is_some());
+        self.pitch_doubts.push(p.pitch_doubt);
         self.grid_scales.push(p.seed.sensor_to_crs.row(0).norm());
         self.report.sweeps += 1;
     }
@@ -611,19 +620,29 @@ impl Chain {
             }
         }
         let forward = boresight.inverse() * Vector3::y();
+        let lateral = boresight.inverse() * Vector3::x();
+        let span_s = (self.knots[n - 1].time.as_nanos() - self.knots[0].time.as_nanos()) as f64;
+        let knots_per_s = (n - 1) as f64 / (span_s * 1e-9).max(1e-9);
         for (k, knot) in self.knots.iter().enumerate() {
-            // Up as the seed has it: from the ground the sweep saw, else (no tilt in the seed)
-            // from the track's pitch alone, and doubted more.
-            let sigma = if self.grounded[k] {
+            // Up as the seed has it: roll from the ground the sweep saw, pitch from the ground
+            // and the track's slope; without ground, the track's slope alone and no roll, doubted
+            // more. The slope's error is shared by every sweep of its chord, so each of them
+            // carries only its share of the chord's information.
+            let ground = if self.grounded[k] {
                 GRAVITY_SIGMA_RAD.0
             } else {
                 self.report.without_ground += 1;
                 GRAVITY_SIGMA_RAD.1
             };
+            let (slope, shared_s) = self.pitch_doubts[k];
+            let pitch2 = ground * ground + slope * slope * (shared_s * knots_per_s).max(1.0);
+            let up_sensor = knot.rotation.inverse() * Vector3::z();
             problem.gravity.push(GravityFactor {
                 k,
-                up_sensor: knot.rotation.inverse() * Vector3::z(),
-                info: sigma.powi(-2),
+                up_sensor,
+                info: (lateral * lateral.transpose() + up_sensor * up_sensor.transpose())
+                    / (ground * ground)
+                    + forward * forward.transpose() / pitch2,
             });
             let v = knot.rotation * forward;
             problem.heading.push(HeadingFactor {
