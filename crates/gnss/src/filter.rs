@@ -262,7 +262,8 @@ impl<const N: usize> Forward<N> {
         let kinematic =
             process_noise::<N>(dt, &self.cfg, false) - process_noise::<N>(dt, &self.cfg, true);
         let motion_h_m = (0.5 * (kinematic[(0, 0)] + kinematic[(1, 1)])).sqrt();
-        if self.accepted_here || standing || !(m.sigma[0].max(m.sigma[1]) < motion_h_m) {
+        let sharp = m.sigma[0].max(m.sigma[1]) < motion_h_m;
+        if self.accepted_here || standing || !sharp {
             return None;
         }
         let f = transition::<N>(dt, &self.cfg);
