@@ -378,7 +378,10 @@ where
         let tilt = ground_tilt(&frame.points, &boresight, &level);
         let seed = placer.prior_pose(&mut trajectory.cursor(), mid, tilt.as_ref())?;
         let [r0, r1] = RANGE_M.map(|r| r * r);
-        let (mut seen, mut coarse) = (FxHashSet::default(), FxHashSet::default());
+        // Sized for the sweep up front: grown from empty, rehashing was a tenth of the pass.
+        let set =
+            || FxHashSet::with_capacity_and_hasher(frame.points.len() / 2, Default::default());
+        let (mut seen, mut coarse) = (set(), set());
         let (mut points, mut rest) = (Vec::new(), Vec::new());
         for p in &frame.points {
             let v = Vector3::new(f64::from(p.x_m), f64::from(p.y_m), f64::from(p.z_m));

@@ -14,6 +14,8 @@
 
 use nalgebra::{Matrix3, Matrix3x6, Matrix6, Rotation3, SymmetricEigen, Vector3, Vector6};
 
+use rayon::prelude::*;
+
 use crate::local_map::{LocalMap, Surface};
 
 /// Most Gauss-Newton rounds; the seed is the GNSS trajectory's motion, good to centimetres,
@@ -39,7 +41,7 @@ const WIDE_ROUNDS: usize = 2;
 
 /// Rounds that look each point's surface up afresh; later rounds keep the last one found
 /// (the correction by then moves points by millimetres, within their cube).
-const ASSOCIATE_ROUNDS: usize = 3;
+const ASSOCIATE_ROUNDS: usize = 2;
 
 /// Fewest matched points for a registration.
 const MIN_MATCHED: usize = 50;
@@ -227,11 +229,26 @@ pub fn register(
     })
 }
 
+/// Points per share of the normal equations summed on one thread: a fixed size, so the sums
+/// (and the output) do not depend on the thread count.
+const CHUNK: usize = 256;
+
+/// One share of the normal equations: the upper triangle of `H` row by row, the gradient,
+/// the matched count and the sum of squared distances, sigmas².
+#[derive(Clone, Copy)]
+struct Terms {
+    hu: [f64; 21],
+    gv: [f64; 6],
+    matched: usize,
+    cost: f64,
+}
+
 /// Gauss-Newton normal equations of the points moved by `x`: information `H` and gradient `g`
 /// of the robust cost (perturbations about the moved points), matched count, and the sum of
 /// squared distances of the matched points, sigmas². `wide`: a gate in metres instead of
 /// sigmas, with a Cauchy scale of a third of it. `fresh`: each point's surface looked up in
-/// `map` and kept in `found`; else the one in `found` is used.
+/// `map` and kept in `found`; else the one in `found` is used. Shares of [`CHUNK`] points
+/// run in parallel and are added in order.
 fn normal_equations<'m>(
     map: &'m LocalMap,
     points: &[Vector3<f64>],
@@ -242,32 +259,71 @@ fn normal_equations<'m>(
     found: &mut [Option<&'m Surface>],
 ) -> (Matrix6<f64>, Vector6<f64>, usize, f64) {
     let rot = Rotation3::new(Vector3::new(x[0], x[1], x[2]));
-    let t = Vector3::new(x[3], x[4], x[5]);
+    let m = rot.into_inner();
+    let shift = pivot + Vector3::new(x[3], x[4], x[5]) - m * pivot;
+    let shares: Vec<Terms> = points
+        .par_chunks(CHUNK)
+        .zip(found.par_chunks_mut(CHUNK))
+        .map(|(points, found)| share(map, points, found, &m, &shift, pivot, wide, fresh))
+        .collect();
+    let mut total = Terms {
+        hu: [0.0; 21],
+        gv: [0.0; 6],
+        matched: 0,
+        cost: 0.0,
+    };
+    for t in &shares {
+        for (a, b) in total.hu.iter_mut().zip(&t.hu) {
+            *a += b;
+        }
+        for (a, b) in total.gv.iter_mut().zip(&t.gv) {
+            *a += b;
+        }
+        total.matched += t.matched;
+        total.cost += t.cost;
+    }
     let mut h = Matrix6::zeros();
-    let mut g = Vector6::zeros();
-    let (mut matched, mut cost) = (0, 0.0);
+    let mut idx = 0;
+    for a in 0..6 {
+        for b in a..6 {
+            h[(a, b)] = total.hu[idx];
+            h[(b, a)] = total.hu[idx];
+            idx += 1;
+        }
+    }
+    (h, Vector6::from(total.gv), total.matched, total.cost)
+}
+
+/// The normal equations' share of `points` (see [`normal_equations`]); `m` and `shift` move
+/// a point: `q = m p + shift`.
+#[allow(clippy::too_many_arguments)]
+fn share<'m>(
+    map: &'m LocalMap,
+    points: &[Vector3<f64>],
+    found: &mut [Option<&'m Surface>],
+    m: &Matrix3<f64>,
+    shift: &Vector3<f64>,
+    pivot: &Vector3<f64>,
+    wide: Option<f64>,
+    fresh: bool,
+) -> Terms {
     let gate = GATE_SIGMAS * GATE_SIGMAS;
     let c2 = CAUCHY_SIGMAS * CAUCHY_SIGMAS;
     // The upper triangle of H, row by row, accumulated as plain arrays (rank-one updates per
     // thin direction: nalgebra's general products were most of the time).
-    let mut hu = [0.0f64; 21];
-    let mut gv = [0.0f64; 6];
-    let m = rot.into_inner();
-    let shift = pivot + t - m * pivot;
+    let mut t = Terms {
+        hu: [0.0; 21],
+        gv: [0.0; 6],
+        matched: 0,
+        cost: 0.0,
+    };
     for (p, known) in points.iter().zip(found.iter_mut()) {
-        let q = crate::pose::mul(&m, p) + shift;
-        let (s, e) = if fresh {
+        let q = crate::pose::mul(m, p) + shift;
+        if fresh {
             *known = map.nearest_surface(q).map(|(s, _)| s);
-            match *known {
-                Some(s) => (s, s.distance2(&q)),
-                None => continue,
-            }
-        } else {
-            match *known {
-                Some(s) => (s, s.distance2(&q)),
-                None => continue,
-            }
-        };
+        }
+        let Some(s) = *known else { continue };
+        let e = s.distance2(&q);
         let w = match wide {
             Some(gate_m) => {
                 // Distance in metres along the thin directions: each sigma times its spread.
@@ -296,25 +352,16 @@ fn normal_equations<'m>(
             for a in 0..6 {
                 let ja = j[a] * w;
                 for jb in &j[a..] {
-                    hu[idx] += ja * jb;
+                    t.hu[idx] += ja * jb;
                     idx += 1;
                 }
-                gv[a] += j[a] * rn;
+                t.gv[a] += j[a] * rn;
             }
         }
-        matched += 1;
-        cost += e;
+        t.matched += 1;
+        t.cost += e;
     }
-    let mut idx = 0;
-    for a in 0..6 {
-        for b in a..6 {
-            h[(a, b)] = hu[idx];
-            h[(b, a)] = hu[idx];
-            idx += 1;
-        }
-    }
-    g.copy_from_slice(&gv);
-    (h, g, matched, cost)
+    t
 }
 
 #[cfg(test)]
