@@ -186,6 +186,33 @@ fn s_bends_with_the_estimator() {
         "heading RMS {rms} degrees over {}",
         sq.len()
     );
+    // The trajectory CSV carries the vehicle's roll, pitch and yaw per GNSS epoch: against
+    // the truth at the same instant (the nearest of its 200 Hz rows).
+    let traj = table(d("cloud.trajectory.csv"));
+    let tc = col(&traj, "gps_time_s");
+    for (ours, theirs, bound) in [
+        ("yaw_deg", "heading_deg", 0.1),
+        ("pitch_deg", "pitch_deg", 0.2),
+        ("roll_deg", "roll_deg", 0.2),
+    ] {
+        let (c, w) = (col(&traj, ours), col(&truth, theirs));
+        let mut sq = Vec::new();
+        for r in &traj[1..] {
+            let t: f64 = r[tc].parse().unwrap();
+            let i = truth_rows.partition_point(|&(x, _)| x < t);
+            let (Some(row), Ok(got)) = (truth.get(i + 1), r[c].parse::<f64>()) else {
+                continue;
+            };
+            let want: f64 = row[w].parse().unwrap();
+            sq.push(((got - want + 540.0).rem_euclid(360.0) - 180.0).powi(2));
+        }
+        let rms = (sq.iter().sum::<f64>() / sq.len().max(1) as f64).sqrt();
+        assert!(
+            sq.len() > 60 && rms < bound,
+            "trajectory {ours} RMS {rms} degrees over {} epochs",
+            sq.len()
+        );
+    }
     let e = scored(sim, &dir.join("cloud.las"));
     for (i, state, bound) in [
         (0, "RTK fixed", 0.02),

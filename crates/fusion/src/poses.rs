@@ -188,6 +188,30 @@ impl PoseTrack {
         Ok(())
     }
 
+    /// The vehicle's attitude at `t`, as the trajectory files carry it: that of the knot
+    /// nearest `t` (knots are a sweep apart, 0.1 s at 600 rpm), `None` farther than 0.1 s
+    /// outside the knots.
+    pub fn attitude_at(&self, t: GpsTime) -> Option<gnss::export::Attitude> {
+        let n = self.times_ns.len();
+        let t = t.as_nanos();
+        if n == 0 || t < self.times_ns[0] - EDGE_NS || t > self.times_ns[n - 1] + EDGE_NS {
+            return None;
+        }
+        let i = self.times_ns.partition_point(|&x| x <= t);
+        let k = match (i.checked_sub(1), (i < n).then_some(i)) {
+            (Some(a), Some(b)) if self.times_ns[b] - t < t - self.times_ns[a] => b,
+            (Some(a), _) => a,
+            (None, _) => 0,
+        };
+        let (a, sd) = self.attitude_at_knot(k);
+        Some(gnss::export::Attitude {
+            roll_deg: a[0].to_degrees(),
+            pitch_deg: a[1].to_degrees(),
+            yaw_deg: a[2].to_degrees(),
+            sigma_deg: sd.map(f64::to_degrees),
+        })
+    }
+
     /// Roll, pitch and heading of the vehicle at knot `k` (radians; heading clockwise from
     /// grid north, `Rz(-heading) Rx(pitch) Ry(roll)` as [`crate::pose::attitude`]) and their
     /// one-sigma doubts.

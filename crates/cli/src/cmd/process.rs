@@ -524,12 +524,21 @@ fn write_sidecars(
         name(".trajectory.geojson"),
         name(".report.json"),
     );
+    // With the estimator, each sample also carries the vehicle's roll, pitch and yaw.
+    let attitude: Option<Vec<_>> =
+        poses.map(|track| samples.iter().map(|s| track.attitude_at(s.time)).collect());
     let mut f = AtomicFile::create(&csv).with_context(|| format!("writing {}", csv.display()))?;
-    export::write_csv(f.writer(), &samples)?;
+    match &attitude {
+        Some(a) => export::write_csv_with_attitude(f.writer(), &samples, a)?,
+        None => export::write_csv(f.writer(), &samples)?,
+    }
     f.commit()?;
     let mut f =
         AtomicFile::create(&geojson).with_context(|| format!("writing {}", geojson.display()))?;
-    export::write_geojson(f.writer(), trajectory, &samples)?;
+    match &attitude {
+        Some(a) => export::write_geojson_with_attitude(f.writer(), trajectory, &samples, a)?,
+        None => export::write_geojson(f.writer(), trajectory, &samples)?,
+    }
     f.commit()?;
     let mut files = vec![csv.clone(), geojson.clone()];
     if let Some(track) = poses {
