@@ -191,9 +191,9 @@ fn s_bends_with_the_estimator() {
     let traj = table(d("cloud.trajectory.csv"));
     let tc = col(&traj, "gps_time_s");
     for (ours, theirs, bound) in [
-        ("yaw_deg", "heading_deg", 0.1),
-        ("pitch_deg", "pitch_deg", 0.2),
-        ("roll_deg", "roll_deg", 0.2),
+        ("vehicle_yaw_deg", "heading_deg", 0.1),
+        ("vehicle_pitch_deg", "pitch_deg", 0.2),
+        ("vehicle_roll_deg", "roll_deg", 0.2),
     ] {
         let (c, w) = (col(&traj, ours), col(&truth, theirs));
         let mut sq = Vec::new();

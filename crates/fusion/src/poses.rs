@@ -188,26 +188,26 @@ impl PoseTrack {
         Ok(())
     }
 
-    /// The vehicle's attitude at `t`, as the trajectory files carry it: that of the knot
-    /// nearest `t` (knots are a sweep apart, 0.1 s at 600 rpm), `None` farther than 0.1 s
-    /// outside the knots.
+    /// The vehicle's attitude at `t`, as the trajectory files carry it: the rotation
+    /// interpolated along the geodesic between the knots around `t` (as [`PoseTrack::pose_at`]),
+    /// the doubts of the nearer knot; `None` farther than 0.1 s outside the knots.
     pub fn attitude_at(&self, t: GpsTime) -> Option<gnss::export::Attitude> {
         let n = self.times_ns.len();
         let t = t.as_nanos();
-        if n == 0 || t < self.times_ns[0] - EDGE_NS || t > self.times_ns[n - 1] + EDGE_NS {
+        if n < 2 || t < self.times_ns[0] - EDGE_NS || t > self.times_ns[n - 1] + EDGE_NS {
             return None;
         }
-        let i = self.times_ns.partition_point(|&x| x <= t);
-        let k = match (i.checked_sub(1), (i < n).then_some(i)) {
-            (Some(a), Some(b)) if self.times_ns[b] - t < t - self.times_ns[a] => b,
-            (Some(a), _) => a,
-            (None, _) => 0,
-        };
-        let (a, sd) = self.attitude_at_knot(k);
+        let k = self.times_ns.partition_point(|&x| x <= t).clamp(1, n - 1) - 1;
+        let (a, b) = (self.times_ns[k], self.times_ns[k + 1]);
+        let w = (t - a) as f64 / (b - a).max(1) as f64;
+        let turn = crate::estimator::log(&(self.rotations[k].inverse() * self.rotations[k + 1]));
+        let rotation = self.rotations[k] * Rotation3::new(turn * w);
+        let near = if w < 0.5 { k } else { k + 1 };
+        let (angles, sd) = self.attitude(&rotation, &self.covariances[near]);
         Some(gnss::export::Attitude {
-            roll_deg: a[0].to_degrees(),
-            pitch_deg: a[1].to_degrees(),
-            yaw_deg: a[2].to_degrees(),
+            roll_deg: angles[0].to_degrees(),
+            pitch_deg: angles[1].to_degrees(),
+            yaw_deg: angles[2].to_degrees(),
             sigma_deg: sd.map(f64::to_degrees),
         })
     }
@@ -216,14 +216,19 @@ impl PoseTrack {
     /// grid north, `Rz(-heading) Rx(pitch) Ry(roll)` as [`crate::pose::attitude`]) and their
     /// one-sigma doubts.
     pub fn attitude_at_knot(&self, k: usize) -> ([f64; 3], [f64; 3]) {
-        let vehicle = self.rotations[k] * self.vehicle_to_sensor;
+        self.attitude(&self.rotations[k], &self.covariances[k])
+    }
+
+    /// Roll, pitch and heading of the vehicle whose sensor has `rotation` (sensor axes into
+    /// CRS axes), and their doubts from the pose covariance `c`, radians.
+    fn attitude(&self, rotation: &Rotation3<f64>, c: &Matrix6<f64>) -> ([f64; 3], [f64; 3]) {
+        let vehicle = rotation * self.vehicle_to_sensor;
         let m = vehicle.matrix();
         // Columns: sensor x (right), y (forward), z (up) in CRS axes.
         let (fwd, right) = (m.column(1), m.column(0));
         let heading = fwd.x.atan2(fwd.y);
         let pitch = fwd.z.clamp(-1.0, 1.0).asin();
         let roll = (-right.z).clamp(-1.0, 1.0).asin();
-        let c = &self.covariances[k];
         // Small angles: heading about -z, pitch about the right axis, roll about forward.
         let sd = |axis: Vector3<f64>| {
             let a = axis.normalize();

@@ -9,9 +9,9 @@ use crate::Result;
 pub const CSV_HEADER: &str = "gps_time_s,utc,x_m,y_m,z_m,sigma_x_m,sigma_y_m,sigma_z_m,vx_mps,vy_mps,vz_mps,heading_deg,sigma_heading_deg,heading_held,pitch_deg,stationary,sources,confidence_pct\n";
 
 /// Extra CSV columns of [`write_csv_with_attitude`]: the vehicle's roll, pitch and yaw and
-/// their one-sigma doubts, degrees.
-pub const ATTITUDE_COLUMNS: &str =
-    ",roll_deg,pitch_deg,yaw_deg,sigma_roll_deg,sigma_pitch_deg,sigma_yaw_deg";
+/// their one-sigma doubts, degrees. Named `vehicle_*` apart from [`CSV_HEADER`]'s
+/// `heading_deg` and `pitch_deg`, which are the track's (the antenna's motion).
+pub const ATTITUDE_COLUMNS: &str = ",vehicle_roll_deg,vehicle_pitch_deg,vehicle_yaw_deg,sigma_vehicle_roll_deg,sigma_vehicle_pitch_deg,sigma_vehicle_yaw_deg";
 
 /// The vehicle's attitude at a sample, as an estimator that also sees the LiDAR gives it
 /// (a single antenna gives no roll): degrees, yaw clockwise from grid north (the CRS's), with
@@ -66,7 +66,7 @@ pub fn write_csv(w: &mut impl Write, samples: &[Sample]) -> io::Result<()> {
 /// let mut out = Vec::new();
 /// write_csv_with_attitude(&mut out, &[], &[]).unwrap();
 /// let header = String::from_utf8(out).unwrap();
-/// assert!(header.trim_end().ends_with("sigma_yaw_deg"));
+/// assert!(header.trim_end().ends_with("sigma_vehicle_yaw_deg"));
 /// # let _ = Attitude::default();
 /// ```
 pub fn write_csv_with_attitude(
@@ -131,9 +131,8 @@ pub fn write_geojson(w: &mut impl Write, traj: &Trajectory, samples: &[Sample]) 
     write_features(w, traj, samples, None)
 }
 
-/// [`write_geojson`] with the vehicle's attitude per sample as the Points' `roll_deg`,
-/// `pitch_deg`, `yaw_deg` and `sigma_roll_deg`/`sigma_pitch_deg`/`sigma_yaw_deg` properties
-/// (left out where a sample has none). `attitude` holds one entry per sample.
+/// [`write_geojson`] with the vehicle's attitude per sample as the Points' properties named
+/// as [`ATTITUDE_COLUMNS`] (left out where a sample has none). `attitude` holds one entry per sample.
 pub fn write_geojson_with_attitude(
     w: &mut impl Write,
     traj: &Trajectory,
@@ -174,7 +173,7 @@ fn write_features(
     for (i, (s, c)) in samples.iter().zip(&coords).enumerate() {
         let att = match attitude.and_then(|a| a.get(i).copied().flatten()) {
             Some(a) => format!(
-                ",\"roll_deg\":{:.4},\"pitch_deg\":{:.4},\"yaw_deg\":{:.4},\"sigma_roll_deg\":{:.4},\"sigma_pitch_deg\":{:.4},\"sigma_yaw_deg\":{:.4}",
+                ",\"vehicle_roll_deg\":{:.4},\"vehicle_pitch_deg\":{:.4},\"vehicle_yaw_deg\":{:.4},\"sigma_vehicle_roll_deg\":{:.4},\"sigma_vehicle_pitch_deg\":{:.4},\"sigma_vehicle_yaw_deg\":{:.4}",
                 a.roll_deg, a.pitch_deg, a.yaw_deg, a.sigma_deg[0], a.sigma_deg[1], a.sigma_deg[2]
             ),
             None => String::new(),
