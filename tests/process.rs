@@ -377,3 +377,50 @@ fn demo_runs() {
     );
     assert!(dir.join("cloud.laz").exists() && dir.join("cloud.report.json").exists());
 }
+
+/// The library's one entry point does the whole job alone: a Rust caller with a capture, the
+/// fixes of its logs and the defaults gets a cloud on the scene's surfaces and every sweep's
+/// pose, and `lidarfuse process` with the same inputs writes the same bytes (the command only
+/// parses flags around that call).
+#[test]
+fn the_library_call_does_the_whole_job() {
+    use lidarfuse::fusion::georeference::{georeference, Inputs};
+    use lidarfuse::gnss::{self, ReadOptions};
+    let dir = scratch("process-library");
+    let sim = simulate(&dir, "30", &["--no-float"]);
+    let fixes: Vec<Vec<gnss::Fix>> = ["rtk.nmea", "phone.csv"]
+        .iter()
+        .enumerate()
+        .map(|(i, f)| {
+            let opts = ReadOptions {
+                source: i as u16,
+                ..Default::default()
+            };
+            gnss::read_log(&sim.join(f), &opts).unwrap().fixes
+        })
+        .collect();
+    let (lib, cli) = (dir.join("lib.las"), dir.join("cli.las"));
+    let inputs = Inputs {
+        capture: &sim.join("capture.pcap"),
+        capture_opts: &Default::default(),
+        fixes: &fixes,
+        estimate: &Default::default(),
+        config: &Default::default(),
+        output: &lib,
+        system_identifier: "lidarfuse mobile LiDAR",
+    };
+    let run = georeference(inputs, &|_| {}).unwrap();
+    let (_, poses) = run.poses.as_ref().expect("the estimator is the default");
+    assert!(
+        poses.sweeps >= 290 && poses.registered * 100 >= poses.sweeps * 95,
+        "{poses:?}"
+    );
+    assert_eq!(run.report.frames_outside, 0);
+    let e = eval(&sim, &lib);
+    assert_eq!(e["by_rtk_state"][0]["state"], "RTK fixed");
+    let rmse = e["by_rtk_state"][0]["score"]["rmse_m"].as_f64().unwrap();
+    assert!(rmse < 0.04, "RTK fixed RMSE {rmse} m");
+    let out = process(&sim, &cli, true, &[]);
+    assert!(out.status.success(), "{}", text(&out.stderr));
+    assert!(std::fs::read(&lib).unwrap() == std::fs::read(&cli).unwrap());
+}

@@ -26,6 +26,9 @@ pub enum Error {
         /// What is wrong, naming the setting (and the file and line, for a config file).
         message: String,
     },
+    /// The GNSS trajectory could not be estimated from the fixes.
+    #[error(transparent)]
+    Gnss(#[from] gnss::Error),
     /// No frame of the capture falls inside the trajectory.
     #[error("no time overlap: none of the capture's {frames} frames lies between the trajectory's start {start} and end {end} (check the GNSS logs belong to this capture, or give the LiDAR time offset)")]
     NoOverlap {

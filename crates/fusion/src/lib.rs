@@ -1,10 +1,15 @@
 //! Fusion for lidarfuse: decoded LiDAR sweeps and a GNSS trajectory made into a georeferenced
 //! cloud.
 //!
-//! Two passes over the capture. The first ([`poses::estimate_poses`]) registers every sweep
-//! against a local map of the sweeps before it ([`local_map`], [`register`]: LiDAR odometry,
-//! 6 degrees of freedom) and solves the LiDAR's pose at every sweep from the GNSS, the
-//! odometry and the ground together ([`estimator`]). The second, the pipeline
+//! One call does the whole job: [`georeference::georeference`] takes a capture, the fixes of
+//! each GNSS log and a [`PipelineConfig`], and writes the cloud; it returns the trajectory,
+//! the poses and what each step did (the CLI's `lidarfuse process` only parses flags, calls
+//! it and writes the sidecars).
+//!
+//! Inside, two passes over the capture. The first ([`poses::estimate_poses`]) registers every
+//! sweep against a local map of the sweeps before it ([`local_map`], [`register`]: LiDAR
+//! odometry, 6 degrees of freedom) and solves the LiDAR's pose at every sweep from the GNSS,
+//! the odometry and the ground together ([`estimator`]). The second, the pipeline
 //! ([`pipeline::process`]), reads like the method: decode ([`source`]), sync time, place each
 //! point with the pose at its firing time ([`place`]; without the estimator, the trajectory,
 //! the track attitude of [`attitude`], the ground tilt of [`level`], the extrinsics of
@@ -14,21 +19,19 @@
 //!
 //! ```no_run
 //! # fn main() -> Result<(), Box<dyn std::error::Error>> {
-//! use fusion::{LasOptions, LasWriter, PipelineConfig};
-//! let fixes = gnss::read_log("rtk.nmea".as_ref(), &Default::default())?.fixes;
-//! let (trajectory, _) = gnss::estimate(&[fixes], &Default::default())?;
-//! let mut reader = vlp16::FrameReader::open("capture.pcap".as_ref(), &Default::default())?;
-//! let las = LasOptions { wkt: trajectory.crs().wkt(), offset_m: [0.0; 3], file_source_id: 1, system_identifier: "me".into() };
-//! let mut out = LasWriter::create("cloud.laz".as_ref(), &las)?;
-//! let vertical: Vec<f64> = reader.detection().model.vertical_deg().to_vec();
-//! // The first pass: every sweep's pose from the odometry and the GNSS.
-//! let config = PipelineConfig::default();
-//! let mut first = vlp16::FrameReader::open("capture.pcap".as_ref(), &Default::default())?;
-//! let (poses, _) = fusion::poses::estimate_poses(&mut first, &trajectory, &config)?;
-//! let odometry = fusion::Odometry::Poses(&poses);
-//! let report = fusion::process(&mut reader, &trajectory, odometry, &config, &vertical, &mut out, &|_| {})?;
-//! out.finish()?;
-//! println!("{} points written", report.written);
+//! use fusion::georeference::{georeference, Inputs};
+//! let fixes = vec![gnss::read_log("rtk.nmea".as_ref(), &Default::default())?.fixes];
+//! let inputs = Inputs {
+//!     capture: "capture.pcap".as_ref(),
+//!     capture_opts: &Default::default(),
+//!     fixes: &fixes,
+//!     estimate: &Default::default(),
+//!     config: &fusion::PipelineConfig::default(),
+//!     output: "cloud.laz".as_ref(),
+//!     system_identifier: "my tool",
+//! };
+//! let run = georeference(inputs, &|_| {})?;
+//! println!("{} points written", run.report.written);
 //! # Ok(()) }
 //! ```
 //!
@@ -44,6 +47,7 @@ pub mod config;
 pub mod consistency;
 mod error;
 pub mod estimator;
+pub mod georeference;
 pub mod level;
 pub mod local_map;
 pub mod odometry;

@@ -8,9 +8,9 @@ use std::time::Instant;
 use anyhow::Context;
 use lidarfuse::fusion::stages::range::RangeOptions;
 use lidarfuse::fusion::stages::StageConfig;
-use lidarfuse::fusion::{self, AttitudeSource, LasOptions, LasWriter, Motion, PipelineConfig};
+use lidarfuse::fusion::{self, AttitudeSource, Motion, PipelineConfig};
 use lidarfuse::gnss;
-use lidarfuse::vlp16::{self, FrameReader};
+use lidarfuse::vlp16;
 
 use crate::args::ProcessArgs;
 
@@ -35,31 +35,17 @@ pub struct Job {
 
 /// What a run produced.
 pub struct Outcome {
-    /// The pipeline's counts and times.
-    pub report: fusion::ProcessReport,
-    /// The time sync, as written to the report.
-    pub time_sync: serde_json::Value,
-    /// The trajectory's summary.
-    pub estimate: gnss::EstimateReport,
+    /// What the library's flow did ([`fusion::georeference::georeference`]).
+    pub run: fusion::georeference::Georeferenced,
     /// The GNSS logs read.
     pub logs: Vec<gnss::ReadReport>,
-    /// Fixes moved to take the cart's rocking out.
-    pub unrocked: usize,
-    /// RTK gaps and turns bridged by LiDAR odometry.
-    pub bridged_gaps: usize,
-    /// Sweep-to-sweep steps in the bridged windows, and those the odometry could not register.
-    pub registrations: (usize, usize),
-    /// What the estimator's first pass did, when it ran.
-    pub poses: Option<fusion::poses::PoseReport>,
     /// Files written beside the cloud.
     pub sidecars: Vec<PathBuf>,
     /// Wall-clock seconds of the whole run.
     pub seconds: f64,
-    /// Wall-clock seconds of each phase, in order: GNSS (logs read, trajectory estimated),
-    /// first pass (the capture read for sweep tilts at the fixes and the sweeps in RTK
-    /// gaps, the trajectory estimated again), pipeline, odometry (the gaps bridged, on a thread
-    /// of its own while the pipeline runs), sidecars (the JSON report, written during that
-    /// last one, lists the others).
+    /// Wall-clock seconds of each phase, in order: the logs read, then the flow's own (see
+    /// [`fusion::georeference::Georeferenced::phases`]), then the sidecars (the JSON report,
+    /// written during that last one, lists the others).
     pub phases: Vec<(&'static str, f64)>,
 }
 
@@ -172,188 +158,44 @@ fn job(a: &ProcessArgs) -> anyhow::Result<Job> {
 }
 
 /// Reads the logs, estimates the trajectory, runs the pipeline and writes the cloud and its
-/// sidecars. Nothing is left under the output's names on an error.
+/// Runs `lidarfuse process`: reads the logs, runs the library's flow, writes the sidecars.
 pub fn execute(job: &Job) -> anyhow::Result<Outcome> {
     let started = Instant::now();
-    let mut phases = Vec::new();
-    let mut lap = Instant::now();
-    let mut phase = |name, phases: &mut Vec<_>| {
-        phases.push((name, lap.elapsed().as_secs_f64()));
-        lap = Instant::now();
-    };
-    let (mut fixes, logs) = crate::cmd::trajectory::read_logs(&job.gnss)?;
-    let (mut trajectory, mut estimate) = gnss::estimate(&fixes, &job.estimate)?;
-    phase("gnss", &mut phases);
-    let pose = &job.config.pose;
-    let mut unrocked = 0;
-    // The RTK gaps' keyframes, and the bridge across the gaps to come from them.
-    let mut keyframes = Vec::new();
-    let mut bridge = None;
-    // The RTK gaps, where the odometry's positions are used too.
-    let mut gaps = Vec::new();
-    let unrock = pose.level && pose.unrock && !pose.estimator;
-    // The estimator's first pass: every sweep registered, solved with the GNSS.
-    let mut estimated = None;
-    if pose.estimator {
-        let mut reader = FrameReader::open(&job.capture, &job.capture_opts)?;
-        let (track, report) = fusion::poses::estimate_poses(&mut reader, &trajectory, &job.config)
-            .with_context(|| format!("estimating the poses of {}", job.capture.display()))?;
-        estimated = Some((track, report));
-        phase("first pass", &mut phases);
-    } else if unrock || pose.odometry {
-        // A first pass finds the sweeps' tilt at each fix worth unrocking (the fixes lose the
-        // rocking and the trajectory is estimated again) and keeps the sweeps inside RTK gaps
-        // for odometry. Tilts at the fixes only for unrocking; odometry needs only the gaps'.
-        let mut times: Vec<_> = if unrock {
-            fixes
-                .iter()
-                .flatten()
-                .filter(|f| fusion::level::worth_unrocking(f))
-                .map(|f| f.time)
-                .collect()
-        } else {
-            Vec::new()
-        };
-        times.sort();
-        times.dedup();
-        // Odometry bridges the RTK gaps and, with `pose.odometry_turns`, every turn.
-        gaps = fusion::odometry::rtk_gaps(&fixes);
-        let windows = if pose.odometry {
-            if pose.odometry_turns {
-                let chords = job.config.pose_options().chords;
-                let track = fusion::attitude::TrackAttitude::new(&trajectory, &chords);
-                let turns = fusion::odometry::turn_windows(&trajectory, &track);
-                fusion::odometry::merge_windows(&gaps, &turns)
-            } else {
-                gaps.clone()
-            }
-        } else {
-            Vec::new()
-        };
-        let mut reader = FrameReader::open(&job.capture, &job.capture_opts)?;
-        reader.decode_only(fusion::level::TiltSeries::wanted(
-            &times,
-            &windows,
-            job.config.time.lidar_offset_s,
-        ));
-        let frames = std::iter::from_fn(|| reader.next_frame().transpose());
-        let [r, p, y] = pose.boresight_deg.map(f64::to_radians);
-        let (tilts, keys) = fusion::level::TiltSeries::survey(
-            frames,
-            &times,
-            &windows,
-            job.config.time.lidar_offset_s,
-            &fusion::pose::attitude(y, p, r),
-            &Default::default(),
-        )
-        .with_context(|| format!("levelling {}", job.capture.display()))?;
-        let opts = job.config.pose_options();
-        if unrock {
-            let track = fusion::attitude::TrackAttitude::new(&trajectory, &opts.chords);
-            let (t0, t1) = (trajectory.start(), trajectory.end());
-            let at = |t| (t >= t0 && t <= t1).then(|| track.at(t));
-            for f in &mut fixes {
-                unrocked += fusion::level::unrock_fixes(f, &tilts, pose.lever_arm_m, at);
-            }
-            (trajectory, estimate) = gnss::estimate(&fixes, &job.estimate)?;
-        }
-        phase("first pass", &mut phases);
-        if pose.odometry {
-            keyframes = keys;
-            bridge = Some(fusion::odometry::PendingBridge::new(&windows));
-        }
-    }
-    let first = trajectory
-        .knot_samples()
-        .next()
-        .map(|s| s.position_m)
-        .unwrap_or([0.0; 3]);
-    let las = LasOptions {
-        wkt: trajectory.crs().wkt(),
-        offset_m: first,
-        file_source_id: 1,
-        system_identifier: "lidarfuse mobile LiDAR".into(),
-    };
-    let mut reader = FrameReader::open(&job.capture, &job.capture_opts)?;
-    let vertical = reader.detection().model.vertical_deg().to_vec();
-    let mut writer = LasWriter::create(&job.output, &las)?;
+    let (fixes, logs) = crate::cmd::trajectory::read_logs(&job.gnss)?;
+    let mut phases = vec![("logs", started.elapsed().as_secs_f64())];
     let bar = progress_bar(job.progress);
-    let (report, odometry_s) = std::thread::scope(|scope| -> anyhow::Result<_> {
-        // The gaps are bridged beside the pipeline, which waits for it only at a gap.
-        let bridging = bridge.as_ref().map(|pending| {
-            let (trajectory, keys, gaps) = (&trajectory, std::mem::take(&mut keyframes), &gaps);
-            let chords = job.config.pose_options().chords;
-            scope.spawn(move || {
-                let t = Instant::now();
-                // Anchors: the LiDAR's horizontal position and heading where RTK holds.
-                let track = fusion::attitude::TrackAttitude::new(trajectory, &chords);
-                let at = fusion::odometry::lidar_track(trajectory, &track, pose.lever_arm_m);
-                // One window at a time, in time order: the pipeline waits only for the next.
-                for (i, window) in keys.into_iter().enumerate() {
-                    pending.set(i, fusion::odometry::Bridge::new(vec![window], gaps, &at));
-                }
-                t.elapsed().as_secs_f64()
-            })
-        });
-        let t0 = Instant::now();
-        let tick = |p: fusion::Progress| {
-            if let Some(b) = &bar {
-                b.set_position((p.done * 1000.0) as u64);
-                let rate = p.points_in as f64 / t0.elapsed().as_secs_f64().max(1e-3);
-                b.set_message(format!("{:.1} M points/s", rate * 1e-6));
-            }
-        };
-        let odometry = match (&estimated, &bridge) {
-            (Some((track, _)), _) => fusion::Odometry::Poses(track),
-            (None, Some(b)) => fusion::Odometry::Bridge(b),
-            (None, None) => fusion::Odometry::None,
-        };
-        let report = fusion::process(
-            &mut reader,
-            &trajectory,
-            odometry,
-            &job.config,
-            &vertical,
-            &mut writer,
-            &tick,
-        )
-        .with_context(|| format!("processing {}", job.capture.display()));
-        let odometry_s = bridging.map(|h| h.join().unwrap_or(0.0));
-        Ok((report?, odometry_s))
-    })?;
+    let t0 = Instant::now();
+    let tick = |p: fusion::Progress| {
+        if let Some(b) = &bar {
+            b.set_position((p.done * 1000.0) as u64);
+            let rate = p.points_in as f64 / t0.elapsed().as_secs_f64().max(1e-3);
+            b.set_message(format!("{:.1} M points/s", rate * 1e-6));
+        }
+    };
+    let inputs = fusion::georeference::Inputs {
+        capture: &job.capture,
+        capture_opts: &job.capture_opts,
+        fixes: &fixes,
+        estimate: &job.estimate,
+        config: &job.config,
+        output: &job.output,
+        system_identifier: "lidarfuse mobile LiDAR",
+    };
+    let run = fusion::georeference::georeference(inputs, &tick)?;
     if let Some(b) = bar {
         b.finish_and_clear();
     }
-    writer.finish()?;
-    phase("pipeline", &mut phases);
-    if let Some(s) = odometry_s {
-        phases.push(("odometry, beside the pipeline", s));
-    }
-    let time_sync = time_sync(&reader, &job.config, &trajectory, &report);
+    phases.extend(run.phases.iter().copied());
     let mut out = Outcome {
-        report,
-        time_sync,
-        estimate,
+        run,
         logs,
-        unrocked: 0,
-        bridged_gaps: 0,
-        registrations: (0, 0),
-        poses: None,
         sidecars: Vec::new(),
         seconds: 0.0,
-        phases: Vec::new(),
+        phases,
     };
-    out.unrocked = unrocked;
-    out.bridged_gaps = bridge.as_ref().map_or(0, |b| b.gaps());
-    out.registrations = bridge.as_ref().map_or((0, 0), |b| b.registrations());
-    if let Some((_, r)) = &estimated {
-        out.registrations = (r.sweeps as usize, r.unregistered as usize);
-        out.poses = Some(r.clone());
-    }
-    out.phases = phases;
-    let track = estimated.as_ref().map(|(t, _)| t);
-    out.sidecars = write_sidecars(job, &trajectory, track, &out, &started)?;
-    phase("sidecars", &mut out.phases);
+    let lap = Instant::now();
+    out.sidecars = write_sidecars(job, &out, &started)?;
+    out.phases.push(("sidecars", lap.elapsed().as_secs_f64()));
     out.seconds = started.elapsed().as_secs_f64();
     Ok(out)
 }
@@ -370,38 +212,9 @@ fn progress_bar(show: bool) -> Option<indicatif::ProgressBar> {
     })
 }
 
-/// How LiDAR and GNSS were put on one time base, for the report.
-fn time_sync(
-    reader: &FrameReader<'_>,
-    config: &PipelineConfig,
-    trajectory: &gnss::Trajectory,
-    r: &fusion::ProcessReport,
-) -> serde_json::Value {
-    let span = reader.time_span();
-    let utc = |t: lidarfuse::timebase::GpsTime| t.to_utc().to_string();
-    let overlap_s = span.map(|(a, b)| {
-        let off = (config.time.lidar_offset_s * 1e9) as i64;
-        let lo = (a.as_nanos() + off).max(trajectory.start().as_nanos());
-        let hi = (b.as_nanos() + off).min(trajectory.end().as_nanos());
-        ((hi - lo) as f64 * 1e-9).max(0.0)
-    });
-    serde_json::json!({
-        "lidar_time_source": reader.time_source().to_string(),
-        "gps_lag_s": reader.gps_lag_s(),
-        "capture_clock_minus_utc_s": reader.host_clock_minus_utc_s(),
-        "lidar_offset_s": config.time.lidar_offset_s,
-        "capture_start_utc": span.map(|s| utc(s.0)),
-        "capture_end_utc": span.map(|s| utc(s.1)),
-        "trajectory_start_utc": utc(trajectory.start()),
-        "trajectory_end_utc": utc(trajectory.end()),
-        "overlap_s": overlap_s,
-        "frames_outside": r.frames_outside,
-    })
-}
-
 /// The terminal summary.
 fn summarise(job: &Job, o: &Outcome, verbose: bool) {
-    let r = &o.report;
+    let r = &o.run.report;
     for (i, log) in o.logs.iter().enumerate() {
         say!(
             "gnss {i}: {} ({} fixes, {} warnings)",
@@ -410,21 +223,33 @@ fn summarise(job: &Job, o: &Outcome, verbose: bool) {
             log.warning_count()
         );
     }
-    say!(
-        "trajectory: {} epochs in {}; {} fixes freed of the cart's rocking; {} RTK gaps and turns bridged by LiDAR odometry ({} of {} sweep steps registered)",
-        o.estimate.epochs,
-        o.estimate.crs,
-        o.unrocked,
-        o.bridged_gaps,
-        o.registrations.0 - o.registrations.1,
-        o.registrations.0
-    );
-    let ts = &o.time_sync;
+    match &o.run.poses {
+        Some((_, p)) => say!(
+            "trajectory: {} epochs in {}; poses: {} sweeps, {} registered by LiDAR odometry ({} with directions the scene left weak, taken from the GNSS), {} not registered, {} without ground",
+            o.run.estimate.epochs,
+            o.run.estimate.crs,
+            p.sweeps,
+            p.registered,
+            p.degenerate,
+            p.unregistered,
+            p.without_ground
+        ),
+        None => say!(
+            "trajectory: {} epochs in {}; {} fixes freed of the cart's rocking; {} RTK gaps and turns bridged by LiDAR odometry ({} of {} sweep steps registered)",
+            o.run.estimate.epochs,
+            o.run.estimate.crs,
+            o.run.unrocked,
+            o.run.bridged_gaps,
+            o.run.registrations.0 - o.run.registrations.1,
+            o.run.registrations.0
+        ),
+    }
+    let ts = &o.run.time_sync;
     say!(
         "time: LiDAR from {}, offset {} s; overlap with the trajectory {:.1} s",
-        ts["lidar_time_source"].as_str().unwrap_or("?"),
+        ts.lidar_time_source,
         job.config.time.lidar_offset_s,
-        ts["overlap_s"].as_f64().unwrap_or(0.0)
+        ts.overlap_s.unwrap_or(0.0)
     );
     say!(
         "frames: {} read, {} outside the trajectory, {} dropped by stages, {} levelled against the ground",
@@ -508,13 +333,9 @@ fn summarise(job: &Job, o: &Outcome, verbose: bool) {
 
 /// Beside the cloud: its trajectory (CSV in the cloud's CRS, GeoJSON in WGS84) and a JSON report
 /// of inputs, time sync, estimate, effective config, stages and counts. Returns the files.
-fn write_sidecars(
-    job: &Job,
-    trajectory: &gnss::Trajectory,
-    poses: Option<&fusion::poses::PoseTrack>,
-    o: &Outcome,
-    started: &Instant,
-) -> anyhow::Result<Vec<PathBuf>> {
+fn write_sidecars(job: &Job, o: &Outcome, started: &Instant) -> anyhow::Result<Vec<PathBuf>> {
+    let trajectory = &o.run.trajectory;
+    let poses = o.run.poses.as_ref().map(|(track, _)| track);
     use gnss::export;
     use lidarfuse::output::AtomicFile;
     let name = |suffix: &str| sidecar(&job.output, suffix);
@@ -554,19 +375,19 @@ fn write_sidecars(
         "output": job.output,
         "crs": trajectory.crs().name(),
         "gnss": o.logs,
-        "trajectory": o.estimate,
+        "trajectory": o.run.estimate,
         "gnss_fusion": match job.estimate.fusion {
             gnss::FusionMode::Select => "select",
             _ => "fuse",
         },
-        "unrocked_fixes": o.unrocked,
-        "odometry_bridged_gaps": o.bridged_gaps,
-        "odometry_steps": o.registrations.0,
-        "odometry_steps_unregistered": o.registrations.1,
-        "poses": o.poses,
-        "time_sync": o.time_sync,
+        "unrocked_fixes": o.run.unrocked,
+        "odometry_bridged_gaps": o.run.bridged_gaps,
+        "odometry_steps": o.run.registrations.0,
+        "odometry_steps_unregistered": o.run.registrations.1,
+        "poses": o.run.poses.as_ref().map(|(_, report)| report),
+        "time_sync": o.run.time_sync,
         "config": job.config,
-        "points": o.report,
+        "points": o.run.report,
         "seconds": started.elapsed().as_secs_f64(),
         "seconds_by_phase": o.phases.iter().map(|(k, v)| (k.to_string(), serde_json::json!(v))).collect::<serde_json::Map<_, _>>(),
     });

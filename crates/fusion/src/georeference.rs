@@ -1,0 +1,359 @@
+//! The whole georeferencing flow behind one call: GNSS fixes and a capture in, a LAS/LAZ
+//! cloud out, with the trajectory, the poses and what each step did.
+//!
+//! [`georeference`] estimates the trajectory from the fixes, runs the first pass (with the
+//! estimator, [`crate::poses::estimate_poses`]: every sweep registered and solved with the
+//! GNSS; without it, the older placing's pass: sweep tilts at the fixes to take the cart's
+//! rocking out of them, and LiDAR odometry bridges across RTK gaps and turns), then the
+//! pipeline ([`crate::pipeline::process`]) into the cloud. The sidecar files (trajectory CSV,
+//! report) are the caller's: everything they need is in [`Georeferenced`].
+
+use std::path::Path;
+use std::time::Instant;
+
+use gnss::{EstimateOptions, EstimateReport, Fix, Trajectory};
+use serde::Serialize;
+use vlp16::FrameReader;
+
+use crate::poses::{PoseReport, PoseTrack};
+use crate::{Error, LasOptions, LasWriter, Odometry, PipelineConfig, ProcessReport, Progress};
+use crate::{LasSummary, Result};
+
+/// What [`georeference`] is given.
+#[derive(Clone, Copy, Debug)]
+pub struct Inputs<'a> {
+    /// The capture (pcap or pcapng).
+    pub capture: &'a Path,
+    /// How to read it.
+    pub capture_opts: &'a vlp16::Options,
+    /// The fixes of each GNSS source (as `gnss::read_log` gives them), in any order.
+    pub fixes: &'a [Vec<Fix>],
+    /// How the trajectory is estimated from them (CRS, motion model, fusion of sources).
+    pub estimate: &'a EstimateOptions,
+    /// The pipeline: time sync, extrinsics, the estimator, stages.
+    pub config: &'a PipelineConfig,
+    /// The cloud (LAS, or LAZ by its extension).
+    pub output: &'a Path,
+    /// The LAS header's system identifier.
+    pub system_identifier: &'a str,
+}
+
+/// What a run produced.
+#[derive(Debug)]
+pub struct Georeferenced {
+    /// The GNSS trajectory (antenna), in the output CRS.
+    pub trajectory: Trajectory,
+    /// What the trajectory estimate did.
+    pub estimate: EstimateReport,
+    /// The pipeline's counts and times.
+    pub report: ProcessReport,
+    /// The cloud's header, as written.
+    pub las: LasSummary,
+    /// With the estimator: the pose of every sweep, and what the first pass did.
+    pub poses: Option<(PoseTrack, PoseReport)>,
+    /// Without the estimator: fixes moved to take the cart's rocking out.
+    pub unrocked: usize,
+    /// Without the estimator: RTK gaps and turns bridged by LiDAR odometry.
+    pub bridged_gaps: usize,
+    /// Sweep-to-sweep steps the odometry took, and those it could not register.
+    pub registrations: (usize, usize),
+    /// How LiDAR and GNSS were put on one time base.
+    pub time_sync: TimeSync,
+    /// Wall-clock seconds of each phase, in order: `gnss` (the trajectory estimated), `first
+    /// pass`, `pipeline`, and without the estimator `odometry, beside the pipeline` (the gaps
+    /// bridged on a thread of its own while the pipeline runs).
+    pub phases: Vec<(&'static str, f64)>,
+}
+
+/// How LiDAR and GNSS were put on one time base (UTC times as RFC 3339 text).
+#[derive(Clone, Debug, Serialize)]
+pub struct TimeSync {
+    /// Where the sweeps' times came from (GPS with PPS, the capture's clock, ...).
+    pub lidar_time_source: String,
+    /// Seconds the sensor's GPRMC time lags the packets', when it told.
+    pub gps_lag_s: Option<f64>,
+    /// The capture host's clock minus UTC, seconds, when it told.
+    pub capture_clock_minus_utc_s: Option<f64>,
+    /// Seconds added to the LiDAR's times.
+    pub lidar_offset_s: f64,
+    /// The capture's first and last point, UTC.
+    pub capture_start_utc: Option<String>,
+    /// See `capture_start_utc`.
+    pub capture_end_utc: Option<String>,
+    /// The trajectory's first and last instant, UTC.
+    pub trajectory_start_utc: String,
+    /// See `trajectory_start_utc`.
+    pub trajectory_end_utc: String,
+    /// Seconds both cover, after the offset.
+    pub overlap_s: Option<f64>,
+    /// Sweeps outside the trajectory (not placed).
+    pub frames_outside: u64,
+}
+
+/// Runs the whole flow: the trajectory from `inputs.fixes`, the first pass, the pipeline into
+/// `inputs.output` (written whole or not at all). `progress` is told the share of the
+/// trajectory's time covered as the pipeline goes.
+///
+/// ```no_run
+/// # fn main() -> Result<(), Box<dyn std::error::Error>> {
+/// let fixes = vec![gnss::read_log("rtk.nmea".as_ref(), &Default::default())?.fixes];
+/// let run = fusion::georeference::georeference(
+///     fusion::georeference::Inputs {
+///         capture: "capture.pcap".as_ref(),
+///         capture_opts: &Default::default(),
+///         fixes: &fixes,
+///         estimate: &Default::default(),
+///         config: &fusion::PipelineConfig::default(),
+///         output: "cloud.laz".as_ref(),
+///         system_identifier: "my tool",
+///     },
+///     &|_| {},
+/// )?;
+/// println!("{} points written", run.report.written);
+/// # Ok(()) }
+/// ```
+pub fn georeference(
+    inputs: Inputs<'_>,
+    progress: &(dyn Fn(Progress) + Sync),
+) -> Result<Georeferenced> {
+    let Inputs {
+        capture,
+        capture_opts,
+        config,
+        ..
+    } = inputs;
+    let mut phases = Vec::new();
+    let mut lap = Instant::now();
+    let mut phase = |name, phases: &mut Vec<_>| {
+        phases.push((name, lap.elapsed().as_secs_f64()));
+        lap = Instant::now();
+    };
+    let open = || {
+        FrameReader::open(capture, capture_opts).map_err(|e| Error::Input {
+            message: e.to_string(),
+        })
+    };
+    let in_capture = |what: &str| {
+        let what = what.to_owned();
+        move |e: Error| Error::Input {
+            message: format!("{what} {}: {e}", capture.display()),
+        }
+    };
+    let mut fixes = inputs.fixes.to_vec();
+    let (mut trajectory, mut estimate) = gnss::estimate(&fixes, inputs.estimate)?;
+    phase("gnss", &mut phases);
+    let pose = &config.pose;
+    let mut unrocked = 0;
+    let mut estimated = None;
+    let mut legacy = Legacy::default();
+    if pose.estimator {
+        let mut reader = open()?;
+        let found = crate::poses::estimate_poses(&mut reader, &trajectory, config)
+            .map_err(in_capture("estimating the poses of"))?;
+        estimated = Some(found);
+        phase("first pass", &mut phases);
+    } else if (pose.level && pose.unrock) || pose.odometry {
+        let mut reader = open()?;
+        legacy = Legacy::survey(&mut reader, &fixes, &trajectory, config)
+            .map_err(in_capture("levelling"))?;
+        if legacy.unrock {
+            unrocked = legacy.unrock_fixes(&mut fixes, &trajectory, config);
+            (trajectory, estimate) = gnss::estimate(&fixes, inputs.estimate)?;
+        }
+        phase("first pass", &mut phases);
+    }
+    let first = trajectory
+        .knot_samples()
+        .next()
+        .map(|s| s.position_m)
+        .unwrap_or([0.0; 3]);
+    let las = LasOptions {
+        wkt: trajectory.crs().wkt(),
+        offset_m: first,
+        file_source_id: 1,
+        system_identifier: inputs.system_identifier.into(),
+    };
+    let mut reader = open()?;
+    let vertical = reader.detection().model.vertical_deg().to_vec();
+    let mut writer = LasWriter::create(inputs.output, &las)?;
+    let (report, odometry_s) = std::thread::scope(|scope| -> Result<_> {
+        // The gaps are bridged beside the pipeline, which waits for it only at a gap.
+        let bridging = legacy.bridge.as_ref().map(|pending| {
+            let (trajectory, keys, gaps) = (
+                &trajectory,
+                std::mem::take(&mut legacy.keyframes),
+                &legacy.gaps,
+            );
+            let chords = config.pose_options().chords;
+            scope.spawn(move || {
+                let t = Instant::now();
+                // Anchors: the LiDAR's horizontal position and heading where RTK holds.
+                let track = crate::attitude::TrackAttitude::new(trajectory, &chords);
+                let at = crate::odometry::lidar_track(trajectory, &track, pose.lever_arm_m);
+                // One window at a time, in time order: the pipeline waits only for the next.
+                for (i, window) in keys.into_iter().enumerate() {
+                    pending.set(i, crate::odometry::Bridge::new(vec![window], gaps, &at));
+                }
+                t.elapsed().as_secs_f64()
+            })
+        });
+        let odometry = match (&estimated, &legacy.bridge) {
+            (Some((track, _)), _) => Odometry::Poses(track),
+            (None, Some(b)) => Odometry::Bridge(b),
+            (None, None) => Odometry::None,
+        };
+        let report = crate::pipeline::process(
+            &mut reader,
+            &trajectory,
+            odometry,
+            config,
+            &vertical,
+            &mut writer,
+            progress,
+        )
+        .map_err(in_capture("processing"));
+        let odometry_s = bridging.map(|h| h.join().unwrap_or(0.0));
+        Ok((report?, odometry_s))
+    })?;
+    let las = writer.finish()?;
+    phase("pipeline", &mut phases);
+    if let Some(s) = odometry_s {
+        phases.push(("odometry, beside the pipeline", s));
+    }
+    let time_sync = time_sync(&reader, config, &trajectory, &report);
+    let registrations = match &estimated {
+        Some((_, r)) => (r.sweeps as usize, r.unregistered as usize),
+        None => legacy.bridge.as_ref().map_or((0, 0), |b| b.registrations()),
+    };
+    Ok(Georeferenced {
+        bridged_gaps: legacy.bridge.as_ref().map_or(0, |b| b.gaps()),
+        trajectory,
+        estimate,
+        report,
+        las,
+        poses: estimated,
+        unrocked,
+        registrations,
+        time_sync,
+        phases,
+    })
+}
+
+/// The older placing's first pass, without the estimator: each sweep's tilt at the fixes worth
+/// unrocking, and the sweeps inside RTK gaps (and, with `pose.odometry_turns`, turns) kept as
+/// odometry keyframes for the bridges.
+#[derive(Default)]
+struct Legacy {
+    /// Whether the fixes are to be unrocked.
+    unrock: bool,
+    tilts: crate::level::TiltSeries,
+    /// Keyframes per bridged window.
+    keyframes: Vec<Vec<crate::odometry::Keyframe>>,
+    /// The RTK gaps, where the odometry's positions are used too.
+    gaps: Vec<(timebase::GpsTime, timebase::GpsTime)>,
+    /// The bridges to come from the keyframes, built beside the pipeline.
+    bridge: Option<crate::odometry::PendingBridge>,
+}
+
+impl Legacy {
+    fn survey(
+        reader: &mut FrameReader<'_>,
+        fixes: &[Vec<Fix>],
+        trajectory: &Trajectory,
+        config: &PipelineConfig,
+    ) -> Result<Legacy> {
+        let pose = &config.pose;
+        let unrock = pose.level && pose.unrock;
+        // Tilts at the fixes only for unrocking; odometry needs only the gaps'.
+        let mut times: Vec<_> = if unrock {
+            fixes
+                .iter()
+                .flatten()
+                .filter(|f| crate::level::worth_unrocking(f))
+                .map(|f| f.time)
+                .collect()
+        } else {
+            Vec::new()
+        };
+        times.sort();
+        times.dedup();
+        let gaps = crate::odometry::rtk_gaps(fixes);
+        let windows = match (pose.odometry, pose.odometry_turns) {
+            (true, true) => {
+                let chords = config.pose_options().chords;
+                let track = crate::attitude::TrackAttitude::new(trajectory, &chords);
+                let turns = crate::odometry::turn_windows(trajectory, &track);
+                crate::odometry::merge_windows(&gaps, &turns)
+            }
+            (true, false) => gaps.clone(),
+            (false, _) => Vec::new(),
+        };
+        let offset_s = config.time.lidar_offset_s;
+        reader.decode_only(crate::level::TiltSeries::wanted(&times, &windows, offset_s));
+        let frames = std::iter::from_fn(|| reader.next_frame().transpose());
+        let [r, p, y] = pose.boresight_deg.map(f64::to_radians);
+        let (tilts, keys) = crate::level::TiltSeries::survey(
+            frames,
+            &times,
+            &windows,
+            offset_s,
+            &crate::pose::attitude(y, p, r),
+            &Default::default(),
+        )?;
+        Ok(Legacy {
+            unrock,
+            tilts,
+            keyframes: if pose.odometry { keys } else { Vec::new() },
+            gaps,
+            bridge: pose
+                .odometry
+                .then(|| crate::odometry::PendingBridge::new(&windows)),
+        })
+    }
+
+    /// Takes the cart's rocking out of the fixes (the antenna swings with the LiDAR's tilt);
+    /// returns how many moved.
+    fn unrock_fixes(
+        &self,
+        fixes: &mut [Vec<Fix>],
+        trajectory: &Trajectory,
+        config: &PipelineConfig,
+    ) -> usize {
+        let track = crate::attitude::TrackAttitude::new(trajectory, &config.pose_options().chords);
+        let (t0, t1) = (trajectory.start(), trajectory.end());
+        let at = |t| (t >= t0 && t <= t1).then(|| track.at(t));
+        fixes
+            .iter_mut()
+            .map(|f| crate::level::unrock_fixes(f, &self.tilts, config.pose.lever_arm_m, at))
+            .sum()
+    }
+}
+
+/// How LiDAR and GNSS were put on one time base.
+fn time_sync(
+    reader: &FrameReader<'_>,
+    config: &PipelineConfig,
+    trajectory: &Trajectory,
+    r: &ProcessReport,
+) -> TimeSync {
+    let span = reader.time_span();
+    let utc = |t: timebase::GpsTime| t.to_utc().to_string();
+    let overlap_s = span.map(|(a, b)| {
+        let off = (config.time.lidar_offset_s * 1e9) as i64;
+        let lo = (a.as_nanos() + off).max(trajectory.start().as_nanos());
+        let hi = (b.as_nanos() + off).min(trajectory.end().as_nanos());
+        ((hi - lo) as f64 * 1e-9).max(0.0)
+    });
+    TimeSync {
+        lidar_time_source: reader.time_source().to_string(),
+        gps_lag_s: reader.gps_lag_s(),
+        capture_clock_minus_utc_s: reader.host_clock_minus_utc_s(),
+        lidar_offset_s: config.time.lidar_offset_s,
+        capture_start_utc: span.map(|s| utc(s.0)),
+        capture_end_utc: span.map(|s| utc(s.1)),
+        trajectory_start_utc: utc(trajectory.start()),
+        trajectory_end_utc: utc(trajectory.end()),
+        overlap_s,
+        frames_outside: r.frames_outside,
+    }
+}
