@@ -153,6 +153,8 @@ fn s_bends_with_the_estimator() {
         poses["registered"].as_u64().unwrap() * 100 >= sweeps * 98,
         "{poses}"
     );
+    // The walk starts and ends standing: those sweep steps are held still.
+    assert!(poses["standing"].as_u64().unwrap() >= 20, "{poses}");
     // The heading of each sweep against the truth's at its time (the sensor is not yawed on
     // this rig, so the two are the same angle).
     let table = |path: String| -> Vec<Vec<String>> {

@@ -61,6 +61,11 @@ const ODOMETRY_INFLATE: f64 = 4.0;
 /// translation metres): the chain's fallback where a sweep is not registered.
 const MOTION_SIGMA: (f64, f64) = (0.017, 0.05);
 
+/// Doubt of the motion from one sweep to the next while the GNSS trajectory stands still
+/// (rotation radians, translation metres): the zero-velocity factor, which holds the pose
+/// through a stop even where the scene leaves the odometry weak (an open field).
+const STANDING_SIGMA: (f64, f64) = (0.0003, 0.002);
+
 /// Doubt of a sweep's roll and pitch against the ground it shows, radians (the ground's own
 /// slope across the track is taken as zero); where a sweep shows no ground, of its roll taken
 /// as zero. The pitch adds the doubt of the track's slope ([`crate::attitude::TrackAttitude::pitch_doubt`]).
@@ -267,6 +272,8 @@ pub struct PoseReport {
     pub skipped: u64,
     /// Sweeps that showed no ground (up from the track's pitch).
     pub without_ground: u64,
+    /// Sweep-to-sweep steps held still by the zero-velocity factor (the GNSS saw a stop).
+    pub standing: u64,
     /// Gauss-Newton rounds of the estimator.
     pub rounds: usize,
     /// Seconds registering sweeps and growing the map (one thread, in capture order, while
@@ -628,6 +635,20 @@ impl Chain {
             MOTION_SIGMA.1.powi(-2),
             MOTION_SIGMA.1.powi(-2),
         ));
+        let standing_info = Matrix6::from_diagonal(&Vector6::new(
+            STANDING_SIGMA.0.powi(-2),
+            STANDING_SIGMA.0.powi(-2),
+            STANDING_SIGMA.0.powi(-2),
+            STANDING_SIGMA.1.powi(-2),
+            STANDING_SIGMA.1.powi(-2),
+            STANDING_SIGMA.1.powi(-2),
+        ));
+        let mut cursor = trajectory.cursor();
+        let standing: Vec<bool> = self
+            .knots
+            .iter()
+            .map(|k| cursor.at(k.time).is_some_and(|s| s.stationary))
+            .collect();
         for k in 0..n - 1 {
             let (a, b) = (&self.knots[k], &self.knots[k + 1]);
             problem.relative.push(RelativeFactor {
@@ -636,6 +657,15 @@ impl Chain {
                 translation_m: a.rotation.inverse() * (b.origin_m - a.origin_m),
                 info: motion_info,
             });
+            if standing[k] && standing[k + 1] {
+                self.report.standing += 1;
+                problem.relative.push(RelativeFactor {
+                    k,
+                    rotation: Rotation3::identity(),
+                    translation_m: Vector3::zeros(),
+                    info: standing_info,
+                });
+            }
             if let Some(h) = &self.registered[k + 1] {
                 let ((ra, pa), (rb, pb)) = (self.odometry[k], self.odometry[k + 1]);
                 let mut m = Matrix6::zeros();
