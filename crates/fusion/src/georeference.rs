@@ -133,10 +133,15 @@ pub fn georeference(
             message: e.to_string(),
         })
     };
+    // A decoder's error gains the step and the capture; the others keep their variant (a
+    // caller may match `Error::NoOverlap`).
     let in_capture = |what: &str| {
         let what = what.to_owned();
-        move |e: Error| Error::Input {
-            message: format!("{what} {}: {e}", capture.display()),
+        move |e: Error| match e {
+            Error::Input { message } => Error::Input {
+                message: format!("{what} {}: {message}", capture.display()),
+            },
+            other => other,
         }
     };
     let mut fixes = inputs.fixes.to_vec();
