@@ -136,19 +136,7 @@ impl PoseTrack {
     /// geodesic, between the knots around `t`; `None` before the first knot or after the last
     /// by more than 0.1 s.
     pub fn pose_at(&self, t: GpsTime) -> Option<Pose> {
-        let n = self.times_ns.len();
-        if n < 2 {
-            return None;
-        }
-        let t = t.as_nanos();
-        if t < self.times_ns[0] - EDGE_NS || t > self.times_ns[n - 1] + EDGE_NS {
-            return None;
-        }
-        let k = self.times_ns.partition_point(|&x| x <= t).clamp(1, n - 1) - 1;
-        let (a, b) = (self.times_ns[k], self.times_ns[k + 1]);
-        let w = (t - a) as f64 / (b - a).max(1) as f64;
-        let turn = crate::estimator::log(&(self.rotations[k].inverse() * self.rotations[k + 1]));
-        let rotation = self.rotations[k] * Rotation3::new(turn * w);
+        let (k, w, rotation) = self.between(t)?;
         let origin = self.origins_m[k] + (self.origins_m[k + 1] - self.origins_m[k]) * w;
         let grid_scale = self.grid_scales[k] + (self.grid_scales[k + 1] - self.grid_scales[k]) * w;
         let scale = Matrix3::from_diagonal(&Vector3::new(grid_scale, grid_scale, 1.0));
@@ -156,6 +144,22 @@ impl PoseTrack {
             origin_m: origin.into(),
             sensor_to_crs: scale * rotation.matrix(),
         })
+    }
+
+    /// The knot `k` at or before `t`, the share `w` of the way to knot `k + 1`, and the rotation
+    /// there along the geodesic between the two; `None` before the first knot or after the
+    /// last by more than 0.1 s.
+    fn between(&self, t: GpsTime) -> Option<(usize, f64, Rotation3<f64>)> {
+        let n = self.times_ns.len();
+        let t = t.as_nanos();
+        if n < 2 || t < self.times_ns[0] - EDGE_NS || t > self.times_ns[n - 1] + EDGE_NS {
+            return None;
+        }
+        let k = self.times_ns.partition_point(|&x| x <= t).clamp(1, n - 1) - 1;
+        let (a, b) = (self.times_ns[k], self.times_ns[k + 1]);
+        let w = (t - a) as f64 / (b - a).max(1) as f64;
+        let turn = crate::estimator::log(&(self.rotations[k].inverse() * self.rotations[k + 1]));
+        Some((k, w, self.rotations[k] * Rotation3::new(turn * w)))
     }
 
     /// Writes the knots as CSV: GPS time (seconds), LiDAR origin (CRS metres), roll, pitch and
@@ -197,16 +201,7 @@ impl PoseTrack {
     /// interpolated along the geodesic between the knots around `t` (as [`PoseTrack::pose_at`]),
     /// the doubts of the nearer knot; `None` farther than 0.1 s outside the knots.
     pub fn attitude_at(&self, t: GpsTime) -> Option<gnss::export::Attitude> {
-        let n = self.times_ns.len();
-        let t = t.as_nanos();
-        if n < 2 || t < self.times_ns[0] - EDGE_NS || t > self.times_ns[n - 1] + EDGE_NS {
-            return None;
-        }
-        let k = self.times_ns.partition_point(|&x| x <= t).clamp(1, n - 1) - 1;
-        let (a, b) = (self.times_ns[k], self.times_ns[k + 1]);
-        let w = (t - a) as f64 / (b - a).max(1) as f64;
-        let turn = crate::estimator::log(&(self.rotations[k].inverse() * self.rotations[k + 1]));
-        let rotation = self.rotations[k] * Rotation3::new(turn * w);
+        let (k, w, rotation) = self.between(t)?;
         let near = if w < 0.5 { k } else { k + 1 };
         let (angles, sd) = self.attitude(&rotation, &self.covariances[near]);
         Some(gnss::export::Attitude {
@@ -627,22 +622,12 @@ impl Chain {
             lever_sensor_m: boresight.inverse() * Vector3::from(lever_arm_m),
             ..Default::default()
         };
-        let motion_info = Matrix6::from_diagonal(&Vector6::new(
-            MOTION_SIGMA.0.powi(-2),
-            MOTION_SIGMA.0.powi(-2),
-            MOTION_SIGMA.0.powi(-2),
-            MOTION_SIGMA.1.powi(-2),
-            MOTION_SIGMA.1.powi(-2),
-            MOTION_SIGMA.1.powi(-2),
-        ));
-        let standing_info = Matrix6::from_diagonal(&Vector6::new(
-            STANDING_SIGMA.0.powi(-2),
-            STANDING_SIGMA.0.powi(-2),
-            STANDING_SIGMA.0.powi(-2),
-            STANDING_SIGMA.1.powi(-2),
-            STANDING_SIGMA.1.powi(-2),
-            STANDING_SIGMA.1.powi(-2),
-        ));
+        // Information of a relative pose doubted by (rotation radians, translation metres).
+        let info = |(r, t): (f64, f64)| {
+            let (r, t) = (r.powi(-2), t.powi(-2));
+            Matrix6::from_diagonal(&Vector6::new(r, r, r, t, t, t))
+        };
+        let (motion_info, standing_info) = (info(MOTION_SIGMA), info(STANDING_SIGMA));
         let mut cursor = trajectory.cursor();
         let standing: Vec<bool> = self
             .knots
