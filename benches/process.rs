@@ -1,13 +1,15 @@
 //! The pipeline's hot path on one thread: placing a sweep (per-point poses from the trajectory,
 //! track attitude and ground levelling, transform) and encoding its LAS records; the ground
-//! levelling alone; the sensor-frame point tests (crop and range) per point; and an odometry
-//! keyframe. Input: 2 s of the default simulated walk (walking, 20 sweeps), decoded, and
-//! its RTK trajectory.
+//! levelling alone; the sensor-frame point tests (crop and range) per point; and registering
+//! a sweep against the local map of the sweeps before it (the first pass's LiDAR odometry).
+//! Input: 2 s of the default simulated walk (walking, 20 sweeps), decoded, and its RTK
+//! trajectory.
 
 use criterion::{criterion_group, criterion_main, Criterion, Throughput};
 use lidarfuse::fusion::level::{ground_tilt, LevelOptions};
-use lidarfuse::fusion::odometry::Keyframe;
+use lidarfuse::fusion::local_map::LocalMap;
 use lidarfuse::fusion::place::{Placer, PoseOptions};
+use lidarfuse::fusion::register::register;
 use lidarfuse::fusion::stages::crop::Crop;
 use lidarfuse::fusion::stages::range::Range;
 use lidarfuse::fusion::stages::PointTest;
@@ -35,12 +37,7 @@ fn bench(c: &mut Criterion) {
     }
     let points: u64 = frames.iter().map(|f| f.points.len() as u64).sum();
     let vertical = vlp16::Model::Vlp16.vertical_deg().to_vec();
-    let placer = Placer::new(
-        &traj,
-        &PoseOptions::default(),
-        &vertical,
-        lidarfuse::fusion::Odometry::None,
-    );
+    let placer = Placer::new(&traj, &PoseOptions::default(), &vertical, None);
     let encoder = Encoder::new(traj.knot_samples().next().unwrap().position_m);
     let mut g = c.benchmark_group("process");
     g.sample_size(10);
@@ -82,19 +79,32 @@ fn bench(c: &mut Criterion) {
                 .count()
         })
     });
-    g.bench_function("keyframe", |b| {
-        // As the first pass does for each sweep inside an RTK gap: its ground fit, then the
-        // odometry's matching points.
-        let r = nalgebra::Rotation3::identity();
-        let tilts: Vec<_> = frames
-            .iter()
-            .map(|f| ground_tilt(&f.points, &r, &LevelOptions::default()).unwrap())
-            .collect();
-        b.iter(|| {
-            for (f, t) in frames.iter().zip(&tilts) {
-                std::hint::black_box(Keyframe::new(&f.points, &r, t));
-            }
+    // As the first pass does for every sweep: the last of the 20, placed with the GNSS poses
+    // and thinned to one point per 0.5 m cube, registered on a map of the 19 before.
+    use nalgebra::Vector3;
+    let placed: Vec<(Vec<Vector3<f64>>, Vector3<f64>)> = frames
+        .iter()
+        .map(|f| {
+            let p = placer.place(f);
+            let points = p.points.iter().map(|q| Vector3::from(q.xyz_m)).collect();
+            (points, Vector3::from(p.origin_m.unwrap()))
         })
+        .collect();
+    let (last, before) = placed.split_last().unwrap();
+    let mut map = LocalMap::new(before[0].1.into());
+    for (points, sensor) in before {
+        map.insert(points, (*sensor).into());
+    }
+    let mut seen = std::collections::HashSet::new();
+    let sweep: Vec<Vector3<f64>> = last
+        .0
+        .iter()
+        .filter(|p| seen.insert(p.map(|c| (c / 0.5).floor() as i64)))
+        .copied()
+        .collect();
+    g.throughput(Throughput::Elements(sweep.len() as u64));
+    g.bench_function("register_sweep", |b| {
+        b.iter(|| register(&map, &sweep, last.1).unwrap())
     });
     g.finish();
 }

@@ -75,9 +75,8 @@ fn stage<'a>(r: &'a serde_json::Value, name: &str) -> &'a serde_json::Value {
 
 /// The default walk's first 30 s (standing, then walking north with the cart rocking, RTK
 /// fixed): within 20 m of the path the cloud sits on the scene to 4 cm RMSE, nearly every
-/// sweep registered by the estimator's odometry; without the estimator, levelling and
-/// unrocking (roll unseen, the track weaving with the rocking) it is at least 1.5 times
-/// worse; and per-point poses beat olp's one pose per sweep on the wall ahead. The operator is
+/// sweep registered by the estimator's odometry; without the estimator and levelling (roll
+/// unseen, heading and pitch from the GNSS velocity) it is at least 1.5 times worse; and per-point poses beat olp's one pose per sweep on the wall ahead. The operator is
 /// cropped, the report has the stages, the time sync and the effective config.
 #[test]
 fn process_a_simulated_walk() {
@@ -149,12 +148,11 @@ fn process_a_simulated_walk() {
     assert!(wall_pp < wall_pf, "{wall_pp} {wall_pf}");
 }
 
-/// Over the top of the ramp (10 % onto the flat plateau) with RTK fixed, without the
-/// estimator: a 10 m track chord smears the change of slope, and the ground profile's pitch
-/// takes most of that out (measured 0.061 m RMSE within 20 m with it, 0.069 m without). The
-/// estimator, whose pitch comes from the odometry and the GNSS heights, holds there too.
+/// Over the top of the ramp (10 % onto the flat plateau) with RTK fixed: the 10 m track chord
+/// of the estimator's seed smears the change of slope, and the estimator, whose pitch comes
+/// from the odometry and the GNSS heights, takes it out.
 #[test]
-fn ground_profile_sharpens_the_top_of_the_ramp() {
+fn the_estimator_holds_the_top_of_the_ramp() {
     let dir = scratch("process-ramp");
     let path = dir.join("path.json");
     std::fs::write(
@@ -168,22 +166,21 @@ fn ground_profile_sharpens_the_top_of_the_ramp() {
     )
     .unwrap();
     let sim = simulate(&dir, "30", &["--no-float", "--path", &s(&path)]);
-    let off = dir.join("off.toml");
-    std::fs::write(&off, "[pose]\nground_profile = false\nestimator = false\n").unwrap();
     let rmse = |name: &str, extra: &[&str]| {
         let cloud = dir.join(name);
         let out = process(&sim, &cloud, false, extra);
         assert!(out.status.success(), "{}", text(&out.stderr));
         eval(&sim, &cloud)["cloud"]["rmse_m"].as_f64().unwrap()
     };
-    let (with, without, estimated) = (
-        rmse("on.las", &["--no-estimator"]),
-        rmse("off.las", &["--config", &s(&off)]),
+    let (seed, estimated) = (
+        rmse("seed.las", &["--no-estimator"]),
         rmse("estimated.las", &[]),
     );
-    eprintln!("RMSE within 20 m over the ramp's top: {with:.4} m with the ground profile, {without:.4} m without, {estimated:.4} m with the estimator");
-    assert!(with < 0.95 * without && with < 0.07, "{with} {without}");
-    assert!(estimated < 0.07, "{estimated}");
+    eprintln!("RMSE within 20 m over the ramp's top: {seed:.4} m with the seed's poses, {estimated:.4} m with the estimator");
+    assert!(
+        estimated < 0.8 * seed && estimated < 0.05,
+        "{estimated} {seed}"
+    );
 }
 
 /// The same input gives the same bytes with 1 and 2 threads and with chunks of 3 or 16 sweeps,

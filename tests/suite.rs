@@ -1,6 +1,6 @@
 //! The accuracy suite's scenarios through the binary as `scripts/accuracy-suite` runs them: a
 //! curvature-ramped S-bend on a street, processed with the rig's flags, scored against its
-//! scene, with the self-consistency the report gives a user who has no truth.
+//! scene, and the self-consistency the report gives a user who has no truth set against it.
 
 use std::path::{Path, PathBuf};
 use std::sync::OnceLock;
@@ -58,50 +58,138 @@ fn scenarios_are_listed_with_their_flags() {
     assert!(text(&bad.stderr).contains("no scenario 'nowhere'"));
 }
 
-/// The S-bend street (80 s) without the estimator (`--no-estimator`): the bends (8 m radius,
-/// curvature ramping in over 5 m) and the 15 s dropout in one of them are bridged by the
-/// odometry, so the cloud stays within centimetres of the scene while RTK is fixed (the chord
-/// heading alone put it at 0.29 m RMSE, and 1.2 m through the dropout); the report's
-/// self-consistency agrees that it holds.
-#[test]
-fn s_bends_hold_and_say_so() {
-    let (sim, dir) = (s_bends(), scratch("suite_s_bends"));
-    let d = |f: &str| dir.join(f).to_string_lossy().into_owned();
-    let input = |f: &str| sim.join(f).to_string_lossy().into_owned();
-    let out = lidarfuse(&[
-        "process",
-        &input("capture.pcap"),
-        "--gnss",
-        &input("rtk.nmea"),
-        "--gnss",
-        &input("phone.csv"),
-        "--crs",
-        "EPSG:23700",
-        "--no-estimator",
-        "-o",
-        &d("cloud.las"),
+/// `lidarfuse eval` of `cloud` with the truth's RMSE per second: per 5 s span of GPS time (as
+/// the report's self-consistency has them), the RMSE of the span's points.
+fn truth_per_span(sim: &Path, cloud: &Path) -> std::collections::BTreeMap<i64, f64> {
+    let s = |p: &Path| p.to_string_lossy().into_owned();
+    let eval = lidarfuse(&[
+        "eval",
+        &s(cloud),
+        "--scene",
+        &s(&sim.join("scene.json")),
+        "--truth",
+        &s(&sim.join("truth.csv")),
+        "--near-path",
+        "20",
+        "--stride",
+        "10",
+        "--time-bins",
+        "1",
+        "--json",
     ]);
-    assert!(out.status.success(), "{}", text(&out.stderr));
-    let said = text(&out.stdout);
-    assert!(said.contains("self-consistency"), "{said}");
-    let report: serde_json::Value =
-        serde_json::from_str(&std::fs::read_to_string(d("cloud.report.json")).unwrap()).unwrap();
-    let c = &report["points"]["consistency"];
-    assert!(c["spans"].as_array().unwrap().len() >= 15, "{c}");
-    assert!(c["median_m"].as_f64().unwrap() < 0.02, "{c}");
-    assert_eq!(c["flagged_spans"], 0, "{c}");
-    let steps = report["odometry_steps"].as_u64().unwrap();
-    assert!(steps > 300, "{report}");
-    assert!(report["odometry_steps_unregistered"].as_u64().unwrap() * 20 < steps);
-    let e = scored(sim, &dir.join("cloud.las"));
-    let fixed = &e["by_rtk_state"][0]["score"];
-    assert_eq!(e["by_rtk_state"][0]["state"], "RTK fixed");
-    let rmse = fixed["rmse_m"].as_f64().unwrap();
-    assert!(rmse < 0.03, "RTK fixed RMSE {rmse} m");
-    assert!(fixed["p99_m"].as_f64().unwrap() >= fixed["p95_m"].as_f64().unwrap());
-    assert_eq!(e["by_rtk_state"][2]["state"], "RTK dropout");
-    let dropout = e["by_rtk_state"][2]["score"]["rmse_m"].as_f64().unwrap();
-    assert!(dropout < 0.12, "RTK dropout RMSE {dropout} m");
+    assert!(eval.status.success(), "{}", text(&eval.stderr));
+    let e: serde_json::Value = serde_json::from_str(&text(&eval.stdout)).unwrap();
+    let config: serde_json::Value =
+        serde_json::from_str(&std::fs::read_to_string(sim.join("simulation.json")).unwrap())
+            .unwrap();
+    // The simulation's start, UNIX nanoseconds, in GPS seconds (18 leap seconds since 2017).
+    let start_unix_ns = config["config"]["start"].as_i64().unwrap();
+    let t0_gps_s = start_unix_ns as f64 * 1e-9 - 315_964_800.0 + 18.0;
+    let mut sums = std::collections::BTreeMap::<i64, (f64, f64)>::new();
+    for b in e["time_bins"].as_array().unwrap() {
+        let span = ((t0_gps_s + b["start_s"].as_f64().unwrap()) / 5.0).floor() as i64 * 5;
+        let (rmse, n) = (
+            b["score"]["rmse_m"].as_f64().unwrap_or(0.0),
+            b["score"]["points"].as_f64().unwrap(),
+        );
+        let sum = sums.entry(span).or_default();
+        sum.0 += rmse * rmse * n;
+        sum.1 += n;
+    }
+    sums.into_iter()
+        .filter(|(_, (_, n))| *n > 0.0)
+        .map(|(k, (sq, n))| (k, (sq / n).sqrt()))
+        .collect()
+}
+
+/// Spearman's rank correlation of `a` and `b` (no ties expected).
+fn rank_correlation(a: &[f64], b: &[f64]) -> f64 {
+    let ranks = |v: &[f64]| {
+        let mut order: Vec<usize> = (0..v.len()).collect();
+        order.sort_by(|&i, &j| v[i].total_cmp(&v[j]));
+        let mut r = vec![0.0; v.len()];
+        for (rank, &i) in order.iter().enumerate() {
+            r[i] = rank as f64;
+        }
+        r
+    };
+    let (ra, rb) = (ranks(a), ranks(b));
+    let m = (a.len() as f64 - 1.0) / 2.0;
+    let dot = |x: &[f64], y: &[f64]| x.iter().zip(y).map(|(p, q)| (p - m) * (q - m)).sum::<f64>();
+    dot(&ra, &rb) / (dot(&ra, &ra) * dot(&rb, &rb)).sqrt()
+}
+
+/// The self-consistency, which needs no truth, against the truth on the S-bend street. With
+/// the estimator's seed alone (`--no-estimator`: the chord heading lags through the bends by
+/// degrees) the cloud is decimetres off in the bends and the 15 s dropout; the report flags
+/// those spans, and its misalignment ranks the spans as the truth does. With the estimator
+/// the cloud holds to centimetres and no span is flagged.
+#[test]
+fn the_self_consistency_finds_the_doubled_spans() {
+    let sim = s_bends();
+    let dir = scratch("suite_s_bends_consistency");
+    let input = |f: &str| sim.join(f).to_string_lossy().into_owned();
+    let run = |name: &str, extra: &[&str]| {
+        let cloud = dir.join(name);
+        let (capture, rtk, phone, out) = (
+            input("capture.pcap"),
+            input("rtk.nmea"),
+            input("phone.csv"),
+            cloud.to_string_lossy().into_owned(),
+        );
+        let mut args = vec![
+            "process",
+            &capture,
+            "--gnss",
+            &rtk,
+            "--gnss",
+            &phone,
+            "--crs",
+            "EPSG:23700",
+            "-o",
+            &out,
+        ];
+        args.extend(extra);
+        let o = lidarfuse(&args);
+        assert!(o.status.success(), "{}", text(&o.stderr));
+        assert!(text(&o.stdout).contains("self-consistency"));
+        let report: serde_json::Value = serde_json::from_str(
+            &std::fs::read_to_string(cloud.with_extension("report.json")).unwrap(),
+        )
+        .unwrap();
+        let truth = truth_per_span(sim, &cloud);
+        // Per span: the misalignment, whether flagged, and the truth's RMSE.
+        report["points"]["consistency"]["spans"]
+            .as_array()
+            .unwrap()
+            .iter()
+            .filter_map(|s| {
+                let t = truth.get(&s["start_gps_s"].as_i64().unwrap())?;
+                Some((s["misalignment_m"].as_f64()?, s["flagged"] == true, *t))
+            })
+            .collect::<Vec<_>>()
+    };
+    let seed = run("seed.las", &["--no-estimator"]);
+    assert!(seed.len() >= 15, "{seed:?}");
+    let (flagged, other): (Vec<&(f64, bool, f64)>, Vec<_>) = seed.iter().partition(|s| s.1);
+    let worst_other = other.iter().map(|s| s.2).fold(0.0, f64::max);
+    let truly_bad: Vec<_> = seed.iter().filter(|s| s.2 > 0.1).collect();
+    assert!(truly_bad.len() >= 5, "{seed:?}");
+    assert!(
+        truly_bad.iter().all(|s| s.1),
+        "a span 10 cm off not flagged: {seed:?}"
+    );
+    assert!(worst_other < 0.05, "{seed:?}");
+    assert!(!flagged.is_empty());
+    let (m, t): (Vec<f64>, Vec<f64>) = seed.iter().map(|s| (s.0, s.2)).unzip();
+    let rho = rank_correlation(&m, &t);
+    assert!(rho > 0.6, "rank correlation {rho}: {seed:?}");
+    let estimated = run("estimated.las", &[]);
+    assert!(estimated.len() >= 15, "{estimated:?}");
+    assert!(
+        estimated.iter().all(|s| !s.1 && s.2 < 0.03),
+        "{estimated:?}"
+    );
 }
 
 /// The same S-bend street with every pose from the one estimator (the default: LiDAR

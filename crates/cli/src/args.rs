@@ -127,13 +127,9 @@ pub struct ProcessArgs {
     /// Do not level sweeps against the ground they see (roll stays zero).
     #[arg(long)]
     pub no_level: bool,
-    /// Keep the GNSS heading inside RTK gaps instead of LiDAR odometry's [config:
-    /// pose.odometry].
-    #[arg(long)]
-    pub no_odometry: bool,
-    /// Poses from the track attitude, unrocking and odometry bridges through turns and gaps,
-    /// instead of the one estimator (LiDAR odometry on every sweep solved with the GNSS and
-    /// the ground) [config: pose.estimator].
+    /// Poses from the GNSS trajectory, the track attitude and the ground's tilt alone (the
+    /// estimator's seed), instead of the one estimator (LiDAR odometry on every sweep solved
+    /// with the GNSS and the ground), for comparison [config: pose.estimator].
     #[arg(long)]
     pub no_estimator: bool,
     /// Keep the points of the 2 m x 2 m column around the sensor (the people pushing the cart).

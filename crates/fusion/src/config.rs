@@ -69,30 +69,12 @@ pub struct PoseConfig {
     pub boresight_deg: [f64; 3],
     /// Roll and pitch against the ground seen in each sweep (default true).
     pub level: bool,
-    /// With `level`: take the cart's rocking out of the GNSS fixes before the trajectory is
-    /// estimated, from a first pass over the capture (default true). The caller does this
-    /// (see [`crate::level::unrock_fixes`]); the pipeline then rocks each sweep about the
-    /// ground.
-    pub unrock: bool,
-    /// Inside RTK gaps (no fixed solution for over 1.5 s: dropouts, float), the heading and
-    /// horizontal position from LiDAR odometry anchored at both ends (default true). On the
-    /// simulated walk it takes the float's RMSE from 0.52 to 0.17 m and the dropout's from 0.19
-    /// to 0.15 m. Like `unrock`, the caller builds it (see [`crate::odometry::Bridge`]).
-    pub odometry: bool,
-    /// With `odometry`: every turn of the track (heading changing faster than 0.5 degrees a
-    /// metre, widened by 5 m of travel) bridged the same way, anchored on the straights either
-    /// side (default true): the chord heading is off by degrees where a turn's curvature
-    /// changes. See [`crate::odometry::turn_windows`].
-    pub odometry_turns: bool,
-    /// With `level`: each sweep's pitch set so that the ground it sees near the track lies at
-    /// the track's heights (default true), sharp where the slope changes (see
-    /// [`crate::profile`]).
-    pub ground_profile: bool,
     /// Every pose from the one estimator ([`crate::poses`]): each sweep registered against a
     /// local map (LiDAR odometry), solved with the GNSS and the ground (default true). The
     /// caller runs the first pass ([`crate::poses::estimate_poses`]); the track attitude and
-    /// the ground tilt then only seed it, and unrocking, the odometry bridges and the ground
-    /// profile (the keys above) apply only with `estimator = false`.
+    /// the ground tilt then only seed it. `false` places with the seed itself (the GNSS
+    /// trajectory, the track attitude and the ground's tilt), as olp's method and for
+    /// comparison.
     pub estimator: bool,
     /// Heading chord, metres of travel (default 8).
     pub heading_baseline_m: f64,
@@ -110,10 +92,6 @@ impl Default for PoseConfig {
             lever_arm_m: e.lever_arm_m,
             boresight_deg: e.boresight_deg,
             level: true,
-            unrock: true,
-            odometry: true,
-            odometry_turns: true,
-            ground_profile: true,
             estimator: true,
             heading_baseline_m: c.heading_baseline_m,
             pitch_baseline_m: c.pitch_baseline_m,
@@ -148,10 +126,6 @@ impl PipelineConfig {
                 motion: Motion::PerFrame,
                 attitude: AttitudeSource::LatestFix,
                 level: false,
-                unrock: false,
-                odometry: false,
-                odometry_turns: false,
-                ground_profile: false,
                 estimator: false,
                 ..Default::default()
             },
@@ -193,8 +167,6 @@ impl PipelineConfig {
                 pitch_baseline_m: p.pitch_baseline_m,
             },
             level: p.level.then(LevelOptions::default),
-            unrocked: p.level && p.unrock,
-            ground_profile: p.level && p.ground_profile,
         }
     }
 
@@ -226,22 +198,9 @@ lever_arm_m = [0.0, 0.0, 0.3]
 boresight_deg = [0.0, 0.0, 0.0]
 # Roll and pitch against the ground seen in each sweep (one antenna cannot see them).
 level = true
-# With level: take the cart's rocking out of the GNSS fixes first (a first pass over the
-# capture finds the tilt at each fix under 1 m sigma), so the track does not weave with it.
-unrock = true
-# Inside RTK gaps (no fixed solution for over 1.5 s: dropouts, float), the heading and position
-# from LiDAR odometry (consecutive sweeps aligned against walls and poles), anchored at
-# both ends of the gap; the GNSS heading there is off by degrees.
-odometry = true
-# With odometry: every turn of the track bridged the same way, anchored on the straights either
-# side (the chord heading is off by degrees where a turn's curvature changes).
-odometry_turns = true
-# With level: each sweep's pitch set so that the ground it sees near the track lies at the
-# track's heights, sharp where the slope changes (a 10 m chord smears the foot of a ramp).
-ground_profile = true
 # Every pose from one estimator: each sweep registered against a local map of the sweeps
 # before it (LiDAR odometry, 6 degrees of freedom), solved together with the GNSS and the
-# ground (false: the track attitude, unrocking, odometry bridges and ground profile above).
+# ground (false: the GNSS trajectory, the track attitude and the ground's tilt alone).
 estimator = true
 # Chords of the track attitude, metres of travel.
 heading_baseline_m = 8.0

@@ -1,10 +1,24 @@
-//! How well the cloud agrees with itself, for users who have no truth: once a second, a
-//! placed sweep is compared with the sweep placed one second earlier. Where both see the same
+//! How well the cloud agrees with itself, for users who have no truth: once a second, the
+//! placed sweeps of the last 0.4 s before a whole second of GPS time (five at 600 rpm, a
+//! *group*) are compared with the group of the second before. Where both see the same
 //! surface (a wall, the ground, a car's side), a right placement puts them on top of each
 //! other to within the range noise; a wrong heading or position doubles the surface by its
-//! error. Each comparison is the distance of the later sweep's points to planes fitted to the
-//! earlier sweep's neighbours; the report gives its median and 90th percentile per 5 s span
-//! of GPS time and flags the spans whose 90th percentile exceeds [`FLAG_P90_M`].
+//! error.
+//!
+//! Two figures come of each comparison:
+//! - the *misalignment*: the later sweep is registered against the earlier one
+//!   ([`crate::register`], point-to-plane, the directions the scene leaves free held still),
+//!   and the RMS distance that correction moves its points is how far apart the two placements
+//!   are, metres. Rough surfaces (leaves, grass) add noise to it but no bias, so it measures
+//!   the placement and not the scene; the report flags the 5 s spans of GPS time where it
+//!   exceeds [`FLAG_MISALIGNED_M`];
+//! - the *residuals*: the distances of the later sweep's points to planes fitted to the
+//!   earlier sweep's neighbours, whose median and 90th percentile say how thick the surfaces
+//!   are (noise, roughness and misalignment together).
+//!
+//! A placement error that stays the same for seconds (a constant offset of the GNSS, a wrong
+//! boresight on a straight) moves both sweeps alike and is not seen; what is seen is what
+//! changes within a second, as in turns, at the ends of RTK gaps, and at a bad fix.
 
 use std::num::NonZero;
 
@@ -14,10 +28,13 @@ use timebase::GpsTime;
 
 use crate::place::Placed;
 
-/// A sweep is sampled when it spans a whole multiple of this much GPS time, nanoseconds.
+/// Groups end at whole multiples of this much GPS time, nanoseconds.
 const SAMPLE_EVERY_NS: i64 = 1_000_000_000;
-/// The earlier sweep compared with: this long before, nanoseconds (the sampled sweep nearest
-/// to it, within a third of a second).
+/// A sweep is in the group of a whole second when it spans that second or ends less than this
+/// before it, nanoseconds: one sweep of a VLP-16 draws 16 rings, too sparse to fit surfaces
+/// to; a few together draw them.
+const GROUP_NS: i64 = 400_000_000;
+/// The earlier group compared with: this long before, nanoseconds.
 const LAG_NS: i64 = 1_000_000_000;
 /// Cube side of the voxel subsample of a sampled sweep, metres.
 const CUBE_M: f64 = 0.25;
@@ -35,39 +52,46 @@ const PLANARITY: f64 = 0.1;
 const SPREAD: f64 = 0.15;
 /// Span of GPS time each reported figure covers, seconds.
 const SPAN_S: i64 = 5;
-/// A span whose 90th percentile residual exceeds this is flagged, metres: a consistent
-/// cloud from a VLP-16 (1-3 cm of range noise) stays well under it.
-pub const FLAG_P90_M: f64 = 0.08;
+/// A span where two sweeps a second apart are misaligned by more than this is flagged,
+/// metres: surfaces doubled by 5 cm stand out of a VLP-16's 1-3 cm of range noise.
+pub const FLAG_MISALIGNED_M: f64 = 0.05;
 
-/// One sampled sweep: its time and its subsample in the output CRS.
+/// One sampled sweep, or the group of them a whole second ends: the second and the subsample
+/// in the output CRS.
 #[derive(Clone, Debug)]
 pub struct Sample {
-    /// Middle of the sweep.
+    /// The whole second of GPS time the group ends at.
     pub mid: GpsTime,
-    /// Voxel subsample of its placed points, CRS metres.
+    /// The sensor at the first firing of the group's last sweep, CRS metres.
+    pub origin_m: [f64; 3],
+    /// Voxel subsample of each sweep's placed points, CRS metres.
     pub points: Vec<[f64; 3]>,
 }
 
-/// Whether a sweep fired from `first` to `last` is sampled: it spans a whole second of GPS
-/// time (one sweep a second, whatever the thread count).
+/// The whole second of GPS time (nanoseconds) whose group a sweep fired from `first` to
+/// `last` is in, if any: the first at or after `first`, when the sweep ends less than
+/// [`GROUP_NS`] before it or spans it (the same sweeps whatever the thread count).
+fn group_of(first: GpsTime, last: GpsTime) -> Option<i64> {
+    let second = -(-first.as_nanos()).div_euclid(SAMPLE_EVERY_NS) * SAMPLE_EVERY_NS;
+    (last.as_nanos() + GROUP_NS >= second).then_some(second)
+}
+
+/// Whether a sweep fired from `first` to `last` is sampled (in the group of a whole second).
 pub fn sampled(first: GpsTime, last: GpsTime) -> bool {
-    first.as_nanos().div_euclid(SAMPLE_EVERY_NS) != last.as_nanos().div_euclid(SAMPLE_EVERY_NS)
+    group_of(first, last).is_some()
 }
 
 impl Sample {
     /// The subsample of a placed sweep fired from `first` to `last`, if it is one of those
-    /// sampled (it spans a whole second of GPS time). `points` are its placed points, CRS
-    /// metres; `origin_m` the sensor's position at its first firing.
+    /// sampled (in the group of a whole second of GPS time). `points` are its placed points,
+    /// CRS metres; `origin_m` the sensor's position at its first firing.
     pub fn of(
         first: GpsTime,
         last: GpsTime,
         origin_m: [f64; 3],
         points: impl Iterator<Item = [f64; 3]>,
     ) -> Option<Sample> {
-        if !sampled(first, last) {
-            return None;
-        }
-        let (a, b) = (first.as_nanos(), last.as_nanos());
+        let second = group_of(first, last)?;
         let mut seen = rustc_hash::FxHashSet::default();
         let [near, far] = RANGE_M.map(|r| r * r);
         let points = points
@@ -78,7 +102,8 @@ impl Sample {
             .filter(|&p| seen.insert(crate::voxel::VoxelKey::of(p, CUBE_M)))
             .collect();
         Some(Sample {
-            mid: GpsTime::from_nanos(a + (b - a) / 2),
+            mid: GpsTime::from_nanos(second),
+            origin_m,
             points,
         })
     }
@@ -135,6 +160,32 @@ pub fn residuals(earlier: &Sample, later: &Sample) -> Vec<f64> {
         .collect()
 }
 
+/// How far apart the placements of `earlier` and `later` are: the RMS distance (metres) that
+/// registering `later`'s points on `earlier`'s surfaces moves them. `None` where the two share
+/// too little surface to register.
+pub fn misalignment(earlier: &Sample, later: &Sample) -> Option<f64> {
+    let vec = |p: &[f64; 3]| nalgebra::Vector3::from(*p);
+    let mut map = crate::local_map::LocalMap::new(earlier.origin_m);
+    let points: Vec<_> = earlier.points.iter().map(vec).collect();
+    map.insert(&points, earlier.origin_m);
+    let points: Vec<_> = later.points.iter().map(vec).collect();
+    let pivot = vec(&later.origin_m);
+    let r = crate::register::register(&map, &points, pivot)?;
+    let moved2: f64 = points
+        .iter()
+        .map(|q| (r.rotation * (q - pivot) + pivot + r.translation_m - q).norm_squared())
+        .sum();
+    Some((moved2 / points.len() as f64).sqrt())
+}
+
+/// What comparisons of sweeps with those a second before found: residuals and
+/// misalignments, metres.
+#[derive(Clone, Debug, Default)]
+struct Compared {
+    residuals: Vec<f64>,
+    misalignments_m: Vec<f64>,
+}
+
 /// The self-consistency of one span of GPS time.
 #[derive(Clone, Debug, PartialEq, Serialize, Deserialize)]
 pub struct Span {
@@ -142,11 +193,16 @@ pub struct Span {
     pub start_gps_s: i64,
     /// Points compared.
     pub points: u64,
-    /// Median distance to the earlier sweep's surfaces, metres.
-    pub median_m: f64,
+    /// Median distance to the earlier sweep's surfaces, metres (`None` where no plane was
+    /// found).
+    pub median_m: Option<f64>,
     /// 90th percentile, metres.
-    pub p90_m: f64,
-    /// Whether `p90_m` exceeds [`FLAG_P90_M`]: the cloud is likely doubled here.
+    pub p90_m: Option<f64>,
+    /// The largest misalignment of the span's sweeps against those a second before, metres
+    /// (`None` where none could be registered).
+    pub misalignment_m: Option<f64>,
+    /// Whether `misalignment_m` exceeds [`FLAG_MISALIGNED_M`]: the cloud is likely doubled
+    /// here.
     pub flagged: bool,
 }
 
@@ -159,6 +215,10 @@ pub struct Consistency {
     pub median_m: Option<f64>,
     /// 90th percentile over all compared points, metres.
     pub p90_m: Option<f64>,
+    /// Median misalignment over all compared sweeps, metres.
+    pub misalignment_median_m: Option<f64>,
+    /// 90th percentile of the misalignments, metres.
+    pub misalignment_p90_m: Option<f64>,
     /// Spans flagged.
     pub flagged_spans: usize,
     /// The spans with compared points, in time order.
@@ -169,9 +229,11 @@ pub struct Consistency {
 /// before; holds only the last second or so of samples.
 #[derive(Debug, Default)]
 pub struct Tracker {
+    /// The group being gathered: sweeps of one second come in order, maybe across runs.
+    gathering: Option<Sample>,
     recent: std::collections::VecDeque<Sample>,
-    /// Per span start (GPS seconds), the residuals in it.
-    by_span: std::collections::BTreeMap<i64, Vec<f64>>,
+    /// Per span start (GPS seconds), what its comparisons found.
+    by_span: std::collections::BTreeMap<i64, Compared>,
 }
 
 /// The sample `all[i]` is compared with: the one of `all[..i]` nearest to a lag before it,
@@ -186,10 +248,12 @@ fn partner(all: &[&Sample], i: usize) -> Option<usize> {
 impl Tracker {
     /// Records `later`'s residuals and keeps it as a partner for those to come. Samples must
     /// come in time order.
-    fn push(&mut self, later: Sample, residuals: Vec<f64>) {
+    fn push(&mut self, later: Sample, found: Compared) {
         let span = (later.mid.as_nanos().div_euclid(1_000_000_000)).div_euclid(SPAN_S) * SPAN_S;
-        if !residuals.is_empty() {
-            self.by_span.entry(span).or_default().extend(residuals);
+        if !found.residuals.is_empty() || !found.misalignments_m.is_empty() {
+            let c = self.by_span.entry(span).or_default();
+            c.residuals.extend(found.residuals);
+            c.misalignments_m.extend(found.misalignments_m);
         }
         let keep_from = later.mid.as_nanos() - 2 * LAG_NS;
         while self
@@ -202,48 +266,85 @@ impl Tracker {
         self.recent.push_back(later);
     }
 
-    /// Adds a run of samples (in time order, after those added before), each compared with
-    /// its partner (the sample nearest a lag before it) among the held samples and those before it in the run, on the worker
+    /// Adds a run of sampled sweeps (in time order, after those added before). Each group
+    /// they complete is compared with its partner (the group a lag before it) on the worker
     /// threads.
-    pub fn add_all(&mut self, samples: Vec<Sample>) {
+    pub fn add_all(&mut self, sweeps: Vec<Sample>) {
+        let mut groups = Vec::new();
+        for s in sweeps {
+            match &mut self.gathering {
+                Some(g) if g.mid == s.mid => {
+                    g.points.extend(s.points);
+                    g.origin_m = s.origin_m;
+                }
+                gathering => groups.extend(gathering.replace(s)),
+            }
+        }
+        self.compare(groups);
+    }
+
+    /// Compares each of `samples` (whole groups, in time order, after those compared before)
+    /// with its partner among the held groups and those before it.
+    fn compare(&mut self, samples: Vec<Sample>) {
         use rayon::prelude::*;
         let held = self.recent.len();
         let all: Vec<&Sample> = self.recent.iter().chain(&samples).collect();
-        let found: Vec<Vec<f64>> = (held..all.len())
+        let found: Vec<Compared> = (held..all.len())
             .into_par_iter()
-            .map(|i| partner(&all, i).map_or_else(Vec::new, |j| residuals(all[j], all[i])))
+            .map(|i| {
+                partner(&all, i).map_or_else(Compared::default, |j| Compared {
+                    residuals: residuals(all[j], all[i]),
+                    misalignments_m: misalignment(all[j], all[i]).into_iter().collect(),
+                })
+            })
             .collect();
         for (s, r) in samples.into_iter().zip(found) {
             self.push(s, r);
         }
     }
 
-    /// The figures.
-    pub fn finish(&self) -> Consistency {
+    /// The figures, once the last group is compared.
+    pub fn finish(&mut self) -> Consistency {
+        let last = self.gathering.take();
+        self.compare(last.into_iter().collect());
         let q = |v: &mut Vec<f64>, p: f64| {
             v.sort_by(f64::total_cmp);
-            v[((v.len() - 1) as f64 * p).round() as usize]
+            (!v.is_empty()).then(|| v[((v.len() - 1) as f64 * p).round() as usize])
         };
         let spans: Vec<Span> = self
             .by_span
             .iter()
-            .map(|(&start, r)| {
-                let mut r = r.clone();
-                let p90 = q(&mut r, 0.9);
+            .map(|(&start, c)| {
+                let mut r = c.residuals.clone();
+                let misalignment_m = c.misalignments_m.iter().copied().reduce(f64::max);
                 Span {
                     start_gps_s: start,
                     points: r.len() as u64,
+                    p90_m: q(&mut r, 0.9),
                     median_m: q(&mut r, 0.5),
-                    p90_m: p90,
-                    flagged: p90 > FLAG_P90_M,
+                    misalignment_m,
+                    flagged: misalignment_m.is_some_and(|m| m > FLAG_MISALIGNED_M),
                 }
             })
             .collect();
-        let mut all: Vec<f64> = self.by_span.values().flatten().copied().collect();
+        let mut all: Vec<f64> = self
+            .by_span
+            .values()
+            .flat_map(|c| &c.residuals)
+            .copied()
+            .collect();
+        let mut moved: Vec<f64> = self
+            .by_span
+            .values()
+            .flat_map(|c| &c.misalignments_m)
+            .copied()
+            .collect();
         Consistency {
             lag_s: LAG_NS as f64 * 1e-9,
-            median_m: (!all.is_empty()).then(|| q(&mut all, 0.5)),
-            p90_m: (!all.is_empty()).then(|| q(&mut all, 0.9)),
+            median_m: q(&mut all, 0.5),
+            p90_m: q(&mut all, 0.9),
+            misalignment_median_m: q(&mut moved, 0.5),
+            misalignment_p90_m: q(&mut moved, 0.9),
             flagged_spans: spans.iter().filter(|s| s.flagged).count(),
             spans,
         }
@@ -277,6 +378,7 @@ mod tests {
         }
         let view = |turn_rad: f64| Sample {
             mid: GpsTime::from_nanos(0),
+            origin_m: [0.0; 3],
             points: {
                 let (c, s) = (turn_rad.cos(), turn_rad.sin());
                 let mut seen = std::collections::HashSet::new();
@@ -298,12 +400,156 @@ mod tests {
         assert!(m > 0.05 && m < 0.3, "{m}");
     }
 
+    /// A street seen twice from 1.5 m apart: walls and ground, and a hedge along one side
+    /// whose leaves scatter the points over 12 cm, differently in each view. Placed right, the
+    /// misalignment stays under a centimetre although the hedge makes the surfaces thick; the second view 4 cm off
+    /// sideways and turned 0.3 degrees is misaligned by the distance that moves its points
+    /// (computed here from the points themselves) to within a fifth: the street's length is
+    /// weak (few cross walls), and the part of the turn that couples with it is held still.
+    #[test]
+    fn misalignment_sees_the_placement_not_the_roughness() {
+        // The street as one sweep sees it: every view draws its own scatter.
+        let street = |seed: u64| {
+            let mut rng = seed;
+            let mut uniform = || {
+                rng ^= rng << 13;
+                rng ^= rng >> 7;
+                rng ^= rng << 17;
+                (rng >> 11) as f64 / (1u64 << 53) as f64 - 0.5
+            };
+            let mut street = Vec::new();
+            for i in 0..400 {
+                let y = -20.0 + 0.1 * i as f64;
+                for j in 0..30 {
+                    let z = -1.8 + 0.12 * j as f64;
+                    street.push([-6.0 + 0.02 * uniform(), y, z]);
+                    street.push([6.0 + 0.12 * uniform(), y + 0.1 * uniform(), z]);
+                }
+                for k in 0..50 {
+                    street.push([-5.8 + 0.24 * k as f64, y, -1.8 + 0.02 * uniform()]);
+                }
+            }
+            for j in 0..30 {
+                for k in 0..20 {
+                    // Door recesses every 8 m in the left wall: their sides pin the length.
+                    let (x, z) = (-6.3 + 0.015 * k as f64, -1.8 + 0.12 * j as f64);
+                    for y0 in [-16.0, -8.0, 0.0, 8.0, 16.0] {
+                        street.push([x, y0 + 0.02 * uniform(), z]);
+                        street.push([x, y0 + 0.4 + 0.02 * uniform(), z]);
+                    }
+                }
+            }
+            street
+        };
+        let view = |seed: u64, origin: [f64; 3], shift: [f64; 3], turn_rad: f64| {
+            let (c, s) = (turn_rad.cos(), turn_rad.sin());
+            let points = street(seed)
+                .iter()
+                .map(|p| {
+                    let (x, y) = (p[0] - origin[0], p[1] - origin[1]);
+                    [
+                        origin[0] + c * x - s * y + shift[0],
+                        origin[1] + s * x + c * y + shift[1],
+                        p[2] + shift[2],
+                    ]
+                })
+                .collect::<Vec<_>>();
+            Sample::of(
+                GpsTime::from_nanos(0),
+                GpsTime::from_nanos(1_000_000_000),
+                origin,
+                points.into_iter(),
+            )
+            .unwrap()
+        };
+        let earlier = view(1, [0.0; 3], [0.0; 3], 0.0);
+        let right = view(2, [0.0, 1.5, 0.0], [0.0; 3], 0.0);
+        let mut thick = residuals(&earlier, &right);
+        thick.sort_by(f64::total_cmp);
+        let p90 = thick[thick.len() * 9 / 10];
+        assert!(
+            p90 > 0.025,
+            "the hedge makes the surfaces thick: p90 {p90} m"
+        );
+        let m = misalignment(&earlier, &right).unwrap();
+        assert!(m < 0.01, "right placement misaligned by {m} m");
+        let turn = 0.3f64.to_radians();
+        let wrong = view(2, [0.0, 1.5, 0.0], [0.04, 0.0, 0.0], turn);
+        let moved = {
+            let pts = &right.points;
+            let (c, s) = (turn.cos(), turn.sin());
+            let sum: f64 = pts
+                .iter()
+                .map(|p| {
+                    let (x, y) = (p[0], p[1] - 1.5);
+                    let (dx, dy) = (c * x - s * y - x + 0.04, s * x + c * y - y);
+                    dx * dx + dy * dy
+                })
+                .sum();
+            (sum / pts.len() as f64).sqrt()
+        };
+        let m = misalignment(&earlier, &wrong).unwrap();
+        assert!(
+            (m - moved).abs() < 0.2 * moved,
+            "misaligned by {m} m, moved by {moved} m"
+        );
+        assert!(m > FLAG_MISALIGNED_M, "{m}");
+    }
+
+    /// At 600 rpm the group of a whole second is the four sweeps ending in the 0.4 s before it
+    /// and the one spanning it; `add_all` gathers them into one sample across runs, and the
+    /// sweeps between groups are not sampled.
+    #[test]
+    fn groups_are_the_sweeps_before_each_second() {
+        let ms = |t: i64| GpsTime::from_nanos(t * 1_000_000);
+        let sweeps: Vec<(i64, i64)> = (0..30).map(|k| (k * 100 + 5, k * 100 + 104)).collect();
+        let grouped: Vec<(i64, Option<i64>)> = sweeps
+            .iter()
+            .map(|&(a, b)| (a, group_of(ms(a), ms(b))))
+            .collect();
+        let in_second = |s: i64| {
+            grouped
+                .iter()
+                .filter(|g| g.1 == Some(s * 1_000_000_000))
+                .map(|g| g.0)
+                .collect::<Vec<_>>()
+        };
+        assert_eq!(in_second(1), [505, 605, 705, 805, 905]);
+        assert_eq!(in_second(2), [1505, 1605, 1705, 1805, 1905]);
+        assert_eq!(grouped.iter().filter(|g| g.1.is_none()).count(), 30 - 15);
+        let mut t = Tracker::default();
+        let sample = |(a, b): (i64, i64)| {
+            Sample::of(
+                ms(a),
+                ms(b),
+                [0.0, 0.0, a as f64],
+                [[5.0, 0.0, 0.0]].into_iter(),
+            )
+        };
+        let all: Vec<Sample> = sweeps.iter().filter_map(|&w| sample(w)).collect();
+        let (first, rest) = all.split_at(7);
+        t.add_all(first.to_vec());
+        t.add_all(rest.to_vec());
+        let c = t.finish();
+        assert!(c.spans.is_empty(), "one point a group pins nothing");
+        assert_eq!(t.recent.len(), 3);
+        let last = t.recent.back().unwrap();
+        assert_eq!(last.mid, ms(3000));
+        assert_eq!(
+            last.points.len(),
+            5,
+            "one point from each sweep of the group"
+        );
+        assert_eq!(last.origin_m[2], 2905.0, "the group's last sweep");
+    }
+
     /// Spans are 5 s of GPS time; the tracker keeps two seconds of samples and pairs each with
     /// the one a second before.
     #[test]
     fn tracker_pairs_and_bins() {
         let s = |t_ms: i64| Sample {
             mid: GpsTime::from_nanos(t_ms * 1_000_000),
+            origin_m: [0.0; 3],
             points: Vec::new(),
         };
         let mut t = Tracker::default();
@@ -322,7 +568,13 @@ mod tests {
                     "the one a second before"
                 );
             }
-            t.push(later, vec![0.01 * (i + 1) as f64]);
+            t.push(
+                later,
+                Compared {
+                    residuals: vec![0.01 * (i + 1) as f64],
+                    misalignments_m: vec![0.02 * i as f64],
+                },
+            );
         }
         let c = t.finish();
         assert_eq!(
@@ -330,6 +582,9 @@ mod tests {
             [1000]
         );
         assert_eq!(c.spans[0].points, 4);
+        assert_eq!(c.spans[0].misalignment_m, Some(0.06), "the span's worst");
+        assert!(c.spans[0].flagged, "0.06 m > {FLAG_MISALIGNED_M} m");
+        assert_eq!(c.misalignment_median_m, Some(0.04));
         assert!(t.recent.len() <= 3);
     }
 }

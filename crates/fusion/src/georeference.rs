@@ -1,11 +1,10 @@
 //! The whole georeferencing flow behind one call: GNSS fixes and a capture in, a LAS/LAZ
 //! cloud out, with the trajectory, the poses and what each step did.
 //!
-//! [`georeference`] estimates the trajectory from the fixes, runs the first pass (with the
-//! estimator, [`crate::poses::estimate_poses`]: every sweep registered and solved with the
-//! GNSS; without it, the older placing's pass: sweep tilts at the fixes to take the cart's
-//! rocking out of them, and LiDAR odometry bridges across RTK gaps and turns), then the
-//! pipeline ([`crate::pipeline::process`]) into the cloud. The sidecar files (trajectory CSV,
+//! [`georeference`] estimates the trajectory from the fixes, runs the first pass
+//! ([`crate::poses::estimate_poses`]: every sweep registered and solved with the GNSS; left
+//! out with `pose.estimator = false`), then the pipeline ([`crate::pipeline::process`]) into
+//! the cloud. The sidecar files (trajectory CSV,
 //! report) are the caller's: everything they need is in [`Georeferenced`].
 
 use std::path::Path;
@@ -16,7 +15,7 @@ use serde::Serialize;
 use vlp16::FrameReader;
 
 use crate::poses::{PoseReport, PoseTrack};
-use crate::{Error, LasOptions, LasWriter, Odometry, PipelineConfig, ProcessReport, Progress};
+use crate::{Error, LasOptions, LasWriter, PipelineConfig, ProcessReport, Progress};
 use crate::{LasSummary, Result};
 
 /// What [`georeference`] is given.
@@ -49,19 +48,13 @@ pub struct Georeferenced {
     pub report: ProcessReport,
     /// The cloud's header, as written.
     pub las: LasSummary,
-    /// With the estimator: the pose of every sweep, and what the first pass did.
+    /// With the estimator: the pose of every sweep, and what the first pass did (sweeps
+    /// registered, degenerate, not registered).
     pub poses: Option<(PoseTrack, PoseReport)>,
-    /// Without the estimator: fixes moved to take the cart's rocking out.
-    pub unrocked: usize,
-    /// Without the estimator: RTK gaps and turns bridged by LiDAR odometry.
-    pub bridged_gaps: usize,
-    /// Sweep-to-sweep steps the odometry took, and those it could not register.
-    pub registrations: (usize, usize),
     /// How LiDAR and GNSS were put on one time base.
     pub time_sync: TimeSync,
     /// Wall-clock seconds of each phase, in order: `gnss` (the trajectory estimated), `first
-    /// pass`, `pipeline`, and without the estimator `odometry, beside the pipeline` (the gaps
-    /// bridged on a thread of its own while the pipeline runs).
+    /// pass` (with the estimator), `pipeline`.
     pub phases: Vec<(&'static str, f64)>,
 }
 
@@ -144,27 +137,14 @@ pub fn georeference(
             other => other,
         }
     };
-    let mut fixes = inputs.fixes.to_vec();
-    let (mut trajectory, mut estimate) = gnss::estimate(&fixes, inputs.estimate)?;
+    let (trajectory, estimate) = gnss::estimate(inputs.fixes, inputs.estimate)?;
     phase("gnss", &mut phases);
-    let pose = &config.pose;
-    let mut unrocked = 0;
     let mut estimated = None;
-    let mut legacy = Legacy::default();
-    if pose.estimator {
+    if config.pose.estimator {
         let mut reader = open()?;
         let found = crate::poses::estimate_poses(&mut reader, &trajectory, config)
             .map_err(in_capture("estimating the poses of"))?;
         estimated = Some(found);
-        phase("first pass", &mut phases);
-    } else if (pose.level && pose.unrock) || pose.odometry {
-        let mut reader = open()?;
-        legacy = Legacy::survey(&mut reader, &fixes, &trajectory, config)
-            .map_err(in_capture("levelling"))?;
-        if legacy.unrock {
-            unrocked = legacy.unrock_fixes(&mut fixes, &trajectory, config);
-            (trajectory, estimate) = gnss::estimate(&fixes, inputs.estimate)?;
-        }
         phase("first pass", &mut phases);
     }
     let first = trajectory
@@ -181,157 +161,28 @@ pub fn georeference(
     let mut reader = open()?;
     let vertical = reader.detection().model.vertical_deg().to_vec();
     let mut writer = LasWriter::create(inputs.output, &las)?;
-    let (report, odometry_s) = std::thread::scope(|scope| -> Result<_> {
-        // The gaps are bridged beside the pipeline, which waits for it only at a gap.
-        let bridging = legacy.bridge.as_ref().map(|pending| {
-            let (trajectory, keys, gaps) = (
-                &trajectory,
-                std::mem::take(&mut legacy.keyframes),
-                &legacy.gaps,
-            );
-            let chords = config.pose_options().chords;
-            scope.spawn(move || {
-                let t = Instant::now();
-                // Anchors: the LiDAR's horizontal position and heading where RTK holds.
-                let track = crate::attitude::TrackAttitude::new(trajectory, &chords);
-                let at = crate::odometry::lidar_track(trajectory, &track, pose.lever_arm_m);
-                // One window at a time, in time order: the pipeline waits only for the next.
-                for (i, window) in keys.into_iter().enumerate() {
-                    pending.set(i, crate::odometry::Bridge::new(vec![window], gaps, &at));
-                }
-                t.elapsed().as_secs_f64()
-            })
-        });
-        let odometry = match (&estimated, &legacy.bridge) {
-            (Some((track, _)), _) => Odometry::Poses(track),
-            (None, Some(b)) => Odometry::Bridge(b),
-            (None, None) => Odometry::None,
-        };
-        let report = crate::pipeline::process(
-            &mut reader,
-            &trajectory,
-            odometry,
-            config,
-            &vertical,
-            &mut writer,
-            progress,
-        )
-        .map_err(in_capture("processing"));
-        let odometry_s = bridging.map(|h| h.join().unwrap_or(0.0));
-        Ok((report?, odometry_s))
-    })?;
+    let report = crate::pipeline::process(
+        &mut reader,
+        &trajectory,
+        estimated.as_ref().map(|(track, _)| track),
+        config,
+        &vertical,
+        &mut writer,
+        progress,
+    )
+    .map_err(in_capture("processing"))?;
     let las = writer.finish()?;
     phase("pipeline", &mut phases);
-    if let Some(s) = odometry_s {
-        phases.push(("odometry, beside the pipeline", s));
-    }
     let time_sync = time_sync(&reader, config, &trajectory, &report);
-    let registrations = match &estimated {
-        Some((_, r)) => (r.sweeps as usize, r.unregistered as usize),
-        None => legacy.bridge.as_ref().map_or((0, 0), |b| b.registrations()),
-    };
     Ok(Georeferenced {
-        bridged_gaps: legacy.bridge.as_ref().map_or(0, |b| b.gaps()),
         trajectory,
         estimate,
         report,
         las,
         poses: estimated,
-        unrocked,
-        registrations,
         time_sync,
         phases,
     })
-}
-
-/// The older placing's first pass, without the estimator: each sweep's tilt at the fixes worth
-/// unrocking, and the sweeps inside RTK gaps (and, with `pose.odometry_turns`, turns) kept as
-/// odometry keyframes for the bridges.
-#[derive(Default)]
-struct Legacy {
-    /// Whether the fixes are to be unrocked.
-    unrock: bool,
-    tilts: crate::level::TiltSeries,
-    /// Keyframes per bridged window.
-    keyframes: Vec<Vec<crate::odometry::Keyframe>>,
-    /// The RTK gaps, where the odometry's positions are used too.
-    gaps: Vec<(timebase::GpsTime, timebase::GpsTime)>,
-    /// The bridges to come from the keyframes, built beside the pipeline.
-    bridge: Option<crate::odometry::PendingBridge>,
-}
-
-impl Legacy {
-    fn survey(
-        reader: &mut FrameReader<'_>,
-        fixes: &[Vec<Fix>],
-        trajectory: &Trajectory,
-        config: &PipelineConfig,
-    ) -> Result<Legacy> {
-        let pose = &config.pose;
-        let unrock = pose.level && pose.unrock;
-        // Tilts at the fixes only for unrocking; odometry needs only the gaps'.
-        let mut times: Vec<_> = if unrock {
-            fixes
-                .iter()
-                .flatten()
-                .filter(|f| crate::level::worth_unrocking(f))
-                .map(|f| f.time)
-                .collect()
-        } else {
-            Vec::new()
-        };
-        times.sort();
-        times.dedup();
-        let gaps = crate::odometry::rtk_gaps(fixes);
-        let windows = match (pose.odometry, pose.odometry_turns) {
-            (true, true) => {
-                let chords = config.pose_options().chords;
-                let track = crate::attitude::TrackAttitude::new(trajectory, &chords);
-                let turns = crate::odometry::turn_windows(trajectory, &track);
-                crate::odometry::merge_windows(&gaps, &turns)
-            }
-            (true, false) => gaps.clone(),
-            (false, _) => Vec::new(),
-        };
-        let offset_s = config.time.lidar_offset_s;
-        reader.decode_only(crate::level::TiltSeries::wanted(&times, &windows, offset_s));
-        let frames = std::iter::from_fn(|| reader.next_frame().transpose());
-        let [r, p, y] = pose.boresight_deg.map(f64::to_radians);
-        let (tilts, keys) = crate::level::TiltSeries::survey(
-            frames,
-            &times,
-            &windows,
-            offset_s,
-            &crate::pose::attitude(y, p, r),
-            &Default::default(),
-        )?;
-        Ok(Legacy {
-            unrock,
-            tilts,
-            keyframes: if pose.odometry { keys } else { Vec::new() },
-            gaps,
-            bridge: pose
-                .odometry
-                .then(|| crate::odometry::PendingBridge::new(&windows)),
-        })
-    }
-
-    /// Takes the cart's rocking out of the fixes (the antenna swings with the LiDAR's tilt);
-    /// returns how many moved.
-    fn unrock_fixes(
-        &self,
-        fixes: &mut [Vec<Fix>],
-        trajectory: &Trajectory,
-        config: &PipelineConfig,
-    ) -> usize {
-        let track = crate::attitude::TrackAttitude::new(trajectory, &config.pose_options().chords);
-        let (t0, t1) = (trajectory.start(), trajectory.end());
-        let at = |t| (t >= t0 && t <= t1).then(|| track.at(t));
-        fixes
-            .iter_mut()
-            .map(|f| crate::level::unrock_fixes(f, &self.tilts, config.pose.lever_arm_m, at))
-            .sum()
-    }
 }
 
 /// How LiDAR and GNSS were put on one time base.

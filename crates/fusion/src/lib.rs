@@ -11,9 +11,9 @@
 //! odometry, 6 degrees of freedom) and solves the LiDAR's pose at every sweep from the GNSS,
 //! the odometry and the ground together ([`estimator`]). The second, the pipeline
 //! ([`pipeline::process`]), reads like the method: decode ([`source`]), sync time, place each
-//! point with the pose at its firing time ([`place`]; without the estimator, the trajectory,
-//! the track attitude of [`attitude`], the ground tilt of [`level`], the extrinsics of
-//! [`pose`] and the odometry bridges of [`odometry`]), run the [`stages`] the [`config`]
+//! point with the pose at its firing time ([`place`]; the estimator's seed, and without the
+//! estimator the pose itself: the trajectory, the track attitude of [`attitude`], the ground
+//! tilt of [`level`] and the extrinsics of [`pose`]), run the [`stages`] the [`config`]
 //! lists, write LAS/LAZ ([`writer`]), and measure how well the placed sweeps agree with each
 //! other ([`consistency`]).
 //!
@@ -50,12 +50,10 @@ pub mod estimator;
 pub mod georeference;
 pub mod level;
 pub mod local_map;
-pub mod odometry;
 pub mod pipeline;
 pub mod place;
 pub mod pose;
 pub mod poses;
-pub mod profile;
 pub mod register;
 pub mod source;
 pub mod stages;
@@ -67,6 +65,6 @@ pub mod writer;
 pub use config::PipelineConfig;
 pub use error::{Error, Result};
 pub use pipeline::{process, ProcessReport, Progress, StageReport};
-pub use place::{AttitudeSource, Motion, Odometry, PoseOptions};
+pub use place::{AttitudeSource, Motion, PoseOptions};
 pub use pose::{Extrinsics, Pose};
 pub use writer::{LasOptions, LasSummary, LasWriter, OutPoint};

@@ -13,7 +13,8 @@ use timebase::GpsTime;
 use vlp16::Frame;
 
 use crate::config::PipelineConfig;
-use crate::place::{Odometry, Placed, Placer};
+use crate::place::{Placed, Placer};
+use crate::poses::PoseTrack;
 use crate::source::SweepSource;
 use crate::stages::{Chunk, PointTest, Stage, StageFrame};
 use crate::writer::{Encoded, LasWriter};
@@ -89,8 +90,9 @@ pub struct ProcessReport {
 }
 
 /// Runs the pipeline: `frames` (a capture's sweeps, in order: a [`vlp16::FrameReader`], or
-/// any iterator of sweeps through [`crate::source::FromFrames`]) placed with `trajectory` and what
-/// the LiDAR `odometry` adds to it and written through `out`. `vertical_deg` is each laser's vertical angle (the LAS scan angle).
+/// any iterator of sweeps through [`crate::source::FromFrames`]) placed with the estimator's
+/// `poses` (else with `trajectory`, the track attitude and the ground) and written through
+/// `out`. `vertical_deg` is each laser's vertical angle (the LAS scan angle).
 /// `progress` is called after each chunk.
 ///
 /// Sweeps wholly outside the trajectory are dropped and counted; if none overlaps it, the run
@@ -98,7 +100,7 @@ pub struct ProcessReport {
 pub fn process<S>(
     frames: S,
     trajectory: &Trajectory,
-    odometry: Odometry<'_>,
+    poses: Option<&PoseTrack>,
     config: &PipelineConfig,
     vertical_deg: &[f64],
     out: &mut LasWriter,
@@ -107,7 +109,7 @@ pub fn process<S>(
 where
     S: SweepSource,
 {
-    let placer = Placer::new(trajectory, &config.pose_options(), vertical_deg, odometry);
+    let placer = Placer::new(trajectory, &config.pose_options(), vertical_deg, poses);
     let origin = out.encoder().offset_m();
     let mut stages = config
         .stage
@@ -160,16 +162,6 @@ where
             read.tested.add_to(&mut report.stages[..tests.len()]);
             let last_time = read.chunk.frames.last().and_then(|f| f.last_time);
             let tested = tests.len();
-            if let Odometry::Bridge(b) = odometry {
-                // Here, not on a worker of the pool the bridge may be computed on; a second
-                // early, for the poses a little past a sweep's ends.
-                let near = |t: GpsTime, d: i64| GpsTime::from_nanos(t.as_nanos() + d);
-                for f in &read.chunk.frames {
-                    if let (Some(a), Some(z)) = (f.first_time, f.last_time) {
-                        b.wait_near(near(a, -1_000_000_000), near(z, 1_000_000_000));
-                    }
-                }
-            }
             let encoded = match run_chunk(
                 read.chunk,
                 &placer,

@@ -2,12 +2,12 @@
 //! own firing time (motion compensation inside the 100 ms sweep), or, as olp did, every point
 //! of the sweep with the pose at its first firing.
 //!
-//! The pose comes from the trajectory (antenna position, grid scale), the track attitude
-//! ([`crate::attitude`]: heading and pitch from chords of the track), the sweep's tilt against
-//! the ground ([`crate::level`]: roll and the rocking in pitch), the pitch that lays the
-//! ground it sees on the track's heights ([`crate::profile`]) and the extrinsics. olp's
-//! method is kept for comparison: the latest trajectory knot at or before the sweep, heading
-//! and pitch from the difference to the knot before.
+//! The pose comes from the estimator's pose track ([`crate::poses`]) where there is one. Else,
+//! and as the estimator's seed, from the trajectory (antenna position, grid scale), the track
+//! attitude ([`crate::attitude`]: heading and pitch from chords of the track), the sweep's
+//! tilt against the ground ([`crate::level`]: roll and the rocking in pitch) and the
+//! extrinsics. olp's method is kept for comparison: the latest trajectory knot at or before
+//! the sweep, heading and pitch from the difference to the knot before.
 
 use gnss::{Sample, Trajectory};
 use timebase::GpsTime;
@@ -15,30 +15,14 @@ use vlp16::Frame;
 
 use crate::attitude::{ChordOptions, TrackAttitude};
 use crate::level::{ground_tilt, LevelOptions, Tilt};
-use crate::odometry::PendingBridge;
 use crate::pose::{attitude, Extrinsics, Pose, PoseInterval};
 use crate::poses::PoseTrack;
-use crate::profile::TrackGround;
 use crate::writer::OutPoint;
 
 /// One VLP-16 firing sequence, nanoseconds (manual: 55.296 µs). Where no interpolated pose
 /// exists (the trajectory's ends), points of one sequence share an exact pose: its lasers fire
 /// within 37 µs, under a millimetre of travel at 20 m/s.
 const SEQUENCE_NS: i64 = 55_296;
-
-/// Every how many points of a sweep is tried as ground for the pitch against the ground
-/// profile; nearest and farthest horizontal distance of those points, metres; and how far
-/// (metres) the height under the antenna there may differ from the sensor's own.
-/// ([`crate::profile`])
-const PROFILE_STRIDE: usize = 2;
-const PROFILE_RANGE_M: [f64; 2] = [3.0, 20.0];
-/// Half width of the strip along the vehicle where points are tried, metres.
-const PROFILE_HALF_WIDTH_M: f64 = 3.0;
-const PROFILE_BAND_M: f64 = 1.0;
-/// How far from the sensor's position at mid-sweep the track's heights are binned for the
-/// sweep, metres: the farthest point tried, plus the sensor's travel in half a sweep and the
-/// grid scale with room to spare (points beyond are still answered, more slowly).
-const PROFILE_REACH_M: f64 = 25.0;
 
 /// Spacing of the exact poses a sweep is placed with, nanoseconds; each point's pose is
 /// interpolated between the two around its firing time. In 1 ms a cart or car turns well
@@ -47,9 +31,6 @@ const PROFILE_REACH_M: f64 = 25.0;
 /// and the tilt once per firing sequence (18 times as often) had been most of the
 /// placing's cost.
 const POSE_STEP_NS: i64 = 1_000_000;
-
-/// The same for the ground-profile pass, which fits centimetres.
-const PROFILE_POSE_STEP_NS: i64 = 5_000_000;
 
 /// Most exact poses per sweep; a longer sweep (a clock jump inside it) is posed sequence by
 /// sequence instead.
@@ -96,15 +77,6 @@ impl SweepPoses {
             }
         }
         s
-    }
-
-    /// The exact pose nearest the sweep's middle that starts an interval, if any does.
-    fn middle(&self) -> Option<&Pose> {
-        let mid = self.intervals.len() / 2;
-        let (early, late) = self.intervals.split_at(mid);
-        late.iter()
-            .chain(early.iter().rev())
-            .find_map(|i| i.as_ref().map(PoseInterval::start))
     }
 
     /// The pose at `t`, interpolated; `None` outside the knots or next to one without a pose.
@@ -180,12 +152,6 @@ pub struct PoseOptions {
     pub chords: ChordOptions,
     /// Levelling against the ground; `None` leaves roll at zero.
     pub level: Option<LevelOptions>,
-    /// The trajectory is of the antenna without the rocking (its fixes moved by
-    /// [`crate::level::unrock_fixes`]), so levelled sweeps rock about the ground.
-    pub unrocked: bool,
-    /// With `level`: each sweep's pitch corrected so that the ground it sees near the track
-    /// lies at the track's heights ([`crate::profile`]).
-    pub ground_profile: bool,
 }
 
 impl Default for PoseOptions {
@@ -197,8 +163,6 @@ impl Default for PoseOptions {
             attitude: AttitudeSource::Track,
             chords: ChordOptions::default(),
             level: Some(LevelOptions::default()),
-            unrocked: false,
-            ground_profile: true,
         }
     }
 }
@@ -216,18 +180,6 @@ pub struct Placed {
     pub origin_m: Option<[f64; 3]>,
 }
 
-/// What LiDAR odometry adds to the poses from the trajectory.
-#[derive(Clone, Copy, Debug, Default)]
-pub enum Odometry<'a> {
-    /// Nothing: the trajectory, the track attitude and the ground.
-    #[default]
-    None,
-    /// Heading (and inside RTK gaps position) from odometry bridges across turns and gaps.
-    Bridge(&'a PendingBridge),
-    /// Every pose from the one estimator ([`crate::poses`]).
-    Poses(&'a PoseTrack),
-}
-
 /// Places sweeps with one trajectory; shared by all threads.
 pub struct Placer<'a> {
     trajectory: &'a Trajectory,
@@ -237,28 +189,20 @@ pub struct Placer<'a> {
     knots: Vec<Sample>,
     /// Vertical angle per laser id, degrees (the LAS scan angle).
     vertical_deg: Vec<f32>,
-    /// LiDAR odometry inside GNSS gaps.
-    bridge: Option<&'a PendingBridge>,
     /// The estimated poses, which replace all the rest.
     poses: Option<&'a PoseTrack>,
-    /// The track's heights, for the pitch against the ground profile.
-    ground: Option<TrackGround>,
 }
 
 impl<'a> Placer<'a> {
-    /// A placer for `trajectory`. `vertical_deg` holds each laser's vertical angle (the
-    /// sensor's calibration), written as the LAS scan angle.
+    /// A placer for `trajectory`, with every pose from `poses` (the estimator's) where given.
+    /// `vertical_deg` holds each laser's vertical angle (the sensor's calibration), written as
+    /// the LAS scan angle.
     pub fn new(
         trajectory: &'a Trajectory,
         opts: &PoseOptions,
         vertical_deg: &[f64],
-        odometry: Odometry<'a>,
+        poses: Option<&'a PoseTrack>,
     ) -> Self {
-        let (bridge, poses) = match odometry {
-            Odometry::None => (None, None),
-            Odometry::Bridge(b) => (Some(b), None),
-            Odometry::Poses(p) => (None, Some(p)),
-        };
         Placer {
             trajectory,
             opts: *opts,
@@ -270,10 +214,7 @@ impl<'a> Placer<'a> {
                 Vec::new()
             },
             vertical_deg: vertical_deg.iter().map(|&d| d as f32).collect(),
-            bridge,
             poses,
-            ground: (poses.is_none() && opts.level.is_some() && opts.ground_profile)
-                .then(|| TrackGround::new(trajectory)),
         }
     }
 
@@ -296,69 +237,15 @@ impl<'a> Placer<'a> {
             };
             return Some((s, [h, p]));
         }
-        let mut s = cursor.at(t)?;
-        let mut hp = match &self.track {
+        let s = cursor.at(t)?;
+        let hp = match &self.track {
             Some(track) => {
                 let (h, p) = track.at(t);
                 [h, p]
             }
             None => [s.heading_rad, s.pitch_rad],
         };
-        if let Some((h, c)) = self.bridge.and_then(|b| b.pose_at(t)) {
-            // Inside a bridged window: the odometry's heading, and inside an RTK gap its
-            // position too (the correction moves the antenna with the LiDAR).
-            hp[0] = h;
-            s.position_m[0] += c[0];
-            s.position_m[1] += c[1];
-        }
         Some((s, hp))
-    }
-
-    /// The pitch to add to `frame`'s poses (radians) so that the ground it sees near the track
-    /// lies at the track's heights ([`crate::profile`]); 0 where that cannot be told.
-    /// `pose_at` gives the pose at a time with a pitch added.
-    fn profile_pitch(
-        &self,
-        frame: &Frame,
-        ground: &TrackGround,
-        tilt: &Tilt,
-        boresight: &nalgebra::Rotation3<f64>,
-        pose_at: impl Fn(&mut gnss::Cursor<'_>, GpsTime, f64) -> Option<Pose>,
-    ) -> f64 {
-        let mut pairs = Vec::new();
-        let mut cursor = self.trajectory.cursor();
-        let poses = SweepPoses::new(frame, PROFILE_POSE_STEP_NS, |t| {
-            pose_at(&mut cursor, t, 0.0)
-        });
-        let Some(mid) = poses.middle() else {
-            return 0.0;
-        };
-        let ground = ground.near([mid.origin_m[0], mid.origin_m[1]], PROFILE_REACH_M);
-        let h_ag = self.opts.extrinsics.lever_arm_m[2] - tilt.ground_m;
-        let [near, far] = PROFILE_RANGE_M.map(|r| r * r);
-        let mut hint = Hint::default();
-        for p in frame.points.iter().step_by(PROFILE_STRIDE) {
-            let s = [f64::from(p.x_m), f64::from(p.y_m), f64::from(p.z_m)];
-            let v = boresight * nalgebra::Vector3::from(s);
-            let r2 = v.x * v.x + v.y * v.y;
-            // Beside the way ahead or behind cannot be near the track (but in a
-            // tight turn, where fewer points remain).
-            let beside = v.x.abs() > PROFILE_HALF_WIDTH_M;
-            if !(near..=far).contains(&r2) || v.z > 0.0 || beside {
-                continue;
-            }
-            let Some(pose) = poses.at(p.time, &mut hint) else {
-                continue;
-            };
-            let w = pose.apply(s);
-            if let Some(z) = ground.antenna_z_near([w[0], w[1]]) {
-                let d = z - w[2];
-                if (d - h_ag).abs() < PROFILE_BAND_M {
-                    pairs.push((v.y, d));
-                }
-            }
-        }
-        crate::profile::pitch_correction(&pairs).unwrap_or(0.0)
     }
 
     /// The doubt of [`Placer::prior_pose`]'s pitch from the track at `t`: one-sigma, radians,
@@ -370,8 +257,8 @@ impl<'a> Placer<'a> {
     }
 
     /// The pose at `t` from the trajectory, the track attitude and, where given, the sweep's
-    /// ground tilt (no unrocking, no ground profile, no odometry): the seed of the LiDAR
-    /// odometry ([`crate::poses`]).
+    /// ground tilt: the seed of the LiDAR odometry ([`crate::poses`]), and the pose itself
+    /// without the estimator.
     pub(crate) fn prior_pose(
         &self,
         cursor: &mut gnss::Cursor<'_>,
@@ -412,42 +299,14 @@ impl<'a> Placer<'a> {
                 .and_then(|o| ground_tilt(&frame.points, &boresight, &o)),
         };
         let mut cursor = self.trajectory.cursor();
-        // `dpitch`: radians added to the pitch (the ground profile's correction).
-        let pose_at = |cursor: &mut gnss::Cursor<'_>, t: GpsTime, dpitch: f64| {
-            if let Some(track) = self.poses {
-                return track.pose_at(t);
-            }
-            let (s, [h, p]) = self.vehicle_at(cursor, t)?;
-            let p = p + dpitch;
-            Some(match out.tilt {
-                Some(tilt) if self.opts.unrocked => {
-                    let (roll, dp) = tilt.at(t);
-                    Pose::rocking(
-                        s.position_m,
-                        [h, p],
-                        [roll, dp],
-                        tilt.ground_m,
-                        s.grid_scale,
-                        ext,
-                    )
-                }
-                Some(tilt) => {
-                    let (roll, dp) = tilt.at(t);
-                    Pose::new(s.position_m, [h, p + dp, roll], s.grid_scale, ext)
-                }
-                None => Pose::new(s.position_m, [h, p, 0.0], s.grid_scale, ext),
-            })
-        };
-        let dpitch = match (&self.ground, &out.tilt) {
-            (Some(ground), Some(tilt)) => {
-                self.profile_pitch(frame, ground, tilt, &boresight, pose_at)
-            }
-            _ => 0.0,
+        let pose_at = |cursor: &mut gnss::Cursor<'_>, t: GpsTime| match self.poses {
+            Some(track) => track.pose_at(t),
+            None => self.prior_pose(cursor, t, out.tilt.as_ref()),
         };
         let frame_pose = match (self.opts.motion, frame.first_time) {
             (Motion::PerFrame, Some(t)) => {
                 let t = t.max(self.trajectory.start());
-                match pose_at(&mut cursor, t, dpitch) {
+                match pose_at(&mut cursor, t) {
                     Some(p) => Some(p),
                     None => {
                         out.unposed = frame.points.len() as u64;
@@ -459,15 +318,15 @@ impl<'a> Placer<'a> {
         };
         let poses = frame_pose
             .is_none()
-            .then(|| SweepPoses::new(frame, POSE_STEP_NS, |t| pose_at(&mut cursor, t, dpitch)));
+            .then(|| SweepPoses::new(frame, POSE_STEP_NS, |t| pose_at(&mut cursor, t)));
         let mut cached: Option<(i64, Pose)> = None;
         let mut hint = Hint::default();
         for p in &frame.points {
             // Interpolated; exact by firing sequence at the trajectory's ends.
             let interpolated = || poses.as_ref().and_then(|s| s.at(p.time, &mut hint));
-            let pose = frame_pose.or_else(interpolated).or_else(|| {
-                sequence_pose(&mut cached, p.time, || pose_at(&mut cursor, p.time, dpitch))
-            });
+            let pose = frame_pose
+                .or_else(interpolated)
+                .or_else(|| sequence_pose(&mut cached, p.time, || pose_at(&mut cursor, p.time)));
             let Some(pose) = pose else {
                 out.unposed += 1;
                 continue;

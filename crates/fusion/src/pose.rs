@@ -59,13 +59,6 @@ pub(crate) fn wrap_rad(a: f64) -> f64 {
     }
 }
 
-/// A horizontal vehicle-frame vector (x right, y forward, metres) in grid axes (east, north)
-/// at `heading_rad` (clockwise from grid north): `Rz(-heading)` in the plane.
-pub(crate) fn to_grid(heading_rad: f64, [x, y]: [f64; 2]) -> [f64; 2] {
-    let (c, s) = (heading_rad.cos(), heading_rad.sin());
-    [x * c + y * s, -x * s + y * c]
-}
-
 /// Where the LiDAR is and how it is turned at one instant, in the output CRS.
 #[derive(Clone, Copy, Debug, PartialEq)]
 pub struct Pose {
@@ -99,33 +92,6 @@ impl Pose {
         let scale = Matrix3::from_diagonal(&Vector3::new(grid_scale, grid_scale, 1.0));
         let lever = scale * (rv * Vector3::from(ext.lever_arm_m));
         let origin = Vector3::from(antenna_m) - lever;
-        Pose {
-            origin_m: origin.into(),
-            sensor_to_crs: scale * rs.matrix(),
-        }
-    }
-
-    /// The pose when the trajectory is of the antenna without the rocking (fixes moved by
-    /// [`crate::level::unrock_fixes`]): the vehicle at heading and track pitch, then tilted by
-    /// `roll` and `dpitch_rad` about the ground `ground_m` below the sensor (vehicle frame).
-    pub fn rocking(
-        unrocked_antenna_m: [f64; 3],
-        [heading_rad, pitch_rad]: [f64; 2],
-        [roll_rad, dpitch_rad]: [f64; 2],
-        ground_m: f64,
-        grid_scale: f64,
-        ext: &Extrinsics,
-    ) -> Pose {
-        let nominal = attitude(heading_rad, pitch_rad, 0.0);
-        let full = attitude(heading_rad, pitch_rad + dpitch_rad, roll_rad);
-        let [roll, pitch, yaw] = ext.boresight_deg.map(f64::to_radians);
-        let rs = full * attitude(yaw, pitch, roll);
-        let scale = Matrix3::from_diagonal(&Vector3::new(grid_scale, grid_scale, 1.0));
-        let up = Vector3::new(0.0, 0.0, -ground_m);
-        let lever = Vector3::from(ext.lever_arm_m);
-        // Antenna -> ground under the sensor (unrocked), then ground -> sensor (rocked).
-        let origin = Vector3::from(unrocked_antenna_m) - scale * (nominal * (lever + up))
-            + scale * (full * up);
         Pose {
             origin_m: origin.into(),
             sensor_to_crs: scale * rs.matrix(),
@@ -229,23 +195,5 @@ mod tests {
             assert!(((a[0] - oa[0]) - k * (b[0] - ob[0])).abs() < 1e-12);
             assert!(((a[2] - oa[2]) - (b[2] - ob[2])).abs() < 1e-12);
         }
-    }
-
-    /// Rocking about the ground: without tilt it is the plain pose; with tilt the ground under
-    /// the sensor (the pivot) stays where it is, and the sensor moves by the tilt times its
-    /// height (1.2 m x 1 degree of roll = 2.1 cm sideways).
-    #[test]
-    fn rocking_pivots_on_the_ground() {
-        let ext = Extrinsics::default();
-        let (a, hp, ground) = ([500.0, 600.0, 50.0], [0.7, 0.02], -1.2);
-        let plain = Pose::new(a, [hp[0], hp[1], 0.0], 1.0, &ext);
-        let still = Pose::rocking(a, hp, [0.0, 0.0], ground, 1.0, &ext);
-        assert!(dist(plain.origin_m, still.origin_m) < 1e-12);
-        let roll = 1f64.to_radians();
-        let rocked = Pose::rocking(a, hp, [roll, 0.0], ground, 1.0, &ext);
-        let pivot = [0.0, 0.0, ground];
-        assert!(dist(rocked.apply(pivot), still.apply(pivot)) < 1e-9);
-        let moved = dist(rocked.origin_m, still.origin_m);
-        assert!((moved - 1.2 * roll).abs() < 1e-4, "{moved}");
     }
 }

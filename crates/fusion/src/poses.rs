@@ -28,7 +28,7 @@ use crate::estimator::{
 };
 use crate::level::{ground_tilt, Tilt};
 use crate::local_map::LocalMap;
-use crate::place::{Odometry, Placer};
+use crate::place::Placer;
 use crate::pose::{attitude, Pose};
 use crate::register::register;
 use crate::source::SweepSource;
@@ -387,11 +387,9 @@ pub fn estimate_poses<S>(
 where
     S: SweepSource,
 {
-    let mut opts = config.pose_options();
-    opts.unrocked = false;
-    opts.ground_profile = false;
+    let opts = config.pose_options();
     let level = opts.level.unwrap_or_default();
-    let placer = Placer::new(trajectory, &opts, &[], Odometry::None);
+    let placer = Placer::new(trajectory, &opts, &[], None);
     let [roll_b, pitch_b, yaw_b] = opts.extrinsics.boresight_deg.map(f64::to_radians);
     let boresight = attitude(yaw_b, pitch_b, roll_b);
     let offset_ns = (config.time.lidar_offset_s * 1e9).round() as i64;

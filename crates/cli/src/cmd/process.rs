@@ -114,9 +114,6 @@ fn job(a: &ProcessArgs) -> anyhow::Result<Job> {
     if a.no_level {
         config.pose.level = false;
     }
-    if a.no_odometry {
-        config.pose.odometry = false;
-    }
     if a.no_estimator {
         config.pose.estimator = false;
     }
@@ -235,13 +232,9 @@ fn summarise(job: &Job, o: &Outcome, verbose: bool) {
             p.without_ground
         ),
         None => say!(
-            "trajectory: {} epochs in {}; {} fixes freed of the cart's rocking; {} RTK gaps and turns bridged by LiDAR odometry ({} of {} sweep steps registered)",
+            "trajectory: {} epochs in {}; poses from the trajectory, the track attitude and the ground alone (no estimator)",
             o.run.estimate.epochs,
-            o.run.estimate.crs,
-            o.run.unrocked,
-            o.run.bridged_gaps,
-            o.run.registrations.0 - o.run.registrations.1,
-            o.run.registrations.0
+            o.run.estimate.crs
         ),
     }
     let ts = &o.run.time_sync;
@@ -267,7 +260,7 @@ fn summarise(job: &Job, o: &Outcome, verbose: bool) {
         r.points_in as f64 / o.seconds.max(1e-9) * 1e-6
     );
     let c = &r.consistency;
-    if let (Some(m), Some(p90)) = (c.median_m, c.p90_m) {
+    if let (Some(moved), Some(moved_p90)) = (c.misalignment_median_m, c.misalignment_p90_m) {
         let flagged: Vec<String> = c
             .spans
             .iter()
@@ -278,13 +271,14 @@ fn summarise(job: &Job, o: &Outcome, verbose: bool) {
             })
             .collect();
         say!(
-            "self-consistency (each sweep against the one {} s before): median {:.3} m, p90 {:.3} m; {} of {} 5 s spans above {} m{}",
+            "self-consistency (each sweep registered on the one {} s before): misaligned by median {:.3} m, p90 {:.3} m; surfaces {:.3} m thick (median); {} of {} 5 s spans above {} m{}",
             c.lag_s,
-            m,
-            p90,
+            moved,
+            moved_p90,
+            c.median_m.unwrap_or(f64::NAN),
             c.flagged_spans,
             c.spans.len(),
-            fusion::consistency::FLAG_P90_M,
+            fusion::consistency::FLAG_MISALIGNED_M,
             if flagged.is_empty() {
                 String::new()
             } else {
@@ -380,10 +374,6 @@ fn write_sidecars(job: &Job, o: &Outcome, started: &Instant) -> anyhow::Result<V
             gnss::FusionMode::Select => "select",
             _ => "fuse",
         },
-        "unrocked_fixes": o.run.unrocked,
-        "odometry_bridged_gaps": o.run.bridged_gaps,
-        "odometry_steps": o.run.registrations.0,
-        "odometry_steps_unregistered": o.run.registrations.1,
         "poses": o.run.poses.as_ref().map(|(_, report)| report),
         "time_sync": o.run.time_sync,
         "config": job.config,
