@@ -267,6 +267,9 @@ pub struct PoseReport {
     pub skipped: u64,
     /// Sweeps that showed no ground (up from the track's pitch).
     pub without_ground: u64,
+    /// Sweeps deskewed and registered a second time, at the turn rate the first found (where
+    /// it changed within the step: in and out of turns), and placed closer to the map so.
+    pub deskewed_again: u64,
     /// Sweep-to-sweep steps held still by the zero-velocity factor (the GNSS saw a stop).
     pub standing: u64,
     /// Gauss-Newton rounds of the estimator.
@@ -517,6 +520,19 @@ struct Chain {
     report: PoseReport,
 }
 
+/// A registered sweep: the registration, the sweep's corrected pose at its middle (rotation,
+/// origin in CRS metres) and its points placed with it.
+struct Found {
+    registration: crate::register::Registration,
+    pose: (Rotation3<f64>, Vector3<f64>),
+    points: Vec<Vector3<f64>>,
+}
+
+/// A sweep is deskewed and registered again where the turn rate its registration found for
+/// the step differs from the one it was deskewed at by more than this, radians per second: at
+/// the ends of a 0.1 s sweep, 5 mm on a point 20 m away.
+const REDESKEW_TURN_RAD_S: f64 = 0.005;
+
 /// Longest time between consecutive sweeps over which the odometry's rate is carried on,
 /// seconds; after a longer gap the trajectory's motion seeds the next sweep.
 const MAX_STEP_S: f64 = 0.3;
@@ -534,6 +550,37 @@ impl Chain {
             grid_scales: Vec::new(),
             report: PoseReport::default(),
         }
+    }
+
+    /// `p`'s points deskewed at `rate` about the pose `around` (at the sweep's middle) and
+    /// registered against the map: the registration, the corrected pose, and all the points
+    /// placed with it (CRS metres).
+    fn register_at(
+        &self,
+        p: &Prepared,
+        rate: &Rate,
+        around: (Rotation3<f64>, Vector3<f64>),
+    ) -> Option<Found> {
+        let deskew = Deskew::new(rate, &around);
+        let deskewed: Vec<Vector3<f64>> = p
+            .points
+            .iter()
+            .map(|&(v, tau)| deskew.apply(&v, tau))
+            .collect();
+        let pivot = around.1;
+        let registration = register(&self.map, &deskewed[..p.registered], pivot)?;
+        let m = registration.rotation.into_inner();
+        let correct = |q: &Vector3<f64>| {
+            crate::pose::mul(&m, &(q - pivot)) + pivot + registration.translation_m
+        };
+        Some(Found {
+            pose: (
+                registration.rotation * around.0,
+                pivot + registration.translation_m,
+            ),
+            points: deskewed.iter().map(correct).collect(),
+            registration,
+        })
     }
 
     /// Registers one prepared sweep and adds it to the map. A sweep whose middle is not after
@@ -563,29 +610,45 @@ impl Chain {
             }
             _ => (seed, Rate::default()),
         };
-        let deskew = Deskew::new(&rate, &predicted);
-        let deskewed: Vec<Vector3<f64>> = p
-            .points
-            .iter()
-            .map(|&(v, tau)| deskew.apply(&v, tau))
-            .collect();
-        let pivot = predicted.1;
-        let reg = register(&self.map, &deskewed[..p.registered], pivot);
-        let (pose, points, info) = match &reg {
-            Some(r) => {
-                let m = r.rotation.into_inner();
-                let c =
-                    |q: &Vector3<f64>| crate::pose::mul(&m, &(q - pivot)) + pivot + r.translation_m;
+        let first = self.register_at(&p, &rate, predicted);
+        // Where the turn rate changed within the step (into and out of a turn), the rate the
+        // registration found for the step is not the one the sweep was deskewed at: the sweep
+        // is deskewed again at it and registered again, and the second kept where its points
+        // then lie closer to the map's surfaces.
+        let found = match (first, self.odometry.last(), dt) {
+            (Some(a), Some(odo), Some(dt)) => {
+                let mut again = rate;
+                again.turn.z = Rate::between(odo, &a.pose, dt).turn.z;
+                if (again.turn.z - rate.turn.z).abs() > REDESKEW_TURN_RAD_S {
+                    match self.register_at(&p, &again, a.pose) {
+                        Some(b)
+                            if b.registration.rms_sigmas < a.registration.rms_sigmas
+                                && b.registration.matched >= a.registration.matched =>
+                        {
+                            self.report.deskewed_again += 1;
+                            Some(b)
+                        }
+                        _ => Some(a),
+                    }
+                } else {
+                    Some(a)
+                }
+            }
+            (first, ..) => first,
+        };
+        let (pose, points, info) = match found {
+            Some(f) => {
                 self.report.registered += 1;
-                if r.weak > 0 {
+                if f.registration.weak > 0 {
                     self.report.degenerate += 1;
                 }
-                let pose = (r.rotation * predicted.0, pivot + r.translation_m);
-                (pose, deskewed.iter().map(c).collect(), Some(r.info))
+                (f.pose, f.points, Some(f.registration.info))
             }
             None => {
                 self.report.unregistered += 1;
-                (predicted, deskewed, None)
+                let deskew = Deskew::new(&rate, &predicted);
+                let points = p.points.iter().map(|&(v, tau)| deskew.apply(&v, tau));
+                (predicted, points.collect(), None)
             }
         };
         self.map.insert(&points, pose.1.into());
@@ -739,6 +802,89 @@ impl Chain {
 #[cfg(test)]
 mod tests {
     use super::*;
+
+    /// A sweep fired while the turn quickens (0.6 rad/s at its middle, 4 rad/s² more, as a
+    /// car entering a corner) in a room whose walls and floor are already mapped, with the
+    /// chain's last rate the step before's (0.2 rad/s slower): deskewed at that rate, its
+    /// registration's heading is off (1.2 mrad); deskewed again at the rate that registration
+    /// found for the step, it is nearer the truth (0.7 mrad: that rate is the step's, still
+    /// half a step behind), and the report counts it.
+    #[test]
+    fn a_quickening_turn_is_deskewed_again() {
+        let t0 = 1_300_000_000_000_000_000i64;
+        let (w_mid, accel) = (0.6, 4.0);
+        let yaw = |tau: f64| w_mid * tau + 0.5 * accel * tau * tau;
+        let turn = |tau: f64| Rotation3::from_axis_angle(&Vector3::z_axis(), yaw(tau));
+        let mut room = Vec::new();
+        for i in 0..400 {
+            let u = -10.0 + 0.05 * i as f64;
+            for j in 0..40 {
+                let z = -1.5 + 0.1 * j as f64;
+                room.extend([[u, 10.0, z], [u, -10.0, z], [10.0, u, z], [-10.0, u, z]]);
+            }
+            for k in 0..40 {
+                room.push([u, -10.0 + 0.5 * k as f64, -1.5]);
+            }
+        }
+        // Off-centre boxes so that the room's symmetry does not hide a turn.
+        for i in 0..60 {
+            for j in 0..20 {
+                let (a, z) = (0.05 * i as f64, -1.5 + 0.1 * j as f64);
+                room.extend([[3.0 + a, 5.0, z], [3.0, 5.0 + a, z], [-6.0, -4.0 + a, z]]);
+            }
+        }
+        let mut chain = Chain::new([0.0; 3]);
+        let map_points: Vec<Vector3<f64>> = room.iter().map(|&p| p.into()).collect();
+        chain.map.insert(&map_points, [0.0; 3]);
+        // The sweep: each point fired when the beam, turning at 10 Hz, faces it.
+        let points: Vec<(Vector3<f64>, f64)> = room
+            .iter()
+            .step_by(3)
+            .map(|&p| {
+                let q = Vector3::from(p);
+                let tau = (q.x.atan2(q.y) / std::f64::consts::TAU) * 0.1;
+                (turn(tau).inverse() * q, tau)
+            })
+            .collect();
+        let before = -0.1;
+        let last = (turn(before), Vector3::zeros());
+        chain.knots.push(Knot {
+            time: GpsTime::from_nanos(t0 - 100_000_000),
+            rotation: last.0,
+            origin_m: last.1,
+        });
+        chain.odometry.push(last);
+        chain.registered.push(Some(Matrix6::identity()));
+        // The last step's rate: at its middle, 0.05 s before this step's.
+        chain.rate.turn.z = w_mid + accel * (before - 0.05);
+        let seed = Pose {
+            origin_m: [0.0; 3],
+            sensor_to_crs: *turn(0.0).matrix(),
+        };
+        let prepared = Prepared {
+            mid: GpsTime::from_nanos(t0),
+            seed,
+            tilt: None,
+            pitch_doubt: (0.01, 1.0),
+            registered: points.len(),
+            points,
+        };
+        let lagging = Rate {
+            turn: Vector3::new(0.0, 0.0, chain.rate.turn.z),
+            velocity: Vector3::zeros(),
+        };
+        let first = chain
+            .register_at(&prepared, &lagging, lagging.advance(&last, 0.1))
+            .unwrap();
+        let err = |r: &Rotation3<f64>| crate::estimator::log(&(turn(0.0).inverse() * r)).norm();
+        chain.push(prepared);
+        assert_eq!(chain.report.deskewed_again, 1);
+        let (once, twice) = (err(&first.pose.0), err(&chain.odometry[1].0));
+        assert!(
+            twice < 0.7 * once && once > 1e-4,
+            "heading off by {once} rad deskewed once, {twice} rad twice"
+        );
+    }
 
     fn track() -> PoseTrack {
         let t = |k: i64| GpsTime::from_nanos(1_300_000_000_000_000_000 + k * 100_000_000);
