@@ -36,12 +36,20 @@ const SAMPLE_EVERY_NS: i64 = 1_000_000_000;
 const GROUP_NS: i64 = 400_000_000;
 /// The earlier group compared with: this long before, nanoseconds.
 const LAG_NS: i64 = 1_000_000_000;
-/// Cube side of the voxel subsample of a sampled sweep, metres.
+/// Cube side of the voxel subsample of a sampled sweep, and of its group (the sweeps of a
+/// group see mostly the same cubes), metres.
 const CUBE_M: f64 = 0.25;
+/// Cube side of the thinning of a group's points registered on the earlier group, metres (as
+/// the odometry's; the earlier group's surfaces are fitted to all of its points).
+const REGISTER_CUBE_M: f64 = 0.5;
 /// Points of a sampled sweep kept: this horizontal distance from the sensor, metres.
 const RANGE_M: [f64; 2] = [3.0, 30.0];
-/// Every how many of the later sweep's subsampled points are compared.
-const QUERY_STRIDE: usize = 12;
+/// Every how many of the later group's subsampled points are compared with planes of the
+/// earlier group (a thousand or so a group: enough for a median and a 90th percentile).
+const QUERY_STRIDE: usize = 48;
+/// Every how many of a sampled sweep's points are tried for its subsample: a VLP-16 puts tens
+/// of points in each near cube, and hashing them all was a tenth of a run's work.
+const POINT_STRIDE: usize = 2;
 /// Neighbours and their farthest distance for a plane, metres.
 const NEIGHBOURS: usize = 8;
 const NEIGHBOUR_RADIUS_M: f64 = 0.6;
@@ -95,6 +103,7 @@ impl Sample {
         let mut seen = rustc_hash::FxHashSet::default();
         let [near, far] = RANGE_M.map(|r| r * r);
         let points = points
+            .step_by(POINT_STRIDE)
             .filter(|p| {
                 let (dx, dy) = (p[0] - origin_m[0], p[1] - origin_m[1]);
                 (near..=far).contains(&(dx * dx + dy * dy))
@@ -106,6 +115,15 @@ impl Sample {
             origin_m,
             points,
         })
+    }
+
+    /// A group's points with one per cube of [`CUBE_M`] (each sweep's subsample has one per
+    /// cube, the group up to one per sweep).
+    fn thinned(mut self) -> Sample {
+        let mut seen = rustc_hash::FxHashSet::default();
+        self.points
+            .retain(|&p| seen.insert(crate::voxel::VoxelKey::of(p, CUBE_M)));
+        self
     }
 
     /// Whether `placed` (fired from `first` to `last`) is sampled: [`Sample::of`] its points.
@@ -168,7 +186,13 @@ pub fn misalignment(earlier: &Sample, later: &Sample) -> Option<f64> {
     let mut map = crate::local_map::LocalMap::new(earlier.origin_m);
     let points: Vec<_> = earlier.points.iter().map(vec).collect();
     map.insert(&points, earlier.origin_m);
-    let points: Vec<_> = later.points.iter().map(vec).collect();
+    let mut seen = rustc_hash::FxHashSet::default();
+    let points: Vec<_> = later
+        .points
+        .iter()
+        .filter(|&&p| seen.insert(crate::voxel::VoxelKey::of(p, REGISTER_CUBE_M)))
+        .map(vec)
+        .collect();
     let pivot = vec(&later.origin_m);
     let r = crate::register::register(&map, &points, pivot)?;
     let moved2: f64 = points
@@ -225,12 +249,18 @@ pub struct Consistency {
     pub spans: Vec<Span>,
 }
 
-/// Gathers sampled sweeps in capture order and their residuals against the sweeps a second
-/// before; holds only the last second or so of samples.
+/// Gathers sampled sweeps in capture order into groups, and compares each group with the
+/// group a second before; holds the group being gathered and the last two seconds' groups.
 #[derive(Debug, Default)]
 pub struct Tracker {
     /// The group being gathered: sweeps of one second come in order, maybe across runs.
     gathering: Option<Sample>,
+    done: Comparisons,
+}
+
+/// The comparisons made so far, and the groups held as partners for those to come.
+#[derive(Debug, Default)]
+struct Comparisons {
     recent: std::collections::VecDeque<Sample>,
     /// Per span start (GPS seconds), what its comparisons found.
     by_span: std::collections::BTreeMap<i64, Compared>,
@@ -245,7 +275,7 @@ fn partner(all: &[&Sample], i: usize) -> Option<usize> {
         .min_by_key(|&j| (all[j].mid.as_nanos() - want).abs())
 }
 
-impl Tracker {
+impl Comparisons {
     /// Records `later`'s residuals and keeps it as a partner for those to come. Samples must
     /// come in time order.
     fn push(&mut self, later: Sample, found: Compared) {
@@ -264,23 +294,6 @@ impl Tracker {
             self.recent.pop_front();
         }
         self.recent.push_back(later);
-    }
-
-    /// Adds a run of sampled sweeps (in time order, after those added before). Each group
-    /// they complete is compared with its partner (the group a lag before it) on the worker
-    /// threads.
-    pub fn add_all(&mut self, sweeps: Vec<Sample>) {
-        let mut groups = Vec::new();
-        for s in sweeps {
-            match &mut self.gathering {
-                Some(g) if g.mid == s.mid => {
-                    g.points.extend(s.points);
-                    g.origin_m = s.origin_m;
-                }
-                gathering => groups.extend(gathering.replace(s)),
-            }
-        }
-        self.compare(groups);
     }
 
     /// Compares each of `samples` (whole groups, in time order, after those compared before)
@@ -303,10 +316,8 @@ impl Tracker {
         }
     }
 
-    /// The figures, once the last group is compared.
-    pub fn finish(&mut self) -> Consistency {
-        let last = self.gathering.take();
-        self.compare(last.into_iter().collect());
+    /// The figures.
+    fn figures(&self) -> Consistency {
         let q = |v: &mut Vec<f64>, p: f64| {
             v.sort_by(f64::total_cmp);
             (!v.is_empty()).then(|| v[((v.len() - 1) as f64 * p).round() as usize])
@@ -348,6 +359,32 @@ impl Tracker {
             flagged_spans: spans.iter().filter(|s| s.flagged).count(),
             spans,
         }
+    }
+}
+
+impl Tracker {
+    /// Adds a run of sampled sweeps (in time order, after those added before). Each group
+    /// they complete is compared with its partner (the group a lag before it), the groups of
+    /// the run on the worker threads.
+    pub fn add_all(&mut self, sweeps: Vec<Sample>) {
+        let mut groups = Vec::new();
+        for s in sweeps {
+            match &mut self.gathering {
+                Some(g) if g.mid == s.mid => {
+                    g.points.extend(s.points);
+                    g.origin_m = s.origin_m;
+                }
+                gathering => groups.extend(gathering.replace(s).map(Sample::thinned)),
+            }
+        }
+        self.done.compare(groups);
+    }
+
+    /// The figures, once the last group is compared.
+    pub fn finish(&mut self) -> Consistency {
+        let last = self.gathering.take().map(Sample::thinned);
+        self.done.compare(last.into_iter().collect());
+        self.done.figures()
     }
 }
 
@@ -393,7 +430,7 @@ mod tests {
             v[v.len() / 2]
         };
         let right = residuals(&view(0.0), &view(0.0));
-        assert!(right.len() > 100);
+        assert!(right.len() > 30, "{}", right.len());
         assert!(median(right) < 0.01);
         let turned = residuals(&view(0.0), &view(1f64.to_radians()));
         let m = median(turned);
@@ -418,15 +455,21 @@ mod tests {
                 (rng >> 11) as f64 / (1u64 << 53) as f64 - 0.5
             };
             let mut street = Vec::new();
+            // In firing order, as a sweep would give them: a wall, the ground, the hedge.
+            for i in 0..400 {
+                let y = -20.0 + 0.1 * i as f64;
+                for j in 0..30 {
+                    street.push([-6.0 + 0.02 * uniform(), y, -1.8 + 0.12 * j as f64]);
+                }
+                for k in 0..50 {
+                    street.push([-5.8 + 0.24 * k as f64, y, -1.8 + 0.02 * uniform()]);
+                }
+            }
             for i in 0..400 {
                 let y = -20.0 + 0.1 * i as f64;
                 for j in 0..30 {
                     let z = -1.8 + 0.12 * j as f64;
-                    street.push([-6.0 + 0.02 * uniform(), y, z]);
                     street.push([6.0 + 0.12 * uniform(), y + 0.1 * uniform(), z]);
-                }
-                for k in 0..50 {
-                    street.push([-5.8 + 0.24 * k as f64, y, -1.8 + 0.02 * uniform()]);
                 }
             }
             for j in 0..30 {
@@ -523,7 +566,7 @@ mod tests {
                 ms(a),
                 ms(b),
                 [0.0, 0.0, a as f64],
-                [[5.0, 0.0, 0.0]].into_iter(),
+                [[5.0, a as f64 * 0.01, 0.0]].into_iter(),
             )
         };
         let all: Vec<Sample> = sweeps.iter().filter_map(|&w| sample(w)).collect();
@@ -532,8 +575,9 @@ mod tests {
         t.add_all(rest.to_vec());
         let c = t.finish();
         assert!(c.spans.is_empty(), "one point a group pins nothing");
-        assert_eq!(t.recent.len(), 3);
-        let last = t.recent.back().unwrap();
+        let held = &t.done.recent;
+        assert_eq!(held.len(), 3);
+        let last = held.back().unwrap();
         assert_eq!(last.mid, ms(3000));
         assert_eq!(
             last.points.len(),
@@ -552,7 +596,7 @@ mod tests {
             origin_m: [0.0; 3],
             points: Vec::new(),
         };
-        let mut t = Tracker::default();
+        let mut t = Comparisons::default();
         for (i, ms) in [1_000_050i64, 1_001_050, 1_002_050, 1_003_050]
             .iter()
             .enumerate()
@@ -576,7 +620,7 @@ mod tests {
                 },
             );
         }
-        let c = t.finish();
+        let c = t.figures();
         assert_eq!(
             c.spans.iter().map(|s| s.start_gps_s).collect::<Vec<_>>(),
             [1000]
