@@ -511,3 +511,134 @@ fn closed_stdout_is_not_a_panic() {
         text(&out.stderr)
     );
 }
+
+/// Numbers that mean nothing are refused where they are given, with exit status 2 and the
+/// flag named, before any work: `nan`, `inf` and `1e400` (beyond f64) as a time offset, a
+/// range, a rate or a simulator setting were taken for 0 or carried into the output, and
+/// `--threads 99999999999` spawned threads until the process was killed.
+#[test]
+fn nonsense_numbers_are_refused() {
+    let cap = real("mrpt-velodyne/sample_velodyne_vlp16_gps.pcap");
+    let cap = cap.to_str().unwrap();
+    let dir = scratch("cli-nonsense-numbers");
+    let out = dir.join("cloud.las");
+    let out = out.to_str().unwrap();
+    let cases: Vec<(Vec<&str>, &str)> = vec![
+        (
+            vec![
+                "process",
+                cap,
+                "--gnss",
+                "x.nmea",
+                "-o",
+                out,
+                "--lidar-time-offset",
+                "nan",
+            ],
+            "--lidar-time-offset",
+        ),
+        (
+            vec![
+                "process",
+                cap,
+                "--gnss",
+                "x.nmea",
+                "-o",
+                out,
+                "--lidar-time-offset",
+                "1e400",
+            ],
+            "--lidar-time-offset",
+        ),
+        (
+            vec![
+                "process",
+                cap,
+                "--gnss",
+                "x.nmea",
+                "-o",
+                out,
+                "--max-range",
+                "inf",
+            ],
+            "--max-range",
+        ),
+        (
+            vec![
+                "process",
+                cap,
+                "--gnss",
+                "x.nmea",
+                "-o",
+                out,
+                "--threads",
+                "99999999999",
+            ],
+            "--threads",
+        ),
+        (
+            vec![
+                "process",
+                cap,
+                "--gnss",
+                "x.nmea",
+                "-o",
+                out,
+                "--threads",
+                "0",
+            ],
+            "--threads",
+        ),
+        (
+            vec!["decode", cap, "-o", out, "--time-offset", "NaN"],
+            "--time-offset",
+        ),
+        (
+            vec!["trajectory", "--gnss", "x.nmea", "-o", out, "--rate", "inf"],
+            "--rate",
+        ),
+        (vec!["simulate", "-o", out, "--rpm", "nan"], "--rpm"),
+    ];
+    for (args, flag) in cases {
+        let o = lidarfuse(&args);
+        let said = text(&o.stderr);
+        assert_eq!(o.status.code(), Some(2), "{args:?}: {said}");
+        assert!(said.contains(flag), "{args:?}: {said}");
+        assert!(
+            said.contains("not a finite number") || said.contains("thread count"),
+            "{args:?}: {said}"
+        );
+    }
+    // TOML has nan and inf too: a config holding one is refused, naming the key.
+    let cfg = dir.join("nan.toml");
+    std::fs::write(&cfg, "[time]\nlidar_offset_s = nan\n").unwrap();
+    let o = lidarfuse(&[
+        "process",
+        cap,
+        "--gnss",
+        "x.nmea",
+        "-o",
+        out,
+        "--config",
+        cfg.to_str().unwrap(),
+    ]);
+    let said = text(&o.stderr);
+    assert_eq!(o.status.code(), Some(1), "{said}");
+    assert!(
+        said.contains("time.lidar_offset_s is not a finite number"),
+        "{said}"
+    );
+    assert!(!dir.join("cloud.las").exists());
+    // A finite value still works where it is given.
+    let ok = lidarfuse(&[
+        "decode",
+        cap,
+        "-o",
+        out,
+        "--time-offset",
+        "-0.5",
+        "--frames",
+        "0..1",
+    ]);
+    assert!(ok.status.success(), "{}", text(&ok.stderr));
+}

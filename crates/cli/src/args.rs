@@ -65,11 +65,11 @@ pub struct EvalArgs {
     pub trajectory_crs: gnss::CrsChoice,
     /// Score only cloud points within this horizontal distance of the drive (needs --truth),
     /// metres.
-    #[arg(long, value_name = "M", requires = "truth")]
+    #[arg(long, value_name = "M", requires = "truth", value_parser = finite)]
     pub near_path: Option<f64>,
     /// Also score the cloud in bins of this many seconds of the drive (needs --truth, whose
     /// `simulation.json` gives the drive's start).
-    #[arg(long, value_name = "S", requires = "truth")]
+    #[arg(long, value_name = "S", requires = "truth", value_parser = finite)]
     pub time_bins: Option<f64>,
     /// Which point the trajectory follows: antenna (as `lidarfuse trajectory` writes) or lidar.
     #[arg(long, default_value = "antenna", value_parser = ["antenna", "lidar"])]
@@ -107,7 +107,7 @@ pub struct ProcessArgs {
     #[arg(long)]
     pub thesis: bool,
     /// Seconds added to every LiDAR time after the capture's own sync [config: time.lidar_offset_s].
-    #[arg(long, value_name = "SECONDS", allow_hyphen_values = true)]
+    #[arg(long, value_name = "SECONDS", allow_hyphen_values = true, value_parser = finite)]
     pub lidar_time_offset: Option<f64>,
     /// per-point poses (motion compensation) or per-frame (olp's one pose per sweep)
     /// [config: pose.motion].
@@ -136,13 +136,13 @@ pub struct ProcessArgs {
     #[arg(long)]
     pub no_crop: bool,
     /// Shortest range kept, metres [default 0.5].
-    #[arg(long, value_name = "M")]
+    #[arg(long, value_name = "M", value_parser = finite)]
     pub min_range: Option<f64>,
     /// Longest range kept, metres [default 100].
-    #[arg(long, value_name = "M")]
+    #[arg(long, value_name = "M", value_parser = finite)]
     pub max_range: Option<f64>,
-    /// Worker threads (default: all cores); the output is the same for any count.
-    #[arg(long, value_name = "N")]
+    /// Worker threads (default: all cores; at most 256); the output is the same for any count.
+    #[arg(long, value_name = "N", value_parser = parse_threads)]
     pub threads: Option<usize>,
     /// Print nothing but errors.
     #[arg(short, long, conflicts_with = "verbose")]
@@ -178,7 +178,7 @@ pub struct DemoArgs {
     #[arg(short, long, default_value = "demo-out")]
     pub output: PathBuf,
     /// Length of the walk, seconds (default: the whole 194 s campus walk).
-    #[arg(long, value_name = "SECONDS")]
+    #[arg(long, value_name = "SECONDS", value_parser = finite)]
     pub duration: Option<f64>,
     /// Also process with `--thesis` and score it beside.
     #[arg(long)]
@@ -212,22 +212,22 @@ pub struct SimulateArgs {
     #[arg(long, value_name = "UTC", value_parser = parse_utc)]
     pub start: Option<UtcTime>,
     /// Length of the drive, seconds: shorter cuts it, longer stands at the end.
-    #[arg(long, value_name = "SECONDS")]
+    #[arg(long, value_name = "SECONDS", value_parser = finite)]
     pub duration: Option<f64>,
     /// Capture container: pcap or pcapng.
     #[arg(long, default_value = "pcap", value_parser = ["pcap", "pcapng"])]
     pub format: String,
     /// One-sigma LiDAR range noise, metres (0 for exact ranges).
-    #[arg(long, default_value_t = 0.01, value_name = "M")]
+    #[arg(long, default_value_t = 0.01, value_name = "M", value_parser = finite)]
     pub range_noise: f64,
     /// LiDAR rotation rate, revolutions per minute.
-    #[arg(long, default_value_t = 600.0)]
+    #[arg(long, default_value_t = 600.0, value_parser = finite)]
     pub rpm: f64,
     /// Dual return mode.
     #[arg(long)]
     pub dual_return: bool,
     /// Share of data packets lost, 0..1.
-    #[arg(long, default_value_t = 0.0, value_name = "SHARE")]
+    #[arg(long, default_value_t = 0.0, value_name = "SHARE", value_parser = finite)]
     pub packet_loss: f64,
     /// Laptop clock minus UTC, seconds (the capture timestamps' offset).
     #[arg(
@@ -235,10 +235,10 @@ pub struct SimulateArgs {
         default_value_t = 0.37,
         value_name = "SECONDS",
         allow_hyphen_values = true
-    )]
+    , value_parser = finite)]
     pub host_offset: f64,
     /// One-sigma receive-time jitter of the laptop, seconds.
-    #[arg(long, default_value_t = 0.0002, value_name = "SECONDS")]
+    #[arg(long, default_value_t = 0.0002, value_name = "SECONDS", value_parser = finite)]
     pub host_jitter: f64,
     /// Send no position packets (no GPS time in the capture).
     #[arg(long)]
@@ -271,6 +271,30 @@ pub struct SimulateArgs {
 }
 
 /// Parses `a,b,c` as three numbers.
+/// A finite number: `nan`, `inf` and numbers beyond f64 (`1e400`) are refused where they are
+/// given, not taken for 0 or carried into the output.
+fn finite(s: &str) -> Result<f64, String> {
+    match s.trim().parse::<f64>() {
+        Ok(v) if v.is_finite() => Ok(v),
+        Ok(_) => Err(format!("'{s}' is not a finite number")),
+        Err(_) => Err(format!("'{s}' is not a number")),
+    }
+}
+
+/// Most worker threads `--threads` takes: far more than any machine this runs on has cores,
+/// and few enough that their stacks fit.
+const MAX_THREADS: usize = 256;
+
+/// A worker thread count, 1 to [`MAX_THREADS`].
+fn parse_threads(s: &str) -> Result<usize, String> {
+    match s.trim().parse::<usize>() {
+        Ok(n @ 1..=MAX_THREADS) => Ok(n),
+        _ => Err(format!(
+            "'{s}' is not a thread count from 1 to {MAX_THREADS}"
+        )),
+    }
+}
+
 fn parse_triple(s: &str) -> Result<[f64; 3], String> {
     let v: Vec<f64> = s
         .split(',')
@@ -355,7 +379,7 @@ pub struct TrajectoryArgs {
     #[arg(short, long)]
     pub output: PathBuf,
     /// Samples per second instead of one per fix epoch.
-    #[arg(long, value_name = "HZ")]
+    #[arg(long, value_name = "HZ", value_parser = finite)]
     pub rate: Option<f64>,
     /// Print the summary as JSON.
     #[arg(long)]
@@ -526,7 +550,7 @@ pub struct CaptureArgs {
     #[arg(long, value_name = "IPV4")]
     pub source: Option<std::net::Ipv4Addr>,
     /// Azimuth in degrees at which frames are cut.
-    #[arg(long, default_value_t = 0.0, value_name = "DEG")]
+    #[arg(long, default_value_t = 0.0, value_name = "DEG", value_parser = finite)]
     pub cut_azimuth: f64,
     /// Emit points in the ROS frame (x forward, y left) instead of the Velodyne frame (y
     /// forward, x right).
@@ -537,7 +561,7 @@ pub struct CaptureArgs {
     #[arg(long, value_name = "UTC", conflicts_with = "time_offset")]
     pub start_time: Option<String>,
     /// Seconds to add to the capture clock to get UTC (the sensor clock is aligned to it).
-    #[arg(long, value_name = "SECONDS", allow_hyphen_values = true)]
+    #[arg(long, value_name = "SECONDS", allow_hyphen_values = true, value_parser = finite)]
     pub time_offset: Option<f64>,
     /// Reuse the previous block's azimuth step for a packet's last block (as VeloView does)
     /// instead of interpolating toward the next packet.

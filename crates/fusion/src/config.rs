@@ -138,18 +138,27 @@ impl PipelineConfig {
         }
     }
 
-    /// Reads a TOML file over the defaults. Errors name the file, line and key.
+    /// Reads a TOML file over the defaults. Errors name the file, line and key; a number that
+    /// is not finite (TOML has `nan` and `inf`) is an error naming its key.
     ///
     /// ```
     /// let c = fusion::PipelineConfig::from_toml("[pose]\nmotion = \"per-frame\"\n", "x.toml".as_ref()).unwrap();
     /// assert_eq!(c.pose.motion, fusion::Motion::PerFrame);
     /// assert_eq!(c.stage.len(), 2, "stages not given keep the defaults");
     /// assert!(fusion::PipelineConfig::from_toml("[pose]\nmotoin = 1\n", "x.toml".as_ref()).is_err());
+    /// let e = fusion::PipelineConfig::from_toml("[pose]\nlever_arm_m = [0.0, nan, 0.3]\n", "x.toml".as_ref());
+    /// assert!(e.unwrap_err().to_string().contains("pose.lever_arm_m[1]"));
     /// ```
     pub fn from_toml(text: &str, path: &std::path::Path) -> Result<PipelineConfig> {
-        toml::from_str(text).map_err(|e| Error::Config {
-            message: format!("{}: {e}", path.display()),
-        })
+        let error = |message: String| Error::Config {
+            message: format!("{}: {message}", path.display()),
+        };
+        let config = toml::from_str(text).map_err(|e| error(e.to_string()))?;
+        let table: toml::Table = toml::from_str(text).map_err(|e| error(e.to_string()))?;
+        match non_finite(&toml::Value::Table(table), String::new()) {
+            Some(key) => Err(error(format!("{key} is not a finite number"))),
+            None => Ok(config),
+        }
     }
 
     /// The pose settings as [`PoseOptions`].
@@ -174,6 +183,26 @@ impl PipelineConfig {
     /// It parses back to [`PipelineConfig::default`] (tested).
     pub fn commented_default() -> &'static str {
         DEFAULT_TOML
+    }
+}
+
+/// The key (`pose.lever_arm_m[1]`) of the first number in `v` that is not finite, if any.
+fn non_finite(v: &toml::Value, key: String) -> Option<String> {
+    match v {
+        toml::Value::Float(x) if !x.is_finite() => Some(key),
+        toml::Value::Table(t) => t.iter().find_map(|(k, v)| {
+            let key = if key.is_empty() {
+                k.clone()
+            } else {
+                format!("{key}.{k}")
+            };
+            non_finite(v, key)
+        }),
+        toml::Value::Array(a) => a
+            .iter()
+            .enumerate()
+            .find_map(|(i, v)| non_finite(v, format!("{key}[{i}]"))),
+        _ => None,
     }
 }
 
