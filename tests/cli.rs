@@ -642,3 +642,68 @@ fn nonsense_numbers_are_refused() {
     ]);
     assert!(ok.status.success(), "{}", text(&ok.stderr));
 }
+
+/// An output that is one of the run's inputs is refused before any work and the input is left
+/// as it was, under any name for it: `trajectory --gnss log -o log` (the log was replaced by
+/// the trajectory, exit 0), a `process` whose sidecar `<cloud>.trajectory.csv` is its GNSS
+/// log, `decode` onto its capture through a hard link. An existing output that is not a
+/// regular file (a directory here; a device node was replaced by a file) is refused too.
+#[test]
+fn outputs_never_overwrite_inputs() {
+    let dir = scratch("cli-outputs-inputs");
+    let d = |f: &str| dir.join(f).to_string_lossy().into_owned();
+    let log = d("run.trajectory.csv");
+    std::fs::copy(real("gnss-nmea-gpsd/skytraq-dgps.log"), &log).unwrap();
+    let cap = d("capture.pcap");
+    std::fs::copy(real("mrpt-velodyne/sample_velodyne_vlp16_gps.pcap"), &cap).unwrap();
+    std::fs::hard_link(&cap, d("linked.csv")).unwrap();
+    std::fs::create_dir_all(dir.join("taken.las")).unwrap();
+    let before = (std::fs::read(&log).unwrap(), std::fs::read(&cap).unwrap());
+    let cases: Vec<(Vec<String>, &str)> = vec![
+        (
+            vec![
+                "trajectory".into(),
+                "--gnss".into(),
+                log.clone(),
+                "-o".into(),
+                d("./run.trajectory.csv"),
+            ],
+            "is also an input",
+        ),
+        (
+            vec![
+                "process".into(),
+                cap.clone(),
+                "--gnss".into(),
+                log.clone(),
+                "-o".into(),
+                d("run.las"),
+            ],
+            "is also an input",
+        ),
+        (
+            vec!["decode".into(), cap.clone(), "-o".into(), d("linked.csv")],
+            "is also an input",
+        ),
+        (
+            vec![
+                "process".into(),
+                cap.clone(),
+                "--gnss".into(),
+                log.clone(),
+                "-o".into(),
+                d("taken.las"),
+            ],
+            "not a regular file",
+        ),
+    ];
+    for (args, said) in cases {
+        let args: Vec<&str> = args.iter().map(String::as_str).collect();
+        let o = lidarfuse(&args);
+        let err = text(&o.stderr);
+        assert_eq!(o.status.code(), Some(1), "{args:?}: {err}");
+        assert!(err.contains(said), "{args:?}: {err}");
+    }
+    assert!(before == (std::fs::read(&log).unwrap(), std::fs::read(&cap).unwrap()));
+    assert!(!dir.join("run.las").exists());
+}

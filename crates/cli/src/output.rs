@@ -63,3 +63,76 @@ impl Drop for AtomicFile {
         }
     }
 }
+
+/// Refuses, before any work, outputs that would destroy what the run reads or cannot be files:
+/// an output that is one of `inputs` (the same file by device and inode, whatever the path or
+/// link that names it), an existing output that is not a regular file (a device, a directory,
+/// a FIFO: it would be replaced by one), and two outputs of one name.
+///
+/// ```
+/// let dir = std::env::temp_dir().join(format!("lidarfuse-doc-check-{}", std::process::id()));
+/// std::fs::create_dir_all(&dir).unwrap();
+/// let log = dir.join("log.csv");
+/// std::fs::write(&log, "t,lat,lon\n").unwrap();
+/// let (out, linked) = (dir.join("out.csv"), dir.join("./log.csv"));
+/// assert!(lidarfuse::output::check_outputs(&[&out], &[&log]).is_ok());
+/// let e = lidarfuse::output::check_outputs(&[&linked], &[&log]).unwrap_err();
+/// assert!(e.to_string().contains("is also an input"));
+/// assert!(lidarfuse::output::check_outputs(&[&dir], &[]).is_err(), "a directory");
+/// assert!(lidarfuse::output::check_outputs(&[&out, &out], &[]).is_err(), "twice");
+/// # std::fs::remove_dir_all(&dir).unwrap();
+/// ```
+pub fn check_outputs(outputs: &[&Path], inputs: &[&Path]) -> anyhow::Result<()> {
+    for (i, out) in outputs.iter().enumerate() {
+        if let Ok(meta) = std::fs::metadata(out) {
+            if !meta.is_file() {
+                anyhow::bail!(
+                    "{}: exists and is not a regular file; give another output",
+                    out.display()
+                );
+            }
+            if let Some(input) = inputs.iter().find(|input| same_file(&meta, input)) {
+                anyhow::bail!(
+                    "{}: is also an input ({}); writing it would destroy it",
+                    out.display(),
+                    input.display()
+                );
+            }
+        }
+        let name = identity(out);
+        if outputs[..i].iter().any(|o| identity(o) == name) {
+            anyhow::bail!("{}: would be written twice by this run", out.display());
+        }
+    }
+    Ok(())
+}
+
+/// Whether `path` names the file `meta` describes.
+fn same_file(meta: &std::fs::Metadata, path: &Path) -> bool {
+    let Ok(other) = std::fs::metadata(path) else {
+        return false;
+    };
+    #[cfg(unix)]
+    {
+        use std::os::unix::fs::MetadataExt;
+        meta.dev() == other.dev() && meta.ino() == other.ino()
+    }
+    #[cfg(not(unix))]
+    {
+        let _ = (meta, other);
+        false
+    }
+}
+
+/// A path with its directory resolved (links, `.` and `..`), for comparing names of files
+/// that may not exist yet.
+fn identity(path: &Path) -> PathBuf {
+    let dir = match path.parent() {
+        Some(d) if !d.as_os_str().is_empty() => d,
+        _ => Path::new("."),
+    };
+    match (std::fs::canonicalize(dir), path.file_name()) {
+        (Ok(d), Some(n)) => d.join(n),
+        _ => path.to_path_buf(),
+    }
+}

@@ -17,6 +17,7 @@ const SENSOR_FRAME_WKT: &str = "LOCAL_CS[\"lidarfuse sensor frame (metres; Velod
 
 /// Runs `lidarfuse decode`.
 pub fn run(a: &DecodeArgs) -> anyhow::Result<()> {
+    lidarfuse::output::check_outputs(&[&a.output], &[&a.capture.capture])?;
     let options = vlp16::Options::try_from(&a.capture)?;
     let mut reader = FrameReader::open(&a.capture.capture, &options)?;
     let (first, end) = a.frames.unwrap_or((0, u64::MAX));

@@ -158,6 +158,14 @@ fn job(a: &ProcessArgs) -> anyhow::Result<Job> {
 /// Runs `lidarfuse process`: reads the logs, runs the library's flow, writes the sidecars.
 pub fn execute(job: &Job) -> anyhow::Result<Outcome> {
     let started = Instant::now();
+    let sidecars = SIDECARS.map(|suffix| sidecar(&job.output, suffix));
+    let outputs: Vec<&Path> = std::iter::once(job.output.as_path())
+        .chain(sidecars.iter().map(PathBuf::as_path))
+        .collect();
+    let inputs: Vec<&Path> = std::iter::once(job.capture.as_path())
+        .chain(job.gnss.gnss.iter().map(PathBuf::as_path))
+        .collect();
+    lidarfuse::output::check_outputs(&outputs, &inputs)?;
     let (fixes, logs) = crate::cmd::trajectory::read_logs(&job.gnss)?;
     let mut phases = vec![("logs", started.elapsed().as_secs_f64())];
     let bar = progress_bar(job.progress);
@@ -388,6 +396,14 @@ fn write_sidecars(job: &Job, o: &Outcome, started: &Instant) -> anyhow::Result<V
     files.push(report);
     Ok(files)
 }
+
+/// The files written beside the cloud, by suffix ([`sidecar`]).
+const SIDECARS: [&str; 4] = [
+    ".trajectory.csv",
+    ".trajectory.geojson",
+    ".poses.csv",
+    ".report.json",
+];
 
 /// `cloud.laz` + `.report.json` = `cloud.report.json`.
 pub fn sidecar(output: &Path, suffix: &str) -> PathBuf {

@@ -21,6 +21,8 @@ pub fn run(a: &TrajectoryArgs) -> anyhow::Result<()> {
             a.output.display()
         ),
     };
+    let inputs: Vec<&std::path::Path> = a.gnss.gnss.iter().map(|p| p.as_path()).collect();
+    lidarfuse::output::check_outputs(&[&a.output], &inputs)?;
     let opts = a.gnss.estimate_options(a.crs, a.proj)?;
     let (logs, trajectory, report) = read_and_estimate(&a.gnss, &opts)?;
 
