@@ -644,7 +644,7 @@ fn nonsense_numbers_are_refused() {
 }
 
 /// An output that is one of the run's inputs is refused before any work and the input is left
-/// as it was, under any name for it: `trajectory --gnss log -o log` (the log was replaced by
+/// as it was, under any name for it (and one GNSS log may not be given twice): `trajectory --gnss log -o log` (the log was replaced by
 /// the trajectory, exit 0), a `process` whose sidecar `<cloud>.trajectory.csv` is its GNSS
 /// log, `decode` onto its capture through a hard link. An existing output that is not a
 /// regular file (a directory here; a device node was replaced by a file) is refused too.
@@ -706,4 +706,19 @@ fn outputs_never_overwrite_inputs() {
     }
     assert!(before == (std::fs::read(&log).unwrap(), std::fs::read(&cap).unwrap()));
     assert!(!dir.join("run.las").exists());
+    // The same log given twice (here as another spelling of its path) was fused as two
+    // receivers agreeing perfectly.
+    let o = lidarfuse(&[
+        "trajectory",
+        "--gnss",
+        &log,
+        "--gnss",
+        &d("./run.trajectory.csv"),
+        "-o",
+        &d("twice.csv"),
+    ]);
+    let err = text(&o.stderr);
+    assert_eq!(o.status.code(), Some(1), "{err}");
+    assert!(err.contains("is the same file as"), "{err}");
+    assert!(!dir.join("twice.csv").exists());
 }

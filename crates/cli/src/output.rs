@@ -91,7 +91,7 @@ pub fn check_outputs(outputs: &[&Path], inputs: &[&Path]) -> anyhow::Result<()> 
                     out.display()
                 );
             }
-            if let Some(input) = inputs.iter().find(|input| same_file(&meta, input)) {
+            if let Some(input) = inputs.iter().find(|input| same_meta(&meta, input)) {
                 anyhow::bail!(
                     "{}: is also an input ({}); writing it would destroy it",
                     out.display(),
@@ -107,8 +107,14 @@ pub fn check_outputs(outputs: &[&Path], inputs: &[&Path]) -> anyhow::Result<()> 
     Ok(())
 }
 
+/// Whether `a` and `b` name one existing file (by device and inode: a hard link or another
+/// spelling of the path is the same file).
+pub fn same_file(a: &Path, b: &Path) -> bool {
+    std::fs::metadata(a).is_ok_and(|meta| same_meta(&meta, b))
+}
+
 /// Whether `path` names the file `meta` describes.
-fn same_file(meta: &std::fs::Metadata, path: &Path) -> bool {
+fn same_meta(meta: &std::fs::Metadata, path: &Path) -> bool {
     let Ok(other) = std::fs::metadata(path) else {
         return false;
     };

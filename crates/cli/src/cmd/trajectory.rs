@@ -74,6 +74,17 @@ pub fn read_logs(
     let mut fixes = Vec::new();
     let mut reports = Vec::new();
     for (i, path) in g.gnss.iter().enumerate() {
+        // The same log twice would be fused as two receivers agreeing perfectly.
+        if let Some(earlier) = g.gnss[..i]
+            .iter()
+            .find(|e| lidarfuse::output::same_file(e, path))
+        {
+            anyhow::bail!(
+                "{}: is the same file as {}; give each GNSS log once",
+                path.display(),
+                earlier.display()
+            );
+        }
         let log = gnss::read_log(path, &g.read_options(i)?)?;
         fixes.push(log.fixes);
         reports.push(log.report);
