@@ -722,3 +722,28 @@ fn outputs_never_overwrite_inputs() {
     assert!(err.contains("is the same file as"), "{err}");
     assert!(!dir.join("twice.csv").exists());
 }
+
+/// A file that is mostly not a GNSS log is an error, not a warning count: the MRPT capture
+/// given as `--gnss` was read as NMEA (its position packets hold GPRMC sentences) into one fix
+/// with 594 warnings and exit 0.
+#[test]
+fn a_capture_given_as_a_gnss_log_is_refused() {
+    let dir = scratch("cli-capture-as-gnss");
+    let cap = real("mrpt-velodyne/sample_velodyne_vlp16_gps.pcap");
+    let out = dir.join("t.csv");
+    let o = lidarfuse(&[
+        "trajectory",
+        "--gnss",
+        cap.to_str().unwrap(),
+        "-o",
+        out.to_str().unwrap(),
+    ]);
+    let err = text(&o.stderr);
+    assert_eq!(o.status.code(), Some(1), "{err}");
+    assert!(
+        err.contains("lines could not be read") && err.contains("is it a GNSS log?"),
+        "{err}"
+    );
+    assert!(err.contains("sample_velodyne_vlp16_gps.pcap"), "{err}");
+    assert!(!out.exists());
+}

@@ -48,6 +48,21 @@ pub enum Error {
         /// Why lines were skipped, in short.
         detail: String,
     },
+    /// Most of the log could not be read: more problems than fixes (a capture, or another
+    /// kind of file, given as a GNSS log).
+    #[error("{path}: {bad} of its {lines} lines could not be read ({detail}) against {fixes} fixes; is it a GNSS log?")]
+    MostlyUnreadable {
+        /// The file.
+        path: PathBuf,
+        /// Lines read.
+        lines: u64,
+        /// Lines skipped as problems.
+        bad: u64,
+        /// Fixes read.
+        fixes: u64,
+        /// The commonest problems, in short.
+        detail: String,
+    },
     /// An EPSG code that is not in the CRS table, or a definition the backend rejected.
     #[error("coordinate system {crs}: {reason}")]
     Crs {

@@ -207,6 +207,10 @@ pub struct Log {
     pub report: ReadReport,
 }
 
+/// Fewest problems that can make a log [`Error::MostlyUnreadable`]: a short log with a few
+/// bad lines is only warned about.
+const MOSTLY_BAD_MIN: u64 = 20;
+
 /// How many bytes of a file format detection looks at.
 const DETECT_BYTES: usize = 64 * 1024;
 
@@ -247,7 +251,9 @@ pub fn open(path: &Path, opts: &ReadOptions) -> Result<Box<dyn FixReader>> {
 }
 
 /// Reads a whole log: fixes sorted by time (a stable sort; out-of-order rows counted), later
-/// fixes at an instant already seen dropped and counted. A log with no fix is an error.
+/// fixes at an instant already seen dropped and counted. A log with no fix is an error, and
+/// so is one with more problems than fixes and epochs without a fix together (at least
+/// [`MOSTLY_BAD_MIN`]).
 ///
 /// ```no_run
 /// let log = gnss::read_log("rtk.nmea".as_ref(), &gnss::ReadOptions::default()).unwrap();
@@ -305,6 +311,23 @@ pub fn read_log(path: &Path, opts: &ReadOptions) -> Result<Log> {
         return Err(Error::NoFixes {
             path: path.to_path_buf(),
             lines: report.lines,
+            detail: detail.join(", "),
+        });
+    }
+    let bad: u64 = report.warnings.values().sum();
+    if bad >= MOSTLY_BAD_MIN && bad > report.fixes + report.no_fix_epochs {
+        let mut kinds: Vec<(&String, &u64)> = report.warnings.iter().collect();
+        kinds.sort_by(|a, b| b.1.cmp(a.1));
+        let detail: Vec<String> = kinds
+            .iter()
+            .take(3)
+            .map(|(k, v)| format!("{v} {k}"))
+            .collect();
+        return Err(Error::MostlyUnreadable {
+            path: path.to_path_buf(),
+            lines: report.lines,
+            bad,
+            fixes: report.fixes,
             detail: detail.join(", "),
         });
     }
