@@ -4,8 +4,8 @@
 //! [`georeference`] estimates the trajectory from the fixes, runs the first pass
 //! ([`crate::poses::estimate_poses`]: every sweep registered and solved with the GNSS; left
 //! out with `pose.estimator = false`), then the pipeline ([`crate::pipeline::process`]) into
-//! the cloud. The sidecar files (trajectory CSV,
-//! report) are the caller's: everything they need is in [`Georeferenced`].
+//! the cloud. The sidecar files (trajectory CSV, report) are the caller's: everything they
+//! need is in [`Georeferenced`].
 
 use std::path::Path;
 use std::time::Instant;
