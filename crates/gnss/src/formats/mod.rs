@@ -253,7 +253,7 @@ pub fn open(path: &Path, opts: &ReadOptions) -> Result<Box<dyn FixReader>> {
 /// Reads a whole log: fixes sorted by time (a stable sort; out-of-order rows counted), later
 /// fixes at an instant already seen dropped and counted. A log with no fix is an error, and
 /// so is one with more problems than fixes and epochs without a fix together (at least
-/// [`MOSTLY_BAD_MIN`]).
+/// 20).
 ///
 /// ```no_run
 /// let log = gnss::read_log("rtk.nmea".as_ref(), &gnss::ReadOptions::default()).unwrap();
