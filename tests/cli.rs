@@ -747,3 +747,51 @@ fn a_capture_given_as_a_gnss_log_is_refused() {
     assert!(err.contains("sample_velodyne_vlp16_gps.pcap"), "{err}");
     assert!(!out.exists());
 }
+
+/// A fix with an absurd value is dropped and counted with its line, not used: a GGA altitude
+/// of 1e30 went into the trajectory, and one of -9999 m would put the cloud under the Earth.
+#[test]
+fn absurd_fixes_are_dropped_and_counted() {
+    let dir = scratch("cli-absurd-fixes");
+    let nmea = |body: String| {
+        let sum = body.bytes().fold(0u8, |a, b| a ^ b);
+        format!("${body}*{sum:02X}\n")
+    };
+    let mut log = String::new();
+    for (k, alt) in ["120.0", "120.1", "-9999.0", "1e30", "120.2"]
+        .iter()
+        .enumerate()
+    {
+        let t = format!("1200{:02}.00", k);
+        log += &nmea(format!(
+            "GPRMC,{t},A,4729.8740,N,01902.4120,E,0.5,90.0,141019,,,D"
+        ));
+        log += &nmea(format!(
+            "GPGGA,{t},4729.8740,N,01902.4120,E,4,12,0.8,{alt},M,40.0,M,1.0,0000"
+        ));
+    }
+    let path = dir.join("absurd.nmea");
+    std::fs::write(&path, log).unwrap();
+    let out = dir.join("t.csv");
+    let o = lidarfuse(&[
+        "trajectory",
+        "--gnss",
+        path.to_str().unwrap(),
+        "-o",
+        out.to_str().unwrap(),
+        "--json",
+    ]);
+    assert!(o.status.success(), "{}", text(&o.stderr));
+    let j: serde_json::Value = serde_json::from_str(&text(&o.stdout)).unwrap();
+    let l = &j["logs"][0];
+    assert_eq!(l["fixes"], 3, "{l}");
+    assert_eq!(l["warnings"]["absurd value"], 2, "{l}");
+    let messages = l["messages"].to_string();
+    // The line of each epoch's first sentence.
+    for want in [
+        "absurd.nmea:5: absurd value: height -9959 m",
+        "absurd.nmea:7: absurd value: height 1",
+    ] {
+        assert!(messages.contains(want), "{messages}");
+    }
+}

@@ -207,6 +207,34 @@ pub struct Log {
     pub report: ReadReport,
 }
 
+/// Heights a fix may have, metres above the ellipsoid: below the Dead Sea shore's -430 m
+/// (with the geoid's -100 m there) and above aircraft a survey flies in.
+const HEIGHT_RANGE_M: std::ops::RangeInclusive<f64> = -500.0..=9000.0;
+
+/// Fastest a fix may say it moves, metres per second (720 km/h).
+const MAX_SPEED_MPS: f64 = 200.0;
+
+/// What is wrong with a fix no vehicle of ours could have: a coordinate that is not finite, a
+/// height out of [`HEIGHT_RANGE_M`] (where the fix has one), a speed over [`MAX_SPEED_MPS`].
+fn absurd_value(f: &Fix) -> Option<String> {
+    let p = &f.position;
+    if !(p.lat_deg.is_finite() && p.lon_deg.is_finite() && p.height_m.is_finite()) {
+        return Some(format!(
+            "position {}, {}, {} m is not finite",
+            p.lat_deg, p.lon_deg, p.height_m
+        ));
+    }
+    if f.sigma.up_m.is_finite() && !HEIGHT_RANGE_M.contains(&p.height_m) {
+        return Some(format!("height {} m is out of -500..9000 m", p.height_m));
+    }
+    match f.speed_mps {
+        Some(v) if !(v.is_finite() && v <= MAX_SPEED_MPS) => {
+            Some(format!("speed {v} m/s is over {MAX_SPEED_MPS} m/s"))
+        }
+        _ => None,
+    }
+}
+
 /// Fewest problems that can make a log [`Error::MostlyUnreadable`]: a short log with a few
 /// bad lines is only warned about.
 const MOSTLY_BAD_MIN: u64 = 20;
@@ -251,7 +279,9 @@ pub fn open(path: &Path, opts: &ReadOptions) -> Result<Box<dyn FixReader>> {
 }
 
 /// Reads a whole log: fixes sorted by time (a stable sort; out-of-order rows counted), later
-/// fixes at an instant already seen dropped and counted. A log with no fix is an error, and
+/// fixes at an instant already seen dropped and counted, fixes of absurd values (a height or
+/// coordinate that is not finite or out of range, a speed over 200 m/s) dropped and counted
+/// with their line. A log with no fix is an error, and
 /// so is one with more problems than fixes and epochs without a fix together (at least
 /// 20).
 ///
@@ -263,13 +293,21 @@ pub fn read_log(path: &Path, opts: &ReadOptions) -> Result<Log> {
     let mut reader = open(path, opts)?;
     let mut fixes: Vec<Fix> = Vec::new();
     let mut late = Vec::new();
+    let mut absurd = Vec::new();
     while let Some(fix) = reader.next_fix()? {
+        if let Some(what) = absurd_value(&fix) {
+            absurd.push((fix.line, what));
+            continue;
+        }
         if let Some(l) = fixes.last().filter(|l| fix.time < l.time) {
             late.push((fix.line, fix.time, l.time));
         }
         fixes.push(fix);
     }
     let mut report = reader.report().clone();
+    for (line, what) in absurd {
+        report.warn("absurd value", line, || what);
+    }
     for (line, t, after) in late {
         report.out_of_order += 1;
         report.note(line, || {
