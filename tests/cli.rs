@@ -523,72 +523,19 @@ fn nonsense_numbers_are_refused() {
     let dir = scratch("cli-nonsense-numbers");
     let out = dir.join("cloud.las");
     let out = out.to_str().unwrap();
+    // `process` with one more flag and its value; the flag is what the error must name.
+    let process = |flag: &'static str, value: &'static str| {
+        (
+            vec!["process", cap, "--gnss", "x.nmea", "-o", out, flag, value],
+            flag,
+        )
+    };
     let cases: Vec<(Vec<&str>, &str)> = vec![
-        (
-            vec![
-                "process",
-                cap,
-                "--gnss",
-                "x.nmea",
-                "-o",
-                out,
-                "--lidar-time-offset",
-                "nan",
-            ],
-            "--lidar-time-offset",
-        ),
-        (
-            vec![
-                "process",
-                cap,
-                "--gnss",
-                "x.nmea",
-                "-o",
-                out,
-                "--lidar-time-offset",
-                "1e400",
-            ],
-            "--lidar-time-offset",
-        ),
-        (
-            vec![
-                "process",
-                cap,
-                "--gnss",
-                "x.nmea",
-                "-o",
-                out,
-                "--max-range",
-                "inf",
-            ],
-            "--max-range",
-        ),
-        (
-            vec![
-                "process",
-                cap,
-                "--gnss",
-                "x.nmea",
-                "-o",
-                out,
-                "--threads",
-                "99999999999",
-            ],
-            "--threads",
-        ),
-        (
-            vec![
-                "process",
-                cap,
-                "--gnss",
-                "x.nmea",
-                "-o",
-                out,
-                "--threads",
-                "0",
-            ],
-            "--threads",
-        ),
+        process("--lidar-time-offset", "nan"),
+        process("--lidar-time-offset", "1e400"),
+        process("--max-range", "inf"),
+        process("--threads", "99999999999"),
+        process("--threads", "0"),
         (
             vec!["decode", cap, "-o", out, "--time-offset", "NaN"],
             "--time-offset",

@@ -20,24 +20,36 @@ fn s_bends() -> &'static Path {
 }
 
 /// `lidarfuse eval` of `cloud` against the scenario in `sim`: points within 20 m of the path,
-/// every 10th, as JSON.
-fn scored(sim: &Path, cloud: &Path) -> serde_json::Value {
+/// every 10th, as JSON; `extra` flags added.
+fn scored_with(sim: &Path, cloud: &Path, extra: &[&str]) -> serde_json::Value {
     let s = |p: &Path| p.to_string_lossy().into_owned();
-    let eval = lidarfuse(&[
+    let (cloud, scene, truth) = (
+        s(cloud),
+        s(&sim.join("scene.json")),
+        s(&sim.join("truth.csv")),
+    );
+    let mut args = vec![
         "eval",
-        &s(cloud),
+        &cloud,
         "--scene",
-        &s(&sim.join("scene.json")),
+        &scene,
         "--truth",
-        &s(&sim.join("truth.csv")),
+        &truth,
         "--near-path",
         "20",
         "--stride",
         "10",
         "--json",
-    ]);
+    ];
+    args.extend(extra);
+    let eval = lidarfuse(&args);
     assert!(eval.status.success(), "{}", text(&eval.stderr));
     serde_json::from_str(&text(&eval.stdout)).unwrap()
+}
+
+/// [`scored_with`] and no more flags.
+fn scored(sim: &Path, cloud: &Path) -> serde_json::Value {
+    scored_with(sim, cloud, &[])
 }
 
 /// The list names every scenario once, each with the flags for `process` and a description.
@@ -61,24 +73,7 @@ fn scenarios_are_listed_with_their_flags() {
 /// `lidarfuse eval` of `cloud` with the truth's RMSE per second: per 5 s span of GPS time (as
 /// the report's self-consistency has them), the RMSE of the span's points.
 fn truth_per_span(sim: &Path, cloud: &Path) -> std::collections::BTreeMap<i64, f64> {
-    let s = |p: &Path| p.to_string_lossy().into_owned();
-    let eval = lidarfuse(&[
-        "eval",
-        &s(cloud),
-        "--scene",
-        &s(&sim.join("scene.json")),
-        "--truth",
-        &s(&sim.join("truth.csv")),
-        "--near-path",
-        "20",
-        "--stride",
-        "10",
-        "--time-bins",
-        "1",
-        "--json",
-    ]);
-    assert!(eval.status.success(), "{}", text(&eval.stderr));
-    let e: serde_json::Value = serde_json::from_str(&text(&eval.stdout)).unwrap();
+    let e = scored_with(sim, cloud, &["--time-bins", "1"]);
     let config: serde_json::Value =
         serde_json::from_str(&std::fs::read_to_string(sim.join("simulation.json")).unwrap())
             .unwrap();

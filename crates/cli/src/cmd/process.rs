@@ -158,7 +158,7 @@ fn job(a: &ProcessArgs) -> anyhow::Result<Job> {
 /// Runs `lidarfuse process`: reads the logs, runs the library's flow, writes the sidecars.
 pub fn execute(job: &Job) -> anyhow::Result<Outcome> {
     let started = Instant::now();
-    let sidecars = SIDECARS.map(|suffix| sidecar(&job.output, suffix));
+    let sidecars = sidecar_paths(&job.output);
     let outputs: Vec<&Path> = std::iter::once(job.output.as_path())
         .chain(sidecars.iter().map(PathBuf::as_path))
         .collect();
@@ -340,13 +340,8 @@ fn write_sidecars(job: &Job, o: &Outcome, started: &Instant) -> anyhow::Result<V
     let poses = o.run.poses.as_ref().map(|(track, _)| track);
     use gnss::export;
     use lidarfuse::output::AtomicFile;
-    let name = |suffix: &str| sidecar(&job.output, suffix);
     let samples = export::samples(trajectory, None);
-    let (csv, geojson, report) = (
-        name(".trajectory.csv"),
-        name(".trajectory.geojson"),
-        name(".report.json"),
-    );
+    let [csv, geojson, poses_csv, report] = sidecar_paths(&job.output);
     // With the estimator, each sample also carries the vehicle's roll, pitch and yaw.
     let attitude: Option<Vec<_>> =
         poses.map(|track| samples.iter().map(|s| track.attitude_at(s.time)).collect());
@@ -365,7 +360,7 @@ fn write_sidecars(job: &Job, o: &Outcome, started: &Instant) -> anyhow::Result<V
     f.commit()?;
     let mut files = vec![csv.clone(), geojson.clone()];
     if let Some(track) = poses {
-        let path = name(".poses.csv");
+        let path = poses_csv;
         let mut f =
             AtomicFile::create(&path).with_context(|| format!("writing {}", path.display()))?;
         track.write_csv(f.writer())?;
@@ -397,13 +392,17 @@ fn write_sidecars(job: &Job, o: &Outcome, started: &Instant) -> anyhow::Result<V
     Ok(files)
 }
 
-/// The files written beside the cloud, by suffix ([`sidecar`]).
-const SIDECARS: [&str; 4] = [
-    ".trajectory.csv",
-    ".trajectory.geojson",
-    ".poses.csv",
-    ".report.json",
-];
+/// The files written beside `output`: the trajectory CSV and GeoJSON, the poses CSV, the
+/// report ([`sidecar`]).
+fn sidecar_paths(output: &Path) -> [PathBuf; 4] {
+    [
+        ".trajectory.csv",
+        ".trajectory.geojson",
+        ".poses.csv",
+        ".report.json",
+    ]
+    .map(|suffix| sidecar(output, suffix))
+}
 
 /// `cloud.laz` + `.report.json` = `cloud.report.json`.
 pub fn sidecar(output: &Path, suffix: &str) -> PathBuf {
