@@ -406,7 +406,9 @@ fn the_library_call_does_the_whole_job() {
         output: &lib,
         system_identifier: "lidarfuse mobile LiDAR",
     };
-    let run = georeference(inputs, &|_| {}).unwrap();
+    let mut tx = lidarfuse::outputs::Transaction::begin(&[&lib], &[]).unwrap();
+    let run = georeference(inputs, &mut tx, &|_| {}).unwrap();
+    tx.commit().unwrap();
     let (_, poses) = run.poses.as_ref().expect("the estimator is the default");
     assert!(
         poses.sweeps >= 290 && poses.registered * 100 >= poses.sweeps * 95,

@@ -17,3 +17,4 @@ mod sim_capture;
 mod sim_eval;
 mod sim_logs;
 mod suite;
+mod transactions;

@@ -8,6 +8,7 @@
 //! * [`gnss`]: GNSS logs, coordinate systems, the Kalman filter and smoother, trajectories.
 //! * [`sim`]: the ground-truth simulator (scene, drive, VLP-16 packets, captures).
 //! * [`timebase`]: UTC, GPS time and sensor-clock types.
+//! * [`outputs`]: a run's output files as one transaction (temporaries, locks, signals).
 //!
 //! ```
 //! use lidarfuse::vlp16::{Model, raw::ReturnMode};
@@ -16,6 +17,7 @@
 
 pub use fusion;
 pub use gnss;
+pub use outputs;
 pub use sim;
 pub use timebase;
 pub use vlp16;

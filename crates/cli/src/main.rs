@@ -8,6 +8,10 @@ use clap::Parser;
 
 fn main() {
     let cli = args::Cli::parse();
+    // A run stopped by Ctrl-C, a kill or a closed terminal leaves no temporary file behind.
+    if let Err(e) = lidarfuse::outputs::remove_temporaries_on_signals() {
+        eprintln!("lidarfuse: warning: cannot watch for signals ({e}); a stopped run may leave temporary files");
+    }
     let result = match cli.command {
         args::Command::Info(a) => cmd::info::run(&a),
         args::Command::Decode(a) => cmd::decode::run(&a),

@@ -14,6 +14,10 @@ pub enum Error {
         /// What went wrong.
         message: String,
     },
+    /// An output could not be staged or committed (an input, locked by another run, a name
+    /// the file system refuses, a full disk).
+    #[error(transparent)]
+    Outputs(#[from] outputs::Error),
     /// The capture could not be read.
     #[error("{message}")]
     Input {

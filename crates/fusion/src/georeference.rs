@@ -84,12 +84,15 @@ pub struct TimeSync {
 }
 
 /// Runs the whole flow: the trajectory from `inputs.fixes`, the first pass, the pipeline into
-/// `inputs.output` (written whole or not at all). `progress` is told the share of the
-/// trajectory's time covered as the pipeline goes.
+/// `inputs.output`, a target of `tx`: the cloud gets its name when the caller commits `tx`
+/// with whatever else the run writes, and never a partial one. `progress` is told the share
+/// of the trajectory's time covered as the pipeline goes.
 ///
 /// ```no_run
 /// # fn main() -> Result<(), Box<dyn std::error::Error>> {
 /// let fixes = vec![gnss::read_log("rtk.nmea".as_ref(), &Default::default())?.fixes];
+/// let cloud = std::path::Path::new("cloud.laz");
+/// let mut tx = outputs::Transaction::begin(&[cloud], &["capture.pcap".as_ref()])?;
 /// let run = fusion::georeference::georeference(
 ///     fusion::georeference::Inputs {
 ///         capture: "capture.pcap".as_ref(),
@@ -97,16 +100,19 @@ pub struct TimeSync {
 ///         fixes: &fixes,
 ///         estimate: &Default::default(),
 ///         config: &fusion::PipelineConfig::default(),
-///         output: "cloud.laz".as_ref(),
+///         output: cloud,
 ///         system_identifier: "my tool",
 ///     },
+///     &mut tx,
 ///     &|_| {},
 /// )?;
+/// tx.commit()?;
 /// println!("{} points written", run.report.written);
 /// # Ok(()) }
 /// ```
 pub fn georeference(
     inputs: Inputs<'_>,
+    tx: &mut outputs::Transaction,
     progress: &(dyn Fn(Progress) + Sync),
 ) -> Result<Georeferenced> {
     let Inputs {
@@ -160,7 +166,7 @@ pub fn georeference(
     };
     let mut reader = open()?;
     let vertical = reader.detection().model.vertical_deg().to_vec();
-    let mut writer = LasWriter::create(inputs.output, &las)?;
+    let mut writer = LasWriter::staged(tx, inputs.output, &las)?;
     let report = crate::pipeline::process(
         &mut reader,
         &trajectory,

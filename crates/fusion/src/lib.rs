@@ -30,7 +30,10 @@
 //!     output: "cloud.laz".as_ref(),
 //!     system_identifier: "my tool",
 //! };
-//! let run = georeference(inputs, &|_| {})?;
+//! // The cloud is staged in a transaction and named only when it commits.
+//! let mut tx = outputs::Transaction::begin(&[inputs.output], &[inputs.capture])?;
+//! let run = georeference(inputs, &mut tx, &|_| {})?;
+//! tx.commit()?;
 //! println!("{} points written", run.report.written);
 //! # Ok(()) }
 //! ```
@@ -45,6 +48,7 @@ mod append;
 pub mod attitude;
 pub mod config;
 pub mod consistency;
+mod detach;
 mod error;
 pub mod estimator;
 pub mod georeference;

@@ -1,5 +1,6 @@
-//! The LAS 1.4 writer: point format 6, written under a temporary name and renamed on
-//! [`LasWriter::finish`]; compressed (LAZ, in parallel) when the name ends in `.laz`.
+//! The LAS 1.4 writer: point format 6, compressed (LAZ, in parallel) when the name ends in
+//! `.laz`, written into a temporary file of an [`outputs::Transaction`] (its own, committed on
+//! [`LasWriter::finish`], or the run's, committed with the run's other files).
 //!
 //! Fields (ASPRS LAS 1.4 R15): x, y, z at scale 0.001 m with offsets near the data; GPS time as
 //! adjusted standard GPS time (GPS seconds minus 1e9, global encoding bit 0) ; intensity (the
@@ -15,12 +16,13 @@
 //! the `las` writer's per-point bookkeeping would cost more than the rest of the pipeline.
 
 use std::fs::File;
-use std::io::BufWriter;
 use std::path::{Path, PathBuf};
 
+use outputs::Transaction;
 use timebase::GpsTime;
 
 use crate::append::Appender;
+use crate::detach::{Detachable, Detacher};
 use crate::{Error, Result};
 
 /// LAS coordinate resolution, metres.
@@ -266,8 +268,9 @@ fn round_i32(v: f64) -> i32 {
 
 /// Where records go.
 enum Sink {
-    /// Compressed, through the `las` crate.
-    Laz(Box<las::Writer<BufWriter<File>>>),
+    /// Compressed, through the `las` crate; detached from the file if abandoned, so the
+    /// `las` writer's closing on drop cannot fail.
+    Laz(Box<las::Writer<Detachable>>, Detacher),
     /// Plain LAS: the header and VLRs the `las` crate made, then the records, past the page
     /// cache ([`crate::append`]).
     Las(Appender),
@@ -279,7 +282,8 @@ const WRITE_BATCH: usize = 65_536;
 /// A LAS/LAZ file being written.
 pub struct LasWriter {
     target: PathBuf,
-    tmp: PathBuf,
+    /// The transaction of a file written alone ([`LasWriter::create`]), committed on finish.
+    own: Option<Transaction>,
     sink: Option<Sink>,
     stats: Stats,
     offset_m: [f64; 3],
@@ -287,7 +291,8 @@ pub struct LasWriter {
 }
 
 impl LasWriter {
-    /// Starts `path` (`.laz` for compressed output) under a temporary name beside it.
+    /// Starts `path` (`.laz` for compressed output) alone, in a transaction of its own: the
+    /// file appears under its name on [`LasWriter::finish`] and never otherwise.
     ///
     /// ```
     /// use fusion::writer::{LasOptions, LasWriter, OutPoint};
@@ -299,6 +304,15 @@ impl LasWriter {
     /// assert_eq!((s.points, s.max_m), (1, [1.0, 2.0, 3.0]));
     /// ```
     pub fn create(path: &Path, opts: &LasOptions) -> Result<LasWriter> {
+        let mut tx = Transaction::begin(&[path], &[])?;
+        let mut w = LasWriter::staged(&mut tx, path, opts)?;
+        w.own = Some(tx);
+        Ok(w)
+    }
+
+    /// Starts `path`, declared in `tx`, into its temporary file; [`LasWriter::finish`]
+    /// completes the file and `tx`'s commit gives it its name with the run's other files.
+    pub fn staged(tx: &mut Transaction, path: &Path, opts: &LasOptions) -> Result<LasWriter> {
         let err = |m: String| Error::Output {
             path: path.to_path_buf(),
             message: m,
@@ -307,12 +321,6 @@ impl LasWriter {
             .extension()
             .and_then(|e| e.to_str())
             .is_some_and(|e| e.eq_ignore_ascii_case("laz"));
-        let mut name = path
-            .file_name()
-            .map(|n| n.to_os_string())
-            .unwrap_or_default();
-        name.push(".tmp");
-        let tmp = path.with_file_name(name);
         let mut b = las::Builder::from((1, 4));
         b.point_format = las::point::Format::new(6).map_err(|e| err(e.to_string()))?;
         b.point_format.is_compressed = compress;
@@ -333,29 +341,27 @@ impl LasWriter {
         header
             .set_wkt_crs(opts.wkt.clone().into_bytes())
             .map_err(|e| err(e.to_string()))?;
-        let fail = |m: String| {
-            let _ = std::fs::remove_file(&tmp);
-            err(m)
-        };
         let sink = if compress {
-            let file = File::create(&tmp).map_err(|e| err(e.to_string()))?;
-            let writer =
-                las::Writer::new(BufWriter::new(file), header).map_err(|e| fail(e.to_string()))?;
-            Sink::Laz(Box::new(writer))
+            let (file, switch) = Detachable::new(tx.file(path)?);
+            let writer = las::Writer::new(file, header);
+            match writer {
+                Ok(w) => Sink::Laz(Box::new(w), switch),
+                Err(e) => return Err(err(e.to_string())),
+            }
         } else {
             // The header and VLRs, no points yet; records follow them.
             let mut writer = las::Writer::new(std::io::Cursor::new(Vec::new()), header)
                 .map_err(|e| err(e.to_string()))?;
             writer.close().map_err(|e| err(e.to_string()))?;
             let head = writer.into_inner().map_err(|e| err(e.to_string()))?;
-            let mut out = Appender::create(&tmp).map_err(|e| err(e.to_string()))?;
+            let mut out = Appender::create(&tx.temp_path(path)?).map_err(|e| err(e.to_string()))?;
             out.write_all(&head.into_inner())
-                .map_err(|e| fail(e.to_string()))?;
+                .map_err(|e| err(e.to_string()))?;
             Sink::Las(out)
         };
         Ok(LasWriter {
             target: path.to_path_buf(),
-            tmp,
+            own: None,
             sink: Some(sink),
             stats: Stats::default(),
             offset_m: opts.offset_m.map(f64::round),
@@ -385,7 +391,7 @@ impl LasWriter {
     /// Appends runs of records made by [`LasWriter::encoder`], in order: as they are to a
     /// LAS file, joined into one to be compressed on all cores for LAZ.
     pub fn write_runs(&mut self, runs: Vec<Encoded>) -> Result<()> {
-        if let Some(Sink::Laz(_)) = self.sink {
+        if let Some(Sink::Laz(..)) = self.sink {
             return self.write_encoded(Encoded::concat(runs));
         }
         runs.into_iter().try_for_each(|r| self.write_encoded(r))
@@ -406,7 +412,7 @@ impl LasWriter {
             Some(Sink::Las(out)) => out
                 .write_all(&chunk.bytes)
                 .map_err(|e| err(e.to_string()))?,
-            Some(Sink::Laz(w)) => {
+            Some(Sink::Laz(w, _)) => {
                 let mut format = *w.header().point_format();
                 format.is_compressed = false;
                 let data = las::PointDataBuilder::new()
@@ -421,7 +427,8 @@ impl LasWriter {
         Ok(())
     }
 
-    /// Completes the header (counts and bounds), closes the file and gives it its name.
+    /// Completes the header (counts and bounds) and closes the file; a file written alone
+    /// gets its name now, one of a run's transaction with the run's commit.
     pub fn finish(mut self) -> Result<LasSummary> {
         let pending = std::mem::take(&mut self.pending);
         self.write_encoded(pending)?;
@@ -430,7 +437,12 @@ impl LasWriter {
             message: m,
         };
         match self.sink.take() {
-            Some(Sink::Laz(mut w)) => w.close().map_err(|e| err(e.to_string()))?,
+            Some(Sink::Laz(mut w, switch)) => {
+                if let Err(e) = w.close() {
+                    switch.detach();
+                    return Err(err(e.to_string()));
+                }
+            }
             Some(Sink::Las(out)) => {
                 let file = out.finish().map_err(|e| err(e.to_string()))?;
                 patch_header(file, &self.stats, &self.stats.summary(self.offset_m))
@@ -438,7 +450,9 @@ impl LasWriter {
             }
             None => {}
         }
-        std::fs::rename(&self.tmp, &self.target).map_err(|e| err(e.to_string()))?;
+        if let Some(tx) = self.own.take() {
+            tx.commit()?;
+        }
         Ok(self.stats.summary(self.offset_m))
     }
 }
@@ -467,10 +481,11 @@ fn patch_header(mut file: File, s: &Stats, bounds_m: &LasSummary) -> std::io::Re
 }
 
 impl Drop for LasWriter {
-    /// An unfinished file is removed, never left under either name.
+    /// An unfinished compressed file is cut off from its file first, so that the `las`
+    /// writer's own closing cannot fail; the transaction removes the temporary.
     fn drop(&mut self) {
-        if self.sink.take().is_some() {
-            let _ = std::fs::remove_file(&self.tmp);
+        if let Some(Sink::Laz(_, switch)) = &self.sink {
+            switch.detach();
         }
     }
 }

@@ -12,6 +12,9 @@ pub enum Error {
     /// A drive that cannot be driven.
     #[error("path: {0}")]
     Path(String),
+    /// An output could not be staged or committed.
+    #[error(transparent)]
+    Outputs(#[from] outputs::Error),
     /// A file that could not be read, written or parsed.
     #[error("{path}: {message}")]
     File {

@@ -99,31 +99,6 @@ pub mod names {
     pub const PHONE: &str = "phone.csv";
 }
 
-/// Writes `path` through a temporary name, renamed only when `fill` succeeds.
-fn atomic(
-    path: &FsPath,
-    fill: impl FnOnce(&mut BufWriter<File>) -> std::io::Result<()>,
-) -> Result<()> {
-    let tmp = path.with_extension(format!(
-        "{}.tmp",
-        path.extension().and_then(|e| e.to_str()).unwrap_or("")
-    ));
-    let err = |e: std::io::Error| Error::File {
-        path: path.to_path_buf(),
-        message: e.to_string(),
-    };
-    let mut w = BufWriter::new(File::create(&tmp).map_err(err)?);
-    let r = fill(&mut w).and_then(|()| w.flush());
-    drop(w);
-    match r {
-        Ok(()) => std::fs::rename(&tmp, path).map_err(err),
-        Err(e) => {
-            let _ = std::fs::remove_file(&tmp);
-            Err(err(e))
-        }
-    }
-}
-
 /// Heading, pitch, roll (radians) of a rotation in the vehicle convention
 /// (`Rz(-heading) Rx(pitch) Ry(roll)`).
 pub fn attitude(r: &Rotation3<f64>) -> (f64, f64, f64) {
@@ -161,11 +136,42 @@ pub fn simulate(
     let path = Path::new(path_file)?;
     let frame = EnuFrame::new(scene.file.origin);
     let lidar = Lidar::new(&scene, &path, &cfg.mount, cfg.lidar, cfg.seed);
+    let capture_name = match cfg.capture.format {
+        CaptureFormat::Pcap => "capture.pcap",
+        CaptureFormat::Pcapng => "capture.pcapng",
+    };
+    // Every file of the run is staged and the set is committed at the end: an error or a
+    // signal leaves the directory as it was.
+    let targets: Vec<PathBuf> = [
+        names::SCENE,
+        names::PATH,
+        capture_name,
+        names::RTK_NMEA,
+        names::RTK_STONEX,
+        names::RTK_POS,
+        names::PHONE,
+        names::TRUTH,
+        names::SIMULATION,
+    ]
+    .iter()
+    .map(|n| dir.join(n))
+    .collect();
+    let mut tx = outputs::Transaction::begin(
+        &targets.iter().map(PathBuf::as_path).collect::<Vec<_>>(),
+        &[],
+    )?;
     let mut files = Vec::new();
     let mut put = |name: &str,
                    fill: &mut dyn FnMut(&mut BufWriter<File>) -> std::io::Result<()>|
      -> Result<()> {
-        atomic(&dir.join(name), |w| fill(w))?;
+        let path = dir.join(name);
+        let mut w = BufWriter::new(tx.file(&path)?);
+        fill(&mut w)
+            .and_then(|()| w.flush())
+            .map_err(|e| Error::File {
+                path: path.clone(),
+                message: e.to_string(),
+            })?;
         files.push(PathBuf::from(name));
         Ok(())
     };
@@ -177,10 +183,6 @@ pub fn simulate(
         w.write_all(pretty(&path.file).as_bytes())
     })?;
 
-    let capture_name = match cfg.capture.format {
-        CaptureFormat::Pcap => "capture.pcap",
-        CaptureFormat::Pcapng => "capture.pcapng",
-    };
     let antenna = |t_s: f64| {
         let pose = path.pose(&scene, t_s);
         let p = pose.position_m + pose.rotation * cfg.mount.antenna();
@@ -222,6 +224,7 @@ pub fn simulate(
     put(names::SIMULATION, &mut |w| {
         w.write_all(pretty(&record).as_bytes())
     })?;
+    tx.commit()?;
     Ok(SimReport { files, ..report })
 }
 

@@ -1,8 +1,7 @@
 //! `lidarfuse config init`: the default pipeline config with every key documented.
 
-use anyhow::Context;
 use lidarfuse::fusion::PipelineConfig;
-use lidarfuse::output::AtomicFile;
+use std::io::Write;
 
 use crate::args::{ConfigAction, ConfigArgs};
 
@@ -12,10 +11,7 @@ pub fn run(a: &ConfigArgs) -> anyhow::Result<()> {
     let text = PipelineConfig::commented_default();
     match output {
         Some(path) => {
-            let err = || format!("writing {}", path.display());
-            let mut f = AtomicFile::create(path).with_context(err)?;
-            std::io::Write::write_all(f.writer(), text.as_bytes()).with_context(err)?;
-            f.commit().with_context(err)?;
+            lidarfuse::output::write_one(path, &[], |w| Ok(w.write_all(text.as_bytes())?))?;
             eprintln!("wrote {}", path.display());
         }
         None => say!("{}", text.trim_end()),

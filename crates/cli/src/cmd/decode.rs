@@ -2,9 +2,7 @@
 
 use std::io::Write;
 
-use anyhow::Context;
 use lidarfuse::fusion::{LasOptions, LasWriter, OutPoint};
-use lidarfuse::output::AtomicFile;
 use lidarfuse::vlp16::{self, FrameReader, Point};
 
 use crate::args::DecodeArgs;
@@ -17,7 +15,7 @@ const SENSOR_FRAME_WKT: &str = "LOCAL_CS[\"lidarfuse sensor frame (metres; Velod
 
 /// Runs `lidarfuse decode`.
 pub fn run(a: &DecodeArgs) -> anyhow::Result<()> {
-    lidarfuse::output::check_outputs(&[&a.output], &[&a.capture.capture])?;
+    let mut tx = lidarfuse::output::Transaction::begin(&[&a.output], &[&a.capture.capture])?;
     let options = vlp16::Options::try_from(&a.capture)?;
     let mut reader = FrameReader::open(&a.capture.capture, &options)?;
     let (first, end) = a.frames.unwrap_or((0, u64::MAX));
@@ -27,27 +25,27 @@ pub fn run(a: &DecodeArgs) -> anyhow::Result<()> {
         .and_then(|e| e.to_str())
         .is_some_and(|e| e.eq_ignore_ascii_case("las") || e.eq_ignore_ascii_case("laz"));
     if las {
-        return run_las(a, &mut reader, first, end);
+        return run_las(a, tx, &mut reader, first, end);
     }
-    let out_err = || format!("writing {}", a.output.display());
-    let mut file = AtomicFile::create(&a.output).with_context(out_err)?;
-    let w = file.writer();
-    w.write_all(HEADER.as_bytes()).with_context(out_err)?;
     let (mut frames, mut points) = (0u64, 0u64);
-    while let Some(frame) = reader.next_frame()? {
-        if frame.index >= end {
-            break;
+    lidarfuse::output::fill(&mut tx, &a.output, |w| {
+        w.write_all(HEADER.as_bytes())?;
+        while let Some(frame) = reader.next_frame()? {
+            if frame.index >= end {
+                break;
+            }
+            if frame.index < first {
+                continue;
+            }
+            frames += 1;
+            points += frame.points.len() as u64;
+            for p in &frame.points {
+                write_row(w, frame.index, p)?;
+            }
         }
-        if frame.index < first {
-            continue;
-        }
-        frames += 1;
-        points += frame.points.len() as u64;
-        for p in &frame.points {
-            write_row(w, frame.index, p).with_context(out_err)?;
-        }
-    }
-    file.commit().with_context(out_err)?;
+        Ok(())
+    })?;
+    tx.commit()?;
     eprintln!(
         "wrote {points} points of {frames} frames to {}",
         a.output.display()
@@ -59,6 +57,7 @@ pub fn run(a: &DecodeArgs) -> anyhow::Result<()> {
 /// (modulo 65536), scan angle = the return's elevation above the sensor's horizontal plane.
 fn run_las(
     a: &DecodeArgs,
+    mut tx: lidarfuse::output::Transaction,
     reader: &mut FrameReader<'_>,
     first: u64,
     end: u64,
@@ -69,7 +68,7 @@ fn run_las(
         file_source_id: 0,
         system_identifier: "Velodyne capture, sensor frame".into(),
     };
-    let mut w = LasWriter::create(&a.output, &opts)?;
+    let mut w = LasWriter::staged(&mut tx, &a.output, &opts)?;
     let mut frames = 0u64;
     while let Some(frame) = reader.next_frame()? {
         if frame.index >= end {
@@ -94,6 +93,7 @@ fn run_las(
         }
     }
     let s = w.finish()?;
+    tx.commit()?;
     eprintln!(
         "wrote {} points of {frames} frames to {}",
         s.points,

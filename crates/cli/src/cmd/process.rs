@@ -159,13 +159,16 @@ fn job(a: &ProcessArgs) -> anyhow::Result<Job> {
 pub fn execute(job: &Job) -> anyhow::Result<Outcome> {
     let started = Instant::now();
     let sidecars = sidecar_paths(&job.output);
+    // The poses CSV comes from the estimator alone.
     let outputs: Vec<&Path> = std::iter::once(job.output.as_path())
         .chain(sidecars.iter().map(PathBuf::as_path))
+        .filter(|p| job.config.pose.estimator || *p != sidecars[2])
         .collect();
     let inputs: Vec<&Path> = std::iter::once(job.capture.as_path())
         .chain(job.gnss.gnss.iter().map(PathBuf::as_path))
         .collect();
-    lidarfuse::output::check_outputs(&outputs, &inputs)?;
+    // Every file of the run is staged here and named together at the end, or not at all.
+    let mut tx = lidarfuse::output::Transaction::begin(&outputs, &inputs)?;
     let (fixes, logs) = crate::cmd::trajectory::read_logs(&job.gnss)?;
     let mut phases = vec![("logs", started.elapsed().as_secs_f64())];
     let bar = progress_bar(job.progress);
@@ -186,7 +189,7 @@ pub fn execute(job: &Job) -> anyhow::Result<Outcome> {
         output: &job.output,
         system_identifier: "lidarfuse mobile LiDAR",
     };
-    let run = fusion::georeference::georeference(inputs, &tick)?;
+    let run = fusion::georeference::georeference(inputs, &mut tx, &tick)?;
     if let Some(b) = bar {
         b.finish_and_clear();
     }
@@ -199,7 +202,8 @@ pub fn execute(job: &Job) -> anyhow::Result<Outcome> {
         phases,
     };
     let lap = Instant::now();
-    out.sidecars = write_sidecars(job, &out, &started)?;
+    out.sidecars = write_sidecars(job, &out, &started, &mut tx)?;
+    tx.commit()?;
     out.phases.push(("sidecars", lap.elapsed().as_secs_f64()));
     out.seconds = started.elapsed().as_secs_f64();
     Ok(out)
@@ -335,37 +339,43 @@ fn summarise(job: &Job, o: &Outcome, verbose: bool) {
 
 /// Beside the cloud: its trajectory (CSV in the cloud's CRS, GeoJSON in WGS84) and a JSON report
 /// of inputs, time sync, estimate, effective config, stages and counts. Returns the files.
-fn write_sidecars(job: &Job, o: &Outcome, started: &Instant) -> anyhow::Result<Vec<PathBuf>> {
+fn write_sidecars(
+    job: &Job,
+    o: &Outcome,
+    started: &Instant,
+    tx: &mut lidarfuse::output::Transaction,
+) -> anyhow::Result<Vec<PathBuf>> {
     let trajectory = &o.run.trajectory;
     let poses = o.run.poses.as_ref().map(|(track, _)| track);
     use gnss::export;
-    use lidarfuse::output::AtomicFile;
+    use lidarfuse::output::fill;
     let samples = export::samples(trajectory, None);
     let [csv, geojson, poses_csv, report] = sidecar_paths(&job.output);
     // With the estimator, each sample also carries the vehicle's roll, pitch and yaw.
     let attitude: Option<Vec<_>> =
         poses.map(|track| samples.iter().map(|s| track.attitude_at(s.time)).collect());
-    let mut f = AtomicFile::create(&csv).with_context(|| format!("writing {}", csv.display()))?;
-    match &attitude {
-        Some(a) => export::write_csv_with_attitude(f.writer(), &samples, a)?,
-        None => export::write_csv(f.writer(), &samples)?,
-    }
-    f.commit()?;
-    let mut f =
-        AtomicFile::create(&geojson).with_context(|| format!("writing {}", geojson.display()))?;
-    match &attitude {
-        Some(a) => export::write_geojson_with_attitude(f.writer(), trajectory, &samples, a)?,
-        None => export::write_geojson(f.writer(), trajectory, &samples)?,
-    }
-    f.commit()?;
+    fill(tx, &csv, |w| {
+        match &attitude {
+            Some(a) => export::write_csv_with_attitude(w, &samples, a)?,
+            None => export::write_csv(w, &samples)?,
+        }
+        Ok(())
+    })?;
+    fill(tx, &geojson, |w| {
+        match &attitude {
+            Some(a) => export::write_geojson_with_attitude(w, trajectory, &samples, a)?,
+            None => export::write_geojson(w, trajectory, &samples)?,
+        }
+        Ok(())
+    })?;
     let mut files = vec![csv.clone(), geojson.clone()];
-    if let Some(track) = poses {
-        let path = poses_csv;
-        let mut f =
-            AtomicFile::create(&path).with_context(|| format!("writing {}", path.display()))?;
-        track.write_csv(f.writer())?;
-        f.commit()?;
-        files.push(path);
+    match poses {
+        Some(track) => {
+            fill(tx, &poses_csv, |w| Ok(track.write_csv(w)?))?;
+            files.push(poses_csv);
+        }
+        None if job.config.pose.estimator => tx.discard(&poses_csv)?,
+        None => {}
     }
     let json = serde_json::json!({
         "capture": job.capture,
@@ -384,10 +394,10 @@ fn write_sidecars(job: &Job, o: &Outcome, started: &Instant) -> anyhow::Result<V
         "seconds": started.elapsed().as_secs_f64(),
         "seconds_by_phase": o.phases.iter().map(|(k, v)| (k.to_string(), serde_json::json!(v))).collect::<serde_json::Map<_, _>>(),
     });
-    let mut f =
-        AtomicFile::create(&report).with_context(|| format!("writing {}", report.display()))?;
-    std::io::Write::write_all(f.writer(), serde_json::to_string_pretty(&json)?.as_bytes())?;
-    f.commit()?;
+    let text = serde_json::to_string_pretty(&json)?;
+    fill(tx, &report, |w| {
+        Ok(std::io::Write::write_all(w, text.as_bytes())?)
+    })?;
     files.push(report);
     Ok(files)
 }

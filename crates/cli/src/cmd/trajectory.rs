@@ -1,8 +1,6 @@
 //! `lidarfuse trajectory`: GNSS logs to one smoothed trajectory file and a per-source summary.
 
-use anyhow::Context;
 use lidarfuse::gnss::{self, export};
-use lidarfuse::output::AtomicFile;
 
 use crate::args::TrajectoryArgs;
 
@@ -22,19 +20,19 @@ pub fn run(a: &TrajectoryArgs) -> anyhow::Result<()> {
         ),
     };
     let inputs: Vec<&std::path::Path> = a.gnss.gnss.iter().map(|p| p.as_path()).collect();
-    lidarfuse::output::check_outputs(&[&a.output], &inputs)?;
+    let mut tx = lidarfuse::output::Transaction::begin(&[&a.output], &inputs)?;
     let opts = a.gnss.estimate_options(a.crs, a.proj)?;
     let (logs, trajectory, report) = read_and_estimate(&a.gnss, &opts)?;
 
-    let out_err = || format!("writing {}", a.output.display());
     let samples = export::samples(&trajectory, a.rate);
-    let mut file = AtomicFile::create(&a.output).with_context(out_err)?;
-    if geojson {
-        export::write_geojson(file.writer(), &trajectory, &samples).with_context(out_err)?;
-    } else {
-        export::write_csv(file.writer(), &samples).with_context(out_err)?;
-    }
-    file.commit().with_context(out_err)?;
+    lidarfuse::output::fill(&mut tx, &a.output, |w| {
+        match geojson {
+            true => export::write_geojson(w, &trajectory, &samples)?,
+            false => export::write_csv(w, &samples)?,
+        }
+        Ok(())
+    })?;
+    tx.commit()?;
 
     if a.json {
         let summary = serde_json::json!({
@@ -77,7 +75,7 @@ pub fn read_logs(
         // The same log twice would be fused as two receivers agreeing perfectly.
         if let Some(earlier) = g.gnss[..i]
             .iter()
-            .find(|e| lidarfuse::output::same_file(e, path))
+            .find(|e| lidarfuse::outputs::same_file(e, path))
         {
             anyhow::bail!(
                 "{}: is the same file as {}; give each GNSS log once",

@@ -1,0 +1,96 @@
+//! One writer per target: a lock file `.<name>.lock` beside the target, held with `flock` for
+//! the whole run and removed when the run ends. The lock is the kernel's, so a run killed by
+//! SIGKILL leaves at most a stale file that the next run takes over.
+
+use std::fs::{File, OpenOptions};
+use std::io::{Read, Write};
+use std::path::{Path, PathBuf};
+
+use crate::{signals, Error, Result};
+
+/// A held lock on one target.
+#[derive(Debug)]
+pub struct Lock {
+    path: PathBuf,
+    _file: File,
+}
+
+/// Tries this often when the lock file is replaced between opening and locking it.
+const ATTEMPTS: usize = 8;
+
+impl Lock {
+    /// Takes the lock of `target`, or fails at once with [`Error::Locked`] naming the holder's
+    /// process id when another run holds it.
+    ///
+    /// ```
+    /// let dir = tempfile::tempdir().unwrap();
+    /// let target = dir.path().join("cloud.las");
+    /// let held = outputs::lock::Lock::acquire(&target).unwrap();
+    /// let e = outputs::lock::Lock::acquire(&target).unwrap_err();
+    /// assert!(e.to_string().contains("another run is writing it"), "{e}");
+    /// drop(held);
+    /// assert!(outputs::lock::Lock::acquire(&target).is_ok());
+    /// ```
+    pub fn acquire(target: &Path) -> Result<Lock> {
+        let path = crate::names::dir_of(target).join(crate::names::lock_name(target));
+        let io = |source| Error::Io {
+            path: target.to_path_buf(),
+            source,
+        };
+        for _ in 0..ATTEMPTS {
+            let mut list = signals::live();
+            let mut file = open(&path).map_err(io)?;
+            match file.try_lock() {
+                Ok(()) => {}
+                Err(std::fs::TryLockError::WouldBlock) => {
+                    let mut text = String::new();
+                    let _ = file.read_to_string(&mut text);
+                    let holder = match text.trim().parse::<u32>() {
+                        Ok(pid) => format!(" (pid {pid})"),
+                        Err(_) => String::new(),
+                    };
+                    return Err(Error::Locked {
+                        path: target.to_path_buf(),
+                        holder,
+                    });
+                }
+                Err(std::fs::TryLockError::Error(e)) => return Err(io(e)),
+            }
+            // The holder before us removes the file as it lets go; a file locked after that
+            // is no longer the one under the name.
+            let named = std::fs::symlink_metadata(&path);
+            let held = file.metadata().map_err(io)?;
+            if !named.is_ok_and(|named| crate::check::same_inode(&named, &held)) {
+                continue;
+            }
+            file.set_len(0).map_err(io)?;
+            writeln!(file, "{}", std::process::id()).map_err(io)?;
+            signals::register(&mut list, &path);
+            return Ok(Lock { path, _file: file });
+        }
+        Err(io(std::io::Error::other(
+            "its lock file keeps being replaced by other runs",
+        )))
+    }
+}
+
+/// Opens (creating) the lock file, never through a link planted at its name.
+fn open(path: &Path) -> std::io::Result<File> {
+    let mut options = OpenOptions::new();
+    options.read(true).write(true).create(true).truncate(false);
+    #[cfg(unix)]
+    {
+        use std::os::unix::fs::OpenOptionsExt;
+        options.custom_flags(libc::O_NOFOLLOW);
+    }
+    options.open(path)
+}
+
+impl Drop for Lock {
+    /// Removes the lock file while still holding it, then lets go.
+    fn drop(&mut self) {
+        let mut list = signals::live();
+        let _ = std::fs::remove_file(&self.path);
+        signals::forget(&mut list, &self.path);
+    }
+}
