@@ -700,22 +700,13 @@ fn a_capture_given_as_a_gnss_log_is_refused() {
 #[test]
 fn absurd_fixes_are_dropped_and_counted() {
     let dir = scratch("cli-absurd-fixes");
-    let nmea = |body: String| {
-        let sum = body.bytes().fold(0u8, |a, b| a ^ b);
-        format!("${body}*{sum:02X}\n")
-    };
     let mut log = String::new();
     for (k, alt) in ["120.0", "120.1", "-9999.0", "1e30", "120.2"]
         .iter()
         .enumerate()
     {
         let t = format!("1200{:02}.00", k);
-        log += &nmea(format!(
-            "GPRMC,{t},A,4729.8740,N,01902.4120,E,0.5,90.0,141019,,,D"
-        ));
-        log += &nmea(format!(
-            "GPGGA,{t},4729.8740,N,01902.4120,E,4,12,0.8,{alt},M,40.0,M,1.0,0000"
-        ));
+        log += &epoch(&t, alt);
     }
     let path = dir.join("absurd.nmea");
     std::fs::write(&path, log).unwrap();
@@ -741,4 +732,200 @@ fn absurd_fixes_are_dropped_and_counted() {
     ] {
         assert!(messages.contains(want), "{messages}");
     }
+}
+
+/// An NMEA sentence with its checksum and line end.
+fn nmea(body: String) -> String {
+    let sum = body.bytes().fold(0u8, |a, b| a ^ b);
+    format!("${body}*{sum:02X}\n")
+}
+
+/// One epoch (RMC then GGA) at `t` (hhmmss.ss) with GGA altitude `alt` (text as written).
+fn epoch(t: &str, alt: &str) -> String {
+    nmea(format!(
+        "GPRMC,{t},A,4729.8740,N,01902.4120,E,0.5,90.0,141019,,,D"
+    )) + &nmea(format!(
+        "GPGGA,{t},4729.8740,N,01902.4120,E,4,12,0.8,{alt},M,40.0,M,1.0,0000"
+    ))
+}
+
+/// Runs `trajectory --json` on `log`; the exit code, stderr and parsed stdout.
+fn trajectory_json(log: &std::path::Path) -> (Option<i32>, String, serde_json::Value) {
+    let out = log.with_extension("out.csv");
+    let o = lidarfuse(&[
+        "trajectory",
+        "--gnss",
+        log.to_str().unwrap(),
+        "-o",
+        out.to_str().unwrap(),
+        "--json",
+    ]);
+    let j = serde_json::from_slice(&o.stdout).unwrap_or_default();
+    (o.status.code(), text(&o.stderr), j)
+}
+
+/// A number field that is written but is not a number (`nan`, `7x8,5`) makes its sentence or
+/// row malformed, counted with its line, and its epoch gives no fix: a GGA altitude of `nan`
+/// was taken for "no height" and put the cloud at z -5..7 m with 0 warnings. A log whose every
+/// altitude is garbled has no usable fix, an error.
+#[test]
+fn garbled_numbers_are_counted_not_taken_as_missing() {
+    let dir = scratch("cli-garbled-numbers");
+    let alts = ["120.0", "nan", "120.1", "inf", "120.2", ""];
+    let log: String = alts
+        .iter()
+        .enumerate()
+        .map(|(k, alt)| epoch(&format!("1200{k:02}.00"), alt))
+        .collect();
+    let path = dir.join("nan.nmea");
+    std::fs::write(&path, log).unwrap();
+    let (code, err, j) = trajectory_json(&path);
+    assert_eq!(code, Some(0), "{err}");
+    let l = &j["logs"][0];
+    // The empty altitude is a fix without a height, as the receiver meant.
+    assert_eq!(l["fixes"], 4, "{l}");
+    assert_eq!(l["warnings"]["malformed sentence"], 2, "{l}");
+    let messages = l["messages"].to_string();
+    for want in [
+        "nan.nmea:4: malformed sentence: GGA: altitude \\\"nan\\\"",
+        "nan.nmea:8: malformed sentence: GGA: altitude \\\"inf\\\"",
+    ] {
+        assert!(messages.contains(want), "{want} in {messages}");
+    }
+    let all: String = (0..30)
+        .map(|k| epoch(&format!("1200{k:02}.00"), "nan"))
+        .collect();
+    let path = dir.join("all-nan.nmea");
+    std::fs::write(&path, all).unwrap();
+    let (code, err, _) = trajectory_json(&path);
+    assert_eq!(code, Some(1), "{err}");
+    assert!(
+        err.contains("all-nan.nmea: no usable GNSS fix in 60 lines (30 malformed sentence)"),
+        "{err}"
+    );
+
+    // A Stonex row with one unreadable elevation: that row is dropped and counted.
+    let sim = dir.join("sim");
+    let o = lidarfuse(&["simulate", "-o", sim.to_str().unwrap(), "--duration", "3"]);
+    assert!(o.status.success(), "{}", text(&o.stderr));
+    let rows = std::fs::read_to_string(sim.join("rtk-stonex.csv")).unwrap();
+    let mut lines: Vec<String> = rows.lines().map(String::from).collect();
+    let mut f: Vec<&str> = lines[2].split(';').collect();
+    f[3] = "7x8,521";
+    lines[2] = f.join(";");
+    let path = dir.join("stonex.csv");
+    std::fs::write(&path, lines.join("\n")).unwrap();
+    let (code, err, j) = trajectory_json(&path);
+    assert_eq!(code, Some(0), "{err}");
+    let l = &j["logs"][0];
+    assert_eq!(l["fixes"].as_u64(), Some(lines.len() as u64 - 2), "{l}");
+    assert!(
+        l["messages"]
+            .to_string()
+            .contains("stonex.csv:3: bad number: elevation"),
+        "{l}"
+    );
+}
+
+/// A log that is not of a known format says what it looked like: NMEA whose every checksum
+/// fails said only "unknown GNSS log format" with its first line.
+#[test]
+fn an_unknown_format_says_what_was_seen() {
+    let dir = scratch("cli-unknown-format");
+    let log: String = (0..10)
+        .map(|k| epoch(&format!("1200{k:02}.00"), "120.0"))
+        .collect::<String>()
+        .lines()
+        .map(|l| format!("{}00\n", &l[..l.len() - 2]))
+        .collect();
+    let path = dir.join("sums.nmea");
+    std::fs::write(&path, log).unwrap();
+    let (code, err, _) = trajectory_json(&path);
+    assert_eq!(code, Some(1), "{err}");
+    assert!(
+        err.contains("NMEA sentences, but all 20 in the first 20 lines fail their checksum"),
+        "{err}"
+    );
+}
+
+/// Inputs that cannot belong together are refused, each with `--force` to run anyway: a log
+/// of another place beside this drive's (it was fused as a second receiver), a capture whose
+/// own GPS puts it far from the logs (the cloud was placed with the wrong drive's
+/// trajectory), a CRS whose area of use is on the other side of the world (UTM 1N at
+/// Budapest gave northing 14 609 km).
+#[test]
+fn inputs_from_another_place_are_refused() {
+    let dir = scratch("cli-another-place");
+    let sim = dir.join("sim");
+    let o = lidarfuse(&["simulate", "-o", sim.to_str().unwrap(), "--duration", "4"]);
+    assert!(o.status.success(), "{}", text(&o.stderr));
+    let rtk = sim.join("rtk.nmea");
+    let (rtk, far) = (
+        rtk.to_str().unwrap(),
+        real("gnss-nmea-gpsd/skytraq-dgps.log"),
+    );
+    let out = dir.join("t.csv");
+    let out = out.to_str().unwrap();
+    let run = |args: &[&str]| {
+        let o = lidarfuse(args);
+        (o.status.code(), text(&o.stderr))
+    };
+    let two = [
+        "trajectory",
+        "--gnss",
+        rtk,
+        "--gnss",
+        far.to_str().unwrap(),
+        "-o",
+        out,
+    ];
+    let (code, err) = run(&two);
+    assert_eq!(code, Some(1), "{err}");
+    assert!(
+        err.contains("skytraq-dgps.log: its fixes lie") && err.contains("another drive or place"),
+        "{err}"
+    );
+    let (_, err) = run(&[&two[..], &["--force"]].concat());
+    assert!(!err.contains("another drive or place"), "{err}");
+
+    let cap = real("mrpt-velodyne/sample_velodyne_vlp16_gps.pcap");
+    let cloud = dir.join("c.las");
+    let process = [
+        "process",
+        cap.to_str().unwrap(),
+        "--gnss",
+        rtk,
+        "-o",
+        cloud.to_str().unwrap(),
+    ];
+    let (code, err) = run(&process);
+    assert_eq!(code, Some(1), "{err}");
+    assert!(
+        err.contains("its own GPS ($GPRMC at") && err.contains("another drive or place"),
+        "{err}"
+    );
+    let (code, err) = run(&[&process[..], &["--force"]].concat());
+    assert_eq!(code, Some(1), "the logs still do not cover it: {err}");
+    assert!(
+        err.contains("no time overlap") && !err.contains("$GPRMC"),
+        "{err}"
+    );
+
+    let utm1 = [
+        "trajectory",
+        "--gnss",
+        rtk,
+        "-o",
+        out,
+        "--crs",
+        "EPSG:32601",
+    ];
+    let (code, err) = run(&utm1);
+    assert_eq!(code, Some(1), "{err}");
+    assert!(
+        err.contains("outside its area of use (scale error"),
+        "{err}"
+    );
+    let (code, err) = run(&[&utm1[..], &["--force"]].concat());
+    assert_eq!(code, Some(0), "{err}");
 }

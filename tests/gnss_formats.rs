@@ -206,7 +206,7 @@ fn generic_csv_mappings() {
     assert_eq!(log.fixes.len(), 1);
     assert_eq!(log.fixes[0].time, utc(2019, 10, 14, 18, 40, 22, 250));
     assert_eq!(log.fixes[0].sigma.east_m, 0.03);
-    assert_eq!(log.report.warnings.get("bad position"), Some(&1));
+    assert_eq!(log.report.warnings.get("bad number"), Some(&1));
 
     let map: gnss::ColumnMap = "iso=0,x=1,y=2,z=3,crs=EPSG:23700,hdop=4".parse().unwrap();
     let text = "2019-10-14T20:40:22+02:00;649454,155;239329,411;163,2;0,8\n";

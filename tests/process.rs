@@ -405,6 +405,7 @@ fn the_library_call_does_the_whole_job() {
         config: &Default::default(),
         output: &lib,
         system_identifier: "lidarfuse mobile LiDAR",
+        force: false,
     };
     let mut tx = lidarfuse::outputs::Transaction::begin(&[&lib], &[]).unwrap();
     let run = georeference(inputs, &mut tx, &|_| {}).unwrap();

@@ -166,35 +166,34 @@ fn a_run_killed_at_any_moment_leaves_one_complete_set() {
     );
 }
 
-/// Two runs started together on one output: the second is refused at once (the first holds
-/// the lock) or, if the first has finished, runs after it; the result is exactly one run's
-/// complete set, never the two interleaved.
+/// Two runs started together on one output: whichever takes the lock first runs, the other
+/// is refused at once naming it (or, if the first has finished already, runs after it); the
+/// result is exactly one run's complete set, never the two interleaved.
 #[test]
 fn two_runs_on_one_output_never_interleave() {
     let refs = references();
     let dir = scratch("transactions-concurrent");
     let mut refused = 0;
     for round in 0..4 {
-        let a = process(&dir, round % 2).spawn().unwrap();
+        let variants = [round % 2, 1 - round % 2];
+        let first = process(&dir, variants[0]).spawn().unwrap();
         std::thread::sleep(Duration::from_millis(20 * round as u64));
-        let b = process(&dir, 1 - round % 2).spawn().unwrap();
-        let (a, b) = (a.wait_with_output().unwrap(), b.wait_with_output().unwrap());
-        assert!(a.status.success(), "{}", text(&a.stderr));
-        if !b.status.success() {
-            let err = text(&b.stderr);
+        let second = process(&dir, variants[1]).spawn().unwrap();
+        let runs = [first, second].map(|c| c.wait_with_output().unwrap());
+        let ok: Vec<usize> = (0..2).filter(|&k| runs[k].status.success()).collect();
+        for run in runs.iter().filter(|r| !r.status.success()) {
+            let err = text(&run.stderr);
             assert!(err.contains("another run is writing it (pid "), "{err}");
-            assert_eq!(b.status.code(), Some(1));
+            assert_eq!(run.status.code(), Some(1));
             refused += 1;
         }
+        assert!(!ok.is_empty(), "round {round}: both refused");
         let after = fingerprint(&dir).expect("a complete set");
-        let winner = if b.status.success() {
-            1 - round % 2
-        } else {
-            round % 2
-        };
+        // One run alone: its set. Both (one after the other): either set, whole.
+        let winners: Vec<usize> = ok.iter().map(|&k| variants[k]).collect();
         assert!(
-            after == refs[winner],
-            "round {round}: not the set of the run that won"
+            winners.iter().any(|&v| after == refs[v]),
+            "round {round}: not the set of a run that succeeded"
         );
         assert_eq!(listing(&dir).len(), SET.len(), "{:?}", listing(&dir));
     }
@@ -235,7 +234,10 @@ fn a_full_disk_leaves_nothing() {
     let cloud_len = refs[0][0].len();
     let mount = scratch("transactions-full-disk");
     let mounted = |size: usize| {
-        let _ = Command::new("umount").arg(&mount).status();
+        let _ = Command::new("umount")
+            .arg(&mount)
+            .stderr(Stdio::null())
+            .status();
         Command::new("mount")
             .args(["-t", "tmpfs", "-o", &format!("size={size}")])
             .arg("tmpfs")

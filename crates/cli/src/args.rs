@@ -360,6 +360,10 @@ pub struct GnssArgs {
     /// sigma or worse get bias states, learned where a better source overlaps).
     #[arg(long)]
     pub no_source_bias: bool,
+    /// Run despite what is refused as a sign of mixed-up inputs: logs lying far apart, logs
+    /// far from the capture's own GPS position, a CRS whose area of use does not hold them.
+    #[arg(long)]
+    pub force: bool,
 }
 
 /// `lidarfuse trajectory`.
@@ -524,6 +528,7 @@ impl GnssArgs {
                 enabled: !self.no_source_bias,
                 ..Default::default()
             },
+            check_area: !self.force,
             ..Default::default()
         })
     }

@@ -33,6 +33,24 @@ pub enum Error {
     /// The GNSS trajectory could not be estimated from the fixes.
     #[error(transparent)]
     Gnss(#[from] gnss::Error),
+    /// The sensor's own GPS puts the capture far from every GNSS fix.
+    #[error("{capture}: its own GPS ($GPRMC at {lat_deg:.4}, {lon_deg:.4}) is {km:.1} km from the GNSS logs' fixes, which lie within {radius_km:.1} km of {fix_lat_deg:.4}, {fix_lon_deg:.4}: the logs are of another drive or place (--force to run anyway)")]
+    FarFromCapture {
+        /// The capture.
+        capture: PathBuf,
+        /// The `$GPRMC` position, degrees.
+        lat_deg: f64,
+        /// The `$GPRMC` position, degrees.
+        lon_deg: f64,
+        /// Its distance from the fixes' median, kilometres.
+        km: f64,
+        /// The median of the fixes, degrees.
+        fix_lat_deg: f64,
+        /// The median of the fixes, degrees.
+        fix_lon_deg: f64,
+        /// The largest distance of a fix from their median, kilometres.
+        radius_km: f64,
+    },
     /// No frame of the capture falls inside the trajectory.
     #[error("no time overlap: none of the capture's {frames} frames lies between the trajectory's start {start} and end {end} (check the GNSS logs belong to this capture, or give the LiDAR time offset)")]
     NoOverlap {

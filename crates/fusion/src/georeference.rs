@@ -35,6 +35,8 @@ pub struct Inputs<'a> {
     pub output: &'a Path,
     /// The LAS header's system identifier.
     pub system_identifier: &'a str,
+    /// Runs even where the capture's own GPS (`$GPRMC`) puts it far from every fix.
+    pub force: bool,
 }
 
 /// What a run produced.
@@ -83,6 +85,28 @@ pub struct TimeSync {
     pub frames_outside: u64,
 }
 
+/// Refuses logs of another place: the sensor's own GPS (its first valid `$GPRMC`) must lie
+/// within the fixes' extent, give or take [`gnss::EXTENT_SLACK_M`]. A capture without one
+/// passes.
+fn check_place(capture: &Path, detection: &vlp16::Detection, fixes: &[Vec<Fix>]) -> Result<()> {
+    let extent = gnss::Extent::of_fixes(fixes.iter().flatten());
+    let (Some([lat, lon]), Some(extent)) = (detection.gprmc_deg, extent) else {
+        return Ok(());
+    };
+    if extent.outside_m(lat, lon) <= 0.0 {
+        return Ok(());
+    }
+    Err(Error::FarFromCapture {
+        capture: capture.to_path_buf(),
+        lat_deg: lat,
+        lon_deg: lon,
+        km: extent.distance_m(lat, lon) / 1000.0,
+        fix_lat_deg: extent.lat_deg,
+        fix_lon_deg: extent.lon_deg,
+        radius_km: extent.radius_m / 1000.0,
+    })
+}
+
 /// Runs the whole flow: the trajectory from `inputs.fixes`, the first pass, the pipeline into
 /// `inputs.output`, a target of `tx`: the cloud gets its name when the caller commits `tx`
 /// with whatever else the run writes, and never a partial one. `progress` is told the share
@@ -102,6 +126,7 @@ pub struct TimeSync {
 ///         config: &fusion::PipelineConfig::default(),
 ///         output: cloud,
 ///         system_identifier: "my tool",
+///         force: false,
 ///     },
 ///     &mut tx,
 ///     &|_| {},
@@ -143,6 +168,9 @@ pub fn georeference(
             other => other,
         }
     };
+    if !inputs.force {
+        check_place(capture, open()?.detection(), inputs.fixes)?;
+    }
     let (trajectory, estimate) = gnss::estimate(inputs.fixes, inputs.estimate)?;
     phase("gnss", &mut phases);
     let mut estimated = None;

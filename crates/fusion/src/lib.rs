@@ -29,6 +29,7 @@
 //!     config: &fusion::PipelineConfig::default(),
 //!     output: "cloud.laz".as_ref(),
 //!     system_identifier: "my tool",
+//!     force: false,
 //! };
 //! // The cloud is staged in a transaction and named only when it commits.
 //! let mut tx = outputs::Transaction::begin(&[inputs.output], &[inputs.capture])?;

@@ -12,6 +12,10 @@ use std::sync::Arc;
 use crate::geodesy::{EnuFrame, Geodetic};
 use crate::{Error, Result};
 
+/// Largest scale error (grid metres per true metre, less one) [`Crs::check_area`] accepts: ten
+/// times what mapping projections reach inside their areas of use.
+pub const MAX_SCALE_ERROR: f64 = 0.01;
+
 /// Which library does the projection arithmetic.
 #[derive(Clone, Copy, Debug, PartialEq, Eq)]
 pub enum Backend {
@@ -276,6 +280,42 @@ impl Crs {
         match self {
             Crs::Enu(f) => Ok(f.to_geodetic(xyz)),
             Crs::Projected(p) => p.inverse(xyz),
+        }
+    }
+
+    /// Refuses a projected CRS at a place outside its area of use, where its scale error
+    /// exceeds [`MAX_SCALE_ERROR`] (or it cannot project at all): UTM zone 1N at Budapest,
+    /// 160 degrees from its central meridian, put the cloud at northing 14 609 km. Inside the
+    /// area of use of any mapping projection the error is under 0.1 % (UTM at its zone's edge:
+    /// 0.1 %; EOV over Hungary: 0.07 %).
+    ///
+    /// ```
+    /// let budapest = gnss::Geodetic { lat_deg: 47.5, lon_deg: 19.05, height_m: 100.0 };
+    /// assert!(gnss::Crs::from_epsg(32634).unwrap().check_area(&budapest).is_ok());
+    /// assert!(gnss::Crs::from_epsg(23700).unwrap().check_area(&budapest).is_ok());
+    /// let e = gnss::Crs::from_epsg(32601).unwrap().check_area(&budapest).unwrap_err();
+    /// assert!(e.to_string().contains("outside its area of use"), "{e}");
+    /// ```
+    pub fn check_area(&self, g: &Geodetic) -> Result<()> {
+        let Crs::Projected(_) = self else {
+            return Ok(());
+        };
+        let refuse = |detail: String| {
+            Error::Crs {
+            crs: self.name(),
+            reason: format!(
+                "{:.4}, {:.4} is outside its area of use ({detail}); choose the CRS of the place, or --force",
+                g.lat_deg, g.lon_deg
+            ),
+        }
+        };
+        match self.grid_at(g) {
+            Ok((_, scale)) if (scale - 1.0).abs() <= MAX_SCALE_ERROR => Ok(()),
+            Ok((_, scale)) => Err(refuse(format!(
+                "scale error {:+.1} % there",
+                (scale - 1.0) * 100.0
+            ))),
+            Err(e) => Err(refuse(e.to_string())),
         }
     }
 

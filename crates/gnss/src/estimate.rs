@@ -67,6 +67,8 @@ pub struct EstimateOptions {
     pub source_bias: SourceBias,
     /// Velocity updates from the receivers' own speed and course (Doppler).
     pub doppler: Doppler,
+    /// Refuse a projected CRS whose area of use does not hold the fixes ([`crate::Crs::check_area`]).
+    pub check_area: bool,
 }
 
 /// How reported speed and course over ground (NMEA RMC/VTG, a phone's speed and bearing) enter
@@ -134,6 +136,7 @@ impl Default for EstimateOptions {
         EstimateOptions {
             crs: CrsChoice::Utm,
             backend: Backend::Proj4rs,
+            check_area: true,
             motion: MotionModel::CART,
             fusion: FusionMode::Fuse,
             gating: true,
@@ -240,6 +243,9 @@ pub fn estimate<S: AsRef<[Fix]>>(
     });
     let first = all.first().ok_or(Error::NoData)?.1;
     let crs = opts.crs.resolve(&first.position, opts.backend)?;
+    if opts.check_area {
+        crs.check_area(&first.position)?;
+    }
     let frame = EnuFrame::new(first.position);
     let t0 = first.time;
     let secs = |t: GpsTime| (t.as_nanos() - t0.as_nanos()) as f64 * 1e-9;

@@ -31,6 +31,7 @@ mod crs;
 mod error;
 mod estimate;
 pub mod export;
+mod extent;
 mod filter;
 mod fix;
 pub mod formats;
@@ -40,11 +41,12 @@ mod stationary;
 mod trajectory;
 
 pub use accuracy::Uere;
-pub use crs::{utm_epsg, Backend, Crs, CrsChoice};
+pub use crs::{utm_epsg, Backend, Crs, CrsChoice, MAX_SCALE_ERROR};
 pub use error::{Error, Result};
 pub use estimate::{
     estimate, Doppler, EstimateOptions, EstimateReport, FusionMode, SourceBias, SourceReport,
 };
+pub use extent::{Extent, EXTENT_SLACK_M};
 pub use fix::{
     accuracy_percent, Dop, Fix, FixQuality, Reported, Sigma, SigmaOrigin, SourceId, TimeBase,
 };

@@ -112,6 +112,9 @@ pub struct Detection {
     pub return_mode: ReturnMode,
     /// Median time between consecutive data packets, microseconds (sensor clock).
     pub packet_period_us: Option<f64>,
+    /// Latitude and longitude (WGS84 degrees) of the first valid `$GPRMC` of the sensor's own
+    /// GPS receiver, where the first look saw one: where the capture was made.
+    pub gprmc_deg: Option<[f64; 2]>,
 }
 
 /// Position packet facts gathered during decoding.
@@ -529,6 +532,7 @@ fn first_look_at(mut reader: PacketReader<'_>, options: &Options) -> Result<(Det
     let mut deltas: Vec<i64> = Vec::new();
     let mut last_ts: Option<i64> = None;
     let mut seen = 0usize;
+    let mut gprmc_deg = None;
     while let Some(d) = reader.next_datagram()? {
         seen += 1;
         if options.source_addr.is_some_and(|a| a != d.src_addr) {
@@ -561,6 +565,9 @@ fn first_look_at(mut reader: PacketReader<'_>, options: &Options) -> Result<(Det
                 _ => None,
             });
             evidence.position(p.timestamp(), d.capture_time, p.pps(), rmc.as_ref());
+            if let Some(r) = rmc.filter(|r| r.valid && r.lat_deg.is_finite()) {
+                gprmc_deg.get_or_insert([r.lat_deg, r.lon_deg]);
+            }
         }
         let enough_timing = deltas.len() >= TIMING_PACKETS;
         if (evidence.has_gps() && enough_timing) || seen >= PRESCAN_DATAGRAMS {
@@ -606,6 +613,7 @@ fn first_look_at(mut reader: PacketReader<'_>, options: &Options) -> Result<(Det
             product_id,
             return_mode,
             packet_period_us: period_us,
+            gprmc_deg,
         },
         clock,
     ))

@@ -188,6 +188,7 @@ pub fn execute(job: &Job) -> anyhow::Result<Outcome> {
         config: &job.config,
         output: &job.output,
         system_identifier: "lidarfuse mobile LiDAR",
+        force: job.gnss.force,
     };
     let run = fusion::georeference::georeference(inputs, &mut tx, &tick)?;
     if let Some(b) = bar {

@@ -87,7 +87,33 @@ pub fn read_logs(
         fixes.push(log.fixes);
         reports.push(log.report);
     }
+    if !g.force {
+        logs_of_one_place(&g.gnss, &fixes)?;
+    }
     Ok((fixes, reports))
+}
+
+/// Refuses logs that cannot be of one drive: two whose fixes' extents lie apart by more than
+/// [`gnss::EXTENT_SLACK_M`] (a log of another day or town given by mistake would be fused in).
+fn logs_of_one_place(paths: &[std::path::PathBuf], fixes: &[Vec<gnss::Fix>]) -> anyhow::Result<()> {
+    let extents: Vec<Option<gnss::Extent>> = fixes.iter().map(gnss::Extent::of_fixes).collect();
+    for (j, b) in extents.iter().enumerate() {
+        for (i, a) in extents[..j].iter().enumerate() {
+            if let (Some(a), Some(b)) = (a, b) {
+                if !a.meets(b) {
+                    anyhow::bail!(
+                        "{}: its fixes lie {:.1} km from those of {} (within {:.1} and {:.1} km of their medians): logs of another drive or place (--force to fuse them anyway)",
+                        paths[j].display(),
+                        a.distance_m(b.lat_deg, b.lon_deg) / 1000.0,
+                        paths[i].display(),
+                        b.radius_m / 1000.0,
+                        a.radius_m / 1000.0,
+                    );
+                }
+            }
+        }
+    }
+    Ok(())
 }
 
 fn print_summary(logs: &[gnss::ReadReport], r: &gnss::EstimateReport, t: &gnss::Trajectory) {

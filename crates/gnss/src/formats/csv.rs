@@ -50,6 +50,16 @@ pub(crate) fn number(field: &str) -> Option<f64> {
     v.is_finite().then_some(v)
 }
 
+/// The first of `columns` (indices into `fields`, with their names) that is written but is
+/// not a finite number, as `name "text"`. Such a row or sentence is malformed, where an empty
+/// field only means the receiver had no value (an altitude of `nan` was taken for "no height").
+pub(crate) fn garbled(fields: &[impl AsRef<str>], columns: &[(usize, &str)]) -> Option<String> {
+    columns.iter().find_map(|&(i, name)| {
+        let text = fields.get(i).map_or("", |f| f.as_ref()).trim();
+        (!text.is_empty() && number(text).is_none()).then(|| format!("{name} {text:?}"))
+    })
+}
+
 /// An ISO 8601 date and time, `YYYY-MM-DD[T ]HH:MM:SS[.fff][Z|±HH[:MM]]`; without a zone it is
 /// taken as UTC plus nothing (the caller applies any local offset). Returns the instant and
 /// whether a zone was written.

@@ -217,6 +217,17 @@ impl GenericCsvReader {
     }
 
     fn row(&mut self, line: u64) -> Option<Fix> {
+        // Every mapped column but the times and the quality code holds a number.
+        let numbers: Vec<(usize, &str)> = self
+            .idx
+            .iter()
+            .filter(|(k, _)| !["iso", "unix", "week", "tow", "quality"].contains(&k.as_str()))
+            .map(|(k, i)| (*i, k.as_str()))
+            .collect();
+        if let Some(what) = super::csv::garbled(&self.fields, &numbers) {
+            self.report.warn("bad number", line, || what);
+            return None;
+        }
         let Some((time, base)) = self.time() else {
             self.report.warn("bad time", line, || {
                 "time column empty or unreadable".into()

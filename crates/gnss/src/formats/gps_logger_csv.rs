@@ -98,6 +98,20 @@ impl GpsLoggerReader {
                 return None;
             }
         }
+        let numbers: Vec<(usize, &str)> = [
+            (c.altitude, "altitude"),
+            (c.geoid, "geoid_height"),
+            (c.accuracy, "accuracy"),
+            (c.speed, "speed"),
+            (c.bearing, "bearing"),
+        ]
+        .into_iter()
+        .filter_map(|(i, name)| Some((i?, name)))
+        .collect();
+        if let Some(what) = super::csv::garbled(f, &numbers) {
+            self.report.warn("bad number", line, || what);
+            return None;
+        }
         let Some((utc, _)) = f.get(c.time).and_then(|s| iso8601(s)) else {
             self.report
                 .warn("bad time", line, || format!("{:?}", f.get(c.time)));

@@ -415,16 +415,32 @@ pub fn detect(path: &Path, head: &[u8]) -> Result<Format> {
     if lines
         .iter()
         .skip(1)
-        .take(5)
+        .take(20)
         .any(|l| stonex_csv::looks_like_row(l))
     {
         return Ok(Format::StonexCsv);
     }
     Err(Error::UnknownFormat {
         path: path.to_path_buf(),
-        reason: format!(
-            "first line {:?}",
-            lines[0].chars().take(80).collect::<String>()
-        ),
+        reason: what_was_seen(&lines),
     })
+}
+
+/// What the head of a log of no known format looked like, for the error: sentences whose
+/// checksums all fail, or Stonex-shaped rows that do not read, say so; else the first line.
+fn what_was_seen(lines: &[&str]) -> String {
+    let sentences = lines.iter().filter(|l| nmea::sentence_shaped(l)).count();
+    if sentences * 2 >= lines.len() {
+        return format!(
+            "NMEA sentences, but all {sentences} in the first {} lines fail their checksum",
+            lines.len()
+        );
+    }
+    if let Some(why) = lines.get(1).and_then(|l| stonex_csv::why_not_a_row(l)) {
+        return format!("a Stonex export's shape, but line 2 {why}");
+    }
+    format!(
+        "first line {:?}",
+        lines[0].chars().take(80).collect::<String>()
+    )
 }

@@ -18,6 +18,7 @@
 
 use timebase::{GpsTime, UtcTime};
 
+use super::csv::garbled;
 use super::{FixReader, LineReader, ReadOptions, ReadReport};
 use crate::accuracy::Uere;
 use crate::fix::{Dop, Fix, FixQuality, Reported, SourceId, TimeBase};
@@ -41,6 +42,18 @@ const MAX_UNDATED_EPOCHS: usize = 100_000;
 pub(crate) fn looks_like_sentence(line: &str) -> bool {
     line.rfind('$')
         .is_some_and(|i| checked_body(&line[i..]).is_ok())
+}
+
+/// Whether a line has the shape of a sentence (`$` + talker and type + `,`... `*HH`),
+/// whatever its checksum: for saying why a log was not recognised.
+pub(crate) fn sentence_shaped(line: &str) -> bool {
+    line.rfind('$').is_some_and(|i| {
+        let s = &line[i + 1..];
+        s.len() > 6
+            && s.as_bytes()[..5].iter().all(u8::is_ascii_alphanumeric)
+            && s.as_bytes()[5] == b','
+            && s.contains('*')
+    })
 }
 
 /// Why a sentence was refused.
@@ -161,6 +174,9 @@ struct Epoch {
     /// GGA one cycle late under RMC's stamp.
     best_pos: Option<((f64, f64), usize)>,
     any: bool,
+    /// A position sentence of the epoch was malformed: the epoch gives no fix (its other
+    /// sentences would give one without the height or accuracy the malformed one held).
+    garbled: bool,
 }
 
 impl Epoch {
@@ -316,7 +332,7 @@ impl NmeaReader {
                 self.epoch.any = true;
                 match kind {
                     "GGA" => self.gga(&f, line),
-                    "GNS" => self.gns(&f),
+                    "GNS" => self.gns(&f, line),
                     "RMC" => self.rmc(&f, line),
                     "GLL" => {
                         let ok = f.get(6) == Some(&"A") && f.get(7) != Some(&"N");
@@ -388,6 +404,12 @@ impl NmeaReader {
                 .warn("malformed sentence", line, || "GGA: fix quality".into());
             return;
         };
+        if let Some(what) = garbled(f, &[(8, "HDOP"), (9, "altitude"), (11, "geoid separation")]) {
+            self.report
+                .warn("malformed sentence", line, || format!("GGA: {what}"));
+            self.epoch.garbled = true;
+            return;
+        }
         let p = pos(f, 2).filter(|_| q > 0);
         self.epoch.offer(p, decimals(f, 2), false);
         self.epoch.gga = Some(PositionReport {
@@ -400,7 +422,13 @@ impl NmeaReader {
         });
     }
 
-    fn gns(&mut self, f: &[&str]) {
+    fn gns(&mut self, f: &[&str], line: u64) {
+        if let Some(what) = garbled(f, &[(8, "HDOP"), (9, "altitude"), (10, "geoid separation")]) {
+            self.report
+                .warn("malformed sentence", line, || format!("GNS: {what}"));
+            self.epoch.garbled = true;
+            return;
+        }
         let mode = f.get(6).copied().unwrap_or("");
         let best = mode
             .chars()
@@ -470,8 +498,9 @@ impl NmeaReader {
         let Some(tod) = epoch.tod_ns else {
             return Ok(());
         };
-        if position_of(&epoch).is_none() {
-            self.report.no_fix_epochs += 1;
+        // A garbled epoch was counted as a warning already.
+        if epoch.garbled || position_of(&epoch).is_none() {
+            self.report.no_fix_epochs += u64::from(!epoch.garbled);
             // A dated no-fix epoch still tells the date.
             if let Some(d) = epoch.date {
                 self.date = Some((d, tod));

@@ -13,7 +13,7 @@
 
 use timebase::{GpsTime, UtcTime};
 
-use super::csv::{number, separator_of, split};
+use super::csv::{garbled, number, separator_of, split};
 use super::{FixReader, Format, LineReader, ReadOptions, ReadReport};
 use crate::accuracy::Uere;
 use crate::fix::{Dop, Fix, FixQuality, Reported, SourceId, TimeBase};
@@ -28,6 +28,31 @@ pub(crate) fn looks_like_row(line: &str) -> bool {
     split(line, separator_of(line), &mut f);
     f.len() >= MIN_COLUMNS && parse_datetime(&f[22]).is_some() && dms(&f[1]).is_some()
 }
+
+/// Why a line is not a Stonex data row, or `None` when it is one or is not even shaped like
+/// one (for the error on a log of unknown format).
+pub(crate) fn why_not_a_row(line: &str) -> Option<String> {
+    let mut f = Vec::new();
+    split(line, separator_of(line), &mut f);
+    if f.len() < MIN_COLUMNS || looks_like_row(line) {
+        return None;
+    }
+    Some(match dms(&f[1]) {
+        None => format!("has no latitude in column 2: {:?}", f[1]),
+        Some(_) => format!("has no date in column 23: {:?}", f[22]),
+    })
+}
+
+/// The number columns of a row, 0-based, with their names.
+const NUMBER_COLUMNS: [(usize, &str); 7] = [
+    (3, "elevation"),
+    (4, "ECEF X"),
+    (5, "ECEF Y"),
+    (6, "ECEF Z"),
+    (16, "PDOP"),
+    (17, "HDOP"),
+    (18, "VDOP"),
+];
 
 /// Degrees from `D M S.s` (also `D M S,s`), signed by a leading `-` or a hemisphere letter.
 pub(crate) fn dms(s: &str) -> Option<f64> {
@@ -135,6 +160,10 @@ impl StonexReader {
                 .warn("bad date", line, || format!("{:?}", f[22]));
             return None;
         };
+        if let Some(what) = garbled(f, &NUMBER_COLUMNS) {
+            self.report.warn("bad number", line, || what);
+            return None;
+        }
         let utc = local.add_nanos(-self.utc_offset_s * 1_000_000_000);
         let mut height = number(&f[3]);
         if let (Some(x), Some(y), Some(z)) = (number(&f[4]), number(&f[5]), number(&f[6])) {
