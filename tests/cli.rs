@@ -929,3 +929,69 @@ fn inputs_from_another_place_are_refused() {
     let (code, err) = run(&[&utm1[..], &["--force"]].concat());
     assert_eq!(code, Some(0), "{err}");
 }
+
+/// Inputs read whole are bounded: `/dev/zero` given as a config, a calibration or a scene
+/// grew the process to gigabytes; now each is an error naming the file (a truth file's bound
+/// is 1 GB, too much to read in a test). A log of
+/// one fix gave an 11-point cloud with exit 0; now it is an error.
+#[test]
+fn unbounded_and_degenerate_inputs_are_refused() {
+    let dir = scratch("cli-unbounded");
+    let sim = dir.join("sim");
+    let o = lidarfuse(&["simulate", "-o", sim.to_str().unwrap(), "--duration", "2"]);
+    assert!(o.status.success(), "{}", text(&o.stderr));
+    let s = |f: &str| sim.join(f).to_string_lossy().into_owned();
+    let (cap, rtk, truth) = (s("capture.pcap"), s("rtk.nmea"), s("truth.csv"));
+    let cloud = dir.join("c.las");
+    let cloud = cloud.to_str().unwrap();
+    let process = |flag: &'static str| {
+        vec![
+            "process",
+            &cap,
+            "--gnss",
+            &rtk,
+            "-o",
+            cloud,
+            flag,
+            "/dev/zero",
+        ]
+    };
+    let cases: Vec<(Vec<&str>, &str)> = vec![
+        (process("--config"), "larger than 64 MB"),
+        (process("--calibration"), "larger than 16 MB"),
+        (
+            vec!["eval", "--scene", "/dev/zero", "--truth", &truth, cloud],
+            "larger than 64 MB",
+        ),
+    ];
+    for (args, said) in &cases {
+        let o = lidarfuse(args);
+        let err = text(&o.stderr);
+        assert_eq!(o.status.code(), Some(1), "{args:?}: {err}");
+        assert!(
+            err.contains("/dev/zero") && err.contains(said),
+            "{args:?}: {err}"
+        );
+    }
+
+    let one: String = std::fs::read_to_string(sim.join("rtk.nmea"))
+        .unwrap()
+        .lines()
+        .take(4)
+        .map(|l| format!("{l}\n"))
+        .collect();
+    let one_fix = dir.join("one.nmea");
+    std::fs::write(&one_fix, one).unwrap();
+    let o = lidarfuse(&[
+        "process",
+        &cap,
+        "--gnss",
+        one_fix.to_str().unwrap(),
+        "-o",
+        cloud,
+    ]);
+    let err = text(&o.stderr);
+    assert_eq!(o.status.code(), Some(1), "{err}");
+    assert!(err.contains("GNSS fixes at only 1 instant"), "{err}");
+    assert!(!std::path::Path::new(cloud).exists());
+}

@@ -77,6 +77,12 @@ pub enum Error {
     /// Nothing to estimate a trajectory from.
     #[error("no GNSS fixes to estimate a trajectory from")]
     NoData,
+    /// Fixes at fewer than two instants: no motion, no heading, a cloud of one instant.
+    #[error("GNSS fixes at only {instants} instant(s): a trajectory needs fixes over the capture's time")]
+    TooFewFixes {
+        /// Distinct fix times.
+        instants: usize,
+    },
 }
 
 /// Result with this crate's [`Error`].

@@ -263,6 +263,15 @@ pub fn estimate<S: AsRef<[Fix]>>(
     for (i, _) in &used {
         report.sources[*i].used += 1;
     }
+    // `used` is in time order.
+    let steps = used
+        .windows(2)
+        .filter(|w| w[0].1.time != w[1].1.time)
+        .count();
+    let instants = usize::from(!used.is_empty()) + steps;
+    if instants < 2 {
+        return Err(Error::TooFewFixes { instants });
+    }
 
     // Sources with metre-level sigmas (phones, stand-alone receivers) err by a slowly varying
     // bias more than by white noise: give each (up to two) its own bias states, so the filter

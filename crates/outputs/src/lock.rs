@@ -44,7 +44,7 @@ impl Lock {
                 Ok(()) => {}
                 Err(std::fs::TryLockError::WouldBlock) => {
                     let mut text = String::new();
-                    let _ = file.read_to_string(&mut text);
+                    let _ = (&mut file).take(32).read_to_string(&mut text);
                     let holder = match text.trim().parse::<u32>() {
                         Ok(pid) => format!(" (pid {pid})"),
                         Err(_) => String::new(),

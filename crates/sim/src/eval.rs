@@ -390,7 +390,18 @@ impl Truth {
             path: path.to_path_buf(),
             message: format!("line {line}: {m}"),
         };
-        let text = std::fs::read_to_string(path).map_err(|e| err(0, &e.to_string()))?;
+        // A day at 100 Hz is 1 GB; more is not a truth file (`/dev/zero` grew without end).
+        const LIMIT_BYTES: u64 = 1 << 30;
+        let mut text = String::new();
+        use std::io::Read;
+        std::fs::File::open(path)
+            .map_err(|e| err(0, &e.to_string()))?
+            .take(LIMIT_BYTES + 1)
+            .read_to_string(&mut text)
+            .map_err(|e| err(0, &e.to_string()))?;
+        if text.len() as u64 > LIMIT_BYTES {
+            return Err(err(0, "larger than 1 GB; not a truth file"));
+        }
         let mut t = Truth {
             t_ns: Vec::new(),
             enu: Vec::new(),

@@ -65,10 +65,25 @@ impl Calibration {
     /// Reads a VeloView XML calibration file for `model` (the file may list more lasers than the
     /// model has; the first `model.lasers()` are used).
     pub fn from_veloview_xml(model: Model, path: &Path) -> Result<Self> {
-        let text = std::fs::read_to_string(path).map_err(|source| Error::Io {
+        // VeloView's files are tens of kB; `/dev/zero` given by mistake grew without end.
+        const LIMIT_BYTES: u64 = 16 << 20;
+        let io = |source| Error::Io {
             path: path.to_path_buf(),
             source,
-        })?;
+        };
+        let mut text = String::new();
+        use std::io::Read;
+        std::fs::File::open(path)
+            .map_err(io)?
+            .take(LIMIT_BYTES + 1)
+            .read_to_string(&mut text)
+            .map_err(io)?;
+        if text.len() as u64 > LIMIT_BYTES {
+            return Err(Error::Calibration {
+                path: path.to_path_buf(),
+                reason: "larger than 16 MB; not a calibration file".into(),
+            });
+        }
         Self::from_veloview_xml_str(model, &text).map_err(|reason| Error::Calibration {
             path: path.to_path_buf(),
             reason,

@@ -10,8 +10,7 @@ use crate::args::EvalArgs;
 
 /// Runs `lidarfuse eval`.
 pub fn run(a: &EvalArgs) -> anyhow::Result<()> {
-    let text = std::fs::read_to_string(&a.scene)
-        .with_context(|| format!("reading {}", a.scene.display()))?;
+    let text = crate::cmd::read_text(&a.scene)?;
     let file: SceneFile = serde_json::from_str(&text)
         .with_context(|| format!("{}: not a scene file", a.scene.display()))?;
     let scene = Scene::new(file)?;
@@ -176,8 +175,7 @@ fn score_trajectory(
     scene: &Scene,
 ) -> anyhow::Result<sim::TrajectoryScore> {
     let frame = EnuFrame::new(scene.file.origin);
-    let text =
-        std::fs::read_to_string(path).with_context(|| format!("reading {}", path.display()))?;
+    let text = crate::cmd::read_text(path)?;
     let samples = if path
         .extension()
         .is_some_and(|e| e == "geojson" || e == "json")
@@ -246,7 +244,7 @@ fn geojson_samples(text: &str, frame: &EnuFrame) -> anyhow::Result<Vec<(GpsTime,
 /// The simulation's config from the `simulation.json` beside `truth.csv`, if there is one.
 fn sim_config(truth_path: &std::path::Path) -> anyhow::Result<Option<sim::SimConfig>> {
     let path = truth_path.with_file_name(sim::run::names::SIMULATION);
-    let Ok(text) = std::fs::read_to_string(&path) else {
+    let Ok(text) = crate::cmd::read_text(&path) else {
         return Ok(None);
     };
     let v: serde_json::Value =

@@ -14,6 +14,28 @@ pub fn say_line(line: &str) {
     }
 }
 
+/// Largest config, scene, path or trajectory file read whole, bytes: far above any real one
+/// (a 300 s drive's trajectory CSV is 3 MB), small enough that `/dev/zero` given by mistake
+/// is an error at once instead of a process growing to gigabytes.
+pub const TEXT_LIMIT_BYTES: u64 = 64 << 20;
+
+/// Reads a text input whole, refusing one beyond [`TEXT_LIMIT_BYTES`].
+pub fn read_text(path: &std::path::Path) -> anyhow::Result<String> {
+    use std::io::Read;
+    let mut text = String::new();
+    std::fs::File::open(path)
+        .and_then(|f| f.take(TEXT_LIMIT_BYTES + 1).read_to_string(&mut text))
+        .map_err(|e| anyhow::anyhow!("{}: {e}", path.display()))?;
+    if text.len() as u64 > TEXT_LIMIT_BYTES {
+        anyhow::bail!(
+            "{}: larger than {} MB; not a file of this kind",
+            path.display(),
+            TEXT_LIMIT_BYTES >> 20
+        );
+    }
+    Ok(text)
+}
+
 /// `println!` through [`say_line`].
 macro_rules! say {
     ($($arg:tt)*) => {

@@ -81,8 +81,7 @@ fn job(a: &ProcessArgs) -> anyhow::Result<Job> {
     }
     let mut config = match (&a.config, a.thesis) {
         (Some(path), _) => {
-            let text = std::fs::read_to_string(path)
-                .with_context(|| format!("reading {}", path.display()))?;
+            let text = crate::cmd::read_text(path)?;
             PipelineConfig::from_toml(&text, path)?
         }
         (None, true) => PipelineConfig::thesis(),

@@ -9,8 +9,7 @@ use crate::args::SimulateArgs;
 
 /// Reads a JSON file of type `T`.
 fn json<T: serde::de::DeserializeOwned>(path: &std::path::Path) -> anyhow::Result<T> {
-    let text =
-        std::fs::read_to_string(path).with_context(|| format!("reading {}", path.display()))?;
+    let text = crate::cmd::read_text(path)?;
     serde_json::from_str(&text).with_context(|| format!("{}: not a valid file", path.display()))
 }
 
