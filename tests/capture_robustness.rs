@@ -103,3 +103,84 @@ fn corrupted_real_captures_never_panic() {
         }
     }
 }
+
+/// Points and container counts of a capture decoded to its end, in memory and streamed from a
+/// file (the two readers must agree).
+fn decode_both(
+    bytes: &[u8],
+    dir: &std::path::Path,
+) -> (u64, lidarfuse::vlp16::capture::ContainerStats) {
+    let path = dir.join("damaged.capture");
+    std::fs::write(&path, bytes).unwrap();
+    let mut all = Vec::new();
+    for mut r in [
+        FrameReader::from_slice("damaged.capture", bytes, &Options::default()).unwrap(),
+        FrameReader::open(&path, &Options::default()).unwrap(),
+    ] {
+        let mut n = 0;
+        while let Some(f) = r.next_frame().unwrap_or_else(|e| panic!("{e}")) {
+            n += f.points.len() as u64;
+        }
+        all.push((n, r.stats().container));
+    }
+    assert_eq!(all[0], all[1], "in memory and streamed");
+    all[0]
+}
+
+/// Byte offsets of the packet records (classic pcap) or blocks (pcapng) of a capture.
+fn record_offsets(bytes: &[u8]) -> Vec<usize> {
+    let u32_at = |at: usize| u32::from_le_bytes(bytes[at..at + 4].try_into().unwrap()) as usize;
+    let ng = u32_at(0) == 0x0A0D_0D0A;
+    let (mut at, mut v) = (if ng { 0 } else { 24 }, Vec::new());
+    while at + 16 <= bytes.len() {
+        v.push(at);
+        at += if ng {
+            u32_at(at + 4)
+        } else {
+            16 + u32_at(at + 8)
+        };
+    }
+    v
+}
+
+/// One record length made wrong in the middle of a real capture (larger, smaller, absurd):
+/// reading resumes at the next intact record, losing at most the damaged record and its
+/// neighbour, and says so. Before, the reading ended there: `decode` exited 0 with 347 of
+/// 73 486 points, reported only as "trailing bytes".
+#[test]
+fn a_damaged_length_loses_one_record_not_the_rest() {
+    let dir = scratch("damaged-length");
+    for (name, len_at) in [
+        ("vlp16-veloview-test/vlp-16-test-90deg-1-50-frames.pcap", 8),
+        ("derived-pcapng/vlp-16-test-90deg-1-50-frames.pcapng", 4),
+    ] {
+        let clean = std::fs::read(real(name)).unwrap();
+        let (all, stats) = decode_both(&clean, &dir);
+        assert_eq!(stats.damaged_spots, 0, "{name}");
+        let offsets = record_offsets(&clean);
+        let at = offsets[offsets.len() / 2];
+        let len = u32::from_le_bytes(clean[at + len_at..at + len_at + 4].try_into().unwrap());
+        for wrong in [len + 100, len - 100, len + 40_000, u32::MAX] {
+            let mut b = clean.clone();
+            b[at + len_at..at + len_at + 4].copy_from_slice(&wrong.to_le_bytes());
+            let (n, stats) = decode_both(&b, &dir);
+            // A VLP-16 data packet holds 384 returns (dual return: 384 firings of two).
+            assert!(
+                n < all && n + 2 * 768 >= all,
+                "{name}, length {wrong}: {n} of {all}"
+            );
+            assert_eq!(stats.damaged_spots, 1, "{name}, length {wrong}: {stats:?}");
+            // Found at the damaged record, or where its wrong length led (inside its bytes).
+            let found = stats.first_damage_offset.unwrap() as usize;
+            assert!(
+                (at..at + 16 + len as usize).contains(&found),
+                "{at}: {stats:?}"
+            );
+            assert!(
+                stats.skipped_bytes > 0 && stats.skipped_bytes < 2 * 1300,
+                "{stats:?}"
+            );
+            assert_eq!(stats.trailing_bytes, 0, "{name}, length {wrong}");
+        }
+    }
+}

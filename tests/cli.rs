@@ -995,3 +995,49 @@ fn unbounded_and_degenerate_inputs_are_refused() {
     assert!(err.contains("GNSS fixes at only 1 instant"), "{err}");
     assert!(!std::path::Path::new(cloud).exists());
 }
+
+/// A capture with one damaged record length is read through: `process` places the rest as it
+/// would the clean capture and says what was lost, in its summary and in `report.json`.
+/// Before, `decode` and `process` stopped there with "record larger than 1 MiB".
+#[test]
+fn a_damaged_capture_is_read_through_and_reported() {
+    let dir = scratch("cli-damaged-capture");
+    let sim = dir.join("sim");
+    let o = lidarfuse(&["simulate", "-o", sim.to_str().unwrap(), "--duration", "4"]);
+    assert!(o.status.success(), "{}", text(&o.stderr));
+    let mut b = std::fs::read(sim.join("capture.pcap")).unwrap();
+    let mut at = 24;
+    let mut offsets = Vec::new();
+    while at + 16 <= b.len() {
+        offsets.push(at);
+        at += 16 + u32::from_le_bytes(b[at + 8..at + 12].try_into().unwrap()) as usize;
+    }
+    let damaged_at = offsets[offsets.len() / 2];
+    b[damaged_at + 8..damaged_at + 12].copy_from_slice(&60_000u32.to_le_bytes());
+    let cap = dir.join("damaged.pcap");
+    std::fs::write(&cap, b).unwrap();
+    let cloud = dir.join("cloud.las");
+    let o = lidarfuse(&[
+        "process",
+        cap.to_str().unwrap(),
+        "--gnss",
+        sim.join("rtk.nmea").to_str().unwrap(),
+        "-o",
+        cloud.to_str().unwrap(),
+    ]);
+    let said = text(&o.stdout);
+    assert!(o.status.success(), "{}", text(&o.stderr));
+    assert!(
+        said.contains(&format!(
+            "damaged places 1 (first at byte {damaged_at}, 1264 bytes skipped)"
+        )),
+        "{said}"
+    );
+    let report: serde_json::Value =
+        serde_json::from_slice(&std::fs::read(dir.join("cloud.report.json")).unwrap()).unwrap();
+    let c = &report["capture"]["container"];
+    assert_eq!(
+        (c["damaged_spots"].as_u64(), c["skipped_bytes"].as_u64()),
+        (Some(1), Some(1264))
+    );
+}

@@ -55,6 +55,8 @@ pub struct Georeferenced {
     pub poses: Option<(PoseTrack, PoseReport)>,
     /// How LiDAR and GNSS were put on one time base.
     pub time_sync: TimeSync,
+    /// What decoding the capture counted, skipped and lost (damaged places, dropped packets).
+    pub capture: vlp16::Stats,
     /// Wall-clock seconds of each phase, in order: `gnss` (the trajectory estimated), `first
     /// pass` (with the estimator), `pipeline`.
     pub phases: Vec<(&'static str, f64)>,
@@ -215,6 +217,7 @@ pub fn georeference(
         las,
         poses: estimated,
         time_sync,
+        capture: reader.stats(),
         phases,
     })
 }

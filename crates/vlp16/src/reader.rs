@@ -99,6 +99,56 @@ pub struct Stats {
     pub nmea_errors: u64,
 }
 
+impl Stats {
+    /// What was skipped or lost, as `what count` phrases (none for a clean capture).
+    ///
+    /// ```
+    /// let mut s = vlp16::Stats::default();
+    /// assert!(s.losses().is_empty());
+    /// s.container.damaged_spots = 1;
+    /// s.container.first_damage_offset = Some(4096);
+    /// s.container.skipped_bytes = 1264;
+    /// s.dropped_packets = 2;
+    /// assert_eq!(s.losses(), ["damaged places 1 (first at byte 4096, 1264 bytes skipped)", "dropped packets 2"]);
+    /// ```
+    pub fn losses(&self) -> Vec<String> {
+        let c = &self.container;
+        let mut v = Vec::new();
+        if c.damaged_spots > 0 {
+            v.push(format!(
+                "damaged places {} (first at byte {}, {} bytes skipped)",
+                c.damaged_spots,
+                c.first_damage_offset.unwrap_or(0),
+                c.skipped_bytes
+            ));
+        }
+        let counts = [
+            ("not IPv4", c.not_ipv4),
+            ("not UDP", c.not_udp),
+            ("IP fragments", c.ip_fragments),
+            ("truncated records", c.truncated),
+            ("trailing bytes", c.trailing_bytes),
+            ("other ports", self.other_ports),
+            ("other sources", self.other_sources),
+            ("wrong length", self.wrong_length),
+            ("bad data packets", self.bad_data_packets),
+            ("foreign data packets", self.foreign_data_packets),
+            ("bad position packets", self.bad_position_packets),
+            ("bad NMEA", self.nmea_errors),
+            ("dropped packets", self.dropped_packets),
+            ("time gaps", self.time_gaps),
+            ("time went backwards", self.time_backwards),
+        ];
+        v.extend(
+            counts
+                .iter()
+                .filter(|(_, n)| *n > 0)
+                .map(|(k, n)| format!("{k} {n}")),
+        );
+        v
+    }
+}
+
 /// What the first look found.
 #[derive(Clone, Debug, PartialEq, serde::Serialize)]
 pub struct Detection {

@@ -50,6 +50,7 @@ pub fn run(a: &DecodeArgs) -> anyhow::Result<()> {
         "wrote {points} points of {frames} frames to {}",
         a.output.display()
     );
+    warn_losses(&a.capture.capture, &reader);
     Ok(())
 }
 
@@ -99,7 +100,20 @@ fn run_las(
         s.points,
         a.output.display()
     );
+    warn_losses(&a.capture.capture, reader);
     Ok(())
+}
+
+/// Says on standard error what decoding skipped or lost, if anything.
+fn warn_losses(capture: &std::path::Path, reader: &FrameReader<'_>) {
+    let losses = reader.stats().losses();
+    if !losses.is_empty() {
+        eprintln!(
+            "lidarfuse: warning: {}: skipped or lost: {}",
+            capture.display(),
+            losses.join(", ")
+        );
+    }
 }
 
 fn write_row(w: &mut impl Write, frame: u64, p: &Point) -> std::io::Result<()> {

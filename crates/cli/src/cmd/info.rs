@@ -79,29 +79,7 @@ fn render(i: &Info) -> String {
             }
         }
     }
-    let c = &st.container;
-    let skipped = [
-        ("not IPv4", c.not_ipv4),
-        ("not UDP", c.not_udp),
-        ("IP fragments", c.ip_fragments),
-        ("truncated records", c.truncated),
-        ("trailing bytes", c.trailing_bytes),
-        ("other ports", st.other_ports),
-        ("other sources", st.other_sources),
-        ("wrong length", st.wrong_length),
-        ("bad data packets", st.bad_data_packets),
-        ("foreign data packets", st.foreign_data_packets),
-        ("bad position packets", st.bad_position_packets),
-        ("bad NMEA", st.nmea_errors),
-        ("dropped packets", st.dropped_packets),
-        ("time gaps", st.time_gaps),
-        ("time went backwards", st.time_backwards),
-    ];
-    let listed: Vec<String> = skipped
-        .iter()
-        .filter(|(_, n)| *n > 0)
-        .map(|(k, n)| format!("{k} {n}"))
-        .collect();
+    let listed = st.losses();
     let _ = writeln!(
         s,
         "  skipped      {}",

@@ -249,6 +249,14 @@ fn summarise(job: &Job, o: &Outcome, verbose: bool) {
             o.run.estimate.crs
         ),
     }
+    let losses = o.run.capture.losses();
+    if !losses.is_empty() {
+        say!(
+            "capture: {} data packets read; skipped or lost: {}",
+            o.run.capture.data_packets,
+            losses.join(", ")
+        );
+    }
     let ts = &o.run.time_sync;
     say!(
         "time: LiDAR from {}, offset {} s; overlap with the trajectory {:.1} s",
@@ -389,6 +397,7 @@ fn write_sidecars(
         },
         "poses": o.run.poses.as_ref().map(|(_, report)| report),
         "time_sync": o.run.time_sync,
+        "capture": o.run.capture,
         "config": job.config,
         "points": o.run.report,
         "seconds": started.elapsed().as_secs_f64(),

@@ -6,6 +6,7 @@
 //! Records that are not UDP over IPv4 are skipped and counted in [`ContainerStats`].
 
 pub mod link;
+mod resync;
 
 use std::io::Read;
 use std::net::Ipv4Addr;
@@ -18,6 +19,7 @@ use pcap_parser::{PcapBlockOwned, PcapError};
 use timebase::UtcTime;
 
 use crate::error::{Error, Result};
+use resync::{Check, Framing, Scan};
 
 /// Buffer size of the streaming reader: large enough for any record pcap tools write.
 const STREAM_BUFFER: usize = 1 << 20;
@@ -57,6 +59,13 @@ pub struct ContainerStats {
     pub truncated: u64,
     /// Bytes at the end of the file that do not form a whole record (a capture cut short).
     pub trailing_bytes: u64,
+    /// Places in the file where records stopped holding together (a damaged length or
+    /// header); reading resumed at the next intact record after each.
+    pub damaged_spots: u64,
+    /// Bytes skipped at those places (the records they held are lost).
+    pub skipped_bytes: u64,
+    /// Byte offset of the first damaged place.
+    pub first_damage_offset: Option<u64>,
 }
 
 /// The container format of a capture.
@@ -114,6 +123,10 @@ struct State {
     path: PathBuf,
     container: Container,
     interfaces: Vec<Interface>,
+    /// How records are framed, once a header has said (none for the rare modified pcap).
+    framing: Option<Framing>,
+    /// Capture second of the last classic pcap record, for telling damage from records.
+    last_s: Option<u32>,
 }
 
 impl State {
@@ -143,6 +156,11 @@ impl State {
             },
             offset_s: i64::from(h.thiszone),
         }];
+        self.framing = (!h.is_modified_format()).then_some(Framing::Legacy {
+            big_endian: h.is_bigendian(),
+            nanos: h.is_nanosecond_precision(),
+            snaplen: h.snaplen,
+        });
         Ok(())
     }
 
@@ -171,6 +189,7 @@ impl State {
                     b.ts_usec.saturating_mul(1000)
                 };
                 let caplen = (b.caplen as usize).min(b.data.len());
+                self.last_s = Some(b.ts_sec);
                 Some(Meta {
                     interface: 0,
                     time: Some((i64::from(b.ts_sec), ns)),
@@ -179,9 +198,12 @@ impl State {
                     frame: range(&b.data[..caplen]),
                 })
             }
-            PcapBlockOwned::NG(Block::SectionHeader(_)) => {
+            PcapBlockOwned::NG(Block::SectionHeader(shb)) => {
                 self.container = Container::Pcapng;
                 self.interfaces.clear();
+                self.framing = Some(Framing::Ng {
+                    big_endian: shb.big_endian(),
+                });
                 None
             }
             PcapBlockOwned::NG(Block::InterfaceDescription(idb)) => {
@@ -226,6 +248,72 @@ struct Blocks<'a> {
     state: State,
     source: Source<'a>,
     trailing_bytes: u64,
+    /// Passing damage.
+    resync: Resync,
+}
+
+/// Damage met so far, and where a scan past it stands.
+#[derive(Clone, Copy, Default)]
+struct Resync {
+    spots: u64,
+    skipped_bytes: u64,
+    first_offset: Option<u64>,
+    /// While passing damage: scan for the next intact record from this many bytes on.
+    from: Option<usize>,
+}
+
+/// What to do at a place, after checking that records hold together there.
+enum Step {
+    /// Parse the record.
+    Parse,
+    /// Skip this many bytes and look again.
+    Skip(usize),
+    /// Read more first.
+    Refill,
+}
+
+impl Resync {
+    /// Checks the bytes `b` (at file offset `at`) before they are parsed: damage starts or
+    /// continues a scan for the next intact record.
+    fn step(&mut self, state: &State, b: &[u8], at: u64, exhausted: bool) -> Step {
+        let Some(f) = state.framing else {
+            return Step::Parse;
+        };
+        let start = match self.from {
+            Some(k) => k,
+            None => match f.check_one(b, exhausted) {
+                Check::Good => return Step::Parse,
+                Check::NeedMore => return Step::Refill,
+                Check::Bad => {
+                    self.spots += 1;
+                    self.first_offset.get_or_insert(at);
+                    f.step()
+                }
+            },
+        };
+        let (k, done) = match f.scan(b, exhausted, state.last_s, start) {
+            Scan::At(k) => (k, true),
+            Scan::More(k) => (k, false),
+        };
+        self.from = (!done).then_some(0);
+        self.skipped_bytes += k as u64;
+        match (k, done) {
+            (0, false) => Step::Refill,
+            _ => Step::Skip(k),
+        }
+    }
+
+    /// A record the parser refused although its framing held: damage from here. Without a
+    /// framing (modified pcap) it stays an error.
+    fn refused(&mut self, state: &State, at: u64) -> bool {
+        let Some(f) = state.framing else {
+            return false;
+        };
+        self.spots += 1;
+        self.first_offset.get_or_insert(at);
+        self.from = Some(f.step());
+        true
+    }
 }
 
 impl<'a> Blocks<'a> {
@@ -240,6 +328,7 @@ impl<'a> Blocks<'a> {
     /// The next packet record, or `None` at the end.
     fn advance(&mut self) -> Result<Option<Meta>> {
         let state = &mut self.state;
+        let resync = &mut self.resync;
         loop {
             match &mut self.source {
                 Source::Slice { data, pos, kind } => {
@@ -249,6 +338,13 @@ impl<'a> Blocks<'a> {
                     }
                     let at = *pos;
                     let rest = &data[at..];
+                    match resync.step(state, rest, at as u64, true) {
+                        Step::Parse | Step::Refill => {}
+                        Step::Skip(k) => {
+                            *pos += k;
+                            continue;
+                        }
+                    }
                     let parsed = match *kind {
                         SliceKind::LegacyLe => pcap_parser::pcap::parse_pcap_frame(rest)
                             .map(|(r, b)| (r, PcapBlockOwned::Legacy(b))),
@@ -287,9 +383,12 @@ impl<'a> Blocks<'a> {
                             return Ok(None);
                         }
                         Err(_) => {
-                            return Err(
-                                state.damaged(at as u64, "not a valid pcap record or pcapng block")
-                            );
+                            if !resync.refused(state, at as u64) {
+                                return Err(state.damaged(
+                                    at as u64,
+                                    "not a valid pcap record or pcapng block",
+                                ));
+                            }
                         }
                     }
                 }
@@ -305,6 +404,19 @@ impl<'a> Blocks<'a> {
                         path: state.path.clone(),
                         source: std::io::Error::other(format!("read failed at byte offset {at}")),
                     };
+                    let exhausted = reader.reader_exhausted();
+                    match resync.step(state, reader.data(), at, exhausted) {
+                        Step::Parse => {}
+                        Step::Skip(k) => {
+                            reader.consume(k);
+                            continue;
+                        }
+                        Step::Refill if exhausted => {}
+                        Step::Refill => {
+                            reader.refill().map_err(|_| read_failed(state))?;
+                            continue;
+                        }
+                    }
                     match reader.next() {
                         Ok((n, block)) => {
                             let meta = state.digest(&block, at, base);
@@ -330,7 +442,11 @@ impl<'a> Blocks<'a> {
                         }
                         Err(PcapError::ReadError) => return Err(read_failed(state)),
                         Err(_) => {
-                            return Err(state.damaged(at, "not a valid pcap record or pcapng block"))
+                            if !resync.refused(state, at) {
+                                return Err(
+                                    state.damaged(at, "not a valid pcap record or pcapng block")
+                                );
+                            }
                         }
                     }
                 }
@@ -366,6 +482,8 @@ impl<'a> PacketReader<'a> {
             path: path.clone(),
             container: Container::Pcap,
             interfaces: Vec::new(),
+            framing: None,
+            last_s: None,
         };
         let (kind, pos) = match magic {
             0x0A0D_0D0A => (SliceKind::Ng { big_endian: false }, 0),
@@ -389,6 +507,7 @@ impl<'a> PacketReader<'a> {
                 state,
                 source: Source::Slice { data, pos, kind },
                 trailing_bytes: 0,
+                resync: Resync::default(),
             },
             stats: ContainerStats::default(),
         })
@@ -417,9 +536,12 @@ impl<'a> PacketReader<'a> {
                     path,
                     container: Container::Pcap,
                     interfaces: Vec::new(),
+                    framing: None,
+                    last_s: None,
                 },
                 source: Source::Stream { reader, consume: 0 },
                 trailing_bytes: 0,
+                resync: Resync::default(),
             },
             stats: ContainerStats::default(),
         })
@@ -446,8 +568,12 @@ impl<'a> PacketReader<'a> {
 
     /// What has been skipped so far.
     pub fn stats(&self) -> ContainerStats {
+        let r = self.blocks.resync;
         ContainerStats {
             trailing_bytes: self.blocks.trailing_bytes,
+            damaged_spots: r.spots,
+            skipped_bytes: r.skipped_bytes,
+            first_damage_offset: r.first_offset,
             ..self.stats
         }
     }
