@@ -3,7 +3,7 @@
 
 use lidarfuse::vlp16::{FrameReader, Options};
 
-use crate::util::{real, scratch, Rng};
+use crate::util::{real, record_offsets, scratch, Rng};
 
 /// Decodes to the end or to the first error; returns the number of points, or the error text.
 fn decode_slice(bytes: &[u8]) -> Result<u64, String> {
@@ -125,22 +125,6 @@ fn decode_both(
     }
     assert_eq!(all[0], all[1], "in memory and streamed");
     all[0]
-}
-
-/// Byte offsets of the packet records (classic pcap) or blocks (pcapng) of a capture.
-fn record_offsets(bytes: &[u8]) -> Vec<usize> {
-    let u32_at = |at: usize| u32::from_le_bytes(bytes[at..at + 4].try_into().unwrap()) as usize;
-    let ng = u32_at(0) == 0x0A0D_0D0A;
-    let (mut at, mut v) = (if ng { 0 } else { 24 }, Vec::new());
-    while at + 16 <= bytes.len() {
-        v.push(at);
-        at += if ng {
-            u32_at(at + 4)
-        } else {
-            16 + u32_at(at + 8)
-        };
-    }
-    v
 }
 
 /// One record length made wrong in the middle of a real capture (larger, smaller, absurd):

@@ -1006,12 +1006,7 @@ fn a_damaged_capture_is_read_through_and_reported() {
     let o = lidarfuse(&["simulate", "-o", sim.to_str().unwrap(), "--duration", "4"]);
     assert!(o.status.success(), "{}", text(&o.stderr));
     let mut b = std::fs::read(sim.join("capture.pcap")).unwrap();
-    let mut at = 24;
-    let mut offsets = Vec::new();
-    while at + 16 <= b.len() {
-        offsets.push(at);
-        at += 16 + u32::from_le_bytes(b[at + 8..at + 12].try_into().unwrap()) as usize;
-    }
+    let offsets = crate::util::record_offsets(&b);
     let damaged_at = offsets[offsets.len() / 2];
     b[damaged_at + 8..damaged_at + 12].copy_from_slice(&60_000u32.to_le_bytes());
     let cap = dir.join("damaged.pcap");

@@ -3,6 +3,7 @@
 
 mod util;
 
+mod capture_faults;
 mod capture_robustness;
 mod cli;
 mod containers;

@@ -243,3 +243,20 @@ impl Rng {
         (-2.0 * u1.ln()).sqrt() * (2.0 * std::f64::consts::PI * u2).cos()
     }
 }
+
+/// Byte offsets of the packet records (classic pcap, little-endian) or blocks (pcapng) of a
+/// capture, for tests that spoil chosen records.
+pub fn record_offsets(bytes: &[u8]) -> Vec<usize> {
+    let u32_at = |at: usize| u32::from_le_bytes(bytes[at..at + 4].try_into().unwrap()) as usize;
+    let ng = u32_at(0) == 0x0A0D_0D0A;
+    let (mut at, mut v) = (if ng { 0 } else { 24 }, Vec::new());
+    while at + 16 <= bytes.len() {
+        v.push(at);
+        at += if ng {
+            u32_at(at + 4)
+        } else {
+            16 + u32_at(at + 8)
+        };
+    }
+    v
+}

@@ -173,6 +173,7 @@ impl ClockEvidence {
             gps_lag_ns: self
                 .gps
                 .map(|(s, _, rmc)| gps_hour_base(s, rmc) + s.as_nanos_past_hour() - rmc.as_nanos()),
+            steps: Steps::default(),
         })
     }
 }
@@ -189,7 +190,22 @@ fn wrap_hour(d: i64) -> i64 {
     (d + HOUR_NS / 2).rem_euclid(HOUR_NS) - HOUR_NS / 2
 }
 
+/// How far a packet's capture time may lie from where the sensor clock puts it, beyond the
+/// usual, before the sensor clock is suspected of a step, ns. Network delays on the sensor's
+/// link are a few milliseconds.
+const STEP_SUSPECT_NS: i64 = 50_000_000;
+
+/// Packets in a row that must agree on a new offset for a step to be believed: 26 ms of data,
+/// longer than any burst of delayed packets on a direct link.
+const STEP_CONFIRM_PACKETS: u32 = 20;
+
 /// Places sensor timestamps on the UTC time line.
+///
+/// It also watches the sensor clock against the capture clock: a packet whose capture time
+/// lies more than 50 ms off the usual is doubtful; when 20 in a row agree on the new offset,
+/// the sensor clock has stepped (not an hour rollover, which is placed as usual), and every
+/// later timestamp is shifted back onto the time line the clock was on. A step of 2 s back mid-capture, unrepaired, turned an
+/// RTK-fixed RMSE of 0.034 m into 0.55 m.
 #[derive(Clone, Debug)]
 pub struct Clock {
     source: TimeSource,
@@ -199,6 +215,67 @@ pub struct Clock {
     capture_offset_ns: Option<i64>,
     last_ns: Option<i64>,
     gps_lag_ns: Option<i64>,
+    /// Steps found so far and their total, ns (added to every timestamp since).
+    steps: Steps,
+}
+
+/// The sensor clock's steps against the capture clock.
+#[derive(Clone, Copy, Debug, Default, PartialEq, Eq)]
+pub struct Steps {
+    /// Steps found and repaired.
+    pub count: u64,
+    /// Sum of the corrections applied, ns (a step back of 2 s is +2e9).
+    pub correction_ns: i64,
+    /// Packets whose time was doubtful (off the usual offset, before a step was confirmed,
+    /// or never confirmed): not decoded.
+    pub doubtful_packets: u64,
+    /// The usual capture-minus-corrected-sensor offset, ns: the smallest seen lately.
+    usual_ns: Option<i64>,
+    /// A new offset being confirmed, and the packets in a row that showed it.
+    candidate: Option<(i64, u32)>,
+    /// Whether the last packet's time was doubtful.
+    last_doubtful: bool,
+}
+
+impl Steps {
+    /// Takes the offset `gap` (capture time minus corrected sensor time, ns) of one packet.
+    fn observe(&mut self, gap: i64) {
+        self.last_doubtful = false;
+        let Some(usual) = self.usual_ns else {
+            self.usual_ns = Some(gap);
+            return;
+        };
+        if (gap - usual).abs() <= STEP_SUSPECT_NS {
+            // The least-delayed packets tell the offset; it may drift slowly with the host clock.
+            self.usual_ns = Some(if gap < usual {
+                gap
+            } else {
+                usual + (gap - usual) / 1000
+            });
+            self.candidate = None;
+            return;
+        }
+        let n = match self.candidate {
+            Some((g, n)) if (gap - g).abs() <= STEP_SUSPECT_NS => n + 1,
+            _ => 1,
+        };
+        if n < STEP_CONFIRM_PACKETS {
+            let first = match (n, self.candidate) {
+                (1, _) | (_, None) => gap,
+                (_, Some((g, _))) => g,
+            };
+            self.candidate = Some((first, n));
+            self.last_doubtful = true;
+            self.doubtful_packets += 1;
+            return;
+        }
+        // Confirmed: the packets since the first of the run were dropped as doubtful; this
+        // one and all later ones are shifted by the step.
+        let step = gap - usual;
+        self.correction_ns += step;
+        self.count += 1;
+        self.candidate = None;
+    }
 }
 
 impl Clock {
@@ -223,15 +300,35 @@ impl Clock {
             (Some(c), Some(off)) => Some(c.as_nanos().saturating_add(off)),
             _ => self.last_ns,
         };
-        let abs = match predicted {
+        let t = t.saturating_add(self.steps.correction_ns);
+        let mut abs = match predicted {
             Some(p) => {
                 let hours = (p as f64 - t as f64) / HOUR_NS as f64;
                 t.saturating_add((hours.round() as i64).saturating_mul(HOUR_NS))
             }
             None => t,
         };
-        self.last_ns = Some(abs);
+        if let (Some(c), Some(off)) = (capture, self.capture_offset_ns) {
+            let before = self.steps.correction_ns;
+            self.steps
+                .observe(c.as_nanos().saturating_add(off).saturating_sub(abs));
+            abs = abs.saturating_add(self.steps.correction_ns - before);
+        }
+        if !self.steps.last_doubtful {
+            self.last_ns = Some(abs);
+        }
         UtcTime::from_nanos(abs)
+    }
+
+    /// Whether the last resolved timestamp is doubtful (off the sensor clock's usual offset to
+    /// the capture clock, a step not yet confirmed): its packet is better not decoded.
+    pub fn last_doubtful(&self) -> bool {
+        self.steps.last_doubtful
+    }
+
+    /// The sensor clock's steps found and repaired so far.
+    pub fn steps(&self) -> Steps {
+        self.steps
     }
 
     /// Where the time came from.

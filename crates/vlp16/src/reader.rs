@@ -97,6 +97,14 @@ pub struct Stats {
     pub points: u64,
     /// NMEA sentences in position packets with a bad checksum or field.
     pub nmea_errors: u64,
+    /// Steps of the sensor clock against the capture clock, found and repaired
+    /// ([`crate::clock::Clock`]).
+    pub clock_steps: u64,
+    /// Their total correction, ns (a step back of 2 s is +2e9).
+    pub clock_step_correction_ns: i64,
+    /// Data packets not decoded because their time was doubtful (off the clock's usual
+    /// offset while a step was being confirmed, or two clocks interleaved).
+    pub clock_doubtful_packets: u64,
 }
 
 impl Stats {
@@ -114,6 +122,13 @@ impl Stats {
     pub fn losses(&self) -> Vec<String> {
         let c = &self.container;
         let mut v = Vec::new();
+        if self.clock_steps > 0 {
+            v.push(format!(
+                "sensor clock steps {} (repaired from the capture clock, {:+.3} s in all)",
+                self.clock_steps,
+                self.clock_step_correction_ns as f64 * 1e-9
+            ));
+        }
         if c.damaged_spots > 0 {
             v.push(format!(
                 "damaged places {} (first at byte {}, {} bytes skipped)",
@@ -138,6 +153,7 @@ impl Stats {
             ("dropped packets", self.dropped_packets),
             ("time gaps", self.time_gaps),
             ("time went backwards", self.time_backwards),
+            ("packets of doubtful time", self.clock_doubtful_packets),
         ];
         v.extend(
             counts
@@ -287,8 +303,12 @@ impl<'a> FrameReader<'a> {
 
     /// Counts so far.
     pub fn stats(&self) -> Stats {
+        let steps = self.dec.clock.steps();
         Stats {
             container: self.reader.stats(),
+            clock_steps: steps.count,
+            clock_step_correction_ns: steps.correction_ns,
+            clock_doubtful_packets: steps.doubtful_packets,
             ..self.dec.stats
         }
     }
@@ -446,6 +466,9 @@ impl Decoder {
             return;
         }
         let utc = self.clock.resolve(packet.timestamp(), d.capture_time);
+        if self.clock.last_doubtful() {
+            return;
+        }
         if let Some(c) = d.capture_time {
             if self.host_offset.len() < 100_000 {
                 self.host_offset
