@@ -117,3 +117,96 @@ fn a_sensor_clock_step_is_repaired() {
         );
     }
 }
+
+/// A second sensor's 6 s capture made 749 s later on its own clock, for merging into the
+/// drive's capture.
+fn other_sensor() -> &'static Path {
+    static SIM: OnceLock<PathBuf> = OnceLock::new();
+    SIM.get_or_init(|| {
+        let dir = scratch("capture-faults-other");
+        let o = lidarfuse(&[
+            "simulate",
+            "-o",
+            dir.to_str().unwrap(),
+            "--duration",
+            "6",
+            "--seed",
+            "2",
+            "--start",
+            "2019-10-14T18:52:29Z",
+        ]);
+        assert!(o.status.success(), "{}", text(&o.stderr));
+        dir
+    })
+}
+
+/// The records of two classic pcap captures merged in capture-time order, as one host
+/// recording two sensors would write them: `b`'s capture times moved by `shift_s`, its IPv4
+/// source address replaced by `b_addr` where given.
+fn merge(a: &[u8], b: &[u8], shift_s: i64, b_addr: Option<[u8; 4]>) -> Vec<u8> {
+    let mut records: Vec<((u32, u32), usize, Vec<u8>)> = Vec::new();
+    for (k, bytes) in [a, b].into_iter().enumerate() {
+        for at in record_offsets(bytes) {
+            let caplen = u32::from_le_bytes(bytes[at + 8..at + 12].try_into().unwrap()) as usize;
+            let mut r = bytes[at..at + 16 + caplen].to_vec();
+            if k == 1 {
+                let sec = u32::from_le_bytes(r[0..4].try_into().unwrap()) as i64 + shift_s;
+                r[0..4].copy_from_slice(&(sec as u32).to_le_bytes());
+                if let Some(addr) = b_addr {
+                    // Ethernet (14 bytes), then the IPv4 source address at 12 into its header.
+                    r[16 + 26..16 + 30].copy_from_slice(&addr);
+                }
+            }
+            let ts = (
+                u32::from_le_bytes(r[0..4].try_into().unwrap()),
+                u32::from_le_bytes(r[4..8].try_into().unwrap()),
+            );
+            records.push((ts, k, r));
+        }
+    }
+    records.sort_by_key(|(ts, k, _)| (*ts, *k));
+    let mut out = a[..24].to_vec();
+    for (_, _, r) in records {
+        out.extend_from_slice(&r);
+    }
+    out
+}
+
+/// Two sensors in one capture, recorded by one host, the second on a clock 749 s off. From two
+/// addresses: the one with most packets is decoded, with time from its own position packets,
+/// and the summary says so (before, time came from the other sensor's GPRMC, 749 s off,
+/// reported as "GPS with PPS locked"). From one address: refused, saying why (before, the two
+/// were merged into frames of 692 points, "skipped nothing").
+#[test]
+fn two_sensors_in_one_capture() {
+    let dir = scratch("capture-faults-two");
+    let a = std::fs::read(drive().join("capture.pcap")).unwrap();
+    let b = std::fs::read(other_sensor().join("capture.pcap")).unwrap();
+    let (_, clean_rmse) = process_and_score(&drive().join("capture.pcap"), &dir);
+    let two = dir.join("two-addresses.pcap");
+    std::fs::write(&two, merge(&a, &b, -749, Some([192, 168, 1, 202]))).unwrap();
+    let (said, rmse) = process_and_score(&two, &dir);
+    assert!(
+        said.contains("capture: 2 sensors: 192.168.1.201 (")
+            && said.contains("decoding 192.168.1.201, the one with most packets"),
+        "{said}"
+    );
+    assert!(
+        rmse <= clean_rmse * 1.1 + 0.005,
+        "RMSE {rmse} m, clean {clean_rmse} m"
+    );
+
+    let one = dir.join("one-address.pcap");
+    std::fs::write(&one, merge(&a, &b, -749, None)).unwrap();
+    let o = lidarfuse(&[
+        "process",
+        one.to_str().unwrap(),
+        "--gnss",
+        drive().join("rtk.nmea").to_str().unwrap(),
+        "-o",
+        dir.join("one.las").to_str().unwrap(),
+    ]);
+    let err = text(&o.stderr);
+    assert_eq!(o.status.code(), Some(1), "{err}");
+    assert!(err.contains("packets of two clocks interleaved"), "{err}");
+}

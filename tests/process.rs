@@ -283,10 +283,12 @@ fn bad_input_leaves_nothing() {
     assert!(out.status.success());
     let empty = dir.join("empty.nmea");
     std::fs::write(&empty, "").unwrap();
+    // A pcap header over bytes where no record holds together (one damaged record alone is
+    // read past: capture_robustness).
     let corrupt = dir.join("corrupt.pcap");
     let mut bytes = std::fs::read(sim.join("capture.pcap")).unwrap();
-    bytes.truncate(bytes.len() / 2);
-    bytes[24..40].copy_from_slice(&[0xff; 16]);
+    bytes.truncate(24);
+    bytes.extend(std::iter::repeat_n(0xff, 100_000));
     std::fs::write(&corrupt, &bytes).unwrap();
     let junk = dir.join("junk.pcap");
     std::fs::write(&junk, b"this is not a capture").unwrap();

@@ -57,6 +57,8 @@ pub struct Georeferenced {
     pub time_sync: TimeSync,
     /// What decoding the capture counted, skipped and lost (damaged places, dropped packets).
     pub capture: vlp16::Stats,
+    /// What the capture's first look found (model, sensors, timing).
+    pub detection: vlp16::Detection,
     /// Wall-clock seconds of each phase, in order: `gnss` (the trajectory estimated), `first
     /// pass` (with the estimator), `pipeline`.
     pub phases: Vec<(&'static str, f64)>,
@@ -218,6 +220,7 @@ pub fn georeference(
         poses: estimated,
         time_sync,
         capture: reader.stats(),
+        detection: reader.detection().clone(),
         phases,
     })
 }

@@ -83,6 +83,17 @@ pub enum Error {
         /// Its byte offset in the capture.
         offset: u64,
     },
+    /// Too many data packets' times disagree with the capture clock: two clocks interleaved,
+    /// as from two sensors sending from one address.
+    #[error("{path}: the sensor time of {doubtful} of {packets} data packets disagrees with the capture clock by more than 50 ms, packets of two clocks interleaved: two sensors sending from one address? Give --data-port (or --source) to take one")]
+    ClockDisagrees {
+        /// The file.
+        path: PathBuf,
+        /// Data packets of doubtful time.
+        doubtful: u64,
+        /// Data packets seen.
+        packets: u64,
+    },
     /// A calibration file could not be read.
     #[error("{path}: calibration: {reason}")]
     Calibration {

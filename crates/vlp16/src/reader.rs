@@ -181,6 +181,45 @@ pub struct Detection {
     /// Latitude and longitude (WGS84 degrees) of the first valid `$GPRMC` of the sensor's own
     /// GPS receiver, where the first look saw one: where the capture was made.
     pub gprmc_deg: Option<[f64; 2]>,
+    /// The sensors seen: data packets by IPv4 source address, most first (counted over the
+    /// whole capture when the first look saw several).
+    pub sources: Vec<SensorSource>,
+    /// When several were seen and no source was given: the one decoded (the one with most
+    /// data packets), its time taken from its own position packets alone.
+    pub chosen_source: Option<Ipv4Addr>,
+}
+
+impl Detection {
+    /// When the capture holds several sensors: which were seen and which one is decoded, as
+    /// a sentence; `None` for one sensor.
+    pub fn sensors_note(&self) -> Option<String> {
+        if self.sources.len() < 2 {
+            return None;
+        }
+        let seen: Vec<String> = self
+            .sources
+            .iter()
+            .map(|s| format!("{} ({} data packets)", s.addr, s.data_packets))
+            .collect();
+        let used = match self.chosen_source {
+            Some(a) => format!("decoding {a}, the one with most packets (--source to choose)"),
+            None => "decoding the one given by --source".into(),
+        };
+        Some(format!(
+            "{} sensors: {}; {used}",
+            seen.len(),
+            seen.join(", ")
+        ))
+    }
+}
+
+/// One sensor in a capture, known by the address it sends from.
+#[derive(Clone, Copy, Debug, PartialEq, Eq, serde::Serialize)]
+pub struct SensorSource {
+    /// IPv4 source address.
+    pub addr: Ipv4Addr,
+    /// Its data packets among the first look's datagrams.
+    pub data_packets: u64,
 }
 
 /// Position packet facts gathered during decoding.
@@ -236,18 +275,17 @@ struct Pending {
 impl<'a> FrameReader<'a> {
     /// Opens a capture file.
     pub fn open(path: &Path, options: &Options) -> Result<FrameReader<'static>> {
-        let first_look = PacketReader::open(path)?;
-        let (detection, clock) = first_look_at(first_look, options)?;
-        FrameReader::with(PacketReader::open(path)?, options, detection, clock)
+        let (options, detection, clock) = look(options, || PacketReader::open(path))?;
+        FrameReader::with(PacketReader::open(path)?, &options, detection, clock)
     }
 
     /// Decodes a capture held in memory (`name` labels errors).
     pub fn from_slice(name: impl AsRef<Path>, data: &'a [u8], options: &Options) -> Result<Self> {
-        let (detection, clock) =
-            first_look_at(PacketReader::from_slice(name.as_ref(), data)?, options)?;
+        let (options, detection, clock) =
+            look(options, || PacketReader::from_slice(name.as_ref(), data))?;
         FrameReader::with(
             PacketReader::from_slice(name, data)?,
-            options,
+            &options,
             detection,
             clock,
         )
@@ -411,7 +449,23 @@ impl<'a> FrameReader<'a> {
                 return Ok(None);
             }
             self.step(keep)?;
+            self.check_clock()?;
         }
+    }
+
+    /// Refuses a capture whose data packets come from two clocks: past a thousand, more than
+    /// one in ten of doubtful time (a single clock step costs twenty).
+    fn check_clock(&self) -> Result<()> {
+        let doubtful = self.dec.clock.steps().doubtful_packets;
+        let packets = self.dec.stats.data_packets + doubtful;
+        if doubtful > 1000 && doubtful * 10 > packets {
+            return Err(Error::ClockDisagrees {
+                path: self.reader.path().to_path_buf(),
+                doubtful,
+                packets,
+            });
+        }
+        Ok(())
     }
 
     /// Reads one datagram (or ends the stream).
@@ -597,6 +651,56 @@ impl Decoder {
     }
 }
 
+/// The first look, and a second one at the chosen sensor alone where it saw several and no
+/// source was given: the options to decode with, what was detected, the clock.
+fn look<'a>(
+    options: &Options,
+    open: impl Fn() -> Result<PacketReader<'a>>,
+) -> Result<(Options, Detection, Clock)> {
+    let (detection, clock) = first_look_at(open()?, options)?;
+    if options.source_addr.is_some() || detection.sources.len() < 2 {
+        return Ok((options.clone(), detection, clock));
+    }
+    // The first look's share of packets says little (sensors start apart); count them all.
+    let mut reader = open()?;
+    let mut sources = Vec::new();
+    while let Some(d) = reader.next_datagram()? {
+        if d.dst_port == options.data_port && d.payload.len() == layout::DATA_PACKET_LEN {
+            tally(&mut sources, d.src_addr);
+        }
+    }
+    sort_sources(&mut sources);
+    let chosen = sources[0].addr;
+    let options = Options {
+        source_addr: Some(chosen),
+        ..options.clone()
+    };
+    let (mut own, clock) = first_look_at(open()?, &options)?;
+    own.sources = sources;
+    own.chosen_source = Some(chosen);
+    Ok((options, own, clock))
+}
+
+/// Counts one data packet from `addr`.
+fn tally(sources: &mut Vec<SensorSource>, addr: Ipv4Addr) {
+    match sources.iter_mut().find(|s| s.addr == addr) {
+        Some(s) => s.data_packets += 1,
+        None => sources.push(SensorSource {
+            addr,
+            data_packets: 1,
+        }),
+    }
+}
+
+/// Most data packets first; ties by address.
+fn sort_sources(sources: &mut [SensorSource]) {
+    sources.sort_by(|a, b| {
+        b.data_packets
+            .cmp(&a.data_packets)
+            .then(a.addr.cmp(&b.addr))
+    });
+}
+
 /// The first look: model, return mode, timing and the time anchor.
 fn first_look_at(mut reader: PacketReader<'_>, options: &Options) -> Result<(Detection, Clock)> {
     let path = reader.path().to_path_buf();
@@ -606,8 +710,12 @@ fn first_look_at(mut reader: PacketReader<'_>, options: &Options) -> Result<(Det
     let mut last_ts: Option<i64> = None;
     let mut seen = 0usize;
     let mut gprmc_deg = None;
+    let mut sources: Vec<SensorSource> = Vec::new();
     while let Some(d) = reader.next_datagram()? {
         seen += 1;
+        if d.dst_port == options.data_port && d.payload.len() == layout::DATA_PACKET_LEN {
+            tally(&mut sources, d.src_addr);
+        }
         if options.source_addr.is_some_and(|a| a != d.src_addr) {
             continue;
         }
@@ -648,6 +756,7 @@ fn first_look_at(mut reader: PacketReader<'_>, options: &Options) -> Result<(Det
         }
     }
     let records = reader.stats().records;
+    sort_sources(&mut sources);
     let Some((product_id, return_mode, packet_index, offset)) = first else {
         return Err(Error::NoVelodyneData {
             path,
@@ -687,6 +796,8 @@ fn first_look_at(mut reader: PacketReader<'_>, options: &Options) -> Result<(Det
             return_mode,
             packet_period_us: period_us,
             gprmc_deg,
+            sources,
+            chosen_source: None,
         },
         clock,
     ))

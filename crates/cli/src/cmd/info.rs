@@ -28,6 +28,9 @@ fn render(i: &Info) -> String {
         "  sensor       {} ({}), {:?} return",
         d.model, d.model_reason, d.return_mode
     );
+    if let Some(note) = d.sensors_note() {
+        let _ = writeln!(s, "  sensors      {note}");
+    }
     if let Some(rpm) = i.rpm {
         let _ = writeln!(s, "  rotation     {rpm:.1} rpm ({:.2} Hz)", rpm / 60.0);
     }

@@ -249,6 +249,9 @@ fn summarise(job: &Job, o: &Outcome, verbose: bool) {
             o.run.estimate.crs
         ),
     }
+    if let Some(note) = o.run.detection.sensors_note() {
+        say!("capture: {note}");
+    }
     let losses = o.run.capture.losses();
     if !losses.is_empty() {
         say!(
@@ -398,6 +401,7 @@ fn write_sidecars(
         "poses": o.run.poses.as_ref().map(|(_, report)| report),
         "time_sync": o.run.time_sync,
         "capture": o.run.capture,
+        "detection": o.run.detection,
         "config": job.config,
         "points": o.run.report,
         "seconds": started.elapsed().as_secs_f64(),
