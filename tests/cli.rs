@@ -1036,3 +1036,55 @@ fn a_damaged_capture_is_read_through_and_reported() {
         (Some(1), Some(1264))
     );
 }
+
+/// A calibration for another model is refused (an HDL-32E file on a VLP-16 turned an RMSE of
+/// 0.27 m into 5.5 m), and a capture that is a pipe is refused at once instead of hanging (it
+/// is read more than once); the same capture as a file on standard input reads.
+#[test]
+fn a_wrong_calibration_and_a_pipe_are_refused() {
+    let vlp = real("vlp16-veloview-test/vlp-16-test-90deg-1-50-frames.pcap");
+    let vlp = vlp.to_str().unwrap();
+    let dir = scratch("cli-wrong-calibration");
+    let out = dir.join("x.csv");
+    let out = out.to_str().unwrap();
+    let hdl_xml = real("hdl32e-veloview-monterey/HDL-32.xml");
+    let o = lidarfuse(&[
+        "decode",
+        vlp,
+        "-o",
+        out,
+        "--calibration",
+        hdl_xml.to_str().unwrap(),
+    ]);
+    let err = text(&o.stderr);
+    assert_eq!(o.status.code(), Some(1), "{err}");
+    assert!(
+        err.contains("HDL-32.xml: calibration: laser 0's vertical angle is -30.67 degrees where a VLP-16's is -15.00"),
+        "{err}"
+    );
+    let own = real("vlp16-veloview-test/VLP-16.xml");
+    let o = lidarfuse(&[
+        "decode",
+        vlp,
+        "-o",
+        out,
+        "--calibration",
+        own.to_str().unwrap(),
+    ]);
+    assert!(o.status.success(), "{}", text(&o.stderr));
+
+    let fifo = dir.join("capture.fifo");
+    let made = Command::new("mkfifo").arg(&fifo).status();
+    if made.is_ok_and(|s| s.success()) {
+        let o = lidarfuse(&["info", fifo.to_str().unwrap()]);
+        let err = text(&o.stderr);
+        assert_eq!(o.status.code(), Some(1), "{err}");
+        assert!(err.contains("not a regular file but a pipe"), "{err}");
+    }
+    let o = Command::new(env!("CARGO_BIN_EXE_lidarfuse"))
+        .args(["info", "/dev/stdin"])
+        .stdin(std::fs::File::open(vlp).unwrap())
+        .output()
+        .unwrap();
+    assert!(o.status.success(), "{}", text(&o.stderr));
+}

@@ -36,6 +36,10 @@ pub struct Calibration {
     pub lasers: Vec<LaserCalibration>,
 }
 
+/// Largest difference between a laser's calibrated vertical angle and the model's table that
+/// is taken as a calibration of this model, degrees.
+const MAX_VERTICAL_DEVIATION_DEG: f64 = 1.0;
+
 impl Calibration {
     /// The manual's factory table for `model`.
     ///
@@ -90,7 +94,9 @@ impl Calibration {
         })
     }
 
-    /// Parses VeloView XML text; see [`Calibration::from_veloview_xml`].
+    /// Parses VeloView XML text; see [`Calibration::from_veloview_xml`]. A laser's vertical
+    /// angle more than 1 degree from the model's table is refused as a file for another
+    /// model.
     ///
     /// ```
     /// let xml = r#"<boost_serialization><DB><distLSB_>0.2</distLSB_><points_>
@@ -153,6 +159,15 @@ impl Calibration {
             };
             seen += 1;
             if let Some(v) = num(px, "vertCorrection_")? {
+                // A unit's calibration moves a laser by tenths of a degree from the model's
+                // table; a whole degree is another model's table (an HDL-32E file on a VLP-16
+                // gave an RMSE of 5.5 m instead of 0.27 m).
+                let factory_deg = laser.vertical_rad.to_degrees();
+                if (v - factory_deg).abs() > MAX_VERTICAL_DEVIATION_DEG {
+                    return Err(format!(
+                        "laser {id}'s vertical angle is {v} degrees where a {model}'s is {factory_deg:.2}: a calibration for another sensor model?"
+                    ));
+                }
                 laser.vertical_rad = v.to_radians();
             }
             if let Some(v) = num(px, "rotCorrection_")? {

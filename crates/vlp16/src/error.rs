@@ -19,6 +19,12 @@ pub enum Error {
         #[source]
         source: std::io::Error,
     },
+    /// The capture is not a regular file.
+    #[error("{path}: not a regular file but a pipe, a device or a directory; a capture is read more than once, so save it to a file first")]
+    NotAFile {
+        /// The path given.
+        path: PathBuf,
+    },
     /// The input is not a pcap or pcapng capture.
     #[error("{path}: not a pcap or pcapng capture (byte offset 0: {reason})")]
     NotACapture {

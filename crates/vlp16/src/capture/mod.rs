@@ -548,11 +548,22 @@ impl<'a> PacketReader<'a> {
     }
 
     /// Opens a capture file for streaming.
+    ///
+    /// Only a regular file: a capture is read more than once (a first look, then the
+    /// passes), which a pipe or a device cannot give, and opening a FIFO without a writer
+    /// would hang.
     pub fn open(path: &Path) -> Result<PacketReader<'static>> {
-        let file = std::fs::File::open(path).map_err(|source| Error::Io {
+        let io = |source| Error::Io {
             path: path.to_path_buf(),
             source,
-        })?;
+        };
+        let meta = std::fs::metadata(path).map_err(io)?;
+        if !meta.is_file() {
+            return Err(Error::NotAFile {
+                path: path.to_path_buf(),
+            });
+        }
+        let file = std::fs::File::open(path).map_err(io)?;
         PacketReader::from_reader(path, std::io::BufReader::with_capacity(1 << 16, file))
     }
 
