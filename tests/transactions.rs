@@ -281,3 +281,30 @@ fn a_full_disk_leaves_nothing() {
         assert!(left.is_empty(), "{ext} in {size} B: left {left:?}");
     }
 }
+
+/// `x.las` and `x.laz` share their sidecars' names: a run of one next to the other is refused
+/// before any work instead of leaving the other described by its report; a run over its own
+/// earlier output goes on.
+#[test]
+fn clouds_sharing_sidecars_are_not_mixed() {
+    let dir = scratch("transactions-shared-sidecars");
+    let o = process(&dir, 0).output().unwrap();
+    assert!(o.status.success(), "{}", text(&o.stderr));
+    let before = fingerprint(&dir).unwrap();
+    let sim = drive();
+    let las_twin = dir.join("cloud.las");
+    let o = lidarfuse(&[
+        "process",
+        sim.join("capture.pcap").to_str().unwrap(),
+        "--gnss",
+        sim.join("rtk.nmea").to_str().unwrap(),
+        "-o",
+        las_twin.to_str().unwrap(),
+    ]);
+    let err = text(&o.stderr);
+    assert_eq!(o.status.code(), Some(1), "{err}");
+    assert!(err.contains("cloud.report.json: belongs to"), "{err}");
+    assert!(!las_twin.exists());
+    assert!(fingerprint(&dir).unwrap() == before);
+    assert!(process(&dir, 0).output().unwrap().status.success());
+}

@@ -166,6 +166,7 @@ pub fn execute(job: &Job) -> anyhow::Result<Outcome> {
     let inputs: Vec<&Path> = std::iter::once(job.capture.as_path())
         .chain(job.gnss.gnss.iter().map(PathBuf::as_path))
         .collect();
+    refuse_foreign_sidecars(&job.output, &sidecars[3])?;
     // Every file of the run is staged here and named together at the end, or not at all.
     let mut tx = lidarfuse::output::Transaction::begin(&outputs, &inputs)?;
     let (fixes, logs) = crate::cmd::trajectory::read_logs(&job.gnss)?;
@@ -413,6 +414,30 @@ fn write_sidecars(
     })?;
     files.push(report);
     Ok(files)
+}
+
+/// Refuses to replace sidecars that belong to another cloud still beside them: `x.las` and
+/// `x.laz` share `x.report.json` and the trajectory files, and a run of one would leave the
+/// other described by its report.
+fn refuse_foreign_sidecars(output: &Path, report: &Path) -> anyhow::Result<()> {
+    let Ok(text) = crate::cmd::read_text(report) else {
+        return Ok(());
+    };
+    let Ok(json) = serde_json::from_str::<serde_json::Value>(&text) else {
+        return Ok(());
+    };
+    let Some(owner) = json["output"].as_str().map(PathBuf::from) else {
+        return Ok(());
+    };
+    let owner_here = output.with_file_name(owner.file_name().unwrap_or_default());
+    if owner_here.file_name() != output.file_name() && owner_here.exists() {
+        anyhow::bail!(
+            "{}: belongs to {}, which is still there; this run's sidecars would replace its own. Remove them or give another output name",
+            report.display(),
+            owner_here.display()
+        );
+    }
+    Ok(())
 }
 
 /// The files written beside `output`: the trajectory CSV and GeoJSON, the poses CSV, the
