@@ -1088,3 +1088,14 @@ fn a_wrong_calibration_and_a_pipe_are_refused() {
         .unwrap();
     assert!(o.status.success(), "{}", text(&o.stderr));
 }
+
+/// A missing file's error says so once: it printed "No such file or directory (os error 2):
+/// No such file or directory (os error 2)".
+#[test]
+fn a_missing_file_is_named_once() {
+    let o = lidarfuse(&["info", "/nonexistent/capture.pcap"]);
+    let err = text(&o.stderr);
+    assert_eq!(o.status.code(), Some(1), "{err}");
+    assert_eq!(err.matches("No such file or directory").count(), 1, "{err}");
+    assert!(err.contains("/nonexistent/capture.pcap"), "{err}");
+}

@@ -23,7 +23,21 @@ fn main() {
         args::Command::Demo(a) => cmd::demo::run(&a),
     };
     if let Err(e) = result {
-        eprintln!("lidarfuse: error: {e:#}");
+        eprintln!("lidarfuse: error: {}", one_line(&e));
         std::process::exit(1);
     }
+}
+
+/// The error and its causes on one line, each cause once: the library errors already carry
+/// their source's text ("x.pcap: No such file or directory"), which `{:#}` printed twice.
+fn one_line(e: &anyhow::Error) -> String {
+    let mut line = e.to_string();
+    for cause in e.chain().skip(1) {
+        let text = cause.to_string();
+        if !line.contains(&text) {
+            line.push_str(": ");
+            line.push_str(&text);
+        }
+    }
+    line
 }
