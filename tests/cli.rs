@@ -1099,3 +1099,38 @@ fn a_missing_file_is_named_once() {
     assert_eq!(err.matches("No such file or directory").count(), 1, "{err}");
     assert!(err.contains("/nonexistent/capture.pcap"), "{err}");
 }
+
+/// A fix the motion model cannot reach (an RTK-fixed position 18 m off a cart standing still)
+/// is rejected by the filter's gate and named with its line, so it can be found in the log.
+#[test]
+fn a_jump_the_motion_model_cannot_make_is_named() {
+    let dir = scratch("cli-jump");
+    let log: String = (0..12)
+        .map(|k| {
+            let t = format!("1200{k:02}.00");
+            let lat = if k == 6 { "4729.8840" } else { "4729.8740" };
+            nmea(format!(
+                "GPRMC,{t},A,{lat},N,01902.4120,E,0.0,0.0,141019,,,R"
+            )) + &nmea(format!(
+                "GPGGA,{t},{lat},N,01902.4120,E,4,12,0.8,120.0,M,40.0,M,1.0,0000"
+            ))
+        })
+        .collect();
+    let path = dir.join("jump.nmea");
+    std::fs::write(&path, log).unwrap();
+    let out = dir.join("t.csv");
+    let o = lidarfuse(&[
+        "trajectory",
+        "--gnss",
+        path.to_str().unwrap(),
+        "-o",
+        out.to_str().unwrap(),
+    ]);
+    let said = text(&o.stdout);
+    assert!(o.status.success(), "{}", text(&o.stderr));
+    // Epoch 6's first sentence is on line 13.
+    assert!(
+        said.contains("rejected by the motion model:") && said.contains("jump.nmea lines 13"),
+        "{said}"
+    );
+}

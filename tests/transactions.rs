@@ -159,6 +159,7 @@ fn a_run_killed_at_any_moment_leaves_one_complete_set() {
         want.sort();
         assert_eq!(names, want, "kill {i} (SIG{signal} at {at_s:.2} s)");
     }
+    eprintln!("20 kills: {interrupted} stopped the run, {completed} came after it ended");
     // The moments are spread over the run: most kills land in it.
     assert!(
         interrupted >= 10,

@@ -163,8 +163,11 @@ pub struct SourceReport {
     pub fixes: usize,
     /// Fixes fed to the filter (all in `fuse`; the selected ones in `select`).
     pub used: usize,
-    /// Fixes the gate rejected.
+    /// Fixes the gate rejected: positions the motion model cannot reach from the trajectory
+    /// so far (a jump, a multipath outlier).
     pub rejected: usize,
+    /// Log lines of the first rejected fixes (up to 20), for finding them.
+    pub rejected_lines: Vec<u64>,
     /// Gaps longer than three times the source's median fix interval.
     pub gaps: usize,
     /// The longest interval without a fix, seconds.
@@ -500,7 +503,13 @@ fn run<const N: usize>(
                     mask |= 1 << src;
                     report.manoeuvres += 1;
                 }
-                Outcome::Rejected => report.sources[src].rejected += 1,
+                Outcome::Rejected => {
+                    let r = &mut report.sources[src];
+                    r.rejected += 1;
+                    if r.rejected_lines.len() < 20 {
+                        r.rejected_lines.push(used[meas[next].fix].1.line);
+                    }
+                }
             }
             next += 1;
         }

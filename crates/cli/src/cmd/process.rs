@@ -232,6 +232,10 @@ fn summarise(job: &Job, o: &Outcome, verbose: bool) {
             log.fixes,
             log.warning_count()
         );
+        let source = o.run.estimate.sources.get(i);
+        if let Some(lines) = source.and_then(crate::cmd::trajectory::rejected_lines) {
+            say!("  rejected by the motion model: lines {lines}");
+        }
     }
     match &o.run.poses {
         Some((_, p)) => say!(

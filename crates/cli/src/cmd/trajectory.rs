@@ -116,6 +116,19 @@ fn logs_of_one_place(paths: &[std::path::PathBuf], fixes: &[Vec<gnss::Fix>]) -> 
     Ok(())
 }
 
+/// The lines of a source's fixes the gate rejected, as `12, 40, ...` (`None` when none were).
+pub fn rejected_lines(s: &gnss::SourceReport) -> Option<String> {
+    if s.rejected == 0 {
+        return None;
+    }
+    let shown: Vec<String> = s.rejected_lines.iter().map(u64::to_string).collect();
+    let more = s.rejected - s.rejected_lines.len();
+    Some(match more {
+        0 => shown.join(", "),
+        _ => format!("{} and {more} more", shown.join(", ")),
+    })
+}
+
 fn print_summary(logs: &[gnss::ReadReport], r: &gnss::EstimateReport, t: &gnss::Trajectory) {
     for (i, (log, s)) in logs.iter().zip(&r.sources).enumerate() {
         let format = log.format.map_or("?", |f| f.name());
@@ -133,6 +146,12 @@ fn print_summary(logs: &[gnss::ReadReport], r: &gnss::EstimateReport, t: &gnss::
         );
         for m in log.messages.iter().take(5) {
             say!("  warning: {m}");
+        }
+        if let Some(lines) = rejected_lines(s) {
+            say!(
+                "  rejected by the motion model: {} lines {lines}",
+                log.path.display()
+            );
         }
     }
     say!(
