@@ -148,8 +148,10 @@ fn process_las_and_laz_read_by_laspy() {
         15.0,
     ];
     let mut seen = Vec::new();
-    for name in ["cloud.las", "cloud.laz"] {
+    // Each in a directory of its own: x.las and x.laz would share their sidecars.
+    for name in ["las/cloud.las", "laz/cloud.laz"] {
         let cloud = dir.join(name);
+        std::fs::create_dir_all(cloud.parent().unwrap()).unwrap();
         run(&[
             "process",
             &p(&sim.join("capture.pcap")),
