@@ -314,7 +314,7 @@ fn bad_input_leaves_nothing() {
         ),
         (
             vec![s(&corrupt), "--gnss".into(), rtk.clone()],
-            "corrupt.pcap",
+            "corrupt.pcap: no Velodyne data packets (UDP destination port 2368, 1206 bytes) in 0 records, and 99985 bytes damaged beyond reading",
             1,
         ),
         (vec![s(&junk), "--gnss".into(), rtk.clone()], "junk.pcap", 1),

@@ -54,7 +54,7 @@ pub enum Error {
         offset: u64,
     },
     /// No Velodyne data packet was found.
-    #[error("{path}: no Velodyne data packets (UDP destination port {data_port}, 1206 bytes) in {records} records")]
+    #[error("{path}: no Velodyne data packets (UDP destination port {data_port}, 1206 bytes) in {records} records{damage}")]
     NoVelodyneData {
         /// The file.
         path: PathBuf,
@@ -62,6 +62,8 @@ pub enum Error {
         data_port: u16,
         /// How many records the capture holds.
         records: u64,
+        /// `, and N bytes damaged beyond reading` where damage was skipped, else empty.
+        damage: String,
     },
     /// The sensor model given by the user contradicts the packets.
     #[error("{path}: model {forced} was forced, but packet {packet} (byte offset {offset}) looks like {seen}")]

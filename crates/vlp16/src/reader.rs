@@ -758,10 +758,15 @@ fn first_look_at(mut reader: PacketReader<'_>, options: &Options) -> Result<(Det
     let records = reader.stats().records;
     sort_sources(&mut sources);
     let Some((product_id, return_mode, packet_index, offset)) = first else {
+        let skipped = reader.stats().skipped_bytes;
         return Err(Error::NoVelodyneData {
             path,
             data_port: options.data_port,
             records,
+            damage: match skipped {
+                0 => String::new(),
+                n => format!(", and {n} bytes damaged beyond reading"),
+            },
         });
     };
     let period_us = median(&mut deltas);
