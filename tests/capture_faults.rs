@@ -5,7 +5,7 @@
 use std::path::{Path, PathBuf};
 use std::sync::OnceLock;
 
-use crate::util::{lidarfuse, record_offsets, scratch, text};
+use crate::util::{lidarfuse, record_offsets, refused, scratch, text};
 
 /// UDP payload lengths of VLP-16 data and position packets, and where their sensor timestamp
 /// (microseconds past the hour, little-endian) sits in them (VLP-16 manual, 9.3 and 9.4).
@@ -198,7 +198,7 @@ fn two_sensors_in_one_capture() {
 
     let one = dir.join("one-address.pcap");
     std::fs::write(&one, merge(&a, &b, -749, None)).unwrap();
-    let o = lidarfuse(&[
+    let err = refused(&[
         "process",
         one.to_str().unwrap(),
         "--gnss",
@@ -206,7 +206,5 @@ fn two_sensors_in_one_capture() {
         "-o",
         dir.join("one.las").to_str().unwrap(),
     ]);
-    let err = text(&o.stderr);
-    assert_eq!(o.status.code(), Some(1), "{err}");
     assert!(err.contains("packets of two clocks interleaved"), "{err}");
 }

@@ -3,7 +3,7 @@
 
 use std::process::Command;
 
-use crate::util::{lidarfuse, pcap, real, scratch, text};
+use crate::util::{lidarfuse, pcap, real, refused, scratch, text};
 
 #[test]
 fn info_text_and_json() {
@@ -559,7 +559,7 @@ fn nonsense_numbers_are_refused() {
     // TOML has nan and inf too: a config holding one is refused, naming the key.
     let cfg = dir.join("nan.toml");
     std::fs::write(&cfg, "[time]\nlidar_offset_s = nan\n").unwrap();
-    let o = lidarfuse(&[
+    let said = refused(&[
         "process",
         cap,
         "--gnss",
@@ -569,8 +569,6 @@ fn nonsense_numbers_are_refused() {
         "--config",
         cfg.to_str().unwrap(),
     ]);
-    let said = text(&o.stderr);
-    assert_eq!(o.status.code(), Some(1), "{said}");
     assert!(
         said.contains("time.lidar_offset_s is not a finite number"),
         "{said}"
@@ -646,16 +644,14 @@ fn outputs_never_overwrite_inputs() {
     ];
     for (args, said) in cases {
         let args: Vec<&str> = args.iter().map(String::as_str).collect();
-        let o = lidarfuse(&args);
-        let err = text(&o.stderr);
-        assert_eq!(o.status.code(), Some(1), "{args:?}: {err}");
+        let err = refused(&args);
         assert!(err.contains(said), "{args:?}: {err}");
     }
     assert!(before == (std::fs::read(&log).unwrap(), std::fs::read(&cap).unwrap()));
     assert!(!dir.join("run.las").exists());
     // The same log given twice (here as another spelling of its path) was fused as two
     // receivers agreeing perfectly.
-    let o = lidarfuse(&[
+    let err = refused(&[
         "trajectory",
         "--gnss",
         &log,
@@ -664,8 +660,6 @@ fn outputs_never_overwrite_inputs() {
         "-o",
         &d("twice.csv"),
     ]);
-    let err = text(&o.stderr);
-    assert_eq!(o.status.code(), Some(1), "{err}");
     assert!(err.contains("is the same file as"), "{err}");
     assert!(!dir.join("twice.csv").exists());
 }
@@ -678,15 +672,13 @@ fn a_capture_given_as_a_gnss_log_is_refused() {
     let dir = scratch("cli-capture-as-gnss");
     let cap = real("mrpt-velodyne/sample_velodyne_vlp16_gps.pcap");
     let out = dir.join("t.csv");
-    let o = lidarfuse(&[
+    let err = refused(&[
         "trajectory",
         "--gnss",
         cap.to_str().unwrap(),
         "-o",
         out.to_str().unwrap(),
     ]);
-    let err = text(&o.stderr);
-    assert_eq!(o.status.code(), Some(1), "{err}");
     assert!(
         err.contains("lines could not be read") && err.contains("is it a GNSS log?"),
         "{err}"
@@ -965,9 +957,7 @@ fn unbounded_and_degenerate_inputs_are_refused() {
         ),
     ];
     for (args, said) in &cases {
-        let o = lidarfuse(args);
-        let err = text(&o.stderr);
-        assert_eq!(o.status.code(), Some(1), "{args:?}: {err}");
+        let err = refused(args);
         assert!(
             err.contains("/dev/zero") && err.contains(said),
             "{args:?}: {err}"
@@ -982,7 +972,7 @@ fn unbounded_and_degenerate_inputs_are_refused() {
         .collect();
     let one_fix = dir.join("one.nmea");
     std::fs::write(&one_fix, one).unwrap();
-    let o = lidarfuse(&[
+    let err = refused(&[
         "process",
         &cap,
         "--gnss",
@@ -990,8 +980,6 @@ fn unbounded_and_degenerate_inputs_are_refused() {
         "-o",
         cloud,
     ]);
-    let err = text(&o.stderr);
-    assert_eq!(o.status.code(), Some(1), "{err}");
     assert!(err.contains("GNSS fixes at only 1 instant"), "{err}");
     assert!(!std::path::Path::new(cloud).exists());
 }
@@ -1048,7 +1036,7 @@ fn a_wrong_calibration_and_a_pipe_are_refused() {
     let out = dir.join("x.csv");
     let out = out.to_str().unwrap();
     let hdl_xml = real("hdl32e-veloview-monterey/HDL-32.xml");
-    let o = lidarfuse(&[
+    let err = refused(&[
         "decode",
         vlp,
         "-o",
@@ -1056,8 +1044,6 @@ fn a_wrong_calibration_and_a_pipe_are_refused() {
         "--calibration",
         hdl_xml.to_str().unwrap(),
     ]);
-    let err = text(&o.stderr);
-    assert_eq!(o.status.code(), Some(1), "{err}");
     assert!(
         err.contains("HDL-32.xml: calibration: laser 0's vertical angle is -30.67 degrees where a VLP-16's is -15.00"),
         "{err}"
@@ -1076,9 +1062,7 @@ fn a_wrong_calibration_and_a_pipe_are_refused() {
     let fifo = dir.join("capture.fifo");
     let made = Command::new("mkfifo").arg(&fifo).status();
     if made.is_ok_and(|s| s.success()) {
-        let o = lidarfuse(&["info", fifo.to_str().unwrap()]);
-        let err = text(&o.stderr);
-        assert_eq!(o.status.code(), Some(1), "{err}");
+        let err = refused(&["info", fifo.to_str().unwrap()]);
         assert!(err.contains("not a regular file but a pipe"), "{err}");
     }
     let o = Command::new(env!("CARGO_BIN_EXE_lidarfuse"))
@@ -1093,9 +1077,7 @@ fn a_wrong_calibration_and_a_pipe_are_refused() {
 /// No such file or directory (os error 2)".
 #[test]
 fn a_missing_file_is_named_once() {
-    let o = lidarfuse(&["info", "/nonexistent/capture.pcap"]);
-    let err = text(&o.stderr);
-    assert_eq!(o.status.code(), Some(1), "{err}");
+    let err = refused(&["info", "/nonexistent/capture.pcap"]);
     assert_eq!(err.matches("No such file or directory").count(), 1, "{err}");
     assert!(err.contains("/nonexistent/capture.pcap"), "{err}");
 }

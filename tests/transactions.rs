@@ -9,7 +9,7 @@ use std::process::{Child, Command, Stdio};
 use std::sync::OnceLock;
 use std::time::{Duration, Instant};
 
-use crate::util::{lidarfuse, scratch, text};
+use crate::util::{lidarfuse, refused, scratch, text};
 
 /// The files of one `process` run on `cloud.laz`.
 const SET: [&str; 5] = [
@@ -208,7 +208,7 @@ fn a_name_too_long_for_a_sidecar_fails_before_any_work() {
     let dir = scratch("transactions-long-name");
     let long = format!("{}.laz", "n".repeat(240));
     let sim = drive();
-    let o = lidarfuse(&[
+    let err = refused(&[
         "process",
         sim.join("capture.pcap").to_str().unwrap(),
         "--gnss",
@@ -216,8 +216,6 @@ fn a_name_too_long_for_a_sidecar_fails_before_any_work() {
         "-o",
         dir.join(&long).to_str().unwrap(),
     ]);
-    let err = text(&o.stderr);
-    assert_eq!(o.status.code(), Some(1), "{err}");
     assert!(
         err.contains(".trajectory.geojson") && err.contains("name too long"),
         "{err}"
@@ -294,7 +292,7 @@ fn clouds_sharing_sidecars_are_not_mixed() {
     let before = fingerprint(&dir).unwrap();
     let sim = drive();
     let las_twin = dir.join("cloud.las");
-    let o = lidarfuse(&[
+    let err = refused(&[
         "process",
         sim.join("capture.pcap").to_str().unwrap(),
         "--gnss",
@@ -302,8 +300,6 @@ fn clouds_sharing_sidecars_are_not_mixed() {
         "-o",
         las_twin.to_str().unwrap(),
     ]);
-    let err = text(&o.stderr);
-    assert_eq!(o.status.code(), Some(1), "{err}");
     assert!(err.contains("cloud.report.json: belongs to"), "{err}");
     assert!(!las_twin.exists());
     assert!(fingerprint(&dir).unwrap() == before);

@@ -260,3 +260,12 @@ pub fn record_offsets(bytes: &[u8]) -> Vec<usize> {
     }
     v
 }
+
+/// Runs the `lidarfuse` binary with `args`, which must be refused as bad input (exit status
+/// 1); its standard error.
+pub fn refused(args: &[&str]) -> String {
+    let o = lidarfuse(args);
+    let err = text(&o.stderr);
+    assert_eq!(o.status.code(), Some(1), "{args:?}: {err}");
+    err
+}

@@ -172,14 +172,21 @@ pub fn georeference(
             other => other,
         }
     };
+    // The reader opened for the place check (its first look) serves the first pass too.
+    let mut checked = None;
     if !inputs.force {
-        check_place(capture, open()?.detection(), inputs.fixes)?;
+        let reader = open()?;
+        check_place(capture, reader.detection(), inputs.fixes)?;
+        checked = Some(reader);
     }
     let (trajectory, estimate) = gnss::estimate(inputs.fixes, inputs.estimate)?;
     phase("gnss", &mut phases);
     let mut estimated = None;
     if config.pose.estimator {
-        let mut reader = open()?;
+        let mut reader = match checked.take() {
+            Some(r) => r,
+            None => open()?,
+        };
         let found = crate::poses::estimate_poses(&mut reader, &trajectory, config)
             .map_err(in_capture("estimating the poses of"))?;
         estimated = Some(found);

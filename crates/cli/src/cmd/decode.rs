@@ -30,20 +30,14 @@ pub fn run(a: &DecodeArgs) -> anyhow::Result<()> {
     let (mut frames, mut points) = (0u64, 0u64);
     lidarfuse::output::fill(&mut tx, &a.output, |w| {
         w.write_all(HEADER.as_bytes())?;
-        while let Some(frame) = reader.next_frame()? {
-            if frame.index >= end {
-                break;
-            }
-            if frame.index < first {
-                continue;
-            }
+        each_frame(&mut reader, first, end, |frame| {
             frames += 1;
             points += frame.points.len() as u64;
             for p in &frame.points {
                 write_row(w, frame.index, p)?;
             }
-        }
-        Ok(())
+            Ok(())
+        })
     })?;
     tx.commit()?;
     eprintln!(
@@ -71,13 +65,7 @@ fn run_las(
     };
     let mut w = LasWriter::staged(&mut tx, &a.output, &opts)?;
     let mut frames = 0u64;
-    while let Some(frame) = reader.next_frame()? {
-        if frame.index >= end {
-            break;
-        }
-        if frame.index < first {
-            continue;
-        }
+    each_frame(reader, first, end, |frame| {
         frames += 1;
         for p in &frame.points {
             let (x, y, z) = (f64::from(p.x_m), f64::from(p.y_m), f64::from(p.z_m));
@@ -92,7 +80,8 @@ fn run_las(
                 point_source_id: (frame.index % 65_536) as u16,
             })?;
         }
-    }
+        Ok(())
+    })?;
     let s = w.finish()?;
     tx.commit()?;
     eprintln!(
@@ -101,6 +90,24 @@ fn run_las(
         a.output.display()
     );
     warn_losses(&a.capture.capture, reader);
+    Ok(())
+}
+
+/// Calls `each` on the frames with index in `first..end`, in order, stopping at `end`.
+fn each_frame(
+    reader: &mut FrameReader<'_>,
+    first: u64,
+    end: u64,
+    mut each: impl FnMut(&vlp16::Frame) -> anyhow::Result<()>,
+) -> anyhow::Result<()> {
+    while let Some(frame) = reader.next_frame()? {
+        if frame.index >= end {
+            break;
+        }
+        if frame.index >= first {
+            each(&frame)?;
+        }
+    }
     Ok(())
 }
 
