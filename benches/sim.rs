@@ -64,6 +64,7 @@ fn bench(c: &mut Criterion) {
         offset_m: xyz[0],
         file_source_id: 0,
         system_identifier: "bench".into(),
+        intensity: Default::default(),
     };
     let mut w = LasWriter::create(&las_path, &opts).unwrap();
     for p in &xyz {

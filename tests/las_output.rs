@@ -30,8 +30,10 @@ fn laspy(path: &std::path::Path) -> serde_json::Value {
 }
 
 /// `lidarfuse decode -o x.las|x.laz`: LAS 1.4, point format 6, WKT and standard-GPS-time bits,
-/// the WKT record, every point counted, header bounds, and the first and last points field by
-/// field, equal to the decoder's own points.
+/// the WKT record, every point counted, legacy counts zero, header bounds, the creation day
+/// (the capture's), and the first and last points field by field, equal to the decoder's own
+/// points: intensity scaled to 16 bits, the extra bytes `ring`, `vertical_angle_deg` and
+/// `sweep` by name.
 #[test]
 #[ignore = "needs laspy: run ./scripts/test"]
 fn decode_las_and_laz_read_by_laspy() {
@@ -103,22 +105,35 @@ fn decode_las_and_laz_read_by_laspy() {
                 (q["gps_time"].as_f64().unwrap() - p.time.adjusted_standard_s()).abs() < 1e-6,
                 "{key} time"
             );
-            assert_eq!(q["intensity"].as_u64(), Some(u64::from(p.intensity)));
+            // LAS 1.4: intensity over the full 16 bits (255 -> 65535).
+            assert_eq!(q["intensity"].as_u64(), Some(u64::from(p.intensity) * 257));
             assert_eq!(q["return_number"].as_u64(), Some(u64::from(p.ret.number())));
             assert_eq!(
                 q["number_of_returns"].as_u64(),
                 Some(u64::from(p.ret.count()))
             );
-            assert_eq!(q["user_data"].as_u64(), Some(u64::from(p.laser_id)));
-            assert_eq!(q["point_source_id"].as_u64(), Some(frame % 65_536));
-            let elev = f64::from(p.z_m)
-                .atan2(f64::from(p.x_m).hypot(f64::from(p.y_m)))
-                .to_degrees();
-            assert!(
-                (q["scan_angle_deg"].as_f64().unwrap() - elev).abs() <= 0.006,
-                "{key} scan angle"
+            assert_eq!(q["ring"].as_f64(), Some(f64::from(p.laser_id)));
+            assert_eq!(q["sweep"].as_f64(), Some(frame as f64));
+            assert_eq!(q["user_data"], 0);
+            assert_eq!(q["scan_angle_deg"], 0.0);
+            assert_eq!(q["classification"], 0);
+            // The laser's angle of the VLP-16 manual's table (laser id 2k: -15 + 2k degrees,
+            // 2k + 1: 1 + 2k), not the return's own elevation (the sensor's vertical offsets
+            // move a near return off it).
+            let l = i32::from(p.laser_id);
+            let table = if l % 2 == 0 { -15 + l } else { l };
+            assert_eq!(
+                q["vertical_angle_deg"].as_f64(),
+                Some(f64::from(table)),
+                "{key} vertical angle {q}"
             );
         }
+        assert_eq!(
+            v["extra_bytes"],
+            serde_json::json!(["ring", "vertical_angle_deg", "sweep"])
+        );
+        assert_eq!(v["legacy_counts"], serde_json::json!([0, 0, 0, 0, 0, 0]));
+        assert_eq!(v["creation_date"], "2016-01-21");
         // MRPT's capture: 2016-01-21 08:18:02 UTC is GPS second 1137399499 (17 leap seconds).
         assert!((v["first"]["gps_time"].as_f64().unwrap() - 137_399_499.34).abs() < 0.01);
         seen.push(v);
@@ -127,10 +142,11 @@ fn decode_las_and_laz_read_by_laspy() {
 }
 
 /// `lidarfuse process -o x.las|x.laz` read back by laspy: LAS 1.4, point format 6, the WKT
-/// (UTM 34N) and standard-GPS-time bits, header count and bounds equal to the points' own
-/// (the header is patched in place for plain LAS), counts by return, GPS times inside the
-/// drive, and sample points' fields (scan angle = the laser's vertical angle of the VLP-16
-/// manual's table; user data = laser id); LAS and LAZ read the same.
+/// (UTM 34N) and standard-GPS-time bits, header count and bounds equal to the points' own in
+/// both, legacy counts zero, counts by return, GPS times inside the drive, the creation day
+/// (the drive's), ground classified, and sample points' fields (`vertical_angle_deg` = the
+/// laser's vertical angle of the VLP-16 manual's table for its `ring`; point source id = the
+/// file source id); LAS and LAZ read the same, GUID included.
 #[test]
 #[ignore = "needs laspy: run ./scripts/test"]
 fn process_las_and_laz_read_by_laspy() {
@@ -175,13 +191,8 @@ fn process_las_and_laz_read_by_laspy() {
         assert_eq!(v["count"].as_u64(), Some(written));
         assert_eq!(v["header_count"].as_u64(), Some(written));
         assert_eq!(v["points_by_return"][0].as_u64(), Some(written));
-        // Plain LAS: the bounds of the points exactly; LAZ (the las crate's header) rounds
-        // them outward by up to the 1 mm scale.
-        let slack = if name.ends_with(".laz") {
-            1e-3 + 1e-6
-        } else {
-            1e-6
-        };
+        // Both: the bounds of the points exactly.
+        let slack = 1e-6;
         for axis in 0..3 {
             let (lo, hi) = (
                 v["mins"][axis].as_f64().unwrap(),
@@ -211,9 +222,10 @@ fn process_las_and_laz_read_by_laspy() {
             let q = &v[key];
             assert_eq!(q["return_number"], 1);
             assert_eq!(q["number_of_returns"], 1);
-            let laser = q["user_data"].as_u64().unwrap() as usize;
+            assert_eq!(q["point_source_id"], 1);
+            let laser = q["ring"].as_f64().unwrap() as usize;
             assert!(
-                (q["scan_angle_deg"].as_f64().unwrap() - vertical[laser]).abs() <= 0.006,
+                (q["vertical_angle_deg"].as_f64().unwrap() - vertical[laser]).abs() <= 0.005,
                 "{key}: {q}"
             );
             let (x, y) = (q["x"].as_f64().unwrap(), q["y"].as_f64().unwrap());
@@ -223,12 +235,220 @@ fn process_las_and_laz_read_by_laspy() {
                 "{q}"
             );
         }
+        assert_eq!(v["legacy_counts"], serde_json::json!([0, 0, 0, 0, 0, 0]));
+        assert_eq!(v["creation_date"], "2019-10-14");
+        // The simulated street: the levelling's ground is class 2, a large share, not all.
+        let ground = v["by_class"]["2"].as_u64().unwrap_or(0);
+        assert!(
+            ground > written / 10 && ground < written * 9 / 10,
+            "{ground} of {written} ground"
+        );
+        assert_eq!(
+            ground + v["by_class"]["0"].as_u64().unwrap_or(0),
+            written,
+            "{}",
+            v["by_class"]
+        );
         seen.push(v);
     }
-    for v in &mut seen {
-        let m = v.as_object_mut().unwrap();
-        m.remove("mins");
-        m.remove("maxs");
-    }
     assert_eq!(seen[0], seen[1], "LAS and LAZ read the same points");
+    // lasinfo's view: the two headers byte for byte, but for what compression changes (the
+    // compression bit of the point format, the offset to the points and the VLR count: LAZ
+    // adds the laszip VLR; the start of the EVLRs after the points).
+    let head = |name: &str| {
+        let mut h = std::fs::read(dir.join(name)).unwrap()[..375].to_vec();
+        h[104] &= 0x7f;
+        for r in [96..104, 235..243] {
+            h[r].fill(0);
+        }
+        h
+    };
+    let (las, laz) = (head("las/cloud.las"), head("laz/cloud.laz"));
+    // lidarfuse's own reading of both agrees with laspy's and finds nothing amiss.
+    for (name, v) in ["las/cloud.las", "laz/cloud.laz"].iter().zip(&seen) {
+        let out = lidarfuse(&["info", "--json", &p(&dir.join(name))]);
+        assert!(out.status.success(), "{}", text(&out.stderr));
+        let i: serde_json::Value = serde_json::from_slice(&out.stdout).unwrap();
+        assert_eq!(i["problems"], serde_json::json!([]), "{name}");
+        assert_eq!(i["points"], v["count"]);
+        assert_eq!(i["by_class"], v["by_class"]);
+        assert_eq!(i["guid"], v["guid"]);
+        assert_eq!(i["min"], v["data_mins"]);
+        assert_eq!(i["extra_bytes"], v["extra_bytes"]);
+    }
+    for (i, (a, b)) in las.iter().zip(&laz).enumerate() {
+        assert_eq!(a, b, "header byte {i} differs between LAS and LAZ");
+    }
+}
+
+/// `lidarfuse info CLOUD` on a file laspy wrote (LAS 1.2, point format 3, classes and
+/// returns set, header bounds widened on purpose): the counts per class and return are the
+/// ones written, the points' extent the one written, and the widened bounds are named as a
+/// problem; the same file with laspy's own header has none.
+#[test]
+#[ignore = "needs laspy: run ./scripts/test"]
+fn info_reads_a_cloud_laspy_wrote() {
+    let dir = scratch("las_output_info");
+    let python = std::env::var("LIDARFUSE_PYTHON").expect("LIDARFUSE_PYTHON (./scripts/test)");
+    let script = r#"
+import sys, numpy as np, laspy
+h = laspy.LasHeader(point_format=3, version="1.2")
+h.scales = [0.01, 0.01, 0.01]
+h.offsets = [500000.0, 5000000.0, 0.0]
+n = 1000
+las = laspy.LasData(h)
+i = np.arange(n)
+las.x = 500000.0 + i * 0.1
+las.y = 5000000.0 + (i % 10) * 1.0
+las.z = 100.0 + (i % 7)
+las.classification = np.where(i % 4 == 0, 2, 1).astype(np.uint8)
+las.return_number = (1 + (i % 2)).astype(np.uint8)
+las.number_of_returns = np.full(n, 2, dtype=np.uint8)
+las.gps_time = 1000.0 + i * 0.01
+las.intensity = i.astype(np.uint16)
+las.write(sys.argv[1])
+# laspy sets the bounds from the points as it writes; widen max x in the bytes afterwards.
+import shutil, struct
+shutil.copy(sys.argv[1], sys.argv[2])
+with open(sys.argv[2], "r+b") as f:
+    f.seek(179)
+    (mx,) = struct.unpack("<d", f.read(8))
+    f.seek(179)
+    f.write(struct.pack("<d", mx + 5.0))
+"#;
+    let (good, bad) = (dir.join("good.las"), dir.join("bad.las"));
+    let out = Command::new(python)
+        .args(["-c", script])
+        .arg(&good)
+        .arg(&bad)
+        .output()
+        .unwrap();
+    assert!(out.status.success(), "{}", text(&out.stderr));
+    let info = |p: &std::path::Path| -> serde_json::Value {
+        let out = lidarfuse(&["info", "--json", p.to_str().unwrap()]);
+        assert!(out.status.success(), "{}", text(&out.stderr));
+        serde_json::from_slice(&out.stdout).unwrap()
+    };
+    let g = info(&good);
+    assert_eq!(
+        (g["version"].as_str(), g["point_format"].as_u64()),
+        (Some("1.2"), Some(3))
+    );
+    assert_eq!(g["points"], 1000);
+    assert_eq!(g["by_class"], serde_json::json!({"1": 750, "2": 250}));
+    assert_eq!(g["by_return"], serde_json::json!({"1": 500, "2": 500}));
+    assert_eq!(g["min"], serde_json::json!([500000.0, 5000000.0, 100.0]));
+    assert_eq!(g["max"], serde_json::json!([500099.9, 5000009.0, 106.0]));
+    assert_eq!(g["gps_time_s"], serde_json::json!([1000.0, 1009.99]));
+    assert_eq!(g["intensity"], serde_json::json!([0, 999]));
+    assert_eq!(g["problems"], serde_json::json!([]));
+    let b = info(&bad);
+    let problems = b["problems"].to_string();
+    assert!(problems.contains("x bounds"), "{problems}");
+    let human = lidarfuse(&["info", bad.to_str().unwrap()]);
+    assert!(
+        text(&human.stdout).contains("problem      x bounds"),
+        "{}",
+        text(&human.stdout)
+    );
+}
+
+/// `--height egm2008` (and `--crs EPSG:32634+3855`, the same): every point lies lower than the
+/// ellipsoidal run's by the geoid undulation at the site (the x, y the same), the WKT is a
+/// compound CRS that pyproj reads as UTM 34N + EGM2008 height, and the undulation agrees with
+/// PROJ's EGM96 grid there (`egm96_15.gtx` of Debian's proj-data) within the two models'
+/// difference and the crate's 3-degree grid (1.5 m); the crate's own published value
+/// (17.225 m at 0, 0) is checked in gnss's unit tests.
+#[test]
+#[ignore = "needs laspy and pyproj: run ./scripts/test"]
+fn geoid_heights_with_a_compound_crs() {
+    let dir = scratch("las_output_heights");
+    let sim = dir.join("sim");
+    let p = |x: &std::path::Path| x.to_str().unwrap().to_string();
+    let run = |args: &[&str]| {
+        let out = lidarfuse(args);
+        assert!(out.status.success(), "{}", text(&out.stderr));
+    };
+    run(&["simulate", "--duration", "3", "-o", &p(&sim)]);
+    let (cap, rtk) = (p(&sim.join("capture.pcap")), p(&sim.join("rtk.nmea")));
+    let clouds = ["ell/c.las", "egm/c.las", "compound/c.las"].map(|n| dir.join(n));
+    for (cloud, extra) in clouds.iter().zip([
+        &[][..],
+        &["--height", "egm2008"][..],
+        &["--crs", "EPSG:32634+3855"][..],
+    ]) {
+        std::fs::create_dir_all(cloud.parent().unwrap()).unwrap();
+        let mut args = vec!["process", &cap, "--gnss", &rtk];
+        args.extend_from_slice(extra);
+        let c = p(cloud);
+        args.extend(["-o", &c]);
+        run(&args);
+    }
+    let python = std::env::var("LIDARFUSE_PYTHON").expect("LIDARFUSE_PYTHON (./scripts/test)");
+    let script = r#"
+import json, sys, numpy as np, laspy, pyproj
+pyproj.datadir.append_data_dir("/usr/share/proj")
+out = {}
+for name, path in zip(["ell", "egm", "compound"], sys.argv[1:]):
+    las = laspy.read(path)
+    crs = las.header.parse_crs()
+    out[name] = {
+        "x": float(las.x[0]), "y": float(las.y[0]), "z": float(las.z[0]),
+        "dz_spread": None,
+        "compound": crs.is_compound,
+        "epsg": [c.to_epsg() for c in crs.sub_crs_list] if crs.is_compound else [crs.to_epsg()],
+        "zs": np.asarray(las.z[:1000]).tolist(),
+    }
+utm = pyproj.CRS.from_epsg(32634)
+lon, lat = pyproj.Transformer.from_crs(utm, 4326, always_xy=True).transform(out["ell"]["x"], out["ell"]["y"])
+try:
+    t = pyproj.Transformer.from_crs("EPSG:4979", "EPSG:4326+5773", always_xy=True)
+    _, _, h96 = t.transform(lon, lat, 0.0)
+    out["egm96_undulation"] = -h96 if np.isfinite(h96) else None
+except Exception:
+    out["egm96_undulation"] = None
+out["lat"], out["lon"] = lat, lon
+print(json.dumps(out))
+"#;
+    let out = Command::new(python)
+        .args(["-c", script])
+        .args(clouds.iter().map(|c| p(c)))
+        .output()
+        .unwrap();
+    assert!(out.status.success(), "{}", text(&out.stderr));
+    let v: serde_json::Value = serde_json::from_slice(&out.stdout).unwrap();
+    let (lat, lon) = (v["lat"].as_f64().unwrap(), v["lon"].as_f64().unwrap());
+    let n = lidarfuse::gnss::geoid_height_m(lat, lon);
+    assert!(
+        (n - 43.0).abs() < 2.0,
+        "Budapest's undulation is about 43 m: {n}"
+    );
+    for name in ["egm", "compound"] {
+        let (e, g) = (&v["ell"], &v[name]);
+        assert_eq!(
+            (e["x"].clone(), e["y"].clone()),
+            (g["x"].clone(), g["y"].clone())
+        );
+        let zs = |w: &serde_json::Value| -> Vec<f64> {
+            w["zs"]
+                .as_array()
+                .unwrap()
+                .iter()
+                .map(|z| z.as_f64().unwrap())
+                .collect()
+        };
+        for (a, b) in zs(e).iter().zip(zs(g)) {
+            // Within 2 mm: the undulation moves by well under a millimetre across the
+            // scene, and each height is rounded to the millimetre.
+            assert!((a - b - n).abs() < 2e-3, "{name}: {a} - {b} vs N {n}");
+        }
+        assert_eq!(g["compound"], true, "{name}");
+        assert_eq!(g["epsg"], serde_json::json!([32634, 3855]), "{name}");
+    }
+    assert_eq!(v["ell"]["compound"], false);
+    assert_eq!(v["ell"]["epsg"], serde_json::json!([32634]));
+    match v["egm96_undulation"].as_f64() {
+        Some(n96) => assert!((n - n96).abs() < 1.5, "EGM2008 {n} m vs EGM96 {n96} m"),
+        None => eprintln!("PROJ's egm96_15.gtx not found: the EGM96 comparison is skipped"),
+    }
 }

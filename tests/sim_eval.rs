@@ -19,6 +19,7 @@ fn write_las(path: &std::path::Path, crs: &Crs, frame: &EnuFrame, points: &[[f64
         offset_m: xyz[0],
         file_source_id: 0,
         system_identifier: "test".into(),
+        intensity: Default::default(),
     };
     let mut w = LasWriter::create(path, &opts).unwrap();
     for p in &xyz {

@@ -93,7 +93,8 @@ pub struct ProcessArgs {
     /// How to read the GNSS logs and estimate the trajectory.
     #[command(flatten)]
     pub gnss: GnssArgs,
-    /// Output CRS: EPSG:N, utm (of the first fix) or enu.
+    /// Output CRS: EPSG:N, EPSG:N+V (projected + vertical: EPSG:23700+3855 is EOV with EGM2008
+    /// heights), utm (of the first fix) or enu.
     #[arg(long, default_value = "utm")]
     pub crs: gnss::CrsChoice,
     /// Output cloud: .las, or .laz for compressed.
@@ -135,6 +136,12 @@ pub struct ProcessArgs {
     /// Keep the points of the 2 m x 2 m column around the sensor (the people pushing the cart).
     #[arg(long)]
     pub no_crop: bool,
+    /// LAS intensity as the sensor's 0..255 (default: scaled to 16 bits, times 257).
+    #[arg(long)]
+    pub raw_intensity: bool,
+    /// Leave ground unclassified (default: the ground the levelling fits is class 2).
+    #[arg(long)]
+    pub no_ground_class: bool,
     /// Shortest range kept, metres [default 0.5].
     #[arg(long, value_name = "M", value_parser = finite)]
     pub min_range: Option<f64>,
@@ -353,6 +360,10 @@ pub struct GnssArgs {
     /// Keep fixes that fail the innovation gate.
     #[arg(long)]
     pub no_gate: bool,
+    /// Heights of the output: ellipsoidal (WGS84, as GNSS gives them) or egm2008 (above the
+    /// EGM2008 geoid; the CRS becomes the compound EPSG:<crs>+3855). Default: what --crs says.
+    #[arg(long, value_name = "HEIGHTS")]
+    pub height: Option<gnss::Heights>,
     /// Ignore the receivers' speed and course (Doppler velocity updates are on by default).
     #[arg(long)]
     pub no_doppler: bool,
@@ -511,6 +522,7 @@ impl GnssArgs {
         };
         Ok(gnss::EstimateOptions {
             crs,
+            heights: self.height,
             backend,
             motion,
             fusion: if self.fusion == "select" {
@@ -597,6 +609,9 @@ pub struct DecodeArgs {
     /// Frames to write, `A..B` (B excluded), `A..` or `A`.
     #[arg(long, value_parser = parse_frames, value_name = "A..B")]
     pub frames: Option<(u64, u64)>,
+    /// LAS intensity as the sensor's 0..255 (default: scaled to 16 bits, times 257).
+    #[arg(long)]
+    pub raw_intensity: bool,
 }
 
 fn parse_frames(s: &str) -> Result<(u64, u64), String> {

@@ -27,6 +27,8 @@ pub struct PipelineConfig {
     pub stage: Vec<StageConfig>,
     /// How the work is cut.
     pub run: RunConfig,
+    /// What the cloud's records hold.
+    pub output: OutputConfig,
 }
 
 impl Default for PipelineConfig {
@@ -41,6 +43,26 @@ impl Default for PipelineConfig {
                 StageConfig::Range(RangeOptions::default()),
             ],
             run: RunConfig::default(),
+            output: OutputConfig::default(),
+        }
+    }
+}
+
+/// What the cloud's records hold.
+#[derive(Clone, Copy, Debug, PartialEq, Serialize, Deserialize)]
+#[serde(deny_unknown_fields, default)]
+pub struct OutputConfig {
+    /// How the sensor's 0..255 reflectivity is stored (default: scaled to 16 bits).
+    pub intensity: crate::writer::IntensityScale,
+    /// Whether the levelling's ground fit marks ground points class 2 (default true).
+    pub classify_ground: bool,
+}
+
+impl Default for OutputConfig {
+    fn default() -> Self {
+        OutputConfig {
+            intensity: Default::default(),
+            classify_ground: true,
         }
     }
 }
@@ -135,6 +157,7 @@ impl PipelineConfig {
                 StageConfig::Density(DensityOptions::default()),
             ],
             run: RunConfig::default(),
+            output: OutputConfig::default(),
         }
     }
 
@@ -239,6 +262,12 @@ pitch_baseline_m = 10.0
 # Sweeps per chunk handed between threads (any value gives the same output).
 chunk_frames = 16
 
+[output]
+# LAS intensity: full16 (the sensor's 0..255 times 257, as LAS 1.4 asks) or raw (0..255).
+intensity = "full16"
+# Mark the ground the levelling fits around the vehicle as class 2 (ground).
+classify_ground = true
+
 # The stages, in order. Sensor-frame stages (crop, range, intensity, time-window, sweeps)
 # come before cloud stages (voxel, density, outliers). Giving any [[stage]] replaces the
 # whole default list.
@@ -290,13 +319,15 @@ max_m = 100.0
 #   min_spacing_m = 0.0
 #   forget_beyond_m = 150.0
 #
-# Statistical outliers: remove points whose mean distance to their neighbours is std_ratio
-# standard deviations above the mean, in windows of window_s seconds:
+# Statistical outliers: mark as noise (class 7) the points whose mean distance to their
+# neighbours is std_ratio standard deviations above the mean, in windows of window_s seconds;
+# drop = true removes them instead:
 #   [[stage]]
 #   kind = "outliers"
 #   neighbours = 8
 #   std_ratio = 3.0
 #   window_s = 2
+#   drop = false
 "#;
 
 #[cfg(test)]

@@ -202,6 +202,7 @@ pub fn georeference(
         offset_m: first,
         file_source_id: 1,
         system_identifier: inputs.system_identifier.into(),
+        intensity: config.output.intensity,
     };
     let mut reader = open()?;
     let vertical = reader.detection().model.vertical_deg().to_vec();

@@ -73,6 +73,34 @@ impl Tilt {
     }
 }
 
+impl Tilt {
+    /// Whether a point at `v` (vehicle frame, metres) fired at `t` is surely ground: inside
+    /// the ring the fit looked at (`opts`'s distances) and within three times the fit's RMS of
+    /// the fitted plane (at least 3 cm, at most 10 cm), so kerbs, grass tufts and feet stay
+    /// unclassified.
+    ///
+    /// ```
+    /// use fusion::level::{LevelOptions, Tilt};
+    /// # use timebase::GpsTime;
+    /// let t = Tilt { mid: GpsTime::from_nanos(0), roll_rad: [0.0; 2], pitch_rad: [0.0; 2],
+    ///     ground_m: -1.2, points: 1000, rms_m: 0.01 };
+    /// let o = LevelOptions::default();
+    /// assert!(t.is_ground([5.0, 0.0, -1.21], GpsTime::from_nanos(0), &o));
+    /// assert!(!t.is_ground([5.0, 0.0, -1.0], GpsTime::from_nanos(0), &o)); // 20 cm above
+    /// assert!(!t.is_ground([30.0, 0.0, -1.2], GpsTime::from_nanos(0), &o)); // beyond the fit
+    /// ```
+    #[inline]
+    pub fn is_ground(&self, v: [f64; 3], t: GpsTime, opts: &LevelOptions) -> bool {
+        let r2 = v[0] * v[0] + v[1] * v[1];
+        if r2 < opts.min_distance_m.powi(2) || r2 > opts.max_distance_m.powi(2) {
+            return false;
+        }
+        let (roll, pitch) = self.at(t);
+        let plane = roll * v[0] - pitch * v[1] + self.ground_m;
+        (v[2] - plane).abs() <= (3.0 * self.rms_m).clamp(0.03, 0.10)
+    }
+}
+
 /// Every this many points of a sweep is a ground candidate.
 const CANDIDATE_STRIDE: usize = 3;
 

@@ -47,6 +47,7 @@
 
 mod append;
 pub mod attitude;
+pub mod cloud_info;
 pub mod config;
 pub mod consistency;
 mod detach;

@@ -48,6 +48,8 @@ pub struct StageReport {
     pub points_in: u64,
     /// Points that came out.
     pub points_out: u64,
+    /// Points it marked with a class instead of removing them (the outlier stage's noise).
+    pub marked: u64,
     /// Time spent in it, seconds: wall clock for a stage run on its own; 0 for the per-point
     /// sensor stages that open the list ([`Stage::point_test`]), which the decoder runs on
     /// each point as it decodes it: their time is part of the decoding's.
@@ -92,7 +94,7 @@ pub struct ProcessReport {
 /// Runs the pipeline: `frames` (a capture's sweeps, in order: a [`vlp16::FrameReader`], or
 /// any iterator of sweeps through [`crate::source::FromFrames`]) placed with the estimator's
 /// `poses` (else with `trajectory`, the track attitude and the ground) and written through
-/// `out`. `vertical_deg` is each laser's vertical angle (the LAS scan angle).
+/// `out`. `vertical_deg` is each laser's vertical angle (the LAS `vertical_angle_deg`).
 /// `progress` is called after each chunk.
 ///
 /// Sweeps wholly outside the trajectory are dropped and counted; if none overlaps it, the run
@@ -109,7 +111,8 @@ pub fn process<S>(
 where
     S: SweepSource,
 {
-    let placer = Placer::new(trajectory, &config.pose_options(), vertical_deg, poses);
+    let placer = Placer::new(trajectory, &config.pose_options(), vertical_deg, poses)
+        .classify_ground(config.output.classify_ground);
     let origin = out.encoder().offset_m();
     let mut stages = config
         .stage
@@ -128,6 +131,7 @@ where
                 frame: format!("{:?}", s.frame()).to_lowercase(),
                 points_in: 0,
                 points_out: 0,
+                marked: 0,
                 seconds: 0.0,
             })
             .collect(),
@@ -218,6 +222,9 @@ where
         result
     })?;
     report.consistency = tracker.finish();
+    for (r, s) in report.stages.iter_mut().zip(&stages) {
+        r.marked = s.marked();
+    }
     if report.frames > 0 && report.frames_outside == report.frames {
         return Err(Error::NoOverlap {
             frames: report.frames,

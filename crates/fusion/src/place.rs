@@ -17,7 +17,7 @@ use crate::attitude::{ChordOptions, TrackAttitude};
 use crate::level::{ground_tilt, LevelOptions, Tilt};
 use crate::pose::{attitude, Extrinsics, Pose, PoseInterval};
 use crate::poses::PoseTrack;
-use crate::writer::OutPoint;
+use crate::writer::{class, OutPoint};
 
 /// One VLP-16 firing sequence, nanoseconds (manual: 55.296 µs). Where no interpolated pose
 /// exists (the trajectory's ends), points of one sequence share an exact pose: its lasers fire
@@ -187,16 +187,18 @@ pub struct Placer<'a> {
     track: Option<TrackAttitude>,
     /// Knot times (ns) and samples, for [`AttitudeSource::LatestFix`].
     knots: Vec<Sample>,
-    /// Vertical angle per laser id, degrees (the LAS scan angle).
+    /// Vertical angle per laser id, degrees (the LAS extra bytes `vertical_angle_deg`).
     vertical_deg: Vec<f32>,
     /// The estimated poses, which replace all the rest.
     poses: Option<&'a PoseTrack>,
+    /// Where ground is fitted to classify it (class 2), if it is.
+    classify_ground: Option<LevelOptions>,
 }
 
 impl<'a> Placer<'a> {
     /// A placer for `trajectory`, with every pose from `poses` (the estimator's) where given.
     /// `vertical_deg` holds each laser's vertical angle (the sensor's calibration), written as
-    /// the LAS scan angle.
+    /// the LAS extra bytes `vertical_angle_deg`.
     pub fn new(
         trajectory: &'a Trajectory,
         opts: &PoseOptions,
@@ -215,7 +217,15 @@ impl<'a> Placer<'a> {
             },
             vertical_deg: vertical_deg.iter().map(|&d| d as f32).collect(),
             poses,
+            classify_ground: None,
         }
+    }
+
+    /// Marks the points of each sweep's fitted ground class 2 ([`Tilt::is_ground`]), with the
+    /// levelling's settings (the defaults without levelling).
+    pub fn classify_ground(mut self, on: bool) -> Self {
+        self.classify_ground = on.then(|| self.opts.level.unwrap_or_default());
+        self
     }
 
     /// The antenna position and vehicle heading, pitch, roll at `t`, before levelling.
@@ -298,6 +308,14 @@ impl<'a> Placer<'a> {
                 .level
                 .and_then(|o| ground_tilt(&frame.points, &boresight, &o)),
         };
+        // The ground to classify: the levelling's fit, or one of its own under the estimator.
+        let ground = self.classify_ground.and_then(|o| {
+            let fit = match (out.tilt, self.opts.level) {
+                (Some(t), Some(_)) => Some(t),
+                _ => ground_tilt(&frame.points, &boresight, &o),
+            };
+            fit.map(|t| (t, o))
+        });
         let mut cursor = self.trajectory.cursor();
         let pose_at = |cursor: &mut gnss::Cursor<'_>, t: GpsTime| match self.poses {
             Some(track) => track.pose_at(t),
@@ -335,9 +353,20 @@ impl<'a> Placer<'a> {
             if out.origin_m.is_none() {
                 out.origin_m = Some(pose.origin_m);
             }
-            let scan_angle_deg = match self.vertical_deg.get(usize::from(p.laser_id)) {
+            let vertical_angle_deg = match self.vertical_deg.get(usize::from(p.laser_id)) {
                 Some(&d) => d,
                 None => s[2].atan2(s[0].hypot(s[1])).to_degrees() as f32,
+            };
+            let classification = match &ground {
+                Some((tilt, o)) => {
+                    let v = boresight * nalgebra::Vector3::from(s);
+                    if tilt.is_ground([v.x, v.y, v.z], p.time, o) {
+                        class::GROUND
+                    } else {
+                        class::NEVER_CLASSIFIED
+                    }
+                }
+                None => class::NEVER_CLASSIFIED,
             };
             emit(&OutPoint {
                 xyz_m: pose.apply(s),
@@ -346,8 +375,9 @@ impl<'a> Placer<'a> {
                 return_number: p.ret.number(),
                 number_of_returns: p.ret.count(),
                 laser_id: p.laser_id,
-                scan_angle_deg,
-                point_source_id: (frame.index % 65_536) as u16,
+                vertical_angle_deg,
+                sweep: frame.index,
+                classification,
             });
         }
         out

@@ -1,25 +1,44 @@
-//! The LAS 1.4 writer: point format 6, compressed (LAZ, in parallel) when the name ends in
-//! `.laz`, written into a temporary file of an [`outputs::Transaction`] (its own, committed on
-//! [`LasWriter::finish`], or the run's, committed with the run's other files).
+//! The LAS 1.4 writer: point format 6 with named extra bytes, compressed (LAZ, in parallel)
+//! when the name ends in `.laz`, written into a temporary file of an [`outputs::Transaction`]
+//! (its own, committed on [`LasWriter::finish`], or the run's, committed with the run's other
+//! files).
 //!
-//! Fields (ASPRS LAS 1.4 R15): x, y, z at scale 0.001 m with offsets near the data; GPS time as
-//! adjusted standard GPS time (GPS seconds minus 1e9, global encoding bit 0) ; intensity (the
-//! VLP-16's 0..255 reflectivity, unscaled); return number and number of returns; user data = the
-//! laser id; scan angle = the laser's vertical angle in degrees (a spinning sensor has no
-//! across-track scan angle; this is what users filter rings by); point source id and file
-//! source id as the caller sets them; the CRS as an OGC WKT record (global encoding bit 4).
+//! Fields (ASPRS LAS 1.4 R15):
+//! - x, y, z at scale 0.001 m with offsets near the data;
+//! - GPS time as adjusted standard GPS time (GPS seconds minus 1e9, global encoding bit 0);
+//! - intensity scaled to 16 bits as the spec asks (the VLP-16's 0..255 reflectivity times 257,
+//!   so 255 is 65 535), or the raw 0..255 with [`IntensityScale::Raw`];
+//! - return number and number of returns; the ASPRS class (0 never classified, 2 ground,
+//!   7 noise);
+//! - scan angle 0: a spinning sensor has no scan angle in the spec's sense (off nadir across
+//!   the track); the beam's own angle is in `vertical_angle_deg`;
+//! - point source id = the file source id (the route, as the spec means it); the sweep is in
+//!   `sweep`, which does not wrap where the 16-bit id would after 65 536 sweeps;
+//! - extra bytes, described in the Extra Bytes VLR so readers find them by name ([`EXTRA`]):
+//!   `ring` (the laser id, 0..15), `vertical_angle_deg` (the laser's elevation, 0.01 degree
+//!   steps), `sweep` (the index of the sweep in the capture);
+//! - the CRS as an OGC WKT record (global encoding bit 4).
+//!
+//! The header is the same from both paths but for the compression bit and what compression
+//! adds (the laszip VLR, the offset to the points): legacy counts 0 (point format 6), bounds
+//! exactly the points' extent, the creation day the UTC day of the earliest point (a day of
+//! the data, so the same inputs give the same bytes) and a GUID hashed from the CRS, offsets
+//! and records (xxh3-128, as a version 8 UUID): the same points give the same GUID, any other
+//! a different one.
 //!
 //! Records are encoded by [`Encoder`] (any thread). LAZ goes through the `las` crate's writer
 //! (laz-parallel compression of whole chunks). Plain LAS is written straight: the `las` crate
-//! writes the header and its VLRs, the records are appended as they come, and at the end the
-//! header's counts, bounds and EVLR start are patched in place (LAS 1.4 R15 table 3 offsets):
-//! the `las` writer's per-point bookkeeping would cost more than the rest of the pipeline.
+//! writes the header and its VLRs, the records are appended as they come. At the end the
+//! header's counts, bounds, day, GUID and (plain LAS) EVLR start are patched in place (LAS 1.4
+//! R15 table 3 offsets): the `las` writer's per-point bookkeeping would cost more than the
+//! rest of the pipeline, and its header has legacy counts and loose bounds.
 
 use std::fs::File;
 use std::path::{Path, PathBuf};
 
 use outputs::Transaction;
 use timebase::GpsTime;
+use xxhash_rust::xxh3::Xxh3;
 
 use crate::append::Appender;
 use crate::detach::{Detachable, Detacher};
@@ -42,18 +61,42 @@ pub struct OutPoint {
     pub xyz_m: [f64; 3],
     /// Firing time.
     pub time: GpsTime,
-    /// Reflectivity 0..255.
+    /// The sensor's reflectivity, 0..255 (scaled to 16 bits in the file unless raw).
     pub intensity: u8,
     /// Return number, 1-based.
     pub return_number: u8,
     /// Returns of its firing.
     pub number_of_returns: u8,
-    /// Laser id (stored as user data).
+    /// Laser id, 0..15 (the extra bytes `ring`).
     pub laser_id: u8,
-    /// The laser's vertical angle, degrees (stored as the scan angle).
-    pub scan_angle_deg: f32,
-    /// Point source id (the frame or strip the caller chose).
-    pub point_source_id: u16,
+    /// The laser's vertical angle (elevation in the sensor frame), degrees (the extra bytes
+    /// `vertical_angle_deg`).
+    pub vertical_angle_deg: f32,
+    /// Index of its sweep in the capture (the extra bytes `sweep`).
+    pub sweep: u64,
+    /// ASPRS class: [`class::NEVER_CLASSIFIED`], [`class::GROUND`], [`class::NOISE`].
+    pub classification: u8,
+}
+
+/// ASPRS standard point classes (LAS 1.4 R15, table 17) the pipeline sets.
+pub mod class {
+    /// Created, never classified.
+    pub const NEVER_CLASSIFIED: u8 = 0;
+    /// Ground (the levelling's ground fit).
+    pub const GROUND: u8 = 2;
+    /// Low point (noise): what the outlier stage marks.
+    pub const NOISE: u8 = 7;
+}
+
+/// How the sensor's 0..255 reflectivity is stored in the 16-bit intensity.
+#[derive(Clone, Copy, Debug, Default, PartialEq, Eq, serde::Serialize, serde::Deserialize)]
+#[serde(rename_all = "kebab-case")]
+pub enum IntensityScale {
+    /// Scaled to the full 16 bits (times 257: 255 is 65 535), as LAS 1.4 asks.
+    #[default]
+    Full16,
+    /// The sensor's 0..255 as it is.
+    Raw,
 }
 
 /// What a file gets besides its points.
@@ -63,10 +106,12 @@ pub struct LasOptions {
     pub wkt: String,
     /// Offsets, metres: a point near the data (rounded to whole metres).
     pub offset_m: [f64; 3],
-    /// File source id (the route number for mobile systems).
+    /// File source id (the route number for mobile systems), also every point's source id.
     pub file_source_id: u16,
     /// System identifier (32 bytes at most).
     pub system_identifier: String,
+    /// How intensity is stored.
+    pub intensity: IntensityScale,
 }
 
 /// What was written.
@@ -74,14 +119,79 @@ pub struct LasOptions {
 pub struct LasSummary {
     /// Points written.
     pub points: u64,
+    /// Points of each ASPRS class 0..31 ([`class`]).
+    pub by_class: [u64; 32],
     /// Smallest x, y, z, metres.
     pub min_m: [f64; 3],
     /// Largest x, y, z, metres.
     pub max_m: [f64; 3],
 }
 
-/// Bytes of one point format 6 record (ASPRS LAS 1.4 R15, table 17).
-pub const RECORD_LEN: usize = 30;
+/// Bytes of one record: point format 6 (ASPRS LAS 1.4 R15, table 17, 30 bytes) and the
+/// extra bytes of [`EXTRA`].
+pub const RECORD_LEN: usize = 30 + 7;
+
+/// One extra-bytes field of every record, as its Extra Bytes VLR entry describes it.
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub struct ExtraField {
+    /// Name readers know it by.
+    pub name: &'static str,
+    /// LAS data type (LAS 1.4 R15 table 24): 1 u8, 4 i16, 5 u32.
+    pub data_type: u8,
+    /// Bytes in the record.
+    pub len: usize,
+    /// Scale a reader applies (`value = raw * scale`), when not 1.
+    pub scale: Option<f64>,
+    /// What it holds, with its unit.
+    pub description: &'static str,
+}
+
+/// The extra bytes after the point format 6 fields, in record order.
+pub const EXTRA: [ExtraField; 3] = [
+    ExtraField {
+        name: "ring",
+        data_type: 1,
+        len: 1,
+        scale: None,
+        description: "laser id 0..15",
+    },
+    ExtraField {
+        name: "vertical_angle_deg",
+        data_type: 4,
+        len: 2,
+        scale: Some(0.01),
+        description: "laser elevation, degrees",
+    },
+    ExtraField {
+        name: "sweep",
+        data_type: 5,
+        len: 4,
+        scale: None,
+        description: "sweep index in the capture",
+    },
+];
+
+/// The Extra Bytes VLR (user "LASF_Spec", record 4) describing [`EXTRA`]: 192 bytes per
+/// field (LAS 1.4 R15 table 24).
+fn extra_bytes_vlr() -> las::Vlr {
+    let mut data = Vec::with_capacity(192 * EXTRA.len());
+    for f in &EXTRA {
+        let mut d = [0u8; 192];
+        d[2] = f.data_type;
+        // Options bit 3: the scale is meaningful.
+        d[3] = if f.scale.is_some() { 1 << 3 } else { 0 };
+        d[4..4 + f.name.len()].copy_from_slice(f.name.as_bytes());
+        d[112..120].copy_from_slice(&f.scale.unwrap_or(1.0).to_le_bytes());
+        d[160..160 + f.description.len()].copy_from_slice(f.description.as_bytes());
+        data.extend_from_slice(&d);
+    }
+    las::Vlr {
+        user_id: "LASF_Spec".into(),
+        record_id: 4,
+        description: "Extra bytes".into(),
+        data,
+    }
+}
 
 /// Points encoded as point format 6 records, ready for [`LasWriter::write_encoded`], with
 /// the header figures they add.
@@ -98,6 +208,9 @@ struct Stats {
     by_return: [u64; 15],
     min: [i32; 3],
     max: [i32; 3],
+    /// Earliest firing, nanoseconds of GPS time.
+    first_ns: i64,
+    by_class: [u64; 32],
 }
 
 impl Default for Stats {
@@ -107,6 +220,8 @@ impl Default for Stats {
             by_return: [0; 15],
             min: [i32::MAX; 3],
             max: [i32::MIN; 3],
+            first_ns: i64::MAX,
+            by_class: [0; 32],
         }
     }
 }
@@ -120,6 +235,7 @@ impl Stats {
         let m = |v: [i32; 3]| std::array::from_fn(|i| f64::from(v[i]) * SCALE_M + offset_m[i]);
         LasSummary {
             points: self.points,
+            by_class: self.by_class,
             min_m: m(self.min),
             max_m: m(self.max),
         }
@@ -133,6 +249,10 @@ impl Stats {
         for i in 0..3 {
             self.min[i] = self.min[i].min(o.min[i]);
             self.max[i] = self.max[i].max(o.max[i]);
+        }
+        self.first_ns = self.first_ns.min(o.first_ns);
+        for (a, b) in self.by_class.iter_mut().zip(&o.by_class) {
+            *a += b;
         }
     }
 }
@@ -176,11 +296,14 @@ impl Encoded {
 #[derive(Clone, Copy, Debug, PartialEq)]
 pub struct Encoder {
     offset_m: [f64; 3],
+    intensity: IntensityScale,
+    point_source_id: u16,
 }
 
 impl Encoder {
     /// An encoder for a file whose offsets are `offset_m` (rounded to whole metres, as the
-    /// file's are).
+    /// file's are), intensity scaled to 16 bits, point source id 1 ([`Encoder::for_file`] takes
+    /// them from a file's options).
     ///
     /// ```
     /// use fusion::writer::{Encoder, OutPoint, RECORD_LEN};
@@ -192,6 +315,17 @@ impl Encoder {
     pub fn new(offset_m: [f64; 3]) -> Encoder {
         Encoder {
             offset_m: offset_m.map(f64::round),
+            intensity: IntensityScale::Full16,
+            point_source_id: 1,
+        }
+    }
+
+    /// The encoder of a file written with `opts`.
+    pub fn for_file(opts: &LasOptions) -> Encoder {
+        Encoder {
+            intensity: opts.intensity,
+            point_source_id: opts.file_source_id,
+            ..Encoder::new(opts.offset_m)
         }
     }
 
@@ -225,19 +359,26 @@ impl Encoder {
             *lo = (*lo).min(v);
             *hi = (*hi).max(v);
         }
+        st.first_ns = st.first_ns.min(p.time.as_nanos());
         let mut rec = [0u8; RECORD_LEN];
         rec[0..4].copy_from_slice(&xyz[0].to_le_bytes());
         rec[4..8].copy_from_slice(&xyz[1].to_le_bytes());
         rec[8..12].copy_from_slice(&xyz[2].to_le_bytes());
-        rec[12..14].copy_from_slice(&u16::from(p.intensity).to_le_bytes());
+        let intensity = match self.intensity {
+            IntensityScale::Full16 => u16::from(p.intensity) * 257,
+            IntensityScale::Raw => u16::from(p.intensity),
+        };
+        rec[12..14].copy_from_slice(&intensity.to_le_bytes());
         rec[14] = (p.return_number & 0x0f) | (p.number_of_returns << 4);
-        rec[17] = p.laser_id;
-        // Scan angle in 0.006 degree steps (LAS 1.4 "scan angle", signed).
-        let angle =
-            round_i32((f64::from(p.scan_angle_deg) / 0.006).clamp(-30_000.0, 30_000.0)) as i16;
-        rec[18..20].copy_from_slice(&angle.to_le_bytes());
-        rec[20..22].copy_from_slice(&p.point_source_id.to_le_bytes());
+        rec[16] = p.classification;
+        st.by_class[usize::from(p.classification & 31)] += 1;
+        rec[20..22].copy_from_slice(&self.point_source_id.to_le_bytes());
         rec[22..30].copy_from_slice(&p.time.adjusted_standard_s().to_le_bytes());
+        rec[30] = p.laser_id;
+        let angle = round_i32((f64::from(p.vertical_angle_deg) * 100.0).clamp(-32_768.0, 32_767.0));
+        rec[31..33].copy_from_slice(&(angle as i16).to_le_bytes());
+        let sweep = u32::try_from(p.sweep).map_err(|_| self.sweep_too_large(p))?;
+        rec[33..37].copy_from_slice(&sweep.to_le_bytes());
         e.bytes.extend_from_slice(&rec);
         st.points += 1;
         let r = usize::from(p.return_number & 0x0f);
@@ -245,6 +386,12 @@ impl Encoder {
             st.by_return[r - 1] += 1;
         }
         Ok(())
+    }
+
+    /// The error for a point of a sweep past what 32 bits count (13 years at 10 Hz).
+    #[cold]
+    fn sweep_too_large(&self, p: &OutPoint) -> String {
+        format!("sweep index {} does not fit 32 bits", p.sweep)
     }
 
     /// The error for a point [`Encoder::push`] cannot write.
@@ -270,7 +417,7 @@ fn round_i32(v: f64) -> i32 {
 enum Sink {
     /// Compressed, through the `las` crate; detached from the file if abandoned, so the
     /// `las` writer's closing on drop cannot fail.
-    Laz(Box<las::Writer<Detachable>>, Detacher),
+    Laz(Box<las::Writer<Detachable>>, Detacher, File),
     /// Plain LAS: the header and VLRs the `las` crate made, then the records, past the page
     /// cache ([`crate::append`]).
     Las(Appender),
@@ -286,8 +433,10 @@ pub struct LasWriter {
     own: Option<Transaction>,
     sink: Option<Sink>,
     stats: Stats,
-    offset_m: [f64; 3],
+    encoder: Encoder,
     pending: Encoded,
+    /// The GUID's hash: the CRS, the offsets, then every record in order.
+    guid: Xxh3,
 }
 
 impl LasWriter {
@@ -297,7 +446,7 @@ impl LasWriter {
     /// ```
     /// use fusion::writer::{LasOptions, LasWriter, OutPoint};
     /// let path = std::env::temp_dir().join("fusion-doc.las");
-    /// let opts = LasOptions { wkt: "LOCAL_CS[\"sensor\"]".into(), offset_m: [0.0; 3], file_source_id: 1, system_identifier: "doc".into() };
+    /// let opts = LasOptions { wkt: "LOCAL_CS[\"sensor\"]".into(), offset_m: [0.0; 3], file_source_id: 1, system_identifier: "doc".into(), intensity: Default::default() };
     /// let mut w = LasWriter::create(&path, &opts).unwrap();
     /// w.write(&OutPoint { xyz_m: [1.0, 2.0, 3.0], return_number: 1, number_of_returns: 1, ..Default::default() }).unwrap();
     /// let s = w.finish().unwrap();
@@ -323,7 +472,9 @@ impl LasWriter {
             .is_some_and(|e| e.eq_ignore_ascii_case("laz"));
         let mut b = las::Builder::from((1, 4));
         b.point_format = las::point::Format::new(6).map_err(|e| err(e.to_string()))?;
+        b.point_format.extra_bytes = (RECORD_LEN - 30) as u16;
         b.point_format.is_compressed = compress;
+        b.vlrs.push(extra_bytes_vlr());
         b.gps_time_type = las::GpsTimeType::Standard;
         b.file_source_id = opts.file_source_id;
         b.system_identifier = opts.system_identifier.chars().take(32).collect();
@@ -342,10 +493,11 @@ impl LasWriter {
             .set_wkt_crs(opts.wkt.clone().into_bytes())
             .map_err(|e| err(e.to_string()))?;
         let sink = if compress {
+            let patch = tx.file(path)?;
             let (file, switch) = Detachable::new(tx.file(path)?);
             let writer = las::Writer::new(file, header);
             match writer {
-                Ok(w) => Sink::Laz(Box::new(w), switch),
+                Ok(w) => Sink::Laz(Box::new(w), switch, patch),
                 Err(e) => return Err(err(e.to_string())),
             }
         } else {
@@ -359,13 +511,20 @@ impl LasWriter {
                 .map_err(|e| err(e.to_string()))?;
             Sink::Las(out)
         };
+        let encoder = Encoder::for_file(opts);
+        let mut guid = Xxh3::new();
+        guid.update(opts.wkt.as_bytes());
+        for o in encoder.offset_m {
+            guid.update(&o.to_le_bytes());
+        }
         Ok(LasWriter {
             target: path.to_path_buf(),
             own: None,
             sink: Some(sink),
             stats: Stats::default(),
-            offset_m: opts.offset_m.map(f64::round),
+            encoder,
             pending: Encoded::default(),
+            guid,
         })
     }
 
@@ -383,9 +542,9 @@ impl LasWriter {
         Ok(())
     }
 
-    /// The encoder for this file's offsets.
+    /// The encoder for this file's offsets and intensity scale.
     pub fn encoder(&self) -> Encoder {
-        Encoder::new(self.offset_m)
+        self.encoder
     }
 
     /// Appends runs of records made by [`LasWriter::encoder`], in order: as they are to a
@@ -407,12 +566,13 @@ impl LasWriter {
             path: target.clone(),
             message: m,
         };
+        self.guid.update(&chunk.bytes);
         match self.sink.as_mut() {
             None => return Ok(()),
             Some(Sink::Las(out)) => out
                 .write_all(&chunk.bytes)
                 .map_err(|e| err(e.to_string()))?,
-            Some(Sink::Laz(w, _)) => {
+            Some(Sink::Laz(w, _, _)) => {
                 let mut format = *w.header().point_format();
                 format.is_compressed = false;
                 let data = las::PointDataBuilder::new()
@@ -436,55 +596,103 @@ impl LasWriter {
             path: self.target.clone(),
             message: m,
         };
+        let summary = self.stats.summary(self.encoder.offset_m);
+        let fields = HeaderFields {
+            stats: self.stats,
+            summary,
+            guid: guid_of(self.guid.digest128()),
+            day: (self.stats.points > 0).then(|| {
+                GpsTime::from_nanos(self.stats.first_ns)
+                    .to_utc()
+                    .year_and_day()
+            }),
+        };
         match self.sink.take() {
-            Some(Sink::Laz(mut w, switch)) => {
+            Some(Sink::Laz(mut w, switch, patch)) => {
                 if let Err(e) = w.close() {
                     switch.detach();
                     return Err(err(e.to_string()));
                 }
+                drop(w);
+                fields.patch(patch, false).map_err(|e| err(e.to_string()))?;
             }
             Some(Sink::Las(out)) => {
                 let file = out.finish().map_err(|e| err(e.to_string()))?;
-                patch_header(file, &self.stats, &self.stats.summary(self.offset_m))
-                    .map_err(|e| err(e.to_string()))?;
+                fields.patch(file, true).map_err(|e| err(e.to_string()))?;
             }
             None => {}
         }
         if let Some(tx) = self.own.take() {
             tx.commit()?;
         }
-        Ok(self.stats.summary(self.offset_m))
+        Ok(summary)
     }
 }
 
-/// Writes the counts, bounds and EVLR start of a plain LAS 1.4 file whose records end where
-/// the file ends (LAS 1.4 R15 table 3: legacy counts at 107 and 111, zero for point format 6;
-/// bounds at 179; start of first EVLR at 235; point count at 247; counts by return at 255).
-fn patch_header(mut file: File, s: &Stats, bounds_m: &LasSummary) -> std::io::Result<()> {
-    use std::io::{Seek, SeekFrom, Write};
-    let end = file.seek(SeekFrom::End(0))?;
-    let mut put = |at: u64, bytes: &[u8]| -> std::io::Result<()> {
-        file.seek(SeekFrom::Start(at))?;
-        file.write_all(bytes)
-    };
-    put(107, &[0u8; 24])?;
-    let mut bounds = Vec::with_capacity(48);
-    for (lo, hi) in bounds_m.min_m.iter().zip(&bounds_m.max_m) {
-        bounds.extend_from_slice(&hi.to_le_bytes());
-        bounds.extend_from_slice(&lo.to_le_bytes());
+/// The 16 GUID bytes of a 128-bit hash: a version 8 (custom) UUID, RFC 9562, as LAS stores a
+/// GUID (data 1 to 3 little-endian; the `las` crate reads them as the UUID's fields).
+fn guid_of(hash: u128) -> [u8; 16] {
+    let mut b = hash.to_be_bytes();
+    b[6] = (b[6] & 0x0f) | 0x80;
+    b[8] = (b[8] & 0x3f) | 0x80;
+    let mut le = b;
+    le[0..4].reverse();
+    le[4..6].reverse();
+    le[6..8].reverse();
+    le
+}
+
+/// What [`LasWriter::finish`] writes into the header once all records are out.
+struct HeaderFields {
+    stats: Stats,
+    summary: LasSummary,
+    guid: [u8; 16],
+    /// UTC year and day of year of the earliest point.
+    day: Option<(i32, u32)>,
+}
+
+impl HeaderFields {
+    /// Writes the GUID, creation day, zero legacy counts and bounds into a LAS 1.4 header,
+    /// and for a plain file (whose records end where the file ends, and whose header the
+    /// `las` crate wrote before any point) its counts and EVLR start too. LAS 1.4 R15
+    /// table 3: GUID at 8, day and year at 90, legacy counts at 107 and 111 (zero for point
+    /// format 6), bounds at 179, start of first EVLR at 235, point count at 247, counts by
+    /// return at 255.
+    fn patch(&self, mut file: File, plain: bool) -> std::io::Result<()> {
+        use std::io::{Seek, SeekFrom, Write};
+        let end = file.seek(SeekFrom::End(0))?;
+        let mut put = |at: u64, bytes: &[u8]| -> std::io::Result<()> {
+            file.seek(SeekFrom::Start(at))?;
+            file.write_all(bytes)
+        };
+        put(8, &self.guid)?;
+        let (year, day) = self.day.unwrap_or((0, 0));
+        let mut date = (day as u16).to_le_bytes().to_vec();
+        date.extend_from_slice(&(year.clamp(0, 65_535) as u16).to_le_bytes());
+        put(90, &date)?;
+        put(107, &[0u8; 24])?;
+        let mut bounds = Vec::with_capacity(48);
+        for (lo, hi) in self.summary.min_m.iter().zip(&self.summary.max_m) {
+            bounds.extend_from_slice(&hi.to_le_bytes());
+            bounds.extend_from_slice(&lo.to_le_bytes());
+        }
+        put(179, &bounds)?;
+        if plain {
+            put(235, &end.to_le_bytes())?;
+            put(247, &self.stats.points.to_le_bytes())?;
+            let s = &self.stats;
+            let by_return: Vec<u8> = s.by_return.iter().flat_map(|c| c.to_le_bytes()).collect();
+            put(255, &by_return)?;
+        }
+        Ok(())
     }
-    put(179, &bounds)?;
-    put(235, &end.to_le_bytes())?;
-    put(247, &s.points.to_le_bytes())?;
-    let by_return: Vec<u8> = s.by_return.iter().flat_map(|c| c.to_le_bytes()).collect();
-    put(255, &by_return)
 }
 
 impl Drop for LasWriter {
     /// An unfinished compressed file is cut off from its file first, so that the `las`
     /// writer's own closing cannot fail; the transaction removes the temporary.
     fn drop(&mut self) {
-        if let Some(Sink::Laz(_, switch)) = &self.sink {
+        if let Some(Sink::Laz(_, switch, _)) = &self.sink {
             switch.detach();
         }
     }

@@ -33,6 +33,9 @@ pub enum FusionMode {
 pub struct EstimateOptions {
     /// The output CRS.
     pub crs: CrsChoice,
+    /// Heights asked for over the CRS's own (`None`: what the CRS says, ellipsoidal unless a
+    /// compound CRS names a vertical one). Asking ellipsoidal of a compound CRS is an error.
+    pub heights: Option<crate::Heights>,
     /// Which projection library.
     pub backend: Backend,
     /// Process noise.
@@ -135,6 +138,7 @@ impl Default for EstimateOptions {
     fn default() -> Self {
         EstimateOptions {
             crs: CrsChoice::Utm,
+            heights: None,
             backend: Backend::Proj4rs,
             check_area: true,
             motion: MotionModel::CART,
@@ -245,7 +249,17 @@ pub fn estimate<S: AsRef<[Fix]>>(
             .then(i.cmp(j))
     });
     let first = all.first().ok_or(Error::NoData)?.1;
-    let crs = opts.crs.resolve(&first.position, opts.backend)?;
+    let mut crs = opts.crs.resolve(&first.position, opts.backend)?;
+    match opts.heights {
+        Some(h) if crs.heights() != crate::Heights::Ellipsoidal && h != crs.heights() => {
+            return Err(Error::Crs {
+                crs: crs.name(),
+                reason: format!("its heights are not the {h:?} heights asked for"),
+            });
+        }
+        Some(h) => crs = crs.with_heights(h)?,
+        None => {}
+    }
     if opts.check_area {
         crs.check_area(&first.position)?;
     }

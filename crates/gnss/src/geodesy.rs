@@ -97,6 +97,8 @@ impl Geodetic {
 /// // Budapest: the geoid lies about 43 m above the ellipsoid.
 /// let n = gnss::geoid_height_m(47.4979, 19.0402);
 /// assert!((n - 43.0).abs() < 1.0);
+/// // The egm2008 crate's own published value at 0 N, 0 E.
+/// assert_eq!(gnss::geoid_height_m(0.0, 0.0), f64::from(17.225f32));
 /// ```
 pub fn geoid_height_m(lat_deg: f64, lon_deg: f64) -> f64 {
     egm2008::geoid_height(lat_deg as f32, lon_deg as f32).map_or(0.0, f64::from)

@@ -41,7 +41,7 @@ mod stationary;
 mod trajectory;
 
 pub use accuracy::Uere;
-pub use crs::{utm_epsg, Backend, Crs, CrsChoice, MAX_SCALE_ERROR};
+pub use crs::{utm_epsg, Backend, Crs, CrsChoice, Heights, MAX_SCALE_ERROR};
 pub use error::{Error, Result};
 pub use estimate::{
     estimate, Doppler, EstimateOptions, EstimateReport, FusionMode, SourceBias, SourceReport,

@@ -110,6 +110,19 @@ impl UtcTime {
     pub fn seconds_since(self, other: UtcTime) -> f64 {
         (self.0 - other.0) as f64 * 1e-9
     }
+
+    /// The year and the day of the year (1 = 1 January) of this instant's UTC date, as a LAS
+    /// header's creation day holds them.
+    ///
+    /// ```
+    /// let t = timebase::UtcTime::from_civil(2024, 3, 1, 23, 59, 59, 0).unwrap();
+    /// assert_eq!(t.year_and_day(), (2024, 61)); // a leap year: 31 + 29 + 1
+    /// ```
+    pub fn year_and_day(self) -> (i32, u32) {
+        use chrono::Datelike;
+        let secs = self.0.div_euclid(NANOS_PER_SECOND);
+        chrono::DateTime::from_timestamp(secs, 0).map_or((1970, 1), |dt| (dt.year(), dt.ordinal()))
+    }
 }
 
 impl fmt::Display for UtcTime {

@@ -2,6 +2,7 @@
 
 use std::io::Write;
 
+use lidarfuse::fusion::writer::IntensityScale;
 use lidarfuse::fusion::{LasOptions, LasWriter, OutPoint};
 use lidarfuse::vlp16::{self, FrameReader, Point};
 
@@ -48,8 +49,9 @@ pub fn run(a: &DecodeArgs) -> anyhow::Result<()> {
     Ok(())
 }
 
-/// Writes the chosen frames as LAS/LAZ in the sensor frame: point source id = frame index
-/// (modulo 65536), scan angle = the return's elevation above the sensor's horizontal plane.
+/// Writes the chosen sweeps as LAS/LAZ in the sensor frame: `sweep` = the sweep's index,
+/// `vertical_angle_deg` = the laser's elevation (the model's table, or the return's own
+/// elevation for a laser the table lacks).
 fn run_las(
     a: &DecodeArgs,
     mut tx: lidarfuse::output::Transaction,
@@ -62,7 +64,13 @@ fn run_las(
         offset_m: [0.0; 3],
         file_source_id: 0,
         system_identifier: "Velodyne capture, sensor frame".into(),
+        intensity: if a.raw_intensity {
+            IntensityScale::Raw
+        } else {
+            IntensityScale::Full16
+        },
     };
+    let vertical = reader.detection().model.vertical_deg().to_vec();
     let mut w = LasWriter::staged(&mut tx, &a.output, &opts)?;
     let mut frames = 0u64;
     each_frame(reader, first, end, |frame| {
@@ -76,8 +84,12 @@ fn run_las(
                 return_number: p.ret.number(),
                 number_of_returns: p.ret.count(),
                 laser_id: p.laser_id,
-                scan_angle_deg: z.atan2(x.hypot(y)).to_degrees() as f32,
-                point_source_id: (frame.index % 65_536) as u16,
+                vertical_angle_deg: match vertical.get(usize::from(p.laser_id)) {
+                    Some(&d) => d as f32,
+                    None => z.atan2(x.hypot(y)).to_degrees() as f32,
+                },
+                sweep: frame.index,
+                classification: 0,
             })?;
         }
         Ok(())

@@ -1,11 +1,27 @@
-//! `lidarfuse info`: a capture's summary as text or JSON.
+//! `lidarfuse info`: a capture's summary, or a LAS/LAZ cloud's (`lasinfo`'s view), as text or
+//! JSON.
 
+use lidarfuse::fusion::cloud_info::{self, CloudInfo};
 use lidarfuse::vlp16::{self, Info};
 
 use crate::args::InfoArgs;
 
 /// Runs `lidarfuse info`.
 pub fn run(a: &InfoArgs) -> anyhow::Result<()> {
+    let path = &a.capture.capture;
+    let ext = path
+        .extension()
+        .and_then(|e| e.to_str())
+        .map(str::to_ascii_lowercase);
+    if matches!(ext.as_deref(), Some("las" | "laz")) {
+        let info = cloud_info::read(path)?;
+        if a.json {
+            say!("{}", serde_json::to_string_pretty(&info)?);
+        } else {
+            say!("{}", render_cloud(&info).trim_end_matches('\n'));
+        }
+        return Ok(());
+    }
     let options = vlp16::Options::try_from(&a.capture)?;
     let info = vlp16::info(&a.capture.capture, &options)?;
     if a.json {
@@ -14,6 +30,76 @@ pub fn run(a: &InfoArgs) -> anyhow::Result<()> {
         say!("{}", render(&info).trim_end_matches('\n'));
     }
     Ok(())
+}
+
+/// The human-readable summary of a cloud.
+fn render_cloud(i: &CloudInfo) -> String {
+    use std::fmt::Write;
+    let mut s = String::new();
+    let _ = writeln!(s, "{}", i.path);
+    let _ = writeln!(
+        s,
+        "  format       LAS {}, point format {}{}, {} bytes per point{}",
+        i.version,
+        i.point_format,
+        if i.compressed { " (LAZ)" } else { "" },
+        i.record_len,
+        if i.extra_bytes.is_empty() {
+            String::new()
+        } else {
+            format!(", extra bytes {}", i.extra_bytes.join(", "))
+        }
+    );
+    let _ = writeln!(
+        s,
+        "  made by      {} / {}, created {}",
+        i.generating_software,
+        i.system_identifier,
+        i.created.as_deref().unwrap_or("(no date)")
+    );
+    let _ = writeln!(
+        s,
+        "  guid         {}, file source {}",
+        i.guid, i.file_source_id
+    );
+    let _ = writeln!(s, "  crs          {}", i.crs.as_deref().unwrap_or("(none)"));
+    for (user, id, desc, len) in &i.vlrs {
+        let _ = writeln!(s, "  vlr          {user} {id}: {desc} ({len} bytes)");
+    }
+    let _ = writeln!(
+        s,
+        "  points       {} (header {})",
+        i.points, i.header_points
+    );
+    let _ = writeln!(s, "  scale        {:?} m, offset {:?} m", i.scale, i.offset);
+    let _ = writeln!(s, "  min          {:.3?}", i.min);
+    let _ = writeln!(s, "  max          {:.3?}", i.max);
+    let list = |m: &std::collections::BTreeMap<u8, u64>| {
+        m.iter()
+            .map(|(k, v)| format!("{k}: {v}"))
+            .collect::<Vec<_>>()
+            .join(", ")
+    };
+    let _ = writeln!(s, "  classes      {}", list(&i.by_class));
+    let _ = writeln!(s, "  returns      {}", list(&i.by_return));
+    if let Some([a, b]) = &i.utc {
+        let _ = writeln!(s, "  time         {a} .. {b} UTC");
+    } else if let Some([a, b]) = i.gps_time_s {
+        let _ = writeln!(s, "  gps time     {a:.6} .. {b:.6} s ({})", i.gps_time_type);
+    }
+    if let Some([a, b]) = i.intensity {
+        let _ = writeln!(s, "  intensity    {a} .. {b}");
+    }
+    if i.problems.is_empty() {
+        let _ = writeln!(
+            s,
+            "  checks       header counts and bounds agree with the points"
+        );
+    }
+    for p in &i.problems {
+        let _ = writeln!(s, "  problem      {p}");
+    }
+    s
 }
 
 /// The human-readable summary.

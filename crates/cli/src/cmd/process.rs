@@ -119,6 +119,12 @@ fn job(a: &ProcessArgs) -> anyhow::Result<Job> {
     if a.no_crop {
         config.stage.retain(|s| !matches!(s, StageConfig::Crop(_)));
     }
+    if a.raw_intensity {
+        config.output.intensity = fusion::writer::IntensityScale::Raw;
+    }
+    if a.no_ground_class {
+        config.output.classify_ground = false;
+    }
     if a.min_range.is_some() || a.max_range.is_some() {
         // The flags set the first range stage, or add one at the front.
         let idx = config

@@ -63,6 +63,10 @@ pub trait Stage: Send {
     fn process(&mut self, chunk: &mut Chunk);
     /// At the end of the input: hands out what the stage still holds (appended to `chunk`).
     fn finish(&mut self, _chunk: &mut Chunk) {}
+    /// Points it marked (given a class) instead of removing, so far.
+    fn marked(&self) -> u64 {
+        0
+    }
     /// For a sensor-frame stage that keeps or drops each point on its own, without state:
     /// its test. The pipeline runs such stages that open the list inside the decoder, on each
     /// point before it is stored ([`crate::source::SweepSource`]), instead of one pass over
@@ -253,14 +257,32 @@ mod tests {
             .collect();
         plane.push([1.0, 1.0, 3.0]);
         plane.push([-2.0, 0.5, 1.0]);
-        let mut o = outliers::Outliers::new(&outliers::OutlierOptions::default()).unwrap();
-        let mut c = chunk(vec![plane], 0.0);
+        let drop = outliers::OutlierOptions {
+            drop: true,
+            ..Default::default()
+        };
+        let mut o = outliers::Outliers::new(&drop).unwrap();
+        let mut c = chunk(vec![plane.clone()], 0.0);
         o.process(&mut c);
         assert!(c.placed.is_empty(), "held until its window ends");
         o.finish(&mut c);
         let kept = &c.placed[0].points;
         assert!(kept.iter().all(|p| p.xyz_m[2] == 0.0));
         assert!(kept.len() >= 2400, "{}", kept.len());
+        // By default the same points are marked noise (class 7) and all stay, in order.
+        let mut o = outliers::Outliers::new(&outliers::OutlierOptions::default()).unwrap();
+        let mut c = chunk(vec![plane], 0.0);
+        o.process(&mut c);
+        o.finish(&mut c);
+        let all = &c.placed[0].points;
+        assert_eq!(all.len(), 2502);
+        let clean: Vec<_> = all.iter().filter(|p| p.classification == 0).collect();
+        assert_eq!(clean.len(), kept.len());
+        assert!(clean.iter().zip(kept).all(|(a, b)| a.xyz_m == b.xyz_m));
+        assert!(all[2500..]
+            .iter()
+            .all(|p| p.classification == crate::writer::class::NOISE));
+        assert_eq!(o.marked(), 2502 - kept.len() as u64);
     }
 
     /// The first sweep starting in each second is kept.

@@ -1,6 +1,8 @@
-//! Statistical outlier removal (as PCL's): a point whose mean distance to its nearest
-//! neighbours is more than a number of standard deviations above the mean of that figure is
-//! removed: lone returns of dust, rain, glass and mixed pixels at edges.
+//! Statistical outliers (PCL's test): a point whose mean distance to its nearest neighbours is
+//! more than a number of standard deviations above the mean of that figure is marked noise
+//! (ASPRS class 7), or removed with `drop = true`: lone returns of dust, rain, glass and mixed
+//! pixels at edges. Marked, they stay in the cloud for a user to see or filter (PDAL's
+//! `filters.outlier` marks the same way).
 //!
 //! Neighbours are searched with kiddo's k-d tree inside windows of whole seconds of GPS time
 //! (every point of a window against every other), so memory is bounded by one window and the
@@ -14,6 +16,7 @@ use serde::{Deserialize, Serialize};
 
 use super::{invalid, Chunk, Stage, StageFrame};
 use crate::place::Placed;
+use crate::writer::class;
 
 /// The test.
 #[derive(Clone, Copy, Debug, PartialEq, Serialize, Deserialize)]
@@ -25,6 +28,8 @@ pub struct OutlierOptions {
     pub std_ratio: f64,
     /// Window, whole seconds of GPS time (default 2).
     pub window_s: u32,
+    /// Remove outliers instead of marking them class 7 (default false).
+    pub drop: bool,
 }
 
 impl Default for OutlierOptions {
@@ -33,6 +38,7 @@ impl Default for OutlierOptions {
             neighbours: 8,
             std_ratio: 3.0,
             window_s: 2,
+            drop: false,
         }
     }
 }
@@ -44,6 +50,8 @@ pub struct Outliers {
     /// Sweeps of the window being filled, and its index.
     held: Vec<Placed>,
     window: Option<i64>,
+    /// Points marked noise so far.
+    marked: u64,
 }
 
 impl Outliers {
@@ -64,6 +72,7 @@ impl Outliers {
             opts: *o,
             held: Vec::new(),
             window: None,
+            marked: 0,
         })
     }
 
@@ -105,13 +114,18 @@ impl Outliers {
         let mean = mean_d.iter().sum::<f64>() / n;
         let var = mean_d.iter().map(|d| (d - mean).powi(2)).sum::<f64>() / n;
         let limit = mean + self.opts.std_ratio * var.sqrt();
-        let mut i = 0;
+        let mut outlying = mean_d.iter().map(|&d| d > limit);
         for s in &mut sweeps {
-            s.points.retain(|_| {
-                let keep = mean_d[i] <= limit;
-                i += 1;
-                keep
-            });
+            if self.opts.drop {
+                s.points.retain(|_| !outlying.next().unwrap_or(false));
+                continue;
+            }
+            for p in &mut s.points {
+                if outlying.next().unwrap_or(false) {
+                    p.classification = class::NOISE;
+                    self.marked += 1;
+                }
+            }
         }
         sweeps
     }
@@ -141,5 +155,9 @@ impl Stage for Outliers {
 
     fn finish(&mut self, chunk: &mut Chunk) {
         chunk.placed.extend(self.flush());
+    }
+
+    fn marked(&self) -> u64 {
+        self.marked
     }
 }

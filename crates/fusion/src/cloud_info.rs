@@ -1,0 +1,301 @@
+//! What a LAS/LAZ file holds, read back as `lasinfo` or `pdal info` tell it: the header, the
+//! VLRs, the CRS, and one streaming pass over the points (their extent checked against the
+//! header's bounds and counts, counts per class and return, GPS time span, intensity range).
+//! It reads any LAS 1.0-1.4 file the `las` crate reads, ours or anyone's.
+
+use std::collections::BTreeMap;
+use std::path::Path;
+
+use serde::Serialize;
+
+use crate::{Error, Result};
+
+/// Points decoded per batch: memory stays flat whatever the file's size.
+const BATCH: u64 = 262_144;
+
+/// A cloud read back.
+#[derive(Clone, Debug, Serialize)]
+pub struct CloudInfo {
+    /// The file.
+    pub path: String,
+    /// LAS version, `1.4`.
+    pub version: String,
+    /// Point data record format, 0..10.
+    pub point_format: u8,
+    /// Whether the points are LAZ compressed.
+    pub compressed: bool,
+    /// Bytes of one record.
+    pub record_len: u16,
+    /// Extra bytes fields by name, in record order (the Extra Bytes VLR's).
+    pub extra_bytes: Vec<String>,
+    /// The header's system identifier and generating software.
+    pub system_identifier: String,
+    /// See `system_identifier`.
+    pub generating_software: String,
+    /// The creation day, `YYYY-MM-DD`, if set.
+    pub created: Option<String>,
+    /// Project GUID.
+    pub guid: String,
+    /// File source id.
+    pub file_source_id: u16,
+    /// GPS time type: `week` (seconds of the GPS week) or `standard` (adjusted standard GPS
+    /// time, GPS seconds minus 1e9).
+    pub gps_time_type: String,
+    /// The header's point count.
+    pub header_points: u64,
+    /// The header's legacy (32-bit) point count and counts by return 1..5, as stored.
+    pub legacy_counts: [u32; 6],
+    /// Scale, metres per step, and offset, metres, of x, y, z.
+    pub scale: [f64; 3],
+    /// See `scale`.
+    pub offset: [f64; 3],
+    /// The header's bounds, CRS units.
+    pub header_min: [f64; 3],
+    /// See `header_min`.
+    pub header_max: [f64; 3],
+    /// The VLRs and EVLRs: user id, record id, description, bytes.
+    pub vlrs: Vec<(String, u16, String, usize)>,
+    /// The CRS by name where lidarfuse knows it, else the WKT's first words; `None` without a
+    /// CRS record.
+    pub crs: Option<String>,
+    /// The points read.
+    pub points: u64,
+    /// Their extent, CRS units (zero when there are none).
+    pub min: [f64; 3],
+    /// See `min`.
+    pub max: [f64; 3],
+    /// Points per ASPRS class.
+    pub by_class: BTreeMap<u8, u64>,
+    /// Points per return number.
+    pub by_return: BTreeMap<u8, u64>,
+    /// Earliest and latest GPS time as stored, seconds (of the time type above).
+    pub gps_time_s: Option<[f64; 2]>,
+    /// Earliest and latest point as UTC (for standard GPS time).
+    pub utc: Option<[String; 2]>,
+    /// Smallest and largest intensity.
+    pub intensity: Option<[u16; 2]>,
+    /// What does not hold together: counts or bounds that disagree with the points, legacy
+    /// counts where LAS 1.4 wants zero. Empty for a conformant file.
+    pub problems: Vec<String>,
+}
+
+/// Reads `path`'s header and VLRs and streams its points once.
+///
+/// ```no_run
+/// let info = fusion::cloud_info::read("cloud.laz".as_ref()).unwrap();
+/// assert!(info.problems.is_empty(), "{:?}", info.problems);
+/// println!("{} points of classes {:?}", info.points, info.by_class);
+/// ```
+pub fn read(path: &Path) -> Result<CloudInfo> {
+    let err = |m: String| Error::Input {
+        message: format!("{}: {m}", path.display()),
+    };
+    let mut file = std::fs::File::open(path).map_err(|e| err(e.to_string()))?;
+    let raw = las::raw::Header::read_from(&mut file).map_err(|e| err(e.to_string()))?;
+    drop(file);
+    let mut reader = las::Reader::from_path(path).map_err(|e| err(e.to_string()))?;
+    let h = reader.header().clone();
+    let t = h.transforms();
+    let b = h.bounds();
+    let mut info = CloudInfo {
+        path: path.display().to_string(),
+        version: format!("{}.{}", h.version().major, h.version().minor),
+        point_format: h.point_format().to_u8().unwrap_or(u8::MAX),
+        compressed: h.point_format().is_compressed,
+        record_len: h.point_format().len(),
+        extra_bytes: extra_names(&h),
+        system_identifier: h.system_identifier().to_string(),
+        generating_software: h.generating_software().to_string(),
+        created: h.date().map(|d| d.to_string()),
+        guid: guid_text(raw.guid),
+        file_source_id: h.file_source_id(),
+        gps_time_type: match h.gps_time_type() {
+            las::GpsTimeType::Week => "week".into(),
+            las::GpsTimeType::Standard => "standard".into(),
+        },
+        header_points: h.number_of_points(),
+        legacy_counts: {
+            let r = raw.number_of_points_by_return;
+            [raw.number_of_point_records, r[0], r[1], r[2], r[3], r[4]]
+        },
+        scale: [t.x.scale, t.y.scale, t.z.scale],
+        offset: [t.x.offset, t.y.offset, t.z.offset],
+        header_min: [b.min.x, b.min.y, b.min.z],
+        header_max: [b.max.x, b.max.y, b.max.z],
+        vlrs: h
+            .all_vlrs()
+            .map(|v| {
+                (
+                    v.user_id.clone(),
+                    v.record_id,
+                    v.description.clone(),
+                    v.data.len(),
+                )
+            })
+            .collect(),
+        crs: crs_name(&h),
+        points: 0,
+        min: [f64::INFINITY; 3],
+        max: [f64::NEG_INFINITY; 3],
+        by_class: BTreeMap::new(),
+        by_return: BTreeMap::new(),
+        gps_time_s: None,
+        utc: None,
+        intensity: None,
+        problems: Vec::new(),
+    };
+    let mut pd = las::PointDataBuilder::new().for_header(&h).build();
+    let mut time = [f64::INFINITY, f64::NEG_INFINITY];
+    let mut intensity = [u16::MAX, 0];
+    loop {
+        let n = reader
+            .fill_points(BATCH, &mut pd)
+            .map_err(|e| err(format!("after point {}: {e}", info.points)))?;
+        if n == 0 {
+            break;
+        }
+        info.points += n;
+        for (axis, values) in [
+            pd.x().collect::<Vec<_>>(),
+            pd.y().collect(),
+            pd.z().collect(),
+        ]
+        .iter()
+        .enumerate()
+        {
+            for &v in values {
+                info.min[axis] = info.min[axis].min(v);
+                info.max[axis] = info.max[axis].max(v);
+            }
+        }
+        for c in pd.classification() {
+            *info.by_class.entry(c).or_default() += 1;
+        }
+        for r in pd.return_number() {
+            *info.by_return.entry(r).or_default() += 1;
+        }
+        for i in pd.intensity() {
+            intensity = [intensity[0].min(i), intensity[1].max(i)];
+        }
+        if let Some(ts) = pd.gps_time() {
+            for t in ts {
+                time = [time[0].min(t), time[1].max(t)];
+            }
+        }
+    }
+    if info.points == 0 {
+        info.min = [0.0; 3];
+        info.max = [0.0; 3];
+    } else {
+        info.intensity = Some(intensity);
+        if time[0] <= time[1] {
+            info.gps_time_s = Some(time);
+            if info.gps_time_type == "standard" {
+                let utc = |s: f64| {
+                    let gps = timebase::GpsTime::from_nanos(((s + 1e9) * 1e9).round() as i64);
+                    gps.to_utc().to_string()
+                };
+                info.utc = Some([utc(time[0]), utc(time[1])]);
+            }
+        }
+    }
+    info.problems = problems(&info, &h);
+    Ok(info)
+}
+
+/// A LAS GUID as text: data 1, 2 and 3 are little-endian integers (LAS 1.4 R15 table 3), as
+/// laspy and LAStools print them.
+fn guid_text(b: [u8; 16]) -> String {
+    let hex = |r: &[u8]| r.iter().map(|x| format!("{x:02x}")).collect::<String>();
+    let rev = |r: &[u8]| hex(&r.iter().rev().copied().collect::<Vec<_>>());
+    format!(
+        "{}-{}-{}-{}-{}",
+        rev(&b[0..4]),
+        rev(&b[4..6]),
+        rev(&b[6..8]),
+        hex(&b[8..10]),
+        hex(&b[10..16])
+    )
+}
+
+/// The names of the Extra Bytes VLR's fields (LAS 1.4 R15 table 24: 192 bytes each, the name
+/// at 4..36).
+fn extra_names(h: &las::Header) -> Vec<String> {
+    h.all_vlrs()
+        .filter(|v| v.user_id == "LASF_Spec" && v.record_id == 4)
+        .flat_map(|v| v.data.chunks_exact(192))
+        .map(|d| {
+            let name = &d[4..36];
+            let end = name.iter().position(|&b| b == 0).unwrap_or(name.len());
+            String::from_utf8_lossy(&name[..end]).into_owned()
+        })
+        .collect()
+}
+
+/// The CRS of the WKT record: lidarfuse's name for it where it reads it, else its first words;
+/// GeoTIFF keys are named as such.
+fn crs_name(h: &las::Header) -> Option<String> {
+    let wkt = h
+        .all_vlrs()
+        .find(|v| v.user_id == "LASF_Projection" && v.record_id == 2112)
+        .map(|v| {
+            String::from_utf8_lossy(&v.data)
+                .trim_end_matches('\0')
+                .to_string()
+        });
+    match wkt {
+        Some(w) => Some(match gnss::Crs::from_wkt(&w) {
+            Ok(crs) => crs.name(),
+            Err(_) => w.chars().take(80).collect(),
+        }),
+        None => h
+            .all_vlrs()
+            .any(|v| v.user_id == "LASF_Projection" && v.record_id == 34735)
+            .then(|| "GeoTIFF keys (no WKT)".into()),
+    }
+}
+
+/// What disagrees: the header's count against the points read, its bounds against their
+/// extent (beyond half a scale step), and legacy counts in a LAS 1.4 file of point format 6
+/// and up, which the spec wants zero.
+fn problems(i: &CloudInfo, h: &las::Header) -> Vec<String> {
+    let mut p = Vec::new();
+    if i.header_points != i.points {
+        p.push(format!(
+            "the header counts {} points, the file holds {}",
+            i.header_points, i.points
+        ));
+    }
+    if i.points > 0 {
+        for axis in 0..3 {
+            let half = i.scale[axis] / 2.0;
+            let (lo, hi) = (i.header_min[axis], i.header_max[axis]);
+            if (lo - i.min[axis]).abs() > half || (hi - i.max[axis]).abs() > half {
+                p.push(format!(
+                    "{} bounds {lo}..{hi} in the header, {}..{} in the points",
+                    ["x", "y", "z"][axis],
+                    i.min[axis],
+                    i.max[axis]
+                ));
+            }
+        }
+    }
+    let v = h.version();
+    if (v.major, v.minor) >= (1, 4) && i.point_format >= 6 && i.legacy_counts.iter().any(|&c| c > 0)
+    {
+        p.push(format!(
+            "legacy point counts {:?} in a LAS 1.4 file of point format {} (the spec wants 0)",
+            i.legacy_counts, i.point_format
+        ));
+    }
+    for (r, n) in &i.by_return {
+        if let Some(hn) = h.number_of_points_by_return(*r) {
+            if hn != *n {
+                p.push(format!(
+                    "the header counts {hn} points of return {r}, the file holds {n}"
+                ));
+            }
+        }
+    }
+    p
+}
