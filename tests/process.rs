@@ -426,3 +426,85 @@ fn the_library_call_does_the_whole_job() {
     assert!(out.status.success(), "{}", text(&out.stderr));
     assert!(std::fs::read(&lib).unwrap() == std::fs::read(&cli).unwrap());
 }
+
+/// The verdict on a drive with an RTK dropout from 4 s to 10 s (RTK log alone, so nothing
+/// covers it): the shares by RTK state and by sigma band add up to the points written, most
+/// are fixed, some have no fix, and the longest span above survey grade is the dropout, named
+/// with its UTC times (the drive starts 2019-10-14T18:40:00Z) and state `none`, in the report
+/// and on the terminal.
+#[test]
+fn verdict_names_the_dropout() {
+    let dir = scratch("process_verdict");
+    let p = |x: &std::path::Path| x.to_str().unwrap().to_string();
+    let sim = dir.join("sim");
+    let out = lidarfuse(&[
+        "simulate",
+        "--duration",
+        "14",
+        "--dropout",
+        "4..10",
+        "--no-float",
+        "-o",
+        &p(&sim),
+    ]);
+    assert!(out.status.success(), "{}", text(&out.stderr));
+    let cloud = dir.join("c.las");
+    let out = lidarfuse(&[
+        "process",
+        &p(&sim.join("capture.pcap")),
+        "--gnss",
+        &p(&sim.join("rtk.nmea")),
+        "-o",
+        &p(&cloud),
+    ]);
+    assert!(out.status.success(), "{}", text(&out.stderr));
+    let said = format!("{}{}", text(&out.stdout), text(&out.stderr));
+    let r: serde_json::Value =
+        serde_json::from_str(&std::fs::read_to_string(dir.join("c.report.json")).unwrap()).unwrap();
+    let v = &r["verdict"];
+    let written = r["points"]["written"].as_u64().unwrap();
+    let states = v["by_rtk_state"].as_object().unwrap();
+    let sum: u64 = states.values().map(|s| s["points"].as_u64().unwrap()).sum();
+    assert_eq!(sum, written, "{v}");
+    let bands: u64 = v["by_sigma_band"]
+        .as_array()
+        .unwrap()
+        .iter()
+        .map(|b| b[1]["points"].as_u64().unwrap())
+        .sum();
+    assert_eq!(bands, written);
+    let share = |k: &str| states[k]["share"].as_f64().unwrap();
+    // 6 s of 14 without fixes, less the 1.5 s a fix's state reaches either side.
+    assert!(share("none") > 0.15 && share("none") < 0.40, "{v}");
+    assert!(share("fixed") > 0.55, "{v}");
+    let span = &v["spans"][0];
+    // Its edges are within a fix's reach, so they count as fixed.
+    assert!(
+        span["states"]
+            .as_array()
+            .unwrap()
+            .contains(&serde_json::json!("none")),
+        "{v}"
+    );
+    let secs = |key: &str| -> f64 {
+        let t = span[key].as_str().unwrap();
+        let s: f64 = t[17..t.len() - 1].parse().unwrap();
+        assert!(t.starts_with("2019-10-14T18:40:"), "{t}");
+        s
+    };
+    let (a, b) = (secs("start_utc"), secs("end_utc"));
+    // The smoothed sigma grows past 5 cm about a second before the last fix (the smoother
+    // sees the gap coming) and falls back at the first fix after it.
+    assert!(
+        (2.5..=5.0).contains(&a) && (9.5..=11.5).contains(&b),
+        "{span}"
+    );
+    assert!(span["max_sigma_m"].as_f64().unwrap() >= 0.05);
+    let survey = v["survey_grade"]["share"].as_f64().unwrap();
+    assert!(survey > 0.5 && survey < 0.95, "{v}");
+    assert!(
+        said.contains("verdict: ") && said.contains("survey grade"),
+        "{said}"
+    );
+    assert!(said.contains(span["start_utc"].as_str().unwrap()), "{said}");
+}

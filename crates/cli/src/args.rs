@@ -201,7 +201,7 @@ pub struct SimulateArgs {
     pub output: PathBuf,
     /// One of the accuracy suite's scenarios (scene, drive, rig and receiver together; see
     /// --list-scenarios) instead of the built-in walk. Only --duration and --format still apply.
-    #[arg(long, value_name = "NAME", conflicts_with_all = ["scene", "path", "seed", "lidar_position", "boresight", "lever_arm", "no_float", "no_dropout", "no_operator", "no_resonance"])]
+    #[arg(long, value_name = "NAME", conflicts_with_all = ["scene", "path", "seed", "lidar_position", "boresight", "lever_arm", "no_float", "no_dropout", "dropout", "no_operator", "no_resonance"])]
     pub scenario: Option<String>,
     /// List the accuracy suite's scenarios (name and what each tests) and exit.
     #[arg(long)]
@@ -263,8 +263,11 @@ pub struct SimulateArgs {
     #[arg(long)]
     pub no_float: bool,
     /// RTK without the canopy dropout.
-    #[arg(long)]
+    #[arg(long, conflicts_with = "dropout")]
     pub no_dropout: bool,
+    /// The RTK dropout at these seconds of the drive instead of the default 160..180.
+    #[arg(long, value_parser = parse_span_s, value_name = "A..B")]
+    pub dropout: Option<[f64; 2]>,
     /// No roll and pitch oscillation of the cart.
     #[arg(long)]
     pub no_resonance: bool,
@@ -634,6 +637,20 @@ fn parse_frames(s: &str) -> Result<(u64, u64), String> {
             Ok((a, a + 1))
         }
     }
+}
+
+/// Parses `A..B`, seconds, `A < B`.
+fn parse_span_s(s: &str) -> Result<[f64; 2], String> {
+    let bad = || format!("'{s}' is not a span of seconds like 30..45");
+    let (a, b) = s.split_once("..").ok_or_else(bad)?;
+    let (a, b): (f64, f64) = (
+        a.trim().parse().map_err(|_| bad())?,
+        b.trim().parse().map_err(|_| bad())?,
+    );
+    if !(a.is_finite() && b.is_finite() && a < b) {
+        return Err(bad());
+    }
+    Ok([a, b])
 }
 
 /// Parses `YYYY-MM-DDTHH:MM:SS[.fff][Z]` as UTC.

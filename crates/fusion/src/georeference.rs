@@ -55,6 +55,8 @@ pub struct Georeferenced {
     pub poses: Option<(PoseTrack, PoseReport)>,
     /// How LiDAR and GNSS were put on one time base.
     pub time_sync: TimeSync,
+    /// How much of the cloud is survey grade, by RTK state and trajectory sigma.
+    pub verdict: crate::verdict::Verdict,
     /// What decoding the capture counted, skipped and lost (damaged places, dropped packets).
     pub capture: vlp16::Stats,
     /// What the capture's first look found (model, sensors, timing).
@@ -220,6 +222,7 @@ pub fn georeference(
     let las = writer.finish()?;
     phase("pipeline", &mut phases);
     let time_sync = time_sync(&reader, config, &trajectory, &report);
+    let verdict = crate::verdict::verdict(&las.by_second, &trajectory, inputs.fixes);
     Ok(Georeferenced {
         trajectory,
         estimate,
@@ -227,6 +230,7 @@ pub fn georeference(
         las,
         poses: estimated,
         time_sync,
+        verdict,
         capture: reader.stats(),
         detection: reader.detection().clone(),
         phases,

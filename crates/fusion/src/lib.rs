@@ -65,6 +65,7 @@ pub mod source;
 pub mod stages;
 #[cfg(test)]
 mod test_util;
+pub mod verdict;
 pub mod voxel;
 pub mod writer;
 

@@ -115,12 +115,15 @@ pub struct LasOptions {
 }
 
 /// What was written.
-#[derive(Clone, Copy, Debug, Default, PartialEq)]
+#[derive(Clone, Debug, Default, PartialEq)]
 pub struct LasSummary {
     /// Points written.
     pub points: u64,
     /// Points of each ASPRS class 0..31 ([`class`]).
     pub by_class: [u64; 32],
+    /// Points by whole second of GPS time (seconds since the GPS epoch, points), in time
+    /// order: what [`crate::verdict`] weighs the trajectory's quality by.
+    pub by_second: Vec<(i64, u64)>,
     /// Smallest x, y, z, metres.
     pub min_m: [f64; 3],
     /// Largest x, y, z, metres.
@@ -202,7 +205,7 @@ pub struct Encoded {
 }
 
 /// Header figures of a run of records: counts per return and integer bounds.
-#[derive(Clone, Copy, Debug, PartialEq, Eq)]
+#[derive(Clone, Debug, PartialEq, Eq)]
 struct Stats {
     points: u64,
     by_return: [u64; 15],
@@ -211,6 +214,8 @@ struct Stats {
     /// Earliest firing, nanoseconds of GPS time.
     first_ns: i64,
     by_class: [u64; 32],
+    /// Points by GPS second, in the order they came (a second may recur).
+    by_second: Vec<(i64, u64)>,
 }
 
 impl Default for Stats {
@@ -222,6 +227,7 @@ impl Default for Stats {
             max: [i32::MIN; 3],
             first_ns: i64::MAX,
             by_class: [0; 32],
+            by_second: Vec::new(),
         }
     }
 }
@@ -233,9 +239,19 @@ impl Stats {
             return LasSummary::default();
         }
         let m = |v: [i32; 3]| std::array::from_fn(|i| f64::from(v[i]) * SCALE_M + offset_m[i]);
+        let mut by_second = self.by_second.clone();
+        by_second.sort_unstable();
+        by_second.dedup_by(|b, a| {
+            let same = a.0 == b.0;
+            if same {
+                a.1 += b.1;
+            }
+            same
+        });
         LasSummary {
             points: self.points,
             by_class: self.by_class,
+            by_second,
             min_m: m(self.min),
             max_m: m(self.max),
         }
@@ -253,6 +269,9 @@ impl Stats {
         self.first_ns = self.first_ns.min(o.first_ns);
         for (a, b) in self.by_class.iter_mut().zip(&o.by_class) {
             *a += b;
+        }
+        for &(sec, n) in &o.by_second {
+            add_second(&mut self.by_second, sec, n);
         }
     }
 }
@@ -360,6 +379,11 @@ impl Encoder {
             *hi = (*hi).max(v);
         }
         st.first_ns = st.first_ns.min(p.time.as_nanos());
+        add_second(
+            &mut st.by_second,
+            p.time.as_nanos().div_euclid(1_000_000_000),
+            1,
+        );
         let mut rec = [0u8; RECORD_LEN];
         rec[0..4].copy_from_slice(&xyz[0].to_le_bytes());
         rec[4..8].copy_from_slice(&xyz[1].to_le_bytes());
@@ -401,6 +425,16 @@ impl Encoder {
             "coordinate {:?} m is out of reach of the file's offset {:?} m",
             p.xyz_m, self.offset_m
         )
+    }
+}
+
+/// Counts `n` points in second `sec`: onto the last entry when it is that second (points come
+/// in time order, so this is nearly always), else a new entry.
+#[inline]
+fn add_second(v: &mut Vec<(i64, u64)>, sec: i64, n: u64) {
+    match v.last_mut() {
+        Some((s, count)) if *s == sec => *count += n,
+        _ => v.push((sec, n)),
     }
 }
 
@@ -598,8 +632,8 @@ impl LasWriter {
         };
         let summary = self.stats.summary(self.encoder.offset_m);
         let fields = HeaderFields {
-            stats: self.stats,
-            summary,
+            stats: self.stats.clone(),
+            summary: summary.clone(),
             guid: guid_of(self.guid.digest128()),
             day: (self.stats.points > 0).then(|| {
                 GpsTime::from_nanos(self.stats.first_ns)

@@ -293,6 +293,22 @@ fn summarise(job: &Job, o: &Outcome, verbose: bool) {
         o.seconds,
         r.points_in as f64 / o.seconds.max(1e-9) * 1e-6
     );
+    say!("verdict: {}", o.run.verdict.summary);
+    let states: Vec<String> = o
+        .run
+        .verdict
+        .by_rtk_state
+        .iter()
+        .map(|(k, s)| format!("{k} {:.1} %", s.share * 100.0))
+        .collect();
+    say!("  points by RTK state: {}", states.join(", "));
+    let classes = &o.run.las.by_class;
+    say!(
+        "  classes: ground (2) {}, noise (7) {}, unclassified (0) {}",
+        classes[2],
+        classes[7],
+        classes[0]
+    );
     let c = &r.consistency;
     if let (Some(moved), Some(moved_p90)) = (c.misalignment_median_m, c.misalignment_p90_m) {
         let flagged: Vec<String> = c
@@ -399,8 +415,16 @@ fn write_sidecars(
         None if job.config.pose.estimator => tx.discard(&poses_csv)?,
         None => {}
     }
+    let las = &o.run.las;
+    let classes: serde_json::Map<_, _> = las
+        .by_class
+        .iter()
+        .enumerate()
+        .filter(|(_, &n)| n > 0)
+        .map(|(c, &n)| (c.to_string(), serde_json::json!(n)))
+        .collect();
     let json = serde_json::json!({
-        "capture": job.capture,
+        "capture_file": job.capture,
         "output": job.output,
         "crs": trajectory.crs().name(),
         "gnss": o.logs,
@@ -415,6 +439,14 @@ fn write_sidecars(
         "detection": o.run.detection,
         "config": job.config,
         "points": o.run.report,
+        "cloud": {
+            "points": las.points,
+            "min_m": las.min_m,
+            "max_m": las.max_m,
+            "by_class": classes,
+            "heights": trajectory.crs().heights(),
+        },
+        "verdict": o.run.verdict,
         "seconds": started.elapsed().as_secs_f64(),
         "seconds_by_phase": o.phases.iter().map(|(k, v)| (k.to_string(), serde_json::json!(v))).collect::<serde_json::Map<_, _>>(),
     });

@@ -77,6 +77,9 @@ fn inputs(a: &SimulateArgs) -> anyhow::Result<(SceneFile, PathFile, SimConfig)> 
     if a.no_dropout {
         cfg.rtk.dropouts.clear();
     }
+    if let Some(span) = a.dropout {
+        cfg.rtk.dropouts = vec![span];
+    }
     cfg.stonex_utc_offset_s = a.stonex_utc_offset;
     Ok((scene, path, cfg))
 }
