@@ -508,3 +508,205 @@ fn verdict_names_the_dropout() {
     );
     assert!(said.contains(span["start_utc"].as_str().unwrap()), "{said}");
 }
+
+/// The trajectory files of a run: the CSV's RTK state and source names per sample and its
+/// LAS time column (GPS seconds less 1e9, to the nanosecond); the GeoJSON (RFC 7946) read as
+/// JSON, coordinates to 7 decimals; the SBET one 136-byte record per CSV row whose time is the
+/// second of the GPS week, position the GeoJSON's in radians, and heading the vehicle's grid
+/// yaw turned to true north by UTM 34N's meridian convergence at the site (a hand formula:
+/// atan(tan(lon - 21 deg) sin lat), added to the grid azimuth).
+#[test]
+fn trajectory_files_carry_state_names_and_times() {
+    let dir = scratch("process_trajectory_files");
+    let p = |x: &std::path::Path| x.to_str().unwrap().to_string();
+    let sim = dir.join("sim");
+    let out = lidarfuse(&["simulate", "--duration", "6", "-o", &p(&sim)]);
+    assert!(out.status.success(), "{}", text(&out.stderr));
+    let cloud = dir.join("c.las");
+    let out = lidarfuse(&[
+        "process",
+        &p(&sim.join("capture.pcap")),
+        "--gnss",
+        &p(&sim.join("rtk.nmea")),
+        "--gnss",
+        &p(&sim.join("phone.csv")),
+        "-o",
+        &p(&cloud),
+    ]);
+    assert!(out.status.success(), "{}", text(&out.stderr));
+    let csv = std::fs::read_to_string(dir.join("c.trajectory.csv")).unwrap();
+    let mut lines = csv.lines();
+    let header: Vec<&str> = lines.next().unwrap().split(',').collect();
+    let col = |name: &str| header.iter().position(|h| *h == name).unwrap();
+    let rows: Vec<Vec<&str>> = lines.map(|l| l.split(',').collect()).collect();
+    assert!(rows.len() > 10);
+    let mut names = std::collections::BTreeSet::new();
+    for r in &rows {
+        assert_eq!(r.len(), header.len());
+        assert_eq!(r[col("rtk_state")], "fixed", "{r:?}");
+        names.extend(r[col("sources")].split('+'));
+        let (gps, las) = (r[col("gps_time_s")], r[col("las_gps_time_s")]);
+        assert_eq!(&gps[..1], "1");
+        assert_eq!(&gps[1..], las.trim_start_matches('0'), "{gps} vs {las}");
+        assert!(!r[col("vehicle_roll_deg")].is_empty());
+    }
+    assert_eq!(
+        names.into_iter().collect::<Vec<_>>(),
+        ["phone.csv", "rtk.nmea"]
+    );
+    let gj: serde_json::Value =
+        serde_json::from_str(&std::fs::read_to_string(dir.join("c.trajectory.geojson")).unwrap())
+            .unwrap();
+    let points: Vec<&serde_json::Value> = gj["features"]
+        .as_array()
+        .unwrap()
+        .iter()
+        .filter(|f| f["geometry"]["type"] == "Point")
+        .collect();
+    assert_eq!(points.len(), rows.len());
+    for f in &points {
+        for c in f["geometry"]["coordinates"].as_array().unwrap()[..2].iter() {
+            let v = c.as_f64().unwrap();
+            assert!(((v * 1e7).round() / 1e7 - v).abs() < 1e-12, "{v}");
+        }
+        assert_eq!(f["properties"]["rtk_state"], "fixed");
+    }
+    let sbet = std::fs::read(dir.join("c.trajectory.sbet")).unwrap();
+    assert_eq!(sbet.len(), 136 * rows.len());
+    let field = |rec: usize, k: usize| {
+        let at = rec * 136 + k * 8;
+        f64::from_le_bytes(sbet[at..at + 8].try_into().unwrap())
+    };
+    for (i, (r, f)) in rows.iter().zip(&points).enumerate() {
+        let gps: f64 = r[col("gps_time_s")].parse().unwrap();
+        assert!((field(i, 0) - gps.rem_euclid(604_800.0)).abs() < 1e-6);
+        let c = &f["geometry"]["coordinates"];
+        let (lon, lat) = (c[0].as_f64().unwrap(), c[1].as_f64().unwrap());
+        assert!((field(i, 1) - lat.to_radians()).abs() < 1e-8);
+        assert!((field(i, 2) - lon.to_radians()).abs() < 1e-8);
+        let convergence = ((lon - 21.0).to_radians().tan() * lat.to_radians().sin()).atan();
+        let yaw: f64 = r[col("vehicle_yaw_deg")].parse().unwrap();
+        // True azimuth = grid azimuth + convergence (convergence positive east of the
+        // central meridian).
+        let want = (yaw.to_radians() + convergence).rem_euclid(std::f64::consts::TAU);
+        let d = (field(i, 9) - want + 3.0 * std::f64::consts::PI).rem_euclid(std::f64::consts::TAU)
+            - std::f64::consts::PI;
+        assert!(d.abs() < 1e-5, "heading {} vs {want}", field(i, 9));
+        assert_eq!(field(i, 10), 0.0, "wander angle");
+    }
+}
+
+/// The PNG and page of a run with an RTK dropout (14..19 s of 24, while the cart walks
+/// straight on after standing for its first 10 s): the PNG's georeference
+/// (its text chunk) puts the fixed samples of the trajectory CSV on white track pixels, and
+/// the middle of the dropout (half way between the fixes either side: the drive is straight
+/// there) on a red one; most of the picture around the track is coloured by the cloud's
+/// heights. The page holds the verdict, both pictures and both plots.
+#[test]
+fn pictures_show_the_track_by_rtk_state() {
+    let dir = scratch("process_pictures");
+    let p = |x: &std::path::Path| x.to_str().unwrap().to_string();
+    let sim = dir.join("sim");
+    let out = lidarfuse(&[
+        "simulate",
+        "--duration",
+        "24",
+        "--dropout",
+        "14..19",
+        "--no-float",
+        "-o",
+        &p(&sim),
+    ]);
+    assert!(out.status.success(), "{}", text(&out.stderr));
+    let cloud = dir.join("c.las");
+    let out = lidarfuse(&[
+        "process",
+        &p(&sim.join("capture.pcap")),
+        "--gnss",
+        &p(&sim.join("rtk.nmea")),
+        "-o",
+        &p(&cloud),
+    ]);
+    assert!(out.status.success(), "{}", text(&out.stderr));
+    let decoder = png::Decoder::new(std::io::BufReader::new(
+        std::fs::File::open(dir.join("c.png")).unwrap(),
+    ));
+    let mut reader = decoder.read_info().unwrap();
+    let georef = reader
+        .info()
+        .uncompressed_latin1_text
+        .iter()
+        .find(|t| t.keyword == "lidarfuse:georef")
+        .map(|t| t.text.clone())
+        .expect("the georeference chunk");
+    let mut buf = vec![0; reader.output_buffer_size().unwrap()];
+    let frame = reader.next_frame(&mut buf).unwrap();
+    let (w, h) = (frame.width as usize, frame.height as usize);
+    let num = |key: &str| -> f64 {
+        let at = georef.find(key).unwrap() + key.len();
+        georef[at..]
+            .split_whitespace()
+            .next()
+            .unwrap()
+            .parse()
+            .unwrap()
+    };
+    let (left, top, cell) = (num("left_m="), num("top_m="), num("cell_m="));
+    let px = |x: f64, y: f64| -> [u8; 3] {
+        let (c, r) = (((x - left) / cell) as usize, ((top - y) / cell) as usize);
+        let i = (r.min(h - 1) * w + c.min(w - 1)) * 3;
+        [buf[i], buf[i + 1], buf[i + 2]]
+    };
+    let csv = std::fs::read_to_string(dir.join("c.trajectory.csv")).unwrap();
+    let rows: Vec<Vec<f64>> = csv
+        .lines()
+        .skip(1)
+        .map(|l| {
+            l.split(',')
+                .take(5)
+                .map(|v| v.parse().unwrap_or(0.0))
+                .collect()
+        })
+        .collect();
+    let t0 = rows[0][0];
+    let mut white = 0;
+    for r in rows.iter().filter(|r| r[0] - t0 > 1.0 && r[0] - t0 < 5.0) {
+        white += usize::from(px(r[2], r[3]) == [255, 255, 255]);
+    }
+    assert!(white >= 3, "{white} fixed samples on white track pixels");
+    let before = rows.iter().rfind(|r| r[0] - t0 < 14.0).unwrap();
+    let after = rows.iter().find(|r| r[0] - t0 > 19.0).unwrap();
+    let mid = px((before[2] + after[2]) / 2.0, (before[3] + after[3]) / 2.0);
+    assert_eq!(mid, [255, 0, 0], "the dropout is red");
+    // Around the track, within 20 m, most pixels show points.
+    let (x0, y0) = (rows[0][2], rows[0][3]);
+    let mut shown = 0;
+    let mut all = 0;
+    for dy in -100..100 {
+        for dx in -100..100 {
+            let (x, y) = (x0 + dx as f64 * 0.1, y0 + dy as f64 * 0.1);
+            all += 1;
+            shown += usize::from(px(x, y) != [16, 16, 16]);
+        }
+    }
+    assert!(
+        shown * 2 > all,
+        "{shown} of {all} pixels near the start show points"
+    );
+    let page = std::fs::read_to_string(dir.join("c.report.html")).unwrap();
+    for needle in [
+        "id=\"verdict\"",
+        "survey grade",
+        "id=\"top\" alt=\"top view\" src=\"data:image/png;base64,iVBOR",
+        "id=\"side\" alt=\"side view\" src=\"data:image/png;base64,iVBOR",
+        "<svg id=\"track\"",
+        "<polyline id=\"sigma-line\"",
+        "id=\"stages\"",
+    ] {
+        assert!(page.contains(needle), "the page lacks {needle}");
+    }
+    assert!(
+        !page.contains("http://") || !page.contains("src=\"http"),
+        "no network"
+    );
+}

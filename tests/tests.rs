@@ -14,6 +14,7 @@ mod gnss_real;
 mod gnss_synthetic;
 mod las_output;
 mod process;
+mod report_page;
 mod sim_capture;
 mod sim_eval;
 mod sim_logs;

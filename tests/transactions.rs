@@ -12,12 +12,15 @@ use std::time::{Duration, Instant};
 use crate::util::{lidarfuse, refused, scratch, text};
 
 /// The files of one `process` run on `cloud.laz`.
-const SET: [&str; 5] = [
+const SET: [&str; 8] = [
     "cloud.laz",
     "cloud.trajectory.csv",
     "cloud.trajectory.geojson",
+    "cloud.trajectory.sbet",
     "cloud.poses.csv",
     "cloud.report.json",
+    "cloud.png",
+    "cloud.report.html",
 ];
 
 /// A 10 s simulated drive, made once for this module.

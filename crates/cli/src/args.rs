@@ -38,9 +38,28 @@ pub enum Command {
     /// Simulate a drive: a VLP-16 capture, RTK and phone GNSS logs and the truth, into a
     /// directory the other commands read as it is.
     Simulate(SimulateArgs),
+    /// Draw a LAS/LAZ cloud (ours or anyone's) as a PNG: from above or the side, coloured by
+    /// height, intensity, time or class.
+    Render(RenderArgs),
     /// Score a LAS/LAZ cloud against a simulated scene (distance of each point to the nearest
     /// surface, coverage per primitive) and a trajectory against the simulation's truth.
     Eval(EvalArgs),
+}
+
+/// `lidarfuse render`.
+#[derive(Debug, Args)]
+pub struct RenderArgs {
+    /// The cloud (LAS or LAZ).
+    pub cloud: PathBuf,
+    /// The picture (PNG).
+    #[arg(short, long)]
+    pub output: PathBuf,
+    /// From where: top or side (from the south).
+    #[arg(long, default_value = "top", value_parser = ["top", "side"])]
+    pub view: String,
+    /// What colours a pixel: height, intensity, time or class.
+    #[arg(long, default_value = "height", value_parser = ["height", "intensity", "time", "class"])]
+    pub colour: String,
 }
 
 /// `lidarfuse eval`.
@@ -142,6 +161,9 @@ pub struct ProcessArgs {
     /// Leave ground unclassified (default: the ground the levelling fits is class 2).
     #[arg(long)]
     pub no_ground_class: bool,
+    /// No top view (<cloud>.png) and no pictures in the report page.
+    #[arg(long)]
+    pub no_pictures: bool,
     /// Shortest range kept, metres [default 0.5].
     #[arg(long, value_name = "M", value_parser = finite)]
     pub min_range: Option<f64>,

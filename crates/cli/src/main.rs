@@ -3,6 +3,7 @@
 
 mod args;
 mod cmd;
+mod page;
 
 use clap::Parser;
 
@@ -19,6 +20,7 @@ fn main() {
         args::Command::Simulate(a) => cmd::simulate::run(&a),
         args::Command::Process(a) => cmd::process::run(&a),
         args::Command::Eval(a) => cmd::eval::run(&a),
+        args::Command::Render(a) => cmd::render::run(&a),
         args::Command::Config(a) => cmd::config::run(&a),
         args::Command::Demo(a) => cmd::demo::run(&a),
     };

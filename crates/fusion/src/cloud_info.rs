@@ -93,7 +93,7 @@ pub fn read(path: &Path) -> Result<CloudInfo> {
     let mut file = std::fs::File::open(path).map_err(|e| err(e.to_string()))?;
     let raw = las::raw::Header::read_from(&mut file).map_err(|e| err(e.to_string()))?;
     drop(file);
-    let mut reader = las::Reader::from_path(path).map_err(|e| err(e.to_string()))?;
+    let mut reader = open(path)?;
     let h = reader.header().clone();
     let t = h.transforms();
     let b = h.bounds();
@@ -144,17 +144,10 @@ pub fn read(path: &Path) -> Result<CloudInfo> {
         intensity: None,
         problems: Vec::new(),
     };
-    let mut pd = las::PointDataBuilder::new().for_header(&h).build();
     let mut time = [f64::INFINITY, f64::NEG_INFINITY];
     let mut intensity = [u16::MAX, 0];
-    loop {
-        let n = reader
-            .fill_points(BATCH, &mut pd)
-            .map_err(|e| err(format!("after point {}: {e}", info.points)))?;
-        if n == 0 {
-            break;
-        }
-        info.points += n;
+    each_batch(path, &mut reader, |pd| {
+        info.points += pd.len() as u64;
         for (axis, values) in [
             pd.x().collect::<Vec<_>>(),
             pd.y().collect(),
@@ -182,7 +175,7 @@ pub fn read(path: &Path) -> Result<CloudInfo> {
                 time = [time[0].min(t), time[1].max(t)];
             }
         }
-    }
+    })?;
     if info.points == 0 {
         info.min = [0.0; 3];
         info.max = [0.0; 3];
@@ -201,6 +194,38 @@ pub fn read(path: &Path) -> Result<CloudInfo> {
     }
     info.problems = problems(&info, &h);
     Ok(info)
+}
+
+/// Opens a LAS/LAZ file for reading, errors naming it.
+pub(crate) fn open(path: &Path) -> Result<las::Reader> {
+    las::Reader::from_path(path).map_err(|e| Error::Input {
+        message: format!("{}: {e}", path.display()),
+    })
+}
+
+/// Hands `reader`'s points to `f` in batches of [`BATCH`], in file order; an unreadable
+/// point is an error naming the file and the points read before it.
+pub(crate) fn each_batch(
+    path: &Path,
+    reader: &mut las::Reader,
+    mut f: impl FnMut(&las::PointData),
+) -> Result<()> {
+    let mut pd = las::PointDataBuilder::new()
+        .for_header(reader.header())
+        .build();
+    let mut done = 0u64;
+    loop {
+        let n = reader
+            .fill_points(BATCH, &mut pd)
+            .map_err(|e| Error::Input {
+                message: format!("{}: after point {done}: {e}", path.display()),
+            })?;
+        if n == 0 {
+            return Ok(());
+        }
+        done += n;
+        f(&pd);
+    }
 }
 
 /// A LAS GUID as text: data 1, 2 and 3 are little-endian integers (LAS 1.4 R15 table 3), as

@@ -56,6 +56,8 @@ pub struct OutputConfig {
     pub intensity: crate::writer::IntensityScale,
     /// Whether the levelling's ground fit marks ground points class 2 (default true).
     pub classify_ground: bool,
+    /// Whether the run draws the cloud's top and side views (default true).
+    pub pictures: bool,
 }
 
 impl Default for OutputConfig {
@@ -63,6 +65,7 @@ impl Default for OutputConfig {
         OutputConfig {
             intensity: Default::default(),
             classify_ground: true,
+            pictures: true,
         }
     }
 }
@@ -267,6 +270,8 @@ chunk_frames = 16
 intensity = "full16"
 # Mark the ground the levelling fits around the vehicle as class 2 (ground).
 classify_ground = true
+# Draw the cloud's top and side views (<cloud>.png and the report page).
+pictures = true
 
 # The stages, in order. Sensor-frame stages (crop, range, intensity, time-window, sweeps)
 # come before cloud stages (voxel, density, outliers). Giving any [[stage]] replaces the

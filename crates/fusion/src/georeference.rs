@@ -209,6 +209,17 @@ pub fn georeference(
     let mut reader = open()?;
     let vertical = reader.detection().model.vertical_deg().to_vec();
     let mut writer = LasWriter::staged(tx, inputs.output, &las)?;
+    if config.output.pictures {
+        let (lo, hi) = picture_box(&trajectory, config);
+        for view in [crate::render::View::Top, crate::render::View::Side] {
+            writer.draw(crate::render::Raster::new(
+                lo,
+                hi,
+                view,
+                crate::render::Colour::Height,
+            ));
+        }
+    }
     let report = crate::pipeline::process(
         &mut reader,
         &trajectory,
@@ -235,6 +246,30 @@ pub fn georeference(
         detection: reader.detection().clone(),
         phases,
     })
+}
+
+/// The box the pictures show: the trajectory's, widened by the farthest range the stages keep
+/// (100 m without a range stage), CRS metres.
+fn picture_box(trajectory: &Trajectory, config: &PipelineConfig) -> ([f64; 3], [f64; 3]) {
+    let reach = config
+        .stage
+        .iter()
+        .find_map(|s| match s {
+            crate::stages::StageConfig::Range(r) => Some(r.max_m),
+            _ => None,
+        })
+        .unwrap_or(100.0);
+    let (mut lo, mut hi) = ([f64::INFINITY; 3], [f64::NEG_INFINITY; 3]);
+    for s in trajectory.knot_samples() {
+        for k in 0..3 {
+            lo[k] = lo[k].min(s.position_m[k] - reach);
+            hi[k] = hi[k].max(s.position_m[k] + reach);
+        }
+    }
+    // Heights: a range sphere's worth below and above is mostly sky; half of it shows a street.
+    lo[2] += reach / 2.0;
+    hi[2] -= reach / 2.0;
+    (lo, hi)
 }
 
 /// How LiDAR and GNSS were put on one time base.

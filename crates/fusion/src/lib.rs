@@ -61,6 +61,7 @@ pub mod place;
 pub mod pose;
 pub mod poses;
 pub mod register;
+pub mod render;
 pub mod source;
 pub mod stages;
 #[cfg(test)]

@@ -1,7 +1,7 @@
 //! A verdict a user can act on: how much of the cloud rests on a trajectory good enough to
 //! survey with, and where it does not. Each written point is weighed by the GNSS state and
-//! the trajectory's one-sigma position at its firing second: the RTK state (the best of the
-//! sources' fixes within [`STATE_REACH_S`]), the band of its sigma, and the spans where the
+//! the trajectory's one-sigma position at its firing second: the RTK state ([`RtkStates`]:
+//! the best of the sources' fixes within 1.5 s), the band of its sigma, and the spans where the
 //! sigma is above [`SURVEY_GRADE_M`] with their UTC times.
 //!
 //! The sigma is the smoother's own (3D, one-sigma, metres): it grows through a dropout as the
@@ -10,15 +10,12 @@
 
 use std::collections::BTreeMap;
 
-use gnss::{Fix, FixQuality, Trajectory};
+use gnss::{Fix, RtkState, RtkStates, Trajectory};
 use serde::Serialize;
 use timebase::GpsTime;
 
 /// One-sigma position, metres, under which a point counts as survey grade.
 pub const SURVEY_GRADE_M: f64 = 0.05;
-
-/// Seconds from a fix within which its state holds; beyond, a second has no fix ("none").
-pub const STATE_REACH_S: f64 = 1.5;
 
 /// Upper edges of the sigma bands, metres (the last band is open).
 pub const SIGMA_BANDS_M: [f64; 4] = [0.02, 0.05, 0.10, 0.30];
@@ -49,7 +46,7 @@ pub struct Span {
     /// Points fired in it.
     pub points: u64,
     /// The RTK states seen in it.
-    pub states: Vec<&'static str>,
+    pub states: Vec<RtkState>,
 }
 
 /// The verdict on one cloud.
@@ -57,9 +54,8 @@ pub struct Span {
 pub struct Verdict {
     /// Points written.
     pub points: u64,
-    /// By RTK state at their second: `fixed`, `float`, `single` (stand-alone, DGPS, SBAS or
-    /// PPP: no RTK), `none` (no fix within [`STATE_REACH_S`]: the trajectory coasts).
-    pub by_rtk_state: BTreeMap<&'static str, Share>,
+    /// By RTK state at their second ([`RtkState`]: `fixed`, `float`, `single`, `none`).
+    pub by_rtk_state: BTreeMap<RtkState, Share>,
     /// By trajectory sigma band, keyed `<0.02 m`, `0.02-0.05 m`, ..., `>=0.30 m`.
     pub by_sigma_band: Vec<(String, Share)>,
     /// Share with sigma under [`SURVEY_GRADE_M`].
@@ -70,26 +66,6 @@ pub struct Verdict {
     pub span_count: usize,
     /// All of it in one line.
     pub summary: String,
-}
-
-/// The RTK state a fix quality counts as.
-fn state(q: FixQuality) -> &'static str {
-    match q {
-        FixQuality::RtkFixed => "fixed",
-        FixQuality::RtkFloat => "float",
-        FixQuality::Single | FixQuality::Dgps | FixQuality::Ppp => "single",
-        _ => "none",
-    }
-}
-
-/// Rank of a state, best first.
-fn rank(s: &str) -> u8 {
-    match s {
-        "fixed" => 0,
-        "float" => 1,
-        "single" => 2,
-        _ => 3,
-    }
 }
 
 /// Weighs `by_second` (points per GPS second, as [`crate::LasSummary::by_second`]) by the
@@ -105,23 +81,7 @@ fn rank(s: &str) -> u8 {
 /// # }
 /// ```
 pub fn verdict(by_second: &[(i64, u64)], trajectory: &Trajectory, fixes: &[Vec<Fix>]) -> Verdict {
-    // The best state of any source's fix, by fix time (ns).
-    let mut states: Vec<(i64, &'static str)> = fixes
-        .iter()
-        .flatten()
-        .map(|f| (f.time.as_nanos(), state(f.quality)))
-        .collect();
-    states.sort_unstable_by_key(|&(t, s)| (t, rank(s)));
-    let reach_ns = (STATE_REACH_S * 1e9) as i64;
-    let state_at = |t: i64| -> &'static str {
-        let i = states.partition_point(|&(ft, _)| ft < t - reach_ns);
-        states[i..]
-            .iter()
-            .take_while(|&&(ft, _)| ft <= t + reach_ns)
-            .map(|&(_, s)| s)
-            .min_by_key(|s| rank(s))
-            .unwrap_or("none")
-    };
+    let states = RtkStates::new(fixes.iter().flatten());
     let total: u64 = by_second.iter().map(|&(_, n)| n).sum();
     let share = |points: u64| Share {
         points,
@@ -131,14 +91,13 @@ pub fn verdict(by_second: &[(i64, u64)], trajectory: &Trajectory, fixes: &[Vec<F
             0.0
         },
     };
-    let mut by_state: BTreeMap<&'static str, u64> =
-        ["fixed", "float", "single", "none"].map(|k| (k, 0)).into();
+    let mut by_state: BTreeMap<RtkState, u64> = RtkState::ALL.map(|k| (k, 0)).into();
     let mut bands = [0u64; SIGMA_BANDS_M.len() + 1];
     let mut good = 0u64;
     let mut spans: Vec<Span> = Vec::new();
-    let mut open: Option<(i64, i64, f64, u64, Vec<&'static str>)> = None;
+    let mut open: Option<(i64, i64, f64, u64, Vec<RtkState>)> = None;
     let mut cursor = trajectory.cursor();
-    let close = |o: Option<(i64, i64, f64, u64, Vec<&'static str>)>, spans: &mut Vec<Span>| {
+    let close = |o: Option<(i64, i64, f64, u64, Vec<RtkState>)>, spans: &mut Vec<Span>| {
         if let Some((a, b, max, points, states)) = o {
             let utc = |s: i64| GpsTime::from_nanos(s * 1_000_000_000).to_utc().to_string();
             spans.push(Span {
@@ -153,7 +112,7 @@ pub fn verdict(by_second: &[(i64, u64)], trajectory: &Trajectory, fixes: &[Vec<F
     };
     for &(sec, n) in by_second {
         let mid = sec * 1_000_000_000 + 500_000_000;
-        let st = state_at(mid);
+        let st = states.at(GpsTime::from_nanos(mid));
         *by_state.entry(st).or_default() += n;
         let sigma = cursor
             .at(GpsTime::from_nanos(mid))
@@ -209,7 +168,11 @@ pub fn verdict(by_second: &[(i64, u64)], trajectory: &Trajectory, fixes: &[Vec<F
             s.end_utc,
             s.seconds,
             s.max_sigma_m,
-            s.states.join("/"),
+            s.states
+                .iter()
+                .map(|s| s.name())
+                .collect::<Vec<_>>()
+                .join("/"),
             if span_count > 1 {
                 format!(" and {} shorter spans", span_count - 1)
             } else {

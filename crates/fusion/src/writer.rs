@@ -124,6 +124,8 @@ pub struct LasSummary {
     /// Points by whole second of GPS time (seconds since the GPS epoch, points), in time
     /// order: what [`crate::verdict`] weighs the trajectory's quality by.
     pub by_second: Vec<(i64, u64)>,
+    /// The pictures asked for with [`LasWriter::draw`], filled with every point.
+    pub pictures: Vec<crate::render::Raster>,
     /// Smallest x, y, z, metres.
     pub min_m: [f64; 3],
     /// Largest x, y, z, metres.
@@ -252,6 +254,7 @@ impl Stats {
             points: self.points,
             by_class: self.by_class,
             by_second,
+            pictures: Vec::new(),
             min_m: m(self.min),
             max_m: m(self.max),
         }
@@ -457,6 +460,9 @@ enum Sink {
     Las(Appender),
 }
 
+/// Every this many records of a run go into the pictures ([`LasWriter::draw`]).
+const PICTURE_STRIDE: usize = 4;
+
 /// Points buffered by [`LasWriter::write`] before they go out as one run.
 const WRITE_BATCH: usize = 65_536;
 
@@ -471,6 +477,8 @@ pub struct LasWriter {
     pending: Encoded,
     /// The GUID's hash: the CRS, the offsets, then every record in order.
     guid: Xxh3,
+    /// Pictures filled as records go out.
+    pictures: Vec<crate::render::Raster>,
 }
 
 impl LasWriter {
@@ -559,6 +567,7 @@ impl LasWriter {
             encoder,
             pending: Encoded::default(),
             guid,
+            pictures: Vec::new(),
         })
     }
 
@@ -574,6 +583,12 @@ impl LasWriter {
             self.write_encoded(run)?;
         }
         Ok(())
+    }
+
+    /// Fills `picture` with every point written from now on; [`LasSummary::pictures`] hands
+    /// it back.
+    pub fn draw(&mut self, picture: crate::render::Raster) {
+        self.pictures.push(picture);
     }
 
     /// The encoder for this file's offsets and intensity scale.
@@ -601,6 +616,14 @@ impl LasWriter {
             message: m,
         };
         self.guid.update(&chunk.bytes);
+        for p in &mut self.pictures {
+            p.add_records(
+                &chunk.bytes,
+                RECORD_LEN,
+                self.encoder.offset_m,
+                PICTURE_STRIDE,
+            );
+        }
         match self.sink.as_mut() {
             None => return Ok(()),
             Some(Sink::Las(out)) => out
@@ -630,7 +653,7 @@ impl LasWriter {
             path: self.target.clone(),
             message: m,
         };
-        let summary = self.stats.summary(self.encoder.offset_m);
+        let mut summary = self.stats.summary(self.encoder.offset_m);
         let fields = HeaderFields {
             stats: self.stats.clone(),
             summary: summary.clone(),
@@ -659,6 +682,7 @@ impl LasWriter {
         if let Some(tx) = self.own.take() {
             tx.commit()?;
         }
+        summary.pictures = std::mem::take(&mut self.pictures);
         Ok(summary)
     }
 }

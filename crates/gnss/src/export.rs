@@ -1,17 +1,20 @@
-//! Writing a trajectory: CSV in its CRS, or GeoJSON (WGS84 longitude/latitude, RFC 7946).
+//! Writing a trajectory: CSV in its CRS, GeoJSON (WGS84 longitude/latitude, RFC 7946), or an
+//! SBET (Applanix binary) for tools that georeference with one.
 
 use std::io::{self, Write};
 
 use crate::trajectory::{Sample, Trajectory};
-use crate::Result;
+use crate::{Result, RtkStates};
 
-/// CSV header of [`write_csv`]: GPS seconds (since 1980-01-06), UTC, CRS metres, sigmas, motion.
-pub const CSV_HEADER: &str = "gps_time_s,utc,x_m,y_m,z_m,sigma_x_m,sigma_y_m,sigma_z_m,vx_mps,vy_mps,vz_mps,heading_deg,sigma_heading_deg,heading_held,pitch_deg,stationary,sources,confidence_pct\n";
-
-/// Extra CSV columns of [`write_csv_with_attitude`]: the vehicle's roll, pitch and yaw and
-/// their one-sigma doubts, degrees. Named `vehicle_*` apart from [`CSV_HEADER`]'s
-/// `heading_deg` and `pitch_deg`, which are the track's (the antenna's motion).
-pub const ATTITUDE_COLUMNS: &str = ",vehicle_roll_deg,vehicle_pitch_deg,vehicle_yaw_deg,sigma_vehicle_roll_deg,sigma_vehicle_pitch_deg,sigma_vehicle_yaw_deg";
+/// CSV header of [`write_csv`]. Times: `gps_time_s` GPS seconds (since 1980-01-06),
+/// `las_gps_time_s` the same as the LAS points hold it (adjusted standard GPS time, GPS
+/// seconds minus 1e9), `utc`. Positions and their one-sigma doubts in CRS metres; velocity in
+/// CRS metres per second; the track's heading and pitch (the antenna's motion), degrees; the
+/// RTK state of the fixes around the sample ([`crate::RtkState`]); the sources of the nearest
+/// knot by name; the vehicle's roll, pitch and yaw with their one-sigma doubts, degrees, where
+/// an estimator gave them (empty otherwise); olp's confidence percentage last, as a legacy
+/// figure (its 0.5 m = 100 % scale reads near 100 % through an RTK dropout).
+pub const CSV_HEADER: &str = "gps_time_s,utc,x_m,y_m,z_m,sigma_x_m,sigma_y_m,sigma_z_m,vx_mps,vy_mps,vz_mps,heading_deg,sigma_heading_deg,heading_held,pitch_deg,sigma_pitch_deg,stationary,rtk_state,sources,las_gps_time_s,vehicle_roll_deg,vehicle_pitch_deg,vehicle_yaw_deg,sigma_vehicle_roll_deg,sigma_vehicle_pitch_deg,sigma_vehicle_yaw_deg,legacy_confidence_pct\n";
 
 /// The vehicle's attitude at a sample, as an estimator that also sees the LiDAR gives it
 /// (a single antenna gives no roll): degrees, yaw clockwise from grid north (the CRS's), with
@@ -26,6 +29,40 @@ pub struct Attitude {
     pub yaw_deg: f64,
     /// One-sigma of roll, pitch and yaw, degrees.
     pub sigma_deg: [f64; 3],
+}
+
+/// What a trajectory file carries besides its samples; each part may be left out.
+#[derive(Clone, Copy, Debug, Default)]
+pub struct Extras<'a> {
+    /// The vehicle's attitude per sample (one entry per sample; `None` outside the LiDAR's
+    /// span).
+    pub attitude: Option<&'a [Option<Attitude>]>,
+    /// The fixes' RTK states, for each sample's `rtk_state`.
+    pub states: Option<&'a RtkStates>,
+    /// The sources' names by index (the log files'); without them, sources are indices.
+    pub source_names: &'a [String],
+}
+
+impl Extras<'_> {
+    fn attitude(&self, i: usize) -> Option<Attitude> {
+        self.attitude.and_then(|a| a.get(i).copied().flatten())
+    }
+
+    fn state(&self, s: &Sample) -> &'static str {
+        self.states.map_or("", |st| st.at(s.time).name())
+    }
+
+    /// Source bits as `rtk.nmea+phone.csv` (or `0+1` without names).
+    fn sources(&self, bits: u32) -> String {
+        (0..32usize)
+            .filter(|i| bits & (1 << i) != 0)
+            .map(|i| match self.source_names.get(i) {
+                Some(n) => n.clone(),
+                None => i.to_string(),
+            })
+            .collect::<Vec<_>>()
+            .join("+")
+    }
 }
 
 /// The samples a file gets: the knots, or every `1/rate_hz` seconds from the start.
@@ -43,56 +80,32 @@ pub fn samples(traj: &Trajectory, rate_hz: Option<f64>) -> Vec<Sample> {
     }
 }
 
-/// Source bits as `0+1`.
-fn source_list(bits: u32) -> String {
-    (0..32)
-        .filter(|i| bits & (1 << i) != 0)
-        .map(|i| i.to_string())
-        .collect::<Vec<_>>()
-        .join("+")
+/// GPS nanoseconds as `seconds.nanoseconds`, exact.
+fn seconds_text(ns: i64) -> String {
+    format!(
+        "{}.{:09}",
+        ns.div_euclid(1_000_000_000),
+        ns.rem_euclid(1_000_000_000)
+    )
 }
 
 /// Writes samples as CSV ([`CSV_HEADER`]).
-pub fn write_csv(w: &mut impl Write, samples: &[Sample]) -> io::Result<()> {
-    write_rows(w, samples, None)
-}
-
-/// Writes samples as CSV with the vehicle's attitude per sample ([`CSV_HEADER`] then
-/// [`ATTITUDE_COLUMNS`]); a sample without one (`None`, outside the LiDAR's span) leaves
-/// those fields empty. `attitude` holds one entry per sample.
 ///
 /// ```
-/// use gnss::export::{write_csv_with_attitude, Attitude};
 /// let mut out = Vec::new();
-/// write_csv_with_attitude(&mut out, &[], &[]).unwrap();
+/// gnss::export::write_csv(&mut out, &[], &Default::default()).unwrap();
 /// let header = String::from_utf8(out).unwrap();
-/// assert!(header.trim_end().ends_with("sigma_vehicle_yaw_deg"));
-/// # let _ = Attitude::default();
+/// assert!(header.starts_with("gps_time_s,utc,x_m,y_m,z_m,"));
+/// assert!(header.contains(",rtk_state,sources,las_gps_time_s,vehicle_roll_deg,"));
 /// ```
-pub fn write_csv_with_attitude(
-    w: &mut impl Write,
-    samples: &[Sample],
-    attitude: &[Option<Attitude>],
-) -> io::Result<()> {
-    write_rows(w, samples, Some(attitude))
-}
-
-fn write_rows(
-    w: &mut impl Write,
-    samples: &[Sample],
-    attitude: Option<&[Option<Attitude>]>,
-) -> io::Result<()> {
-    match attitude {
-        Some(_) => writeln!(w, "{}{}", CSV_HEADER.trim_end(), ATTITUDE_COLUMNS)?,
-        None => w.write_all(CSV_HEADER.as_bytes())?,
-    }
+pub fn write_csv(w: &mut impl Write, samples: &[Sample], extras: &Extras<'_>) -> io::Result<()> {
+    w.write_all(CSV_HEADER.as_bytes())?;
     for (i, s) in samples.iter().enumerate() {
         let g = s.time.as_nanos();
         write!(
             w,
-            "{}.{:09},{},{:.4},{:.4},{:.4},{:.4},{:.4},{:.4},{:.4},{:.4},{:.4},{:.3},{:.3},{},{:.3},{},{},{:.1}",
-            g.div_euclid(1_000_000_000),
-            g.rem_euclid(1_000_000_000),
+            "{},{},{:.4},{:.4},{:.4},{:.4},{:.4},{:.4},{:.4},{:.4},{:.4},{:.3},{:.3},{},{:.3},{:.3},{},{},{},{},",
+            seconds_text(g),
             s.time.to_utc(),
             s.position_m[0],
             s.position_m[1],
@@ -107,95 +120,164 @@ fn write_rows(
             s.sigma_heading_rad.to_degrees(),
             u8::from(s.heading_held),
             s.pitch_rad.to_degrees(),
+            s.sigma_pitch_rad.to_degrees(),
             u8::from(s.stationary),
-            source_list(s.sources),
-            s.confidence_pct,
+            extras.state(s),
+            extras.sources(s.sources),
+            seconds_text(g - 1_000_000_000_000_000_000),
         )?;
-        match attitude.map(|a| a.get(i).copied().flatten()) {
-            None => {}
-            Some(None) => write!(w, ",,,,,,")?,
-            Some(Some(a)) => write!(
+        match extras.attitude(i) {
+            None => write!(w, ",,,,,,")?,
+            Some(a) => write!(
                 w,
-                ",{:.4},{:.4},{:.4},{:.4},{:.4},{:.4}",
+                "{:.4},{:.4},{:.4},{:.4},{:.4},{:.4},",
                 a.roll_deg, a.pitch_deg, a.yaw_deg, a.sigma_deg[0], a.sigma_deg[1], a.sigma_deg[2]
             )?,
         }
-        writeln!(w)?;
+        writeln!(w, "{:.1}", s.confidence_pct)?;
     }
     Ok(())
 }
 
-/// Writes samples as a GeoJSON FeatureCollection: one LineString of the path and one Point per
-/// sample with its time, sigmas, heading, sources and confidence as properties.
-pub fn write_geojson(w: &mut impl Write, traj: &Trajectory, samples: &[Sample]) -> Result<()> {
-    write_features(w, traj, samples, None)
+/// Degrees rounded to 7 decimals (1.1 cm, RFC 7946's advice on precision), metres to 1 mm.
+fn coordinate(c: [f64; 3]) -> serde_json::Value {
+    let r = |v: f64, k: f64| (v * k).round() / k;
+    serde_json::json!([r(c[0], 1e7), r(c[1], 1e7), r(c[2], 1e3)])
 }
 
-/// [`write_geojson`] with the vehicle's attitude per sample as the Points' properties named
-/// as [`ATTITUDE_COLUMNS`] (left out where a sample has none). `attitude` holds one entry per sample.
-pub fn write_geojson_with_attitude(
+/// Writes samples as a GeoJSON FeatureCollection (RFC 7946: WGS84 longitude, latitude and
+/// ellipsoidal height): one LineString of the path, then one Point per sample with its
+/// times, sigmas, heading, RTK state, sources, the vehicle's attitude where known and olp's
+/// legacy confidence as properties. Written with serde_json, so any text is quoted right.
+pub fn write_geojson(
     w: &mut impl Write,
     traj: &Trajectory,
     samples: &[Sample],
-    attitude: &[Option<Attitude>],
+    extras: &Extras<'_>,
 ) -> Result<()> {
-    write_features(w, traj, samples, Some(attitude))
+    let mut coords = Vec::with_capacity(samples.len());
+    for s in samples {
+        let g = traj.crs().inverse(s.position_m)?;
+        coords.push([g.lon_deg, g.lat_deg, g.height_m]);
+    }
+    let mut features = vec![serde_json::json!({
+        "type": "Feature",
+        "properties": {
+            "crs_of_csv": traj.crs().name(),
+            "start_utc": traj.start().to_utc().to_string(),
+            "end_utc": traj.end().to_utc().to_string(),
+        },
+        "geometry": {
+            "type": "LineString",
+            "coordinates": coords.iter().map(|&c| coordinate(c)).collect::<Vec<_>>(),
+        },
+    })];
+    for (i, (s, &c)) in samples.iter().zip(&coords).enumerate() {
+        let g = s.time.as_nanos();
+        let mut props = serde_json::json!({
+            "utc": s.time.to_utc().to_string(),
+            "las_gps_time_s": (g - 1_000_000_000_000_000_000) as f64 * 1e-9,
+            "sigma_h_m": s.sigma_position_m[0].hypot(s.sigma_position_m[1]),
+            "sigma_v_m": s.sigma_position_m[2],
+            "heading_deg": s.heading_rad.to_degrees(),
+            "heading_held": s.heading_held,
+            "stationary": s.stationary,
+            "rtk_state": extras.state(s),
+            "sources": extras.sources(s.sources),
+            "legacy_confidence_pct": s.confidence_pct,
+        });
+        if let Some(a) = extras.attitude(i) {
+            let m = props.as_object_mut().expect("an object");
+            for (k, v) in [
+                ("vehicle_roll_deg", a.roll_deg),
+                ("vehicle_pitch_deg", a.pitch_deg),
+                ("vehicle_yaw_deg", a.yaw_deg),
+                ("sigma_vehicle_roll_deg", a.sigma_deg[0]),
+                ("sigma_vehicle_pitch_deg", a.sigma_deg[1]),
+                ("sigma_vehicle_yaw_deg", a.sigma_deg[2]),
+            ] {
+                m.insert(k.into(), serde_json::json!(v));
+            }
+        }
+        features.push(serde_json::json!({
+            "type": "Feature",
+            "properties": props,
+            "geometry": { "type": "Point", "coordinates": coordinate(c) },
+        }));
+    }
+    let doc = serde_json::json!({ "type": "FeatureCollection", "features": features });
+    serde_json::to_writer(&mut *w, &doc).map_err(|e| crate::Error::Io {
+        path: "trajectory.geojson".into(),
+        source: e.into(),
+    })?;
+    writeln!(w).map_err(|e| crate::Error::Io {
+        path: "trajectory.geojson".into(),
+        source: e,
+    })
 }
 
-fn write_features(
+/// Bytes of one SBET record: 17 little-endian f64.
+pub const SBET_RECORD_LEN: usize = 17 * 8;
+
+/// Writes samples as an SBET (Applanix "smoothed best estimate of trajectory", as PDAL's
+/// `readers.sbet` and TerraScan read it): per sample 17 little-endian f64, in this order:
+/// GPS seconds of the week; latitude and longitude, radians (WGS84); ellipsoidal height,
+/// metres; velocity north, east and down, metres per second (true north: the local-level
+/// frame with wander angle 0); roll, pitch and true heading, radians (the vehicle's where
+/// `attitude` gives it, else roll 0 and the track's pitch and heading); the wander angle (0);
+/// body accelerations and angular rates (0: no IMU).
+pub fn write_sbet(
     w: &mut impl Write,
     traj: &Trajectory,
     samples: &[Sample],
     attitude: Option<&[Option<Attitude>]>,
 ) -> Result<()> {
     let io = |e: io::Error| crate::Error::Io {
-        path: "trajectory.geojson".into(),
+        path: "trajectory.sbet".into(),
         source: e,
     };
-    let mut coords = Vec::with_capacity(samples.len());
-    for s in samples {
+    const WEEK_NS: i64 = 604_800_000_000_000;
+    for (i, s) in samples.iter().enumerate() {
         let g = traj.crs().inverse(s.position_m)?;
-        coords.push([g.lon_deg, g.lat_deg, g.height_m]);
-    }
-    let line: Vec<String> = coords
-        .iter()
-        .map(|c| format!("[{:.9},{:.9},{:.3}]", c[0], c[1], c[2]))
-        .collect();
-    write!(
-        w,
-        "{{\"type\":\"FeatureCollection\",\"features\":[{{\"type\":\"Feature\",\"properties\":{{\"crs_of_csv\":{:?},\"start_utc\":\"{}\",\"end_utc\":\"{}\"}},\"geometry\":{{\"type\":\"LineString\",\"coordinates\":[{}]}}}}",
-        traj.crs().name(),
-        traj.start().to_utc(),
-        traj.end().to_utc(),
-        line.join(",")
-    )
-    .map_err(io)?;
-    for (i, (s, c)) in samples.iter().zip(&coords).enumerate() {
-        let att = match attitude.and_then(|a| a.get(i).copied().flatten()) {
-            Some(a) => format!(
-                ",\"vehicle_roll_deg\":{:.4},\"vehicle_pitch_deg\":{:.4},\"vehicle_yaw_deg\":{:.4},\"sigma_vehicle_roll_deg\":{:.4},\"sigma_vehicle_pitch_deg\":{:.4},\"sigma_vehicle_yaw_deg\":{:.4}",
-                a.roll_deg, a.pitch_deg, a.yaw_deg, a.sigma_deg[0], a.sigma_deg[1], a.sigma_deg[2]
+        let (convergence, scale) = traj.crs().grid_at(&g)?;
+        // Grid velocity to true: turn by the convergence (true = grid heading - convergence),
+        // grid metres to true ones.
+        let [ve, vn, vu] = s.velocity_mps;
+        let (sin, cos) = convergence.sin_cos();
+        let (east, north) = ((ve * cos - vn * sin) / scale, (vn * cos + ve * sin) / scale);
+        let (roll, pitch, grid_heading) = match attitude.and_then(|a| a.get(i).copied().flatten()) {
+            Some(a) => (
+                a.roll_deg.to_radians(),
+                a.pitch_deg.to_radians(),
+                a.yaw_deg.to_radians(),
             ),
-            None => String::new(),
+            None => (0.0, s.pitch_rad, s.heading_rad),
         };
-        write!(
-            w,
-            ",\n{{\"type\":\"Feature\",\"properties\":{{\"utc\":\"{}\",\"sigma_h_m\":{:.4},\"sigma_v_m\":{:.4},\"heading_deg\":{:.3},\"heading_held\":{},\"stationary\":{},\"sources\":\"{}\",\"confidence_pct\":{:.1}{}}},\"geometry\":{{\"type\":\"Point\",\"coordinates\":[{:.9},{:.9},{:.3}]}}}}",
-            s.time.to_utc(),
-            s.sigma_position_m[0].hypot(s.sigma_position_m[1]),
-            s.sigma_position_m[2],
-            s.heading_rad.to_degrees(),
-            s.heading_held,
-            s.stationary,
-            source_list(s.sources),
-            s.confidence_pct,
-            att,
-            c[0],
-            c[1],
-            c[2]
-        )
-        .map_err(io)?;
+        let heading = (grid_heading - convergence).rem_euclid(std::f64::consts::TAU);
+        let record = [
+            s.time.as_nanos().rem_euclid(WEEK_NS) as f64 * 1e-9,
+            g.lat_deg.to_radians(),
+            g.lon_deg.to_radians(),
+            g.height_m,
+            north,
+            east,
+            -vu,
+            roll,
+            pitch,
+            heading,
+            0.0,
+            0.0,
+            0.0,
+            0.0,
+            0.0,
+            0.0,
+            0.0,
+        ];
+        let mut bytes = [0u8; SBET_RECORD_LEN];
+        for (k, v) in record.iter().enumerate() {
+            bytes[k * 8..k * 8 + 8].copy_from_slice(&v.to_le_bytes());
+        }
+        w.write_all(&bytes).map_err(io)?;
     }
-    writeln!(w, "]}}").map_err(io)?;
     Ok(())
 }

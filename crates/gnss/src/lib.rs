@@ -37,6 +37,7 @@ mod fix;
 pub mod formats;
 mod geodesy;
 mod motion;
+mod rtk_state;
 mod stationary;
 mod trajectory;
 
@@ -56,4 +57,5 @@ pub use formats::{
 };
 pub use geodesy::{geoid_height_m, EnuFrame, Geodetic};
 pub use motion::{Dynamics, MotionModel};
+pub use rtk_state::{RtkState, RtkStates, STATE_REACH_S};
 pub use trajectory::{Cursor, Sample, Trajectory};

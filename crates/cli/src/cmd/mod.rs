@@ -49,5 +49,6 @@ pub mod demo;
 pub mod eval;
 pub mod info;
 pub mod process;
+pub mod render;
 pub mod simulate;
 pub mod trajectory;

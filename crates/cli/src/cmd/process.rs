@@ -125,6 +125,9 @@ fn job(a: &ProcessArgs) -> anyhow::Result<Job> {
     if a.no_ground_class {
         config.output.classify_ground = false;
     }
+    if a.no_pictures {
+        config.output.pictures = false;
+    }
     if a.min_range.is_some() || a.max_range.is_some() {
         // The flags set the first range stage, or add one at the front.
         let idx = config
@@ -167,12 +170,13 @@ pub fn execute(job: &Job) -> anyhow::Result<Outcome> {
     // The poses CSV comes from the estimator alone.
     let outputs: Vec<&Path> = std::iter::once(job.output.as_path())
         .chain(sidecars.iter().map(PathBuf::as_path))
-        .filter(|p| job.config.pose.estimator || *p != sidecars[2])
+        .filter(|p| job.config.pose.estimator || *p != sidecars[3])
+        .filter(|p| job.config.output.pictures || *p != sidecars[5])
         .collect();
     let inputs: Vec<&Path> = std::iter::once(job.capture.as_path())
         .chain(job.gnss.gnss.iter().map(PathBuf::as_path))
         .collect();
-    refuse_foreign_sidecars(&job.output, &sidecars[3])?;
+    refuse_foreign_sidecars(&job.output, &sidecars[4])?;
     // Every file of the run is staged here and named together at the end, or not at all.
     let mut tx = lidarfuse::output::Transaction::begin(&outputs, &inputs)?;
     let (fixes, logs) = crate::cmd::trajectory::read_logs(&job.gnss)?;
@@ -209,7 +213,7 @@ pub fn execute(job: &Job) -> anyhow::Result<Outcome> {
         phases,
     };
     let lap = Instant::now();
-    out.sidecars = write_sidecars(job, &out, &started, &mut tx)?;
+    out.sidecars = write_sidecars(job, &out, &fixes, &started, &mut tx)?;
     tx.commit()?;
     out.phases.push(("sidecars", lap.elapsed().as_secs_f64()));
     out.seconds = started.elapsed().as_secs_f64();
@@ -299,7 +303,7 @@ fn summarise(job: &Job, o: &Outcome, verbose: bool) {
         .verdict
         .by_rtk_state
         .iter()
-        .map(|(k, s)| format!("{k} {:.1} %", s.share * 100.0))
+        .map(|(k, s)| format!("{} {:.1} %", k.name(), s.share * 100.0))
         .collect();
     say!("  points by RTK state: {}", states.join(", "));
     let classes = &o.run.las.by_class;
@@ -375,11 +379,12 @@ fn summarise(job: &Job, o: &Outcome, verbose: bool) {
     }
 }
 
-/// Beside the cloud: its trajectory (CSV in the cloud's CRS, GeoJSON in WGS84) and a JSON report
+/// Beside the cloud: its trajectory (CSV in the cloud's CRS, GeoJSON in WGS84, SBET) and a JSON report
 /// of inputs, time sync, estimate, effective config, stages and counts. Returns the files.
 fn write_sidecars(
     job: &Job,
     o: &Outcome,
+    fixes: &[Vec<gnss::Fix>],
     started: &Instant,
     tx: &mut lidarfuse::output::Transaction,
 ) -> anyhow::Result<Vec<PathBuf>> {
@@ -388,25 +393,30 @@ fn write_sidecars(
     use gnss::export;
     use lidarfuse::output::fill;
     let samples = export::samples(trajectory, None);
-    let [csv, geojson, poses_csv, report] = sidecar_paths(&job.output);
+    let [csv, geojson, sbet, poses_csv, report, picture, page] = sidecar_paths(&job.output);
     // With the estimator, each sample also carries the vehicle's roll, pitch and yaw.
     let attitude: Option<Vec<_>> =
         poses.map(|track| samples.iter().map(|s| track.attitude_at(s.time)).collect());
-    fill(tx, &csv, |w| {
-        match &attitude {
-            Some(a) => export::write_csv_with_attitude(w, &samples, a)?,
-            None => export::write_csv(w, &samples)?,
-        }
-        Ok(())
-    })?;
+    let states = gnss::RtkStates::new(fixes.iter().flatten());
+    let names = crate::cmd::trajectory::log_names(&job.gnss);
+    let extras = export::Extras {
+        attitude: attitude.as_deref(),
+        states: Some(&states),
+        source_names: &names,
+    };
+    fill(tx, &csv, |w| Ok(export::write_csv(w, &samples, &extras)?))?;
     fill(tx, &geojson, |w| {
-        match &attitude {
-            Some(a) => export::write_geojson_with_attitude(w, trajectory, &samples, a)?,
-            None => export::write_geojson(w, trajectory, &samples)?,
-        }
-        Ok(())
+        Ok(export::write_geojson(w, trajectory, &samples, &extras)?)
     })?;
-    let mut files = vec![csv.clone(), geojson.clone()];
+    fill(tx, &sbet, |w| {
+        Ok(export::write_sbet(
+            w,
+            trajectory,
+            &samples,
+            attitude.as_deref(),
+        )?)
+    })?;
+    let mut files = vec![csv.clone(), geojson.clone(), sbet.clone()];
     match poses {
         Some(track) => {
             fill(tx, &poses_csv, |w| Ok(track.write_csv(w)?))?;
@@ -415,6 +425,43 @@ fn write_sidecars(
         None if job.config.pose.estimator => tx.discard(&poses_csv)?,
         None => {}
     }
+    // The pictures and the page sample the trajectory evenly (its knots are the fixes' epochs
+    // and leave a dropout empty).
+    let even = export::samples(trajectory, Some(PAGE_RATE_HZ));
+    let track: Vec<([f64; 3], gnss::RtkState)> = even
+        .iter()
+        .map(|s| (s.position_m, states.at(s.time)))
+        .collect();
+    // The top view with the track over it, then the side view.
+    let mut pngs = Vec::new();
+    for (i, pic) in o.run.las.pictures.iter().enumerate() {
+        let mut bytes = Vec::new();
+        pic.write_png(&mut bytes, if i == 0 { &track } else { &[] })?;
+        pngs.push(bytes);
+    }
+    match pngs.first() {
+        Some(top) => {
+            fill(tx, &picture, |w| Ok(std::io::Write::write_all(w, top)?))?;
+            files.push(picture);
+        }
+        None if job.config.output.pictures => tx.discard(&picture)?,
+        None => {}
+    }
+    let html = crate::page::html(&crate::page::Page {
+        title: &job.output.file_name().unwrap_or_default().to_string_lossy(),
+        verdict: &o.run.verdict,
+        figures: figures(job, o),
+        samples: &even,
+        states: &states,
+        top_png: pngs.first().map_or(&[][..], Vec::as_slice),
+        side_png: pngs.get(1).map_or(&[][..], Vec::as_slice),
+        stages: &o.run.report.stages,
+        warnings: warnings(o),
+    });
+    fill(tx, &page, |w| {
+        Ok(std::io::Write::write_all(w, html.as_bytes())?)
+    })?;
+    files.push(page);
     let las = &o.run.las;
     let classes: serde_json::Map<_, _> = las
         .by_class
@@ -482,14 +529,96 @@ fn refuse_foreign_sidecars(output: &Path, report: &Path) -> anyhow::Result<()> {
     Ok(())
 }
 
-/// The files written beside `output`: the trajectory CSV and GeoJSON, the poses CSV, the
-/// report ([`sidecar`]).
-fn sidecar_paths(output: &Path) -> [PathBuf; 4] {
+/// Trajectory samples per second on the pictures and the page.
+const PAGE_RATE_HZ: f64 = 2.0;
+
+/// The report page's figures.
+fn figures(job: &Job, o: &Outcome) -> Vec<(String, String)> {
+    let r = &o.run.report;
+    let las = &o.run.las;
+    let ts = &o.run.time_sync;
+    let mut f = vec![
+        ("capture".into(), job.capture.display().to_string()),
+        (
+            "GNSS logs".into(),
+            crate::cmd::trajectory::log_names(&job.gnss).join(", "),
+        ),
+        ("CRS".into(), o.run.trajectory.crs().name()),
+        (
+            "time".into(),
+            format!(
+                "{} .. {} UTC",
+                ts.capture_start_utc.as_deref().unwrap_or("?"),
+                ts.capture_end_utc.as_deref().unwrap_or("?")
+            ),
+        ),
+        ("LiDAR time from".into(), ts.lidar_time_source.clone()),
+        ("sweeps read".into(), r.frames.to_string()),
+        (
+            "points in / written".into(),
+            format!("{} / {}", r.points_in, r.written),
+        ),
+        (
+            "classes".into(),
+            format!(
+                "ground (2) {}, noise (7) {}, unclassified (0) {}",
+                las.by_class[2], las.by_class[7], las.by_class[0]
+            ),
+        ),
+        (
+            "seconds".into(),
+            o.phases
+                .iter()
+                .map(|(k, v)| format!("{k} {v:.1}"))
+                .collect::<Vec<_>>()
+                .join(", "),
+        ),
+    ];
+    if let Some(m) = r.consistency.misalignment_median_m {
+        f.push((
+            "self-consistency".into(),
+            format!(
+                "sweeps misaligned by median {m:.3} m; {} of {} 5 s spans flagged",
+                r.consistency.flagged_spans,
+                r.consistency.spans.len()
+            ),
+        ));
+    }
+    f
+}
+
+/// The report page's warnings: the logs', the capture's losses and the flagged spans.
+fn warnings(o: &Outcome) -> Vec<String> {
+    let mut w: Vec<String> = o.logs.iter().flat_map(|l| l.messages.clone()).collect();
+    let losses = o.run.capture.losses();
+    if !losses.is_empty() {
+        w.push(format!("capture: skipped or lost: {}", losses.join(", ")));
+    }
+    if let Some(note) = o.run.detection.sensors_note() {
+        w.push(format!("capture: {note}"));
+    }
+    for s in o.run.report.consistency.spans.iter().filter(|s| s.flagged) {
+        let t = lidarfuse::timebase::GpsTime::from_nanos(s.start_gps_s * 1_000_000_000);
+        w.push(format!(
+            "self-consistency: the 5 s from {} misaligned beyond {} m",
+            t.to_utc(),
+            fusion::consistency::FLAG_MISALIGNED_M
+        ));
+    }
+    w
+}
+
+/// The files written beside `output`: the trajectory CSV, GeoJSON and SBET, the poses CSV,
+/// the report, the top view and the report page ([`sidecar`]).
+fn sidecar_paths(output: &Path) -> [PathBuf; 7] {
     [
         ".trajectory.csv",
         ".trajectory.geojson",
+        ".trajectory.sbet",
         ".poses.csv",
         ".report.json",
+        ".png",
+        ".report.html",
     ]
     .map(|suffix| sidecar(output, suffix))
 }

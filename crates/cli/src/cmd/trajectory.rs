@@ -22,13 +22,21 @@ pub fn run(a: &TrajectoryArgs) -> anyhow::Result<()> {
     let inputs: Vec<&std::path::Path> = a.gnss.gnss.iter().map(|p| p.as_path()).collect();
     let mut tx = lidarfuse::output::Transaction::begin(&[&a.output], &inputs)?;
     let opts = a.gnss.estimate_options(a.crs, a.proj)?;
-    let (logs, trajectory, report) = read_and_estimate(&a.gnss, &opts)?;
+    let (fixes, logs) = read_logs(&a.gnss)?;
+    let (trajectory, report) = gnss::estimate(&fixes, &opts)?;
 
     let samples = export::samples(&trajectory, a.rate);
+    let names = log_names(&a.gnss);
+    let states = gnss::RtkStates::new(fixes.iter().flatten());
+    let extras = export::Extras {
+        attitude: None,
+        states: Some(&states),
+        source_names: &names,
+    };
     lidarfuse::output::fill(&mut tx, &a.output, |w| {
         match geojson {
-            true => export::write_geojson(w, &trajectory, &samples)?,
-            false => export::write_csv(w, &samples)?,
+            true => export::write_geojson(w, &trajectory, &samples, &extras)?,
+            false => export::write_csv(w, &samples, &extras)?,
         }
         Ok(())
     })?;
@@ -51,18 +59,15 @@ pub fn run(a: &TrajectoryArgs) -> anyhow::Result<()> {
     Ok(())
 }
 
-/// Reads every `--gnss` log and estimates their trajectory.
-pub fn read_and_estimate(
-    g: &crate::args::GnssArgs,
-    opts: &gnss::EstimateOptions,
-) -> anyhow::Result<(
-    Vec<gnss::ReadReport>,
-    gnss::Trajectory,
-    gnss::EstimateReport,
-)> {
-    let (fixes, reports) = read_logs(g)?;
-    let (trajectory, report) = gnss::estimate(&fixes, opts)?;
-    Ok((reports, trajectory, report))
+/// The `--gnss` logs' file names, by source index (the trajectory files' `sources`).
+pub fn log_names(g: &crate::args::GnssArgs) -> Vec<String> {
+    g.gnss
+        .iter()
+        .map(|p| match p.file_name() {
+            Some(n) => n.to_string_lossy().into_owned(),
+            None => p.display().to_string(),
+        })
+        .collect()
 }
 
 /// Reads every `--gnss` log: the fixes of each, and what reading found.

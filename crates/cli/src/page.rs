@@ -1,0 +1,289 @@
+//! `<cloud>.report.html`: one self-contained page a person reads after a run (no network, no
+//! script): the verdict, the figures, the top and side views (PNG, inline), the trajectory
+//! coloured by RTK state and its sigma over time (hand-laid SVG), the stage table and the
+//! warnings.
+
+use std::fmt::Write;
+
+use lidarfuse::fusion::pipeline::StageReport;
+use lidarfuse::fusion::verdict::{Verdict, SURVEY_GRADE_M};
+use lidarfuse::gnss::{RtkState, RtkStates, Sample};
+
+/// What the page shows.
+pub struct Page<'a> {
+    /// The cloud's file name.
+    pub title: &'a str,
+    /// The verdict.
+    pub verdict: &'a Verdict,
+    /// Figures as (name, value) rows.
+    pub figures: Vec<(String, String)>,
+    /// The trajectory's samples (CRS metres) and the fixes' states.
+    pub samples: &'a [Sample],
+    /// See `samples`.
+    pub states: &'a RtkStates,
+    /// PNG bytes of the top and side views.
+    pub top_png: &'a [u8],
+    /// See `top_png`.
+    pub side_png: &'a [u8],
+    /// The pipeline's stages.
+    pub stages: &'a [StageReport],
+    /// Warnings, one line each.
+    pub warnings: Vec<String>,
+}
+
+/// Text safe inside HTML.
+fn esc(s: &str) -> String {
+    s.replace('&', "&amp;")
+        .replace('<', "&lt;")
+        .replace('>', "&gt;")
+        .replace('"', "&quot;")
+}
+
+/// A CSS colour of an RTK state, as the PNG's track has it (white shown as black on the page).
+fn css(s: RtkState) -> &'static str {
+    match s {
+        RtkState::Fixed => "#1a7f37",
+        RtkState::Float => "#e08a00",
+        RtkState::Single => "#c000c0",
+        RtkState::None => "#d00000",
+    }
+}
+
+/// The page as HTML.
+pub fn html(p: &Page<'_>) -> String {
+    let mut h = String::new();
+    let _ = write!(
+        h,
+        "<!DOCTYPE html>\n<html lang=\"en\"><head><meta charset=\"utf-8\"><title>{t} - lidarfuse report</title>\n<style>body{{font-family:sans-serif;margin:2em;max-width:1100px;color:#222}}table{{border-collapse:collapse}}td,th{{border:1px solid #ccc;padding:2px 8px;text-align:right}}th{{background:#eee}}td:first-child,th:first-child{{text-align:left}}.verdict{{font-size:1.2em;padding:.6em;background:#f4f4f4;border-left:6px solid #1a7f37}}img{{max-width:100%;image-rendering:pixelated}}svg{{background:#fff;border:1px solid #ccc}}</style></head><body>\n<h1>{t}</h1>\n<p class=\"verdict\" id=\"verdict\">{v}</p>\n",
+        t = esc(p.title),
+        v = esc(&p.verdict.summary)
+    );
+    h.push_str("<h2>Figures</h2>\n<table id=\"figures\">\n");
+    for (k, v) in &p.figures {
+        let _ = writeln!(h, "<tr><td>{}</td><td>{}</td></tr>", esc(k), esc(v));
+    }
+    h.push_str("</table>\n<h2>Points by RTK state and trajectory sigma</h2>\n<table><tr><th>RTK state</th><th>points</th><th>share</th></tr>\n");
+    for (s, share) in &p.verdict.by_rtk_state {
+        let _ = writeln!(
+            h,
+            "<tr><td style=\"color:{}\">{}</td><td>{}</td><td>{:.1} %</td></tr>",
+            css(*s),
+            s.name(),
+            share.points,
+            share.share * 100.0
+        );
+    }
+    h.push_str(
+        "</table><br><table><tr><th>trajectory sigma</th><th>points</th><th>share</th></tr>\n",
+    );
+    for (band, share) in &p.verdict.by_sigma_band {
+        let _ = writeln!(
+            h,
+            "<tr><td>{}</td><td>{}</td><td>{:.1} %</td></tr>",
+            esc(band),
+            share.points,
+            share.share * 100.0
+        );
+    }
+    h.push_str("</table>\n");
+    if !p.verdict.spans.is_empty() {
+        h.push_str("<h3>Spans above survey grade</h3>\n<table id=\"spans\"><tr><th>from (UTC)</th><th>to (UTC)</th><th>s</th><th>max sigma (m)</th><th>points</th><th>states</th></tr>\n");
+        for s in &p.verdict.spans {
+            let states: Vec<&str> = s.states.iter().map(|s| s.name()).collect();
+            let _ = writeln!(
+                h,
+                "<tr><td>{}</td><td>{}</td><td>{}</td><td>{:.3}</td><td>{}</td><td>{}</td></tr>",
+                esc(&s.start_utc),
+                esc(&s.end_utc),
+                s.seconds,
+                s.max_sigma_m,
+                s.points,
+                states.join(", ")
+            );
+        }
+        h.push_str("</table>\n");
+    }
+    let _ = write!(
+        h,
+        "<h2>Top view</h2>\n<p>Height coloured (blue low, red high); the track by RTK state: white fixed, orange float, magenta single, red none.</p>\n<img id=\"top\" alt=\"top view\" src=\"data:image/png;base64,{}\">\n",
+        base64(p.top_png)
+    );
+    h.push_str("<h2>Trajectory</h2>\n");
+    h.push_str(&track_svg(p.samples, p.states));
+    h.push_str("<h2>Trajectory sigma over time</h2>\n");
+    h.push_str(&sigma_svg(p.samples, p.states));
+    let _ = write!(
+        h,
+        "<h2>Side view</h2>\n<p>From the south, height coloured.</p>\n<img id=\"side\" alt=\"side view\" src=\"data:image/png;base64,{}\">\n",
+        base64(p.side_png)
+    );
+    h.push_str("<h2>Stages</h2>\n<table id=\"stages\"><tr><th>stage</th><th>points</th><th>in</th><th>out</th><th>marked</th><th>s</th></tr>\n");
+    for s in p.stages {
+        let _ = writeln!(
+            h,
+            "<tr><td>{}</td><td>{}</td><td>{}</td><td>{}</td><td>{}</td><td>{:.2}</td></tr>",
+            esc(&s.name),
+            esc(&s.frame),
+            s.points_in,
+            s.points_out,
+            s.marked,
+            s.seconds
+        );
+    }
+    h.push_str("</table>\n<h2>Warnings</h2>\n<ul id=\"warnings\">\n");
+    if p.warnings.is_empty() {
+        h.push_str("<li>none</li>\n");
+    }
+    for w in &p.warnings {
+        let _ = writeln!(h, "<li>{}</li>", esc(w));
+    }
+    h.push_str("</ul>\n</body></html>\n");
+    h
+}
+
+/// Standard base64 of `b` (the `base64` crate).
+fn base64(b: &[u8]) -> String {
+    use base64::Engine;
+    base64::engine::general_purpose::STANDARD.encode(b)
+}
+
+/// Plot size, pixels.
+const W: f64 = 1000.0;
+const H: f64 = 420.0;
+const PAD: f64 = 50.0;
+
+/// The track in plan (x right, y up, equal scale), one segment per sample pair in the state of
+/// its start.
+fn track_svg(samples: &[Sample], states: &RtkStates) -> String {
+    let mut s = format!(
+        "<svg id=\"track\" xmlns=\"http://www.w3.org/2000/svg\" width=\"{W}\" height=\"{H}\" viewBox=\"0 0 {W} {H}\">\n"
+    );
+    if samples.len() >= 2 {
+        let (mut lo, mut hi) = ([f64::INFINITY; 2], [f64::NEG_INFINITY; 2]);
+        for p in samples {
+            for k in 0..2 {
+                lo[k] = lo[k].min(p.position_m[k]);
+                hi[k] = hi[k].max(p.position_m[k]);
+            }
+        }
+        let scale = ((W - 2.0 * PAD) / (hi[0] - lo[0]).max(1e-3))
+            .min((H - 2.0 * PAD) / (hi[1] - lo[1]).max(1e-3));
+        let at = |p: &Sample| {
+            (
+                PAD + (p.position_m[0] - lo[0]) * scale,
+                H - PAD - (p.position_m[1] - lo[1]) * scale,
+            )
+        };
+        for pair in samples.windows(2) {
+            let ((x0, y0), (x1, y1)) = (at(&pair[0]), at(&pair[1]));
+            let c = css(states.at(pair[0].time));
+            let _ = writeln!(
+                s,
+                "<line x1=\"{x0:.1}\" y1=\"{y0:.1}\" x2=\"{x1:.1}\" y2=\"{y1:.1}\" stroke=\"{c}\" stroke-width=\"3\"/>"
+            );
+        }
+        let bar = 10f64.powf((100.0 / scale).log10().floor());
+        let _ = writeln!(
+            s,
+            "<line x1=\"{PAD}\" y1=\"{y}\" x2=\"{x2:.1}\" y2=\"{y}\" stroke=\"#222\" stroke-width=\"2\"/><text x=\"{PAD}\" y=\"{ty}\" font-size=\"12\">{bar} m</text>",
+            y = H - 15.0,
+            x2 = PAD + bar * scale,
+            ty = H - 20.0
+        );
+    }
+    s.push_str(&legend());
+    s.push_str("</svg>\n");
+    s
+}
+
+/// The RTK states' colours.
+fn legend() -> String {
+    let mut s = String::new();
+    for (i, st) in RtkState::ALL.iter().enumerate() {
+        let x = W - 330.0 + i as f64 * 80.0;
+        let _ = writeln!(
+            s,
+            "<rect x=\"{x}\" y=\"10\" width=\"12\" height=\"12\" fill=\"{}\"/><text x=\"{}\" y=\"21\" font-size=\"12\">{}</text>",
+            css(*st),
+            x + 16.0,
+            st.name()
+        );
+    }
+    s
+}
+
+/// The trajectory's 3D one-sigma over time on a log axis (1 mm to 10 m), the background
+/// striped by RTK state, the survey-grade limit dashed.
+fn sigma_svg(samples: &[Sample], states: &RtkStates) -> String {
+    let mut s = format!(
+        "<svg id=\"sigma\" xmlns=\"http://www.w3.org/2000/svg\" width=\"{W}\" height=\"{H}\" viewBox=\"0 0 {W} {H}\">\n"
+    );
+    if let (Some(first), Some(last)) = (samples.first(), samples.last()) {
+        let (t0, t1) = (first.time.as_seconds_f64(), last.time.as_seconds_f64());
+        let span = (t1 - t0).max(1e-3);
+        let x = |t: f64| PAD + (t - t0) / span * (W - 2.0 * PAD);
+        let (lg_lo, lg_hi) = (-3.0f64, 1.0f64);
+        let y = |sig: f64| {
+            let l = sig.max(1e-3).log10().clamp(lg_lo, lg_hi);
+            H - PAD - (l - lg_lo) / (lg_hi - lg_lo) * (H - 2.0 * PAD)
+        };
+        for pair in samples.windows(2) {
+            let (a, b) = (pair[0].time.as_seconds_f64(), pair[1].time.as_seconds_f64());
+            let _ = writeln!(
+                s,
+                "<rect x=\"{:.1}\" y=\"{PAD}\" width=\"{:.2}\" height=\"{}\" fill=\"{}\" fill-opacity=\"0.15\"/>",
+                x(a),
+                (x(b) - x(a)).max(0.5),
+                H - 2.0 * PAD,
+                css(states.at(pair[0].time))
+            );
+        }
+        for (l, label) in [
+            (-3, "1 mm"),
+            (-2, "1 cm"),
+            (-1, "10 cm"),
+            (0, "1 m"),
+            (1, "10 m"),
+        ] {
+            let yy = y(10f64.powi(l));
+            let _ = writeln!(
+                s,
+                "<line x1=\"{PAD}\" y1=\"{yy:.1}\" x2=\"{}\" y2=\"{yy:.1}\" stroke=\"#ddd\"/><text x=\"5\" y=\"{:.1}\" font-size=\"12\">{label}</text>",
+                W - PAD,
+                yy + 4.0
+            );
+        }
+        let g = y(SURVEY_GRADE_M);
+        let _ = writeln!(
+            s,
+            "<line x1=\"{PAD}\" y1=\"{g:.1}\" x2=\"{}\" y2=\"{g:.1}\" stroke=\"#1a7f37\" stroke-dasharray=\"6,4\"/>",
+            W - PAD
+        );
+        let points: Vec<String> = samples
+            .iter()
+            .map(|p| {
+                let [a, b, c] = p.sigma_position_m;
+                format!(
+                    "{:.1},{:.1}",
+                    x(p.time.as_seconds_f64()),
+                    y((a * a + b * b + c * c).sqrt())
+                )
+            })
+            .collect();
+        let _ = writeln!(
+            s,
+            "<polyline id=\"sigma-line\" fill=\"none\" stroke=\"#222\" stroke-width=\"1.5\" points=\"{}\"/>",
+            points.join(" ")
+        );
+        let _ = writeln!(
+            s,
+            "<text x=\"{PAD}\" y=\"{}\" font-size=\"12\">{:.0} s from {}</text>",
+            H - 15.0,
+            span,
+            esc(&first.time.to_utc().to_string())
+        );
+    }
+    s.push_str(&legend());
+    s.push_str("</svg>\n");
+    s
+}
