@@ -60,7 +60,7 @@ pub fn run(a: &DemoArgs) -> anyhow::Result<()> {
     }
     say!("");
     say!(
-        "files in {}: capture.pcap, rtk.nmea, phone.csv, truth.csv, scene.json (the simulation); cloud.laz, cloud.trajectory.csv, cloud.trajectory.geojson, cloud.report.json (the result)",
+        "files in {}: capture.pcap, rtk.nmea, phone.csv, truth.csv, scene.json (the simulation); cloud.laz, cloud.png (top view), cloud.report.html (open it in a browser), cloud.report.json, cloud.trajectory.csv, .geojson and .sbet, cloud.poses.csv (the result)",
         display(dir)
     );
     Ok(())
