@@ -55,7 +55,7 @@ fn process(out: &Path, v: usize) -> Command {
 }
 
 /// What identifies one run's set: every file's bytes, of the report the settings and counts
-/// (its timings and paths differ from run to run).
+/// and of the page its verdict and top view (their timings and paths differ from run to run).
 fn fingerprint(dir: &Path) -> Option<Vec<Vec<u8>>> {
     SET.iter()
         .map(|name| {
@@ -64,6 +64,14 @@ fn fingerprint(dir: &Path) -> Option<Vec<Vec<u8>>> {
                 let v: serde_json::Value = serde_json::from_slice(&bytes).ok()?;
                 let kept = [&v["config"], &v["points"]["written"], &v["gnss"]];
                 return serde_json::to_vec(&kept).ok();
+            }
+            if name.ends_with("report.html") {
+                let text = String::from_utf8(bytes).ok()?;
+                let kept: Vec<&str> = text
+                    .lines()
+                    .filter(|l| l.contains("id=\"verdict\"") || l.contains("id=\"top\""))
+                    .collect();
+                return Some(kept.join("\n").into_bytes());
             }
             Some(bytes)
         })
