@@ -308,11 +308,16 @@ impl<'a> Placer<'a> {
                 .level
                 .and_then(|o| ground_tilt(&frame.points, &boresight, &o)),
         };
-        // The ground to classify: the levelling's fit, or one of its own under the estimator.
+        // The ground to classify: the estimator's first pass fitted it, or the levelling did;
+        // else a fit of its own.
         let ground = self.classify_ground.and_then(|o| {
-            let fit = match (out.tilt, self.opts.level) {
-                (Some(t), Some(_)) => Some(t),
-                _ => ground_tilt(&frame.points, &boresight, &o),
+            let fit = match (self.poses, out.tilt) {
+                (Some(track), _) => track.ground_of(frame.index),
+                (None, Some(t)) => Some(t),
+                (None, None) if self.opts.level.is_none() => {
+                    ground_tilt(&frame.points, &boresight, &o)
+                }
+                (None, None) => None,
             };
             fit.map(|t| (t, o))
         });
@@ -337,6 +342,8 @@ impl<'a> Placer<'a> {
         let poses = frame_pose
             .is_none()
             .then(|| SweepPoses::new(frame, POSE_STEP_NS, |t| pose_at(&mut cursor, t)));
+        // A sensor mounted level needs no turn into the vehicle frame to classify.
+        let level_mount = boresight == nalgebra::Rotation3::identity();
         let mut cached: Option<(i64, Pose)> = None;
         let mut hint = Hint::default();
         for p in &frame.points {
@@ -359,8 +366,13 @@ impl<'a> Placer<'a> {
             };
             let classification = match &ground {
                 Some((tilt, o)) => {
-                    let v = boresight * nalgebra::Vector3::from(s);
-                    if tilt.is_ground([v.x, v.y, v.z], p.time, o) {
+                    let v = if level_mount {
+                        s
+                    } else {
+                        let v = boresight * nalgebra::Vector3::from(s);
+                        [v.x, v.y, v.z]
+                    };
+                    if tilt.is_ground(v, p.time, o) {
                         class::GROUND
                     } else {
                         class::NEVER_CLASSIFIED

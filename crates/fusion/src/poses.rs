@@ -96,6 +96,9 @@ pub struct PoseTrack {
     odometry_heading_rad: Vec<f64>,
     /// Each pose's covariance, `[δθ, δp]` (rad², m²; see [`crate::estimator`]).
     covariances: Vec<Matrix6<f64>>,
+    /// The ground the first pass fitted, by sweep index (sorted): what classifies ground
+    /// without fitting it again.
+    ground: Vec<(u64, Tilt)>,
 }
 
 impl PoseTrack {
@@ -119,7 +122,14 @@ impl PoseTrack {
                 .collect(),
             vehicle_to_sensor,
             covariances,
+            ground: Vec::new(),
         }
+    }
+
+    /// The ground the first pass fitted in sweep `sweep`, if it found some.
+    pub(crate) fn ground_of(&self, sweep: u64) -> Option<Tilt> {
+        let i = self.ground.binary_search_by_key(&sweep, |g| g.0).ok()?;
+        Some(self.ground[i].1)
     }
 
     /// Knots held.
@@ -283,6 +293,8 @@ pub struct PoseReport {
 
 /// A sweep made ready for registration on a worker thread.
 struct Prepared {
+    /// The sweep's index in the capture.
+    sweep: u64,
     mid: GpsTime,
     /// The seed pose at the sweep's middle (trajectory, track attitude, ground tilt).
     seed: Pose,
@@ -431,6 +443,7 @@ where
         let registered = points.len();
         points.append(&mut rest);
         Some(Prepared {
+            sweep: frame.index,
             mid,
             seed,
             tilt,
@@ -513,6 +526,8 @@ struct Chain {
     /// Per knot: whether the sweep showed ground (its seed then holds the ground's roll and
     /// pitch).
     grounded: Vec<bool>,
+    /// The ground fitted, by sweep index, in capture order.
+    ground: Vec<(u64, Tilt)>,
     /// Per knot: the doubt of the seed's pitch from the track (see [`Prepared`]).
     pitch_doubts: Vec<(f64, f64)>,
     /// The CRS's grid scale at each knot.
@@ -546,6 +561,7 @@ impl Chain {
             odometry: Vec::new(),
             rate: Rate::default(),
             grounded: Vec::new(),
+            ground: Vec::new(),
             pitch_doubts: Vec::new(),
             grid_scales: Vec::new(),
             report: PoseReport::default(),
@@ -663,6 +679,9 @@ impl Chain {
             origin_m: seed.1,
         });
         self.grounded.push(p.tilt.is_some());
+        if let Some(t) = p.tilt {
+            self.ground.push((p.sweep, t));
+        }
         self.pitch_doubts.push(p.pitch_doubt);
         self.grid_scales.push(p.seed.sensor_to_crs.row(0).norm());
         self.report.sweeps += 1;
@@ -786,16 +805,16 @@ impl Chain {
         let solution = estimator::solve(&problem)?;
         self.report.solve_seconds = t.elapsed().as_secs_f64();
         self.report.rounds = solution.rounds;
-        Ok((
-            PoseTrack::new(
-                &solution.knots,
-                solution.covariance,
-                self.grid_scales,
-                boresight,
-                &self.odometry,
-            ),
-            self.report,
-        ))
+        let mut track = PoseTrack::new(
+            &solution.knots,
+            solution.covariance,
+            self.grid_scales,
+            boresight,
+            &self.odometry,
+        );
+        self.ground.sort_unstable_by_key(|g| g.0);
+        track.ground = self.ground;
+        Ok((track, self.report))
     }
 }
 
@@ -862,6 +881,7 @@ mod tests {
             sensor_to_crs: *turn(0.0).matrix(),
         };
         let prepared = Prepared {
+            sweep: 0,
             mid: GpsTime::from_nanos(t0),
             seed,
             tilt: None,

@@ -460,8 +460,10 @@ enum Sink {
     Las(Appender),
 }
 
-/// Every this many records of a run go into the pictures ([`LasWriter::draw`]).
-const PICTURE_STRIDE: usize = 4;
+/// Every this many records of a run go into the pictures ([`LasWriter::draw`]): a 300 s
+/// drive still gives 4 million points for a picture of 2.5 million pixels, at a sixteenth of
+/// the cost in the write thread (the pipeline's narrowest).
+const PICTURE_STRIDE: usize = 16;
 
 /// Points buffered by [`LasWriter::write`] before they go out as one run.
 const WRITE_BATCH: usize = 65_536;
