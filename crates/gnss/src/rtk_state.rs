@@ -17,9 +17,10 @@ pub enum RtkState {
     Fixed,
     /// RTK with float ambiguities: decimetres.
     Float,
-    /// Stand-alone, DGPS, SBAS or PPP: no RTK, metres.
+    /// Stand-alone, DGPS, SBAS or PPP, or a fix of unknown quality (a phone's log, which
+    /// claims no RTK): metres.
     Single,
-    /// No fix within reach, or a dead-reckoned, manual or unknown one.
+    /// No fix within reach, or a dead-reckoned or manual one.
     None,
 }
 
@@ -29,7 +30,9 @@ impl RtkState {
         match q {
             FixQuality::RtkFixed => RtkState::Fixed,
             FixQuality::RtkFloat => RtkState::Float,
-            FixQuality::Single | FixQuality::Dgps | FixQuality::Ppp => RtkState::Single,
+            FixQuality::Single | FixQuality::Dgps | FixQuality::Ppp | FixQuality::Unknown => {
+                RtkState::Single
+            }
             _ => RtkState::None,
         }
     }
