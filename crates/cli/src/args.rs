@@ -20,7 +20,9 @@ pub struct Cli {
 /// The subcommands.
 #[derive(Debug, Subcommand)]
 pub enum Command {
-    /// Summarise a capture: model, frames, points, time, position packets, what was skipped.
+    /// Summarise a capture (model, frames, points, time, position packets, what was skipped),
+    /// or a LAS/LAZ cloud (header, VLRs, CRS, classes, returns, time; counts and bounds
+    /// checked against the points).
     Info(InfoArgs),
     /// Decode a capture's points (sensor frame) to CSV, or LAS/LAZ when the output ends in .las
     /// or .laz.
@@ -574,7 +576,7 @@ impl GnssArgs {
 /// Flags that choose what to decode and how, shared by the capture commands.
 #[derive(Debug, Args)]
 pub struct CaptureArgs {
-    /// The capture file (pcap or pcapng).
+    /// The capture file (pcap or pcapng); for `info`, also a LAS/LAZ cloud.
     pub capture: PathBuf,
     /// Sensor model instead of detecting it: vlp16, puck-hi-res, hdl32e, vlp32c.
     #[arg(long)]
