@@ -39,7 +39,8 @@ fn esc(s: &str) -> String {
         .replace('"', "&quot;")
 }
 
-/// A CSS colour of an RTK state, as the PNG's track has it (white shown as black on the page).
+/// A CSS colour of an RTK state on the page: the PNG's colours, but fixed green instead of
+/// white, to show on a white page.
 fn css(s: RtkState) -> &'static str {
     match s {
         RtkState::Fixed => "#1a7f37",
