@@ -7,7 +7,7 @@ use std::process::Command;
 
 use lidarfuse::vlp16::Options;
 
-use crate::util::{frames, lidarfuse, real, scratch, text};
+use crate::util::{frames, lidarfuse, ran, read_png, real, scratch, text};
 
 /// laspy's view of a file.
 fn laspy(path: &std::path::Path) -> serde_json::Value {
@@ -152,12 +152,8 @@ fn decode_las_and_laz_read_by_laspy() {
 fn process_las_and_laz_read_by_laspy() {
     let dir = scratch("las_output_process");
     let sim = dir.join("sim");
-    let run = |args: &[&str]| {
-        let out = lidarfuse(args);
-        assert!(out.status.success(), "{}", text(&out.stderr));
-    };
     let p = |x: &std::path::Path| x.to_str().unwrap().to_string();
-    run(&["simulate", "--duration", "4", "-o", &p(&sim)]);
+    ran(&["simulate", "--duration", "4", "-o", &p(&sim)]);
     // VLP-16 manual: vertical angles by laser id.
     let vertical = [
         -15.0, 1.0, -13.0, 3.0, -11.0, 5.0, -9.0, 7.0, -7.0, 9.0, -5.0, 11.0, -3.0, 13.0, -1.0,
@@ -168,7 +164,7 @@ fn process_las_and_laz_read_by_laspy() {
     for name in ["las/cloud.las", "laz/cloud.laz"] {
         let cloud = dir.join(name);
         std::fs::create_dir_all(cloud.parent().unwrap()).unwrap();
-        run(&[
+        ran(&[
             "process",
             &p(&sim.join("capture.pcap")),
             "--gnss",
@@ -266,8 +262,7 @@ fn process_las_and_laz_read_by_laspy() {
     let (las, laz) = (head("las/cloud.las"), head("laz/cloud.laz"));
     // lidarfuse's own reading of both agrees with laspy's and finds nothing amiss.
     for (name, v) in ["las/cloud.las", "laz/cloud.laz"].iter().zip(&seen) {
-        let out = lidarfuse(&["info", "--json", &p(&dir.join(name))]);
-        assert!(out.status.success(), "{}", text(&out.stderr));
+        let out = ran(&["info", "--json", &p(&dir.join(name))]);
         let i: serde_json::Value = serde_json::from_slice(&out.stdout).unwrap();
         assert_eq!(i["problems"], serde_json::json!([]), "{name}");
         assert_eq!(i["points"], v["count"]);
@@ -325,9 +320,7 @@ with open(sys.argv[2], "r+b") as f:
         .unwrap();
     assert!(out.status.success(), "{}", text(&out.stderr));
     let info = |p: &std::path::Path| -> serde_json::Value {
-        let out = lidarfuse(&["info", "--json", p.to_str().unwrap()]);
-        assert!(out.status.success(), "{}", text(&out.stderr));
-        serde_json::from_slice(&out.stdout).unwrap()
+        serde_json::from_slice(&ran(&["info", "--json", p.to_str().unwrap()]).stdout).unwrap()
     };
     let g = info(&good);
     assert_eq!(
@@ -351,6 +344,20 @@ with open(sys.argv[2], "r+b") as f:
         "{}",
         text(&human.stdout)
     );
+    // `render --colour class` of the same file: each point its own pixel (0.1 m apart, pixels
+    // of 100 m / 1600), 250 ground brown, 750 class 1 grey.
+    let png_path = dir.join("classes.png");
+    ran(&[
+        "render",
+        good.to_str().unwrap(),
+        "-o",
+        png_path.to_str().unwrap(),
+        "--colour",
+        "class",
+    ]);
+    let png = read_png(&png_path);
+    let count = |c: [u8; 3]| png.pixels.chunks_exact(3).filter(|p| *p == c).count();
+    assert_eq!((count([160, 110, 50]), count([170, 170, 170])), (250, 750));
 }
 
 /// `--height egm2008` (and `--crs EPSG:32634+3855`, the same): every point lies lower than the
@@ -365,11 +372,7 @@ fn geoid_heights_with_a_compound_crs() {
     let dir = scratch("las_output_heights");
     let sim = dir.join("sim");
     let p = |x: &std::path::Path| x.to_str().unwrap().to_string();
-    let run = |args: &[&str]| {
-        let out = lidarfuse(args);
-        assert!(out.status.success(), "{}", text(&out.stderr));
-    };
-    run(&["simulate", "--duration", "3", "-o", &p(&sim)]);
+    ran(&["simulate", "--duration", "3", "-o", &p(&sim)]);
     let (cap, rtk) = (p(&sim.join("capture.pcap")), p(&sim.join("rtk.nmea")));
     let clouds = ["ell/c.las", "egm/c.las", "compound/c.las"].map(|n| dir.join(n));
     for (cloud, extra) in clouds.iter().zip([
@@ -382,7 +385,7 @@ fn geoid_heights_with_a_compound_crs() {
         args.extend_from_slice(extra);
         let c = p(cloud);
         args.extend(["-o", &c]);
-        run(&args);
+        ran(&args);
     }
     let python = std::env::var("LIDARFUSE_PYTHON").expect("LIDARFUSE_PYTHON (./scripts/test)");
     let script = r#"

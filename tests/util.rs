@@ -269,3 +269,64 @@ pub fn refused(args: &[&str]) -> String {
     assert_eq!(o.status.code(), Some(1), "{args:?}: {err}");
     err
 }
+
+/// Runs the `lidarfuse` binary with `args`, which must succeed; its output.
+pub fn ran(args: &[&str]) -> std::process::Output {
+    let o = lidarfuse(args);
+    assert!(o.status.success(), "{args:?}: {}", text(&o.stderr));
+    o
+}
+
+/// `lidarfuse simulate SIM_ARGS -o DIR/sim`, then `process` of its capture with the logs
+/// `gnss` (file names in the simulation) into `DIR/CLOUD`: the process run's output.
+pub fn simulate_and_process(
+    dir: &std::path::Path,
+    sim_args: &[&str],
+    gnss: &[&str],
+    cloud: &str,
+) -> std::process::Output {
+    let sim = dir.join("sim");
+    let p = |x: &std::path::Path| x.to_str().unwrap().to_string();
+    let mut args = vec!["simulate".to_string()];
+    args.extend(sim_args.iter().map(|a| a.to_string()));
+    args.extend(["-o".into(), p(&sim)]);
+    ran(&args.iter().map(String::as_str).collect::<Vec<_>>());
+    let mut args = vec!["process".to_string(), p(&sim.join("capture.pcap"))];
+    for g in gnss {
+        args.extend(["--gnss".into(), p(&sim.join(g))]);
+    }
+    args.extend(["-o".into(), p(&dir.join(cloud))]);
+    ran(&args.iter().map(String::as_str).collect::<Vec<_>>())
+}
+
+/// A PNG decoded: its pixels (rows of `width * channels` bytes), size, and text chunks.
+pub struct Png {
+    pub pixels: Vec<u8>,
+    pub width: usize,
+    pub height: usize,
+    pub channels: usize,
+    pub texts: Vec<(String, String)>,
+}
+
+/// Decodes the PNG at `path` (the `png` crate).
+pub fn read_png(path: &std::path::Path) -> Png {
+    let file = std::fs::File::open(path).unwrap_or_else(|e| panic!("{}: {e}", path.display()));
+    let mut reader = png::Decoder::new(std::io::BufReader::new(file))
+        .read_info()
+        .unwrap();
+    let texts = reader
+        .info()
+        .uncompressed_latin1_text
+        .iter()
+        .map(|t| (t.keyword.clone(), t.text.clone()))
+        .collect();
+    let mut pixels = vec![0; reader.output_buffer_size().unwrap()];
+    let frame = reader.next_frame(&mut pixels).unwrap();
+    Png {
+        width: frame.width as usize,
+        height: frame.height as usize,
+        channels: frame.line_size / frame.width as usize,
+        pixels,
+        texts,
+    }
+}

@@ -92,9 +92,11 @@ impl Raster {
         };
         let (lo, hi) = ([min_m[0], min_m[up]], [max_m[0], max_m[up]]);
         let span = [(hi[0] - lo[0]).max(0.0), (hi[1] - lo[1]).max(0.0)];
-        let cell_m = (span[0].max(span[1]) / MAX_SIDE_PX as f64).max(MIN_CELL_M);
-        let width = ((span[0] / cell_m).ceil() as usize).clamp(1, MAX_SIDE_PX);
-        let height = ((span[1] / cell_m).ceil() as usize).clamp(1, MAX_SIDE_PX);
+        // The box's far edges belong to it (a header's max is a point's coordinate): one pixel
+        // more than the span divided by the cell, and the cell sized for that.
+        let cell_m = (span[0].max(span[1]) / (MAX_SIDE_PX - 1) as f64).max(MIN_CELL_M);
+        let side = |s: f64| ((s / cell_m).floor() as usize + 1).clamp(1, MAX_SIDE_PX);
+        let (width, height) = (side(span[0]), side(span[1]));
         Raster {
             view,
             colour,
