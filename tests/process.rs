@@ -5,7 +5,7 @@
 use std::path::{Path, PathBuf};
 use std::process::Output;
 
-use crate::util::{lidarfuse, scratch, text};
+use crate::util::{lidarfuse, read_png, scratch, simulate_and_process, text};
 
 fn s(p: &Path) -> String {
     p.to_str().unwrap().to_string()
@@ -435,29 +435,12 @@ fn the_library_call_does_the_whole_job() {
 #[test]
 fn verdict_names_the_dropout() {
     let dir = scratch("process_verdict");
-    let p = |x: &std::path::Path| x.to_str().unwrap().to_string();
-    let sim = dir.join("sim");
-    let out = lidarfuse(&[
-        "simulate",
-        "--duration",
-        "14",
-        "--dropout",
-        "4..10",
-        "--no-float",
-        "-o",
-        &p(&sim),
-    ]);
-    assert!(out.status.success(), "{}", text(&out.stderr));
-    let cloud = dir.join("c.las");
-    let out = lidarfuse(&[
-        "process",
-        &p(&sim.join("capture.pcap")),
-        "--gnss",
-        &p(&sim.join("rtk.nmea")),
-        "-o",
-        &p(&cloud),
-    ]);
-    assert!(out.status.success(), "{}", text(&out.stderr));
+    let out = simulate_and_process(
+        &dir,
+        &["--duration", "14", "--dropout", "4..10", "--no-float"],
+        &["rtk.nmea"],
+        "c.las",
+    );
     let said = format!("{}{}", text(&out.stdout), text(&out.stderr));
     let r: serde_json::Value =
         serde_json::from_str(&std::fs::read_to_string(dir.join("c.report.json")).unwrap()).unwrap();
@@ -518,22 +501,12 @@ fn verdict_names_the_dropout() {
 #[test]
 fn trajectory_files_carry_state_names_and_times() {
     let dir = scratch("process_trajectory_files");
-    let p = |x: &std::path::Path| x.to_str().unwrap().to_string();
-    let sim = dir.join("sim");
-    let out = lidarfuse(&["simulate", "--duration", "6", "-o", &p(&sim)]);
-    assert!(out.status.success(), "{}", text(&out.stderr));
-    let cloud = dir.join("c.las");
-    let out = lidarfuse(&[
-        "process",
-        &p(&sim.join("capture.pcap")),
-        "--gnss",
-        &p(&sim.join("rtk.nmea")),
-        "--gnss",
-        &p(&sim.join("phone.csv")),
-        "-o",
-        &p(&cloud),
-    ]);
-    assert!(out.status.success(), "{}", text(&out.stderr));
+    simulate_and_process(
+        &dir,
+        &["--duration", "6"],
+        &["rtk.nmea", "phone.csv"],
+        "c.las",
+    );
     let csv = std::fs::read_to_string(dir.join("c.trajectory.csv")).unwrap();
     let mut lines = csv.lines();
     let header: Vec<&str> = lines.next().unwrap().split(',').collect();
@@ -605,43 +578,20 @@ fn trajectory_files_carry_state_names_and_times() {
 #[test]
 fn pictures_show_the_track_by_rtk_state() {
     let dir = scratch("process_pictures");
-    let p = |x: &std::path::Path| x.to_str().unwrap().to_string();
-    let sim = dir.join("sim");
-    let out = lidarfuse(&[
-        "simulate",
-        "--duration",
-        "24",
-        "--dropout",
-        "14..19",
-        "--no-float",
-        "-o",
-        &p(&sim),
-    ]);
-    assert!(out.status.success(), "{}", text(&out.stderr));
-    let cloud = dir.join("c.las");
-    let out = lidarfuse(&[
-        "process",
-        &p(&sim.join("capture.pcap")),
-        "--gnss",
-        &p(&sim.join("rtk.nmea")),
-        "-o",
-        &p(&cloud),
-    ]);
-    assert!(out.status.success(), "{}", text(&out.stderr));
-    let decoder = png::Decoder::new(std::io::BufReader::new(
-        std::fs::File::open(dir.join("c.png")).unwrap(),
-    ));
-    let mut reader = decoder.read_info().unwrap();
-    let georef = reader
-        .info()
-        .uncompressed_latin1_text
+    simulate_and_process(
+        &dir,
+        &["--duration", "24", "--dropout", "14..19", "--no-float"],
+        &["rtk.nmea"],
+        "c.las",
+    );
+    let png = read_png(&dir.join("c.png"));
+    let georef = png
+        .texts
         .iter()
-        .find(|t| t.keyword == "lidarfuse:georef")
-        .map(|t| t.text.clone())
+        .find(|(k, _)| k == "lidarfuse:georef")
+        .map(|(_, t)| t.clone())
         .expect("the georeference chunk");
-    let mut buf = vec![0; reader.output_buffer_size().unwrap()];
-    let frame = reader.next_frame(&mut buf).unwrap();
-    let (w, h) = (frame.width as usize, frame.height as usize);
+    let (buf, w, h) = (&png.pixels, png.width, png.height);
     let num = |key: &str| -> f64 {
         let at = georef.find(key).unwrap() + key.len();
         georef[at..]

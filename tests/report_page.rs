@@ -5,7 +5,7 @@
 
 use std::process::Command;
 
-use crate::util::{lidarfuse, scratch, text};
+use crate::util::{read_png, scratch, simulate_and_process, text};
 
 /// Chromium, headless, with what keeps it off the network (no background requests, no
 /// component updates) and in a profile of its own.
@@ -40,27 +40,12 @@ fn chromium(dir: &std::path::Path, args: &[&str]) -> std::process::Output {
 fn page_renders_in_chromium() {
     let dir = scratch("report_page");
     let p = |x: &std::path::Path| x.to_str().unwrap().to_string();
-    let sim = dir.join("sim");
-    let out = lidarfuse(&[
-        "simulate",
-        "--duration",
-        "24",
-        "--dropout",
-        "14..19",
-        "-o",
-        &p(&sim),
-    ]);
-    assert!(out.status.success(), "{}", text(&out.stderr));
-    let cloud = dir.join("c.laz");
-    let out = lidarfuse(&[
-        "process",
-        &p(&sim.join("capture.pcap")),
-        "--gnss",
-        &p(&sim.join("rtk.nmea")),
-        "-o",
-        &p(&cloud),
-    ]);
-    assert!(out.status.success(), "{}", text(&out.stderr));
+    simulate_and_process(
+        &dir,
+        &["--duration", "24", "--dropout", "14..19"],
+        &["rtk.nmea"],
+        "c.laz",
+    );
     let url = format!("file://{}", p(&dir.join("c.report.html")));
     let shot = dir.join("shot.png");
     let out = chromium(
@@ -78,13 +63,10 @@ fn page_renders_in_chromium() {
         let console_error = l.contains("console") && l.contains("error");
         assert!(!console_error && !l.contains("net::err"), "{line}");
     }
-    let decoder = png::Decoder::new(std::io::BufReader::new(std::fs::File::open(&shot).unwrap()));
-    let mut reader = decoder.read_info().unwrap();
-    let mut buf = vec![0; reader.output_buffer_size().unwrap()];
-    let info = reader.next_frame(&mut buf).unwrap();
-    let channels = info.line_size / info.width as usize;
+    let png = read_png(&shot);
     let count = |want: [u8; 3], tol: i32| {
-        buf.chunks_exact(channels)
+        png.pixels
+            .chunks_exact(png.channels)
             .filter(|px| (0..3).all(|k| (i32::from(px[k]) - i32::from(want[k])).abs() <= tol))
             .count()
     };

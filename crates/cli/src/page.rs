@@ -63,30 +63,21 @@ pub fn html(p: &Page<'_>) -> String {
     for (k, v) in &p.figures {
         let _ = writeln!(h, "<tr><td>{}</td><td>{}</td></tr>", esc(k), esc(v));
     }
-    h.push_str("</table>\n<h2>Points by RTK state and trajectory sigma</h2>\n<table><tr><th>RTK state</th><th>points</th><th>share</th></tr>\n");
-    for (s, share) in &p.verdict.by_rtk_state {
-        let _ = writeln!(
-            h,
-            "<tr><td style=\"color:{}\">{}</td><td>{}</td><td>{:.1} %</td></tr>",
-            css(*s),
-            s.name(),
-            share.points,
-            share.share * 100.0
-        );
-    }
-    h.push_str(
-        "</table><br><table><tr><th>trajectory sigma</th><th>points</th><th>share</th></tr>\n",
-    );
-    for (band, share) in &p.verdict.by_sigma_band {
-        let _ = writeln!(
-            h,
-            "<tr><td>{}</td><td>{}</td><td>{:.1} %</td></tr>",
-            esc(band),
-            share.points,
-            share.share * 100.0
-        );
-    }
-    h.push_str("</table>\n");
+    h.push_str("</table>\n<h2>Points by RTK state and trajectory sigma</h2>\n");
+    let states = p.verdict.by_rtk_state.iter().map(|(s, share)| {
+        (
+            format!("<span style=\"color:{}\">{}</span>", css(*s), s.name()),
+            share,
+        )
+    });
+    shares_table(&mut h, "RTK state", states);
+    h.push_str("<br>");
+    let bands = p
+        .verdict
+        .by_sigma_band
+        .iter()
+        .map(|(b, share)| (esc(b), share));
+    shares_table(&mut h, "trajectory sigma", bands);
     if !p.verdict.spans.is_empty() {
         h.push_str("<h3>Spans above survey grade</h3>\n<table id=\"spans\"><tr><th>from (UTC)</th><th>to (UTC)</th><th>s</th><th>max sigma (m)</th><th>points</th><th>states</th></tr>\n");
         for s in &p.verdict.spans {
@@ -140,6 +131,27 @@ pub fn html(p: &Page<'_>) -> String {
     }
     h.push_str("</ul>\n</body></html>\n");
     h
+}
+
+/// A table of points and their share of the cloud, one row per (label as HTML, share).
+fn shares_table<'a>(
+    h: &mut String,
+    what: &str,
+    rows: impl Iterator<Item = (String, &'a lidarfuse::fusion::verdict::Share)>,
+) {
+    let _ = writeln!(
+        h,
+        "<table><tr><th>{what}</th><th>points</th><th>share</th></tr>"
+    );
+    for (label, share) in rows {
+        let _ = writeln!(
+            h,
+            "<tr><td>{label}</td><td>{}</td><td>{:.1} %</td></tr>",
+            share.points,
+            share.share * 100.0
+        );
+    }
+    h.push_str("</table>\n");
 }
 
 /// Standard base64 of `b` (the `base64` crate).
@@ -262,14 +274,7 @@ fn sigma_svg(samples: &[Sample], states: &RtkStates) -> String {
         );
         let points: Vec<String> = samples
             .iter()
-            .map(|p| {
-                let [a, b, c] = p.sigma_position_m;
-                format!(
-                    "{:.1},{:.1}",
-                    x(p.time.as_seconds_f64()),
-                    y((a * a + b * b + c * c).sqrt())
-                )
-            })
+            .map(|p| format!("{:.1},{:.1}", x(p.time.as_seconds_f64()), y(p.sigma_3d_m())))
             .collect();
         let _ = writeln!(
             s,

@@ -116,10 +116,7 @@ pub fn verdict(by_second: &[(i64, u64)], trajectory: &Trajectory, fixes: &[Vec<F
         *by_state.entry(st).or_default() += n;
         let sigma = cursor
             .at(GpsTime::from_nanos(mid))
-            .map_or(f64::INFINITY, |s| {
-                let [x, y, z] = s.sigma_position_m;
-                (x * x + y * y + z * z).sqrt()
-            });
+            .map_or(f64::INFINITY, |s| s.sigma_3d_m());
         bands[SIGMA_BANDS_M.partition_point(|&b| b <= sigma)] += n;
         if sigma < SURVEY_GRADE_M {
             good += n;

@@ -52,7 +52,7 @@ pub(crate) struct Knot {
 
 /// The trajectory at one instant. Positions and velocities are in the trajectory's CRS: x east
 /// (easting), y north (northing), z up (ellipsoidal height), metres.
-#[derive(Clone, Copy, Debug, PartialEq, Serialize)]
+#[derive(Clone, Copy, Debug, Default, PartialEq, Serialize)]
 pub struct Sample {
     /// The instant.
     pub time: GpsTime,
@@ -82,6 +82,20 @@ pub struct Sample {
     /// Grid metres per true metre here (1 in an ENU frame; about 0.9996 near a UTM central
     /// meridian).
     pub grid_scale: f64,
+}
+
+impl Sample {
+    /// The one-sigma position error in 3D, metres: the root sum of squares of the per-axis
+    /// sigmas (what the verdict and the report page call the trajectory's sigma).
+    ///
+    /// ```
+    /// let s = gnss::Sample { sigma_position_m: [0.02, 0.02, 0.01], ..Default::default() };
+    /// assert!((s.sigma_3d_m() - 0.03).abs() < 1e-12);
+    /// ```
+    pub fn sigma_3d_m(&self) -> f64 {
+        let [x, y, z] = self.sigma_position_m;
+        (x * x + y * y + z * z).sqrt()
+    }
 }
 
 /// A smoothed trajectory: knots in a CRS, queried with [`Trajectory::at`] or, faster for
