@@ -1,7 +1,9 @@
 //! The pipeline's hot path on one thread: placing a sweep (per-point poses from the trajectory,
 //! track attitude and ground levelling, transform) and encoding its LAS records; the ground
 //! levelling alone; the sensor-frame point tests (crop and range) per point; and registering
-//! a sweep against the local map of the sweeps before it (the first pass's LiDAR odometry).
+//! a sweep against the local map of the sweeps before it (the first pass's LiDAR odometry);
+//! writing the placed points as LAZ and as COPC (octree built and compressed on all cores),
+//! to the temporary directory.
 //! Input: 2 s of the default simulated walk (walking, 20 sweeps), decoded, and its RTK
 //! trajectory.
 
@@ -13,7 +15,7 @@ use lidarfuse::fusion::register::register;
 use lidarfuse::fusion::stages::crop::Crop;
 use lidarfuse::fusion::stages::range::Range;
 use lidarfuse::fusion::stages::PointTest;
-use lidarfuse::fusion::writer::{Encoded, Encoder};
+use lidarfuse::fusion::writer::{Encoded, Encoder, LasOptions, LasWriter, OutPoint};
 use lidarfuse::{gnss, sim, vlp16};
 
 fn bench(c: &mut Criterion) {
@@ -106,6 +108,34 @@ fn bench(c: &mut Criterion) {
     g.bench_function("register_sweep", |b| {
         b.iter(|| register(&map, &sweep, last.1).unwrap())
     });
+    g.finish();
+
+    let mut placed: Vec<OutPoint> = Vec::new();
+    for f in &frames {
+        placer.place_each(f, |p| placed.push(*p));
+    }
+    let opts = LasOptions {
+        wkt: "LOCAL_CS[\"bench\"]".into(),
+        offset_m: encoder.offset_m(),
+        file_source_id: 1,
+        system_identifier: "bench".into(),
+        intensity: Default::default(),
+    };
+    let mut g = c.benchmark_group("write");
+    g.sample_size(10);
+    g.throughput(Throughput::Elements(placed.len() as u64));
+    for name in ["cloud.laz", "cloud.copc.laz"] {
+        let path = dir.join(name);
+        g.bench_function(name, |b| {
+            b.iter(|| {
+                let mut w = LasWriter::create(&path, &opts).unwrap();
+                for p in &placed {
+                    w.write(p).unwrap();
+                }
+                w.finish().unwrap().points
+            })
+        });
+    }
     g.finish();
 }
 

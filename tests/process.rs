@@ -185,7 +185,8 @@ fn the_estimator_holds_the_top_of_the_ramp() {
 
 /// The same input gives the same bytes with 1 and 2 threads and with chunks of 3 or 16 sweeps,
 /// with every kind of stage in the pipeline (the outlier windows and voxel maps run across
-/// chunk edges); and `config init` writes a config that is the defaults.
+/// chunk edges), as LAS and as COPC (whose octree is built and compressed on every thread);
+/// and `config init` writes a config that is the defaults.
 #[test]
 fn same_bytes_any_threads_and_chunks() {
     let dir = scratch("process-determinism");
@@ -220,6 +221,17 @@ fn same_bytes_any_threads_and_chunks() {
     for f in &files[1..] {
         assert!(f == &files[0], "outputs differ");
     }
+    let copc: Vec<Vec<u8>> = (["1", "2"].iter())
+        .map(|threads| {
+            let cloud = dir.join(format!("copc{threads}/t.copc.laz"));
+            std::fs::create_dir_all(cloud.parent().unwrap()).unwrap();
+            let out = process(&sim, &cloud, true, &["--threads", threads]);
+            assert!(out.status.success(), "{}", text(&out.stderr));
+            std::fs::read(&cloud).unwrap()
+        })
+        .collect();
+    assert!(copc[0].len() > 100_000);
+    assert!(copc[0] == copc[1], "COPC outputs differ by thread count");
 
     // `config init` gives the defaults: the same cloud as no config at all.
     let init = dir.join("init.toml");

@@ -7,6 +7,7 @@ mod capture_faults;
 mod capture_robustness;
 mod cli;
 mod containers;
+mod copc_output;
 mod decode_real;
 mod decode_synthetic;
 mod gnss_formats;

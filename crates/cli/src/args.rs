@@ -21,11 +21,11 @@ pub struct Cli {
 #[derive(Debug, Subcommand)]
 pub enum Command {
     /// Summarise a capture (model, frames, points, time, position packets, what was skipped),
-    /// or a LAS/LAZ cloud (header, VLRs, CRS, classes, returns, time; counts and bounds
-    /// checked against the points).
+    /// or a LAS/LAZ/COPC cloud (header, VLRs, CRS, classes, returns, time, a COPC octree;
+    /// counts and bounds checked against the points, COPC points against their nodes).
     Info(InfoArgs),
-    /// Decode a capture's points (sensor frame) to CSV, or LAS/LAZ when the output ends in .las
-    /// or .laz.
+    /// Decode a capture's points (sensor frame) to CSV, or LAS/LAZ/COPC when the output ends
+    /// in .las, .laz or .copc.laz.
     Decode(DecodeArgs),
     /// Read GNSS logs, filter and smooth them into one trajectory, write it as CSV or GeoJSON.
     Trajectory(TrajectoryArgs),
@@ -118,7 +118,8 @@ pub struct ProcessArgs {
     /// heights), utm (of the first fix) or enu.
     #[arg(long, default_value = "utm")]
     pub crs: gnss::CrsChoice,
-    /// Output cloud: .las, or .laz for compressed.
+    /// Output cloud: .las, .laz for compressed, or .copc.laz for COPC (an octree of LAZ
+    /// chunks that viewers and queries read a region or a level of detail at a time).
     #[arg(short, long)]
     pub output: PathBuf,
     /// Pipeline config (TOML; `lidarfuse config init` writes the defaults).
@@ -630,7 +631,7 @@ pub struct DecodeArgs {
     /// What to read.
     #[command(flatten)]
     pub capture: CaptureArgs,
-    /// Output file: .csv, or .las / .laz (LAS 1.4 point format 6, sensor frame).
+    /// Output file: .csv, or .las / .laz / .copc.laz (LAS 1.4 point format 6, sensor frame).
     #[arg(short, long)]
     pub output: PathBuf,
     /// Frames to write, `A..B` (B excluded), `A..` or `A`.

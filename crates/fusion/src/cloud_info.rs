@@ -1,7 +1,9 @@
 //! What a LAS/LAZ file holds, read back as `lasinfo` or `pdal info` tell it: the header, the
 //! VLRs, the CRS, and one streaming pass over the points (their extent checked against the
 //! header's bounds and counts, counts per class and return, GPS time span, intensity range).
-//! It reads any LAS 1.0-1.4 file the `las` crate reads, ours or anyone's.
+//! It reads any LAS 1.0-1.4 file the `las` crate reads, ours or anyone's. A COPC file is read
+//! node by node through its hierarchy instead, which also checks every point against its
+//! node's cube (what a COPC validator checks).
 
 use std::collections::BTreeMap;
 use std::path::Path;
@@ -74,9 +76,31 @@ pub struct CloudInfo {
     pub utc: Option<[String; 2]>,
     /// Smallest and largest intensity.
     pub intensity: Option<[u16; 2]>,
+    /// The octree of a COPC file.
+    pub copc: Option<CopcInfo>,
     /// What does not hold together: counts or bounds that disagree with the points, legacy
-    /// counts where LAS 1.4 wants zero. Empty for a conformant file.
+    /// counts where LAS 1.4 wants zero, a COPC point outside its node. Empty for a conformant
+    /// file.
     pub problems: Vec<String>,
+}
+
+/// The octree of a COPC file (copc.io 1.0): its info VLR and hierarchy.
+#[derive(Clone, Debug, Serialize)]
+pub struct CopcInfo {
+    /// Centre of the root cube, CRS units.
+    pub center: [f64; 3],
+    /// Half its side, CRS units.
+    pub halfsize: f64,
+    /// The root level's point spacing, CRS units (halved at each level).
+    pub spacing: f64,
+    /// Nodes in the hierarchy.
+    pub nodes: usize,
+    /// Points the hierarchy gives at each level, root first.
+    pub points_by_level: Vec<u64>,
+    /// Points that lie outside their node's cube (beyond half a scale step).
+    pub outside_nodes: u64,
+    /// Whether the info VLR is the first VLR, as COPC requires (at byte 375).
+    pub info_first: bool,
 }
 
 /// Reads `path`'s header and VLRs and streams its points once.
@@ -142,11 +166,12 @@ pub fn read(path: &Path) -> Result<CloudInfo> {
         gps_time_s: None,
         utc: None,
         intensity: None,
+        copc: None,
         problems: Vec::new(),
     };
     let mut time = [f64::INFINITY, f64::NEG_INFINITY];
     let mut intensity = [u16::MAX, 0];
-    each_batch(path, &mut reader, |pd| {
+    let mut add = |pd: &las::PointData| {
         info.points += pd.len() as u64;
         for (axis, values) in [
             pd.x().collect::<Vec<_>>(),
@@ -175,7 +200,15 @@ pub fn read(path: &Path) -> Result<CloudInfo> {
                 time = [time[0].min(t), time[1].max(t)];
             }
         }
-    })?;
+    };
+    let copc = match h.copc_info_vlr() {
+        Some(_) => Some(each_node(path, &h, &mut add)?),
+        None => {
+            each_batch(path, &mut reader, add)?;
+            None
+        }
+    };
+    info.copc = copc;
     if info.points == 0 {
         info.min = [0.0; 3];
         info.max = [0.0; 3];
@@ -194,6 +227,59 @@ pub fn read(path: &Path) -> Result<CloudInfo> {
     }
     info.problems = problems(&info, &h);
     Ok(info)
+}
+
+/// Hands a COPC file's points to `f` a node at a time, checking each against its node's cube.
+fn each_node(path: &Path, h: &las::Header, mut f: impl FnMut(&las::PointData)) -> Result<CopcInfo> {
+    let err = |m: String| Error::Input {
+        message: format!("{}: {m}", path.display()),
+    };
+    let mut r = las::CopcReader::from_path(path).map_err(|e| err(e.to_string()))?;
+    let cube = h
+        .copc_info_vlr()
+        .ok_or_else(|| err("no COPC info VLR".into()))?;
+    let mut entries: Vec<las::copc::Entry> = r.hierarchy_entries().collect();
+    entries.sort_by_key(|e| e.offset);
+    let t = h.transforms();
+    let half = [t.x.scale / 2.0, t.y.scale / 2.0, t.z.scale / 2.0];
+    let mut out = CopcInfo {
+        center: [cube.center_x, cube.center_y, cube.center_z],
+        halfsize: cube.halfsize,
+        spacing: cube.spacing,
+        nodes: entries.len(),
+        points_by_level: Vec::new(),
+        outside_nodes: 0,
+        info_first: h.vlrs().first().is_some_and(|v| v.is_copc_info()),
+    };
+    for e in entries.iter().filter(|e| e.point_count > 0) {
+        let level = usize::try_from(e.key.l).unwrap_or(0);
+        if out.points_by_level.len() <= level {
+            out.points_by_level.resize(level + 1, 0);
+        }
+        out.points_by_level[level] += e.point_count as u64;
+        let pd = r.read_entry(e).map_err(|x| {
+            err(format!(
+                "node {}-{}-{}-{} at byte {}: {x}",
+                e.key.l, e.key.x, e.key.y, e.key.z, e.offset
+            ))
+        })?;
+        let b = e.key.bounds(&cube);
+        let (lo, hi) = ([b.min.x, b.min.y, b.min.z], [b.max.x, b.max.y, b.max.z]);
+        for (axis, values) in [
+            pd.x().collect::<Vec<_>>(),
+            pd.y().collect(),
+            pd.z().collect(),
+        ]
+        .iter()
+        .enumerate()
+        {
+            out.outside_nodes += (values.iter())
+                .filter(|&&v| v < lo[axis] - half[axis] || v > hi[axis] + half[axis])
+                .count() as u64;
+        }
+        f(&pd);
+    }
+    Ok(out)
 }
 
 /// Opens a LAS/LAZ file for reading, errors naming it.
@@ -303,6 +389,24 @@ fn problems(i: &CloudInfo, h: &las::Header) -> Vec<String> {
                     i.max[axis]
                 ));
             }
+        }
+    }
+    if let Some(c) = &i.copc {
+        let in_hierarchy: u64 = c.points_by_level.iter().sum();
+        if in_hierarchy != i.header_points {
+            p.push(format!(
+                "the COPC hierarchy holds {in_hierarchy} points, the header counts {}",
+                i.header_points
+            ));
+        }
+        if c.outside_nodes > 0 {
+            p.push(format!(
+                "{} point coordinates lie outside their COPC node's cube",
+                c.outside_nodes
+            ));
+        }
+        if !c.info_first {
+            p.push("the COPC info VLR is not the first VLR (COPC wants it at byte 375)".into());
         }
     }
     let v = h.version();

@@ -50,6 +50,7 @@ pub mod attitude;
 pub mod cloud_info;
 pub mod config;
 pub mod consistency;
+pub mod copc;
 mod detach;
 mod error;
 pub mod estimator;

@@ -1,5 +1,6 @@
 //! The LAS 1.4 writer: point format 6 with named extra bytes, compressed (LAZ, in parallel)
-//! when the name ends in `.laz`, written into a temporary file of an [`outputs::Transaction`]
+//! when the name ends in `.laz`, as COPC (an octree of LAZ chunks, [`crate::copc`]) when it
+//! ends in `.copc.laz`, written into a temporary file of an [`outputs::Transaction`]
 //! (its own, committed on [`LasWriter::finish`], or the run's, committed with the run's other
 //! files).
 //!
@@ -27,7 +28,9 @@
 //! a different one.
 //!
 //! Records are encoded by [`Encoder`] (any thread). LAZ goes through the `las` crate's writer
-//! (laz-parallel compression of whole chunks). Plain LAS is written straight: the `las` crate
+//! (laz-parallel compression of whole chunks). COPC records wait in a spill on disk and are
+//! placed and compressed when the last one is in: the header is the LAZ one with the COPC info
+//! VLR first and variable-size chunks, its counts patched as for plain LAS. Plain LAS is written straight: the `las` crate
 //! writes the header and its VLRs, the records are appended as they come. At the end the
 //! header's counts, bounds, day, GUID and (plain LAS) EVLR start are patched in place (LAS 1.4
 //! R15 table 3 offsets): the `las` writer's per-point bookkeeping would cost more than the
@@ -126,6 +129,8 @@ pub struct LasSummary {
     pub by_second: Vec<(i64, u64)>,
     /// The pictures asked for with [`LasWriter::draw`], filled with every point.
     pub pictures: Vec<crate::render::Raster>,
+    /// The octree of a COPC file.
+    pub copc: Option<crate::copc::CopcSummary>,
     /// Smallest x, y, z, metres.
     pub min_m: [f64; 3],
     /// Largest x, y, z, metres.
@@ -255,6 +260,7 @@ impl Stats {
             by_class: self.by_class,
             by_second,
             pictures: Vec::new(),
+            copc: None,
             min_m: m(self.min),
             max_m: m(self.max),
         }
@@ -458,6 +464,22 @@ enum Sink {
     /// Plain LAS: the header and VLRs the `las` crate made, then the records, past the page
     /// cache ([`crate::append`]).
     Las(Appender),
+    /// COPC: the header and VLRs in the file, the records in a spill until the octree is
+    /// built on finish ([`crate::copc`]).
+    Copc(Box<CopcSink>),
+}
+
+/// A COPC file on its way: the records in the spill, the file waiting for the octree.
+struct CopcSink {
+    spill: crate::copc::spill::Spill,
+    out: crate::copc::Output,
+}
+
+/// Whether `path` names a COPC file (`.copc.laz`, any case).
+pub fn is_copc(path: &Path) -> bool {
+    path.file_name()
+        .and_then(|n| n.to_str())
+        .is_some_and(|n| n.to_ascii_lowercase().ends_with(".copc.laz"))
 }
 
 /// Every this many records of a run go into the pictures ([`LasWriter::draw`]): a 300 s
@@ -484,7 +506,7 @@ pub struct LasWriter {
 }
 
 impl LasWriter {
-    /// Starts `path` (`.laz` for compressed output) alone, in a transaction of its own: the
+    /// Starts `path` (`.laz` for compressed output, `.copc.laz` for COPC) alone, in a transaction of its own: the
     /// file appears under its name on [`LasWriter::finish`] and never otherwise.
     ///
     /// ```
@@ -514,10 +536,20 @@ impl LasWriter {
             .extension()
             .and_then(|e| e.to_str())
             .is_some_and(|e| e.eq_ignore_ascii_case("laz"));
+        let copc = is_copc(path);
         let mut b = las::Builder::from((1, 4));
         b.point_format = las::point::Format::new(6).map_err(|e| err(e.to_string()))?;
         b.point_format.extra_bytes = (RECORD_LEN - 30) as u16;
         b.point_format.is_compressed = compress;
+        let copc_laz = if copc {
+            // COPC 1.0: the info VLR first, then the laszip VLR of variable-size chunks.
+            let (laz, vlr) = crate::copc::laz_vlr().map_err(|e| err(e.to_string()))?;
+            b.vlrs.push(crate::copc::info_vlr());
+            b.vlrs.push(vlr);
+            Some(laz)
+        } else {
+            None
+        };
         b.vlrs.push(extra_bytes_vlr());
         b.gps_time_type = las::GpsTimeType::Standard;
         b.file_source_id = opts.file_source_id;
@@ -536,7 +568,25 @@ impl LasWriter {
         header
             .set_wkt_crs(opts.wkt.clone().into_bytes())
             .map_err(|e| err(e.to_string()))?;
-        let sink = if compress {
+        let sink = if let Some(laz) = copc_laz {
+            let mut file = tx.file(path)?;
+            let io = |e: std::io::Error| err(e.to_string());
+            let spill = crate::copc::spill::Spill::create(
+                tx.temp_path(path)?.parent().unwrap_or(Path::new(".")),
+            )
+            .map_err(io)?;
+            header.write_to(&mut file).map_err(|e| err(e.to_string()))?;
+            let points_at = std::io::Seek::stream_position(&mut file).map_err(io)?;
+            Sink::Copc(Box::new(CopcSink {
+                spill,
+                out: crate::copc::Output {
+                    file,
+                    points_at,
+                    laz,
+                    limits: crate::copc::Limits::default(),
+                },
+            }))
+        } else if compress {
             let patch = tx.file(path)?;
             let (file, switch) = Detachable::new(tx.file(path)?);
             let writer = las::Writer::new(file, header);
@@ -593,6 +643,14 @@ impl LasWriter {
         self.pictures.push(picture);
     }
 
+    /// How a COPC file is split (tests of the streaming build against the whole).
+    #[cfg(test)]
+    pub(crate) fn set_copc_limits(&mut self, limits: crate::copc::Limits) {
+        if let Some(Sink::Copc(c)) = self.sink.as_mut() {
+            c.out.limits = limits;
+        }
+    }
+
     /// The encoder for this file's offsets and intensity scale.
     pub fn encoder(&self) -> Encoder {
         self.encoder
@@ -630,6 +688,10 @@ impl LasWriter {
             None => return Ok(()),
             Some(Sink::Las(out)) => out
                 .write_all(&chunk.bytes)
+                .map_err(|e| err(e.to_string()))?,
+            Some(Sink::Copc(c)) => c
+                .spill
+                .write(&chunk.bytes)
                 .map_err(|e| err(e.to_string()))?,
             Some(Sink::Laz(w, _, _)) => {
                 let mut format = *w.header().point_format();
@@ -673,11 +735,31 @@ impl LasWriter {
                     return Err(err(e.to_string()));
                 }
                 drop(w);
-                fields.patch(patch, false).map_err(|e| err(e.to_string()))?;
+                fields.patch(patch, None).map_err(|e| err(e.to_string()))?;
             }
             Some(Sink::Las(out)) => {
-                let file = out.finish().map_err(|e| err(e.to_string()))?;
-                fields.patch(file, true).map_err(|e| err(e.to_string()))?;
+                let mut file = out.finish().map_err(|e| err(e.to_string()))?;
+                let end = std::io::Seek::seek(&mut file, std::io::SeekFrom::End(0))
+                    .map_err(|e| err(e.to_string()))?;
+                fields
+                    .patch(file, Some((end, 0)))
+                    .map_err(|e| err(e.to_string()))?;
+            }
+            Some(Sink::Copc(c)) => {
+                let CopcSink { spill, out } = *c;
+                let io = |e: std::io::Error| err(e.to_string());
+                let cells = spill.finish().map_err(io)?;
+                let (min, max) = if self.stats.points > 0 {
+                    (self.stats.min, self.stats.max)
+                } else {
+                    ([0; 3], [0; 3])
+                };
+                let file = out.file.try_clone().map_err(io)?;
+                let offset_m = self.encoder.offset_m;
+                let (evlr_at, copc) =
+                    crate::copc::write(&cells, min, max, offset_m, out).map_err(io)?;
+                fields.patch(file, Some((evlr_at, 1))).map_err(io)?;
+                summary.copc = Some(copc);
             }
             None => {}
         }
@@ -713,14 +795,13 @@ struct HeaderFields {
 
 impl HeaderFields {
     /// Writes the GUID, creation day, zero legacy counts and bounds into a LAS 1.4 header,
-    /// and for a plain file (whose records end where the file ends, and whose header the
-    /// `las` crate wrote before any point) its counts and EVLR start too. LAS 1.4 R15
-    /// table 3: GUID at 8, day and year at 90, legacy counts at 107 and 111 (zero for point
-    /// format 6), bounds at 179, start of first EVLR at 235, point count at 247, counts by
-    /// return at 255.
-    fn patch(&self, mut file: File, plain: bool) -> std::io::Result<()> {
+    /// and with `evlrs` (the start of the first EVLR and their number: files whose header the
+    /// `las` crate wrote before any point, plain LAS and COPC) its counts and EVLRs too.
+    /// LAS 1.4 R15 table 3: GUID at 8, day and year at 90, legacy counts at 107 and 111 (zero
+    /// for point format 6), bounds at 179, start of first EVLR at 235 and their number at
+    /// 243, point count at 247, counts by return at 255.
+    fn patch(&self, mut file: File, evlrs: Option<(u64, u32)>) -> std::io::Result<()> {
         use std::io::{Seek, SeekFrom, Write};
-        let end = file.seek(SeekFrom::End(0))?;
         let mut put = |at: u64, bytes: &[u8]| -> std::io::Result<()> {
             file.seek(SeekFrom::Start(at))?;
             file.write_all(bytes)
@@ -737,8 +818,9 @@ impl HeaderFields {
             bounds.extend_from_slice(&lo.to_le_bytes());
         }
         put(179, &bounds)?;
-        if plain {
-            put(235, &end.to_le_bytes())?;
+        if let Some((start, count)) = evlrs {
+            put(235, &start.to_le_bytes())?;
+            put(243, &count.to_le_bytes())?;
             put(247, &self.stats.points.to_le_bytes())?;
             let s = &self.stats;
             let by_return: Vec<u8> = s.by_return.iter().flat_map(|c| c.to_le_bytes()).collect();

@@ -74,6 +74,18 @@ fn render_cloud(i: &CloudInfo) -> String {
     let _ = writeln!(s, "  scale        {:?} m, offset {:?} m", i.scale, i.offset);
     let _ = writeln!(s, "  min          {:.3?}", i.min);
     let _ = writeln!(s, "  max          {:.3?}", i.max);
+    if let Some(c) = &i.copc {
+        let _ = writeln!(
+            s,
+            "  copc         cube centre {:.3?}, half side {:.3}, root spacing {:.3}; {} nodes",
+            c.center, c.halfsize, c.spacing, c.nodes
+        );
+        let _ = writeln!(
+            s,
+            "  copc levels  points {:?} (root first)",
+            c.points_by_level
+        );
+    }
     let list = |m: &std::collections::BTreeMap<u8, u64>| {
         m.iter()
             .map(|(k, v)| format!("{k}: {v}"))
@@ -93,7 +105,12 @@ fn render_cloud(i: &CloudInfo) -> String {
     if i.problems.is_empty() {
         let _ = writeln!(
             s,
-            "  checks       header counts and bounds agree with the points"
+            "  checks       header counts and bounds agree with the points{}",
+            if i.copc.is_some() {
+                ", each in its COPC node"
+            } else {
+                ""
+            }
         );
     }
     for p in &i.problems {

@@ -75,7 +75,7 @@ fn job(a: &ProcessArgs) -> anyhow::Result<Job> {
         .map(str::to_ascii_lowercase);
     if !matches!(ext.as_deref(), Some("las" | "laz")) {
         anyhow::bail!(
-            "{}: the output must end in .las or .laz",
+            "{}: the output must end in .las, .laz or .copc.laz",
             a.output.display()
         );
     }
@@ -492,6 +492,7 @@ fn write_sidecars(
             "max_m": las.max_m,
             "by_class": classes,
             "heights": trajectory.crs().heights(),
+            "copc": las.copc,
         },
         "verdict": o.run.verdict,
         "seconds": started.elapsed().as_secs_f64(),

@@ -1,0 +1,301 @@
+//! Where a COPC file's records wait until the last point is in: on disk, grouped by cube of
+//! the file's integer grid ([`CELL_SHIFT`]), so that the octree is built a part at a time
+//! with bounded memory. The file has no name once open (it goes with the process, whatever
+//! ends it) and is written and read past the page cache where the file system allows
+//! (`O_DIRECT`, as the plain LAS output: [`crate::append`]).
+
+use std::fs::{File, OpenOptions};
+use std::io;
+use std::os::unix::fs::FileExt;
+use std::path::Path;
+
+use rustc_hash::FxHashMap;
+
+use crate::writer::RECORD_LEN;
+
+/// A spill cell is 2^15 integer steps on a side (32.768 m at 1 mm): the finest part the
+/// octree is built in.
+pub(crate) const CELL_SHIFT: u32 = 15;
+
+/// Alignment of buffers, lengths and offsets for direct I/O.
+const ALIGN: usize = 4096;
+
+/// Bytes of one block of records: whole records, padded to [`ALIGN`] on disk.
+const BLOCK_RECORDS: usize = (256 << 10) / RECORD_LEN;
+
+/// Cells with a block in memory at most; past it the least recently used half is written
+/// out (`BLOCK_RECORDS` records each: 64 MiB in all).
+const MAX_OPEN: usize = 256;
+
+/// A cell's position: integer coordinates shifted right by [`CELL_SHIFT`].
+pub(crate) type Cell = [i32; 3];
+
+/// The cell of a record.
+#[inline]
+pub(crate) fn cell_of(rec: &[u8]) -> Cell {
+    std::array::from_fn(|i| {
+        i32::from_le_bytes(rec[4 * i..4 * i + 4].try_into().expect("4 bytes")) >> CELL_SHIFT
+    })
+}
+
+/// An aligned buffer of one block.
+struct Block {
+    buf: Vec<u8>,
+    start: usize,
+    records: usize,
+    used: u64,
+}
+
+impl Block {
+    fn new() -> Block {
+        let buf = vec![0u8; padded(BLOCK_RECORDS) + ALIGN];
+        let start = buf.as_ptr().align_offset(ALIGN);
+        Block {
+            buf,
+            start,
+            records: 0,
+            used: 0,
+        }
+    }
+}
+
+/// Bytes on disk of a block of `records`.
+fn padded(records: usize) -> usize {
+    (records * RECORD_LEN).div_ceil(ALIGN) * ALIGN
+}
+
+/// Records on disk by cell.
+pub(crate) struct Spill {
+    direct: Option<File>,
+    plain: File,
+    /// Where the next block goes.
+    end: u64,
+    slots: Vec<(Cell, Block)>,
+    slot_of: FxHashMap<Cell, usize>,
+    /// Blocks on disk by cell: offset and records.
+    blocks: FxHashMap<Cell, Vec<(u64, usize)>>,
+    tick: u64,
+}
+
+impl Spill {
+    /// A spill in directory `dir` (the output's: the same file system, room the user chose).
+    pub(crate) fn create(dir: &Path) -> io::Result<Spill> {
+        let (plain, path) = tempfile::Builder::new()
+            .prefix(".lidarfuse-copc-")
+            .suffix(".spill")
+            .tempfile_in(dir)?
+            .into_parts();
+        let direct = open_direct(&path).ok();
+        // Unnamed from here on: the open handles keep it until the spill is dropped.
+        drop(path);
+        Ok(Spill {
+            direct,
+            plain,
+            end: 0,
+            slots: Vec::new(),
+            slot_of: FxHashMap::default(),
+            blocks: FxHashMap::default(),
+            tick: 0,
+        })
+    }
+
+    /// Appends whole records.
+    pub(crate) fn write(&mut self, records: &[u8]) -> io::Result<()> {
+        self.tick += 1;
+        let mut last: Option<(Cell, usize)> = None;
+        for rec in records.chunks_exact(RECORD_LEN) {
+            let cell = cell_of(rec);
+            let slot = match last {
+                Some((c, s)) if c == cell => s,
+                _ => {
+                    let s = self.slot(cell)?;
+                    last = Some((cell, s));
+                    s
+                }
+            };
+            let (_, b) = &mut self.slots[slot];
+            let at = b.start + b.records * RECORD_LEN;
+            b.buf[at..at + RECORD_LEN].copy_from_slice(rec);
+            b.records += 1;
+            b.used = self.tick;
+            if b.records == BLOCK_RECORDS {
+                self.write_out(slot)?;
+            }
+        }
+        Ok(())
+    }
+
+    /// The slot holding `cell`'s block, made (and others written out first if too many are
+    /// held).
+    fn slot(&mut self, cell: Cell) -> io::Result<usize> {
+        if let Some(&s) = self.slot_of.get(&cell) {
+            return Ok(s);
+        }
+        if self.slots.len() >= MAX_OPEN {
+            let mut ticks: Vec<u64> = self.slots.iter().map(|(_, b)| b.used).collect();
+            ticks.sort_unstable();
+            let cut = ticks[ticks.len() / 2];
+            for s in 0..self.slots.len() {
+                if self.slots[s].1.used <= cut {
+                    self.write_out(s)?;
+                }
+            }
+            self.slots.retain(|(_, b)| b.records > 0);
+            self.slot_of = (self.slots.iter().enumerate())
+                .map(|(s, (c, _))| (*c, s))
+                .collect();
+        }
+        self.slots.push((cell, Block::new()));
+        self.slot_of.insert(cell, self.slots.len() - 1);
+        Ok(self.slots.len() - 1)
+    }
+
+    /// Writes the block of `slot` to the end of the file and empties it.
+    fn write_out(&mut self, slot: usize) -> io::Result<()> {
+        let (cell, b) = &mut self.slots[slot];
+        if b.records == 0 {
+            return Ok(());
+        }
+        let n = padded(b.records);
+        b.buf[b.start + b.records * RECORD_LEN..b.start + n].fill(0);
+        let bytes = &b.buf[b.start..b.start + n];
+        let done = match &self.direct {
+            Some(f) => match f.write_all_at(bytes, self.end) {
+                Err(e) if e.kind() == io::ErrorKind::InvalidInput => false,
+                r => r.map(|_| true)?,
+            },
+            None => false,
+        };
+        if !done {
+            self.direct = None;
+            self.plain.write_all_at(bytes, self.end)?;
+        }
+        self.blocks
+            .entry(*cell)
+            .or_default()
+            .push((self.end, b.records));
+        self.end += n as u64;
+        b.records = 0;
+        Ok(())
+    }
+
+    /// Writes out what is held and gives the records back by cell.
+    pub(crate) fn finish(mut self) -> io::Result<Cells> {
+        for s in 0..self.slots.len() {
+            self.write_out(s)?;
+        }
+        let counts = (self.blocks.iter())
+            .map(|(c, b)| (*c, b.iter().map(|&(_, n)| n as u64).sum()))
+            .collect();
+        Ok(Cells {
+            direct: self.direct,
+            plain: self.plain,
+            blocks: self.blocks,
+            counts,
+        })
+    }
+}
+
+/// The spilled records, read back a cell at a time.
+pub(crate) struct Cells {
+    direct: Option<File>,
+    plain: File,
+    blocks: FxHashMap<Cell, Vec<(u64, usize)>>,
+    /// Records of each cell.
+    pub(crate) counts: FxHashMap<Cell, u64>,
+}
+
+impl Cells {
+    /// Appends the records of `cell` to `out` (in the order they came).
+    pub(crate) fn read(&self, cell: Cell, out: &mut Vec<u8>) -> io::Result<()> {
+        self.read_where(cell, |_| true, out)
+    }
+
+    /// Appends the records of `cell` for which `keep` holds to `out` (in the order they
+    /// came), a block at a time.
+    pub(crate) fn read_where(
+        &self,
+        cell: Cell,
+        mut keep: impl FnMut(&[u8]) -> bool,
+        out: &mut Vec<u8>,
+    ) -> io::Result<()> {
+        let mut b = Block::new();
+        for &(at, records) in self.blocks.get(&cell).into_iter().flatten() {
+            let n = padded(records);
+            let buf = &mut b.buf[b.start..b.start + n];
+            match &self.direct {
+                Some(f) => f.read_exact_at(buf, at)?,
+                None => self.plain.read_exact_at(buf, at)?,
+            }
+            for rec in buf[..records * RECORD_LEN].chunks_exact(RECORD_LEN) {
+                if keep(rec) {
+                    out.extend_from_slice(rec);
+                }
+            }
+        }
+        Ok(())
+    }
+}
+
+#[cfg(target_os = "linux")]
+fn open_direct(path: &Path) -> io::Result<File> {
+    use std::os::unix::fs::OpenOptionsExt;
+    OpenOptions::new()
+        .read(true)
+        .write(true)
+        .custom_flags(libc::O_DIRECT)
+        .open(path)
+}
+
+#[cfg(not(target_os = "linux"))]
+fn open_direct(_: &Path) -> io::Result<File> {
+    Err(io::ErrorKind::Unsupported.into())
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    /// Records of many cells, more than fit in memory at once and more than a block per
+    /// cell, come back cell by cell in the order they went in, and the spill leaves no file.
+    #[test]
+    fn records_come_back_by_cell() {
+        let dir = tempfile::tempdir().unwrap();
+        let mut s = Spill::create(dir.path()).unwrap();
+        let mut want: FxHashMap<Cell, Vec<u8>> = FxHashMap::default();
+        let mut x: u64 = 0x2545_F491_4F6C_DD1D;
+        let mut next = || {
+            x ^= x << 13;
+            x ^= x >> 7;
+            x ^= x << 17;
+            x
+        };
+        for _ in 0..40 {
+            let mut run = Vec::new();
+            for _ in 0..5_000 {
+                let mut rec = [0u8; RECORD_LEN];
+                let r = next();
+                let c = [(r % 300) as i32 - 150, ((r >> 20) % 3) as i32, 0];
+                for i in 0..3 {
+                    let v = (c[i] << CELL_SHIFT) + ((r >> (8 * i)) & 0x7fff) as i32;
+                    rec[4 * i..4 * i + 4].copy_from_slice(&v.to_le_bytes());
+                }
+                rec[30..38.min(RECORD_LEN)].copy_from_slice(&r.to_le_bytes()[..RECORD_LEN - 30]);
+                want.entry(cell_of(&rec))
+                    .or_default()
+                    .extend_from_slice(&rec);
+                run.extend_from_slice(&rec);
+            }
+            s.write(&run).unwrap();
+        }
+        let cells = s.finish().unwrap();
+        assert_eq!(std::fs::read_dir(dir.path()).unwrap().count(), 0);
+        assert_eq!(cells.counts.len(), want.len());
+        for (c, w) in &want {
+            let mut got = Vec::new();
+            cells.read(*c, &mut got).unwrap();
+            assert_eq!(cells.counts[c] as usize * RECORD_LEN, w.len());
+            assert!(got == *w, "cell {c:?}");
+        }
+    }
+}
