@@ -35,10 +35,9 @@ fn copc_read_by_laspy_and_copclib() {
             &p(cloud),
         ]);
     }
-    let report: serde_json::Value = serde_json::from_str(
-        &std::fs::read_to_string(dir.join("copc/cloud.copc.report.json")).unwrap(),
-    )
-    .unwrap();
+    let report: serde_json::Value =
+        serde_json::from_str(&std::fs::read_to_string(dir.join("copc/cloud.report.json")).unwrap())
+            .unwrap();
     let written = report["points"]["written"].as_u64().unwrap();
 
     let python = std::env::var("LIDARFUSE_PYTHON").expect("LIDARFUSE_PYTHON (./scripts/test)");

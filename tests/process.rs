@@ -386,7 +386,7 @@ fn demo_runs() {
         t.contains("$ lidarfuse process") && t.contains("RTK fixed") && t.contains("files in"),
         "{t}"
     );
-    assert!(dir.join("cloud.laz").exists() && dir.join("cloud.report.json").exists());
+    assert!(dir.join("cloud.copc.laz").exists() && dir.join("cloud.report.json").exists());
 }
 
 /// The library's one entry point does the whole job alone: a Rust caller with a capture, the

@@ -1,5 +1,6 @@
 //! `lidarfuse demo`: the built-in demo, no input files. Simulates the campus walk into a
-//! directory, processes its capture with the RTK and phone logs into a LAZ cloud, and scores
+//! directory, processes its capture with the RTK and phone logs into a COPC cloud (LAZ that
+//! viewers stream by region and level of detail), and scores
 //! the cloud (points within 20 m of the path, overall and by RTK state) and the trajectory
 //! against the simulation's truth. Each step is the subcommand a user would type, so the demo
 //! also shows how to use them.
@@ -45,13 +46,15 @@ pub fn run(a: &DemoArgs) -> anyhow::Result<()> {
             "--near-path".into(),
             "20".into(),
             "--trajectory".into(),
-            f(&cloud.replace(".laz", ".trajectory.csv")),
+            f(&cloud
+                .replace(".copc.laz", ".laz")
+                .replace(".laz", ".trajectory.csv")),
         ]
     };
-    step(&process("cloud.laz", &[]))?;
+    step(&process("cloud.copc.laz", &[]))?;
     say!("");
     say!("== the cloud against the scene (points within 20 m of the path) and the trajectory against the truth ==");
-    step(&eval("cloud.laz"))?;
+    step(&eval("cloud.copc.laz"))?;
     if a.thesis {
         say!("");
         say!("== the same input with olp's method (--thesis) ==");
@@ -60,7 +63,7 @@ pub fn run(a: &DemoArgs) -> anyhow::Result<()> {
     }
     say!("");
     say!(
-        "files in {}: capture.pcap, rtk.nmea, phone.csv, truth.csv, scene.json (the simulation); cloud.laz, cloud.png (top view), cloud.report.html (open it in a browser), cloud.report.json, cloud.trajectory.csv, .geojson and .sbet, cloud.poses.csv (the result)",
+        "files in {}: capture.pcap, rtk.nmea, phone.csv, truth.csv, scene.json (the simulation); cloud.copc.laz, cloud.png (top view), cloud.report.html (open it in a browser), cloud.report.json, cloud.trajectory.csv, .geojson and .sbet, cloud.poses.csv (the result)",
         display(dir)
     );
     Ok(())

@@ -506,8 +506,8 @@ fn write_sidecars(
     Ok(files)
 }
 
-/// Refuses to replace sidecars that belong to another cloud still beside them: `x.las` and
-/// `x.laz` share `x.report.json` and the trajectory files, and a run of one would leave the
+/// Refuses to replace sidecars that belong to another cloud still beside them: `x.las`,
+/// `x.laz` and `x.copc.laz` share `x.report.json` and the trajectory files, and a run of one would leave the
 /// other described by its report.
 fn refuse_foreign_sidecars(output: &Path, report: &Path) -> anyhow::Result<()> {
     let Ok(text) = crate::cmd::read_text(report) else {
@@ -624,9 +624,13 @@ fn sidecar_paths(output: &Path) -> [PathBuf; 7] {
     .map(|suffix| sidecar(output, suffix))
 }
 
-/// `cloud.laz` + `.report.json` = `cloud.report.json`.
+/// `cloud.laz` (or `cloud.copc.laz`) + `.report.json` = `cloud.report.json`.
 pub fn sidecar(output: &Path, suffix: &str) -> PathBuf {
-    let mut s = output.with_extension("").into_os_string();
+    let mut stem = output.with_extension("");
+    if lidarfuse::fusion::writer::is_copc(output) {
+        stem = stem.with_extension("");
+    }
+    let mut s = stem.into_os_string();
     s.push(suffix);
     PathBuf::from(s)
 }

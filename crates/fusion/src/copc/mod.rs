@@ -299,21 +299,25 @@ fn parts(tree: &Octree, cells: &Cells, budget: u64) -> io::Result<Vec<Part>> {
             out.push(part);
             continue;
         }
+        // The cell's nodes at the finer depth (512 of them at most), counted in place.
         let cell = part.cells[0];
-        let mut counts: rustc_hash::FxHashMap<u64, u64> = Default::default();
+        let below = 3 * (fine - cell_depth);
+        let mut counts = vec![0u64; 1 << below];
+        let mut base = 0;
         cells.read_where(
             cell,
             |rec| {
-                *counts
-                    .entry(tree.node_id(tree.key(tree.steps(rec)), fine))
-                    .or_default() += 1;
+                let id = tree.node_id(tree.key(tree.steps(rec)), fine);
+                base = id >> below << below;
+                counts[(id - base) as usize] += 1;
                 false
             },
             &mut Vec::new(),
         )?;
-        let mut by_fine: Vec<(u64, Cell, u64)> =
-            counts.into_iter().map(|(id, n)| (id, cell, n)).collect();
-        by_fine.sort_unstable();
+        let by_fine: Vec<(u64, Cell, u64)> = (counts.iter().enumerate())
+            .filter(|(_, &n)| n > 0)
+            .map(|(i, &n)| (base | i as u64, cell, n))
+            .collect();
         split(&by_fine, cell_depth, fine, budget, true, &mut out);
     }
     Ok(out)
