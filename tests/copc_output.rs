@@ -94,3 +94,40 @@ fn copc_read_by_laspy_and_copclib() {
     assert_eq!(i["by_class"], j["by_class"]);
     assert!(j["copc"].is_null());
 }
+
+/// A damaged COPC file is named, never read as sound: cut anywhere, `info` fails naming the
+/// file (a node's chunk by its key and byte offset); a hierarchy entry with a wrong byte size
+/// or point count is reported as a problem or an error naming the node; nothing panics.
+#[test]
+fn damaged_copc_is_named() {
+    let dir = scratch("copc_damage");
+    crate::util::simulate_and_process(&dir, &["--duration", "2"], &["rtk.nmea"], "c.copc.laz");
+    let good = std::fs::read(dir.join("c.copc.laz")).unwrap();
+    let bad = dir.join("bad.copc.laz");
+    let info = |bytes: &[u8]| {
+        std::fs::write(&bad, bytes).unwrap();
+        let out = crate::util::lidarfuse(&["info", "--json", bad.to_str().unwrap()]);
+        let err = text(&out.stderr);
+        assert!(!err.contains("panicked"), "{err}");
+        (out.status.success(), err, text(&out.stdout))
+    };
+    for cut in [200, 1000, good.len() / 2, good.len() - 40] {
+        let (ok, err, _) = info(&good[..cut]);
+        assert!(!ok && err.contains("bad.copc.laz"), "cut at {cut}: {err}");
+    }
+    let evlr = u64::from_le_bytes(good[235..243].try_into().unwrap()) as usize;
+    let first = evlr + 60;
+    // The first entry (the root): key 0..16, offset 16..24, byte size 24..28, points 28..32.
+    let mut sized = good.clone();
+    sized[first + 24..first + 28].copy_from_slice(&(1i32 << 30).to_le_bytes());
+    let (ok, err, out) = info(&sized);
+    assert!(ok, "{err}");
+    assert!(out.contains("chunks leave the point data"), "{out}");
+    let mut counted = good.clone();
+    counted[first + 28..first + 32].copy_from_slice(&7i32.to_le_bytes());
+    let (ok, err, out) = info(&counted);
+    assert!(
+        (ok && out.contains("the COPC hierarchy holds")) || (!ok && err.contains("node ")),
+        "{ok} {err} {out}"
+    );
+}

@@ -8,6 +8,7 @@
 use std::collections::BTreeMap;
 use std::path::Path;
 
+use rayon::prelude::*;
 use serde::Serialize;
 
 use crate::{Error, Result};
@@ -97,8 +98,10 @@ pub struct CopcInfo {
     pub nodes: usize,
     /// Points the hierarchy gives at each level, root first.
     pub points_by_level: Vec<u64>,
-    /// Points that lie outside their node's cube (beyond half a scale step).
+    /// Point coordinates that lie outside their node's cube (beyond half a scale step).
     pub outside_nodes: u64,
+    /// Nodes whose chunk (offset and bytes) leaves the point data or runs into the next one.
+    pub bad_chunks: u64,
     /// Whether the info VLR is the first VLR, as COPC requires (at byte 375).
     pub info_first: bool,
 }
@@ -202,7 +205,7 @@ pub fn read(path: &Path) -> Result<CloudInfo> {
         }
     };
     let copc = match h.copc_info_vlr() {
-        Some(_) => Some(each_node(path, &h, &mut add)?),
+        Some(_) => Some(each_node(path, &h, &raw, &mut add)?),
         None => {
             each_batch(path, &mut reader, add)?;
             None
@@ -230,11 +233,16 @@ pub fn read(path: &Path) -> Result<CloudInfo> {
 }
 
 /// Hands a COPC file's points to `f` a node at a time, checking each against its node's cube.
-fn each_node(path: &Path, h: &las::Header, mut f: impl FnMut(&las::PointData)) -> Result<CopcInfo> {
+fn each_node(
+    path: &Path,
+    h: &las::Header,
+    raw: &las::raw::Header,
+    mut f: impl FnMut(&las::PointData),
+) -> Result<CopcInfo> {
     let err = |m: String| Error::Input {
         message: format!("{}: {m}", path.display()),
     };
-    let mut r = las::CopcReader::from_path(path).map_err(|e| err(e.to_string()))?;
+    let r = las::CopcReader::from_path(path).map_err(|e| err(e.to_string()))?;
     let cube = h
         .copc_info_vlr()
         .ok_or_else(|| err("no COPC info VLR".into()))?;
@@ -249,35 +257,79 @@ fn each_node(path: &Path, h: &las::Header, mut f: impl FnMut(&las::PointData)) -
         nodes: entries.len(),
         points_by_level: Vec::new(),
         outside_nodes: 0,
+        bad_chunks: 0,
         info_first: h.vlrs().first().is_some_and(|v| v.is_copc_info()),
     };
-    for e in entries.iter().filter(|e| e.point_count > 0) {
+    let with_points: Vec<las::copc::Entry> =
+        entries.into_iter().filter(|e| e.point_count > 0).collect();
+    // Chunks follow the chunk table's offset and end before the EVLRs (the hierarchy's).
+    let points_start = u64::from(raw.offset_to_point_data) + 8;
+    let points_end = raw.evlr.map_or(u64::MAX, |e| e.start_of_first_evlr);
+    for (i, e) in with_points.iter().enumerate() {
+        let end = e
+            .offset
+            .saturating_add(u64::try_from(e.byte_size).unwrap_or(u64::MAX));
+        let next = with_points.get(i + 1).map_or(points_end, |n| n.offset);
+        if e.byte_size <= 0 || e.offset < points_start || end > next {
+            out.bad_chunks += 1;
+        }
+    }
+    for e in &with_points {
         let level = usize::try_from(e.key.l).unwrap_or(0);
         if out.points_by_level.len() <= level {
             out.points_by_level.resize(level + 1, 0);
         }
         out.points_by_level[level] += e.point_count as u64;
-        let pd = r.read_entry(e).map_err(|x| {
-            err(format!(
-                "node {}-{}-{}-{} at byte {}: {x}",
-                e.key.l, e.key.x, e.key.y, e.key.z, e.offset
-            ))
-        })?;
-        let b = e.key.bounds(&cube);
-        let (lo, hi) = ([b.min.x, b.min.y, b.min.z], [b.max.x, b.max.y, b.max.z]);
-        for (axis, values) in [
-            pd.x().collect::<Vec<_>>(),
-            pd.y().collect(),
-            pd.z().collect(),
-        ]
-        .iter()
-        .enumerate()
-        {
-            out.outside_nodes += (values.iter())
-                .filter(|&&v| v < lo[axis] - half[axis] || v > hi[axis] + half[axis])
-                .count() as u64;
+    }
+    // Nodes decoded in parallel a batch at a time (each thread its own reader), handed to `f`
+    // in file order.
+    let mut at = 0;
+    while at < with_points.len() {
+        let mut end = at;
+        let mut points = 0u64;
+        while end < with_points.len() && (end == at || points < BATCH * 8) {
+            points += with_points[end].point_count as u64;
+            end += 1;
         }
-        f(&pd);
+        let decoded: Vec<std::result::Result<(las::PointData, u64), String>> = with_points[at..end]
+            .par_iter()
+            .map_init(
+                || las::CopcReader::from_path(path),
+                |reader, e| {
+                    let node = |x: &dyn std::fmt::Display| {
+                        let k = e.key;
+                        format!(
+                            "node {}-{}-{}-{} at byte {}: {x}",
+                            k.l, k.x, k.y, k.z, e.offset
+                        )
+                    };
+                    let r = reader.as_mut().map_err(|x| node(x))?;
+                    let pd = r.read_entry(e).map_err(|x| node(&x))?;
+                    let b = e.key.bounds(&cube);
+                    let (lo, hi) = ([b.min.x, b.min.y, b.min.z], [b.max.x, b.max.y, b.max.z]);
+                    let mut outside = 0u64;
+                    for (axis, values) in [
+                        pd.x().collect::<Vec<_>>(),
+                        pd.y().collect(),
+                        pd.z().collect(),
+                    ]
+                    .iter()
+                    .enumerate()
+                    {
+                        outside += (values.iter())
+                            .filter(|&&v| v < lo[axis] - half[axis] || v > hi[axis] + half[axis])
+                            .count() as u64;
+                    }
+                    Ok((pd, outside))
+                },
+            )
+            .collect();
+        for d in decoded {
+            let (pd, outside) = d.map_err(err)?;
+            out.outside_nodes += outside;
+            f(&pd);
+        }
+        at = end;
     }
     Ok(out)
 }
@@ -403,6 +455,12 @@ fn problems(i: &CloudInfo, h: &las::Header) -> Vec<String> {
             p.push(format!(
                 "{} point coordinates lie outside their COPC node's cube",
                 c.outside_nodes
+            ));
+        }
+        if c.bad_chunks > 0 {
+            p.push(format!(
+                "{} COPC nodes' chunks leave the point data or run into the next node's",
+                c.bad_chunks
             ));
         }
         if !c.info_first {
