@@ -313,6 +313,14 @@ fn summarise(job: &Job, o: &Outcome, verbose: bool) {
         classes[7],
         classes[0]
     );
+    if let Some(copc) = &o.run.las.copc {
+        say!(
+            "  COPC: {} nodes, points per level {:?} (root first), root spacing {:.2} m",
+            copc.nodes,
+            copc.points_by_depth,
+            copc.spacing_m
+        );
+    }
     let c = &r.consistency;
     if let (Some(moved), Some(moved_p90)) = (c.misalignment_median_m, c.misalignment_p90_m) {
         let flagged: Vec<String> = c

@@ -105,7 +105,7 @@ pub struct CopcSummary {
     pub spacing_m: f64,
     /// Nodes in the hierarchy (with points or on the way to some).
     pub nodes: usize,
-    /// Points at each depth, root first.
+    /// Points at each depth, root first, down to the deepest with points.
     pub points_by_depth: Vec<u64>,
 }
 
@@ -184,7 +184,10 @@ pub(crate) fn write(
         )
     });
     let (mut file, nodes) = compressed?;
-    let (gps, by_depth) = placed?;
+    let (gps, mut by_depth) = placed?;
+    while by_depth.len() > 1 && by_depth.last() == Some(&0) {
+        by_depth.pop();
+    }
 
     // Offsets of the chunks, from the chunk table the compressor wrote.
     file.seek(SeekFrom::Start(points_at))?;

@@ -27,7 +27,8 @@ use crate::writer::RECORD_LEN;
 /// 128, as in untwine and PDAL's writers.copc.
 pub(crate) const GRID_BITS: u32 = 7;
 
-/// Deepest level: 2^13 nodes on a side, more than 1 mm cells for a cube up to 1000 km.
+/// Deepest level: 2^13 nodes on a side, whose grid cells are the cube's side / 2^20 (1 mm for
+/// a 1 km cube); a node there keeps all its points.
 const MAX_DEPTH: u32 = 13;
 
 /// Bits of each axis in the Morton key (3 x 21 = 63 bits of a u64).
