@@ -12,7 +12,7 @@ use std::path::{Path, PathBuf};
 
 /// Alignment of buffer, length and file offset that `O_DIRECT` needs (a page covers every
 /// logical block size in use).
-const ALIGN: usize = 4096;
+pub(crate) const ALIGN: usize = 4096;
 
 /// Bytes gathered before each write: large enough that the device streams.
 const BLOCK: usize = 4 << 20;
@@ -34,7 +34,9 @@ pub(crate) struct Appender {
 impl Appender {
     /// Creates (or truncates) `path`.
     pub(crate) fn create(path: &Path) -> io::Result<Appender> {
-        let (file, direct) = match open_direct(path) {
+        let mut create = OpenOptions::new();
+        create.write(true).create(true).truncate(true);
+        let (file, direct) = match open_direct(path, &create) {
             Ok(f) => (f, true),
             Err(_) => (File::create(path)?, false),
         };
@@ -107,19 +109,17 @@ impl Appender {
     }
 }
 
+/// Opens `path` as `options` say, past the page cache (`O_DIRECT`); elsewhere than Linux an
+/// `Unsupported` error, for the caller to open it the ordinary way.
 #[cfg(target_os = "linux")]
-fn open_direct(path: &Path) -> io::Result<File> {
+pub(crate) fn open_direct(path: &Path, options: &OpenOptions) -> io::Result<File> {
     use std::os::unix::fs::OpenOptionsExt;
-    OpenOptions::new()
-        .write(true)
-        .create(true)
-        .truncate(true)
-        .custom_flags(libc::O_DIRECT)
-        .open(path)
+    options.clone().custom_flags(libc::O_DIRECT).open(path)
 }
 
+/// See the Linux version: direct I/O is not used here.
 #[cfg(not(target_os = "linux"))]
-fn open_direct(_: &Path) -> io::Result<File> {
+pub(crate) fn open_direct(_: &Path, _: &OpenOptions) -> io::Result<File> {
     Err(io::ErrorKind::Unsupported.into())
 }
 

@@ -11,14 +11,12 @@ use std::path::Path;
 
 use rustc_hash::FxHashMap;
 
+use crate::append::{open_direct, ALIGN};
 use crate::writer::RECORD_LEN;
 
 /// A spill cell is 2^15 integer steps on a side (32.768 m at 1 mm): the finest part the
 /// octree is built in.
 pub(crate) const CELL_SHIFT: u32 = 15;
-
-/// Alignment of buffers, lengths and offsets for direct I/O.
-const ALIGN: usize = 4096;
 
 /// Bytes of one block of records: whole records, padded to [`ALIGN`] on disk.
 const BLOCK_RECORDS: usize = (256 << 10) / RECORD_LEN;
@@ -85,7 +83,7 @@ impl Spill {
             .suffix(".spill")
             .tempfile_in(dir)?
             .into_parts();
-        let direct = open_direct(&path).ok();
+        let direct = open_direct(&path, OpenOptions::new().read(true).write(true)).ok();
         // Unnamed from here on: the open handles keep it until the spill is dropped.
         drop(path);
         Ok(Spill {
@@ -235,21 +233,6 @@ impl Cells {
         }
         Ok(())
     }
-}
-
-#[cfg(target_os = "linux")]
-fn open_direct(path: &Path) -> io::Result<File> {
-    use std::os::unix::fs::OpenOptionsExt;
-    OpenOptions::new()
-        .read(true)
-        .write(true)
-        .custom_flags(libc::O_DIRECT)
-        .open(path)
-}
-
-#[cfg(not(target_os = "linux"))]
-fn open_direct(_: &Path) -> io::Result<File> {
-    Err(io::ErrorKind::Unsupported.into())
 }
 
 #[cfg(test)]
