@@ -1116,3 +1116,72 @@ fn a_jump_the_motion_model_cannot_make_is_named() {
         "{said}"
     );
 }
+
+/// `--geoid` refuses what cannot work, naming why: no vertical CRS for it in `--crs`, a grid
+/// file that is not there or not a grid, `--height` beside it; and a grid that does not cover
+/// the drive stops the run naming the position and the grid.
+#[test]
+fn geoid_grid_refusals() {
+    let dir = scratch("cli_geoid");
+    let sim = dir.join("sim");
+    let p = |x: &std::path::Path| x.to_str().unwrap().to_string();
+    crate::util::ran(&["simulate", "--duration", "2", "-o", &p(&sim)]);
+    let (cap, rtk, out) = (
+        p(&sim.join("capture.pcap")),
+        p(&sim.join("rtk.nmea")),
+        p(&dir.join("c.las")),
+    );
+    let base = ["process", &cap, "--gnss", &rtk, "-o", &out];
+    let with = |extra: &[&str]| {
+        let mut a: Vec<&str> = base.to_vec();
+        a.extend_from_slice(extra);
+        a.iter().map(|s| s.to_string()).collect::<Vec<_>>()
+    };
+    let run = |extra: &[&str]| {
+        let a = with(extra);
+        refused(&a.iter().map(String::as_str).collect::<Vec<_>>())
+    };
+    // A 1 x 1 degree grid in the South Atlantic: far from Budapest.
+    let far = dir.join("far.gtx");
+    let mut gtx = Vec::new();
+    for v in [-40.0f64, -20.0, 1.0, 1.0] {
+        gtx.extend_from_slice(&v.to_be_bytes());
+    }
+    for n in [2i32, 2] {
+        gtx.extend_from_slice(&n.to_be_bytes());
+    }
+    for u in [10.0f32; 4] {
+        gtx.extend_from_slice(&u.to_be_bytes());
+    }
+    std::fs::write(&far, &gtx).unwrap();
+    let junk = dir.join("junk.gtx");
+    std::fs::write(&junk, b"not a grid").unwrap();
+    let e = run(&["--geoid", &p(&far)]);
+    assert!(e.contains("--geoid needs --crs EPSG:H+V"), "{e}");
+    let e = run(&[
+        "--crs",
+        "EPSG:32634+5773",
+        "--geoid",
+        &p(&dir.join("none.gtx")),
+    ]);
+    assert!(e.contains("none.gtx"), "{e}");
+    let e = run(&["--crs", "EPSG:32634+5773", "--geoid", &p(&junk)]);
+    assert!(e.contains("junk.gtx") && e.contains("bytes"), "{e}");
+    let e = lidarfuse(
+        &with(&["--height", "egm2008", "--geoid", &p(&far)])
+            .iter()
+            .map(String::as_str)
+            .collect::<Vec<_>>(),
+    );
+    assert!(
+        !e.status.success() && text(&e.stderr).contains("--geoid"),
+        "{}",
+        text(&e.stderr)
+    );
+    let e = run(&["--crs", "EPSG:32634+5773", "--geoid", &p(&far)]);
+    assert!(
+        e.contains("outside the geoid grid") && e.contains("far.gtx"),
+        "{e}"
+    );
+    assert!(!dir.join("c.las").exists());
+}

@@ -455,3 +455,73 @@ print(json.dumps(out))
         None => eprintln!("PROJ's egm96_15.gtx not found: the EGM96 comparison is skipped"),
     }
 }
+
+/// `--crs EPSG:32634+5773 --geoid egm96_15.gtx` (PROJ's EGM96 grid, Debian's proj-data): every
+/// point lies lower than the ellipsoidal run's by the undulation PROJ itself gives at the site
+/// (within 2 mm: each height is rounded to the millimetre), x and y the same (within the 1 mm
+/// step), and pyproj reads
+/// the WKT as UTM 34N + EGM96 height. Skipped, with a line, where the grid is not installed.
+#[test]
+#[ignore = "needs laspy and pyproj: run ./scripts/test"]
+fn geoid_grid_heights_agree_with_proj() {
+    let grid = std::path::Path::new("/usr/share/proj/egm96_15.gtx");
+    if !grid.exists() {
+        eprintln!(
+            "{} not found (apt install proj-data): skipped",
+            grid.display()
+        );
+        return;
+    }
+    let dir = scratch("las_output_geoid_grid");
+    let sim = dir.join("sim");
+    let p = |x: &std::path::Path| x.to_str().unwrap().to_string();
+    ran(&["simulate", "--duration", "3", "-o", &p(&sim)]);
+    let (cap, rtk) = (p(&sim.join("capture.pcap")), p(&sim.join("rtk.nmea")));
+    let (ell, egm) = (dir.join("ell/c.las"), dir.join("egm96/c.las"));
+    for (cloud, extra) in [
+        (&ell, &[][..]),
+        (
+            &egm,
+            &[
+                "--crs",
+                "EPSG:32634+5773",
+                "--geoid",
+                grid.to_str().unwrap(),
+            ][..],
+        ),
+    ] {
+        std::fs::create_dir_all(cloud.parent().unwrap()).unwrap();
+        let c = p(cloud);
+        let mut args = vec!["process", &cap, "--gnss", &rtk, "-o", &c];
+        args.extend_from_slice(extra);
+        ran(&args);
+    }
+    let python = std::env::var("LIDARFUSE_PYTHON").expect("LIDARFUSE_PYTHON (./scripts/test)");
+    let script = r#"
+import json, sys, numpy as np, laspy, pyproj
+pyproj.datadir.append_data_dir("/usr/share/proj")
+a, b = laspy.read(sys.argv[1]), laspy.read(sys.argv[2])
+crs = b.header.parse_crs()
+lon, lat = pyproj.Transformer.from_crs(32634, 4326, always_xy=True).transform(float(a.x[0]), float(a.y[0]))
+_, _, h = pyproj.Transformer.from_crs("EPSG:4979", "EPSG:4326+5773", always_xy=True).transform(lon, lat, 0.0)
+d = np.asarray(a.z[:2000]) - np.asarray(b.z[:2000])
+print(json.dumps({"n_proj": -h, "d_min": float(d.min()), "d_max": float(d.max()),
+    "xy_steps": int(max(np.abs(a.X.astype(np.int64) - b.X).max(), np.abs(a.Y.astype(np.int64) - b.Y).max())),
+    "epsg": [c.to_epsg() for c in crs.sub_crs_list] if crs.is_compound else None}))
+"#;
+    let out = Command::new(python)
+        .args(["-c", script, &p(&ell), &p(&egm)])
+        .output()
+        .unwrap();
+    assert!(out.status.success(), "{}", text(&out.stderr));
+    let v: serde_json::Value = serde_json::from_slice(&out.stdout).unwrap();
+    let n = v["n_proj"].as_f64().unwrap();
+    assert!((n - 43.85).abs() < 0.1, "EGM96 at Budapest is 43.85 m: {v}");
+    for k in ["d_min", "d_max"] {
+        assert!((v[k].as_f64().unwrap() - n).abs() < 2e-3, "{k}: {v}");
+    }
+    // x and y the same but for rounding: a coordinate on a half millimetre may round either
+    // way when the pose's height differs by 44 m.
+    assert!(v["xy_steps"].as_i64().unwrap() <= 1, "{v}");
+    assert_eq!(v["epsg"], serde_json::json!([32634, 5773]));
+}

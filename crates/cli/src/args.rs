@@ -390,8 +390,12 @@ pub struct GnssArgs {
     pub no_gate: bool,
     /// Heights of the output: ellipsoidal (WGS84, as GNSS gives them) or egm2008 (above the
     /// EGM2008 geoid; the CRS becomes the compound EPSG:<crs>+3855). Default: what --crs says.
-    #[arg(long, value_name = "HEIGHTS")]
+    #[arg(long, value_name = "HEIGHTS", conflicts_with = "geoid")]
     pub height: Option<gnss::Heights>,
+    /// A geoid grid (GTX, e.g. PROJ's egm96_15.gtx or a national geoid) for the vertical CRS of
+    /// --crs EPSG:H+V: heights above that geoid, interpolated in the grid.
+    #[arg(long, value_name = "FILE.gtx")]
+    pub geoid: Option<PathBuf>,
     /// Ignore the receivers' speed and course (Doppler velocity updates are on by default).
     #[arg(long)]
     pub no_doppler: bool,
@@ -548,9 +552,19 @@ impl GnssArgs {
         } else {
             gnss::Backend::Proj4rs
         };
+        let (crs, heights) = match (&self.geoid, crs) {
+            (None, crs) => (crs, self.height),
+            (Some(file), gnss::CrsChoice::Compound(h, v)) => (
+                gnss::CrsChoice::Epsg(h),
+                Some(gnss::Heights::grid(file, v)?),
+            ),
+            (Some(_), _) => anyhow::bail!(
+                "--geoid needs --crs EPSG:H+V: the projected CRS and the vertical CRS whose heights the grid gives"
+            ),
+        };
         Ok(gnss::EstimateOptions {
             crs,
-            heights: self.height,
+            heights,
             backend,
             motion,
             fusion: if self.fusion == "select" {

@@ -409,7 +409,14 @@ fn crs_name(h: &las::Header) -> Option<String> {
     match wkt {
         Some(w) => Some(match gnss::Crs::from_wkt(&w) {
             Ok(crs) => crs.name(),
-            Err(_) => w.chars().take(80).collect(),
+            // Its kind and name (`COMPD_CS "WGS 84 / UTM zone 34N + EGM96 height"`).
+            Err(_) => match w.split_once("[\"") {
+                Some((kind, rest)) => {
+                    let name = rest.split('"').next().unwrap_or("");
+                    format!("{} \"{name}\"", kind.trim())
+                }
+                None => w.chars().take(80).collect(),
+            },
         }),
         None => h
             .all_vlrs()

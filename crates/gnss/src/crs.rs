@@ -10,7 +10,7 @@ use std::fmt;
 use std::sync::Arc;
 
 use crate::geodesy::{EnuFrame, Geodetic};
-use crate::{Error, Result};
+use crate::{Error, GeoidGrid, Result};
 
 /// Largest scale error (grid metres per true metre, less one) [`Crs::check_area`] accepts: ten
 /// times what mapping projections reach inside their areas of use.
@@ -90,6 +90,19 @@ pub enum Heights {
     /// follows the model's long waves but not its detail (compare PROJ's 2.5' grid where
     /// centimetres matter).
     Egm2008,
+    /// Heights of the vertical CRS a geoid grid file gives ([`Heights::grid`]): above that
+    /// geoid, metres, as fine as the grid is.
+    #[serde(skip_deserializing, serialize_with = "grid_name")]
+    Grid(&'static GeoidGrid),
+}
+
+/// A grid's heights as text: `EPSG:V by FILE`.
+fn grid_name<S: serde::Serializer>(g: &&GeoidGrid, s: S) -> std::result::Result<S::Ok, S::Error> {
+    s.serialize_str(&format!(
+        "EPSG:{} by {}",
+        g.vertical_epsg(),
+        g.path().display()
+    ))
 }
 
 impl Heights {
@@ -105,27 +118,53 @@ impl Heights {
             _ => Err(Error::Crs {
                 crs: format!("EPSG:{code}"),
                 reason:
-                    "no geoid for this vertical CRS here: EGM2008 height (EPSG:3855) is known; \
-                         others need their national geoid grid"
+                    "no geoid for this vertical CRS here: EGM2008 height (EPSG:3855) is built in; \
+                         others need their geoid grid (--geoid FILE.gtx)"
                         .into(),
             }),
         }
     }
 
-    /// The height of a WGS84 position in these heights, metres.
-    pub fn of(self, g: &Geodetic) -> f64 {
+    /// The heights of the GTX geoid grid at `path` ([`GeoidGrid`]), the geoid of vertical CRS
+    /// `EPSG:vertical_epsg`. The grid is read once and kept for the rest of the process.
+    pub fn grid(path: &std::path::Path, vertical_epsg: u16) -> Result<Heights> {
+        let g = GeoidGrid::read(path, vertical_epsg)?;
+        Ok(Heights::Grid(Box::leak(Box::new(g))))
+    }
+
+    /// The EPSG code of the vertical CRS, if the heights are not ellipsoidal.
+    pub fn vertical_epsg(self) -> Option<u16> {
         match self {
-            Heights::Ellipsoidal => g.height_m,
-            Heights::Egm2008 => g.height_m - crate::geoid_height_m(g.lat_deg, g.lon_deg),
+            Heights::Ellipsoidal => None,
+            Heights::Egm2008 => Some(3855),
+            Heights::Grid(g) => Some(g.vertical_epsg()),
         }
     }
 
-    /// The ellipsoidal height, metres, of `z` in these heights at `lat_deg`, `lon_deg`.
-    pub fn to_ellipsoidal(self, z: f64, lat_deg: f64, lon_deg: f64) -> f64 {
+    /// The geoid's height above the ellipsoid at a position, metres (0 for ellipsoidal
+    /// heights); a position outside a grid is an error.
+    fn undulation_m(self, lat_deg: f64, lon_deg: f64) -> Result<f64> {
         match self {
-            Heights::Ellipsoidal => z,
-            Heights::Egm2008 => z + crate::geoid_height_m(lat_deg, lon_deg),
+            Heights::Ellipsoidal => Ok(0.0),
+            Heights::Egm2008 => Ok(crate::geoid_height_m(lat_deg, lon_deg)),
+            Heights::Grid(g) => g.undulation_m(lat_deg, lon_deg).ok_or_else(|| Error::Crs {
+                crs: format!("EPSG:{}", g.vertical_epsg()),
+                reason: format!(
+                    "{lat_deg:.6} N, {lon_deg:.6} E lies outside the geoid grid {} (or next to a node without data)",
+                    g.path().display()
+                ),
+            }),
         }
+    }
+
+    /// The height of a WGS84 position in these heights, metres.
+    pub fn of(self, g: &Geodetic) -> Result<f64> {
+        Ok(g.height_m - self.undulation_m(g.lat_deg, g.lon_deg)?)
+    }
+
+    /// The ellipsoidal height, metres, of `z` in these heights at `lat_deg`, `lon_deg`.
+    pub fn to_ellipsoidal(self, z: f64, lat_deg: f64, lon_deg: f64) -> Result<f64> {
+        Ok(z + self.undulation_m(lat_deg, lon_deg)?)
     }
 }
 
@@ -139,6 +178,28 @@ impl std::str::FromStr for Heights {
             "egm2008" => Ok(Heights::Egm2008),
             _ => Err(format!("'{s}': heights are ellipsoidal or egm2008")),
         }
+    }
+}
+
+/// The name of vertical CRS `EPSG:code` where it is known here, else `EPSG:code height`.
+fn vertical_name(code: u16) -> String {
+    match code {
+        3855 => "EGM2008 height".into(),
+        5773 => "EGM96 height".into(),
+        _ => format!("EPSG:{code} height"),
+    }
+}
+
+/// OGC WKT1 of vertical CRS `EPSG:code`: as EPSG gives it for EGM2008 (3855) and EGM96 (5773)
+/// heights; for others their authority code with a generic datum, which readers resolve by
+/// the code.
+fn vertical_wkt(code: u16) -> String {
+    match code {
+        3855 => EGM2008_VERT_CS.into(),
+        5773 => r#"VERT_CS["EGM96 height",VERT_DATUM["EGM96 geoid",2005,AUTHORITY["EPSG","5171"]],UNIT["metre",1,AUTHORITY["EPSG","9001"]],AXIS["Gravity-related height",UP],AUTHORITY["EPSG","5773"]]"#.into(),
+        _ => format!(
+            r#"VERT_CS["EPSG:{code} height",VERT_DATUM["EPSG:{code} datum",2005],UNIT["metre",1,AUTHORITY["EPSG","9001"]],AXIS["Gravity-related height",UP],AUTHORITY["EPSG","{code}"]]"#
+        ),
     }
 }
 
@@ -366,6 +427,13 @@ impl Crs {
                 match p.heights {
                     Heights::Ellipsoidal => format!("EPSG:{} ({title})", p.epsg),
                     Heights::Egm2008 => format!("EPSG:{}+3855 ({title} + EGM2008 height)", p.epsg),
+                    Heights::Grid(g) => format!(
+                        "EPSG:{}+{} ({title} + {} by {})",
+                        p.epsg,
+                        g.vertical_epsg(),
+                        vertical_name(g.vertical_epsg()),
+                        g.path().display()
+                    ),
                 }
             }
         }
@@ -383,11 +451,14 @@ impl Crs {
     /// vertical CRS in a `COMPD_CS` for geoid heights. A local ENU frame is a `LOCAL_CS`.
     pub fn wkt(&self) -> String {
         match self {
-            Crs::Projected(p) if p.heights == Heights::Egm2008 => {
+            Crs::Projected(p) if p.heights.vertical_epsg().is_some() => {
                 let title = p.def.wkt.split('"').nth(1).unwrap_or("");
+                let v = p.heights.vertical_epsg().unwrap_or_default();
                 format!(
-                    "COMPD_CS[\"{title} + EGM2008 height\",{},{EGM2008_VERT_CS}]",
-                    p.def.wkt
+                    "COMPD_CS[\"{title} + {}\",{},{}]",
+                    vertical_name(v),
+                    p.def.wkt,
+                    vertical_wkt(v)
                 )
             }
             Crs::Projected(p) => p.def.wkt.to_string(),
@@ -482,7 +553,7 @@ impl Projected {
                     let mut p = (g.lon_deg.to_radians(), g.lat_deg.to_radians(), 0.0);
                     proj4rs::transform::transform(&self.engine.wgs84, &self.engine.target, &mut p)
                         .map_err(|e| self.err(&format!("projection failed at {g:?}: {e}")))?;
-                    Ok([p.0, p.1, self.heights.of(g)])
+                    Ok([p.0, p.1, self.heights.of(g)?])
                 })
                 .collect(),
             #[cfg(feature = "proj")]
@@ -493,7 +564,7 @@ impl Projected {
                         let (x, y) = pj
                             .convert((g.lon_deg, g.lat_deg))
                             .map_err(|e| self.err(&format!("PROJ failed at {g:?}: {e}")))?;
-                        Ok([x, y, self.heights.of(g)])
+                        Ok([x, y, self.heights.of(g)?])
                     })
                     .collect()
             }
@@ -510,7 +581,7 @@ impl Projected {
                 Ok(Geodetic {
                     lat_deg,
                     lon_deg,
-                    height_m: self.heights.to_ellipsoidal(xyz[2], lat_deg, lon_deg),
+                    height_m: self.heights.to_ellipsoidal(xyz[2], lat_deg, lon_deg)?,
                 })
             }
             #[cfg(feature = "proj")]
@@ -523,7 +594,7 @@ impl Projected {
                 Ok(Geodetic {
                     lat_deg: lat,
                     lon_deg: lon,
-                    height_m: self.heights.to_ellipsoidal(xyz[2], lat, lon),
+                    height_m: self.heights.to_ellipsoidal(xyz[2], lat, lon)?,
                 })
             }
         }
@@ -537,9 +608,9 @@ impl Projected {
 
     fn err(&self, reason: &str) -> Error {
         Error::Crs {
-            crs: match self.heights {
-                Heights::Ellipsoidal => format!("EPSG:{}", self.epsg),
-                Heights::Egm2008 => format!("EPSG:{}+3855", self.epsg),
+            crs: match self.heights.vertical_epsg() {
+                None => format!("EPSG:{}", self.epsg),
+                Some(v) => format!("EPSG:{}+{v}", self.epsg),
             },
             reason: reason.into(),
         }

@@ -36,6 +36,7 @@ mod filter;
 mod fix;
 pub mod formats;
 mod geodesy;
+mod geoid;
 mod motion;
 mod rtk_state;
 mod stationary;
@@ -56,6 +57,7 @@ pub use formats::{
     ReadReport,
 };
 pub use geodesy::{geoid_height_m, EnuFrame, Geodetic};
+pub use geoid::GeoidGrid;
 pub use motion::{Dynamics, MotionModel};
 pub use rtk_state::{RtkState, RtkStates, STATE_REACH_S};
 pub use trajectory::{Cursor, Sample, Trajectory};
