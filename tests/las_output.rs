@@ -459,8 +459,10 @@ print(json.dumps(out))
 /// `--crs EPSG:32634+5773 --geoid egm96_15.gtx` (PROJ's EGM96 grid, Debian's proj-data): every
 /// point lies lower than the ellipsoidal run's by the undulation PROJ itself gives at the site
 /// (within 2 mm: each height is rounded to the millimetre), x and y the same (within the 1 mm
-/// step), and pyproj reads
-/// the WKT as UTM 34N + EGM96 height. Skipped, with a line, where the grid is not installed.
+/// step), and pyproj reads the WKT as UTM 34N + EGM96 height. The same grid as GeoTIFF (PROJ's
+/// grid format; written by GDAL through rasterio, tie point at the corner with deflate tiles
+/// and at the centre with LZW strips) gives the same cloud byte for byte. Skipped, with a line,
+/// where the grid is not installed.
 #[test]
 #[ignore = "needs laspy and pyproj: run ./scripts/test"]
 fn geoid_grid_heights_agree_with_proj() {
@@ -524,4 +526,55 @@ print(json.dumps({"n_proj": -h, "d_min": float(d.min()), "d_max": float(d.max())
     // way when the pose's height differs by 44 m.
     assert!(v["xy_steps"].as_i64().unwrap() <= 1, "{v}");
     assert_eq!(v["epsg"], serde_json::json!([32634, 5773]));
+
+    let tiffs = [dir.join("area.tif"), dir.join("point.tif")];
+    let convert = r#"
+import sys, rasterio
+with rasterio.open(sys.argv[1]) as s:
+    prof = s.profile
+    prof.update(driver="GTiff", compress="deflate", tiled=True, blockxsize=256, blockysize=256)
+    with rasterio.open(sys.argv[2], "w", **prof) as d:
+        d.write(s.read())
+    prof.update(compress="lzw", tiled=False)
+    with rasterio.open(sys.argv[3], "w", **prof) as d:
+        d.write(s.read())
+        d.update_tags(AREA_OR_POINT="Point")
+"#;
+    let out = Command::new(std::env::var("LIDARFUSE_PYTHON").unwrap())
+        .args([
+            "-c",
+            convert,
+            grid.to_str().unwrap(),
+            &p(&tiffs[0]),
+            &p(&tiffs[1]),
+        ])
+        .output()
+        .unwrap();
+    assert!(out.status.success(), "{}", text(&out.stderr));
+    let want = std::fs::read(&egm).unwrap();
+    for tif in &tiffs {
+        let cloud = dir.join(format!(
+            "{}/c.las",
+            tif.file_stem().unwrap().to_str().unwrap()
+        ));
+        std::fs::create_dir_all(cloud.parent().unwrap()).unwrap();
+        let c = p(&cloud);
+        ran(&[
+            "process",
+            &cap,
+            "--gnss",
+            &rtk,
+            "-o",
+            &c,
+            "--crs",
+            "EPSG:32634+5773",
+            "--geoid",
+            &p(tif),
+        ]);
+        assert!(
+            std::fs::read(&cloud).unwrap() == want,
+            "{} gives another cloud",
+            tif.display()
+        );
+    }
 }

@@ -392,9 +392,10 @@ pub struct GnssArgs {
     /// EGM2008 geoid; the CRS becomes the compound EPSG:<crs>+3855). Default: what --crs says.
     #[arg(long, value_name = "HEIGHTS", conflicts_with = "geoid")]
     pub height: Option<gnss::Heights>,
-    /// A geoid grid (GTX, e.g. PROJ's egm96_15.gtx or a national geoid) for the vertical CRS of
-    /// --crs EPSG:H+V: heights above that geoid, interpolated in the grid.
-    #[arg(long, value_name = "FILE.gtx")]
+    /// A geoid grid for the vertical CRS of --crs EPSG:H+V: GeoTIFF as PROJ publishes them
+    /// (cdn.proj.org, e.g. us_nga_egm08_25.tif, hu_bme_geoid2014.tif) or GTX (egm96_15.gtx):
+    /// heights above that geoid, interpolated in the grid.
+    #[arg(long, value_name = "FILE.tif|.gtx")]
     pub geoid: Option<PathBuf>,
     /// Ignore the receivers' speed and course (Doppler velocity updates are on by default).
     #[arg(long)]

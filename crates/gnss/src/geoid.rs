@@ -1,11 +1,15 @@
-//! A geoid model as a grid file: GTX (NOAA VDatum's and PROJ's vertical grid format, e.g.
-//! PROJ's `egm96_15.gtx`), read whole and interpolated bilinearly, as PROJ's `vgridshift`
-//! does. A national geoid distributed as GTX (or converted to it, e.g. with GDAL) gives the
-//! heights of that country's vertical datum.
+//! A geoid model as a grid file, read whole and interpolated bilinearly, as PROJ's
+//! `vgridshift` does: GeoTIFF (PROJ's grid format, as on cdn.proj.org: e.g.
+//! `us_nga_egm96_15.tif`, `hu_bme_geoid2014.tif`) or GTX (NOAA VDatum's and PROJ's older format,
+//! e.g. `egm96_15.gtx`). A national geoid gives the heights of that country's vertical datum.
 //!
 //! GTX layout (big-endian): the south-west grid node's latitude and longitude, the spacing in
 //! latitude and longitude (degrees, f64 each), rows and columns (i32 each), then rows x columns
 //! f32 undulations in metres, row by row from the south, west to east; -88.8888 marks no data.
+//!
+//! GeoTIFF: one band of 32- or 64-bit floats, rows from the north, placed by the model tie
+//! point and pixel scale tags, the tie point at a pixel's corner (GeoTIFF's default,
+//! `PixelIsArea`) or at its centre (`PixelIsPoint`, as PROJ's grids say), GDAL's no-data tag.
 
 use std::path::{Path, PathBuf};
 
@@ -79,6 +83,9 @@ impl GeoidGrid {
             reason,
         };
         let bytes = std::fs::read(path).map_err(|e| bad(e.to_string()))?;
+        if bytes.starts_with(b"II") || bytes.starts_with(b"MM") {
+            return read_tiff(path, &bytes, vertical_epsg).map_err(bad);
+        }
         if bytes.len() < HEADER_LEN {
             return Err(bad(format!(
                 "{} bytes: shorter than a GTX header ({HEADER_LEN})",
@@ -116,12 +123,34 @@ impl GeoidGrid {
         let values = bytes[HEADER_LEN..]
             .chunks_exact(4)
             .map(|b| f32::from_be_bytes(b.try_into().expect("4")))
+            .map(|v| if v == NO_DATA { f32::NAN } else { v })
             .collect();
         if lon0 >= 180.0 {
             lon0 -= 360.0;
         }
-        let global = (dlon * cols as f64 - 360.0).abs() < dlon * 0.5;
-        Ok(GeoidGrid {
+        Ok(GeoidGrid::of_nodes(
+            path,
+            vertical_epsg,
+            [lat0, lon0, dlat, dlon],
+            rows,
+            cols,
+            values,
+        ))
+    }
+
+    /// A grid of `rows` x `cols` nodes from the south-west node (`origin_and_spacing`: its
+    /// latitude and longitude, the spacing in latitude and longitude, degrees), values row by
+    /// row from the south (NaN where there is no data).
+    fn of_nodes(
+        path: &Path,
+        vertical_epsg: u16,
+        origin_and_spacing: [f64; 4],
+        rows: usize,
+        cols: usize,
+        values: Vec<f32>,
+    ) -> GeoidGrid {
+        let [lat0, lon0, dlat, dlon] = origin_and_spacing;
+        GeoidGrid {
             path: path.to_path_buf(),
             vertical_epsg,
             lat0_deg: lat0,
@@ -130,9 +159,9 @@ impl GeoidGrid {
             dlon_deg: dlon,
             rows,
             cols,
-            global,
+            global: (dlon * cols as f64 - 360.0).abs() < dlon * 0.5,
             values,
-        })
+        }
     }
 
     /// The file it was read from.
@@ -175,7 +204,7 @@ impl GeoidGrid {
         let at = |row: usize, col: usize| {
             let row = row.min(self.rows - 1);
             let v = self.values[row * self.cols + col % self.cols];
-            (v != NO_DATA && v.is_finite()).then_some(f64::from(v))
+            v.is_finite().then_some(f64::from(v))
         };
         let (a, b) = (at(r0, c0)?, at(r0, c0 + 1)?);
         let (d, e) = (at(r0 + 1, c0)?, at(r0 + 1, c0 + 1)?);
@@ -183,6 +212,87 @@ impl GeoidGrid {
         let north = d + (e - d) * fc;
         Some(south + (north - south) * fr)
     }
+}
+
+/// Reads a GeoTIFF geoid grid (see the module's doc); errors say what is wrong with it.
+fn read_tiff(
+    path: &Path,
+    bytes: &[u8],
+    vertical_epsg: u16,
+) -> std::result::Result<GeoidGrid, String> {
+    use tiff::decoder::{Decoder, DecodingResult};
+    use tiff::tags::Tag;
+    let e = |x: tiff::TiffError| format!("GeoTIFF: {x}");
+    let mut d = Decoder::new(std::io::Cursor::new(bytes)).map_err(e)?;
+    let (cols, rows) = d.dimensions().map_err(e)?;
+    let samples = (d.find_tag_unsigned::<u16>(Tag::SamplesPerPixel))
+        .map_err(e)?
+        .unwrap_or(1);
+    if samples != 1 {
+        return Err(format!("GeoTIFF of {samples} bands: a geoid grid has one"));
+    }
+    let mut placed = |t: Tag, what: &str| {
+        (d.get_tag_f64_vec(t))
+            .map_err(|_| format!("GeoTIFF without a {what} tag: not a georeferenced grid"))
+    };
+    let scale = placed(Tag::ModelPixelScaleTag, "pixel scale")?;
+    let tie = placed(Tag::ModelTiepointTag, "tie point")?;
+    if scale.len() < 2 || tie.len() < 6 || !(scale[0] > 0.0 && scale[1] > 0.0) {
+        return Err(format!(
+            "GeoTIFF pixel scale {scale:?} and tie point {tie:?} place no grid"
+        ));
+    }
+    // GTRasterTypeGeoKey (1025): 1 PixelIsArea (the default), 2 PixelIsPoint.
+    let keys = d
+        .get_tag_u16_vec(Tag::GeoKeyDirectoryTag)
+        .unwrap_or_default();
+    let point = (keys.get(4..).unwrap_or(&[]).chunks_exact(4))
+        .any(|k| k[0] == 1025 && k[1] == 0 && k[3] == 2);
+    let nodata = (d.get_tag_ascii_string(Tag::GdalNodata).ok())
+        .and_then(|t| t.trim().trim_end_matches('\0').parse::<f64>().ok());
+    let values: Vec<f64> = match d.read_image().map_err(e)? {
+        DecodingResult::F32(v) => v.into_iter().map(f64::from).collect(),
+        DecodingResult::F64(v) => v,
+        _ => return Err("GeoTIFF of integers: a geoid grid holds floats".into()),
+    };
+    let (rows, cols) = (rows as usize, cols as usize);
+    if rows == 0 || cols == 0 || values.len() != rows * cols {
+        return Err(format!(
+            "GeoTIFF of {rows} x {cols} pixels holds {} values",
+            values.len()
+        ));
+    }
+    let half = if point { 0.0 } else { 0.5 };
+    let (dlon, dlat) = (scale[0], scale[1]);
+    // Node (row r from the north, column c) lies (c - i + half) pixels east and (r - j + half)
+    // pixels south of tie point (i, j).
+    let lon0 = tie[3] + (half - tie[0]) * dlon;
+    let north = tie[4] - (half - tie[1]) * dlat;
+    let lat0 = north - (rows - 1) as f64 * dlat;
+    if !(lat0 >= -90.0 - 1e-9 && north <= 90.0 + 1e-9) {
+        return Err(format!(
+            "GeoTIFF grid from {lat0} to {north} degrees of latitude: not geographic degrees"
+        ));
+    }
+    let mut south_first = Vec::with_capacity(values.len());
+    for r in (0..rows).rev() {
+        south_first.extend(values[r * cols..(r + 1) * cols].iter().map(|&v| {
+            if nodata == Some(v) || !v.is_finite() {
+                f32::NAN
+            } else {
+                v as f32
+            }
+        }));
+    }
+    let lon0 = if lon0 >= 180.0 { lon0 - 360.0 } else { lon0 };
+    Ok(GeoidGrid::of_nodes(
+        path,
+        vertical_epsg,
+        [lat0, lon0, dlat, dlon],
+        rows,
+        cols,
+        south_first,
+    ))
 }
 
 #[cfg(test)]
@@ -298,5 +408,19 @@ mod tests {
         assert!(e.to_string().contains("not a GTX grid"), "{e}");
         let e = read(&gtx([95.0, 16.0], [0.25, 0.25], 3, 3, |_, _| 40.0)).unwrap_err();
         assert!(e.to_string().contains("not a GTX grid"), "{e}");
+        // A TIFF of floats without GeoTIFF's tags, and one cut short.
+        let mut tif = std::io::Cursor::new(Vec::new());
+        tiff::encoder::TiffEncoder::new(&mut tif)
+            .unwrap()
+            .write_image::<tiff::encoder::colortype::Gray32Float>(2, 2, &[1.0, 2.0, 3.0, 4.0])
+            .unwrap();
+        let tif = tif.into_inner();
+        let e = read(&tif).unwrap_err().to_string();
+        assert!(
+            e.contains("g.gtx") && e.contains("not a georeferenced grid"),
+            "{e}"
+        );
+        let e = read(&tif[..20]).unwrap_err().to_string();
+        assert!(e.contains("GeoTIFF"), "{e}");
     }
 }
