@@ -176,14 +176,7 @@ pub fn read(path: &Path) -> Result<CloudInfo> {
     let mut intensity = [u16::MAX, 0];
     let mut add = |pd: &las::PointData| {
         info.points += pd.len() as u64;
-        for (axis, values) in [
-            pd.x().collect::<Vec<_>>(),
-            pd.y().collect(),
-            pd.z().collect(),
-        ]
-        .iter()
-        .enumerate()
-        {
+        for (axis, values) in axes(pd).iter().enumerate() {
             for &v in values {
                 info.min[axis] = info.min[axis].min(v);
                 info.max[axis] = info.max[axis].max(v);
@@ -308,14 +301,7 @@ fn each_node(
                     let b = e.key.bounds(&cube);
                     let (lo, hi) = ([b.min.x, b.min.y, b.min.z], [b.max.x, b.max.y, b.max.z]);
                     let mut outside = 0u64;
-                    for (axis, values) in [
-                        pd.x().collect::<Vec<_>>(),
-                        pd.y().collect(),
-                        pd.z().collect(),
-                    ]
-                    .iter()
-                    .enumerate()
-                    {
+                    for (axis, values) in axes(&pd).iter().enumerate() {
                         outside += (values.iter())
                             .filter(|&&v| v < lo[axis] - half[axis] || v > hi[axis] + half[axis])
                             .count() as u64;
@@ -332,6 +318,11 @@ fn each_node(
         at = end;
     }
     Ok(out)
+}
+
+/// A batch's x, y and z, CRS units, an axis each.
+fn axes(pd: &las::PointData) -> [Vec<f64>; 3] {
+    [pd.x().collect(), pd.y().collect(), pd.z().collect()]
 }
 
 /// Opens a LAS/LAZ file for reading, errors naming it.

@@ -94,7 +94,7 @@ impl GeoidGrid {
         }
         let f = |i: usize| f64::from_be_bytes(bytes[8 * i..8 * i + 8].try_into().expect("8"));
         let n = |at: usize| i32::from_be_bytes(bytes[at..at + 4].try_into().expect("4"));
-        let (lat0, mut lon0, dlat, dlon) = (f(0), f(1), f(2), f(3));
+        let (lat0, lon0, dlat, dlon) = (f(0), f(1), f(2), f(3));
         let (rows, cols) = (n(32), n(36));
         let sane = [lat0, lon0, dlat, dlon].iter().all(|v| v.is_finite())
             && dlat > 0.0
@@ -125,9 +125,6 @@ impl GeoidGrid {
             .map(|b| f32::from_be_bytes(b.try_into().expect("4")))
             .map(|v| if v == NO_DATA { f32::NAN } else { v })
             .collect();
-        if lon0 >= 180.0 {
-            lon0 -= 360.0;
-        }
         Ok(GeoidGrid::of_nodes(
             path,
             vertical_epsg,
@@ -140,7 +137,8 @@ impl GeoidGrid {
 
     /// A grid of `rows` x `cols` nodes from the south-west node (`origin_and_spacing`: its
     /// latitude and longitude, the spacing in latitude and longitude, degrees), values row by
-    /// row from the south (NaN where there is no data).
+    /// row from the south (NaN where there is no data). A first longitude given as 180..360
+    /// degrees is taken as its negative equal.
     fn of_nodes(
         path: &Path,
         vertical_epsg: u16,
@@ -150,6 +148,7 @@ impl GeoidGrid {
         values: Vec<f32>,
     ) -> GeoidGrid {
         let [lat0, lon0, dlat, dlon] = origin_and_spacing;
+        let lon0 = if lon0 >= 180.0 { lon0 - 360.0 } else { lon0 };
         GeoidGrid {
             path: path.to_path_buf(),
             vertical_epsg,
@@ -284,7 +283,6 @@ fn read_tiff(
             }
         }));
     }
-    let lon0 = if lon0 >= 180.0 { lon0 - 360.0 } else { lon0 };
     Ok(GeoidGrid::of_nodes(
         path,
         vertical_epsg,

@@ -282,12 +282,8 @@ fn parts(tree: &Octree, cells: &Cells, budget: u64) -> io::Result<Vec<Part>> {
     let cell_depth = (tree.bits - CELL_SHIFT).min(tree.max_depth);
     let mut by_node: Vec<(u64, Cell, u64)> = (cells.counts.iter())
         .map(|(c, &n)| {
-            let corner = c.map(|v| v << CELL_SHIFT);
-            let mut rec = [0u8; 12];
-            for i in 0..3 {
-                rec[4 * i..4 * i + 4].copy_from_slice(&corner[i].to_le_bytes());
-            }
-            let id = tree.node_id(tree.key(tree.steps(&rec)), cell_depth);
+            let corner = tree.steps_of(c.map(|v| v << CELL_SHIFT));
+            let id = tree.node_id(tree.key(corner), cell_depth);
             (id, *c, n)
         })
         .collect();

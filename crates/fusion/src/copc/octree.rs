@@ -81,10 +81,15 @@ impl Octree {
     /// A record's steps from the low corner.
     #[inline]
     pub(crate) fn steps(&self, rec: &[u8]) -> [u32; 3] {
-        std::array::from_fn(|i| {
-            let v = i32::from_le_bytes(rec[4 * i..4 * i + 4].try_into().expect("4 bytes"));
-            (i64::from(v) - self.low[i]) as u32
-        })
+        self.steps_of(std::array::from_fn(|i| {
+            i32::from_le_bytes(rec[4 * i..4 * i + 4].try_into().expect("4 bytes"))
+        }))
+    }
+
+    /// Steps from the low corner of integer coordinates `xyz`.
+    #[inline]
+    pub(crate) fn steps_of(&self, xyz: [i32; 3]) -> [u32; 3] {
+        std::array::from_fn(|i| (i64::from(xyz[i]) - self.low[i]) as u32)
     }
 
     /// The Morton key of steps `u`: the top `key_bits` bits of each axis interleaved, x in
