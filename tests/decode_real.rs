@@ -265,7 +265,7 @@ fn in_memory_and_streamed_reads_agree() {
 
 /// Share of nebula's points with one of ours within 1 cm, and the median distance, for the best
 /// matching frame.
-fn nebula_match(capture: &str, pcd: &str, options: &Options) -> (f64, f64, usize) {
+pub(crate) fn nebula_match(capture: &str, pcd: &str, options: &Options) -> (f64, f64, usize) {
     let reference = crate::util::read_pcd_xyz(&real(pcd));
     let mut best = (0.0, f64::INFINITY, 0);
     for (i, f) in frames(&real(capture), options).iter().enumerate() {

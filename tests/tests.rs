@@ -3,6 +3,7 @@
 
 mod util;
 
+mod bags;
 mod capture_faults;
 mod capture_robustness;
 mod cli;

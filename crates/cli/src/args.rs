@@ -592,8 +592,12 @@ impl GnssArgs {
 /// Flags that choose what to decode and how, shared by the capture commands.
 #[derive(Debug, Args)]
 pub struct CaptureArgs {
-    /// The capture file (pcap or pcapng); for `info`, also a LAS/LAZ cloud.
+    /// The capture: a pcap or pcapng file, or a ROS recording (MCAP, rosbag2 directory or
+    /// .db3, ROS 1 .bag); for `info`, also a LAS/LAZ cloud.
     pub capture: PathBuf,
+    /// The topic of Velodyne packets in a ROS recording, when it has several.
+    #[arg(long, value_name = "TOPIC")]
+    pub lidar_topic: Option<String>,
     /// Sensor model instead of detecting it: vlp16, puck-hi-res, hdl32e, vlp32c.
     #[arg(long)]
     pub model: Option<Model>,
@@ -750,6 +754,7 @@ impl TryFrom<&CaptureArgs> for vlp16::Options {
             cut_azimuth_cdeg: (a.cut_azimuth * 100.0).round() as u16 % 36_000,
             time,
             interpolate_across_packets: !a.no_cross_packet_interpolation,
+            lidar_topic: a.lidar_topic.clone(),
         })
     }
 }

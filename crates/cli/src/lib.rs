@@ -15,6 +15,7 @@
 //! assert_eq!(Model::Vlp16.packet_period_ns(ReturnMode::Dual), 663_552);
 //! ```
 
+pub use bags;
 pub use fusion;
 pub use gnss;
 pub use outputs;

@@ -9,7 +9,11 @@
 //!    is the one that puts each packet nearest to its pcap capture time.
 //! 3. [`TimeSource::CaptureAligned`]: position packets show no GPS at all (no NMEA, no PPS), so
 //!    the sensor clock counts from power-on; it is aligned to the capture clock by the smallest
-//!    capture-minus-sensor difference seen (the packet with the least network delay).
+//!    capture-minus-sensor difference seen (the packet with the least network delay). A ROS
+//!    recording has no position packets to tell: there the sensor clock is taken as free-running
+//!    when its minutes and seconds are more than [`FREE_RUNNING_S`] from the stamps' (a
+//!    GPS-synchronised sensor and a recorder on NTP agree to milliseconds; a free-running clock
+//!    is anywhere in the hour).
 //! 4. [`TimeAnchor::Start`] / [`TimeAnchor::CaptureOffset`]: the user says.
 //!
 //! Every packet is then placed with `abs = base + sensor_us + k * 1 h`, `k` chosen to put it
@@ -67,9 +71,15 @@ impl std::fmt::Display for TimeSource {
 #[error("no absolute time: the capture has no locked GPS time and no capture timestamps; give a start time")]
 pub struct NoTime;
 
+/// Seconds between a sensor clock's place in the hour and the recorder's beyond which a
+/// recording without position packets is taken to come from a free-running sensor clock.
+pub const FREE_RUNNING_S: i64 = 10;
+
 /// Observations gathered before decoding starts (the first seconds of the capture).
 #[derive(Clone, Debug, Default)]
 pub struct ClockEvidence {
+    /// The input cannot hold position packets (a ROS recording's packet topic).
+    no_position_channel: bool,
     /// First data packet: sensor time and capture time.
     first_data: Option<(SensorMicros, Option<UtcTime>)>,
     /// Smallest capture-minus-sensor difference, ns, unwrapped against the first.
@@ -117,6 +127,21 @@ impl ClockEvidence {
         }
     }
 
+    /// Marks an input that cannot hold position packets (a ROS recording's packet topic).
+    pub fn without_position_channel(&mut self) {
+        self.no_position_channel = true;
+    }
+
+    /// Whether the capture clock's place in the hour is more than [`FREE_RUNNING_S`] from the
+    /// sensor clock's.
+    fn off_the_hour(&self) -> bool {
+        const HOUR: i64 = 3_600 * NANOS_PER_SECOND;
+        self.min_capture_minus_sensor.is_some_and(|d| {
+            let r = d.rem_euclid(HOUR);
+            r.min(HOUR - r) > FREE_RUNNING_S * NANOS_PER_SECOND
+        })
+    }
+
     /// True once the best possible source has been seen.
     pub fn has_gps(&self) -> bool {
         self.gps.is_some()
@@ -153,7 +178,9 @@ impl ClockEvidence {
                         base,
                         c.map(|c| abs.saturating_sub(c.as_nanos())),
                     )
-                } else if self.positions > 0 && self.positions_with_gps == 0 {
+                } else if (self.positions > 0 && self.positions_with_gps == 0)
+                    || (self.no_position_channel && self.positions == 0 && self.off_the_hour())
+                {
                     (
                         TimeSource::CaptureAligned,
                         aligned_base.ok_or(NoTime)?,

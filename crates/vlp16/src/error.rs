@@ -19,6 +19,17 @@ pub enum Error {
         #[source]
         source: std::io::Error,
     },
+    /// A ROS recording could not be read.
+    #[error(transparent)]
+    Bag(#[from] bags::Error),
+    /// A ROS recording has no topic of Velodyne packets.
+    #[error("{path}: no topic of Velodyne packets (velodyne_msgs/msg/VelodyneScan or nebula_msgs/msg/NebulaPackets); the topics are {topics}")]
+    NoLidarTopic {
+        /// The recording.
+        path: PathBuf,
+        /// Its topics and their types.
+        topics: String,
+    },
     /// The capture is not a regular file.
     #[error("{path}: not a regular file but a pipe, a device or a directory; a capture is read more than once, so save it to a file first")]
     NotAFile {

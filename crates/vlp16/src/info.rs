@@ -2,6 +2,7 @@
 
 use std::path::Path;
 
+use crate::capture::Container;
 use crate::clock::TimeSource;
 use crate::error::Result;
 use crate::reader::{Detection, FrameReader, Options, PositionSummary, Stats};
@@ -59,6 +60,31 @@ pub struct Info {
     pub positions: PositionSummary,
     /// Everything counted, skipped or lost.
     pub stats: Stats,
+    /// The container: pcap, pcapng, or a ROS recording's format.
+    pub container: Container,
+    /// A ROS recording's topics (empty for a pcap).
+    pub topics: Vec<TopicInfo>,
+}
+
+/// One topic of a ROS recording, from reading every message.
+#[derive(Clone, Debug, PartialEq, serde::Serialize)]
+pub struct TopicInfo {
+    /// The topic name.
+    pub name: String,
+    /// Its message type (ROS 2 spelling).
+    pub type_name: String,
+    /// What it carries: `velodyne-scan`, `nav-sat-fix`, ..., or `other`.
+    pub kind: bags::Kind,
+    /// Messages on it.
+    pub messages: u64,
+    /// Log time of its first message (UTC, the recording computer's clock).
+    pub first_utc: Option<String>,
+    /// Log time of its last message.
+    pub last_utc: Option<String>,
+    /// Seconds between them.
+    pub duration_s: f64,
+    /// Whether its packets are the ones decoded.
+    pub decoded: bool,
 }
 
 /// Decodes the whole capture at `path` and summarises it, holding one frame at a time.
@@ -89,6 +115,24 @@ pub fn info(path: &Path, options: &Options) -> Result<Info> {
     }
     let stats = reader.stats();
     let span = reader.time_span();
+    let container = reader.container();
+    let topics = match container {
+        Container::Bag(_) => bags::inventory(path)?
+            .1
+            .into_iter()
+            .map(|t| TopicInfo {
+                decoded: reader.lidar_topic() == Some(t.topic.name.as_str()),
+                name: t.topic.name,
+                type_name: t.topic.type_name,
+                kind: t.topic.kind,
+                messages: t.messages,
+                first_utc: t.span.map(|s| s.0.to_string()),
+                last_utc: t.span.map(|s| s.1.to_string()),
+                duration_s: t.span.map_or(0.0, |s| s.1.seconds_since(s.0)),
+            })
+            .collect(),
+        _ => Vec::new(),
+    };
     Ok(Info {
         path: path.display().to_string(),
         detection: reader.detection().clone(),
@@ -109,5 +153,7 @@ pub fn info(path: &Path, options: &Options) -> Result<Info> {
         },
         positions: reader.positions().clone(),
         stats,
+        container,
+        topics,
     })
 }

@@ -56,7 +56,7 @@ pub use calibration::{Calibration, LaserCalibration};
 pub use error::{Error, PacketError, Result};
 pub use frame::{Frame, FrameSplitter};
 pub use geometry::Geometry;
-pub use info::{info, FrameCounts, Info, TimeInfo};
+pub use info::{info, FrameCounts, Info, TimeInfo, TopicInfo};
 pub use model::Model;
 pub use point::{Point, ReturnInfo, SensorFrame};
 pub use reader::{Detection, FrameReader, Options, PositionSummary, Stats, PRESCAN_DATAGRAMS};

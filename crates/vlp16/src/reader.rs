@@ -48,6 +48,8 @@ pub struct Options {
     /// Interpolate the last block's azimuth toward the next packet (default true); false
     /// reuses the previous block's step, as VeloView does.
     pub interpolate_across_packets: bool,
+    /// The topic of Velodyne packets in a ROS recording (default: its only one).
+    pub lidar_topic: Option<String>,
 }
 
 impl Default for Options {
@@ -62,6 +64,7 @@ impl Default for Options {
             cut_azimuth_cdeg: 0,
             time: TimeAnchor::Auto,
             interpolate_across_packets: true,
+            lidar_topic: None,
         }
     }
 }
@@ -275,8 +278,10 @@ struct Pending {
 impl<'a> FrameReader<'a> {
     /// Opens a capture file.
     pub fn open(path: &Path, options: &Options) -> Result<FrameReader<'static>> {
-        let (options, detection, clock) = look(options, || PacketReader::open(path))?;
-        FrameReader::with(PacketReader::open(path)?, &options, detection, clock)
+        let open =
+            || PacketReader::open_topic(path, options.lidar_topic.as_deref(), options.data_port);
+        let (options, detection, clock) = look(options, open)?;
+        FrameReader::with(open()?, &options, detection, clock)
     }
 
     /// Decodes a capture held in memory (`name` labels errors).
@@ -322,6 +327,16 @@ impl<'a> FrameReader<'a> {
                 wanted: Vec::new(),
             },
         })
+    }
+
+    /// The capture's container (known once the first block has been read).
+    pub fn container(&self) -> crate::capture::Container {
+        self.reader.container()
+    }
+
+    /// The LiDAR topic read, for a ROS recording.
+    pub fn lidar_topic(&self) -> Option<&str> {
+        self.reader.lidar_topic()
     }
 
     /// The model, return mode and timing found by the first look.
@@ -705,6 +720,9 @@ fn sort_sources(sources: &mut [SensorSource]) {
 fn first_look_at(mut reader: PacketReader<'_>, options: &Options) -> Result<(Detection, Clock)> {
     let path = reader.path().to_path_buf();
     let mut evidence = ClockEvidence::default();
+    if matches!(reader.container(), crate::capture::Container::Bag(_)) {
+        evidence.without_position_channel();
+    }
     let mut first: Option<(u8, ReturnMode, u64, u64)> = None;
     let mut deltas: Vec<i64> = Vec::new();
     let mut last_ts: Option<i64> = None;

@@ -126,6 +126,19 @@ fn render(i: &Info) -> String {
     let d = &i.detection;
     let st = &i.stats;
     let _ = writeln!(s, "{}", i.path);
+    let _ = writeln!(s, "  container    {}", i.container);
+    for t in &i.topics {
+        let span = match (&t.first_utc, &t.last_utc) {
+            (Some(a), Some(_)) => format!(", from {a} ({:.3} s)", t.duration_s),
+            _ => String::new(),
+        };
+        let used = if t.decoded { ", decoded" } else { "" };
+        let _ = writeln!(
+            s,
+            "  topic        {} ({}): {} messages{span}{used}",
+            t.name, t.type_name, t.messages
+        );
+    }
     let _ = writeln!(
         s,
         "  sensor       {} ({}), {:?} return",

@@ -1,10 +1,13 @@
 //! Capture files: classic pcap (microsecond or nanosecond, either byte order) and pcapng
-//! (several sections and interfaces, EPB and SPB), read through `pcap-parser`.
+//! (several sections and interfaces, EPB and SPB), read through `pcap-parser`; and ROS
+//! recordings (MCAP, rosbag2 SQLite, ROS 1 bags) through the `bags` crate.
 //!
 //! [`PacketReader`] streams UDP datagrams out of a capture held in memory (a memory-mapped file
-//! or a buffer, zero-copy) or out of any [`std::io::Read`] (through a bounded 1 MiB buffer).
+//! or a buffer, zero-copy) or out of any [`std::io::Read`] (through a bounded 1 MiB buffer), and
+//! the packets of a recording's LiDAR topic as datagrams to the data port.
 //! Records that are not UDP over IPv4 are skipped and counted in [`ContainerStats`].
 
+mod bag;
 pub mod link;
 mod resync;
 
@@ -68,13 +71,36 @@ pub struct ContainerStats {
     pub first_damage_offset: Option<u64>,
 }
 
-/// The container format of a capture.
-#[derive(Clone, Copy, Debug, PartialEq, Eq, serde::Serialize)]
+/// The container format of a capture; in JSON `pcap`, `pcapng`, `mcap`, `rosbag2-sqlite` or
+/// `ros1`.
+#[derive(Clone, Copy, Debug, PartialEq, Eq)]
 pub enum Container {
     /// Classic libpcap.
     Pcap,
     /// pcapng.
     Pcapng,
+    /// A ROS recording: MCAP, rosbag2 SQLite or a ROS 1 bag.
+    Bag(bags::Format),
+}
+
+impl serde::Serialize for Container {
+    fn serialize<S: serde::Serializer>(&self, s: S) -> std::result::Result<S::Ok, S::Error> {
+        match self {
+            Container::Pcap => s.serialize_str("pcap"),
+            Container::Pcapng => s.serialize_str("pcapng"),
+            Container::Bag(b) => b.serialize(s),
+        }
+    }
+}
+
+impl std::fmt::Display for Container {
+    fn fmt(&self, f: &mut std::fmt::Formatter<'_>) -> std::fmt::Result {
+        match self {
+            Container::Pcap => f.write_str("pcap"),
+            Container::Pcapng => f.write_str("pcapng"),
+            Container::Bag(b) => b.fmt(f),
+        }
+    }
 }
 
 /// Per-interface facts from a pcap header or a pcapng Interface Description Block.
@@ -455,10 +481,16 @@ impl<'a> Blocks<'a> {
     }
 }
 
-/// Streams UDP datagrams out of a pcap or pcapng capture.
+/// Streams UDP datagrams out of a pcap or pcapng capture, or the packets of a recording's
+/// LiDAR topic.
 pub struct PacketReader<'a> {
-    blocks: Blocks<'a>,
+    input: Input<'a>,
     stats: ContainerStats,
+}
+
+enum Input<'a> {
+    Capture(Blocks<'a>),
+    Bag(Box<bag::BagPackets>, PathBuf),
 }
 
 impl<'a> PacketReader<'a> {
@@ -503,12 +535,12 @@ impl<'a> PacketReader<'a> {
             _ => return Err(not("no pcap or pcapng magic number")),
         };
         Ok(PacketReader {
-            blocks: Blocks {
+            input: Input::Capture(Blocks {
                 state,
                 source: Source::Slice { data, pos, kind },
                 trailing_bytes: 0,
                 resync: Resync::default(),
-            },
+            }),
             stats: ContainerStats::default(),
         })
     }
@@ -531,7 +563,7 @@ impl<'a> PacketReader<'a> {
             },
         })?;
         Ok(PacketReader {
-            blocks: Blocks {
+            input: Input::Capture(Blocks {
                 state: State {
                     path,
                     container: Container::Pcap,
@@ -542,7 +574,7 @@ impl<'a> PacketReader<'a> {
                 source: Source::Stream { reader, consume: 0 },
                 trailing_bytes: 0,
                 resync: Resync::default(),
-            },
+            }),
             stats: ContainerStats::default(),
         })
     }
@@ -553,11 +585,31 @@ impl<'a> PacketReader<'a> {
     /// passes), which a pipe or a device cannot give, and opening a FIFO without a writer
     /// would hang.
     pub fn open(path: &Path) -> Result<PacketReader<'static>> {
+        PacketReader::open_topic(path, None, 2368)
+    }
+
+    /// Opens a capture file, or a ROS recording (a file, or a rosbag2 directory) whose LiDAR
+    /// topic is `topic` (or its only one); the topic's packets come as datagrams to `data_port`
+    /// from 0.0.0.0 port 0.
+    pub fn open_topic(
+        path: &Path,
+        topic: Option<&str>,
+        data_port: u16,
+    ) -> Result<PacketReader<'static>> {
         let io = |source| Error::Io {
             path: path.to_path_buf(),
             source,
         };
         let meta = std::fs::metadata(path).map_err(io)?;
+        if bags::probe(path).is_some() {
+            return Ok(PacketReader {
+                input: Input::Bag(
+                    Box::new(bag::BagPackets::open(path, topic, data_port)?),
+                    path.to_path_buf(),
+                ),
+                stats: ContainerStats::default(),
+            });
+        }
         if !meta.is_file() {
             return Err(Error::NotAFile {
                 path: path.to_path_buf(),
@@ -569,19 +621,36 @@ impl<'a> PacketReader<'a> {
 
     /// The file name given at construction.
     pub fn path(&self) -> &Path {
-        &self.blocks.state.path
+        match &self.input {
+            Input::Capture(b) => &b.state.path,
+            Input::Bag(_, path) => path,
+        }
     }
 
     /// The container format (known once the first block has been read).
     pub fn container(&self) -> Container {
-        self.blocks.state.container
+        match &self.input {
+            Input::Capture(b) => b.state.container,
+            Input::Bag(b, _) => Container::Bag(b.format()),
+        }
+    }
+
+    /// The LiDAR topic read, for a ROS recording.
+    pub fn lidar_topic(&self) -> Option<&str> {
+        match &self.input {
+            Input::Capture(_) => None,
+            Input::Bag(b, _) => Some(&b.topic),
+        }
     }
 
     /// What has been skipped so far.
     pub fn stats(&self) -> ContainerStats {
-        let r = self.blocks.resync;
+        let Input::Capture(blocks) = &self.input else {
+            return self.stats;
+        };
+        let r = blocks.resync;
         ContainerStats {
-            trailing_bytes: self.blocks.trailing_bytes,
+            trailing_bytes: blocks.trailing_bytes,
             damaged_spots: r.spots,
             skipped_bytes: r.skipped_bytes,
             first_damage_offset: r.first_offset,
@@ -595,13 +664,21 @@ impl<'a> PacketReader<'a> {
     /// truncated by a copy) ends the stream and is counted in [`ContainerStats::trailing_bytes`];
     /// damage in the middle of a file is an [`Error::Container`] naming its byte offset.
     pub fn next_datagram(&mut self) -> Result<Option<Datagram<'_>>> {
+        let blocks = match &mut self.input {
+            Input::Capture(b) => b,
+            Input::Bag(bag, _) => {
+                let d = bag.next()?;
+                self.stats.records += u64::from(d.is_some());
+                return Ok(d);
+            }
+        };
         let (meta, udp_range, src_addr, src_port, dst_port) = loop {
-            let Some(meta) = self.blocks.advance()? else {
+            let Some(meta) = blocks.advance()? else {
                 return Ok(None);
             };
             self.stats.records += 1;
-            let Some(iface) = self.blocks.state.interfaces.get(meta.interface).copied() else {
-                return Err(self.blocks.state.damaged(
+            let Some(iface) = blocks.state.interfaces.get(meta.interface).copied() else {
+                return Err(blocks.state.damaged(
                     meta.offset,
                     format!(
                         "packet names interface {}, which no block describes",
@@ -609,7 +686,7 @@ impl<'a> PacketReader<'a> {
                     ),
                 ));
             };
-            let window = self.blocks.window();
+            let window = blocks.window();
             let frame = &window[meta.frame.clone()];
             match link::udp_of_frame(iface.linktype, frame) {
                 Ok(u) => {
@@ -628,7 +705,7 @@ impl<'a> PacketReader<'a> {
                 Err(link::Skip::Truncated) => self.stats.truncated += 1,
             }
         };
-        let iface = self.blocks.state.interfaces[meta.interface];
+        let iface = blocks.state.interfaces[meta.interface];
         // In i128 so that damaged timestamps or offsets cannot overflow; a time beyond the
         // range of `UtcTime` (year 2262) is treated as absent.
         let nanos: Option<i128> = match (meta.time, meta.ng_ts) {
@@ -655,7 +732,7 @@ impl<'a> PacketReader<'a> {
             src_addr,
             src_port,
             dst_port,
-            payload: &self.blocks.window()[udp_range],
+            payload: &blocks.window()[udp_range],
         }))
     }
 }

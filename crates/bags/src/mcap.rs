@@ -1,0 +1,494 @@
+//! MCAP files (ROS 2's default storage since Iron), through the `mcap` crate's records.
+//!
+//! The summary section, when there is one, gives the channels and the chunk index; without one
+//! (a recorder that died) the data section is walked once to find them. Chunks are read one at a
+//! time with a seek, decompressed (zstd, lz4 or none), checked against their CRC and merged in
+//! log-time order ([`crate::merge`]); message bytes are lent out of the decompressed chunk.
+
+use std::collections::HashMap;
+use std::fs::File;
+use std::io::{Read, Seek, SeekFrom};
+use std::path::{Path, PathBuf};
+
+use mcap::records::{op, Record};
+use mcap::sans_io::summary_reader::{SummaryReadEvent, SummaryReader};
+
+use crate::error::{Error, Result};
+use crate::merge::{ChunkRef, Entry, Merger, Slot};
+use crate::{Place, Topic};
+
+/// The MCAP magic, at both ends of the file.
+pub(crate) const MAGIC: &[u8; 8] = b"\x89MCAP0\r\n";
+
+/// The largest chunk (compressed or not) read into memory: recorders write a few MiB.
+const MAX_CHUNK: u64 = 1 << 32;
+
+/// Messages outside chunks are read in regions of about this many bytes.
+const LOOSE_REGION: u64 = 16 << 20;
+
+/// How a chunk is stored.
+#[derive(Clone, Debug)]
+pub(crate) struct Stored {
+    /// Record length (after opcode and length).
+    length: u64,
+    /// `true` for a run of records outside chunks (no header, no compression).
+    loose: bool,
+}
+
+/// An MCAP file being read.
+pub(crate) struct McapSource {
+    path: PathBuf,
+    file: File,
+    file_len: u64,
+    /// Channel id to the source's topic number.
+    channels: HashMap<u16, usize>,
+    /// Schema id to type name.
+    schemas: HashMap<u16, String>,
+    pub(crate) topics: Vec<Topic>,
+    merger: Merger<Stored>,
+    wanted: Vec<bool>,
+    raw: Vec<u8>,
+    zstd: Option<zstd::bulk::Decompressor<'static>>,
+    /// Whether the file had a summary with a chunk index.
+    pub(crate) indexed: bool,
+}
+
+impl McapSource {
+    pub(crate) fn open(path: &Path) -> Result<Self> {
+        let io = |source| Error::Io {
+            path: path.to_path_buf(),
+            source,
+        };
+        let file = File::open(path).map_err(io)?;
+        let file_len = file.metadata().map_err(io)?.len();
+        let mut s = McapSource {
+            path: path.to_path_buf(),
+            file,
+            file_len,
+            channels: HashMap::new(),
+            schemas: HashMap::new(),
+            topics: Vec::new(),
+            merger: Merger::new(Vec::new()),
+            wanted: Vec::new(),
+            raw: Vec::new(),
+            zstd: None,
+            indexed: false,
+        };
+        let summary = s.summary();
+        let chunks = match summary {
+            Some(sum) if !sum.chunk_indexes.is_empty() => {
+                s.indexed = true;
+                let mut ids: Vec<_> = sum.schemas.keys().copied().collect();
+                ids.sort_unstable();
+                for id in ids {
+                    s.schemas.insert(id, sum.schemas[&id].name.clone());
+                }
+                let mut ids: Vec<_> = sum.channels.keys().copied().collect();
+                ids.sort_unstable();
+                for id in ids {
+                    let c = &sum.channels[&id];
+                    let schema = c.schema.as_ref().map_or(0, |s| s.id);
+                    s.channel(id, schema, &c.topic, &c.message_encoding);
+                }
+                if let Some(stats) = &sum.stats {
+                    for (id, n) in &stats.channel_message_counts {
+                        if let Some(&t) = s.channels.get(id) {
+                            s.topics[t].messages = Some(*n);
+                        }
+                    }
+                }
+                let mut chunks = Vec::new();
+                for c in &sum.chunk_indexes {
+                    if c.chunk_start_offset.saturating_add(c.chunk_length) > file_len {
+                        return Err(s.damaged(
+                            "chunk index",
+                            c.chunk_start_offset,
+                            format!(
+                                "names a chunk of {} bytes, past the end of the {file_len}-byte file",
+                                c.chunk_length
+                            ),
+                        ));
+                    }
+                    chunks.push(ChunkRef {
+                        start: c.message_start_time as i64,
+                        offset: c.chunk_start_offset,
+                        what: Stored {
+                            length: c.chunk_length.saturating_sub(9),
+                            loose: false,
+                        },
+                    });
+                }
+                chunks
+            }
+            _ => s.scan()?,
+        };
+        s.merger = Merger::new(chunks);
+        s.wanted = vec![true; s.topics.len()];
+        Ok(s)
+    }
+
+    fn damaged(&self, record: &str, offset: u64, reason: impl Into<String>) -> Error {
+        Error::Damaged {
+            path: self.path.clone(),
+            record: record.into(),
+            offset,
+            reason: reason.into(),
+        }
+    }
+
+    /// The summary section through the `mcap` crate, or `None` (no summary, or a damaged end:
+    /// the data section is then walked instead).
+    fn summary(&mut self) -> Option<mcap::Summary> {
+        let mut reader = SummaryReader::new();
+        while let Some(event) = reader.next_event() {
+            match event.ok()? {
+                SummaryReadEvent::ReadRequest(need) => {
+                    let n = self.file.read(reader.insert(need)).ok()?;
+                    reader.notify_read(n);
+                }
+                SummaryReadEvent::SeekRequest(to) => {
+                    let at = self.file.seek(to).ok()?;
+                    reader.notify_seeked(at);
+                }
+            }
+        }
+        reader.finish()
+    }
+
+    /// Registers a channel (from the summary or from a record met while reading).
+    fn channel(&mut self, id: u16, schema_id: u16, topic: &str, encoding: &str) {
+        if self.channels.contains_key(&id) {
+            return;
+        }
+        let type_name = self.schemas.get(&schema_id).cloned().unwrap_or_default();
+        let t = match self.topics.iter().position(|t| t.name == topic) {
+            Some(t) => t,
+            None => {
+                self.topics.push(Topic::new(topic, &type_name, encoding));
+                self.wanted.push(true);
+                self.topics.len() - 1
+            }
+        };
+        self.channels.insert(id, t);
+    }
+
+    /// Walks the data section's records (a file without a summary): chunks are read to find
+    /// the channels in them; runs of messages outside chunks become regions.
+    fn scan(&mut self) -> Result<Vec<ChunkRef<Stored>>> {
+        let mut chunks = Vec::new();
+        let mut pos = MAGIC.len() as u64;
+        let mut loose: Option<(u64, u64, i64)> = None;
+        let mut head = [0u8; 9 + 26];
+        while pos + 9 <= self.file_len {
+            self.read_at(pos, &mut head[..9], "record")?;
+            let opcode = head[0];
+            let len = u64::from_le_bytes(head[1..9].try_into().expect("8 bytes"));
+            let end = pos.checked_add(9).and_then(|p| p.checked_add(len));
+            let Some(end) = end.filter(|&e| e <= self.file_len) else {
+                return Err(self.damaged(
+                    "record",
+                    pos,
+                    format!("opcode {opcode:#04x} claims {len} bytes, past the end of the file"),
+                ));
+            };
+            let is_loose = matches!(opcode, op::MESSAGE | op::SCHEMA | op::CHANNEL);
+            if !is_loose || loose.is_some_and(|(a, _, _)| end - a > LOOSE_REGION) {
+                if let Some((a, b, t)) = loose.take() {
+                    chunks.push(self.loose_region(a, b, t));
+                }
+            }
+            match opcode {
+                op::CHUNK => {
+                    let length = len;
+                    let c = ChunkRef {
+                        start: 0,
+                        offset: pos,
+                        what: Stored {
+                            length,
+                            loose: false,
+                        },
+                    };
+                    let mut slot = Slot::default();
+                    self.load(&c, &mut slot)?;
+                    let start = slot.entries.first().map_or(0, |e| e.time);
+                    chunks.push(ChunkRef { start, ..c });
+                }
+                op::MESSAGE | op::SCHEMA | op::CHANNEL => {
+                    let mut t = i64::MAX;
+                    if opcode == op::MESSAGE {
+                        let n = (len as usize).min(26);
+                        self.read_at(pos + 9, &mut head[9..9 + n], "message")?;
+                        if n >= 22 {
+                            t = u64::from_le_bytes(head[15..23].try_into().expect("8 bytes"))
+                                as i64;
+                        }
+                    } else {
+                        let mut body = vec![0; len as usize];
+                        self.read_at(pos + 9, &mut body, "record")?;
+                        self.record(opcode, &body, pos)?;
+                    }
+                    let (a, _, t0) = loose.unwrap_or((pos, end, i64::MAX));
+                    loose = Some((a, end, t0.min(t)));
+                }
+                op::DATA_END | op::FOOTER => break,
+                _ => {}
+            }
+            pos = end;
+        }
+        if let Some((a, b, t)) = loose.take() {
+            chunks.push(self.loose_region(a, b, t));
+        }
+        Ok(chunks)
+    }
+
+    fn loose_region(&self, a: u64, b: u64, t: i64) -> ChunkRef<Stored> {
+        ChunkRef {
+            start: if t == i64::MAX { 0 } else { t },
+            offset: a,
+            what: Stored {
+                length: b - a,
+                loose: true,
+            },
+        }
+    }
+
+    fn read_at(&mut self, at: u64, buf: &mut [u8], record: &str) -> Result<()> {
+        let r = self
+            .file
+            .seek(SeekFrom::Start(at))
+            .and_then(|_| self.file.read_exact(buf));
+        r.map_err(|e| match e.kind() {
+            std::io::ErrorKind::UnexpectedEof => {
+                self.damaged(record, at, "the file ends inside the record")
+            }
+            _ => Error::Io {
+                path: self.path.clone(),
+                source: e,
+            },
+        })
+    }
+
+    /// A schema or channel record; others are ignored.
+    fn record(&mut self, opcode: u8, body: &[u8], at: u64) -> Result<()> {
+        if opcode != op::SCHEMA && opcode != op::CHANNEL {
+            return Ok(());
+        }
+        match mcap::parse_record(opcode, body) {
+            Ok(Record::Schema { header, .. }) => {
+                self.schemas.insert(header.id, header.name);
+            }
+            Ok(Record::Channel(c)) => {
+                self.channel(c.id, c.schema_id, &c.topic, &c.message_encoding)
+            }
+            Ok(_) => {}
+            Err(e) => return Err(self.damaged("record", at, e.to_string())),
+        }
+        Ok(())
+    }
+
+    /// Reads a chunk (or a loose region) into a slot: decompressed, CRC-checked, its messages
+    /// indexed and sorted.
+    fn load(&mut self, c: &ChunkRef<Stored>, slot: &mut Slot) -> Result<()> {
+        let at = c.offset;
+        slot.loose = c.what.loose;
+        let mut raw = std::mem::take(&mut self.raw);
+        if c.what.length > MAX_CHUNK {
+            return Err(self.damaged("chunk", at, format!("{} bytes long", c.what.length)));
+        }
+        raw.resize(c.what.length as usize, 0);
+        let start = if c.what.loose { at } else { at + 9 };
+        let r = self.read_at(start, &mut raw, "chunk");
+        let r = r.and_then(|()| {
+            if c.what.loose {
+                slot.buf.clear();
+                slot.buf.extend_from_slice(&raw);
+                Ok(())
+            } else {
+                self.decompress(at, &raw, &mut slot.buf)
+            }
+        });
+        self.raw = raw;
+        r?;
+        let base = if c.what.loose { at } else { 0 };
+        self.index(slot, at, base)?;
+        slot.sort();
+        Ok(())
+    }
+
+    /// The chunk record's header, then its records decompressed into `out`.
+    fn decompress(&mut self, at: u64, raw: &[u8], out: &mut Vec<u8>) -> Result<()> {
+        let bad = |reason: String| Error::Damaged {
+            path: self.path.clone(),
+            record: "chunk".into(),
+            offset: at,
+            reason,
+        };
+        let header = match mcap::parse_record(op::CHUNK, raw) {
+            Ok(Record::Chunk { header, .. }) => header,
+            Ok(_) => unreachable!("parse_record(CHUNK) gives a chunk"),
+            Err(e) => return Err(bad(format!("header: {e}"))),
+        };
+        let data_start = 8 + 8 + 8 + 4 + 4 + header.compression.len() + 8;
+        let data = raw
+            .get(data_start..)
+            .and_then(|d| d.get(..header.compressed_size as usize))
+            .ok_or_else(|| {
+                bad(format!(
+                    "{} compressed bytes claimed, past the record",
+                    header.compressed_size
+                ))
+            })?;
+        let size = header.uncompressed_size;
+        if size > MAX_CHUNK {
+            return Err(bad(format!("claims {size} bytes uncompressed")));
+        }
+        let size = size as usize;
+        out.clear();
+        out.try_reserve(size)
+            .map_err(|_| bad(format!("cannot hold {size} bytes")))?;
+        match header.compression.as_str() {
+            "" => out.extend_from_slice(data),
+            "zstd" => {
+                let d = match &mut self.zstd {
+                    Some(d) => d,
+                    None => self.zstd.insert(
+                        zstd::bulk::Decompressor::new().map_err(|e| bad(format!("zstd: {e}")))?,
+                    ),
+                };
+                d.decompress_to_buffer(data, out)
+                    .map_err(|e| bad(format!("zstd: {e}")))?;
+            }
+            "lz4" => {
+                let mut d = lz4::Decoder::new(data).map_err(|e| bad(format!("lz4: {e}")))?;
+                (&mut d)
+                    .take(size as u64 + 1)
+                    .read_to_end(out)
+                    .map_err(|e| bad(format!("lz4: {e}")))?;
+            }
+            other => {
+                return Err(bad(format!(
+                    "compression {other:?} is not zstd, lz4 or none"
+                )))
+            }
+        }
+        if out.len() != size {
+            return Err(bad(format!(
+                "decompresses to {} bytes, not the {size} its header says",
+                out.len()
+            )));
+        }
+        if header.uncompressed_crc != 0 {
+            let crc = crc32fast::hash(out);
+            if crc != header.uncompressed_crc {
+                return Err(bad(format!(
+                    "CRC {crc:#010x} of its records is not the {:#010x} its header says",
+                    header.uncompressed_crc
+                )));
+            }
+        }
+        Ok(())
+    }
+
+    /// Indexes the messages of a slot's records; `base` is the file offset of the records for a
+    /// loose region (0 for a chunk, whose places are offsets in its records).
+    fn index(&mut self, slot: &mut Slot, chunk: u64, base: u64) -> Result<()> {
+        let buf = std::mem::take(&mut slot.buf);
+        let mut pos = 0usize;
+        let place = |pos: usize| {
+            if base == 0 {
+                format!("chunk at byte {chunk}, records byte {pos}")
+            } else {
+                format!("byte {}", base + pos as u64)
+            }
+        };
+        let result = (|| {
+            while pos < buf.len() {
+                let head = buf.get(pos..pos + 9).ok_or_else(|| {
+                    self.damaged(
+                        "chunk",
+                        chunk,
+                        format!("records end inside a record header ({})", place(pos)),
+                    )
+                })?;
+                let opcode = head[0];
+                let len = u64::from_le_bytes(head[1..9].try_into().expect("8 bytes"));
+                let body_start = pos + 9;
+                let body = usize::try_from(len)
+                    .ok()
+                    .and_then(|l| buf.get(body_start..body_start.checked_add(l)?))
+                    .ok_or_else(|| {
+                        self.damaged(
+                            "chunk",
+                            chunk,
+                            format!(
+                                "a record of {len} bytes runs past the records ({})",
+                                place(pos)
+                            ),
+                        )
+                    })?;
+                if opcode == op::MESSAGE {
+                    if body.len() < 22 {
+                        return Err(self.damaged(
+                            "chunk",
+                            chunk,
+                            format!("a message record of {} bytes ({})", body.len(), place(pos)),
+                        ));
+                    }
+                    let channel = u16::from_le_bytes([body[0], body[1]]);
+                    let time = u64::from_le_bytes(body[6..14].try_into().expect("8 bytes"));
+                    let Some(&topic) = self.channels.get(&channel) else {
+                        return Err(self.damaged(
+                            "chunk",
+                            chunk,
+                            format!("a message on channel {channel}, which no channel record defines ({})", place(pos)),
+                        ));
+                    };
+                    if self.wanted.get(topic).copied().unwrap_or(true) {
+                        slot.entries.push(Entry {
+                            time: time as i64,
+                            topic,
+                            start: body_start + 22,
+                            len: body.len() - 22,
+                            record: pos,
+                        });
+                    }
+                } else {
+                    let at = if base == 0 { chunk } else { base + pos as u64 };
+                    let body = body.to_vec();
+                    self.record(opcode, &body, at)?;
+                }
+                pos = body_start + body.len();
+            }
+            Ok(())
+        })();
+        slot.buf = buf;
+        result
+    }
+
+    /// Limits the messages given to these topics.
+    pub(crate) fn select(&mut self, wanted: &[bool]) {
+        self.wanted = wanted.to_vec();
+    }
+
+    /// Moves to the next message in log-time order.
+    pub(crate) fn advance(&mut self) -> Result<bool> {
+        let mut merger = std::mem::replace(&mut self.merger, Merger::new(Vec::new()));
+        let r = merger.advance(&mut |c, s| self.load(c, s));
+        self.merger = merger;
+        r
+    }
+
+    /// The current message: topic, log time (ns), bytes and place.
+    pub(crate) fn current(&self) -> Option<(usize, i64, &[u8], Place)> {
+        let (slot, e) = self.merger.current()?;
+        let place = if slot.loose {
+            Place::File(slot.offset + e.record as u64)
+        } else {
+            Place::Chunk {
+                chunk: slot.offset,
+                record: e.record as u64,
+            }
+        };
+        Some((e.topic, e.time, &slot.buf[e.start..e.start + e.len], place))
+    }
+}
