@@ -290,3 +290,91 @@ fn damaged_bags_are_named() {
         "{e}"
     );
 }
+
+/// A simulated drive written as pcap and as MCAP processes to the same LAS bytes: with the same
+/// NMEA log, and with the recording's own NMEA topic (no --gnss). Its NavSatFix topic gives the
+/// log's fixes: the same times, positions and sigmas, RTK fixed where the log says 4.
+#[test]
+fn simulated_mcap_processes_as_its_pcap() {
+    let dir = scratch("bags-sim");
+    let (pcap, mcap) = (dir.join("pcap"), dir.join("mcap"));
+    for (d, format) in [(&pcap, "pcap"), (&mcap, "mcap")] {
+        let o = lidarfuse(&[
+            "simulate",
+            "--duration",
+            "8",
+            "--format",
+            format,
+            "-o",
+            d.to_str().unwrap(),
+        ]);
+        assert!(o.status.success(), "{}", text(&o.stderr));
+    }
+    let run = |args: &[&str]| {
+        let o = lidarfuse(args);
+        assert!(o.status.success(), "{args:?}: {}", text(&o.stderr));
+    };
+    let s = |p: PathBuf| p.to_str().unwrap().to_string();
+    let (cap_p, cap_m, nmea) = (
+        s(pcap.join("capture.pcap")),
+        s(mcap.join("capture.mcap")),
+        s(pcap.join("rtk.nmea")),
+    );
+    let (a, b, c) = (
+        s(dir.join("a.las")),
+        s(dir.join("b.las")),
+        s(dir.join("c.las")),
+    );
+    run(&["process", &cap_p, "--gnss", &nmea, "-o", &a, "-q"]);
+    run(&["process", &cap_m, "--gnss", &nmea, "-o", &b, "-q"]);
+    run(&["process", &cap_m, "-o", &c, "-q"]);
+    let las = |p: &str| std::fs::read(p).unwrap();
+    assert!(las(&a) == las(&b), "pcap and MCAP with one NMEA log differ");
+    assert!(
+        las(&a) == las(&c),
+        "the MCAP's own NMEA topic differs from the log"
+    );
+
+    let read = |path: &str, topic: Option<&str>| {
+        let opts = lidarfuse::gnss::ReadOptions {
+            topic: topic.map(str::to_string),
+            ..Default::default()
+        };
+        lidarfuse::gnss::read_log(Path::new(path), &opts).unwrap()
+    };
+    let log = read(&nmea, None);
+    let fix = read(&cap_m, Some("/fix"));
+    assert_eq!(fix.report.format, Some(lidarfuse::gnss::Format::Bag));
+    assert_eq!(fix.fixes.len(), log.fixes.len());
+    for (f, l) in fix.fixes.iter().zip(&log.fixes) {
+        assert_eq!(f.time, l.time);
+        assert!(
+            (f.position.lat_deg - l.position.lat_deg).abs() < 1e-8,
+            "{f:?} {l:?}"
+        );
+        assert!((f.position.lon_deg - l.position.lon_deg).abs() < 1e-8);
+        // GGA altitude has 4 decimals (and the geoid separation 4 more).
+        assert!((f.position.height_m - l.position.height_m).abs() < 2e-4);
+        assert!(
+            (f.sigma.east_m - l.sigma.east_m).abs() <= 5e-5,
+            "{:?} {:?}",
+            f.sigma,
+            l.sigma
+        );
+        assert_eq!(
+            f.quality == lidarfuse::gnss::FixQuality::RtkFixed,
+            l.quality == lidarfuse::gnss::FixQuality::RtkFixed
+        );
+    }
+    // The NavSatFix topic runs the whole flow too.
+    let d = s(dir.join("d.las"));
+    run(&["process", &cap_m, "--gnss-topic", "/fix", "-o", &d, "-q"]);
+    // A pcap holds no GNSS topic: --gnss is needed.
+    let o = lidarfuse(&["process", &cap_p, "-o", &d]);
+    assert!(!o.status.success());
+    assert!(
+        text(&o.stderr).contains("--gnss FILE"),
+        "{}",
+        text(&o.stderr)
+    );
+}

@@ -4,7 +4,7 @@
 //! message's bytes lent out of the reader's buffer (a decompressed chunk or a fetched row) with
 //! no copy; [`msg`] reads the messages a mobile-mapping rig records out of those bytes
 //! (Velodyne scans, NavSatFix, NMEA sentences). Memory holds a few chunks, whatever the size of
-//! the recording.
+//! the recording. [`BagWriter`] writes MCAP as `ros2 bag record` does.
 //!
 //! # Conventions
 //!
@@ -38,6 +38,7 @@ pub mod msg;
 mod ros1;
 mod sqlite;
 mod wire;
+mod write;
 
 use std::path::{Path, PathBuf};
 
@@ -46,6 +47,7 @@ use timebase::UtcTime;
 pub use error::{Error, Result, WireError};
 pub use msg::Kind;
 pub use wire::Encoding;
+pub use write::{BagWriter, TopicId, WriteError};
 
 /// The container of a recording.
 #[derive(Clone, Copy, Debug, PartialEq, Eq, serde::Serialize)]

@@ -246,8 +246,9 @@ pub struct SimulateArgs {
     /// Length of the drive, seconds: shorter cuts it, longer stands at the end.
     #[arg(long, value_name = "SECONDS", value_parser = finite)]
     pub duration: Option<f64>,
-    /// Capture container: pcap or pcapng.
-    #[arg(long, default_value = "pcap", value_parser = ["pcap", "pcapng"])]
+    /// Capture container: pcap, pcapng, or mcap (a ROS 2 recording: VelodyneScan, and the RTK
+    /// receiver's NavSatFix and NMEA sentences).
+    #[arg(long, default_value = "pcap", value_parser = ["pcap", "pcapng", "mcap"])]
     pub format: String,
     /// One-sigma LiDAR range noise, metres (0 for exact ranges).
     #[arg(long, default_value_t = 0.01, value_name = "M", value_parser = finite)]
@@ -345,13 +346,19 @@ fn parse_triple(s: &str) -> Result<[f64; 3], String> {
 /// Flags that say how to read GNSS logs.
 #[derive(Clone, Debug, Args)]
 pub struct GnssArgs {
-    /// A GNSS log (NMEA, Stonex CSV, GPS Logger CSV, RTKLIB .pos, or CSV with --gnss-columns);
-    /// repeat for several receivers. The format is detected from the content.
-    #[arg(long = "gnss", value_name = "FILE", required = true)]
+    /// A GNSS log (NMEA, Stonex CSV, GPS Logger CSV, RTKLIB .pos, CSV with --gnss-columns, or
+    /// a ROS recording's NMEA or NavSatFix topic); repeat for several receivers. The format is
+    /// detected from the content. Without it, `process` reads a ROS recording's own GNSS topic.
+    #[arg(long = "gnss", value_name = "FILE")]
     pub gnss: Vec<PathBuf>,
-    /// Format of every --gnss log instead of detecting it: nmea, stonex, gpslogger, rtklib, csv.
+    /// Format of every --gnss log instead of detecting it: nmea, stonex, gpslogger, rtklib, csv,
+    /// bag.
     #[arg(long, value_name = "FORMAT")]
     pub gnss_format: Option<gnss::Format>,
+    /// The GNSS topic of a ROS recording (default: its nmea_msgs/Sentence topic, else its
+    /// NavSatFix).
+    #[arg(long, value_name = "TOPIC")]
+    pub gnss_topic: Option<String>,
     /// Column mapping for CSV logs, e.g. `iso=time,lat=lat,lon=lon,h=height,hacc=accuracy`
     /// (keys: iso unix week tow lat lon h x y z crs sigma sigma_e sigma_n sigma_u hacc vacc hdop
     /// vdop pdop quality header sep timebase).
@@ -517,6 +524,7 @@ impl GnssArgs {
             utc_offset_s: self.gnss_utc_offset,
             date: self.gnss_date,
             columns: self.gnss_columns.clone(),
+            topic: self.gnss_topic.clone(),
         })
     }
 

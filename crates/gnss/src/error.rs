@@ -20,6 +20,15 @@ pub enum Error {
         #[source]
         source: std::io::Error,
     },
+    /// A ROS recording could not be read (its message names the file and the place).
+    #[error("{source}")]
+    Bag {
+        /// The recording.
+        path: PathBuf,
+        /// The bag reader's error.
+        #[source]
+        source: Box<bags::Error>,
+    },
     /// A line that must be understood (a header) could not be.
     #[error("{path}:{line}: {message}")]
     Parse {

@@ -1,6 +1,7 @@
 //! Writing the simulated sensor's traffic as a capture file, as tcpdump or Wireshark would on
 //! the laptop: Ethernet, IPv4 and UDP around each packet, in pcap (microsecond) or pcapng, with
-//! the laptop's clock (an offset and a jitter from the sensor's GPS time).
+//! the laptop's clock (an offset and a jitter from the sensor's GPS time); or as a ROS 2 MCAP
+//! recording, as `ros2 bag record` would of the velodyne driver and an NMEA driver.
 
 use std::io::{self, Write};
 
@@ -20,6 +21,11 @@ pub enum CaptureFormat {
     Pcap,
     /// pcapng, one interface, microsecond resolution.
     Pcapng,
+    /// ROS 2 MCAP: `/velodyne_packets` (VelodyneScan, one rotation's packets per message, each
+    /// packet stamped with the laptop's receive time), `/fix` (NavSatFix) and `/nmea_sentence`
+    /// (nmea_msgs Sentence) from the RTK receiver, zstd chunks. No position packets: the
+    /// velodyne driver does not record them.
+    Mcap,
 }
 
 /// Capture settings.
@@ -69,8 +75,9 @@ const BATCH: u64 = 1024;
 /// (m/s) and course (degrees), for the position packets' `$GPRMC`.
 pub type AntennaAt<'f> = dyn Fn(f64) -> (f64, f64, f64, f64) + Sync + 'f;
 
-/// Writes the whole drive's traffic. `start` is the UTC instant of the drive's t = 0; the
-/// sensor clock is UTC microseconds past the hour (as a GPS-synchronised VLP-16's).
+/// Writes the whole drive's traffic as pcap or pcapng. `start` is the UTC instant of the
+/// drive's t = 0; the sensor clock is UTC microseconds past the hour (as a GPS-synchronised
+/// VLP-16's).
 pub fn write_capture(
     w: &mut impl Write,
     lidar: &Lidar<'_>,
@@ -81,9 +88,109 @@ pub fn write_capture(
 ) -> io::Result<CaptureSummary> {
     let mut summary = CaptureSummary::default();
     header(w, opts.format)?;
-    let n = lidar.packet_count();
     let period = lidar.packet_period_ns();
     let mut frame = Vec::with_capacity(1300);
+    each_packet(lidar, start, |k, sent, p| {
+        if let Some(p) = p {
+            let host = host_time(sent, opts, seed, 2 * k);
+            udp_frame(&mut frame, DATA_PORT, &p[..]);
+            record(w, opts.format, host, &frame)?;
+            summary.data_packets += 1;
+        } else {
+            summary.lost_packets += 1;
+        }
+        if opts.position_packets && k % 10 == 5 {
+            let t_s = (lidar.packet_time_ns(k) + period) as f64 * 1e-9;
+            let payload = position_packet(sent, antenna(t_s));
+            let host = host_time(sent, opts, seed, 2 * k + 1);
+            udp_frame(&mut frame, POSITION_PORT, &payload);
+            record(w, opts.format, host, &frame)?;
+            summary.position_packets += 1;
+        }
+        Ok(())
+    })?;
+    Ok(summary)
+}
+
+/// A GNSS message of a recording: log time, topic (0 `/fix`, 1 `/nmea_sentence`), bytes.
+pub type GnssMessage = (UtcTime, usize, Vec<u8>);
+
+/// Writes the drive as a ROS 2 MCAP recording ([`CaptureFormat::Mcap`]): the LiDAR's packets
+/// stamped with the laptop's receive times (to the microsecond, as a pcap's), and `gnss`
+/// messages (sorted by log time) between them.
+pub fn write_bag<W: Write + io::Seek>(
+    w: W,
+    lidar: &Lidar<'_>,
+    start: UtcTime,
+    opts: &CaptureOptions,
+    gnss: &[GnssMessage],
+    seed: u64,
+) -> io::Result<CaptureSummary> {
+    use bags::msg::{self, Kind};
+    let bad = |e: bags::WriteError| io::Error::other(e.to_string());
+    let mut bag = bags::BagWriter::new(w).map_err(bad)?;
+    let scans = bag
+        .topic("/velodyne_packets", Kind::VelodyneScan)
+        .map_err(bad)?;
+    let topics = [
+        bag.topic("/fix", Kind::NavSatFix).map_err(bad)?,
+        bag.topic("/nmea_sentence", Kind::NmeaSentence)
+            .map_err(bad)?,
+    ];
+    // The velodyne driver's scan: as many packets as one rotation takes.
+    let per_scan = (60e9 / lidar.rpm() / lidar.packet_period_ns() as f64).ceil() as usize;
+    let mut summary = CaptureSummary::default();
+    type Scan = Vec<(i64, Box<[u8; layout::DATA_PACKET_LEN]>)>;
+    let mut scan: Scan = Vec::with_capacity(per_scan);
+    let mut next_gnss = 0;
+    let mut flush = |bag: &mut bags::BagWriter<W>, scan: &mut Scan| -> io::Result<()> {
+        let Some(&(last, _)) = scan.last() else {
+            return Ok(());
+        };
+        let log = UtcTime::from_nanos(last);
+        while let Some((t, topic, data)) = gnss.get(next_gnss).filter(|g| g.0 <= log) {
+            bag.write(topics[*topic], *t, data).map_err(bad)?;
+            next_gnss += 1;
+        }
+        let packets: Vec<(i64, &[u8])> = scan.iter().map(|(t, p)| (*t, &p[..])).collect();
+        let m = msg::encode_scan(bags::Encoding::Cdr, last, "velodyne", &packets);
+        bag.write(scans, log, &m).map_err(bad)?;
+        scan.clear();
+        Ok(())
+    };
+    each_packet(lidar, start, |k, sent, p| {
+        let Some(p) = p else {
+            summary.lost_packets += 1;
+            return Ok(());
+        };
+        let host = host_time(sent, opts, seed, 2 * k)
+            .as_nanos()
+            .div_euclid(1000)
+            * 1000;
+        scan.push((host, Box::new(*p)));
+        summary.data_packets += 1;
+        if scan.len() == per_scan {
+            flush(&mut bag, &mut scan)?;
+        }
+        Ok(())
+    })?;
+    flush(&mut bag, &mut scan)?;
+    for (t, topic, data) in &gnss[next_gnss..] {
+        bag.write(topics[*topic], *t, data).map_err(bad)?;
+    }
+    bag.finish().map_err(bad)?;
+    Ok(summary)
+}
+
+/// Calls `f` with each packet's index, send time (UTC) and bytes (`None` when it is lost),
+/// generating the packets in parallel batches.
+fn each_packet(
+    lidar: &Lidar<'_>,
+    start: UtcTime,
+    mut f: impl FnMut(u64, UtcTime, Option<&[u8; layout::DATA_PACKET_LEN]>) -> io::Result<()>,
+) -> io::Result<()> {
+    let n = lidar.packet_count();
+    let period = lidar.packet_period_ns();
     let mut k0 = 0;
     while k0 < n {
         let k1 = (k0 + BATCH).min(n);
@@ -99,29 +206,14 @@ pub fn write_capture(
                 Some(p)
             })
             .collect();
-        for (i, p) in packets.into_iter().enumerate() {
+        for (i, p) in packets.iter().enumerate() {
             let k = k0 + i as u64;
             let sent = start.add_nanos(lidar.packet_time_ns(k) + period);
-            if let Some(p) = p {
-                let host = host_time(sent, opts, seed, 2 * k);
-                udp_frame(&mut frame, DATA_PORT, &p[..]);
-                record(w, opts.format, host, &frame)?;
-                summary.data_packets += 1;
-            } else {
-                summary.lost_packets += 1;
-            }
-            if opts.position_packets && k % 10 == 5 {
-                let t_s = (lidar.packet_time_ns(k) + period) as f64 * 1e-9;
-                let payload = position_packet(sent, antenna(t_s));
-                let host = host_time(sent, opts, seed, 2 * k + 1);
-                udp_frame(&mut frame, POSITION_PORT, &payload);
-                record(w, opts.format, host, &frame)?;
-                summary.position_packets += 1;
-            }
+            f(k, sent, p.as_deref())?;
         }
         k0 = k1;
     }
-    Ok(summary)
+    Ok(())
 }
 
 /// Sensor clock: UTC microseconds past the hour.
@@ -250,6 +342,9 @@ fn header(w: &mut impl Write, f: CaptureFormat) -> io::Result<()> {
             i.extend_from_slice(&20u32.to_le_bytes());
             w.write_all(&i)
         }
+        CaptureFormat::Mcap => Err(io::Error::other(
+            "an MCAP recording is written by write_bag",
+        )),
     }
 }
 
@@ -277,5 +372,8 @@ fn record(w: &mut impl Write, f: CaptureFormat, t: UtcTime, frame: &[u8]) -> io:
             w.write_all(&[0u8; 3][..pad])?;
             w.write_all(&(len as u32).to_le_bytes())
         }
+        CaptureFormat::Mcap => Err(io::Error::other(
+            "an MCAP recording is written by write_bag",
+        )),
     }
 }

@@ -163,6 +163,11 @@ impl<'a> Lidar<'a> {
         }
     }
 
+    /// Rotation rate, revolutions per minute.
+    pub fn rpm(&self) -> f64 {
+        self.opts.rpm
+    }
+
     /// Nanoseconds between packets.
     pub fn packet_period_ns(&self) -> i64 {
         if self.opts.dual_return {

@@ -336,61 +336,96 @@ fn sentence(body: &str) -> String {
 /// GSA, GST (the reported sigmas) and RMC.
 pub fn write_nmea(w: &mut impl Write, fixes: &[SimFix]) -> io::Result<()> {
     for f in fixes {
-        let (date, time, _) = civil(f.time);
-        let hms = format!("{}{}{}", &time[0..2], &time[3..5], &time[6..11]);
-        let (lat, lon) = (
-            nmea_angle(f.reported.lat_deg, 2, ['N', 'S']),
-            nmea_angle(f.reported.lon_deg, 3, ['E', 'W']),
-        );
-        let n = geoid_height_m(f.reported.lat_deg, f.reported.lon_deg);
-        let q = match f.quality {
-            FixQuality::RtkFixed => 4,
-            FixQuality::RtkFloat => 5,
-            FixQuality::Dgps => 2,
-            _ => 1,
-        };
-        let [hdop, vdop, pdop] = f.dop;
-        w.write_all(
-            sentence(&format!(
-                "GNGGA,{hms},{lat},{lon},{q},14,{hdop:.1},{:.4},M,{n:.4},M,1.0,0001",
-                f.reported.height_m - n
-            ))
-            .as_bytes(),
-        )?;
-        w.write_all(
-            sentence(&format!(
-                "GNGSA,A,3,02,05,07,09,13,15,18,20,29,30,,,{pdop:.1},{hdop:.1},{vdop:.1}"
-            ))
-            .as_bytes(),
-        )?;
-        let [se, sn, su] = f.sigma_enu_m;
-        w.write_all(
-            sentence(&format!(
-                "GNGST,{hms},{:.4},{:.4},{:.4},0.0,{sn:.4},{se:.4},{su:.4}",
-                se.max(sn),
-                se.max(sn),
-                se.min(sn)
-            ))
-            .as_bytes(),
-        )?;
-        let mode = if q == 4 {
-            'R'
-        } else if q == 5 {
-            'F'
-        } else {
-            'A'
-        };
-        let ddmmyy = format!("{}{}{}", &date[8..10], &date[5..7], &date[2..4]);
-        w.write_all(
-            sentence(&format!(
-                "GNRMC,{hms},A,{lat},{lon},{:.3},{:.2},{ddmmyy},,,{mode}",
-                f.speed_mps * 3600.0 / 1852.0,
-                f.course_deg
-            ))
-            .as_bytes(),
-        )?;
+        for s in nmea_sentences(f) {
+            w.write_all(s.as_bytes())?;
+        }
     }
     Ok(())
+}
+
+/// One fix as NMEA sentences (each with its `\r\n`): GGA, GSA, GST and RMC.
+pub fn nmea_sentences(f: &SimFix) -> [String; 4] {
+    let (date, time, _) = civil(f.time);
+    let hms = format!("{}{}{}", &time[0..2], &time[3..5], &time[6..11]);
+    let (lat, lon) = (
+        nmea_angle(f.reported.lat_deg, 2, ['N', 'S']),
+        nmea_angle(f.reported.lon_deg, 3, ['E', 'W']),
+    );
+    let n = geoid_height_m(f.reported.lat_deg, f.reported.lon_deg);
+    let q = match f.quality {
+        FixQuality::RtkFixed => 4,
+        FixQuality::RtkFloat => 5,
+        FixQuality::Dgps => 2,
+        _ => 1,
+    };
+    let [hdop, vdop, pdop] = f.dop;
+    let [se, sn, su] = f.sigma_enu_m;
+    let mode = if q == 4 {
+        'R'
+    } else if q == 5 {
+        'F'
+    } else {
+        'A'
+    };
+    let ddmmyy = format!("{}{}{}", &date[8..10], &date[5..7], &date[2..4]);
+    [
+        sentence(&format!(
+            "GNGGA,{hms},{lat},{lon},{q},14,{hdop:.1},{:.4},M,{n:.4},M,1.0,0001",
+            f.reported.height_m - n
+        )),
+        sentence(&format!(
+            "GNGSA,A,3,02,05,07,09,13,15,18,20,29,30,,,{pdop:.1},{hdop:.1},{vdop:.1}"
+        )),
+        sentence(&format!(
+            "GNGST,{hms},{:.4},{:.4},{:.4},0.0,{sn:.4},{se:.4},{su:.4}",
+            se.max(sn),
+            se.max(sn),
+            se.min(sn)
+        )),
+        sentence(&format!(
+            "GNRMC,{hms},A,{lat},{lon},{:.3},{:.2},{ddmmyy},,,{mode}",
+            f.speed_mps * 3600.0 / 1852.0,
+            f.course_deg
+        )),
+    ]
+}
+
+/// Seconds from a fix's epoch to its arrival at the recording computer (serial line and
+/// driver), the log time of its bag messages.
+pub const GNSS_LATENCY_S: f64 = 0.05;
+
+/// The fixes as a ROS driver publishes them: per fix a `sensor_msgs/NavSatFix` (topic 0;
+/// header stamp the fix's epoch, the reported sigmas as a diagonal covariance, status GBAS for
+/// RTK, SBAS for DGPS) and its NMEA sentences as `nmea_msgs/Sentence`s (topic 1), all logged
+/// [`GNSS_LATENCY_S`] after the epoch, in CDR.
+pub fn bag_messages(fixes: &[SimFix]) -> Vec<crate::capture::GnssMessage> {
+    use bags::msg::{encode_sentence, NavSatFix};
+    let mut out = Vec::new();
+    for f in fixes {
+        let log = f.time.add_nanos((GNSS_LATENCY_S * 1e9) as i64);
+        let [se, sn, su] = f.sigma_enu_m;
+        let fix = NavSatFix {
+            stamp: Some(f.time),
+            status: match f.quality {
+                FixQuality::RtkFixed | FixQuality::RtkFloat => 2,
+                FixQuality::Dgps => 1,
+                _ => 0,
+            },
+            service: 1,
+            latitude_deg: f.reported.lat_deg,
+            longitude_deg: f.reported.lon_deg,
+            altitude_m: f.reported.height_m,
+            covariance_m2: [se * se, 0.0, 0.0, 0.0, sn * sn, 0.0, 0.0, 0.0, su * su],
+            covariance_type: 2,
+        };
+        out.push((log, 0, fix.encode(bags::Encoding::Cdr, "gnss")));
+        for s in nmea_sentences(f) {
+            let text = s.trim_end();
+            let m = encode_sentence(bags::Encoding::Cdr, log.as_nanos(), "gnss", text);
+            out.push((log, 1, m));
+        }
+    }
+    out
 }
 
 /// Weekday abbreviation of a UNIX day count (1970-01-01 was a Thursday).

@@ -10,7 +10,7 @@ use nalgebra::{Rotation3, Vector3};
 use serde::{Deserialize, Serialize};
 use timebase::{GpsTime, UtcTime};
 
-use crate::capture::{write_capture, CaptureFormat, CaptureOptions, CaptureSummary};
+use crate::capture::{write_bag, write_capture, CaptureFormat, CaptureOptions, CaptureSummary};
 use crate::lidar::{Lidar, LidarOptions};
 use crate::logs::{self, PhoneOptions, RtkOptions};
 use crate::mount::Mount;
@@ -139,6 +139,7 @@ pub fn simulate(
     let capture_name = match cfg.capture.format {
         CaptureFormat::Pcap => "capture.pcap",
         CaptureFormat::Pcapng => "capture.pcapng",
+        CaptureFormat::Mcap => "capture.mcap",
     };
     // Every file of the run is staged and the set is committed at the end: an error or a
     // signal leaves the directory as it was.
@@ -194,13 +195,19 @@ pub fn simulate(
             pose.heading_rad.to_degrees(),
         )
     };
+    let rtk = logs::rtk_fixes(&scene, &path, &cfg.mount, cfg.start, &cfg.rtk, cfg.seed);
     let mut summary = CaptureSummary::default();
     put(capture_name, &mut |w| {
-        summary = write_capture(w, &lidar, cfg.start, &cfg.capture, &antenna, cfg.seed)?;
+        summary = match cfg.capture.format {
+            CaptureFormat::Mcap => {
+                let gnss = logs::bag_messages(&rtk);
+                write_bag(w, &lidar, cfg.start, &cfg.capture, &gnss, cfg.seed)?
+            }
+            _ => write_capture(w, &lidar, cfg.start, &cfg.capture, &antenna, cfg.seed)?,
+        };
         Ok(())
     })?;
 
-    let rtk = logs::rtk_fixes(&scene, &path, &cfg.mount, cfg.start, &cfg.rtk, cfg.seed);
     let phone = logs::phone_fixes(&scene, &path, &cfg.mount, cfg.start, &cfg.phone, cfg.seed);
     put(names::RTK_NMEA, &mut |w| logs::write_nmea(w, &rtk))?;
     put(names::RTK_STONEX, &mut |w| {

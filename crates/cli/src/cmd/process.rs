@@ -150,10 +150,21 @@ fn job(a: &ProcessArgs) -> anyhow::Result<Job> {
         // olp chose, per second, the source with the best accuracy instead of fusing.
         estimate.fusion = gnss::FusionMode::Select;
     }
+    let mut gnss = a.gnss.clone();
+    if gnss.gnss.is_empty() {
+        // A ROS recording carries its GNSS topic beside the LiDAR's.
+        if lidarfuse::bags::probe(&a.capture.capture).is_none() {
+            anyhow::bail!(
+                "{}: give the GNSS log with --gnss FILE (only a ROS recording carries its own GNSS topic)",
+                a.capture.capture.display()
+            );
+        }
+        gnss.gnss.push(a.capture.capture.clone());
+    }
     Ok(Job {
         capture: a.capture.capture.clone(),
         capture_opts: vlp16::Options::try_from(&a.capture)?,
-        gnss: a.gnss.clone(),
+        gnss,
         estimate,
         config,
         output: a.output.clone(),

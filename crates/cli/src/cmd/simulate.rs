@@ -86,10 +86,10 @@ fn inputs(a: &SimulateArgs) -> anyhow::Result<(SceneFile, PathFile, SimConfig)> 
 
 /// The container the `--format` flag names.
 fn capture_format(name: &str) -> CaptureFormat {
-    if name == "pcapng" {
-        CaptureFormat::Pcapng
-    } else {
-        CaptureFormat::Pcap
+    match name {
+        "pcapng" => CaptureFormat::Pcapng,
+        "mcap" => CaptureFormat::Mcap,
+        _ => CaptureFormat::Pcap,
     }
 }
 

@@ -19,6 +19,9 @@ pub fn run(a: &TrajectoryArgs) -> anyhow::Result<()> {
             a.output.display()
         ),
     };
+    if a.gnss.gnss.is_empty() {
+        anyhow::bail!("give the GNSS logs with --gnss FILE");
+    }
     let inputs: Vec<&std::path::Path> = a.gnss.gnss.iter().map(|p| p.as_path()).collect();
     let mut tx = lidarfuse::output::Transaction::begin(&[&a.output], &inputs)?;
     let opts = a.gnss.estimate_options(a.crs, a.proj)?;

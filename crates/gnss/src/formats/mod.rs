@@ -8,6 +8,7 @@
 //! [`read_log`] reads a whole log, detects its format from the content unless told, sorts the
 //! fixes by time (out-of-order rows are counted, not fatal) and drops duplicate epochs.
 
+pub mod bag;
 pub mod generic_csv;
 pub mod gps_logger_csv;
 pub mod nmea;
@@ -45,16 +46,19 @@ pub enum Format {
     RtklibPos,
     /// Any CSV through a [`ColumnMap`].
     GenericCsv,
+    /// A ROS recording's NavSatFix or nmea_msgs/Sentence topic ([`bag`]).
+    Bag,
 }
 
 impl Format {
     /// Every format with its command-line name.
-    pub const NAMES: [(&'static str, Format); 5] = [
+    pub const NAMES: [(&'static str, Format); 6] = [
         ("nmea", Format::Nmea),
         ("stonex", Format::StonexCsv),
         ("gpslogger", Format::GpsLoggerCsv),
         ("rtklib", Format::RtklibPos),
         ("csv", Format::GenericCsv),
+        ("bag", Format::Bag),
     ];
 
     /// The command-line name.
@@ -76,7 +80,7 @@ impl std::str::FromStr for Format {
             .map(|(_, f)| *f)
             .ok_or_else(|| {
                 Error::Config(format!(
-                    "unknown GNSS format {s:?}; one of nmea, stonex, gpslogger, rtklib, csv"
+                    "unknown GNSS format {s:?}; one of nmea, stonex, gpslogger, rtklib, csv, bag"
                 ))
             })
     }
@@ -99,6 +103,8 @@ pub struct ReadOptions {
     pub date: Option<(i32, u32, u32)>,
     /// Column mapping for [`Format::GenericCsv`].
     pub columns: Option<ColumnMap>,
+    /// The GNSS topic of a ROS recording ([`Format::Bag`]), when it has several.
+    pub topic: Option<String>,
 }
 
 /// An ISO 8601 UTC time, `YYYY-MM-DD[T ]HH:MM:SS[.fff][Z|±HH[:MM]]` (no zone: UTC), as the
@@ -245,6 +251,9 @@ const DETECT_BYTES: usize = 64 * 1024;
 /// Opens a log for streaming, detecting its format unless `opts.format` names it; a log of no
 /// known format is read through `opts.columns` when given.
 pub fn open(path: &Path, opts: &ReadOptions) -> Result<Box<dyn FixReader>> {
+    if opts.format.is_none_or(|f| f == Format::Bag) && bags::probe(path).is_some() {
+        return bag::open(path, opts);
+    }
     let io = |source| Error::Io {
         path: path.to_path_buf(),
         source,
@@ -274,6 +283,12 @@ pub fn open(path: &Path, opts: &ReadOptions) -> Result<Box<dyn FixReader>> {
                 ))
             })?;
             Box::new(generic_csv::GenericCsvReader::new(lines, opts, map)?)
+        }
+        Format::Bag => {
+            return Err(Error::UnknownFormat {
+                path: path.to_path_buf(),
+                reason: "not a ROS recording (MCAP, rosbag2, ROS 1 bag)".into(),
+            })
         }
     })
 }
