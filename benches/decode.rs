@@ -1,5 +1,7 @@
 //! Decoder throughput on one thread, in points per second: the packet decoder alone, a whole
-//! capture from memory, and a whole capture from a file (page cache warm).
+//! capture from memory, a whole capture from a file (page cache warm), and the same packets
+//! from an MCAP recording (VelodyneScan messages of 76 packets, zstd chunks, as `ros2 bag
+//! record` writes them) against the pcap file.
 //!
 //! Input: the real VeloView VLP-16 capture in `../shared/data/real/vlp16-veloview-test/`
 //! (1902 data packets, 700 022 points), or the capture named by `LIDARFUSE_BENCH_CAPTURE`.
@@ -82,7 +84,47 @@ fn bench(c: &mut Criterion) {
     g.bench_function("capture_from_file", |b| {
         b.iter(|| decode_all(FrameReader::open(&path, &options).unwrap()))
     });
+    let dir = tempfile::tempdir().unwrap();
+    let mcap = dir.path().join("capture.mcap");
+    write_mcap(&path, &bytes, &mcap);
+    assert_eq!(
+        decode_all(FrameReader::open(&mcap, &options).unwrap()),
+        points
+    );
+    g.bench_function("mcap_from_file", |b| {
+        b.iter(|| decode_all(FrameReader::open(&mcap, &options).unwrap()))
+    });
     g.finish();
+}
+
+/// The capture's data packets as an MCAP recording: VelodyneScan messages of 76 packets, each
+/// packet stamped with its capture time.
+fn write_mcap(path: &std::path::Path, bytes: &[u8], out: &std::path::Path) {
+    use lidarfuse::bags::{msg, BagWriter, Encoding, Kind};
+    let mut w =
+        BagWriter::new(std::io::BufWriter::new(std::fs::File::create(out).unwrap())).unwrap();
+    let topic = w.topic("/velodyne_packets", Kind::VelodyneScan).unwrap();
+    let mut reader = PacketReader::from_slice(path, bytes).unwrap();
+    let mut scan: Vec<(i64, Vec<u8>)> = Vec::new();
+    let flush = |w: &mut BagWriter<_>, scan: &mut Vec<(i64, Vec<u8>)>| {
+        if let Some(&(t, _)) = scan.last() {
+            let packets: Vec<(i64, &[u8])> = scan.iter().map(|(t, p)| (*t, &p[..])).collect();
+            let m = msg::encode_scan(Encoding::Cdr, t, "velodyne", &packets);
+            w.write(topic, lidarfuse::timebase::UtcTime::from_nanos(t), &m)
+                .unwrap();
+            scan.clear();
+        }
+    };
+    while let Some(d) = reader.next_datagram().unwrap() {
+        if d.dst_port == 2368 && d.payload.len() == 1206 {
+            scan.push((d.capture_time.unwrap().as_nanos(), d.payload.to_vec()));
+            if scan.len() == 76 {
+                flush(&mut w, &mut scan);
+            }
+        }
+    }
+    flush(&mut w, &mut scan);
+    w.finish().unwrap();
 }
 
 criterion_group!(benches, bench);

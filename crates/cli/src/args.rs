@@ -46,6 +46,66 @@ pub enum Command {
     /// Score a LAS/LAZ cloud against a simulated scene (distance of each point to the nearest
     /// surface, coverage per primitive) and a trajectory against the simulation's truth.
     Eval(EvalArgs),
+    /// Record a live sensor's UDP traffic (data and position packets) to pcapng, with a live
+    /// line of packets/s, lost packets, PPS and GPRMC state; Ctrl-C closes the file.
+    Record(RecordArgs),
+    /// Send a capture's packets over UDP at their recorded pace, as the sensor would (to test
+    /// a recorder without a sensor).
+    Replay(ReplayArgs),
+}
+
+/// `lidarfuse record`.
+#[derive(Debug, Args)]
+pub struct RecordArgs {
+    /// The pcapng file; with --split, NAME-000.pcapng, NAME-001.pcapng, ...
+    #[arg(short, long)]
+    pub output: PathBuf,
+    /// UDP port of data packets.
+    #[arg(long, default_value_t = 2368)]
+    pub data_port: u16,
+    /// UDP port of position packets.
+    #[arg(long, default_value_t = 8308)]
+    pub position_port: u16,
+    /// Local IPv4 address to listen on (default: every interface).
+    #[arg(long, value_name = "IPV4", default_value = "0.0.0.0")]
+    pub bind: std::net::Ipv4Addr,
+    /// Stop after this many seconds (default: at Ctrl-C).
+    #[arg(long, value_name = "SECONDS", value_parser = finite)]
+    pub duration: Option<f64>,
+    /// Start a new file every this many minutes.
+    #[arg(long, value_name = "MINUTES", value_parser = finite)]
+    pub split: Option<f64>,
+    /// No live line.
+    #[arg(short, long)]
+    pub quiet: bool,
+}
+
+/// `lidarfuse replay`.
+#[derive(Debug, Args)]
+pub struct ReplayArgs {
+    /// The capture: pcap, pcapng or a ROS recording.
+    pub capture: PathBuf,
+    /// Where data packets go.
+    #[arg(long, value_name = "ADDR:PORT", default_value = "127.0.0.1:2368")]
+    pub to: std::net::SocketAddr,
+    /// The capture's data port.
+    #[arg(long, default_value_t = 2368)]
+    pub data_port: u16,
+    /// The capture's position port.
+    #[arg(long, default_value_t = 8308)]
+    pub position_port: u16,
+    /// Where position packets go (default: the --to host, port 8308).
+    #[arg(long, value_name = "ADDR:PORT")]
+    pub position_to: Option<std::net::SocketAddr>,
+    /// Times the recorded pace; 0 sends as fast as possible.
+    #[arg(long, default_value_t = 1.0, value_parser = finite)]
+    pub speed: f64,
+    /// The topic of Velodyne packets in a ROS recording, when it has several.
+    #[arg(long, value_name = "TOPIC")]
+    pub lidar_topic: Option<String>,
+    /// Leave out every N-th data packet (a loss on purpose, to test a recorder).
+    #[arg(long, value_name = "N", hide = true)]
+    pub drop_every: Option<u64>,
 }
 
 /// `lidarfuse render`.

@@ -9,9 +9,12 @@ use clap::Parser;
 
 fn main() {
     let cli = args::Cli::parse();
-    // A run stopped by Ctrl-C, a kill or a closed terminal leaves no temporary file behind.
-    if let Err(e) = lidarfuse::outputs::remove_temporaries_on_signals() {
-        eprintln!("lidarfuse: warning: cannot watch for signals ({e}); a stopped run may leave temporary files");
+    // A run stopped by Ctrl-C, a kill or a closed terminal leaves no temporary file behind;
+    // `record` instead closes its file at Ctrl-C (cmd::record).
+    if !matches!(cli.command, args::Command::Record(_)) {
+        if let Err(e) = lidarfuse::outputs::remove_temporaries_on_signals() {
+            eprintln!("lidarfuse: warning: cannot watch for signals ({e}); a stopped run may leave temporary files");
+        }
     }
     let result = match cli.command {
         args::Command::Info(a) => cmd::info::run(&a),
@@ -23,6 +26,8 @@ fn main() {
         args::Command::Render(a) => cmd::render::run(&a),
         args::Command::Config(a) => cmd::config::run(&a),
         args::Command::Demo(a) => cmd::demo::run(&a),
+        args::Command::Record(a) => cmd::record::run(&a),
+        args::Command::Replay(a) => cmd::replay::run(&a),
     };
     if let Err(e) = result {
         eprintln!("lidarfuse: error: {}", one_line(&e));

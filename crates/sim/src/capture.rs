@@ -4,6 +4,7 @@
 //! recording, as `ros2 bag record` would of the velodyne driver and an NMEA driver.
 
 use std::io::{self, Write};
+use std::net::SocketAddrV4;
 
 use rayon::prelude::*;
 use serde::{Deserialize, Serialize};
@@ -271,35 +272,9 @@ pub fn nmea_angle(deg: f64, width: usize, hemi: [char; 2]) -> String {
 
 /// Ethernet + IPv4 + UDP around `payload`, from the sensor to broadcast.
 fn udp_frame(out: &mut Vec<u8>, port: u16, payload: &[u8]) {
-    out.clear();
-    out.extend_from_slice(&[0xFF; 6]);
-    out.extend_from_slice(&[0x60, 0x76, 0x88, 0x00, 0x00, 0x01]);
-    out.extend_from_slice(&0x0800u16.to_be_bytes());
-    let total = 20 + 8 + payload.len();
-    let ip_start = out.len();
-    out.extend_from_slice(&[0x45, 0x00]);
-    out.extend_from_slice(&(total as u16).to_be_bytes());
-    out.extend_from_slice(&[0, 0, 0x40, 0x00, 64, 17, 0, 0]);
-    out.extend_from_slice(&SENSOR_IP);
-    out.extend_from_slice(&BROADCAST_IP);
-    let sum = ipv4_checksum(&out[ip_start..ip_start + 20]);
-    out[ip_start + 10..ip_start + 12].copy_from_slice(&sum.to_be_bytes());
-    out.extend_from_slice(&port.to_be_bytes());
-    out.extend_from_slice(&port.to_be_bytes());
-    out.extend_from_slice(&((8 + payload.len()) as u16).to_be_bytes());
-    out.extend_from_slice(&[0, 0]);
-    out.extend_from_slice(payload);
-}
-
-fn ipv4_checksum(h: &[u8]) -> u16 {
-    let mut s: u32 = h
-        .chunks(2)
-        .map(|c| u32::from(u16::from_be_bytes([c[0], c[1]])))
-        .sum();
-    while s > 0xFFFF {
-        s = (s & 0xFFFF) + (s >> 16);
-    }
-    !(s as u16)
+    let from = SocketAddrV4::new(SENSOR_IP.into(), port);
+    let to = SocketAddrV4::new(BROADCAST_IP.into(), port);
+    vlp16::capture::write::udp_frame(out, from, to, payload);
 }
 
 fn header(w: &mut impl Write, f: CaptureFormat) -> io::Result<()> {

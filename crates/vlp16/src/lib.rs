@@ -46,6 +46,7 @@ mod error;
 pub mod frame;
 pub mod geometry;
 mod info;
+pub mod live;
 mod model;
 pub mod nmea;
 mod point;

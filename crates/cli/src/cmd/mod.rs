@@ -49,6 +49,8 @@ pub mod demo;
 pub mod eval;
 pub mod info;
 pub mod process;
+pub mod record;
 pub mod render;
+pub mod replay;
 pub mod simulate;
 pub mod trajectory;

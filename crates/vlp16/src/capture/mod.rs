@@ -10,6 +10,7 @@
 mod bag;
 pub mod link;
 mod resync;
+pub mod write;
 
 use std::io::Read;
 use std::net::Ipv4Addr;
