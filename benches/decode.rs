@@ -1,7 +1,9 @@
 //! Decoder throughput on one thread, in points per second: the packet decoder alone, a whole
 //! capture from memory, a whole capture from a file (page cache warm), and the same packets
 //! from an MCAP recording (VelodyneScan messages of 76 packets, zstd chunks, as `ros2 bag
-//! record` writes them) against the pcap file.
+//! record` writes them) against the pcap file, and that recording's messages alone (the
+//! `bags` layer; scripts/bag-peer.py times the `mcap` and `rosbags` Python readers over the
+//! same file, kept in `target/tmp/bench-data/decode-bench.mcap`).
 //!
 //! Input: the real VeloView VLP-16 capture in `../shared/data/real/vlp16-veloview-test/`
 //! (1902 data packets, 700 022 points), or the capture named by `LIDARFUSE_BENCH_CAPTURE`.
@@ -84,8 +86,10 @@ fn bench(c: &mut Criterion) {
     g.bench_function("capture_from_file", |b| {
         b.iter(|| decode_all(FrameReader::open(&path, &options).unwrap()))
     });
-    let dir = tempfile::tempdir().unwrap();
-    let mcap = dir.path().join("capture.mcap");
+    // Kept for the peers' run (scripts/bag-peer.py).
+    let dir = PathBuf::from(env!("CARGO_TARGET_TMPDIR")).join("bench-data");
+    std::fs::create_dir_all(&dir).unwrap();
+    let mcap = dir.join("decode-bench.mcap");
     write_mcap(&path, &bytes, &mcap);
     assert_eq!(
         decode_all(FrameReader::open(&mcap, &options).unwrap()),
@@ -94,6 +98,17 @@ fn bench(c: &mut Criterion) {
     g.bench_function("mcap_from_file", |b| {
         b.iter(|| decode_all(FrameReader::open(&mcap, &options).unwrap()))
     });
+    // The message layer alone: every message of the recording, bytes lent, nothing decoded.
+    let messages = || {
+        let mut bag = lidarfuse::bags::BagReader::open(&mcap).unwrap();
+        let mut n = 0u64;
+        while let Some(m) = bag.next_message().unwrap() {
+            n += m.data.len() as u64;
+        }
+        n
+    };
+    g.throughput(Throughput::Bytes(messages()));
+    g.bench_function("mcap_messages", |b| b.iter(messages));
     g.finish();
 }
 

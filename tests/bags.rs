@@ -223,6 +223,35 @@ fn damaged_bags_are_named() {
     }
     assert!(errors > 100, "{errors} errors");
 
+    // The real .db3 cut short and with bytes flipped: SQLite's own error, naming the file.
+    let db3 = real(VLP16_BAG).join("1673400471837873222_0.db3");
+    let bytes = std::fs::read(&db3).unwrap();
+    let path = dir.join("damaged.db3");
+    for (what, b) in [
+        ("cut at 100", bytes[..100].to_vec()),
+        ("cut at half", bytes[..bytes.len() / 2].to_vec()),
+        ("page 2 zeroed", {
+            let mut b = bytes.clone();
+            b[4096..8192].fill(0);
+            b
+        }),
+    ] {
+        std::fs::write(&path, &b).unwrap();
+        let r = std::panic::catch_unwind(|| {
+            let mut r = FrameReader::open(&path, &Options::default())?;
+            while r.next_frame()?.is_some() {}
+            Ok::<_, lidarfuse::vlp16::Error>(())
+        });
+        let e = r.unwrap_or_else(|_| panic!("{what}: panicked")).err();
+        let e = e
+            .unwrap_or_else(|| panic!("{what}: read as sound"))
+            .to_string();
+        assert!(
+            e.contains("damaged.db3") && !e.contains('\n'),
+            "{what}: {e}"
+        );
+    }
+
     // A chunk's CRC: the zstd MCAP with one byte of its first chunk's CRC changed.
     let mut b = std::fs::read(dir.join("mcap-zstd.mcap")).unwrap();
     let chunk = b.windows(1).position(|w| w[0] == 0x06).unwrap();
@@ -330,6 +359,9 @@ fn simulated_mcap_processes_as_its_pcap() {
     run(&["process", &cap_m, "-o", &c, "-q"]);
     let las = |p: &str| std::fs::read(p).unwrap();
     assert!(las(&a) == las(&b), "pcap and MCAP with one NMEA log differ");
+    // The simulated sensor is GPS-synchronised: the hour of the stamps, not their time.
+    let r = FrameReader::open(Path::new(&cap_m), &Options::default()).unwrap();
+    assert_eq!(r.time_source(), TimeSource::CaptureHour);
     assert!(
         las(&a) == las(&c),
         "the MCAP's own NMEA topic differs from the log"

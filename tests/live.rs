@@ -118,6 +118,68 @@ fn replayed_capture_is_recorded_back() {
     assert_eq!(v["points"], 73_486);
 }
 
+/// `--split`: a 2.5 s replay into files of 1.2 s; together they hold every packet once, in order.
+#[test]
+fn split_recording_holds_every_packet_once() {
+    let dir = scratch("live-split");
+    // vlp16-veloview-test: 1902 data packets over 2.5 s.
+    let capture = real("vlp16-veloview-test/vlp-16-test-90deg-1-50-frames.pcap");
+    let ports = (
+        42_000 + (std::process::id() % 8_000) as u16,
+        52_000 + (std::process::id() % 8_000) as u16,
+    );
+    let out = dir.join("rec.pcapng");
+    let (data, position) = (ports.0.to_string(), ports.1.to_string());
+    let rec = Command::new(env!("CARGO_BIN_EXE_lidarfuse"))
+        .args([
+            "record",
+            "-o",
+            out.to_str().unwrap(),
+            "--bind",
+            "127.0.0.1",
+            "-q",
+        ])
+        .args([
+            "--data-port",
+            &data,
+            "--position-port",
+            &position,
+            "--duration",
+            "4",
+            "--split",
+            "0.02",
+        ])
+        .stdout(Stdio::piped())
+        .spawn()
+        .unwrap();
+    std::thread::sleep(std::time::Duration::from_millis(300));
+    let to = format!("127.0.0.1:{data}");
+    let sent = lidarfuse(&[
+        "replay",
+        capture.to_str().unwrap(),
+        "--to",
+        &to,
+        "--position-to",
+        &format!("127.0.0.1:{position}"),
+    ]);
+    assert!(sent.status.success(), "{}", text(&sent.stderr));
+    let done = rec.wait_with_output().unwrap();
+    assert!(done.status.success());
+    let summary: serde_json::Value = serde_json::from_slice(&done.stdout).unwrap();
+    let files = summary["files"].as_u64().unwrap();
+    assert!(files >= 3, "{files} files");
+    let mut got = Vec::new();
+    for n in 0..files {
+        let part = dir.join(format!("rec-{n:03}.pcapng"));
+        got.extend(payloads(&part, ports.0));
+    }
+    assert!(
+        got == payloads(&capture, 2368),
+        "{} of 1902 packets",
+        got.len()
+    );
+}
+
 #[test]
 fn packets_dropped_on_purpose_are_counted_lost() {
     let dir = scratch("live-loss");

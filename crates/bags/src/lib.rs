@@ -243,6 +243,10 @@ pub fn probe(path: &Path) -> Option<Format> {
 
 fn probe_file(path: &Path) -> Option<Format> {
     use std::io::Read;
+    // Only a regular file: opening a FIFO without a writer would wait for one.
+    if !std::fs::metadata(path).is_ok_and(|m| m.is_file()) {
+        return None;
+    }
     let mut head = [0u8; 16];
     let mut f = std::fs::File::open(path).ok()?;
     let n = f.read(&mut head).ok()?;

@@ -293,14 +293,21 @@ mod tests {
             (f.sigma.origin, f.quality),
             (SigmaOrigin::Accuracy, FixQuality::RtkFloat)
         );
-        // Unknown: the default of a single fix (3 m UERE, HDOP 1: 2.12 m per axis).
-        let (f, _) = one(&navsat(0, 0, [0.0; 3]));
+        // Unknown: the default sigma of a single fix, whatever variances it carries.
+        let (f, _) = one(&navsat(0, 0, [1e-4; 3]));
         let f = f.unwrap();
         assert_eq!(
             (f.sigma.origin, f.quality),
             (SigmaOrigin::Default, FixQuality::Single)
         );
-        assert!((f.sigma.east_m - 3.0 * 1.0 / 2f64.sqrt()).abs() < 0.5);
+        let default = Uere::default().sigma(
+            FixQuality::Single,
+            &Reported::default(),
+            &Dop::default(),
+            true,
+        );
+        assert_eq!(f.sigma, default);
+        assert!(f.sigma.east_m > 1.0, "{:?}", f.sigma);
         // Known but with a negative variance: skipped and counted.
         let (f, r) = one(&navsat(1, 3, [-1.0, 1.0, 1.0]));
         assert!(f.is_none());

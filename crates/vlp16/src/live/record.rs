@@ -238,7 +238,13 @@ fn write_loop<W: Write>(
                     stats.other_datagrams += 1;
                     continue;
                 };
-                let to = SocketAddrV4::new(opts.bind, port);
+                // The sensor broadcasts; a recorder bound to one address names it.
+                let ip = if opts.bind.is_unspecified() {
+                    Ipv4Addr::BROADCAST
+                } else {
+                    opts.bind
+                };
+                let to = SocketAddrV4::new(ip, port);
                 udp_frame(&mut frame, from, to, &bytes);
                 out.frame(time, &frame)?;
                 if port == opts.data_port && bytes.len() == layout::DATA_PACKET_LEN {
