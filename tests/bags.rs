@@ -223,18 +223,30 @@ fn damaged_bags_are_named() {
     }
     assert!(errors > 100, "{errors} errors");
 
-    // The real .db3 cut short and with bytes flipped: SQLite's own error, naming the file.
+    // The real .db3 cut short: SQLite's own error, naming the file. Pages zeroed: an error
+    // naming the file, or a read of what is left (a zeroed page of message data is packets the
+    // decoder counts as bad); never a panic.
     let db3 = real(VLP16_BAG).join("1673400471837873222_0.db3");
     let bytes = std::fs::read(&db3).unwrap();
     let path = dir.join("damaged.db3");
+    for page in 1..bytes.len() / 4096 {
+        let mut b = bytes.clone();
+        b[page * 4096..(page + 1) * 4096].fill(0);
+        std::fs::write(&path, &b).unwrap();
+        let r = std::panic::catch_unwind(|| {
+            let mut r = FrameReader::open(&path, &Options::default())?;
+            while r.next_frame()?.is_some() {}
+            Ok::<_, lidarfuse::vlp16::Error>(())
+        });
+        match r {
+            Err(_) => panic!("page {page} zeroed: panicked"),
+            Ok(Err(e)) => assert!(e.to_string().contains("damaged.db3"), "page {page}: {e}"),
+            Ok(Ok(())) => {}
+        }
+    }
     for (what, b) in [
         ("cut at 100", bytes[..100].to_vec()),
         ("cut at half", bytes[..bytes.len() / 2].to_vec()),
-        ("page 2 zeroed", {
-            let mut b = bytes.clone();
-            b[4096..8192].fill(0);
-            b
-        }),
     ] {
         std::fs::write(&path, &b).unwrap();
         let r = std::panic::catch_unwind(|| {
