@@ -7,6 +7,9 @@
 //!
 //! Input: the real VeloView VLP-16 capture in `../shared/data/real/vlp16-veloview-test/`
 //! (1902 data packets, 700 022 points), or the capture named by `LIDARFUSE_BENCH_CAPTURE`.
+//! That file is 2.5 s long, so the first look (model, timing, clock) reads all of it a second
+//! time: the `drive` group compares a 30 s simulated drive written by `simulate` as pcap and
+//! as MCAP, where the first look reads 2.7 s of it.
 
 use std::path::PathBuf;
 
@@ -99,16 +102,8 @@ fn bench(c: &mut Criterion) {
         b.iter(|| decode_all(FrameReader::open(&mcap, &options).unwrap()))
     });
     // The message layer alone: every message of the recording, bytes lent, nothing decoded.
-    let messages = || {
-        let mut bag = lidarfuse::bags::BagReader::open(&mcap).unwrap();
-        let mut n = 0u64;
-        while let Some(m) = bag.next_message().unwrap() {
-            n += m.data.len() as u64;
-        }
-        n
-    };
-    g.throughput(Throughput::Bytes(messages()));
-    g.bench_function("mcap_messages", |b| b.iter(messages));
+    g.throughput(Throughput::Bytes(message_bytes(&mcap)));
+    g.bench_function("mcap_messages", |b| b.iter(|| message_bytes(&mcap)));
     g.finish();
 }
 
@@ -142,5 +137,58 @@ fn write_mcap(path: &std::path::Path, bytes: &[u8], out: &std::path::Path) {
     w.finish().unwrap();
 }
 
-criterion_group!(benches, bench);
+/// A 30 s simulated drive as pcap and as MCAP, decoded from the files.
+fn drive(c: &mut Criterion) {
+    use lidarfuse::sim;
+    let root = PathBuf::from(env!("CARGO_TARGET_TMPDIR")).join("bench-data");
+    let mut files = Vec::new();
+    for (name, format) in [
+        ("drive-pcap", sim::CaptureFormat::Pcap),
+        ("drive-mcap", sim::CaptureFormat::Mcap),
+    ] {
+        let dir = root.join(name);
+        let mut path = sim::default_path();
+        path.duration_s = Some(30.0);
+        let mut cfg = sim::SimConfig::default();
+        cfg.capture.format = format;
+        sim::simulate(sim::default_scene(), path, &cfg, &dir).unwrap();
+        let file = if name == "drive-pcap" {
+            "capture.pcap"
+        } else {
+            "capture.mcap"
+        };
+        files.push(dir.join(file));
+    }
+    let options = Options::default();
+    let points = decode_all(FrameReader::open(&files[0], &options).unwrap());
+    assert_eq!(
+        decode_all(FrameReader::open(&files[1], &options).unwrap()),
+        points
+    );
+    let mut g = c.benchmark_group("drive");
+    g.sample_size(10);
+    g.throughput(Throughput::Elements(points));
+    g.bench_function("pcap_from_file", |b| {
+        b.iter(|| decode_all(FrameReader::open(&files[0], &options).unwrap()))
+    });
+    g.bench_function("mcap_from_file", |b| {
+        b.iter(|| decode_all(FrameReader::open(&files[1], &options).unwrap()))
+    });
+    let bytes = message_bytes(&files[1]);
+    g.throughput(Throughput::Bytes(bytes));
+    g.bench_function("mcap_messages", |b| b.iter(|| message_bytes(&files[1])));
+    g.finish();
+}
+
+/// Reads every message of a recording (bytes lent, nothing decoded): its message bytes.
+fn message_bytes(path: &std::path::Path) -> u64 {
+    let mut bag = lidarfuse::bags::BagReader::open(path).unwrap();
+    let mut n = 0u64;
+    while let Some(m) = bag.next_message().unwrap() {
+        n += m.data.len() as u64;
+    }
+    n
+}
+
+criterion_group!(benches, bench, drive);
 criterion_main!(benches);

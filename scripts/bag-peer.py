@@ -4,7 +4,8 @@
     bag-peer.py RECORDING.mcap [RUNS]
 
 Reads every message of the file with the `mcap` package's reader (raw bytes, decompressed
-chunks) and with rosbags' AnyReader (raw bytes, then `deserialize_cdr` of each VelodyneScan),
+chunks, log-time order) and with rosbags' AnyReader (raw bytes; then also `deserialize_cdr` of
+each VelodyneScan),
 RUNS times each (default 5), and prints the median seconds and MB/s of message bytes.
 """
 
@@ -40,7 +41,7 @@ def rosbags_raw(path, deserialize):
     with AnyReader([Path(path)], default_typestore=store) as r:
         for conn, _, raw in r.messages():
             n += len(raw)
-            if deserialize:
+            if deserialize and conn.msgtype == "velodyne_msgs/msg/VelodyneScan":
                 scan = store.deserialize_cdr(raw, conn.msgtype)
                 assert len(scan.packets) > 0
     return n

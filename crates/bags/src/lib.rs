@@ -45,6 +45,7 @@ use std::path::{Path, PathBuf};
 use timebase::UtcTime;
 
 pub use error::{Error, Result, WireError};
+use merge::Chunked;
 pub use msg::Kind;
 pub use wire::Encoding;
 pub use write::{BagWriter, TopicId, WriteError};
@@ -172,8 +173,8 @@ pub struct Message<'a> {
 }
 
 enum Source {
-    Mcap(Box<mcap::McapSource>),
-    Ros1(Box<ros1::Ros1Source>),
+    Mcap(Box<Chunked<mcap::McapSource>>),
+    Ros1(Box<Chunked<ros1::Ros1Source>>),
     Sqlite(Box<sqlite::SqliteSource>),
 }
 
@@ -356,8 +357,16 @@ impl BagReader {
             }
             format = Some(f);
             sources.push(match f {
-                Format::Mcap => Source::Mcap(Box::new(mcap::McapSource::open(p)?)),
-                Format::Ros1 => Source::Ros1(Box::new(ros1::Ros1Source::open(p)?)),
+                Format::Mcap => {
+                    let (s, chunks) = mcap::McapSource::open(p)?;
+                    let (topics, indexed) = (s.topics.clone(), s.indexed);
+                    Source::Mcap(Box::new(Chunked::new(p, s, chunks, topics, indexed)))
+                }
+                Format::Ros1 => {
+                    let (s, chunks) = ros1::Ros1Source::open(p)?;
+                    let (topics, indexed) = (s.topics.clone(), s.indexed);
+                    Source::Ros1(Box::new(Chunked::new(p, s, chunks, topics, indexed)))
+                }
                 Format::Rosbag2Sqlite => Source::Sqlite(Box::new(sqlite::SqliteSource::open(p)?)),
             });
         }

@@ -14,7 +14,7 @@ use mcap::records::{op, Record};
 use mcap::sans_io::summary_reader::{SummaryReadEvent, SummaryReader};
 
 use crate::error::{Error, Result};
-use crate::merge::{ChunkRef, Entry, Merger, Slot};
+use crate::merge::{ChunkRef, Chunks, Entry, Slot};
 use crate::{Place, Topic};
 
 /// The MCAP magic, at both ends of the file.
@@ -45,16 +45,18 @@ pub(crate) struct McapSource {
     /// Schema id to type name.
     schemas: HashMap<u16, String>,
     pub(crate) topics: Vec<Topic>,
-    merger: Merger<Stored>,
     wanted: Vec<bool>,
     raw: Vec<u8>,
     zstd: Option<zstd::bulk::Decompressor<'static>>,
     /// Whether the file had a summary with a chunk index.
     pub(crate) indexed: bool,
+    /// Set once reading starts: a channel not known by then is an error, not a new topic.
+    frozen: bool,
 }
 
 impl McapSource {
-    pub(crate) fn open(path: &Path) -> Result<Self> {
+    /// Opens the file and finds its topics and chunks.
+    pub(crate) fn open(path: &Path) -> Result<(Self, Vec<ChunkRef<Stored>>)> {
         let io = |source| Error::Io {
             path: path.to_path_buf(),
             source,
@@ -68,11 +70,11 @@ impl McapSource {
             channels: HashMap::new(),
             schemas: HashMap::new(),
             topics: Vec::new(),
-            merger: Merger::new(Vec::new()),
             wanted: Vec::new(),
             raw: Vec::new(),
             zstd: None,
             indexed: false,
+            frozen: false,
         };
         let summary = s.summary();
         let chunks = match summary {
@@ -122,9 +124,8 @@ impl McapSource {
             }
             _ => s.scan()?,
         };
-        s.merger = Merger::new(chunks);
         s.wanted = vec![true; s.topics.len()];
-        Ok(s)
+        Ok((s, chunks))
     }
 
     fn damaged(&self, record: &str, offset: u64, reason: impl Into<String>) -> Error {
@@ -157,7 +158,7 @@ impl McapSource {
 
     /// Registers a channel (from the summary or from a record met while reading).
     fn channel(&mut self, id: u16, schema_id: u16, topic: &str, encoding: &str) {
-        if self.channels.contains_key(&id) {
+        if self.frozen || self.channels.contains_key(&id) {
             return;
         }
         let type_name = self.schemas.get(&schema_id).cloned().unwrap_or_default();
@@ -209,7 +210,7 @@ impl McapSource {
                         },
                     };
                     let mut slot = Slot::default();
-                    self.load(&c, &mut slot)?;
+                    self.read_chunk(&c, &mut slot)?;
                     let start = slot.entries.first().map_or(0, |e| e.time);
                     chunks.push(ChunkRef { start, ..c });
                 }
@@ -288,7 +289,7 @@ impl McapSource {
 
     /// Reads a chunk (or a loose region) into a slot: decompressed, CRC-checked, its messages
     /// indexed and sorted.
-    fn load(&mut self, c: &ChunkRef<Stored>, slot: &mut Slot) -> Result<()> {
+    fn read_chunk(&mut self, c: &ChunkRef<Stored>, slot: &mut Slot) -> Result<()> {
         let at = c.offset;
         slot.loose = c.what.loose;
         let mut raw = std::mem::take(&mut self.raw);
@@ -464,31 +465,31 @@ impl McapSource {
         slot.buf = buf;
         result
     }
+}
 
-    /// Limits the messages given to these topics.
-    pub(crate) fn select(&mut self, wanted: &[bool]) {
+impl Chunks for McapSource {
+    type What = Stored;
+
+    fn select(&mut self, wanted: &[bool]) {
         self.wanted = wanted.to_vec();
     }
 
-    /// Moves to the next message in log-time order.
-    pub(crate) fn advance(&mut self) -> Result<bool> {
-        let mut merger = std::mem::replace(&mut self.merger, Merger::new(Vec::new()));
-        let r = merger.advance(&mut |c, s| self.load(c, s));
-        self.merger = merger;
-        r
+    fn freeze(&mut self) {
+        self.frozen = true;
     }
 
-    /// The current message: topic, log time (ns), bytes and place.
-    pub(crate) fn current(&self) -> Option<(usize, i64, &[u8], Place)> {
-        let (slot, e) = self.merger.current()?;
-        let place = if slot.loose {
+    fn load(&mut self, c: &ChunkRef<Stored>, slot: &mut Slot) -> Result<()> {
+        self.read_chunk(c, slot)
+    }
+
+    fn place(slot: &Slot, e: &Entry) -> Place {
+        if slot.loose {
             Place::File(slot.offset + e.record as u64)
         } else {
             Place::Chunk {
                 chunk: slot.offset,
                 record: e.record as u64,
             }
-        };
-        Some((e.topic, e.time, &slot.buf[e.start..e.start + e.len], place))
+        }
     }
 }

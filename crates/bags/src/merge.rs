@@ -6,8 +6,18 @@
 //! as soon as its first time is not after that message, so the order is right whenever chunks
 //! tell their spans truly. Equal times keep the order of chunks in the file, then of records in
 //! a chunk, so the order never depends on anything but the file.
+//!
+//! [`Chunked`] reads and decompresses the chunks on a thread of its own, [`AHEAD`] chunks ahead
+//! of the merge, so that decompression runs beside the decoding of what the merge gives.
 
-use crate::error::Result;
+use std::path::{Path, PathBuf};
+use std::sync::mpsc::{channel, sync_channel, Receiver, Sender};
+
+use crate::error::{Error, Result};
+use crate::{Place, Topic};
+
+/// Chunks read ahead of the merge.
+pub(crate) const AHEAD: usize = 2;
 
 /// One message inside a chunk's decompressed records.
 #[derive(Clone, Copy, Debug)]
@@ -36,6 +46,13 @@ pub(crate) struct Slot {
 }
 
 impl Slot {
+    fn reset(&mut self, offset: u64) {
+        self.buf.clear();
+        self.entries.clear();
+        self.next = 0;
+        self.offset = offset;
+    }
+
     /// Sorts the entries by time, keeping record order for equal times.
     pub fn sort(&mut self) {
         self.entries.sort_by_key(|e| e.time);
@@ -103,11 +120,8 @@ impl<T> Merger<T> {
                 .is_some_and(|c| min.is_none_or(|(_, t)| c.start <= t));
             if due {
                 let mut slot = self.spare.pop().unwrap_or_default();
-                slot.buf.clear();
-                slot.entries.clear();
-                slot.next = 0;
                 let chunk = &self.chunks[self.next_chunk];
-                slot.offset = chunk.offset;
+                slot.reset(chunk.offset);
                 self.next_chunk += 1;
                 load(chunk, &mut slot)?;
                 if slot.entries.is_empty() {
@@ -132,6 +146,125 @@ impl<T> Merger<T> {
         let (i, e) = self.current?;
         let s = &self.slots[i];
         Some((s, &s.entries[e]))
+    }
+}
+
+/// A container of chunks: what [`Chunked`] needs of MCAP and ROS 1 bags.
+pub(crate) trait Chunks: Send + 'static {
+    /// What locates a chunk.
+    type What: Clone + Send + 'static;
+    /// Limits the messages indexed to these topics.
+    fn select(&mut self, wanted: &[bool]);
+    /// No more topics may be added (reading has started on another thread).
+    fn freeze(&mut self);
+    /// Reads a chunk into `slot` (its offset set): records, then sorted entries.
+    fn load(&mut self, c: &ChunkRef<Self::What>, slot: &mut Slot) -> Result<()>;
+    /// Where an entry of a slot is.
+    fn place(slot: &Slot, e: &Entry) -> Place;
+}
+
+/// Chunks read on another thread, in the merge's order.
+struct Ahead {
+    rx: Receiver<Result<Slot>>,
+    back: Sender<Slot>,
+    path: PathBuf,
+}
+
+impl Ahead {
+    fn start<L: Chunks>(mut loader: L, chunks: Vec<ChunkRef<L::What>>, path: PathBuf) -> Ahead {
+        let (tx, rx) = sync_channel(AHEAD);
+        let (back, spare) = channel::<Slot>();
+        std::thread::spawn(move || {
+            for c in &chunks {
+                let mut slot = spare.try_recv().unwrap_or_default();
+                slot.reset(c.offset);
+                let r = loader.load(c, &mut slot).map(|()| slot);
+                let failed = r.is_err();
+                if tx.send(r).is_err() || failed {
+                    return;
+                }
+            }
+        });
+        Ahead { rx, back, path }
+    }
+
+    /// Puts the next chunk read into `slot`, and sends the slot's old buffers back for reuse.
+    fn fill<T>(&mut self, c: &ChunkRef<T>, slot: &mut Slot) -> Result<()> {
+        let mut got = self.rx.recv().map_err(|_| Error::Damaged {
+            path: self.path.clone(),
+            record: "chunk".into(),
+            offset: c.offset,
+            reason: "the chunk reader stopped".into(),
+        })??;
+        debug_assert_eq!(got.offset, c.offset, "chunks are read in the merge's order");
+        std::mem::swap(slot, &mut got);
+        let _ = self.back.send(got);
+        Ok(())
+    }
+}
+
+/// A chunked container's messages in log-time order, chunks read ahead on a thread.
+pub(crate) struct Chunked<L: Chunks> {
+    /// The container's topics.
+    pub topics: Vec<Topic>,
+    /// Whether the container had an index of its chunks.
+    pub indexed: bool,
+    path: PathBuf,
+    loader: Option<L>,
+    merger: Merger<L::What>,
+    ahead: Option<Ahead>,
+}
+
+impl<L: Chunks> Chunked<L> {
+    pub fn new(
+        path: &Path,
+        loader: L,
+        chunks: Vec<ChunkRef<L::What>>,
+        topics: Vec<Topic>,
+        indexed: bool,
+    ) -> Self {
+        Chunked {
+            topics,
+            indexed,
+            path: path.to_path_buf(),
+            loader: Some(loader),
+            merger: Merger::new(chunks),
+            ahead: None,
+        }
+    }
+
+    /// Limits the messages given to these topics (before the first [`Chunked::advance`]).
+    pub fn select(&mut self, wanted: &[bool]) {
+        if let Some(l) = &mut self.loader {
+            l.select(wanted);
+        }
+    }
+
+    /// Moves to the next message in log-time order.
+    pub fn advance(&mut self) -> Result<bool> {
+        if let Some(mut loader) = self.loader.take() {
+            loader.freeze();
+            self.ahead = Some(Ahead::start(
+                loader,
+                self.merger.chunks.clone(),
+                self.path.clone(),
+            ));
+        }
+        let Some(ahead) = &mut self.ahead else {
+            return Ok(false);
+        };
+        self.merger.advance(&mut |c, slot| ahead.fill(c, slot))
+    }
+
+    /// The current message: topic, log time (ns), bytes and place.
+    pub fn current(&self) -> Option<(usize, i64, &[u8], Place)> {
+        let (slot, e) = self.merger.current()?;
+        Some((
+            e.topic,
+            e.time,
+            &slot.buf[e.start..e.start + e.len],
+            L::place(slot, e),
+        ))
     }
 }
 

@@ -11,7 +11,7 @@ use std::io::{Read, Seek, SeekFrom};
 use std::path::{Path, PathBuf};
 
 use crate::error::{Error, Result};
-use crate::merge::{ChunkRef, Entry, Merger, Slot};
+use crate::merge::{ChunkRef, Chunks, Entry, Slot};
 use crate::{Place, Topic};
 
 /// The first line of a version 2.0 bag.
@@ -123,15 +123,17 @@ pub(crate) struct Ros1Source {
     /// Connection id to the source's topic number.
     connections: HashMap<u32, usize>,
     pub(crate) topics: Vec<Topic>,
-    merger: Merger<u64>,
     wanted: Vec<bool>,
     raw: Vec<u8>,
     /// Whether the bag had an index.
     pub(crate) indexed: bool,
+    /// Set once reading starts: a connection not known by then is an error, not a new topic.
+    frozen: bool,
 }
 
 impl Ros1Source {
-    pub(crate) fn open(path: &Path) -> Result<Self> {
+    /// Opens the bag and finds its topics and chunks.
+    pub(crate) fn open(path: &Path) -> Result<(Self, Vec<ChunkRef<u64>>)> {
         let io = |source| Error::Io {
             path: path.to_path_buf(),
             source,
@@ -144,10 +146,10 @@ impl Ros1Source {
             file_len,
             connections: HashMap::new(),
             topics: Vec::new(),
-            merger: Merger::new(Vec::new()),
             wanted: Vec::new(),
             raw: Vec::new(),
             indexed: false,
+            frozen: false,
         };
         let at = MAGIC.len() as u64;
         let (buf, _) = s.read_record(at, "bag header")?;
@@ -167,9 +169,8 @@ impl Ros1Source {
         } else {
             s.scan(at)?
         };
-        s.merger = Merger::new(chunks);
         s.wanted = vec![true; s.topics.len()];
-        Ok(s)
+        Ok((s, chunks))
     }
 
     fn damaged(&self, record: &str, offset: u64, reason: impl Into<String>) -> Error {
@@ -224,7 +225,7 @@ impl Ros1Source {
     /// Registers a connection from its header fields and connection header.
     fn connection(&mut self, f: &Fields<'_>, data: &[u8]) -> std::result::Result<(), String> {
         let conn = f.u32("conn")?;
-        if self.connections.contains_key(&conn) {
+        if self.frozen || self.connections.contains_key(&conn) {
             return Ok(());
         }
         let topic = f.str("topic")?;
@@ -310,7 +311,7 @@ impl Ros1Source {
                     what: at,
                 };
                 let mut slot = Slot::default();
-                self.load(&c, &mut slot)?;
+                self.read_chunk(&c, &mut slot)?;
                 let start = slot.entries.first().map_or(0, |e| e.time);
                 chunks.push(ChunkRef { start, ..c });
             }
@@ -321,7 +322,7 @@ impl Ros1Source {
 
     /// Reads a chunk into a slot: decompressed, its connections registered, its messages
     /// indexed and sorted.
-    fn load(&mut self, c: &ChunkRef<u64>, slot: &mut Slot) -> Result<()> {
+    fn read_chunk(&mut self, c: &ChunkRef<u64>, slot: &mut Slot) -> Result<()> {
         let at = c.what;
         slot.loose = false;
         let (buf, _) = self.read_record(at, "chunk")?;
@@ -399,27 +400,27 @@ impl Ros1Source {
         }
         Ok(())
     }
+}
 
-    /// Limits the messages given to these topics.
-    pub(crate) fn select(&mut self, wanted: &[bool]) {
+impl Chunks for Ros1Source {
+    type What = u64;
+
+    fn select(&mut self, wanted: &[bool]) {
         self.wanted = wanted.to_vec();
     }
 
-    /// Moves to the next message in log-time order.
-    pub(crate) fn advance(&mut self) -> Result<bool> {
-        let mut merger = std::mem::replace(&mut self.merger, Merger::new(Vec::new()));
-        let r = merger.advance(&mut |c, s| self.load(c, s));
-        self.merger = merger;
-        r
+    fn freeze(&mut self) {
+        self.frozen = true;
     }
 
-    /// The current message: topic, log time (ns), bytes and place.
-    pub(crate) fn current(&self) -> Option<(usize, i64, &[u8], Place)> {
-        let (slot, e) = self.merger.current()?;
-        let place = Place::Chunk {
+    fn load(&mut self, c: &ChunkRef<u64>, slot: &mut Slot) -> Result<()> {
+        self.read_chunk(c, slot)
+    }
+
+    fn place(slot: &Slot, e: &Entry) -> Place {
+        Place::Chunk {
             chunk: slot.offset,
             record: e.record as u64,
-        };
-        Some((e.topic, e.time, &slot.buf[e.start..e.start + e.len], place))
+        }
     }
 }

@@ -23,6 +23,11 @@ use crate::Model;
 
 /// How many datagrams the first look reads at most.
 pub const PRESCAN_DATAGRAMS: usize = 20_000;
+/// How many packets the first look reads of an input without position packets (a ROS
+/// recording's packet topic): no GPS time to wait for, and each packet read twice is a
+/// decompressed one (0.8 s of a VLP-16 gives the timing and the clock's alignment: the least
+/// delayed of 600 packets).
+pub const PRESCAN_WITHOUT_POSITIONS: usize = 600;
 /// Data packets whose timing the model detection measures.
 const TIMING_PACKETS: usize = 200;
 
@@ -720,8 +725,10 @@ fn sort_sources(sources: &mut [SensorSource]) {
 fn first_look_at(mut reader: PacketReader<'_>, options: &Options) -> Result<(Detection, Clock)> {
     let path = reader.path().to_path_buf();
     let mut evidence = ClockEvidence::default();
+    let mut prescan = PRESCAN_DATAGRAMS;
     if matches!(reader.container(), crate::capture::Container::Bag(_)) {
         evidence.without_position_channel();
+        prescan = PRESCAN_WITHOUT_POSITIONS;
     }
     let mut first: Option<(u8, ReturnMode, u64, u64)> = None;
     let mut deltas: Vec<i64> = Vec::new();
@@ -769,7 +776,7 @@ fn first_look_at(mut reader: PacketReader<'_>, options: &Options) -> Result<(Det
             }
         }
         let enough_timing = deltas.len() >= TIMING_PACKETS;
-        if (evidence.has_gps() && enough_timing) || seen >= PRESCAN_DATAGRAMS {
+        if (evidence.has_gps() && enough_timing) || seen >= prescan {
             break;
         }
     }
