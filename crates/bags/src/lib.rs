@@ -591,3 +591,49 @@ pub fn inventory(path: &Path) -> Result<(Format, Vec<TopicSpan>)> {
     }
     Ok((bag.format(), out))
 }
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    /// Split parts in split order (`_10` after `_9`); a directory whose storage is compressed as
+    /// a whole is refused saying what to do; one with no storage is not a bag.
+    #[test]
+    fn rosbag2_directories() {
+        let dir = tempfile::tempdir().unwrap();
+        for n in [10, 9, 0] {
+            std::fs::write(dir.path().join(format!("drive_{n}.db3")), b"").unwrap();
+        }
+        std::fs::write(dir.path().join("metadata.yaml"), b"").unwrap();
+        let parts = parts_of(dir.path()).unwrap();
+        let names: Vec<_> = parts
+            .iter()
+            .map(|p| p.file_name().unwrap().to_str().unwrap())
+            .collect();
+        assert_eq!(names, ["drive_0.db3", "drive_9.db3", "drive_10.db3"]);
+
+        let zipped = tempfile::tempdir().unwrap();
+        std::fs::write(zipped.path().join("drive_0.db3.zstd"), b"").unwrap();
+        let e = BagReader::open(zipped.path()).err().unwrap().to_string();
+        assert!(
+            e.contains("compressed as a whole") && e.contains("ros2 bag decompress"),
+            "{e}"
+        );
+        assert_eq!(probe(zipped.path()), None);
+
+        let empty = tempfile::tempdir().unwrap();
+        let e = BagReader::open(empty.path()).err().unwrap().to_string();
+        assert!(e.contains("without .db3 or .mcap files"), "{e}");
+    }
+
+    /// A file of another kind is not a recording, and says what its first bytes were not.
+    #[test]
+    fn other_files_are_not_bags() {
+        let dir = tempfile::tempdir().unwrap();
+        let p = dir.path().join("x.bag");
+        std::fs::write(&p, b"#ROSBAG V1.2\n").unwrap();
+        assert_eq!(probe(&p), None);
+        let e = BagReader::open(&p).err().unwrap().to_string();
+        assert!(e.contains("x.bag") && e.contains("byte offset 0"), "{e}");
+    }
+}
