@@ -47,7 +47,7 @@ pub enum Command {
     /// surface, coverage per primitive) and a trajectory against the simulation's truth.
     Eval(EvalArgs),
     /// Record a live sensor's UDP traffic (data and position packets) to pcapng, with a live
-    /// line of packets/s, lost packets, PPS and GPRMC state; Ctrl-C closes the file.
+    /// line of packets/s, lost packets, gaps, PPS and GPRMC state; Ctrl-C closes the file.
     Record(RecordArgs),
     /// Send a capture's packets over UDP at their recorded pace, as the sensor would (to test
     /// a recorder without a sensor).
@@ -66,7 +66,7 @@ pub struct RecordArgs {
     /// UDP port of position packets.
     #[arg(long, default_value_t = 8308)]
     pub position_port: u16,
-    /// Local IPv4 address to listen on (default: every interface).
+    /// Local IPv4 address to listen on; 0.0.0.0 is every interface.
     #[arg(long, value_name = "IPV4", default_value = "0.0.0.0")]
     pub bind: std::net::Ipv4Addr,
     /// Stop after this many seconds (default: at Ctrl-C).
@@ -75,7 +75,7 @@ pub struct RecordArgs {
     /// Start a new file every this many minutes.
     #[arg(long, value_name = "MINUTES", value_parser = finite)]
     pub split: Option<f64>,
-    /// No live line.
+    /// Nothing on standard error (the JSON summary still goes to standard output).
     #[arg(short, long)]
     pub quiet: bool,
 }
