@@ -5,6 +5,34 @@ use std::process::Command;
 
 use crate::util::{lidarfuse, pcap, real, refused, scratch, text};
 
+/// `--version` names the commit built and the features enabled, on every subcommand too.
+#[test]
+fn version_names_commit_and_features() {
+    for args in [&["--version"][..], &["info", "--version"][..]] {
+        let out = lidarfuse(args);
+        assert!(out.status.success());
+        let v = text(&out.stdout);
+        let rest = v
+            .split_once(" (commit ")
+            .map(|(_, r)| r)
+            .unwrap_or_else(|| panic!("{v}"));
+        let (commit, features) = rest
+            .split_once(", features: ")
+            .unwrap_or_else(|| panic!("{v}"));
+        let hash = commit.trim_end_matches("-modified");
+        assert!(
+            hash == "unknown" || (hash.len() == 12 && hash.bytes().all(|b| b.is_ascii_hexdigit())),
+            "{v}"
+        );
+        let expected = if cfg!(feature = "proj") {
+            "proj)"
+        } else {
+            "none)"
+        };
+        assert_eq!(features.trim_end(), expected, "{v}");
+    }
+}
+
 #[test]
 fn info_text_and_json() {
     let cap = real("mrpt-velodyne/sample_velodyne_vlp16_gps.pcap");
@@ -20,7 +48,8 @@ fn info_text_and_json() {
     let v: serde_json::Value = serde_json::from_slice(&out.stdout).expect("JSON");
     assert_eq!(v["frames"]["total"], 5);
     assert_eq!(v["stats"]["data_packets"], 293);
-    assert_eq!(v["detection"]["model"], "Vlp16");
+    // The name the --model flag takes.
+    assert_eq!(v["detection"]["model"], "vlp16");
 }
 
 #[test]

@@ -10,7 +10,7 @@ use lidarfuse::vlp16::{self, clock::TimeAnchor, Model, SensorFrame};
 
 /// Georeferenced point clouds from a Velodyne capture and GNSS logs.
 #[derive(Debug, Parser)]
-#[command(name = "lidarfuse", version, about, propagate_version = true)]
+#[command(name = "lidarfuse", version = env!("LIDARFUSE_VERSION"), about, propagate_version = true)]
 pub struct Cli {
     /// The subcommand.
     #[command(subcommand)]

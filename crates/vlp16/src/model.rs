@@ -6,8 +6,9 @@
 
 use crate::raw::ReturnMode;
 
-/// A Velodyne sensor model.
+/// A Velodyne sensor model; in JSON by its `--model` name ([`Model::name`]).
 #[derive(Clone, Copy, Debug, PartialEq, Eq, Hash, serde::Serialize)]
+#[serde(rename_all = "kebab-case")]
 pub enum Model {
     /// VLP-16 / Puck LITE (product id 0x22; 0x21 on early firmware): 16 lasers, +-15 degrees.
     Vlp16,
@@ -221,6 +222,16 @@ impl std::str::FromStr for Model {
 #[cfg(test)]
 mod tests {
     use super::*;
+
+    /// JSON names a model as the `--model` flag does, and the flag reads it back.
+    #[test]
+    fn json_names_are_flag_names() {
+        for m in Model::ALL {
+            let json = serde_json::to_string(&m).unwrap();
+            assert_eq!(json, format!("\"{}\"", m.name()));
+            assert_eq!(Model::from_name(m.name()), Some(m));
+        }
+    }
 
     #[test]
     fn timing_tables_fit_their_blocks() {
