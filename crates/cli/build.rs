@@ -1,6 +1,6 @@
 //! Names the build in `lidarfuse --version`: the package version, the git commit it was built
-//! from (`-modified` when tracked files differ from it; `unknown` outside a git checkout, as
-//! from a packaged crate) and the cargo features enabled.
+//! from (`-modified` when tracked files differ from it; `unknown` outside lidarfuse's own git
+//! checkout, as from a packaged crate) and the cargo features enabled.
 
 use std::process::Command;
 
@@ -11,8 +11,32 @@ fn git(args: &[&str]) -> Option<String> {
         .then(|| String::from_utf8_lossy(&out.stdout).trim().to_string())
 }
 
+/// Whether the git checkout around the build is lidarfuse's own (not a repository that
+/// vendors the crate): its top level holds this very crate at `crates/cli`.
+fn own_checkout() -> bool {
+    let (Some(top), Ok(here)) = (
+        git(&["rev-parse", "--show-toplevel"]),
+        std::env::var("CARGO_MANIFEST_DIR"),
+    ) else {
+        return false;
+    };
+    let ours = std::path::Path::new(&top).join("crates/cli");
+    match (
+        ours.canonicalize(),
+        std::path::Path::new(&here).canonicalize(),
+    ) {
+        (Ok(a), Ok(b)) => a == b,
+        _ => false,
+    }
+}
+
 fn main() {
-    let commit = match git(&["rev-parse", "--short=12", "HEAD"]) {
+    let head = if own_checkout() {
+        git(&["rev-parse", "--short=12", "HEAD"])
+    } else {
+        None
+    };
+    let commit = match head {
         Some(c) => {
             let modified = git(&["status", "--porcelain", "--untracked-files=no"])
                 .is_some_and(|s| !s.is_empty());
