@@ -133,6 +133,15 @@ fn lidar_topic_choice() {
     assert!(out.status.success(), "{}", text(&out.stderr));
 }
 
+/// Decodes a capture to its end: `Err` if that panicked, else the decoder's own result.
+fn read_through(path: &Path) -> std::thread::Result<Result<(), lidarfuse::vlp16::Error>> {
+    std::panic::catch_unwind(|| {
+        let mut r = FrameReader::open(path, &Options::default())?;
+        while r.next_frame()?.is_some() {}
+        Ok(())
+    })
+}
+
 /// The bags scripts/make-bags.py writes from the VLP-16 bag.
 fn independent_bags(dir: &Path) -> Vec<PathBuf> {
     let python = std::env::var("LIDARFUSE_PYTHON").expect("LIDARFUSE_PYTHON (./scripts/test)");
@@ -204,11 +213,7 @@ fn damaged_bags_are_named() {
         for (what, b) in cases {
             let path = dir.join(format!("damaged-{name}"));
             std::fs::write(&path, &b).unwrap();
-            let r = std::panic::catch_unwind(|| {
-                let mut r = FrameReader::open(&path, &Options::default())?;
-                while r.next_frame()?.is_some() {}
-                Ok::<_, lidarfuse::vlp16::Error>(())
-            });
+            let r = read_through(&path);
             match r {
                 Err(_) => panic!("{name}, {what}: panicked"),
                 Ok(Err(e)) => {
@@ -233,11 +238,7 @@ fn damaged_bags_are_named() {
         let mut b = bytes.clone();
         b[page * 4096..(page + 1) * 4096].fill(0);
         std::fs::write(&path, &b).unwrap();
-        let r = std::panic::catch_unwind(|| {
-            let mut r = FrameReader::open(&path, &Options::default())?;
-            while r.next_frame()?.is_some() {}
-            Ok::<_, lidarfuse::vlp16::Error>(())
-        });
+        let r = read_through(&path);
         match r {
             Err(_) => panic!("page {page} zeroed: panicked"),
             Ok(Err(e)) => assert!(e.to_string().contains("damaged.db3"), "page {page}: {e}"),
@@ -249,11 +250,7 @@ fn damaged_bags_are_named() {
         ("cut at half", bytes[..bytes.len() / 2].to_vec()),
     ] {
         std::fs::write(&path, &b).unwrap();
-        let r = std::panic::catch_unwind(|| {
-            let mut r = FrameReader::open(&path, &Options::default())?;
-            while r.next_frame()?.is_some() {}
-            Ok::<_, lidarfuse::vlp16::Error>(())
-        });
+        let r = read_through(&path);
         let e = r.unwrap_or_else(|_| panic!("{what}: panicked")).err();
         let e = e
             .unwrap_or_else(|| panic!("{what}: read as sound"))

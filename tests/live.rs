@@ -22,13 +22,22 @@ fn payloads(path: &Path, port: u16) -> Vec<Vec<u8>> {
     out
 }
 
-/// Records on two loopback ports while `replay` sends `capture` there (with `extra` flags);
-/// stops the recorder with SIGINT. Returns the recording and the recorder's JSON summary.
+/// Loopback data and position ports of one recording, `slot` 0..4 of this process: apart from
+/// every other slot's, so that the tests can run at once.
+fn loopback_ports(slot: u16) -> (u16, u16) {
+    let base = 20_000 + (std::process::id() % 2_000) as u16 * 8 + slot * 2;
+    (base, base + 1)
+}
+
+/// Records on two loopback ports (with `record_flags`) while `replay` sends `capture` there
+/// (with `replay_flags`); stops the recorder with SIGINT. Returns the recording and the
+/// recorder's JSON summary.
 fn record_replay(
     dir: &Path,
     capture: &Path,
     ports: (u16, u16),
-    extra: &[&str],
+    record_flags: &[&str],
+    replay_flags: &[&str],
 ) -> (std::path::PathBuf, serde_json::Value) {
     let out = dir.join("rec.pcapng");
     let (data, position) = (ports.0.to_string(), ports.1.to_string());
@@ -42,6 +51,7 @@ fn record_replay(
             "--duration",
             "120",
         ])
+        .args(record_flags)
         .stdout(Stdio::piped())
         .stderr(Stdio::piped())
         .spawn()
@@ -59,10 +69,8 @@ fn record_replay(
         &to,
         "--position-to",
         &position_to,
-        "--speed",
-        "4",
     ];
-    args.extend_from_slice(extra);
+    args.extend_from_slice(replay_flags);
     let sent = lidarfuse(&args);
     assert!(sent.status.success(), "{}", text(&sent.stderr));
     std::thread::sleep(std::time::Duration::from_millis(500));
@@ -82,11 +90,8 @@ fn replayed_capture_is_recorded_back() {
     let dir = scratch("live-replay");
     // mrpt-velodyne/SOURCE.md: 293 data and 57 position packets, PPS locked.
     let capture = real("mrpt-velodyne/sample_velodyne_vlp16_gps.pcap");
-    let ports = (
-        40_000 + (std::process::id() % 10_000) as u16,
-        50_000 + (std::process::id() % 10_000) as u16,
-    );
-    let (out, summary) = record_replay(&dir, &capture, ports, &[]);
+    let ports = loopback_ports(0);
+    let (out, summary) = record_replay(&dir, &capture, ports, &[], &["--speed", "4"]);
     assert_eq!(summary["data_packets"], 293);
     assert_eq!(summary["position_packets"], 57);
     assert_eq!(summary["lost_packets"], 0);
@@ -124,48 +129,8 @@ fn split_recording_holds_every_packet_once() {
     let dir = scratch("live-split");
     // vlp16-veloview-test: 1902 data packets over 2.5 s.
     let capture = real("vlp16-veloview-test/vlp-16-test-90deg-1-50-frames.pcap");
-    let ports = (
-        42_000 + (std::process::id() % 8_000) as u16,
-        52_000 + (std::process::id() % 8_000) as u16,
-    );
-    let out = dir.join("rec.pcapng");
-    let (data, position) = (ports.0.to_string(), ports.1.to_string());
-    let rec = Command::new(env!("CARGO_BIN_EXE_lidarfuse"))
-        .args([
-            "record",
-            "-o",
-            out.to_str().unwrap(),
-            "--bind",
-            "127.0.0.1",
-            "-q",
-        ])
-        .args([
-            "--data-port",
-            &data,
-            "--position-port",
-            &position,
-            "--duration",
-            "4",
-            "--split",
-            "0.02",
-        ])
-        .stdout(Stdio::piped())
-        .spawn()
-        .unwrap();
-    std::thread::sleep(std::time::Duration::from_millis(300));
-    let to = format!("127.0.0.1:{data}");
-    let sent = lidarfuse(&[
-        "replay",
-        capture.to_str().unwrap(),
-        "--to",
-        &to,
-        "--position-to",
-        &format!("127.0.0.1:{position}"),
-    ]);
-    assert!(sent.status.success(), "{}", text(&sent.stderr));
-    let done = rec.wait_with_output().unwrap();
-    assert!(done.status.success());
-    let summary: serde_json::Value = serde_json::from_slice(&done.stdout).unwrap();
+    let ports = loopback_ports(1);
+    let (_, summary) = record_replay(&dir, &capture, ports, &["--split", "0.02"], &[]);
     let files = summary["files"].as_u64().unwrap();
     assert!(files >= 3, "{files} files");
     let mut got = Vec::new();
@@ -184,11 +149,14 @@ fn split_recording_holds_every_packet_once() {
 fn packets_dropped_on_purpose_are_counted_lost() {
     let dir = scratch("live-loss");
     let capture = real("mrpt-velodyne/sample_velodyne_vlp16_gps.pcap");
-    let ports = (
-        41_000 + (std::process::id() % 9_000) as u16,
-        51_000 + (std::process::id() % 9_000) as u16,
+    let ports = loopback_ports(2);
+    let (out, summary) = record_replay(
+        &dir,
+        &capture,
+        ports,
+        &[],
+        &["--speed", "4", "--drop-every", "10"],
     );
-    let (out, summary) = record_replay(&dir, &capture, ports, &["--drop-every", "10"]);
     // 293 data packets, every 10th left out: 29, each a step of two periods in the sensor clock.
     assert_eq!(summary["data_packets"], 293 - 29);
     assert_eq!(summary["lost_packets"], 29);
@@ -206,7 +174,7 @@ fn packets_dropped_on_purpose_are_counted_lost() {
     // the rosbag2 recording itself.
     let dir = scratch("live-fov");
     let capture = real("nebula-velodyne/vlp32/1713492677464078412");
-    let (_, summary) = record_replay(&dir, &capture, (ports.0 + 1, ports.1 + 1), &[]);
+    let (_, summary) = record_replay(&dir, &capture, loopback_ports(3), &[], &["--speed", "4"]);
     assert_eq!(summary["data_packets"], 379);
     assert_eq!(summary["lost_packets"], 0);
     assert_eq!(summary["gaps"], 4);

@@ -32,6 +32,7 @@
 //! ```
 
 mod error;
+mod file;
 mod mcap;
 mod merge;
 pub mod msg;
@@ -102,6 +103,23 @@ impl Topic {
             },
             messages: None,
         }
+    }
+
+    /// The number of topic `name` in a source's `topics`, added (and wanted) if it is new: the
+    /// channels or connections of one topic share it.
+    pub(crate) fn add(
+        topics: &mut Vec<Topic>,
+        wanted: &mut Vec<bool>,
+        name: &str,
+        type_name: &str,
+        encoding: &str,
+    ) -> usize {
+        if let Some(t) = topics.iter().position(|t| t.name == name) {
+            return t;
+        }
+        topics.push(Topic::new(name, type_name, encoding));
+        wanted.push(true);
+        topics.len() - 1
     }
 
     /// The encoding, taking an unknown one as CDR (whose header is checked when read).

@@ -6,14 +6,14 @@
 //! log-time order ([`crate::merge`]); message bytes are lent out of the decompressed chunk.
 
 use std::collections::HashMap;
-use std::fs::File;
-use std::io::{Read, Seek, SeekFrom};
-use std::path::{Path, PathBuf};
+use std::io::{Read, Seek};
+use std::path::Path;
 
 use mcap::records::{op, Record};
 use mcap::sans_io::summary_reader::{SummaryReadEvent, SummaryReader};
 
 use crate::error::{Error, Result};
+use crate::file::BagFile;
 use crate::merge::{ChunkRef, Chunks, Entry, Slot};
 use crate::{Place, Topic};
 
@@ -37,9 +37,7 @@ pub(crate) struct Stored {
 
 /// An MCAP file being read.
 pub(crate) struct McapSource {
-    path: PathBuf,
-    file: File,
-    file_len: u64,
+    f: BagFile,
     /// Channel id to the source's topic number.
     channels: HashMap<u16, usize>,
     /// Schema id to type name.
@@ -57,16 +55,10 @@ pub(crate) struct McapSource {
 impl McapSource {
     /// Opens the file and finds its topics and chunks.
     pub(crate) fn open(path: &Path) -> Result<(Self, Vec<ChunkRef<Stored>>)> {
-        let io = |source| Error::Io {
-            path: path.to_path_buf(),
-            source,
-        };
-        let file = File::open(path).map_err(io)?;
-        let file_len = file.metadata().map_err(io)?.len();
+        let f = BagFile::open(path)?;
+        let file_len = f.len;
         let mut s = McapSource {
-            path: path.to_path_buf(),
-            file,
-            file_len,
+            f,
             channels: HashMap::new(),
             schemas: HashMap::new(),
             topics: Vec::new(),
@@ -102,7 +94,7 @@ impl McapSource {
                 let mut chunks = Vec::new();
                 for c in &sum.chunk_indexes {
                     if c.chunk_start_offset.saturating_add(c.chunk_length) > file_len {
-                        return Err(s.damaged(
+                        return Err(s.f.damaged(
                             "chunk index",
                             c.chunk_start_offset,
                             format!(
@@ -128,15 +120,6 @@ impl McapSource {
         Ok((s, chunks))
     }
 
-    fn damaged(&self, record: &str, offset: u64, reason: impl Into<String>) -> Error {
-        Error::Damaged {
-            path: self.path.clone(),
-            record: record.into(),
-            offset,
-            reason: reason.into(),
-        }
-    }
-
     /// The summary section through the `mcap` crate, or `None` (no summary, or a damaged end:
     /// the data section is then walked instead).
     fn summary(&mut self) -> Option<mcap::Summary> {
@@ -144,11 +127,11 @@ impl McapSource {
         while let Some(event) = reader.next_event() {
             match event.ok()? {
                 SummaryReadEvent::ReadRequest(need) => {
-                    let n = self.file.read(reader.insert(need)).ok()?;
+                    let n = self.f.file.read(reader.insert(need)).ok()?;
                     reader.notify_read(n);
                 }
                 SummaryReadEvent::SeekRequest(to) => {
-                    let at = self.file.seek(to).ok()?;
+                    let at = self.f.file.seek(to).ok()?;
                     reader.notify_seeked(at);
                 }
             }
@@ -162,14 +145,13 @@ impl McapSource {
             return;
         }
         let type_name = self.schemas.get(&schema_id).cloned().unwrap_or_default();
-        let t = match self.topics.iter().position(|t| t.name == topic) {
-            Some(t) => t,
-            None => {
-                self.topics.push(Topic::new(topic, &type_name, encoding));
-                self.wanted.push(true);
-                self.topics.len() - 1
-            }
-        };
+        let t = Topic::add(
+            &mut self.topics,
+            &mut self.wanted,
+            topic,
+            &type_name,
+            encoding,
+        );
         self.channels.insert(id, t);
     }
 
@@ -180,13 +162,13 @@ impl McapSource {
         let mut pos = MAGIC.len() as u64;
         let mut loose: Option<(u64, u64, i64)> = None;
         let mut head = [0u8; 9 + 26];
-        while pos + 9 <= self.file_len {
-            self.read_at(pos, &mut head[..9], "record")?;
+        while pos + 9 <= self.f.len {
+            self.f.read_at(pos, &mut head[..9], "record")?;
             let opcode = head[0];
             let len = u64::from_le_bytes(head[1..9].try_into().expect("8 bytes"));
             let end = pos.checked_add(9).and_then(|p| p.checked_add(len));
-            let Some(end) = end.filter(|&e| e <= self.file_len) else {
-                return Err(self.damaged(
+            let Some(end) = end.filter(|&e| e <= self.f.len) else {
+                return Err(self.f.damaged(
                     "record",
                     pos,
                     format!("opcode {opcode:#04x} claims {len} bytes, past the end of the file"),
@@ -218,14 +200,14 @@ impl McapSource {
                     let mut t = i64::MAX;
                     if opcode == op::MESSAGE {
                         let n = (len as usize).min(26);
-                        self.read_at(pos + 9, &mut head[9..9 + n], "message")?;
+                        self.f.read_at(pos + 9, &mut head[9..9 + n], "message")?;
                         if n >= 22 {
                             t = u64::from_le_bytes(head[15..23].try_into().expect("8 bytes"))
                                 as i64;
                         }
                     } else {
                         let mut body = vec![0; len as usize];
-                        self.read_at(pos + 9, &mut body, "record")?;
+                        self.f.read_at(pos + 9, &mut body, "record")?;
                         self.record(opcode, &body, pos)?;
                     }
                     let (a, _, t0) = loose.unwrap_or((pos, end, i64::MAX));
@@ -253,22 +235,6 @@ impl McapSource {
         }
     }
 
-    fn read_at(&mut self, at: u64, buf: &mut [u8], record: &str) -> Result<()> {
-        let r = self
-            .file
-            .seek(SeekFrom::Start(at))
-            .and_then(|_| self.file.read_exact(buf));
-        r.map_err(|e| match e.kind() {
-            std::io::ErrorKind::UnexpectedEof => {
-                self.damaged(record, at, "the file ends inside the record")
-            }
-            _ => Error::Io {
-                path: self.path.clone(),
-                source: e,
-            },
-        })
-    }
-
     /// A schema or channel record; others are ignored.
     fn record(&mut self, opcode: u8, body: &[u8], at: u64) -> Result<()> {
         if opcode != op::SCHEMA && opcode != op::CHANNEL {
@@ -282,7 +248,7 @@ impl McapSource {
                 self.channel(c.id, c.schema_id, &c.topic, &c.message_encoding)
             }
             Ok(_) => {}
-            Err(e) => return Err(self.damaged("record", at, e.to_string())),
+            Err(e) => return Err(self.f.damaged("record", at, e.to_string())),
         }
         Ok(())
     }
@@ -294,11 +260,13 @@ impl McapSource {
         slot.loose = c.what.loose;
         let mut raw = std::mem::take(&mut self.raw);
         if c.what.length > MAX_CHUNK {
-            return Err(self.damaged("chunk", at, format!("{} bytes long", c.what.length)));
+            return Err(self
+                .f
+                .damaged("chunk", at, format!("{} bytes long", c.what.length)));
         }
         raw.resize(c.what.length as usize, 0);
         let start = if c.what.loose { at } else { at + 9 };
-        let r = self.read_at(start, &mut raw, "chunk");
+        let r = self.f.read_at(start, &mut raw, "chunk");
         let r = r.and_then(|()| {
             if c.what.loose {
                 slot.buf.clear();
@@ -319,7 +287,7 @@ impl McapSource {
     /// The chunk record's header, then its records decompressed into `out`.
     fn decompress(&mut self, at: u64, raw: &[u8], out: &mut Vec<u8>) -> Result<()> {
         let bad = |reason: String| Error::Damaged {
-            path: self.path.clone(),
+            path: self.f.path.clone(),
             record: "chunk".into(),
             offset: at,
             reason,
@@ -405,7 +373,7 @@ impl McapSource {
         let result = (|| {
             while pos < buf.len() {
                 let head = buf.get(pos..pos + 9).ok_or_else(|| {
-                    self.damaged(
+                    self.f.damaged(
                         "chunk",
                         chunk,
                         format!("records end inside a record header ({})", place(pos)),
@@ -418,7 +386,7 @@ impl McapSource {
                     .ok()
                     .and_then(|l| buf.get(body_start..body_start.checked_add(l)?))
                     .ok_or_else(|| {
-                        self.damaged(
+                        self.f.damaged(
                             "chunk",
                             chunk,
                             format!(
@@ -429,7 +397,7 @@ impl McapSource {
                     })?;
                 if opcode == op::MESSAGE {
                     if body.len() < 22 {
-                        return Err(self.damaged(
+                        return Err(self.f.damaged(
                             "chunk",
                             chunk,
                             format!("a message record of {} bytes ({})", body.len(), place(pos)),
@@ -438,7 +406,7 @@ impl McapSource {
                     let channel = u16::from_le_bytes([body[0], body[1]]);
                     let time = u64::from_le_bytes(body[6..14].try_into().expect("8 bytes"));
                     let Some(&topic) = self.channels.get(&channel) else {
-                        return Err(self.damaged(
+                        return Err(self.f.damaged(
                             "chunk",
                             chunk,
                             format!("a message on channel {channel}, which no channel record defines ({})", place(pos)),

@@ -6,11 +6,11 @@
 //! reindex`) is walked once instead. Chunks are merged in log-time order ([`crate::merge`]).
 
 use std::collections::HashMap;
-use std::fs::File;
-use std::io::{Read, Seek, SeekFrom};
-use std::path::{Path, PathBuf};
+use std::io::Read;
+use std::path::Path;
 
-use crate::error::{Error, Result};
+use crate::error::Result;
+use crate::file::BagFile;
 use crate::merge::{ChunkRef, Chunks, Entry, Slot};
 use crate::{Place, Topic};
 
@@ -117,9 +117,7 @@ fn record_in(b: &[u8]) -> std::result::Result<(Fields<'_>, &[u8], usize), String
 
 /// A ROS 1 bag being read.
 pub(crate) struct Ros1Source {
-    path: PathBuf,
-    file: File,
-    file_len: u64,
+    f: BagFile,
     /// Connection id to the source's topic number.
     connections: HashMap<u32, usize>,
     pub(crate) topics: Vec<Topic>,
@@ -134,16 +132,10 @@ pub(crate) struct Ros1Source {
 impl Ros1Source {
     /// Opens the bag and finds its topics and chunks.
     pub(crate) fn open(path: &Path) -> Result<(Self, Vec<ChunkRef<u64>>)> {
-        let io = |source| Error::Io {
-            path: path.to_path_buf(),
-            source,
-        };
-        let file = File::open(path).map_err(io)?;
-        let file_len = file.metadata().map_err(io)?.len();
+        let f = BagFile::open(path)?;
+        let file_len = f.len;
         let mut s = Ros1Source {
-            path: path.to_path_buf(),
-            file,
-            file_len,
+            f,
             connections: HashMap::new(),
             topics: Vec::new(),
             wanted: Vec::new(),
@@ -154,14 +146,14 @@ impl Ros1Source {
         let at = MAGIC.len() as u64;
         let (buf, _) = s.read_record(at, "bag header")?;
         let (index_pos, chunk_count) = {
-            let (f, _, _) = record_in(&buf).map_err(|r| s.damaged("bag header", at, r))?;
+            let (f, _, _) = record_in(&buf).map_err(|r| s.f.damaged("bag header", at, r))?;
             let head = (|| {
                 if f.op()? != OP_BAG_HEADER {
                     return Err("the first record is not a bag header".to_string());
                 }
                 Ok((f.u64("index_pos")?, f.u32("chunk_count")?))
             })();
-            head.map_err(|r| s.damaged("bag header", at, r))?
+            head.map_err(|r| s.f.damaged("bag header", at, r))?
         };
         let chunks = if index_pos > at && index_pos < file_len {
             s.indexed = true;
@@ -173,53 +165,28 @@ impl Ros1Source {
         Ok((s, chunks))
     }
 
-    fn damaged(&self, record: &str, offset: u64, reason: impl Into<String>) -> Error {
-        Error::Damaged {
-            path: self.path.clone(),
-            record: record.into(),
-            offset,
-            reason: reason.into(),
-        }
-    }
-
     /// Reads the whole record at `at`; returns its bytes and the offset after it.
     fn read_record(&mut self, at: u64, what: &str) -> Result<(Vec<u8>, u64)> {
         let mut lens = [0u8; 4];
-        self.read_at(at, &mut lens, what)?;
+        self.f.read_at(at, &mut lens, what)?;
         let hlen = u64::from(u32::from_le_bytes(lens));
-        self.read_at(at + 4 + hlen, &mut lens, what)?;
+        self.f.read_at(at + 4 + hlen, &mut lens, what)?;
         let dlen = u64::from(u32::from_le_bytes(lens));
         let total = 8 + hlen + dlen;
-        if at + total > self.file_len || total > MAX_RECORD {
-            return Err(self.damaged(
+        if at + total > self.f.len || total > MAX_RECORD {
+            return Err(self.f.damaged(
                 what,
                 at,
                 format!(
                     "a record of {total} bytes runs past the end of the {}-byte file",
-                    self.file_len
+                    self.f.len
                 ),
             ));
         }
         let mut buf = std::mem::take(&mut self.raw);
         buf.resize(total as usize, 0);
-        self.read_at(at, &mut buf, what)?;
+        self.f.read_at(at, &mut buf, what)?;
         Ok((buf, at + total))
-    }
-
-    fn read_at(&mut self, at: u64, buf: &mut [u8], what: &str) -> Result<()> {
-        let r = self
-            .file
-            .seek(SeekFrom::Start(at))
-            .and_then(|_| self.file.read_exact(buf));
-        r.map_err(|e| match e.kind() {
-            std::io::ErrorKind::UnexpectedEof => {
-                self.damaged(what, at, "the file ends inside the record")
-            }
-            _ => Error::Io {
-                path: self.path.clone(),
-                source: e,
-            },
-        })
     }
 
     /// Registers a connection from its header fields and connection header.
@@ -231,14 +198,7 @@ impl Ros1Source {
         let topic = f.str("topic")?;
         let conn_header = Fields::parse(data)?;
         let type_name = conn_header.str("type")?;
-        let t = match self.topics.iter().position(|t| t.name == topic) {
-            Some(t) => t,
-            None => {
-                self.topics.push(Topic::new(topic, type_name, "ros1"));
-                self.wanted.push(true);
-                self.topics.len() - 1
-            }
-        };
+        let t = Topic::add(&mut self.topics, &mut self.wanted, topic, type_name, "ros1");
         self.connections.insert(conn, t);
         Ok(())
     }
@@ -246,7 +206,7 @@ impl Ros1Source {
     /// The index section: connection records, then chunk-info records.
     fn index(&mut self, mut at: u64, chunk_count: u32) -> Result<Vec<ChunkRef<u64>>> {
         let mut chunks = Vec::new();
-        while at < self.file_len {
+        while at < self.f.len {
             let (buf, next) = self.read_record(at, "index record")?;
             let r = (|| {
                 let (f, data, _) = record_in(&buf)?;
@@ -254,7 +214,7 @@ impl Ros1Source {
                     OP_CONNECTION => self.connection(&f, data)?,
                     OP_CHUNK_INFO => {
                         let pos = f.u64("chunk_pos")?;
-                        if pos >= self.file_len {
+                        if pos >= self.f.len {
                             return Err(format!(
                                 "names a chunk at byte {pos}, past the end of the file"
                             ));
@@ -278,11 +238,11 @@ impl Ros1Source {
                 Ok(())
             })();
             self.raw = buf;
-            r.map_err(|reason| self.damaged("index record", at, reason))?;
+            r.map_err(|reason| self.f.damaged("index record", at, reason))?;
             at = next;
         }
         if chunks.len() != chunk_count as usize {
-            return Err(self.damaged(
+            return Err(self.f.damaged(
                 "bag header",
                 MAGIC.len() as u64,
                 format!(
@@ -298,11 +258,11 @@ impl Ros1Source {
     /// first time.
     fn scan(&mut self, mut at: u64) -> Result<Vec<ChunkRef<u64>>> {
         let mut chunks = Vec::new();
-        while at < self.file_len {
+        while at < self.f.len {
             let (buf, next) = self.read_record(at, "record")?;
             let op = record_in(&buf)
                 .and_then(|(f, _, _)| f.op())
-                .map_err(|r| self.damaged("record", at, r))?;
+                .map_err(|r| self.f.damaged("record", at, r))?;
             self.raw = buf;
             if op == OP_CHUNK {
                 let c = ChunkRef {
@@ -361,11 +321,11 @@ impl Ros1Source {
             Ok(())
         })();
         self.raw = buf;
-        r.map_err(|reason| self.damaged("chunk", at, reason))?;
+        r.map_err(|reason| self.f.damaged("chunk", at, reason))?;
         let records = std::mem::take(&mut slot.buf);
         let r = self.index_chunk(&records, slot);
         slot.buf = records;
-        r.map_err(|reason| self.damaged("chunk", at, reason))?;
+        r.map_err(|reason| self.f.damaged("chunk", at, reason))?;
         slot.sort();
         Ok(())
     }
