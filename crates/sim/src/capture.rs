@@ -6,6 +6,8 @@
 use std::io::{self, Write};
 use std::net::SocketAddrV4;
 
+use vlp16::capture::write::{PcapngWriter, Resolution};
+
 use rayon::prelude::*;
 use serde::{Deserialize, Serialize};
 use timebase::{UtcTime, MICROS_PER_HOUR};
@@ -88,14 +90,14 @@ pub fn write_capture(
     seed: u64,
 ) -> io::Result<CaptureSummary> {
     let mut summary = CaptureSummary::default();
-    header(w, opts.format)?;
+    let mut out = Sink::new(w, opts.format)?;
     let period = lidar.packet_period_ns();
     let mut frame = Vec::with_capacity(1300);
     each_packet(lidar, start, |k, sent, p| {
         if let Some(p) = p {
             let host = host_time(sent, opts, seed, 2 * k);
             udp_frame(&mut frame, DATA_PORT, &p[..]);
-            record(w, opts.format, host, &frame)?;
+            out.frame(host, &frame)?;
             summary.data_packets += 1;
         } else {
             summary.lost_packets += 1;
@@ -105,7 +107,7 @@ pub fn write_capture(
             let payload = position_packet(sent, antenna(t_s));
             let host = host_time(sent, opts, seed, 2 * k + 1);
             udp_frame(&mut frame, POSITION_PORT, &payload);
-            record(w, opts.format, host, &frame)?;
+            out.frame(host, &frame)?;
             summary.position_packets += 1;
         }
         Ok(())
@@ -277,78 +279,48 @@ fn udp_frame(out: &mut Vec<u8>, port: u16, payload: &[u8]) {
     vlp16::capture::write::udp_frame(out, from, to, payload);
 }
 
-fn header(w: &mut impl Write, f: CaptureFormat) -> io::Result<()> {
-    match f {
-        CaptureFormat::Pcap => {
-            w.write_all(&0xA1B2_C3D4u32.to_le_bytes())?;
-            w.write_all(&2u16.to_le_bytes())?;
-            w.write_all(&4u16.to_le_bytes())?;
-            w.write_all(&[0; 8])?;
-            w.write_all(&65_535u32.to_le_bytes())?;
-            w.write_all(&1u32.to_le_bytes())
-        }
-        CaptureFormat::Pcapng => {
-            // Section header block.
-            let shb: [u32; 7] = [
-                0x0A0D_0D0A,
-                28,
-                0x1A2B_3C4D,
-                1,
-                0xFFFF_FFFF,
-                0xFFFF_FFFF,
-                28,
-            ];
-            let mut b = Vec::new();
-            b.extend_from_slice(&shb[0].to_le_bytes());
-            b.extend_from_slice(&shb[1].to_le_bytes());
-            b.extend_from_slice(&shb[2].to_le_bytes());
-            b.extend_from_slice(&1u16.to_le_bytes());
-            b.extend_from_slice(&0u16.to_le_bytes());
-            b.extend_from_slice(&u64::MAX.to_le_bytes());
-            b.extend_from_slice(&28u32.to_le_bytes());
-            w.write_all(&b)?;
-            // Interface description block: Ethernet, default microsecond resolution.
-            let mut i = Vec::new();
-            i.extend_from_slice(&1u32.to_le_bytes());
-            i.extend_from_slice(&20u32.to_le_bytes());
-            i.extend_from_slice(&1u16.to_le_bytes());
-            i.extend_from_slice(&0u16.to_le_bytes());
-            i.extend_from_slice(&65_535u32.to_le_bytes());
-            i.extend_from_slice(&20u32.to_le_bytes());
-            w.write_all(&i)
-        }
-        CaptureFormat::Mcap => Err(io::Error::other(
-            "an MCAP recording is written by write_bag",
-        )),
-    }
+/// Where the frames go: a classic pcap (microseconds) written here, or pcapng through
+/// vlp16's writer (microsecond interface, as tcpdump writes).
+enum Sink<'w, W: Write> {
+    Pcap(&'w mut W),
+    Pcapng(PcapngWriter<&'w mut W>),
 }
 
-fn record(w: &mut impl Write, f: CaptureFormat, t: UtcTime, frame: &[u8]) -> io::Result<()> {
-    let us = t.as_nanos().div_euclid(1000);
-    match f {
-        CaptureFormat::Pcap => {
-            w.write_all(&(us.div_euclid(1_000_000) as u32).to_le_bytes())?;
-            w.write_all(&(us.rem_euclid(1_000_000) as u32).to_le_bytes())?;
-            w.write_all(&(frame.len() as u32).to_le_bytes())?;
-            w.write_all(&(frame.len() as u32).to_le_bytes())?;
-            w.write_all(frame)
+impl<'w, W: Write> Sink<'w, W> {
+    /// Writes the file header.
+    fn new(w: &'w mut W, f: CaptureFormat) -> io::Result<Self> {
+        match f {
+            CaptureFormat::Pcap => {
+                w.write_all(&0xA1B2_C3D4u32.to_le_bytes())?;
+                w.write_all(&2u16.to_le_bytes())?;
+                w.write_all(&4u16.to_le_bytes())?;
+                w.write_all(&[0; 8])?;
+                w.write_all(&65_535u32.to_le_bytes())?;
+                w.write_all(&1u32.to_le_bytes())?;
+                Ok(Sink::Pcap(w))
+            }
+            CaptureFormat::Pcapng => Ok(Sink::Pcapng(PcapngWriter::with_resolution(
+                w,
+                Resolution::Micros,
+            )?)),
+            CaptureFormat::Mcap => Err(io::Error::other(
+                "an MCAP recording is written by write_bag",
+            )),
         }
-        CaptureFormat::Pcapng => {
-            let pad = (4 - frame.len() % 4) % 4;
-            let len = 32 + frame.len() + pad;
-            w.write_all(&6u32.to_le_bytes())?;
-            w.write_all(&(len as u32).to_le_bytes())?;
-            w.write_all(&0u32.to_le_bytes())?;
-            w.write_all(&((us as u64 >> 32) as u32).to_le_bytes())?;
-            w.write_all(&(us as u64 as u32).to_le_bytes())?;
-            w.write_all(&(frame.len() as u32).to_le_bytes())?;
-            w.write_all(&(frame.len() as u32).to_le_bytes())?;
-            w.write_all(frame)?;
-            w.write_all(&[0u8; 3][..pad])?;
-            w.write_all(&(len as u32).to_le_bytes())
+    }
+
+    /// Writes one frame captured at `t` (UTC, to the microsecond).
+    fn frame(&mut self, t: UtcTime, frame: &[u8]) -> io::Result<()> {
+        match self {
+            Sink::Pcap(w) => {
+                let us = t.as_nanos().div_euclid(1000);
+                w.write_all(&(us.div_euclid(1_000_000) as u32).to_le_bytes())?;
+                w.write_all(&(us.rem_euclid(1_000_000) as u32).to_le_bytes())?;
+                w.write_all(&(frame.len() as u32).to_le_bytes())?;
+                w.write_all(&(frame.len() as u32).to_le_bytes())?;
+                w.write_all(frame)
+            }
+            Sink::Pcapng(w) => w.frame(t, frame),
         }
-        CaptureFormat::Mcap => Err(io::Error::other(
-            "an MCAP recording is written by write_bag",
-        )),
     }
 }

@@ -57,16 +57,31 @@ pub fn ipv4_checksum(h: &[u8]) -> u16 {
     !(s as u16)
 }
 
-/// A pcapng file being written: a section header, one Ethernet interface with nanosecond
-/// timestamps (`if_tsresol` 9), then one Enhanced Packet Block per frame.
+/// The timestamp unit of a pcapng interface.
+#[derive(Clone, Copy, Debug, PartialEq, Eq)]
+pub enum Resolution {
+    /// Nanoseconds (`if_tsresol` 9), as the recorder writes.
+    Nanos,
+    /// Microseconds, pcapng's default (no option), as tcpdump writes.
+    Micros,
+}
+
+/// A pcapng file being written: a section header, one Ethernet interface (nanosecond
+/// timestamps unless told), then one Enhanced Packet Block per frame.
 pub struct PcapngWriter<W: Write> {
     w: W,
     frames: u64,
+    resolution: Resolution,
 }
 
 impl<W: Write> PcapngWriter<W> {
-    /// Writes the section header and interface description.
-    pub fn new(mut w: W) -> io::Result<Self> {
+    /// Writes the section header and an interface with nanosecond timestamps.
+    pub fn new(w: W) -> io::Result<Self> {
+        PcapngWriter::with_resolution(w, Resolution::Nanos)
+    }
+
+    /// Writes the section header and an interface with timestamps of `resolution`.
+    pub fn with_resolution(mut w: W, resolution: Resolution) -> io::Result<Self> {
         let mut b = Vec::with_capacity(60);
         // Section header block: byte-order magic, version 1.0, section length unknown.
         b.extend_from_slice(&0x0A0D_0D0Au32.to_le_bytes());
@@ -76,31 +91,46 @@ impl<W: Write> PcapngWriter<W> {
         b.extend_from_slice(&0u16.to_le_bytes());
         b.extend_from_slice(&u64::MAX.to_le_bytes());
         b.extend_from_slice(&28u32.to_le_bytes());
-        // Interface description block: Ethernet, snaplen 65535, if_tsresol = 9 (ns).
+        // Interface description block: Ethernet, snaplen 65535, then if_tsresol = 9 (ns) and
+        // the end of options, or no options (us).
+        let len: u32 = match resolution {
+            Resolution::Nanos => 32,
+            Resolution::Micros => 20,
+        };
         b.extend_from_slice(&1u32.to_le_bytes());
-        b.extend_from_slice(&32u32.to_le_bytes());
+        b.extend_from_slice(&len.to_le_bytes());
         b.extend_from_slice(&1u16.to_le_bytes());
         b.extend_from_slice(&0u16.to_le_bytes());
         b.extend_from_slice(&65_535u32.to_le_bytes());
-        b.extend_from_slice(&9u16.to_le_bytes());
-        b.extend_from_slice(&1u16.to_le_bytes());
-        b.extend_from_slice(&[9, 0, 0, 0]);
-        b.extend_from_slice(&[0, 0, 0, 0]);
-        b.extend_from_slice(&32u32.to_le_bytes());
+        if resolution == Resolution::Nanos {
+            b.extend_from_slice(&9u16.to_le_bytes());
+            b.extend_from_slice(&1u16.to_le_bytes());
+            b.extend_from_slice(&[9, 0, 0, 0]);
+            b.extend_from_slice(&[0, 0, 0, 0]);
+        }
+        b.extend_from_slice(&len.to_le_bytes());
         w.write_all(&b)?;
-        Ok(PcapngWriter { w, frames: 0 })
+        Ok(PcapngWriter {
+            w,
+            frames: 0,
+            resolution,
+        })
     }
 
     /// Writes one frame captured at `time` (UTC).
     pub fn frame(&mut self, time: UtcTime, frame: &[u8]) -> io::Result<()> {
         let pad = (4 - frame.len() % 4) % 4;
         let len = 32 + frame.len() + pad;
-        let ns = time.as_nanos().max(0) as u64;
+        let ts = match self.resolution {
+            Resolution::Nanos => time.as_nanos(),
+            Resolution::Micros => time.as_nanos().div_euclid(1000),
+        };
+        let ts = ts.max(0) as u64;
         let mut h = [0u8; 28];
         h[..4].copy_from_slice(&6u32.to_le_bytes());
         h[4..8].copy_from_slice(&(len as u32).to_le_bytes());
-        h[12..16].copy_from_slice(&((ns >> 32) as u32).to_le_bytes());
-        h[16..20].copy_from_slice(&(ns as u32).to_le_bytes());
+        h[12..16].copy_from_slice(&((ts >> 32) as u32).to_le_bytes());
+        h[16..20].copy_from_slice(&(ts as u32).to_le_bytes());
         h[20..24].copy_from_slice(&(frame.len() as u32).to_le_bytes());
         h[24..28].copy_from_slice(&(frame.len() as u32).to_le_bytes());
         self.w.write_all(&h)?;
