@@ -15,6 +15,7 @@ mod gnss_formats;
 mod gnss_real;
 mod gnss_synthetic;
 mod las_output;
+mod layout;
 mod live;
 mod process;
 mod report_page;

@@ -13,17 +13,17 @@
 //! * **Errors.** Every [`Error`] names the file; damage names the record and its byte offset.
 //!
 //! ```
-//! # fn main() -> Result<(), bags::Error> {
+//! # fn main() -> Result<(), lidarfuse_bags::Error> {
 //! # let path = std::path::Path::new(concat!(env!("CARGO_MANIFEST_DIR"),
 //! #     "/../../../shared/data/real/nebula-velodyne/vlp16/1673400471837873222"));
 //! # if !path.exists() { return Ok(()); }
-//! let mut bag = bags::BagReader::open(path)?;
-//! let lidar = bag.choose(None, bags::msg::Kind::is_lidar, "LiDAR", "--lidar-topic")?;
+//! let mut bag = lidarfuse_bags::BagReader::open(path)?;
+//! let lidar = bag.choose(None, lidarfuse_bags::msg::Kind::is_lidar, "LiDAR", "--lidar-topic")?;
 //! assert_eq!(bag.topics()[lidar[0]].name, "/velodyne_packets");
 //! bag.select(&lidar);
 //! let mut packets = 0;
 //! while let Some(m) = bag.next_message()? {
-//!     let (mut scan, _) = bags::msg::ScanCursor::new(m.data, m.topic.encoding_or_cdr(), m.topic.kind)
+//!     let (mut scan, _) = lidarfuse_bags::msg::ScanCursor::new(m.data, m.topic.encoding_or_cdr(), m.topic.kind)
 //!         .map_err(|e| bag.message_error(e))?;
 //!     packets += scan.left();
 //! }
@@ -243,7 +243,7 @@ impl Source {
 /// recording, by its storage files), or `None`.
 ///
 /// ```
-/// assert_eq!(bags::probe(std::path::Path::new("Cargo.toml")), None);
+/// assert_eq!(lidarfuse_bags::probe(std::path::Path::new("Cargo.toml")), None);
 /// ```
 pub fn probe(path: &Path) -> Option<Format> {
     let dir = if path.is_dir() {
@@ -585,8 +585,8 @@ pub struct TopicSpan {
 /// # let path = std::path::Path::new(concat!(env!("CARGO_MANIFEST_DIR"),
 /// #     "/../../../shared/data/real/nebula-velodyne/vlp32/1713492677464078412"));
 /// # if !path.exists() { return; }
-/// let (format, topics) = bags::inventory(path).unwrap();
-/// assert_eq!(format, bags::Format::Rosbag2Sqlite);
+/// let (format, topics) = lidarfuse_bags::inventory(path).unwrap();
+/// assert_eq!(format, lidarfuse_bags::Format::Rosbag2Sqlite);
 /// assert_eq!(topics[0].messages, 5);
 /// ```
 pub fn inventory(path: &Path) -> Result<(Format, Vec<TopicSpan>)> {

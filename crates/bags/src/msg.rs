@@ -48,7 +48,7 @@ impl Kind {
     /// The kind of a type name, ROS 2 (`pkg/msg/Type`) or ROS 1 (`pkg/Type`) spelling.
     ///
     /// ```
-    /// use bags::msg::Kind;
+    /// use lidarfuse_bags::msg::Kind;
     /// assert_eq!(Kind::of_type("velodyne_msgs/VelodyneScan"), Kind::VelodyneScan);
     /// assert_eq!(Kind::of_type("sensor_msgs/msg/NavSatFix"), Kind::NavSatFix);
     /// assert_eq!(Kind::of_type("std_msgs/msg/String"), Kind::Other);
@@ -95,8 +95,8 @@ pub struct Packet<'a> {
 /// [`ScanCursor::next`] is given the message bytes again.
 ///
 /// ```
-/// use bags::msg::{self, Kind, ScanCursor};
-/// use bags::Encoding;
+/// use lidarfuse_bags::msg::{self, Kind, ScanCursor};
+/// use lidarfuse_bags::Encoding;
 /// let packet = [7u8; msg::VELODYNE_PACKET_LEN];
 /// let bytes = msg::encode_scan(Encoding::Cdr, 1_000_000_000, "velodyne", &[(1_000_000_000, &packet[..])]);
 /// let (mut cursor, stamp) = ScanCursor::new(&bytes, Encoding::Cdr, Kind::VelodyneScan).unwrap();

@@ -21,8 +21,8 @@ pub struct TopicId(u16);
 /// Writes an MCAP recording of CDR messages.
 ///
 /// ```
-/// use bags::msg::{self, Kind};
-/// use bags::{BagWriter, Encoding};
+/// use lidarfuse_bags::msg::{self, Kind};
+/// use lidarfuse_bags::{BagWriter, Encoding};
 /// let mut out = std::io::Cursor::new(Vec::new());
 /// let mut w = BagWriter::new(&mut out).unwrap();
 /// let topic = w.topic("/nmea_sentence", Kind::NmeaSentence).unwrap();

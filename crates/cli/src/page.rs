@@ -5,8 +5,8 @@
 
 use std::fmt::Write;
 
-use lidarfuse::fusion::pipeline::StageReport;
-use lidarfuse::fusion::verdict::{Verdict, SURVEY_GRADE_M};
+use lidarfuse::fusion::report::StageReport;
+use lidarfuse::fusion::report::{Verdict, SURVEY_GRADE_M};
 use lidarfuse::gnss::{RtkState, RtkStates, Sample};
 
 /// What the page shows.
@@ -137,7 +137,7 @@ pub fn html(p: &Page<'_>) -> String {
 fn shares_table<'a>(
     h: &mut String,
     what: &str,
-    rows: impl Iterator<Item = (String, &'a lidarfuse::fusion::verdict::Share)>,
+    rows: impl Iterator<Item = (String, &'a lidarfuse::fusion::report::Share)>,
 ) {
     let _ = writeln!(
         h,

@@ -63,30 +63,6 @@ impl TrackAttitude {
     /// The chord attitude of `trajectory`. Where the track is too short for a chord (less than
     /// half a baseline of travel on both sides together), the trajectory's own heading and pitch
     /// are kept.
-    ///
-    /// ```
-    /// use fusion::attitude::{ChordOptions, TrackAttitude};
-    /// use gnss::{Crs, EnuFrame, EstimateOptions, Fix, FixQuality, Geodetic, Sigma};
-    /// // A cart going north-east at 1 m/s on level ground, RTK fixes each second.
-    /// let frame = EnuFrame::new(Geodetic { lat_deg: 47.5, lon_deg: 19.0, height_m: 100.0 });
-    /// let fixes: Vec<Fix> = (0..=20i64).map(|i| {
-    ///     let d = i as f64 / 2f64.sqrt();
-    ///     Fix {
-    ///         time: timebase::GpsTime::from_nanos(1_300_000_000_000_000_000 + i * 1_000_000_000),
-    ///         time_base: gnss::TimeBase::Gps,
-    ///         position: frame.to_geodetic([d, d, 0.0]),
-    ///         quality: FixQuality::RtkFixed,
-    ///         sigma: Sigma { east_m: 0.01, north_m: 0.01, up_m: 0.02, origin: gnss::SigmaOrigin::Receiver },
-    ///         dop: Default::default(), reported: Default::default(), satellites: None,
-    ///         speed_mps: None, course_deg: None, source: 0, line: 0,
-    ///     }
-    /// }).collect();
-    /// let opts = EstimateOptions { crs: gnss::CrsChoice::Enu, ..Default::default() };
-    /// let (traj, _) = gnss::estimate(&[fixes], &opts).unwrap();
-    /// let att = TrackAttitude::new(&traj, &ChordOptions::default());
-    /// let (h, p) = att.at(timebase::GpsTime::from_nanos(traj.start().as_nanos() + 10_000_000_000));
-    /// assert!((h.to_degrees() - 45.0).abs() < 0.01 && p.to_degrees().abs() < 0.01);
-    /// ```
     pub fn new(trajectory: &Trajectory, opts: &ChordOptions) -> TrackAttitude {
         let start_ns = trajectory.start().as_nanos();
         let end_ns = trajectory.end().as_nanos();
@@ -371,5 +347,58 @@ mod tests {
         let (standing, shared_s) = att.pitch_doubt(t(2.0));
         assert!(standing.is_finite() && standing > 0.0);
         assert!(shared_s > 10.0, "{shared_s}");
+    }
+}
+
+/// The examples of the items above, run as tests (their module is private, so rustdoc cannot run them).
+#[cfg(test)]
+mod examples {
+    /// `TrackAttitude::new`.
+    #[test]
+    fn trackattitude_new() {
+        use crate::attitude::{ChordOptions, TrackAttitude};
+        use gnss::{EnuFrame, EstimateOptions, Fix, FixQuality, Geodetic, Sigma};
+        // A cart going north-east at 1 m/s on level ground, RTK fixes each second.
+        let frame = EnuFrame::new(Geodetic {
+            lat_deg: 47.5,
+            lon_deg: 19.0,
+            height_m: 100.0,
+        });
+        let fixes: Vec<Fix> = (0..=20i64)
+            .map(|i| {
+                let d = i as f64 / 2f64.sqrt();
+                Fix {
+                    time: timebase::GpsTime::from_nanos(
+                        1_300_000_000_000_000_000 + i * 1_000_000_000,
+                    ),
+                    time_base: gnss::TimeBase::Gps,
+                    position: frame.to_geodetic([d, d, 0.0]),
+                    quality: FixQuality::RtkFixed,
+                    sigma: Sigma {
+                        east_m: 0.01,
+                        north_m: 0.01,
+                        up_m: 0.02,
+                        origin: gnss::SigmaOrigin::Receiver,
+                    },
+                    dop: Default::default(),
+                    reported: Default::default(),
+                    satellites: None,
+                    speed_mps: None,
+                    course_deg: None,
+                    source: 0,
+                    line: 0,
+                }
+            })
+            .collect();
+        let opts = EstimateOptions {
+            crs: gnss::CrsChoice::Enu,
+            ..Default::default()
+        };
+        let (traj, _) = gnss::estimate(&[fixes], &opts).unwrap();
+        let att = TrackAttitude::new(&traj, &ChordOptions::default());
+        let (h, p) = att.at(timebase::GpsTime::from_nanos(
+            traj.start().as_nanos() + 10_000_000_000,
+        ));
+        assert!((h.to_degrees() - 45.0).abs() < 0.01 && p.to_degrees().abs() < 0.01);
     }
 }

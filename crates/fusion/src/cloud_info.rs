@@ -109,7 +109,7 @@ pub struct CopcInfo {
 /// Reads `path`'s header and VLRs and streams its points once.
 ///
 /// ```no_run
-/// let info = fusion::cloud_info::read("cloud.laz".as_ref()).unwrap();
+/// let info = lidarfuse_fusion::cloud::read("cloud.laz".as_ref()).unwrap();
 /// assert!(info.problems.is_empty(), "{:?}", info.problems);
 /// println!("{} points of classes {:?}", info.points, info.by_class);
 /// ```

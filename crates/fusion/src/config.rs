@@ -6,8 +6,9 @@ use serde::{Deserialize, Serialize};
 
 use crate::attitude::ChordOptions;
 use crate::level::LevelOptions;
-use crate::place::{AttitudeSource, Motion, PoseOptions};
-use crate::pose::Extrinsics;
+use crate::place::PoseOptions;
+pub use crate::place::{AttitudeSource, Motion};
+pub use crate::pose::Extrinsics;
 use crate::stages::crop::CropOptions;
 use crate::stages::density::DensityOptions;
 use crate::stages::range::RangeOptions;
@@ -94,9 +95,9 @@ pub struct PoseConfig {
     pub boresight_deg: [f64; 3],
     /// Roll and pitch against the ground seen in each sweep (default true).
     pub level: bool,
-    /// Every pose from the one estimator ([`crate::poses`]): each sweep registered against a
+    /// Every pose from the one estimator (`crate::poses`): each sweep registered against a
     /// local map (LiDAR odometry), solved with the GNSS and the ground (default true). The
-    /// caller runs the first pass ([`crate::poses::estimate_poses`]); the track attitude and
+    /// caller runs the first pass (`crate::poses::estimate_poses`); the track attitude and
     /// the ground tilt then only seed it. `false` places with the seed itself (the GNSS
     /// trajectory, the track attitude and the ground's tilt), as olp's method and for
     /// comparison.
@@ -168,11 +169,11 @@ impl PipelineConfig {
     /// is not finite (TOML has `nan` and `inf`) is an error naming its key.
     ///
     /// ```
-    /// let c = fusion::PipelineConfig::from_toml("[pose]\nmotion = \"per-frame\"\n", "x.toml".as_ref()).unwrap();
-    /// assert_eq!(c.pose.motion, fusion::Motion::PerFrame);
+    /// let c = lidarfuse_fusion::PipelineConfig::from_toml("[pose]\nmotion = \"per-frame\"\n", "x.toml".as_ref()).unwrap();
+    /// assert_eq!(c.pose.motion, lidarfuse_fusion::config::Motion::PerFrame);
     /// assert_eq!(c.stage.len(), 2, "stages not given keep the defaults");
-    /// assert!(fusion::PipelineConfig::from_toml("[pose]\nmotoin = 1\n", "x.toml".as_ref()).is_err());
-    /// let e = fusion::PipelineConfig::from_toml("[pose]\nlever_arm_m = [0.0, nan, 0.3]\n", "x.toml".as_ref());
+    /// assert!(lidarfuse_fusion::PipelineConfig::from_toml("[pose]\nmotoin = 1\n", "x.toml".as_ref()).is_err());
+    /// let e = lidarfuse_fusion::PipelineConfig::from_toml("[pose]\nlever_arm_m = [0.0, nan, 0.3]\n", "x.toml".as_ref());
     /// assert!(e.unwrap_err().to_string().contains("pose.lever_arm_m[1]"));
     /// ```
     pub fn from_toml(text: &str, path: &std::path::Path) -> Result<PipelineConfig> {
@@ -187,7 +188,7 @@ impl PipelineConfig {
         }
     }
 
-    /// The pose settings as [`PoseOptions`].
+    /// The pose settings as `PoseOptions`.
     pub fn pose_options(&self) -> PoseOptions {
         let p = &self.pose;
         PoseOptions {
@@ -207,8 +208,29 @@ impl PipelineConfig {
 
     /// The TOML of the defaults, every key with its doc: what `lidarfuse config init` writes.
     /// It parses back to [`PipelineConfig::default`] (tested).
-    pub fn commented_default() -> &'static str {
-        DEFAULT_TOML
+    pub fn commented_default() -> String {
+        #[derive(Deserialize)]
+        struct Example {
+            stage: Vec<StageConfig>,
+        }
+        let defaults = PipelineConfig::default().stage;
+        let (mut on, mut off) = (String::new(), String::new());
+        for example in StageConfig::EXAMPLES {
+            let parsed = toml::from_str::<Example>(example).map(|e| e.stage);
+            if parsed.is_ok_and(|s| s.iter().all(|s| defaults.contains(s))) {
+                on.push_str(example);
+                on.push('\n');
+                continue;
+            }
+            off.push_str("#\n");
+            for line in example.lines() {
+                let table = !line.starts_with('#');
+                off.push_str(if table { "#   " } else { "" });
+                off.push_str(line);
+                off.push('\n');
+            }
+        }
+        format!("{DEFAULT_TOML}{on}# More stages, off by default:\n{off}")
     }
 }
 
@@ -232,7 +254,8 @@ fn non_finite(v: &toml::Value, key: String) -> Option<String> {
     }
 }
 
-/// [`PipelineConfig::commented_default`].
+/// The start of [`PipelineConfig::commented_default`]; each stage's entry follows
+/// ([`crate::stages::StageOptions::EXAMPLE`]).
 const DEFAULT_TOML: &str = r#"# lidarfuse process configuration. Every key is optional: a key left out keeps the default
 # shown here. Flags given to `lidarfuse process` override this file.
 
@@ -277,62 +300,6 @@ pictures = true
 # come before cloud stages (voxel, density, outliers). Giving any [[stage]] replaces the
 # whole default list.
 
-# Remove a box in the sensor frame (x right, y forward, z up), metres: the people pushing the
-# cart. z_m = [low, high] limits the heights; keep_inside = true keeps the box instead.
-[[stage]]
-kind = "crop"
-x_m = [-1.0, 1.0]
-y_m = [-1.0, 1.0]
-
-# Keep ranges from the sensor between min_m and max_m, metres.
-[[stage]]
-kind = "range"
-min_m = 0.5
-max_m = 100.0
-
-# More stages, off by default:
-#
-# Keep reflectivity min..max (0..255):
-#   [[stage]]
-#   kind = "intensity"
-#   min = 0
-#   max = 255
-#
-# Keep a UTC time window (either side may be left out):
-#   [[stage]]
-#   kind = "time-window"
-#   start_utc = "2019-10-14T18:41:00Z"
-#   end_utc = "2019-10-14T18:43:00Z"
-#
-# Keep only the first sweep of each period (olp: 1 s):
-#   [[stage]]
-#   kind = "sweeps"
-#   every_s = 1.0
-#
-# Keep the first point in each cube of size_m metres:
-#   [[stage]]
-#   kind = "voxel"
-#   size_m = 0.05
-#   forget_beyond_m = 150.0
-#
-# olp's density-limited merge: keep a point while fewer than max_points kept points lie in its
-# neighbourhood of radius_m metres; min_spacing_m > 0 also keeps kept points that far apart.
-#   [[stage]]
-#   kind = "density"
-#   radius_m = 3.0
-#   max_points = 500
-#   min_spacing_m = 0.0
-#   forget_beyond_m = 150.0
-#
-# Statistical outliers: mark as noise (class 7) the points whose mean distance to their
-# neighbours is std_ratio standard deviations above the mean, in windows of window_s seconds;
-# drop = true removes them instead:
-#   [[stage]]
-#   kind = "outliers"
-#   neighbours = 8
-#   std_ratio = 3.0
-#   window_s = 2
-#   drop = false
 "#;
 
 #[cfg(test)]
@@ -342,9 +309,10 @@ mod tests {
     /// The file `config init` writes is the defaults, and its commented stages parse too.
     #[test]
     fn commented_default_is_the_default() {
-        let c = PipelineConfig::from_toml(DEFAULT_TOML, "init.toml".as_ref()).unwrap();
+        let text = PipelineConfig::commented_default();
+        let c = PipelineConfig::from_toml(&text, "init.toml".as_ref()).unwrap();
         assert_eq!(c, PipelineConfig::default());
-        let uncommented: String = DEFAULT_TOML
+        let uncommented: String = text
             .lines()
             .map(|l| l.strip_prefix("#   ").unwrap_or(l))
             .collect::<Vec<_>>()

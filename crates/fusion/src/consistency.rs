@@ -143,7 +143,10 @@ pub fn residuals(earlier: &Sample, later: &Sample) -> Vec<f64> {
     if earlier.points.len() < NEIGHBOURS {
         return Vec::new();
     }
-    let tree: ImmutableKdTree<f64, 3> = ImmutableKdTree::new_from_slice(&earlier.points);
+    // Fails only past u32::MAX points, far beyond a sample's size.
+    let Ok(tree) = ImmutableKdTree::<f64, 3>::new_from_slice(&earlier.points) else {
+        return Vec::new();
+    };
     let k = NonZero::new(NEIGHBOURS).unwrap_or(NonZero::<usize>::MIN);
     let r2 = NEIGHBOUR_RADIUS_M * NEIGHBOUR_RADIUS_M;
     later
@@ -151,7 +154,11 @@ pub fn residuals(earlier: &Sample, later: &Sample) -> Vec<f64> {
         .iter()
         .step_by(QUERY_STRIDE)
         .filter_map(|q| {
-            let nn = tree.nearest_n_within::<SquaredEuclidean>(q, r2, k, false);
+            let nn = tree
+                .query(q)
+                .nearest_n::<SquaredEuclidean<f64>>(k)
+                .within(r2)
+                .execute();
             if nn.len() < NEIGHBOURS - 2 {
                 return None;
             }

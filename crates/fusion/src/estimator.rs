@@ -344,21 +344,6 @@ fn linearise(p: &Problem, at: &[Knot]) -> Normal {
 
 /// Solves the chain from the knots' first guesses. Fails when the factors leave a pose
 /// undetermined (a knot with no relative factor to either side and nothing of its own).
-///
-/// ```
-/// use fusion::estimator::{GnssFactor, Knot, Problem, RelativeFactor, GravityFactor, solve};
-/// use nalgebra::{Matrix3, Matrix6, Rotation3, Vector3};
-/// // Ten knots 1 m apart going north; odometry says so, the GNSS sees the antenna 0.3 m above
-/// // the LiDAR. The first guess is 2 m off and turned: the solution is on the line.
-/// let t = |k: i64| timebase::GpsTime::from_nanos(k * 100_000_000);
-/// let knots = (0..10).map(|k| Knot { time: t(k), rotation: Rotation3::from_euler_angles(0.0, 0.0, 0.1), origin_m: Vector3::new(2.0, k as f64, 0.0) }).collect();
-/// let relative = (0..9).map(|k| RelativeFactor { k, rotation: Rotation3::identity(), translation_m: Vector3::new(0.0, 1.0, 0.0), info: Matrix6::identity() * 1e4 }).collect();
-/// let gnss = (0..9).map(|k| GnssFactor { k, w: 0.0, antenna_m: Vector3::new(0.0, k as f64, 0.3), info: Matrix3::identity() * 1e4 }).collect();
-/// let gravity = (0..10).map(|k| GravityFactor { k, up_sensor: Vector3::z(), info: Matrix3::identity() * 1e4 }).collect();
-/// let p = Problem { knots, lever_sensor_m: Vector3::new(0.0, 0.0, 0.3), gnss, relative, gravity, heading: vec![] };
-/// let s = solve(&p).unwrap();
-/// assert!(s.knots.iter().enumerate().all(|(k, n)| (n.origin_m - Vector3::new(0.0, k as f64, 0.0)).norm() < 1e-6));
-/// ```
 pub fn solve(p: &Problem) -> Result<Solution> {
     let mut at = p.knots.clone();
     let singular = || Error::Input {
@@ -629,5 +614,63 @@ mod tests {
             .iter()
             .all(|c| c.diagonal().iter().all(|&v| v > 0.0)));
         assert!(s.rounds < MAX_ROUNDS);
+    }
+}
+
+/// The examples of the items above, run as tests (their module is private, so rustdoc cannot run them).
+#[cfg(test)]
+mod examples {
+    /// `solve`.
+    #[test]
+    fn solve() {
+        use crate::estimator::{solve, GnssFactor, GravityFactor, Knot, Problem, RelativeFactor};
+        use nalgebra::{Matrix3, Matrix6, Rotation3, Vector3};
+        // Ten knots 1 m apart going north; odometry says so, the GNSS sees the antenna 0.3 m above
+        // the LiDAR. The first guess is 2 m off and turned: the solution is on the line.
+        let t = |k: i64| timebase::GpsTime::from_nanos(k * 100_000_000);
+        let knots = (0..10)
+            .map(|k| Knot {
+                time: t(k),
+                rotation: Rotation3::from_euler_angles(0.0, 0.0, 0.1),
+                origin_m: Vector3::new(2.0, k as f64, 0.0),
+            })
+            .collect();
+        let relative = (0..9)
+            .map(|k| RelativeFactor {
+                k,
+                rotation: Rotation3::identity(),
+                translation_m: Vector3::new(0.0, 1.0, 0.0),
+                info: Matrix6::identity() * 1e4,
+            })
+            .collect();
+        let gnss = (0..9)
+            .map(|k| GnssFactor {
+                k,
+                w: 0.0,
+                antenna_m: Vector3::new(0.0, k as f64, 0.3),
+                info: Matrix3::identity() * 1e4,
+            })
+            .collect();
+        let gravity = (0..10)
+            .map(|k| GravityFactor {
+                k,
+                up_sensor: Vector3::z(),
+                info: Matrix3::identity() * 1e4,
+            })
+            .collect();
+        let p = Problem {
+            knots,
+            lever_sensor_m: Vector3::new(0.0, 0.0, 0.3),
+            gnss,
+            relative,
+            gravity,
+            heading: vec![],
+        };
+        let s = solve(&p).unwrap();
+        assert!(s
+            .knots
+            .iter()
+            .enumerate()
+            .all(|(k, n)| (n.origin_m - Vector3::new(0.0, k as f64, 0.0)).norm() < 1e-6));
     }
 }

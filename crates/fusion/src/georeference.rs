@@ -2,8 +2,8 @@
 //! cloud out, with the trajectory, the poses and what each step did.
 //!
 //! [`georeference`] estimates the trajectory from the fixes, runs the first pass
-//! ([`crate::poses::estimate_poses`]: every sweep registered and solved with the GNSS; left
-//! out with `pose.estimator = false`), then the pipeline ([`crate::pipeline::process`]) into
+//! (`crate::poses::estimate_poses`: every sweep registered and solved with the GNSS; left
+//! out with `pose.estimator = false`), then the pipeline (`crate::pipeline::process`) into
 //! the cloud. The sidecar files (trajectory CSV, report) are the caller's: everything they
 //! need is in [`Georeferenced`].
 
@@ -11,11 +11,13 @@ use std::path::Path;
 use std::time::Instant;
 
 use gnss::{EstimateOptions, EstimateReport, Fix, Trajectory};
-use serde::Serialize;
 use vlp16::FrameReader;
 
+use crate::pipeline::{ProcessReport, Progress};
 use crate::poses::{PoseReport, PoseTrack};
-use crate::{Error, LasOptions, LasWriter, PipelineConfig, ProcessReport, Progress};
+use crate::time_sync::LidarClock;
+pub use crate::time_sync::TimeSync;
+use crate::{Error, LasOptions, LasWriter, PipelineConfig};
 use crate::{LasSummary, Result};
 
 /// What [`georeference`] is given.
@@ -66,31 +68,6 @@ pub struct Georeferenced {
     pub phases: Vec<(&'static str, f64)>,
 }
 
-/// How LiDAR and GNSS were put on one time base (UTC times as RFC 3339 text).
-#[derive(Clone, Debug, Serialize)]
-pub struct TimeSync {
-    /// Where the sweeps' times came from (GPS with PPS, the capture's clock, ...).
-    pub lidar_time_source: String,
-    /// Seconds the sensor's GPRMC time lags the packets', when it told.
-    pub gps_lag_s: Option<f64>,
-    /// The capture host's clock minus UTC, seconds, when it told.
-    pub capture_clock_minus_utc_s: Option<f64>,
-    /// Seconds added to the LiDAR's times.
-    pub lidar_offset_s: f64,
-    /// The capture's first and last point, UTC.
-    pub capture_start_utc: Option<String>,
-    /// See `capture_start_utc`.
-    pub capture_end_utc: Option<String>,
-    /// The trajectory's first and last instant, UTC.
-    pub trajectory_start_utc: String,
-    /// See `trajectory_start_utc`.
-    pub trajectory_end_utc: String,
-    /// Seconds both cover, after the offset.
-    pub overlap_s: Option<f64>,
-    /// Sweeps outside the trajectory (not placed).
-    pub frames_outside: u64,
-}
-
 /// Refuses logs of another place: the sensor's own GPS (its first valid `$GPRMC`) must lie
 /// within the fixes' extent, give or take [`gnss::EXTENT_SLACK_M`]. A capture without one
 /// passes.
@@ -123,13 +100,13 @@ fn check_place(capture: &Path, detection: &vlp16::Detection, fixes: &[Vec<Fix>])
 /// let fixes = vec![gnss::read_log("rtk.nmea".as_ref(), &Default::default())?.fixes];
 /// let cloud = std::path::Path::new("cloud.laz");
 /// let mut tx = outputs::Transaction::begin(&[cloud], &["capture.pcap".as_ref()])?;
-/// let run = fusion::georeference::georeference(
-///     fusion::georeference::Inputs {
+/// let run = lidarfuse_fusion::georeference::georeference(
+///     lidarfuse_fusion::georeference::Inputs {
 ///         capture: "capture.pcap".as_ref(),
 ///         capture_opts: &Default::default(),
 ///         fixes: &fixes,
 ///         estimate: &Default::default(),
-///         config: &fusion::PipelineConfig::default(),
+///         config: &lidarfuse_fusion::PipelineConfig::default(),
 ///         output: cloud,
 ///         system_identifier: "my tool",
 ///         force: false,
@@ -232,7 +209,8 @@ pub fn georeference(
     .map_err(in_capture("processing"))?;
     let las = writer.finish()?;
     phase("pipeline", &mut phases);
-    let time_sync = time_sync(&reader, config, &trajectory, &report);
+    let clock = LidarClock::new(config.time.lidar_offset_s);
+    let time_sync = TimeSync::measure(&reader, clock, &trajectory, report.frames_outside);
     let verdict = crate::verdict::verdict(&las.by_second, &trajectory, inputs.fixes);
     Ok(Georeferenced {
         trajectory,
@@ -270,33 +248,4 @@ fn picture_box(trajectory: &Trajectory, config: &PipelineConfig) -> ([f64; 3], [
     lo[2] += reach / 2.0;
     hi[2] -= reach / 2.0;
     (lo, hi)
-}
-
-/// How LiDAR and GNSS were put on one time base.
-fn time_sync(
-    reader: &FrameReader<'_>,
-    config: &PipelineConfig,
-    trajectory: &Trajectory,
-    r: &ProcessReport,
-) -> TimeSync {
-    let span = reader.time_span();
-    let utc = |t: timebase::GpsTime| t.to_utc().to_string();
-    let overlap_s = span.map(|(a, b)| {
-        let off = (config.time.lidar_offset_s * 1e9) as i64;
-        let lo = (a.as_nanos() + off).max(trajectory.start().as_nanos());
-        let hi = (b.as_nanos() + off).min(trajectory.end().as_nanos());
-        ((hi - lo) as f64 * 1e-9).max(0.0)
-    });
-    TimeSync {
-        lidar_time_source: reader.time_source().to_string(),
-        gps_lag_s: reader.gps_lag_s(),
-        capture_clock_minus_utc_s: reader.host_clock_minus_utc_s(),
-        lidar_offset_s: config.time.lidar_offset_s,
-        capture_start_utc: span.map(|s| utc(s.0)),
-        capture_end_utc: span.map(|s| utc(s.1)),
-        trajectory_start_utc: utc(trajectory.start()),
-        trajectory_end_utc: utc(trajectory.end()),
-        overlap_s,
-        frames_outside: r.frames_outside,
-    }
 }

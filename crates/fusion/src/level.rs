@@ -78,17 +78,6 @@ impl Tilt {
     /// the ring the fit looked at (`opts`'s distances) and within three times the fit's RMS of
     /// the fitted plane (at least 3 cm, at most 10 cm), so kerbs, grass tufts and feet stay
     /// unclassified.
-    ///
-    /// ```
-    /// use fusion::level::{LevelOptions, Tilt};
-    /// # use timebase::GpsTime;
-    /// let t = Tilt { mid: GpsTime::from_nanos(0), roll_rad: [0.0; 2], pitch_rad: [0.0; 2],
-    ///     ground_m: -1.2, points: 1000, rms_m: 0.01 };
-    /// let o = LevelOptions::default();
-    /// assert!(t.is_ground([5.0, 0.0, -1.21], GpsTime::from_nanos(0), &o));
-    /// assert!(!t.is_ground([5.0, 0.0, -1.0], GpsTime::from_nanos(0), &o)); // 20 cm above
-    /// assert!(!t.is_ground([30.0, 0.0, -1.2], GpsTime::from_nanos(0), &o)); // beyond the fit
-    /// ```
     #[inline]
     pub fn is_ground(&self, v: [f64; 3], t: GpsTime, opts: &LevelOptions) -> bool {
         let r2 = v[0] * v[0] + v[1] * v[1];
@@ -109,26 +98,6 @@ const BANDS_M: [f64; 4] = [0.4, 0.2, 0.08, 0.05];
 
 /// Fits the ground of one sweep. `sensor_to_vehicle` is the boresight rotation. `None` when
 /// the sweep shows too little ground.
-///
-/// ```
-/// use fusion::level::{ground_tilt, LevelOptions};
-/// # use timebase::GpsTime;
-/// // A sensor 1.2 m above flat ground, pitched 1 degree nose up: the ground ahead (+y) is seen
-/// // lower, the ground behind higher.
-/// let pitch = 1f64.to_radians();
-/// let mut points = Vec::new();
-/// for i in 0..3000 {
-///     let az = i as f64 * 0.0314;
-///     let r = 3.0 + (i % 10) as f64;
-///     let (x, y) = (r * az.sin(), r * az.cos());
-///     let z = -1.2 - pitch * y;
-///     points.push(vlp16::Point { x_m: x as f32, y_m: y as f32, z_m: z as f32,
-///         time: GpsTime::from_nanos(i * 50_000), ..Default::default() });
-/// }
-/// let tilt = ground_tilt(&points, &nalgebra::Rotation3::identity(), &LevelOptions::default()).unwrap();
-/// let (roll, p) = tilt.at(GpsTime::from_nanos(50_000_000));
-/// assert!(roll.abs() < 1e-4 && (p - pitch).abs() < 1e-4);
-/// ```
 pub fn ground_tilt(
     points: &[Point],
     sensor_to_vehicle: &Rotation3<f64>,
@@ -249,5 +218,60 @@ mod tests {
         assert!((t.roll_rad[1] - r1).abs() < 0.2f64.to_radians(), "{:?}", t);
         assert!(t.pitch_rad[0].abs() < 0.01f64.to_radians(), "{:?}", t);
         assert!((t.ground_m + 1.2).abs() < 0.005, "{:?}", t);
+    }
+}
+
+/// The examples of the items above, run as tests (their module is private, so rustdoc cannot run them).
+#[cfg(test)]
+mod examples {
+    /// `Tilt::is_ground`.
+    #[test]
+    fn tilt_is_ground() {
+        use crate::level::{LevelOptions, Tilt};
+        use timebase::GpsTime;
+        let t = Tilt {
+            mid: GpsTime::from_nanos(0),
+            roll_rad: [0.0; 2],
+            pitch_rad: [0.0; 2],
+            ground_m: -1.2,
+            points: 1000,
+            rms_m: 0.01,
+        };
+        let o = LevelOptions::default();
+        assert!(t.is_ground([5.0, 0.0, -1.21], GpsTime::from_nanos(0), &o));
+        assert!(!t.is_ground([5.0, 0.0, -1.0], GpsTime::from_nanos(0), &o)); // 20 cm above
+        assert!(!t.is_ground([30.0, 0.0, -1.2], GpsTime::from_nanos(0), &o)); // beyond the fit
+    }
+
+    /// `ground_tilt`.
+    #[test]
+    fn ground_tilt() {
+        use crate::level::{ground_tilt, LevelOptions};
+        use timebase::GpsTime;
+        // A sensor 1.2 m above flat ground, pitched 1 degree nose up: the ground ahead (+y) is seen
+        // lower, the ground behind higher.
+        let pitch = 1f64.to_radians();
+        let mut points = Vec::new();
+        for i in 0..3000 {
+            let az = i as f64 * 0.0314;
+            let r = 3.0 + (i % 10) as f64;
+            let (x, y) = (r * az.sin(), r * az.cos());
+            let z = -1.2 - pitch * y;
+            points.push(vlp16::Point {
+                x_m: x as f32,
+                y_m: y as f32,
+                z_m: z as f32,
+                time: GpsTime::from_nanos(i * 50_000),
+                ..Default::default()
+            });
+        }
+        let tilt = ground_tilt(
+            &points,
+            &nalgebra::Rotation3::identity(),
+            &LevelOptions::default(),
+        )
+        .unwrap();
+        let (roll, p) = tilt.at(GpsTime::from_nanos(50_000_000));
+        assert!(roll.abs() < 1e-4 && (p - pitch).abs() < 1e-4);
     }
 }

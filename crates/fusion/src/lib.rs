@@ -1,32 +1,38 @@
 //! Fusion for lidarfuse: decoded LiDAR sweeps and a GNSS trajectory made into a georeferenced
 //! cloud.
 //!
-//! One call does the whole job: [`georeference::georeference`] takes a capture, the fixes of
+//! One call does the whole job: [`georeference()`] takes a capture, the fixes of
 //! each GNSS log and a [`PipelineConfig`], and writes the cloud; it returns the trajectory,
 //! the poses and what each step did (the CLI's `lidarfuse process` only parses flags, calls
 //! it and writes the sidecars).
 //!
-//! Inside, two passes over the capture. The first ([`poses::estimate_poses`]) registers every
-//! sweep against a local map of the sweeps before it ([`local_map`], [`register`]: LiDAR
-//! odometry, 6 degrees of freedom) and solves the LiDAR's pose at every sweep from the GNSS,
-//! the odometry and the ground together ([`estimator`]). The second, the pipeline
-//! ([`pipeline::process`]), reads like the method: decode ([`source`]), sync time, place each
-//! point with the pose at its firing time ([`place`]; the estimator's seed, and without the
-//! estimator the pose itself: the trajectory, the track attitude of [`attitude`], the ground
-//! tilt of [`level`] and the extrinsics of [`pose`]), run the [`stages`] the [`config`]
-//! lists, write LAS/LAZ ([`writer`]), and measure how well the placed sweeps agree with each
-//! other ([`consistency`]).
+//! The public API is six modules: [`georeference`] (the entry point), [`config`] (its
+//! settings), [`report`] (what a run did), [`stages`] (the point stages and the trait to add
+//! one), [`writer`] (LAS/LAZ/COPC records) and [`cloud`] (reading and drawing a cloud already
+//! written). The rest is the flow's inside, one file per step (`src/`):
+//!
+//! - the first pass, `poses.rs`: every sweep registered against a local map of the sweeps
+//!   before it (`local_map.rs`, `register.rs`: LiDAR odometry, 6 degrees of freedom), and the
+//!   LiDAR's pose at every sweep solved from the GNSS, the odometry and the ground together
+//!   (`estimator.rs`);
+//! - the second pass, `pipeline.rs`, which reads like the method: decode (`source.rs`), sync
+//!   time, place each point with the pose at its firing time (`place.rs`; the estimator's
+//!   seed, and without the estimator the pose itself: the trajectory, the track attitude of
+//!   `attitude.rs`, the ground tilt of `level.rs` and the extrinsics of `pose.rs`), run the
+//!   stages, write the cloud (`writer.rs`, `copc/`), and measure how well the placed sweeps
+//!   agree with each other (`consistency.rs`) and how much of the cloud is survey grade
+//!   (`verdict.rs`).
 //!
 //! ```no_run
 //! # fn main() -> Result<(), Box<dyn std::error::Error>> {
-//! use fusion::georeference::{georeference, Inputs};
+//! use lidarfuse_fusion::georeference::{georeference, Inputs};
 //! let fixes = vec![gnss::read_log("rtk.nmea".as_ref(), &Default::default())?.fixes];
 //! let inputs = Inputs {
 //!     capture: "capture.pcap".as_ref(),
 //!     capture_opts: &Default::default(),
 //!     fixes: &fixes,
 //!     estimate: &Default::default(),
-//!     config: &fusion::PipelineConfig::default(),
+//!     config: &lidarfuse_fusion::PipelineConfig::default(),
 //!     output: "cloud.laz".as_ref(),
 //!     system_identifier: "my tool",
 //!     force: false,
@@ -46,34 +52,67 @@
 //! [`timebase::GpsTime`], written to LAS as adjusted standard GPS time.
 
 mod append;
-pub mod attitude;
-pub mod cloud_info;
+mod attitude;
+mod cloud_info;
 pub mod config;
-pub mod consistency;
-pub mod copc;
+mod consistency;
+mod copc;
 mod detach;
 mod error;
-pub mod estimator;
+mod estimator;
 pub mod georeference;
-pub mod level;
-pub mod local_map;
-pub mod pipeline;
-pub mod place;
-pub mod pose;
-pub mod poses;
-pub mod register;
-pub mod render;
-pub mod source;
+mod level;
+mod local_map;
+mod pipeline;
+mod place;
+mod pose;
+mod poses;
+mod record;
+mod register;
+mod render;
+mod source;
 pub mod stages;
 #[cfg(test)]
 mod test_util;
-pub mod verdict;
-pub mod voxel;
+mod time_sync;
+mod track;
+mod verdict;
+mod voxel;
 pub mod writer;
+
+/// What a run did: the pipeline's counts and times, the verdict on the cloud (how much of it
+/// is survey grade) and its self-consistency (how well overlapping sweeps agree).
+pub mod report {
+    pub use crate::consistency::{Consistency, Span as ConsistencySpan, FLAG_MISALIGNED_M};
+    pub use crate::pipeline::{ProcessReport, Progress, StageReport};
+    pub use crate::poses::PoseReport;
+    pub use crate::time_sync::TimeSync;
+    pub use crate::track::PoseTrack;
+    pub use crate::verdict::{Share, Span, Verdict, SIGMA_BANDS_M, SURVEY_GRADE_M};
+}
+
+/// A cloud already written: its header and contents summarised (`lidarfuse info`) and drawn
+/// from above or the side (`lidarfuse render`).
+pub mod cloud {
+    pub use crate::cloud_info::{read, CloudInfo, CopcInfo};
+    pub use crate::render::{
+        render_file, state_colour, Colour, Raster, View, MAX_SIDE_PX, MIN_CELL_M,
+    };
+}
+
+/// The building blocks of the flow, for the crate's own benchmarks (`cargo bench -p
+/// lidarfuse-fusion --features internals`); not a stable API.
+#[cfg(feature = "internals")]
+#[doc(hidden)]
+pub mod internals {
+    pub use crate::level::{ground_tilt, LevelOptions};
+    pub use crate::local_map::LocalMap;
+    pub use crate::place::{Placer, PoseOptions};
+    pub use crate::register::register;
+    pub use crate::writer::{Encoded, Encoder};
+}
 
 pub use config::PipelineConfig;
 pub use error::{Error, Result};
-pub use pipeline::{process, ProcessReport, Progress, StageReport};
-pub use place::{AttitudeSource, Motion, PoseOptions};
-pub use pose::{Extrinsics, Pose};
+pub use georeference::{georeference, Georeferenced, Inputs};
 pub use writer::{LasOptions, LasSummary, LasWriter, OutPoint};

@@ -59,17 +59,6 @@ impl Surface {
     /// direction) or an upright line (two, the third within 45 degrees of the vertical).
     /// `None` for anything else: a cube filled, not cut by a surface; a blob (too few points
     /// to tell); a line lying down.
-    ///
-    /// ```
-    /// use fusion::local_map::Surface;
-    /// use nalgebra::{Matrix3, Vector3};
-    /// // Points spread over a wall (x and z), 1 cm thick (y): a plane whose normal is y.
-    /// let cov = Matrix3::from_diagonal(&Vector3::new(0.02, 0.0001, 0.02));
-    /// let s = Surface::from_spread(Vector3::zeros(), cov).unwrap();
-    /// assert_eq!(s.thin, 1);
-    /// let off = Vector3::new(0.2, 0.04, -0.1); // 4 cm off the wall: 2 sigmas of 2 cm
-    /// assert!((s.distance2(&off) - 4.0).abs() < 1e-9);
-    /// ```
     pub fn from_spread(mean_m: Vector3<f64>, cov_m2: Matrix3<f64>) -> Option<Surface> {
         let eig = SymmetricEigen::new(cov_m2);
         let mut scaled_normals = [Vector3::zeros(); 2];
@@ -106,6 +95,7 @@ impl Surface {
 
     /// Information of a point's offset from the mean, 1/m²: the inverse spread along the thin
     /// directions, zero along the others.
+    #[cfg(test)]
     pub fn info(&self) -> Matrix3<f64> {
         self.scaled_normals
             .iter()
@@ -182,18 +172,6 @@ impl LocalMap {
 
     /// Adds a registered sweep's points (CRS metres) seen from `sensor_m`, fits the cubes
     /// they grew, and forgets cubes far from the sensor.
-    ///
-    /// ```
-    /// use fusion::local_map::LocalMap;
-    /// use nalgebra::Vector3;
-    /// // A wall at y = 5 m, 2 m wide and 2 m high, points every 5 cm.
-    /// let wall: Vec<_> = (0..1600).map(|i| Vector3::new((i % 40) as f64 * 0.05, 5.0, (i / 40) as f64 * 0.05)).collect();
-    /// let mut map = LocalMap::new([0.0; 3]);
-    /// map.insert(&wall, [0.0; 3]);
-    /// let s = map.surface(Vector3::new(0.7, 5.03, 0.6)).unwrap();
-    /// assert_eq!(s.thin, 1);
-    /// assert!((s.mean_m.y - 5.0).abs() < 1e-9);
-    /// ```
     pub fn insert(&mut self, points_m: &[Vector3<f64>], sensor_m: [f64; 3]) {
         for &p in points_m {
             let key = self.cells.key(p.into());
@@ -213,7 +191,7 @@ impl LocalMap {
     }
 
     /// The surface of the cube holding `p_m` (CRS metres), if it has one.
-    #[inline]
+    #[cfg(test)]
     pub fn surface(&self, p_m: Vector3<f64>) -> Option<&Surface> {
         self.cells.get(self.cells.key(p_m.into()))?.surface.as_ref()
     }
@@ -303,5 +281,38 @@ mod tests {
             .collect();
         map.insert(&blob, [0.0; 3]);
         assert!(map.surface(Vector3::new(10.2, 10.2, 0.2)).is_none());
+    }
+}
+
+/// The examples of the items above, run as tests (their module is private, so rustdoc cannot run them).
+#[cfg(test)]
+mod examples {
+    /// `Surface::from_spread`.
+    #[test]
+    fn surface_from_spread() {
+        use crate::local_map::Surface;
+        use nalgebra::{Matrix3, Vector3};
+        // Points spread over a wall (x and z), 1 cm thick (y): a plane whose normal is y.
+        let cov = Matrix3::from_diagonal(&Vector3::new(0.02, 0.0001, 0.02));
+        let s = Surface::from_spread(Vector3::zeros(), cov).unwrap();
+        assert_eq!(s.thin, 1);
+        let off = Vector3::new(0.2, 0.04, -0.1); // 4 cm off the wall: 2 sigmas of 2 cm
+        assert!((s.distance2(&off) - 4.0).abs() < 1e-9);
+    }
+
+    /// `LocalMap::insert`.
+    #[test]
+    fn localmap_insert() {
+        use crate::local_map::LocalMap;
+        use nalgebra::Vector3;
+        // A wall at y = 5 m, 2 m wide and 2 m high, points every 5 cm.
+        let wall: Vec<_> = (0..1600)
+            .map(|i| Vector3::new((i % 40) as f64 * 0.05, 5.0, (i / 40) as f64 * 0.05))
+            .collect();
+        let mut map = LocalMap::new([0.0; 3]);
+        map.insert(&wall, [0.0; 3]);
+        let s = map.surface(Vector3::new(0.7, 5.03, 0.6)).unwrap();
+        assert_eq!(s.thin, 1);
+        assert!((s.mean_m.y - 5.0).abs() < 1e-9);
     }
 }

@@ -10,13 +10,13 @@ use gnss::Trajectory;
 use rayon::prelude::*;
 use serde::{Deserialize, Serialize};
 use timebase::GpsTime;
-use vlp16::Frame;
 
 use crate::config::PipelineConfig;
 use crate::place::{Placed, Placer};
-use crate::poses::PoseTrack;
 use crate::source::SweepSource;
 use crate::stages::{Chunk, PointTest, Stage, StageFrame};
+use crate::time_sync::LidarClock;
+use crate::track::PoseTrack;
 use crate::writer::{Encoded, LasWriter};
 use crate::{Error, Result};
 
@@ -87,7 +87,7 @@ pub struct ProcessReport {
     /// Seconds writing (the write thread's busy time; LAZ compression is here).
     pub write_seconds: f64,
     /// How well the placed sweeps agree with those a second before (see
-    /// [`crate::consistency`]): a figure of trust that needs no truth.
+    /// `crate::consistency`): a figure of trust that needs no truth.
     pub consistency: crate::consistency::Consistency,
 }
 
@@ -137,7 +137,7 @@ where
             .collect(),
         ..Default::default()
     };
-    let offset_ns = (config.time.lidar_offset_s * 1e9).round() as i64;
+    let clock = LidarClock::new(config.time.lidar_offset_s);
     let span = (trajectory.start(), trajectory.end());
     let chunk_frames = config.run.chunk_frames.max(1);
     let encoder = out.encoder();
@@ -148,7 +148,7 @@ where
         let (enc_tx, enc_rx) = sync_channel::<Vec<Encoded>>(WRITE_QUEUE_CHUNKS);
         let tests = &tests;
         let decoder =
-            scope.spawn(move || decode(frames, offset_ns, span, chunk_frames, tests, chunk_tx));
+            scope.spawn(move || decode(frames, clock, span, chunk_frames, tests, chunk_tx));
         let writer = scope.spawn(move || write(enc_rx, out));
         let mut result = Ok(());
         for read in chunk_rx.iter() {
@@ -277,7 +277,7 @@ struct Read {
 /// chunks. Returns its busy time.
 fn decode<S>(
     mut frames: S,
-    offset_ns: i64,
+    clock: LidarClock,
     (start, end): (GpsTime, GpsTime),
     chunk_frames: usize,
     tests: &[PointTest],
@@ -309,7 +309,7 @@ where
         let next = if tests.is_empty() {
             frames.next_sweep(&mut |_| true)
         } else {
-            frames.next_sweep(&mut |p| tested.test(tests, p, offset_ns))
+            frames.next_sweep(&mut |p| tested.test(tests, p, clock))
         };
         let Some(frame) = next else { break };
         let mut frame = match frame {
@@ -321,9 +321,7 @@ where
                 return busy;
             }
         };
-        if offset_ns != 0 {
-            shift(&mut frame, offset_ns);
-        }
+        clock.sweep(&mut frame);
         read.frames += 1;
         read.points_in += frame.points.len() as u64;
         let (Some(first), Some(last)) = (frame.first_time, frame.last_time) else {
@@ -351,16 +349,6 @@ where
     busy += t0.elapsed();
     let _ = tx.send(Ok(read));
     busy
-}
-
-/// Moves a sweep's times by `ns` (the LiDAR time offset).
-pub(crate) fn shift(frame: &mut Frame, ns: i64) {
-    let s = |t: GpsTime| GpsTime::from_nanos(t.as_nanos() + ns);
-    frame.first_time = frame.first_time.map(s);
-    frame.last_time = frame.last_time.map(s);
-    for p in &mut frame.points {
-        p.time = s(p.time);
-    }
 }
 
 /// Sensor stages, placing, cloud stages and encoding of one chunk. The first `tested`
@@ -467,20 +455,15 @@ impl Tested {
         }
     }
 
-    /// Whether `tests` keep `p`, a point as decoded (before the LiDAR time offset
-    /// `offset_ns`).
+    /// Whether `tests` keep `p`, a point as decoded (before `clock` puts it on the
+    /// trajectory's time base, which a time window tests).
     #[inline]
-    fn test(&mut self, tests: &[PointTest], p: &vlp16::Point, offset_ns: i64) -> bool {
+    fn test(&mut self, tests: &[PointTest], p: &vlp16::Point, clock: LidarClock) -> bool {
         self.points_in += 1;
-        let failed = if offset_ns == 0 {
+        let failed = if clock.is_identity() {
             PointTest::first_failed(tests, p)
         } else {
-            // The time window is on the trajectory's time base.
-            let shifted = vlp16::Point {
-                time: GpsTime::from_nanos(p.time.as_nanos() + offset_ns),
-                ..*p
-            };
-            PointTest::first_failed(tests, &shifted)
+            PointTest::first_failed(tests, &clock.point(p))
         };
         match failed {
             Some(i) => {

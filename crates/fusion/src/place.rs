@@ -16,7 +16,7 @@ use vlp16::Frame;
 use crate::attitude::{ChordOptions, TrackAttitude};
 use crate::level::{ground_tilt, LevelOptions, Tilt};
 use crate::pose::{attitude, Extrinsics, Pose, PoseInterval};
-use crate::poses::PoseTrack;
+use crate::track::PoseTrack;
 use crate::writer::{class, OutPoint};
 
 /// One VLP-16 firing sequence, nanoseconds (manual: 55.296 µs). Where no interpolated pose
@@ -129,7 +129,7 @@ pub enum Motion {
 #[derive(Clone, Copy, Debug, Default, PartialEq, Eq, serde::Serialize, serde::Deserialize)]
 #[serde(rename_all = "kebab-case")]
 pub enum AttitudeSource {
-    /// Chords of the track ([`crate::attitude`]).
+    /// Chords of the track (`crate::attitude`).
     #[default]
     Track,
     /// The trajectory's velocity at the instant.

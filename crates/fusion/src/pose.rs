@@ -71,15 +71,6 @@ pub struct Pose {
 impl Pose {
     /// The pose for an antenna position and the vehicle's heading (clockwise from grid north),
     /// pitch (nose up) and roll (right side down), radians.
-    ///
-    /// ```
-    /// use fusion::pose::{Extrinsics, Pose};
-    /// // Antenna at (100, 200, 50) heading east, level: the LiDAR is 0.3 m below it and a point
-    /// // 10 m ahead of the sensor lies 10 m east.
-    /// let p = Pose::new([100.0, 200.0, 50.0], [std::f64::consts::FRAC_PI_2, 0.0, 0.0], 1.0, &Extrinsics::default());
-    /// let q = p.apply([0.0, 10.0, 0.0]);
-    /// assert!((q[0] - 110.0).abs() < 1e-9 && (q[1] - 200.0).abs() < 1e-9 && (q[2] - 49.7).abs() < 1e-9);
-    /// ```
     pub fn new(
         antenna_m: [f64; 3],
         [heading_rad, pitch_rad, roll_rad]: [f64; 3],
@@ -125,28 +116,12 @@ pub struct PoseInterval {
 
 impl PoseInterval {
     /// From pose `a` to pose `b`.
-    ///
-    /// ```
-    /// use fusion::pose::{Extrinsics, Pose, PoseInterval};
-    /// let e = Extrinsics::default();
-    /// let a = Pose::new([0.0, 0.0, 10.0], [0.0, 0.0, 0.0], 1.0, &e);
-    /// let b = Pose::new([0.002, 0.0, 10.0], [0.001, 0.0, 0.0], 1.0, &e);
-    /// let mid = PoseInterval::new(&a, &b).at(0.5);
-    /// let exact = Pose::new([0.001, 0.0, 10.0], [0.0005, 0.0, 0.0], 1.0, &e);
-    /// let (p, q) = (mid.apply([0.0, 20.0, 0.0]), exact.apply([0.0, 20.0, 0.0]));
-    /// assert!((0..3).all(|i| (p[i] - q[i]).abs() < 1e-5));
-    /// ```
     pub fn new(a: &Pose, b: &Pose) -> PoseInterval {
         PoseInterval {
             start: *a,
             origin_m: std::array::from_fn(|i| b.origin_m[i] - a.origin_m[i]),
             matrix: b.sensor_to_crs - a.sensor_to_crs,
         }
-    }
-
-    /// The first pose.
-    pub fn start(&self) -> &Pose {
-        &self.start
     }
 
     /// The pose a share `w` (0 to 1) of the way through.
@@ -195,5 +170,42 @@ mod tests {
             assert!(((a[0] - oa[0]) - k * (b[0] - ob[0])).abs() < 1e-12);
             assert!(((a[2] - oa[2]) - (b[2] - ob[2])).abs() < 1e-12);
         }
+    }
+}
+
+/// The examples of the items above, run as tests (their module is private, so rustdoc cannot run them).
+#[cfg(test)]
+mod examples {
+    /// `Pose::new`.
+    #[test]
+    fn pose_new() {
+        use crate::pose::{Extrinsics, Pose};
+        // Antenna at (100, 200, 50) heading east, level: the LiDAR is 0.3 m below it and a point
+        // 10 m ahead of the sensor lies 10 m east.
+        let p = Pose::new(
+            [100.0, 200.0, 50.0],
+            [std::f64::consts::FRAC_PI_2, 0.0, 0.0],
+            1.0,
+            &Extrinsics::default(),
+        );
+        let q = p.apply([0.0, 10.0, 0.0]);
+        assert!(
+            (q[0] - 110.0).abs() < 1e-9
+                && (q[1] - 200.0).abs() < 1e-9
+                && (q[2] - 49.7).abs() < 1e-9
+        );
+    }
+
+    /// `PoseInterval::new`.
+    #[test]
+    fn poseinterval_new() {
+        use crate::pose::{Extrinsics, Pose, PoseInterval};
+        let e = Extrinsics::default();
+        let a = Pose::new([0.0, 0.0, 10.0], [0.0, 0.0, 0.0], 1.0, &e);
+        let b = Pose::new([0.002, 0.0, 10.0], [0.001, 0.0, 0.0], 1.0, &e);
+        let mid = PoseInterval::new(&a, &b).at(0.5);
+        let exact = Pose::new([0.001, 0.0, 10.0], [0.0005, 0.0, 0.0], 1.0, &e);
+        let (p, q) = (mid.apply([0.0, 20.0, 0.0]), exact.apply([0.0, 20.0, 0.0]));
+        assert!((0..3).all(|i| (p[i] - q[i]).abs() < 1e-5));
     }
 }

@@ -12,7 +12,7 @@
 //! (CRS metres) goes to `Exp(θ) (q - pivot) + pivot + t`, with `θ` radians about the CRS axes
 //! and `t` metres; its parameters are ordered `[θ, t]`.
 
-use nalgebra::{Matrix3, Matrix3x6, Matrix6, Rotation3, SymmetricEigen, Vector3, Vector6};
+use nalgebra::{Matrix3, Matrix6, Rotation3, SymmetricEigen, Vector3, Vector6};
 
 use rayon::prelude::*;
 
@@ -71,23 +71,6 @@ pub struct Registration {
     pub matched: usize,
     /// RMS distance of the matched points to their surfaces, sigmas.
     pub rms_sigmas: f64,
-}
-
-/// Where the correction `x = [θ, t]` takes the point `q` (CRS metres).
-pub fn apply(x: &Vector6<f64>, q: &Vector3<f64>, pivot: &Vector3<f64>) -> Vector3<f64> {
-    let rot = Rotation3::new(Vector3::new(x[0], x[1], x[2]));
-    rot * (q - pivot) + pivot + Vector3::new(x[3], x[4], x[5])
-}
-
-/// Derivative of [`apply`] at `x = 0` for the point now at `q`: `[-[q - pivot]×, I]`.
-pub fn jacobian(q: &Vector3<f64>, pivot: &Vector3<f64>) -> Matrix3x6<f64> {
-    let d = q - pivot;
-    let mut j = Matrix3x6::zeros();
-    j.fixed_view_mut::<3, 3>(0, 0)
-        .copy_from(&(-d.cross_matrix()));
-    j.fixed_view_mut::<3, 3>(0, 3)
-        .copy_from(&Matrix3::identity());
-    j
 }
 
 /// The row `nᵀ J` of [`jacobian`] along a direction `n`, for a point `d` from the pivot:
@@ -152,31 +135,6 @@ impl Split {
 /// Registers `points` (CRS metres, placed with the seed pose) against `map`, the correction
 /// about `pivot` (the sensor at mid-sweep). `None` when too few points find a surface or the
 /// scene pins no direction.
-///
-/// ```
-/// use fusion::local_map::LocalMap;
-/// use fusion::register::register;
-/// use nalgebra::Vector3;
-/// // A room: floor and four walls, 1 cm grid points. The sweep is the same room seen 3 cm
-/// // too far east.
-/// let mut room = Vec::new();
-/// for i in 0..200 {
-///     for j in 0..200 {
-///         let (u, v) = (i as f64 * 0.05 - 5.0, j as f64 * 0.05 - 5.0);
-///         room.push(Vector3::new(u, v, -1.5));
-///         if j < 60 {
-///             let z = v / 2.0 + 1.0;
-///             room.extend([Vector3::new(u, 5.0, z), Vector3::new(u, -5.0, z), Vector3::new(5.0, u, z), Vector3::new(-5.0, u, z)]);
-///         }
-///     }
-/// }
-/// let mut map = LocalMap::new([0.0; 3]);
-/// map.insert(&room, [0.0; 3]);
-/// let sweep: Vec<_> = room.iter().step_by(7).map(|p| p + Vector3::new(0.03, 0.0, 0.0)).collect();
-/// let r = register(&map, &sweep, Vector3::zeros()).unwrap();
-/// assert_eq!(r.weak, 0);
-/// assert!((r.translation_m - Vector3::new(-0.03, 0.0, 0.0)).norm() < 1e-3);
-/// ```
 pub fn register(
     map: &LocalMap,
     points: &[Vector3<f64>],
@@ -367,6 +325,24 @@ fn share<'m>(
 #[cfg(test)]
 mod tests {
     use super::*;
+    use nalgebra::Matrix3x6;
+
+    /// Where the correction `x = [θ, t]` takes the point `q` (CRS metres).
+    fn apply(x: &Vector6<f64>, q: &Vector3<f64>, pivot: &Vector3<f64>) -> Vector3<f64> {
+        let rot = Rotation3::new(Vector3::new(x[0], x[1], x[2]));
+        rot * (q - pivot) + pivot + Vector3::new(x[3], x[4], x[5])
+    }
+
+    /// Derivative of [`apply`] at `x = 0` for the point now at `q`: `[-[q - pivot]×, I]`.
+    fn jacobian(q: &Vector3<f64>, pivot: &Vector3<f64>) -> Matrix3x6<f64> {
+        let d = q - pivot;
+        let mut j = Matrix3x6::zeros();
+        j.fixed_view_mut::<3, 3>(0, 0)
+            .copy_from(&(-d.cross_matrix()));
+        j.fixed_view_mut::<3, 3>(0, 3)
+            .copy_from(&Matrix3::identity());
+        j
+    }
 
     /// The Jacobian of the correction is its finite difference, for points far from and near
     /// the pivot.
@@ -463,5 +439,45 @@ mod tests {
                 assert!((r.info * along).norm() < 1e-5 * r.info.norm());
             }
         }
+    }
+}
+
+/// The examples of the items above, run as tests (their module is private, so rustdoc cannot run them).
+#[cfg(test)]
+mod examples {
+    /// `register`.
+    #[test]
+    fn register() {
+        use crate::local_map::LocalMap;
+        use crate::register::register;
+        use nalgebra::Vector3;
+        // A room: floor and four walls, 1 cm grid points. The sweep is the same room seen 3 cm
+        // too far east.
+        let mut room = Vec::new();
+        for i in 0..200 {
+            for j in 0..200 {
+                let (u, v) = (i as f64 * 0.05 - 5.0, j as f64 * 0.05 - 5.0);
+                room.push(Vector3::new(u, v, -1.5));
+                if j < 60 {
+                    let z = v / 2.0 + 1.0;
+                    room.extend([
+                        Vector3::new(u, 5.0, z),
+                        Vector3::new(u, -5.0, z),
+                        Vector3::new(5.0, u, z),
+                        Vector3::new(-5.0, u, z),
+                    ]);
+                }
+            }
+        }
+        let mut map = LocalMap::new([0.0; 3]);
+        map.insert(&room, [0.0; 3]);
+        let sweep: Vec<_> = room
+            .iter()
+            .step_by(7)
+            .map(|p| p + Vector3::new(0.03, 0.0, 0.0))
+            .collect();
+        let r = register(&map, &sweep, Vector3::zeros()).unwrap();
+        assert_eq!(r.weak, 0);
+        assert!((r.translation_m - Vector3::new(-0.03, 0.0, 0.0)).norm() < 1e-3);
     }
 }

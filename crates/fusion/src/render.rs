@@ -77,7 +77,7 @@ impl Raster {
     /// [`MAX_SIDE_PX`] pixels on its longer side.
     ///
     /// ```
-    /// use fusion::render::{Colour, Raster, View};
+    /// use lidarfuse_fusion::cloud::{Colour, Raster, View};
     /// let mut r = Raster::new([0.0; 3], [100.0, 50.0, 10.0], View::Top, Colour::Height);
     /// r.add([10.0, 10.0, 3.0], 0, 0.0, 0);
     /// let mut png = Vec::new();
@@ -151,7 +151,7 @@ impl Raster {
     }
 
     /// Adds point format 6 records (the first 30 bytes of each `record_len`) of a file with
-    /// `offset_m` and [`crate::writer::SCALE_M`].
+    /// `offset_m` and [`crate::record::SCALE_M`].
     /// Every `stride`-th record is drawn: a picture of 1600 pixels needs far fewer points than
     /// a drive has.
     pub fn add_records(
@@ -165,7 +165,7 @@ impl Raster {
             |r: &[u8], at: usize| i32::from_le_bytes([r[at], r[at + 1], r[at + 2], r[at + 3]]);
         for r in bytes.chunks_exact(record_len).step_by(stride.max(1)) {
             let xyz: [f64; 3] = std::array::from_fn(|k| {
-                f64::from(int(r, 4 * k)) * crate::writer::SCALE_M + offset_m[k]
+                f64::from(int(r, 4 * k)) * crate::record::SCALE_M + offset_m[k]
             });
             let intensity = u16::from_le_bytes([r[12], r[13]]);
             let mut t = [0u8; 8];
@@ -266,7 +266,7 @@ impl Raster {
 /// streaming pass).
 ///
 /// ```no_run
-/// use fusion::render::{render_file, Colour, View};
+/// use lidarfuse_fusion::cloud::{render_file, Colour, View};
 /// let picture = render_file("cloud.laz".as_ref(), View::Top, Colour::Intensity).unwrap();
 /// picture.write_png(&mut std::fs::File::create("cloud.png").unwrap(), &[]).unwrap();
 /// ```

@@ -1,5 +1,5 @@
-//! Where the pipeline's sweeps come from: a capture being decoded, which can test each point
-//! as it decodes it, or any sequence of sweeps decoded before, tested after.
+//! Where the pipeline's sweeps come from: a capture being decoded, which tests each point as it
+//! decodes it.
 
 use vlp16::{Frame, FrameReader, Point};
 
@@ -28,38 +28,5 @@ impl<S: SweepSource> SweepSource for &mut S {
         keep: &mut impl FnMut(&Point) -> bool,
     ) -> Option<vlp16::Result<Frame>> {
         (**self).next_sweep(keep)
-    }
-}
-
-/// Sweeps from an iterator (decoded elsewhere, made in a test): the test runs over each
-/// sweep's points as it comes.
-///
-/// ```
-/// use fusion::source::{FromFrames, SweepSource};
-/// let frame = vlp16::Frame {
-///     points: vec![vlp16::Point { x_m: 1.0, ..Default::default() }, vlp16::Point::default()],
-///     ..Default::default()
-/// };
-/// let mut sweeps = FromFrames(std::iter::once(Ok(frame)));
-/// let first = sweeps.next_sweep(&mut |p| p.x_m > 0.5).unwrap().unwrap();
-/// assert_eq!(first.points.len(), 1);
-/// assert!(sweeps.next_sweep(&mut |_| true).is_none());
-/// ```
-#[derive(Clone, Debug)]
-pub struct FromFrames<I>(pub I);
-
-impl<I> SweepSource for FromFrames<I>
-where
-    I: Iterator<Item = vlp16::Result<Frame>> + Send,
-{
-    fn next_sweep(
-        &mut self,
-        keep: &mut impl FnMut(&Point) -> bool,
-    ) -> Option<vlp16::Result<Frame>> {
-        let mut frame = self.0.next()?;
-        if let Ok(f) = &mut frame {
-            f.points.retain(|p| keep(p));
-        }
-        Some(frame)
     }
 }

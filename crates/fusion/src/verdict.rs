@@ -71,15 +71,6 @@ pub struct Verdict {
 /// Weighs `by_second` (points per GPS second, as [`crate::LasSummary::by_second`]) by the
 /// state of `fixes` (every source's) and the sigma of `trajectory` (in LiDAR time: the
 /// seconds are the points' own, already on the trajectory's time line).
-///
-/// ```
-/// use fusion::verdict::verdict;
-/// # use gnss::Trajectory;
-/// # fn demo(trajectory: &Trajectory, fixes: &[Vec<gnss::Fix>]) {
-/// let v = verdict(&[(1_300_000_000, 5000), (1_300_000_001, 5000)], trajectory, fixes);
-/// println!("{}", v.summary);
-/// # }
-/// ```
 pub fn verdict(by_second: &[(i64, u64)], trajectory: &Trajectory, fixes: &[Vec<Fix>]) -> Verdict {
     let states = RtkStates::new(fixes.iter().flatten());
     let total: u64 = by_second.iter().map(|&(_, n)| n).sum();

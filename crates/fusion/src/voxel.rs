@@ -19,11 +19,6 @@ pub struct VoxelKey {
 impl VoxelKey {
     /// The cube holding `p_m` (metres, relative to the grid origin). `floor`, not a cast: a cast
     /// truncates toward zero and would make the cube at 0 twice as large.
-    ///
-    /// ```
-    /// use fusion::voxel::VoxelKey;
-    /// assert_eq!(VoxelKey::of([0.5, -0.5, 1.0], 1.0), VoxelKey { x: 0, y: -1, z: 1 });
-    /// ```
     #[inline]
     pub fn of(p_m: [f64; 3], size_m: f64) -> VoxelKey {
         let k = |v: f64| {
@@ -113,6 +108,7 @@ impl<V: Default> VoxelMap<V> {
     }
 
     /// Cubes held.
+    #[cfg(test)]
     pub fn len(&self) -> usize {
         self.cells.len()
     }
@@ -190,5 +186,19 @@ mod tests {
             let want = (a / 0.2).floor().clamp(i32::MIN as f64, i32::MAX as f64) as i32;
             assert_eq!(VoxelKey::of([a, 0.0, 0.0], 0.2).x, want, "{a}");
         }
+    }
+}
+
+/// The examples of the items above, run as tests (their module is private, so rustdoc cannot run them).
+#[cfg(test)]
+mod examples {
+    /// `VoxelKey::of`.
+    #[test]
+    fn voxelkey_of() {
+        use crate::voxel::VoxelKey;
+        assert_eq!(
+            VoxelKey::of([0.5, -0.5, 1.0], 1.0),
+            VoxelKey { x: 0, y: -1, z: 1 }
+        );
     }
 }

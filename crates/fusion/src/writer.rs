@@ -1,5 +1,5 @@
 //! The LAS 1.4 writer: point format 6 with named extra bytes, compressed (LAZ, in parallel)
-//! when the name ends in `.laz`, as COPC (an octree of LAZ chunks, [`crate::copc`]) when it
+//! when the name ends in `.laz`, as COPC (an octree of LAZ chunks, `crate::copc`) when it
 //! ends in `.copc.laz`, written into a temporary file of an [`outputs::Transaction`]
 //! (its own, committed on [`LasWriter::finish`], or the run's, committed with the run's other
 //! files).
@@ -45,10 +45,8 @@ use xxhash_rust::xxh3::Xxh3;
 
 use crate::append::Appender;
 use crate::detach::{Detachable, Detacher};
+pub use crate::record::{class, ExtraField, EXTRA, RECORD_LEN, SCALE_M};
 use crate::{Error, Result};
-
-/// LAS coordinate resolution, metres.
-pub const SCALE_M: f64 = 0.001;
 
 /// LAS coordinate steps per metre (the inverse of [`SCALE_M`]; a product is cheaper than a
 /// quotient in the encoder).
@@ -79,16 +77,6 @@ pub struct OutPoint {
     pub sweep: u64,
     /// ASPRS class: [`class::NEVER_CLASSIFIED`], [`class::GROUND`], [`class::NOISE`].
     pub classification: u8,
-}
-
-/// ASPRS standard point classes (LAS 1.4 R15, table 17) the pipeline sets.
-pub mod class {
-    /// Created, never classified.
-    pub const NEVER_CLASSIFIED: u8 = 0;
-    /// Ground (the levelling's ground fit).
-    pub const GROUND: u8 = 2;
-    /// Low point (noise): what the outlier stage marks.
-    pub const NOISE: u8 = 7;
 }
 
 /// How the sensor's 0..255 reflectivity is stored in the 16-bit intensity.
@@ -125,7 +113,7 @@ pub struct LasSummary {
     /// Points of each ASPRS class 0..31 ([`class`]).
     pub by_class: [u64; 32],
     /// Points by whole second of GPS time (seconds since the GPS epoch, points), in time
-    /// order: what [`crate::verdict`] weighs the trajectory's quality by.
+    /// order: what `crate::verdict` weighs the trajectory's quality by.
     pub by_second: Vec<(i64, u64)>,
     /// The pictures asked for with [`LasWriter::draw`], filled with every point.
     pub pictures: Vec<crate::render::Raster>,
@@ -136,50 +124,6 @@ pub struct LasSummary {
     /// Largest x, y, z, metres.
     pub max_m: [f64; 3],
 }
-
-/// Bytes of one record: point format 6 (ASPRS LAS 1.4 R15, table 17, 30 bytes) and the
-/// extra bytes of [`EXTRA`].
-pub const RECORD_LEN: usize = 30 + 7;
-
-/// One extra-bytes field of every record, as its Extra Bytes VLR entry describes it.
-#[derive(Clone, Copy, Debug, PartialEq)]
-pub struct ExtraField {
-    /// Name readers know it by.
-    pub name: &'static str,
-    /// LAS data type (LAS 1.4 R15 table 24): 1 u8, 4 i16, 5 u32.
-    pub data_type: u8,
-    /// Bytes in the record.
-    pub len: usize,
-    /// Scale a reader applies (`value = raw * scale`), when not 1.
-    pub scale: Option<f64>,
-    /// What it holds, with its unit.
-    pub description: &'static str,
-}
-
-/// The extra bytes after the point format 6 fields, in record order.
-pub const EXTRA: [ExtraField; 3] = [
-    ExtraField {
-        name: "ring",
-        data_type: 1,
-        len: 1,
-        scale: None,
-        description: "laser id 0..15",
-    },
-    ExtraField {
-        name: "vertical_angle_deg",
-        data_type: 4,
-        len: 2,
-        scale: Some(0.01),
-        description: "laser elevation, degrees",
-    },
-    ExtraField {
-        name: "sweep",
-        data_type: 5,
-        len: 4,
-        scale: None,
-        description: "sweep index in the capture",
-    },
-];
 
 /// The Extra Bytes VLR (user "LASF_Spec", record 4) describing [`EXTRA`]: 192 bytes per
 /// field (LAS 1.4 R15 table 24).
@@ -334,7 +278,7 @@ impl Encoder {
     /// them from a file's options).
     ///
     /// ```
-    /// use fusion::writer::{Encoder, OutPoint, RECORD_LEN};
+    /// use lidarfuse_fusion::writer::{Encoder, OutPoint, RECORD_LEN};
     /// let e = Encoder::new([1000.0, 2000.0, 0.0]);
     /// let p = OutPoint { xyz_m: [1000.25, 1999.5, 3.0], return_number: 1, number_of_returns: 1, ..Default::default() };
     /// let enc = e.encode(&[p]).unwrap();
@@ -510,7 +454,7 @@ impl LasWriter {
     /// file appears under its name on [`LasWriter::finish`] and never otherwise.
     ///
     /// ```
-    /// use fusion::writer::{LasOptions, LasWriter, OutPoint};
+    /// use lidarfuse_fusion::writer::{LasOptions, LasWriter, OutPoint};
     /// let path = std::env::temp_dir().join("fusion-doc.las");
     /// let opts = LasOptions { wkt: "LOCAL_CS[\"sensor\"]".into(), offset_m: [0.0; 3], file_source_id: 1, system_identifier: "doc".into(), intensity: Default::default() };
     /// let mut w = LasWriter::create(&path, &opts).unwrap();

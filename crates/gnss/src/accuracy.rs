@@ -54,7 +54,7 @@ impl Uere {
     /// infinite up sigma.
     ///
     /// ```
-    /// use gnss::{Dop, FixQuality, Reported, SigmaOrigin, Uere};
+    /// use lidarfuse_gnss::{Dop, FixQuality, Reported, SigmaOrigin, Uere};
     /// let uere = Uere::default();
     /// // A phone's 68 % radius of 3 m is a per-axis sigma of 3 / 1.51 m.
     /// let phone = Reported { horizontal_m: Some(3.0), ..Default::default() };

@@ -46,7 +46,7 @@ impl std::str::FromStr for CrsChoice {
     /// `enu`.
     ///
     /// ```
-    /// use gnss::CrsChoice;
+    /// use lidarfuse_gnss::CrsChoice;
     /// assert_eq!("EPSG:32634".parse::<CrsChoice>().unwrap(), CrsChoice::Epsg(32634));
     /// assert_eq!("EPSG:23700+3855".parse::<CrsChoice>().unwrap(), CrsChoice::Compound(23700, 3855));
     /// assert_eq!("utm".parse::<CrsChoice>().unwrap(), CrsChoice::Utm);
@@ -109,8 +109,8 @@ impl Heights {
     /// The heights of vertical CRS `EPSG:code`.
     ///
     /// ```
-    /// assert_eq!(gnss::Heights::from_vertical_epsg(3855).unwrap(), gnss::Heights::Egm2008);
-    /// assert!(gnss::Heights::from_vertical_epsg(5703).is_err());
+    /// assert_eq!(lidarfuse_gnss::Heights::from_vertical_epsg(3855).unwrap(), lidarfuse_gnss::Heights::Egm2008);
+    /// assert!(lidarfuse_gnss::Heights::from_vertical_epsg(5703).is_err());
     /// ```
     pub fn from_vertical_epsg(code: u16) -> Result<Heights> {
         match code {
@@ -224,7 +224,7 @@ impl CrsChoice {
 /// the Norway and Svalbard exceptions.
 ///
 /// ```
-/// use gnss::{utm_epsg, Geodetic};
+/// use lidarfuse_gnss::{utm_epsg, Geodetic};
 /// let budapest = Geodetic { lat_deg: 47.4979, lon_deg: 19.0402, height_m: 0.0 };
 /// assert_eq!(utm_epsg(&budapest), 32634);
 /// let bergen = Geodetic { lat_deg: 60.39, lon_deg: 5.32, height_m: 0.0 };
@@ -287,7 +287,7 @@ impl Crs {
     /// The EPSG projected CRS `code` with the default (`proj4rs`) backend.
     ///
     /// ```
-    /// use gnss::{Crs, Geodetic};
+    /// use lidarfuse_gnss::{Crs, Geodetic};
     /// let eov = Crs::from_epsg(23700).unwrap();
     /// let [e, n, _] = eov.forward(&Geodetic { lat_deg: 47.4979, lon_deg: 19.0402, height_m: 0.0 }).unwrap();
     /// assert!((e - 649454.155).abs() < 1e-3 && (n - 239329.411).abs() < 1e-3);
@@ -331,11 +331,11 @@ impl Crs {
     /// A local ENU frame keeps ellipsoidal heights (its z is along its own normal).
     ///
     /// ```
-    /// use gnss::{Crs, Geodetic, Heights};
+    /// use lidarfuse_gnss::{Crs, Geodetic, Heights};
     /// let eov = Crs::from_epsg(23700).unwrap().with_heights(Heights::Egm2008).unwrap();
     /// let g = Geodetic { lat_deg: 47.4979, lon_deg: 19.0402, height_m: 150.0 };
     /// let z = eov.forward(&g).unwrap()[2];
-    /// assert!((z - (150.0 - gnss::geoid_height_m(47.4979, 19.0402))).abs() < 1e-9);
+    /// assert!((z - (150.0 - lidarfuse_gnss::geoid_height_m(47.4979, 19.0402))).abs() < 1e-9);
     /// assert!((eov.inverse(eov.forward(&g).unwrap()).unwrap().height_m - 150.0).abs() < 1e-6);
     /// assert!(eov.wkt().starts_with("COMPD_CS[") && eov.name().starts_with("EPSG:23700+3855"));
     /// ```
@@ -366,10 +366,10 @@ impl Crs {
     /// ENU frame [`Crs::wkt`] writes.
     ///
     /// ```
-    /// use gnss::{Crs, Geodetic};
+    /// use lidarfuse_gnss::{Crs, Geodetic};
     /// let eov = Crs::from_epsg(23700).unwrap();
     /// assert_eq!(Crs::from_wkt(&eov.wkt()).unwrap().epsg(), Some(23700));
-    /// let enu = Crs::Enu(gnss::EnuFrame::new(Geodetic { lat_deg: 47.5, lon_deg: 19.0, height_m: 100.0 }));
+    /// let enu = Crs::Enu(lidarfuse_gnss::EnuFrame::new(Geodetic { lat_deg: 47.5, lon_deg: 19.0, height_m: 100.0 }));
     /// let back = Crs::from_wkt(&enu.wkt()).unwrap();
     /// assert_eq!(back.name(), enu.name());
     /// ```
@@ -498,10 +498,10 @@ impl Crs {
     /// 0.1 %; EOV over Hungary: 0.07 %).
     ///
     /// ```
-    /// let budapest = gnss::Geodetic { lat_deg: 47.5, lon_deg: 19.05, height_m: 100.0 };
-    /// assert!(gnss::Crs::from_epsg(32634).unwrap().check_area(&budapest).is_ok());
-    /// assert!(gnss::Crs::from_epsg(23700).unwrap().check_area(&budapest).is_ok());
-    /// let e = gnss::Crs::from_epsg(32601).unwrap().check_area(&budapest).unwrap_err();
+    /// let budapest = lidarfuse_gnss::Geodetic { lat_deg: 47.5, lon_deg: 19.05, height_m: 100.0 };
+    /// assert!(lidarfuse_gnss::Crs::from_epsg(32634).unwrap().check_area(&budapest).is_ok());
+    /// assert!(lidarfuse_gnss::Crs::from_epsg(23700).unwrap().check_area(&budapest).is_ok());
+    /// let e = lidarfuse_gnss::Crs::from_epsg(32601).unwrap().check_area(&budapest).unwrap_err();
     /// assert!(e.to_string().contains("outside its area of use"), "{e}");
     /// ```
     pub fn check_area(&self, g: &Geodetic) -> Result<()> {

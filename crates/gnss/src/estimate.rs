@@ -208,7 +208,7 @@ pub struct EstimateReport {
 /// source `i`, in any order; a `Vec<Fix>` or a slice).
 ///
 /// ```
-/// use gnss::{estimate, EstimateOptions, Fix, FixQuality, Geodetic, Sigma, SigmaOrigin, TimeBase};
+/// use lidarfuse_gnss::{estimate, EstimateOptions, Fix, FixQuality, Geodetic, Sigma, SigmaOrigin, TimeBase};
 /// use timebase::GpsTime;
 /// // A receiver walking north at 1 m/s, one fix per second.
 /// let fixes: Vec<Fix> = (0..30).map(|i| Fix {

@@ -93,7 +93,7 @@ fn seconds_text(ns: i64) -> String {
 ///
 /// ```
 /// let mut out = Vec::new();
-/// gnss::export::write_csv(&mut out, &[], &Default::default()).unwrap();
+/// lidarfuse_gnss::export::write_csv(&mut out, &[], &Default::default()).unwrap();
 /// let header = String::from_utf8(out).unwrap();
 /// assert!(header.starts_with("gps_time_s,utc,x_m,y_m,z_m,"));
 /// assert!(header.contains(",rtk_state,sources,las_gps_time_s,vehicle_roll_deg,"));

@@ -28,10 +28,10 @@ impl Extent {
     /// are none.
     ///
     /// ```
-    /// let here = gnss::Extent::of(&[[47.5, 19.0], [47.501, 19.0], [47.502, 19.0]]).unwrap();
+    /// let here = lidarfuse_gnss::Extent::of(&[[47.5, 19.0], [47.501, 19.0], [47.502, 19.0]]).unwrap();
     /// assert!((here.radius_m - 111.2).abs() < 0.5); // 0.001 degrees of latitude
-    /// assert!(!here.meets(&gnss::Extent::of(&[[17.5, 19.0]]).unwrap()));
-    /// assert!(here.meets(&gnss::Extent::of(&[[47.51, 19.0]]).unwrap()));
+    /// assert!(!here.meets(&lidarfuse_gnss::Extent::of(&[[17.5, 19.0]]).unwrap()));
+    /// assert!(here.meets(&lidarfuse_gnss::Extent::of(&[[47.51, 19.0]]).unwrap()));
     /// ```
     pub fn of(points_deg: &[[f64; 2]]) -> Option<Extent> {
         if points_deg.is_empty() {

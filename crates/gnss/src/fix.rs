@@ -41,7 +41,7 @@ impl FixQuality {
     /// From an NMEA GGA quality field; `None` for 0 (no fix) and unknown values.
     ///
     /// ```
-    /// use gnss::FixQuality;
+    /// use lidarfuse_gnss::FixQuality;
     /// assert_eq!(FixQuality::from_gga(4), Some(FixQuality::RtkFixed));
     /// assert_eq!(FixQuality::from_gga(0), None);
     /// ```
@@ -62,7 +62,7 @@ impl FixQuality {
     /// letters.
     ///
     /// ```
-    /// use gnss::FixQuality;
+    /// use lidarfuse_gnss::FixQuality;
     /// assert_eq!(FixQuality::from_mode_indicator('R'), Some(FixQuality::RtkFixed));
     /// assert_eq!(FixQuality::from_mode_indicator('N'), None);
     /// ```
@@ -82,7 +82,7 @@ impl FixQuality {
     /// From an RTKLIB solution quality flag Q: 1 fix, 2 float, 3 SBAS, 4 DGPS, 5 single, 6 PPP.
     ///
     /// ```
-    /// use gnss::FixQuality;
+    /// use lidarfuse_gnss::FixQuality;
     /// assert_eq!(FixQuality::from_rtklib_q(1), Some(FixQuality::RtkFixed));
     /// assert_eq!(FixQuality::from_rtklib_q(5), Some(FixQuality::Single));
     /// ```
@@ -233,9 +233,9 @@ impl Fix {
 /// is 0 %, linear between.
 ///
 /// ```
-/// assert_eq!(gnss::accuracy_percent(0.5), 100.0);
-/// assert_eq!(gnss::accuracy_percent(5.75), 50.0);
-/// assert_eq!(gnss::accuracy_percent(20.0), 0.0);
+/// assert_eq!(lidarfuse_gnss::accuracy_percent(0.5), 100.0);
+/// assert_eq!(lidarfuse_gnss::accuracy_percent(5.75), 50.0);
+/// assert_eq!(lidarfuse_gnss::accuracy_percent(20.0), 0.0);
 /// ```
 pub fn accuracy_percent(metres: f64) -> f64 {
     if metres.is_nan() {

@@ -38,7 +38,7 @@ impl Geodetic {
     /// ECEF coordinates in metres.
     ///
     /// ```
-    /// use gnss::Geodetic;
+    /// use lidarfuse_gnss::Geodetic;
     /// let p = Geodetic { lat_deg: 0.0, lon_deg: 90.0, height_m: 10.0 }.to_ecef();
     /// assert!(p[0].abs() < 1e-6 && (p[1] - 6_378_147.0).abs() < 1e-6 && p[2].abs() < 1e-6);
     /// ```
@@ -57,7 +57,7 @@ impl Geodetic {
     /// point near the Earth's surface).
     ///
     /// ```
-    /// use gnss::Geodetic;
+    /// use lidarfuse_gnss::Geodetic;
     /// let g = Geodetic { lat_deg: 47.4979, lon_deg: 19.0402, height_m: 120.0 };
     /// let back = Geodetic::from_ecef(g.to_ecef());
     /// assert!((back.lat_deg - g.lat_deg).abs() < 1e-11 && (back.height_m - 120.0).abs() < 1e-6);
@@ -95,10 +95,10 @@ impl Geodetic {
 ///
 /// ```
 /// // Budapest: the geoid lies about 43 m above the ellipsoid.
-/// let n = gnss::geoid_height_m(47.4979, 19.0402);
+/// let n = lidarfuse_gnss::geoid_height_m(47.4979, 19.0402);
 /// assert!((n - 43.0).abs() < 1.0);
 /// // The egm2008 crate's own published value at 0 N, 0 E.
-/// assert_eq!(gnss::geoid_height_m(0.0, 0.0), f64::from(17.225f32));
+/// assert_eq!(lidarfuse_gnss::geoid_height_m(0.0, 0.0), f64::from(17.225f32));
 /// ```
 pub fn geoid_height_m(lat_deg: f64, lon_deg: f64) -> f64 {
     egm2008::geoid_height(lat_deg as f32, lon_deg as f32).map_or(0.0, f64::from)
@@ -142,7 +142,7 @@ impl EnuFrame {
     /// ENU metres of a geodetic position.
     ///
     /// ```
-    /// use gnss::{EnuFrame, Geodetic};
+    /// use lidarfuse_gnss::{EnuFrame, Geodetic};
     /// let o = Geodetic { lat_deg: 47.0, lon_deg: 19.0, height_m: 100.0 };
     /// let f = EnuFrame::new(o);
     /// let p = f.to_enu(&Geodetic { height_m: 105.0, ..o });
@@ -166,7 +166,7 @@ impl EnuFrame {
     /// The geodetic position of ENU metres.
     ///
     /// ```
-    /// use gnss::{EnuFrame, Geodetic};
+    /// use lidarfuse_gnss::{EnuFrame, Geodetic};
     /// let f = EnuFrame::new(Geodetic { lat_deg: 47.0, lon_deg: 19.0, height_m: 100.0 });
     /// let g = f.to_geodetic([1000.0, -2000.0, 3.0]);
     /// let back = f.to_enu(&g);

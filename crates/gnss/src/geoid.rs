@@ -72,7 +72,7 @@ impl GeoidGrid {
     /// for u in [10.0f32, 11.0, 12.0, 13.0] { gtx.extend_from_slice(&u.to_be_bytes()); }
     /// let path = std::env::temp_dir().join(format!("gnss-doc-{}.gtx", std::process::id()));
     /// std::fs::write(&path, &gtx).unwrap();
-    /// let g = gnss::GeoidGrid::read(&path, 5773).unwrap();
+    /// let g = lidarfuse_gnss::GeoidGrid::read(&path, 5773).unwrap();
     /// assert_eq!(g.undulation_m(47.5, 19.5), Some(11.5));
     /// assert_eq!(g.undulation_m(49.0, 19.5), None);
     /// # std::fs::remove_file(&path).unwrap();

@@ -16,7 +16,7 @@
 //! # Example
 //!
 //! ```no_run
-//! use gnss::{estimate, read_log, CrsChoice, EstimateOptions, ReadOptions};
+//! use lidarfuse_gnss::{estimate, read_log, CrsChoice, EstimateOptions, ReadOptions};
 //! let rtk = read_log("rtk.nmea".as_ref(), &ReadOptions::default()).unwrap();
 //! let phone = read_log("phone.csv".as_ref(), &ReadOptions { source: 1, ..Default::default() }).unwrap();
 //! let opts = EstimateOptions { crs: CrsChoice::Epsg(23700), ..Default::default() };

@@ -67,7 +67,7 @@ impl RtkStates {
     /// The states of `fixes` (every source's, in any order).
     ///
     /// ```
-    /// use gnss::{RtkState, RtkStates};
+    /// use lidarfuse_gnss::{RtkState, RtkStates};
     /// let states = RtkStates::new(std::iter::empty());
     /// assert_eq!(states.at(timebase::GpsTime::from_nanos(0)), RtkState::None);
     /// ```

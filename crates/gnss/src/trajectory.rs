@@ -89,7 +89,7 @@ impl Sample {
     /// sigmas (what the verdict and the report page call the trajectory's sigma).
     ///
     /// ```
-    /// let s = gnss::Sample { sigma_position_m: [0.02, 0.02, 0.01], ..Default::default() };
+    /// let s = lidarfuse_gnss::Sample { sigma_position_m: [0.02, 0.02, 0.01], ..Default::default() };
     /// assert!((s.sigma_3d_m() - 0.03).abs() < 1e-12);
     /// ```
     pub fn sigma_3d_m(&self) -> f64 {

@@ -16,11 +16,11 @@ use crate::{Error, Result};
 /// let log = dir.path().join("log.csv");
 /// std::fs::write(&log, "t,lat,lon\n").unwrap();
 /// let (out, linked) = (dir.path().join("out.csv"), dir.path().join("./log.csv"));
-/// assert!(outputs::check_outputs(&[&out], &[&log]).is_ok());
-/// let e = outputs::check_outputs(&[&linked], &[&log]).unwrap_err();
+/// assert!(lidarfuse_outputs::check_outputs(&[&out], &[&log]).is_ok());
+/// let e = lidarfuse_outputs::check_outputs(&[&linked], &[&log]).unwrap_err();
 /// assert!(e.to_string().contains("is also an input"));
-/// assert!(outputs::check_outputs(&[dir.path()], &[]).is_err(), "a directory");
-/// assert!(outputs::check_outputs(&[&out, &out], &[]).is_err(), "twice");
+/// assert!(lidarfuse_outputs::check_outputs(&[dir.path()], &[]).is_err(), "a directory");
+/// assert!(lidarfuse_outputs::check_outputs(&[&out, &out], &[]).is_err(), "twice");
 /// ```
 pub fn check_outputs(outputs: &[&Path], inputs: &[&Path]) -> Result<()> {
     for (i, out) in outputs.iter().enumerate() {
@@ -50,8 +50,8 @@ pub fn check_outputs(outputs: &[&Path], inputs: &[&Path]) -> Result<()> {
 /// let dir = tempfile::tempdir().unwrap();
 /// let a = dir.path().join("a");
 /// std::fs::write(&a, "x").unwrap();
-/// assert!(outputs::same_file(&a, &dir.path().join(".").join("a")));
-/// assert!(!outputs::same_file(&a, &dir.path().join("b")));
+/// assert!(lidarfuse_outputs::same_file(&a, &dir.path().join(".").join("a")));
+/// assert!(!lidarfuse_outputs::same_file(&a, &dir.path().join("b")));
 /// ```
 pub fn same_file(a: &Path, b: &Path) -> bool {
     std::fs::metadata(a).is_ok_and(|meta| same_meta(&meta, b))

@@ -18,7 +18,7 @@
 //! use std::io::Write;
 //! let dir = tempfile::tempdir().unwrap();
 //! let (cloud, report) = (dir.path().join("run.txt"), dir.path().join("run.json"));
-//! let mut tx = outputs::Transaction::begin(&[&cloud, &report], &[]).unwrap();
+//! let mut tx = lidarfuse_outputs::Transaction::begin(&[&cloud, &report], &[]).unwrap();
 //! tx.file(&cloud).unwrap().write_all(b"points").unwrap();
 //! tx.file(&report).unwrap().write_all(b"{}").unwrap();
 //! assert!(!cloud.exists(), "nothing under a final name before the commit");

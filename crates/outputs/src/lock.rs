@@ -25,11 +25,11 @@ impl Lock {
     /// ```
     /// let dir = tempfile::tempdir().unwrap();
     /// let target = dir.path().join("cloud.las");
-    /// let held = outputs::lock::Lock::acquire(&target).unwrap();
-    /// let e = outputs::lock::Lock::acquire(&target).unwrap_err();
+    /// let held = lidarfuse_outputs::lock::Lock::acquire(&target).unwrap();
+    /// let e = lidarfuse_outputs::lock::Lock::acquire(&target).unwrap_err();
     /// assert!(e.to_string().contains("another run is writing it"), "{e}");
     /// drop(held);
-    /// assert!(outputs::lock::Lock::acquire(&target).is_ok());
+    /// assert!(lidarfuse_outputs::lock::Lock::acquire(&target).is_ok());
     /// ```
     pub fn acquire(target: &Path) -> Result<Lock> {
         let path = crate::names::dir_of(target).join(crate::names::lock_name(target));

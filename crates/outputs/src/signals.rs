@@ -32,8 +32,8 @@ pub(crate) fn forget(list: &mut Vec<PathBuf>, path: &Path) {
 /// at once and leaves the temporaries.
 ///
 /// ```
-/// outputs::remove_temporaries_on_signals().unwrap();
-/// outputs::remove_temporaries_on_signals().unwrap(); // a second call does nothing
+/// lidarfuse_outputs::remove_temporaries_on_signals().unwrap();
+/// lidarfuse_outputs::remove_temporaries_on_signals().unwrap(); // a second call does nothing
 /// ```
 pub fn remove_temporaries_on_signals() -> std::io::Result<()> {
     #[cfg(unix)]

@@ -73,7 +73,7 @@ impl<'a> Scorer<'a> {
     /// An empty scorer.
     ///
     /// ```
-    /// use sim::{default_scene, Scene, Scorer};
+    /// use lidarfuse_sim::{default_scene, Scene, Scorer};
     /// let scene = Scene::new(default_scene()).unwrap();
     /// let mut s = Scorer::new(&scene);
     /// s.add([0.0, 5.0, 0.03]); // 3 cm above flat ground
@@ -227,8 +227,8 @@ impl NearPath {
     /// Around the truth's LiDAR origin path (ENU), within `radius_m` horizontally.
     ///
     /// ```no_run
-    /// let truth = sim::Truth::read("sim-out/truth.csv".as_ref()).unwrap();
-    /// let near = sim::eval::NearPath::new(&truth, 20.0);
+    /// let truth = lidarfuse_sim::Truth::read("sim-out/truth.csv".as_ref()).unwrap();
+    /// let near = lidarfuse_sim::eval::NearPath::new(&truth, 20.0);
     /// assert!(near.contains([0.0, 5.0, 1.0]));
     /// ```
     pub fn new(truth: &Truth, radius_m: f64) -> NearPath {

@@ -12,7 +12,7 @@
 //!   so output is the same for any thread count.
 //!
 //! ```
-//! use sim::{default_path, default_scene, Lidar, LidarOptions, Mount, Path, Scene};
+//! use lidarfuse_sim::{default_path, default_scene, Lidar, LidarOptions, Mount, Path, Scene};
 //! let scene = Scene::new(default_scene()).unwrap();
 //! let path = Path::new(default_path()).unwrap();
 //! let mount = Mount::default();

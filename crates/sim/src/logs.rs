@@ -185,11 +185,11 @@ fn first_whole_second(start: UtcTime) -> f64 {
 /// The RTK receiver's fixes over the drive.
 ///
 /// ```
-/// use sim::logs::{rtk_fixes, RtkOptions};
-/// let scene = sim::Scene::new(sim::default_scene()).unwrap();
-/// let path = sim::Path::new(sim::default_path()).unwrap();
+/// use lidarfuse_sim::logs::{rtk_fixes, RtkOptions};
+/// let scene = lidarfuse_sim::Scene::new(lidarfuse_sim::default_scene()).unwrap();
+/// let path = lidarfuse_sim::Path::new(lidarfuse_sim::default_path()).unwrap();
 /// let start = timebase::UtcTime::from_unix_seconds(1_571_078_400);
-/// let fixes = rtk_fixes(&scene, &path, &sim::Mount::default(), start, &RtkOptions::default(), 1);
+/// let fixes = rtk_fixes(&scene, &path, &lidarfuse_sim::Mount::default(), start, &RtkOptions::default(), 1);
 /// // One a second, none in the 20 s dropout.
 /// assert_eq!(fixes.len(), path.duration_s() as usize + 1 - 20);
 /// ```

@@ -198,11 +198,11 @@ impl Path {
     /// Integrates the segments on a 1 ms grid.
     ///
     /// ```
-    /// use sim::{Path, PathFile, Segment};
+    /// use lidarfuse_sim::{Path, PathFile, Segment};
     /// let file = PathFile {
     ///     segments: vec![Segment::Straight { length_m: 12.0, speed_mps: 1.2 }],
     ///     speed_change_s: 0.0,
-    ///     ..sim::default_path()
+    ///     ..lidarfuse_sim::default_path()
     /// };
     /// let path = Path::new(file).unwrap();
     /// assert!((path.duration_s() - 10.0).abs() < 1e-3);
@@ -312,7 +312,7 @@ impl Path {
     /// The vehicle pose at `t_s` seconds from the start, on the scene's ground.
     ///
     /// ```
-    /// use sim::{default_path, default_scene, Path, Scene};
+    /// use lidarfuse_sim::{default_path, default_scene, Path, Scene};
     /// let scene = Scene::new(default_scene()).unwrap();
     /// let path = Path::new(default_path()).unwrap();
     /// // 20 s in: walking north at 1.2 m/s, on flat ground.

@@ -116,8 +116,8 @@ pub fn attitude(r: &Rotation3<f64>) -> (f64, f64, f64) {
 ///
 /// ```
 /// let dir = std::env::temp_dir().join("sim-doc-example");
-/// let path = sim::PathFile { duration_s: Some(1.0), ..sim::default_path() };
-/// let report = sim::simulate(sim::default_scene(), path, &sim::SimConfig::default(), &dir).unwrap();
+/// let path = lidarfuse_sim::PathFile { duration_s: Some(1.0), ..lidarfuse_sim::default_path() };
+/// let report = lidarfuse_sim::simulate(lidarfuse_sim::default_scene(), path, &lidarfuse_sim::SimConfig::default(), &dir).unwrap();
 /// assert_eq!(report.capture.data_packets, 753); // 1 s at 1.327 ms a packet
 /// assert!(dir.join("capture.pcap").exists() && dir.join("truth.csv").exists());
 /// ```

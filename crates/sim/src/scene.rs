@@ -394,7 +394,7 @@ impl Scene {
     /// Compiles a scene description, checking every primitive.
     ///
     /// ```
-    /// let scene = sim::Scene::new(sim::default_scene()).unwrap();
+    /// let scene = lidarfuse_sim::Scene::new(lidarfuse_sim::default_scene()).unwrap();
     /// // Straight down from 2 m above the start: the ground at z = 0.
     /// let hit = scene.intersect([0.0, 0.0, 2.0], [0.0, 0.0, -1.0]).unwrap();
     /// assert!((hit.range_m - 2.0).abs() < 1e-12);

@@ -37,7 +37,7 @@ impl Scenario {
     /// as mounted, and `--motion car` when nobody pushes it.
     ///
     /// ```
-    /// let s = sim::suite::scenarios().into_iter().find(|s| s.name == "trees-yawed-sensor").unwrap();
+    /// let s = lidarfuse_sim::suite::scenarios().into_iter().find(|s| s.name == "trees-yawed-sensor").unwrap();
     /// assert_eq!(s.process_flags(), "--lever-arm 0.2,0,0.3 --boresight 0,0,90 --motion cart");
     /// ```
     pub fn process_flags(&self) -> String {
@@ -71,7 +71,7 @@ enum Surroundings {
 /// and the filter settle) and ends standing.
 ///
 /// ```
-/// let suite = sim::suite::scenarios();
+/// let suite = lidarfuse_sim::suite::scenarios();
 /// assert!(suite.len() >= 12);
 /// let names: std::collections::BTreeSet<_> = suite.iter().map(|s| s.name).collect();
 /// assert_eq!(names.len(), suite.len(), "names are unique");

@@ -3,8 +3,6 @@
 //! Source: IERS Bulletin C announcements; each entry is the UTC instant at which GPS - UTC grew by
 //! one second. No leap second has been announced after 2017-01-01 (IERS Bulletin C 70, 2025).
 
-use crate::UtcTime;
-
 /// UNIX seconds (UTC) of the instants at which GPS - UTC increased by one second since 1980.
 const LEAP_INSTANTS_UNIX_S: [i64; 18] = [
     362_793_600,   // 1981-07-01
@@ -27,15 +25,10 @@ const LEAP_INSTANTS_UNIX_S: [i64; 18] = [
     1_483_228_800, // 2017-01-01
 ];
 
-/// GPS - UTC in whole seconds at the given UTC instant (0 before 1981-07-01, 18 from 2017-01-01).
-///
-/// ```
-/// use timebase::{leap_seconds_at_utc, UtcTime};
-/// assert_eq!(leap_seconds_at_utc(UtcTime::from_unix_seconds(1_483_228_799)), 17);
-/// assert_eq!(leap_seconds_at_utc(UtcTime::from_unix_seconds(1_483_228_800)), 18);
-/// ```
-pub fn leap_seconds_at_utc(t: UtcTime) -> i64 {
-    let s = t.as_nanos().div_euclid(crate::NANOS_PER_SECOND);
+/// GPS - UTC in whole seconds at a UTC instant given as UNIX nanoseconds (0 before
+/// 1981-07-01, 18 from 2017-01-01).
+pub(crate) fn leap_seconds_at_utc_nanos(utc_ns: i64) -> i64 {
+    let s = utc_ns.div_euclid(crate::NANOS_PER_SECOND);
     LEAP_INSTANTS_UNIX_S.iter().take_while(|&&i| i <= s).count() as i64
 }
 
@@ -52,7 +45,7 @@ pub(crate) fn leap_seconds_at_gps_unix_nanos(gps_unix_ns: i64) -> i64 {
 
 #[cfg(test)]
 mod tests {
-    use super::*;
+    use crate::{leap_seconds_at_utc, UtcTime};
 
     #[test]
     fn table_matches_known_values() {

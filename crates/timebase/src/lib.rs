@@ -14,17 +14,18 @@
 //! [`GpsTime::adjusted_standard_s`].
 //!
 //! ```
-//! use timebase::{GpsTime, UtcTime};
+//! use lidarfuse_timebase::{GpsTime, UtcTime};
 //! let utc = UtcTime::from_civil(2019, 10, 14, 18, 40, 22, 0).unwrap();
 //! let gps = GpsTime::from_utc(utc);
 //! // 2019 is after the 2017-01-01 leap second: GPS runs 18 s ahead of UTC.
 //! assert_eq!(gps.to_utc(), utc);
 //! assert_eq!(gps.to_utc().as_nanos() - utc.as_nanos(), 0);
-//! assert_eq!(timebase::leap_seconds_at_utc(utc), 18);
+//! assert_eq!(lidarfuse_timebase::leap_seconds_at_utc(utc), 18);
 //! ```
 
 mod leap;
 mod types;
 
-pub use leap::leap_seconds_at_utc;
-pub use types::{GpsTime, SensorMicros, UtcTime, MICROS_PER_HOUR, NANOS_PER_SECOND};
+pub use types::{
+    leap_seconds_at_utc, GpsTime, SensorMicros, UtcTime, MICROS_PER_HOUR, NANOS_PER_SECOND,
+};

@@ -46,7 +46,7 @@ impl UtcTime {
     /// From fractional seconds since the UNIX epoch, rounded to the nearest nanosecond.
     ///
     /// ```
-    /// let t = timebase::UtcTime::from_unix_seconds_f64(1.5);
+    /// let t = lidarfuse_timebase::UtcTime::from_unix_seconds_f64(1.5);
     /// assert_eq!(t.as_nanos(), 1_500_000_000);
     /// ```
     pub fn from_unix_seconds_f64(s: f64) -> Self {
@@ -56,9 +56,9 @@ impl UtcTime {
     /// From a civil date and time of day in UTC; `None` when the fields are out of range.
     ///
     /// ```
-    /// let t = timebase::UtcTime::from_civil(1970, 1, 2, 0, 0, 1, 5).unwrap();
+    /// let t = lidarfuse_timebase::UtcTime::from_civil(1970, 1, 2, 0, 0, 1, 5).unwrap();
     /// assert_eq!(t.as_nanos(), 86_401_000_000_005);
-    /// assert!(timebase::UtcTime::from_civil(2021, 2, 30, 0, 0, 0, 0).is_none());
+    /// assert!(lidarfuse_timebase::UtcTime::from_civil(2021, 2, 30, 0, 0, 0, 0).is_none());
     /// ```
     pub fn from_civil(
         year: i32,
@@ -92,8 +92,8 @@ impl UtcTime {
     /// The start of the UTC hour that contains this instant.
     ///
     /// ```
-    /// let t = timebase::UtcTime::from_civil(2012, 12, 11, 22, 6, 34, 5).unwrap();
-    /// let h = timebase::UtcTime::from_civil(2012, 12, 11, 22, 0, 0, 0).unwrap();
+    /// let t = lidarfuse_timebase::UtcTime::from_civil(2012, 12, 11, 22, 6, 34, 5).unwrap();
+    /// let h = lidarfuse_timebase::UtcTime::from_civil(2012, 12, 11, 22, 0, 0, 0).unwrap();
     /// assert_eq!(t.floor_hour(), h);
     /// ```
     pub fn floor_hour(self) -> Self {
@@ -115,7 +115,7 @@ impl UtcTime {
     /// header's creation day holds them.
     ///
     /// ```
-    /// let t = timebase::UtcTime::from_civil(2024, 3, 1, 23, 59, 59, 0).unwrap();
+    /// let t = lidarfuse_timebase::UtcTime::from_civil(2024, 3, 1, 23, 59, 59, 0).unwrap();
     /// assert_eq!(t.year_and_day(), (2024, 61)); // a leap year: 31 + 29 + 1
     /// ```
     pub fn year_and_day(self) -> (i32, u32) {
@@ -156,7 +156,7 @@ impl GpsTime {
     /// LAS "adjusted standard GPS time": GPS seconds since the epoch minus 1e9.
     ///
     /// ```
-    /// let t = timebase::GpsTime::from_nanos(1_000_000_001_500_000_000);
+    /// let t = lidarfuse_timebase::GpsTime::from_nanos(1_000_000_001_500_000_000);
     /// assert_eq!(t.adjusted_standard_s(), 1.5);
     /// ```
     pub fn adjusted_standard_s(self) -> f64 {
@@ -171,7 +171,7 @@ impl GpsTime {
     /// The GPS time of a UTC instant (adds the leap seconds in force then).
     ///
     /// ```
-    /// use timebase::{GpsTime, UtcTime};
+    /// use lidarfuse_timebase::{GpsTime, UtcTime};
     /// // 2016-01-21 was between the 2015 and 2017 leap seconds: GPS - UTC = 17 s.
     /// let utc = UtcTime::from_civil(2016, 1, 21, 8, 18, 2, 0).unwrap();
     /// let gps = GpsTime::from_utc(utc);
@@ -179,7 +179,7 @@ impl GpsTime {
     /// assert_eq!(gps.as_nanos(), utc.as_nanos() - epoch.as_nanos() + 17_000_000_000);
     /// ```
     pub fn from_utc(t: UtcTime) -> Self {
-        let leaps = crate::leap_seconds_at_utc(t);
+        let leaps = leap_seconds_at_utc(t);
         GpsTime(
             t.0.saturating_sub(GPS_EPOCH_UNIX_S * NANOS_PER_SECOND)
                 .saturating_add(leaps * NANOS_PER_SECOND),
@@ -196,7 +196,7 @@ impl GpsTime {
     /// From a GPS week number (continuous, not modulo 1024) and seconds of the week.
     ///
     /// ```
-    /// let t = timebase::GpsTime::from_week_seconds(1, 0.5);
+    /// let t = lidarfuse_timebase::GpsTime::from_week_seconds(1, 0.5);
     /// assert_eq!(t.as_nanos(), 604_800_500_000_000);
     /// ```
     pub fn from_week_seconds(week: u32, seconds_of_week: f64) -> Self {
@@ -218,6 +218,18 @@ impl SensorMicros {
     pub const fn as_nanos_past_hour(self) -> i64 {
         self.0 as i64 * 1000
     }
+}
+
+/// GPS - UTC in whole seconds at the given UTC instant (0 before 1981-07-01, 18 from
+/// 2017-01-01).
+///
+/// ```
+/// use lidarfuse_timebase::{leap_seconds_at_utc, UtcTime};
+/// assert_eq!(leap_seconds_at_utc(UtcTime::from_unix_seconds(1_483_228_799)), 17);
+/// assert_eq!(leap_seconds_at_utc(UtcTime::from_unix_seconds(1_483_228_800)), 18);
+/// ```
+pub fn leap_seconds_at_utc(t: UtcTime) -> i64 {
+    crate::leap::leap_seconds_at_utc_nanos(t.as_nanos())
 }
 
 #[cfg(test)]

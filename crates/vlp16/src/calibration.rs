@@ -44,7 +44,7 @@ impl Calibration {
     /// The manual's factory table for `model`.
     ///
     /// ```
-    /// let c = vlp16::Calibration::factory(vlp16::Model::Vlp16);
+    /// let c = lidarfuse_vlp16::Calibration::factory(lidarfuse_vlp16::Model::Vlp16);
     /// assert_eq!(c.lasers.len(), 16);
     /// assert!((c.lasers[0].vertical_rad.to_degrees() + 15.0).abs() < 1e-12);
     /// assert!((c.lasers[0].vertical_offset_m - 0.0112).abs() < 1e-12);
@@ -104,7 +104,7 @@ impl Calibration {
     ///   <distCorrection_>1.0</distCorrection_><vertOffsetCorrection_>1.12</vertOffsetCorrection_>
     ///   <horizOffsetCorrection_>0</horizOffsetCorrection_></px></item>
     /// </points_></DB></boost_serialization>"#;
-    /// let c = vlp16::Calibration::from_veloview_xml_str(vlp16::Model::Vlp16, xml).unwrap();
+    /// let c = lidarfuse_vlp16::Calibration::from_veloview_xml_str(lidarfuse_vlp16::Model::Vlp16, xml).unwrap();
     /// assert!((c.lasers[0].azimuth_offset_rad - 1.5f64.to_radians()).abs() < 1e-12);
     /// assert!((c.lasers[0].distance_offset_m - 0.01).abs() < 1e-12);
     /// // Lasers the file does not list keep their factory values.

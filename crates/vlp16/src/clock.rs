@@ -310,7 +310,7 @@ impl Clock {
     ///
     /// ```
     /// use timebase::{SensorMicros, UtcTime};
-    /// use vlp16::clock::{ClockEvidence, TimeAnchor};
+    /// use lidarfuse_vlp16::clock::{ClockEvidence, TimeAnchor};
     /// let cap = UtcTime::from_civil(2012, 12, 11, 22, 59, 59, 900_000_000).unwrap();
     /// let mut ev = ClockEvidence::default();
     /// ev.data(SensorMicros(3_599_800_000), Some(cap));

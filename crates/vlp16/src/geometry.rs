@@ -68,7 +68,7 @@ impl Geometry {
     /// Tables for `calibration`, emitting points in `frame`.
     ///
     /// ```
-    /// use vlp16::{Calibration, Geometry, Model, SensorFrame};
+    /// use lidarfuse_vlp16::{Calibration, Geometry, Model, SensorFrame};
     /// let g = Geometry::new(&Calibration::factory(Model::Vlp16), SensorFrame::Velodyne);
     /// assert_eq!(g.model(), Model::Vlp16);
     /// ```
@@ -183,7 +183,7 @@ impl Geometry {
     /// mode a strongest echo equal to the last echo is emitted once, flagged identical.
     ///
     /// ```
-    /// use vlp16::{Calibration, Geometry, Model, SensorFrame};
+    /// use lidarfuse_vlp16::{Calibration, Geometry, Model, SensorFrame};
     /// let mut payload = [0u8; 1206];
     /// for b in 0..12 {
     ///     payload[b * 100..b * 100 + 2].copy_from_slice(&[0xFF, 0xEE]);
@@ -193,7 +193,7 @@ impl Geometry {
     /// payload[4 + 3..4 + 5].copy_from_slice(&5000u16.to_le_bytes());
     /// payload[1204] = 0x37;
     /// payload[1205] = 0x22;
-    /// let packet = vlp16::raw::DataPacket::new(&payload).unwrap();
+    /// let packet = lidarfuse_vlp16::raw::DataPacket::new(&payload).unwrap();
     /// let mut cal = Calibration::factory(Model::Vlp16);
     /// cal.lasers[1].vertical_offset_m = 0.0;
     /// let g = Geometry::new(&cal, SensorFrame::Velodyne);

@@ -93,7 +93,7 @@ pub struct TopicInfo {
 /// # let path = std::path::Path::new(concat!(env!("CARGO_MANIFEST_DIR"),
 /// #     "/../../../shared/data/real/mrpt-velodyne/sample_velodyne_vlp16_gps.pcap"));
 /// # if !path.exists() { return; }
-/// let info = vlp16::info(path, &vlp16::Options::default()).unwrap();
+/// let info = lidarfuse_vlp16::info(path, &lidarfuse_vlp16::Options::default()).unwrap();
 /// assert_eq!(info.stats.data_packets, 293);
 /// assert_eq!(info.positions.pps_counts[2], 57); // all locked
 /// ```

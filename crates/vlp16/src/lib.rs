@@ -21,11 +21,11 @@
 //! (points) → [`FrameSplitter`] (rotations), tied together by [`FrameReader`].
 //!
 //! ```
-//! # fn main() -> Result<(), vlp16::Error> {
+//! # fn main() -> Result<(), lidarfuse_vlp16::Error> {
 //! # let path = std::path::Path::new(concat!(env!("CARGO_MANIFEST_DIR"),
 //! #     "/../../../shared/data/real/mrpt-velodyne/sample_velodyne_vlp16_gps.pcap"));
 //! # if !path.exists() { return Ok(()); }
-//! let mut reader = vlp16::FrameReader::open(path, &vlp16::Options::default())?;
+//! let mut reader = lidarfuse_vlp16::FrameReader::open(path, &lidarfuse_vlp16::Options::default())?;
 //! let mut frames = 0;
 //! while let Some(frame) = reader.next_frame()? {
 //!     frames += 1;
@@ -33,8 +33,8 @@
 //!         assert!(p.x_m.is_finite());
 //!     }
 //! }
-//! assert_eq!(reader.detection().model, vlp16::Model::Vlp16);
-//! assert_eq!(reader.time_source(), vlp16::clock::TimeSource::GpsPps);
+//! assert_eq!(reader.detection().model, lidarfuse_vlp16::Model::Vlp16);
+//! assert_eq!(reader.time_source(), lidarfuse_vlp16::clock::TimeSource::GpsPps);
 //! assert_eq!(frames, 5);
 //! # Ok(()) }
 //! ```

@@ -63,8 +63,8 @@ impl Model {
     /// early-firmware VLP-16 that also reports it apart by its packet timing).
     ///
     /// ```
-    /// assert_eq!(vlp16::Model::from_product_id(0x28), Some(vlp16::Model::Vlp32c));
-    /// assert_eq!(vlp16::Model::from_product_id(0x99), None);
+    /// assert_eq!(lidarfuse_vlp16::Model::from_product_id(0x28), Some(lidarfuse_vlp16::Model::Vlp32c));
+    /// assert_eq!(lidarfuse_vlp16::Model::from_product_id(0x99), None);
     /// ```
     pub fn from_product_id(id: u8) -> Option<Model> {
         match id {
@@ -89,7 +89,7 @@ impl Model {
     /// Parses [`Model::name`] (case-insensitive, `-`/`_` optional).
     ///
     /// ```
-    /// assert_eq!("VLP-16".parse::<vlp16::Model>(), Ok(vlp16::Model::Vlp16));
+    /// assert_eq!("VLP-16".parse::<lidarfuse_vlp16::Model>(), Ok(lidarfuse_vlp16::Model::Vlp16));
     /// ```
     pub fn from_name(s: &str) -> Option<Model> {
         let k: String = s
@@ -162,7 +162,7 @@ impl Model {
     /// Time from one packet's timestamp to the next packet's, nanoseconds, in `mode`.
     ///
     /// ```
-    /// use vlp16::{Model, raw::ReturnMode};
+    /// use lidarfuse_vlp16::{Model, raw::ReturnMode};
     /// assert_eq!(Model::Vlp16.packet_period_ns(ReturnMode::Strongest), 1_327_104);
     /// assert_eq!(Model::Hdl32e.packet_period_ns(ReturnMode::Strongest), 552_960);
     /// ```

@@ -67,8 +67,8 @@ pub enum NmeaError {
 ///
 /// ```
 /// let s = "$GPRMC,220632,A,3707.8324,N,12139.2864,W,000.0,144.7,111212,013.8,E,D*09";
-/// assert!(vlp16::nmea::checked_body(s).is_ok());
-/// assert!(vlp16::nmea::checked_body(&s.replace("*09", "*08")).is_err());
+/// assert!(lidarfuse_vlp16::nmea::checked_body(s).is_ok());
+/// assert!(lidarfuse_vlp16::nmea::checked_body(&s.replace("*09", "*08")).is_err());
 /// ```
 pub fn checked_body(sentence: &str) -> Result<&str, NmeaError> {
     let s = sentence.trim_end();
@@ -87,7 +87,7 @@ pub fn checked_body(sentence: &str) -> Result<&str, NmeaError> {
 /// Parses an RMC or GGA sentence (checksum required).
 ///
 /// ```
-/// use vlp16::nmea::{parse, Sentence};
+/// use lidarfuse_vlp16::nmea::{parse, Sentence};
 /// let s = "$GPRMC,081802.00,A,3649.7478558,N,00224.4542928,W,0.034,212.5,210116,0.0,E,A*2E";
 /// let Sentence::Rmc(r) = parse(s).unwrap() else { panic!() };
 /// assert_eq!(r.time, timebase::UtcTime::from_civil(2016, 1, 21, 8, 18, 2, 0).unwrap());

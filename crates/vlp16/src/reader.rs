@@ -119,7 +119,7 @@ impl Stats {
     /// What was skipped or lost, as `what count` phrases (none for a clean capture).
     ///
     /// ```
-    /// let mut s = vlp16::Stats::default();
+    /// let mut s = lidarfuse_vlp16::Stats::default();
     /// assert!(s.losses().is_empty());
     /// s.container.damaged_spots = 1;
     /// s.container.first_damage_offset = Some(4096);
@@ -406,9 +406,9 @@ impl<'a> FrameReader<'a> {
     /// the cost. For a first pass that needs a few sweeps of a long capture.
     ///
     /// ```no_run
-    /// # fn main() -> vlp16::Result<()> {
+    /// # fn main() -> lidarfuse_vlp16::Result<()> {
     /// use timebase::GpsTime;
-    /// let mut reader = vlp16::FrameReader::open("capture.pcap".as_ref(), &Default::default())?;
+    /// let mut reader = lidarfuse_vlp16::FrameReader::open("capture.pcap".as_ref(), &Default::default())?;
     /// let t = GpsTime::from_nanos(1_255_113_700_000_000_000);
     /// reader.decode_only(vec![(t, t.add_nanos(200_000_000))]);
     /// while let Some(frame) = reader.next_frame()? {
@@ -442,11 +442,11 @@ impl<'a> FrameReader<'a> {
     /// every call. [`Stats::points`] counts the points decoded, kept or not.
     ///
     /// ```no_run
-    /// # fn main() -> vlp16::Result<()> {
+    /// # fn main() -> lidarfuse_vlp16::Result<()> {
     /// let path = std::path::Path::new("capture.pcap");
-    /// let mut reader = vlp16::FrameReader::open(path, &Default::default())?;
+    /// let mut reader = lidarfuse_vlp16::FrameReader::open(path, &Default::default())?;
     /// let mut near = 0u64;
-    /// let mut beyond_2m = |p: &vlp16::Point| {
+    /// let mut beyond_2m = |p: &lidarfuse_vlp16::Point| {
     ///     let far = p.x_m * p.x_m + p.y_m * p.y_m + p.z_m * p.z_m > 4.0;
     ///     near += u64::from(!far);
     ///     far

@@ -1,7 +1,7 @@
 //! `lidarfuse info`: a capture's summary, or a LAS/LAZ cloud's (`lasinfo`'s view), as text or
 //! JSON.
 
-use lidarfuse::fusion::cloud_info::{self, CloudInfo};
+use lidarfuse::fusion::cloud::{self as cloud_info, CloudInfo};
 use lidarfuse::vlp16::{self, Info};
 
 use crate::args::InfoArgs;

@@ -6,9 +6,10 @@ use std::path::{Path, PathBuf};
 use std::time::Instant;
 
 use anyhow::Context;
+use lidarfuse::fusion::config::{AttitudeSource, Motion};
 use lidarfuse::fusion::stages::range::RangeOptions;
 use lidarfuse::fusion::stages::StageConfig;
-use lidarfuse::fusion::{self, AttitudeSource, Motion, PipelineConfig};
+use lidarfuse::fusion::{self, PipelineConfig};
 use lidarfuse::gnss;
 use lidarfuse::vlp16;
 
@@ -194,7 +195,7 @@ pub fn execute(job: &Job) -> anyhow::Result<Outcome> {
     let mut phases = vec![("logs", started.elapsed().as_secs_f64())];
     let bar = progress_bar(job.progress);
     let t0 = Instant::now();
-    let tick = |p: fusion::Progress| {
+    let tick = |p: fusion::report::Progress| {
         if let Some(b) = &bar {
             b.set_position((p.done * 1000.0) as u64);
             let rate = p.points_in as f64 / t0.elapsed().as_secs_f64().max(1e-3);
@@ -351,7 +352,7 @@ fn summarise(job: &Job, o: &Outcome, verbose: bool) {
             c.median_m.unwrap_or(f64::NAN),
             c.flagged_spans,
             c.spans.len(),
-            fusion::consistency::FLAG_MISALIGNED_M,
+            fusion::report::FLAG_MISALIGNED_M,
             if flagged.is_empty() {
                 String::new()
             } else {
@@ -622,7 +623,7 @@ fn warnings(o: &Outcome) -> Vec<String> {
         w.push(format!(
             "self-consistency: the 5 s from {} misaligned beyond {} m",
             t.to_utc(),
-            fusion::consistency::FLAG_MISALIGNED_M
+            fusion::report::FLAG_MISALIGNED_M
         ));
     }
     w

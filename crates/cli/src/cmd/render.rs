@@ -1,6 +1,6 @@
 //! `lidarfuse render`: a LAS/LAZ cloud drawn as a PNG.
 
-use lidarfuse::fusion::render::{render_file, Colour, View};
+use lidarfuse::fusion::cloud::{render_file, Colour, View};
 
 use crate::args::RenderArgs;
 

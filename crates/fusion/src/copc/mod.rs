@@ -16,7 +16,7 @@
 //! [`crate::writer::LasWriter`] writes COPC for a name ending in `.copc.laz`:
 //!
 //! ```
-//! use fusion::writer::{LasOptions, LasWriter, OutPoint};
+//! use lidarfuse_fusion::writer::{LasOptions, LasWriter, OutPoint};
 //! let dir = std::env::temp_dir().join(format!("fusion-copc-doc-{}", std::process::id()));
 //! std::fs::create_dir_all(&dir).unwrap();
 //! let opts = LasOptions { wkt: "LOCAL_CS[\"sensor\"]".into(), offset_m: [0.0; 3], file_source_id: 1, system_identifier: "doc".into(), intensity: Default::default() };
@@ -42,7 +42,7 @@ use std::sync::mpsc;
 use laz::laszip::ChunkTable;
 use rayon::prelude::*;
 
-use crate::writer::{RECORD_LEN, SCALE_M};
+use crate::record::{RECORD_LEN, SCALE_M};
 use octree::{Node, NodeKey, Octree, Placer};
 use spill::{Cell, Cells, CELL_SHIFT};
 

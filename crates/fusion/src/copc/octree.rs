@@ -21,7 +21,7 @@
 
 use std::cmp::Ordering;
 
-use crate::writer::RECORD_LEN;
+use crate::record::RECORD_LEN;
 
 /// Cells per node side of a split node's grid (2^7): a node's sample spacing is its side /
 /// 128, as in untwine and PDAL's writers.copc.

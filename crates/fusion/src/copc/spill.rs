@@ -12,7 +12,7 @@ use std::path::Path;
 use rustc_hash::FxHashMap;
 
 use crate::append::{open_direct, ALIGN};
-use crate::writer::RECORD_LEN;
+use crate::record::RECORD_LEN;
 
 /// A spill cell is 2^15 integer steps on a side (32.768 m at 1 mm): the finest part the
 /// octree is built in.

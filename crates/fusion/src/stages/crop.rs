@@ -3,7 +3,7 @@
 
 use serde::{Deserialize, Serialize};
 
-use super::{invalid, retain_sensor, Chunk, PointTest, Stage, StageFrame};
+use super::{invalid, PerPoint, PointFilter, Stage, StageOptions};
 
 /// The box, sensor frame (x right, y forward, z up), metres. An axis left out is unbounded.
 #[derive(Clone, Debug, PartialEq, Serialize, Deserialize)]
@@ -51,7 +51,7 @@ impl Crop {
     /// Checks the box.
     ///
     /// ```
-    /// use fusion::stages::crop::{Crop, CropOptions};
+    /// use lidarfuse_fusion::stages::crop::{Crop, CropOptions};
     /// assert!(Crop::new(&CropOptions { x_m: [1.0, -1.0], ..Default::default() }).is_err());
     /// ```
     pub fn new(o: &CropOptions) -> crate::Result<Crop> {
@@ -67,10 +67,12 @@ impl Crop {
             keep_inside: o.keep_inside,
         })
     }
+}
 
-    /// Whether a sensor-frame point is kept.
+impl PointFilter for Crop {
+    const NAME: &'static str = "crop";
     #[inline]
-    pub fn keeps(&self, p: &vlp16::Point) -> bool {
+    fn keeps(&self, p: &vlp16::Point) -> bool {
         let inside = p.x_m >= self.min[0]
             && p.x_m <= self.max[0]
             && p.y_m >= self.min[1]
@@ -81,18 +83,15 @@ impl Crop {
     }
 }
 
-impl Stage for Crop {
-    fn name(&self) -> &'static str {
-        "crop"
-    }
-    fn frame(&self) -> StageFrame {
-        StageFrame::Sensor
-    }
-    fn process(&mut self, chunk: &mut Chunk) {
-        let me = *self;
-        retain_sensor(chunk, move |p| me.keeps(p));
-    }
-    fn point_test(&self) -> Option<PointTest> {
-        Some(PointTest::Crop(*self))
+impl StageOptions for CropOptions {
+    const EXAMPLE: &'static str = r#"# Remove a box in the sensor frame (x right, y forward, z up), metres: the people pushing the
+# cart. z_m = [low, high] limits the heights; keep_inside = true keeps the box instead.
+[[stage]]
+kind = "crop"
+x_m = [-1.0, 1.0]
+y_m = [-1.0, 1.0]
+"#;
+    fn build(&self, _origin_m: [f64; 3]) -> crate::Result<Box<dyn Stage>> {
+        Ok(Box::new(PerPoint(Crop::new(self)?)))
     }
 }

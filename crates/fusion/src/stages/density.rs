@@ -9,7 +9,7 @@
 
 use serde::{Deserialize, Serialize};
 
-use super::{invalid, Chunk, Stage, StageFrame};
+use super::{invalid, Chunk, Stage, StageFrame, StageOptions};
 use crate::voxel::VoxelMap;
 
 /// The limit.
@@ -50,7 +50,7 @@ impl Density {
     /// Grids anchored at `origin_m` (the LAS offset, CRS metres).
     ///
     /// ```
-    /// use fusion::stages::density::{Density, DensityOptions};
+    /// use lidarfuse_fusion::stages::density::{Density, DensityOptions};
     /// assert!(Density::new(&DensityOptions::default(), [0.0; 3]).is_ok());
     /// assert!(Density::new(&DensityOptions { radius_m: -1.0, ..Default::default() }, [0.0; 3]).is_err());
     /// ```
@@ -106,5 +106,20 @@ impl Stage for Density {
                 true
             });
         }
+    }
+}
+
+impl StageOptions for DensityOptions {
+    const EXAMPLE: &'static str = r#"# olp's density-limited merge: keep a point while fewer than max_points kept points lie in its
+# neighbourhood of radius_m metres; min_spacing_m > 0 also keeps kept points that far apart.
+[[stage]]
+kind = "density"
+radius_m = 3.0
+max_points = 500
+min_spacing_m = 0.0
+forget_beyond_m = 150.0
+"#;
+    fn build(&self, origin_m: [f64; 3]) -> crate::Result<Box<dyn Stage>> {
+        Ok(Box::new(Density::new(self, origin_m)?))
     }
 }

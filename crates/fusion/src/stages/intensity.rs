@@ -3,7 +3,7 @@
 
 use serde::{Deserialize, Serialize};
 
-use super::{invalid, retain_sensor, Chunk, PointTest, Stage, StageFrame};
+use super::{invalid, PerPoint, PointFilter, Stage, StageOptions};
 
 /// The limits, reflectivity 0..255, inclusive.
 #[derive(Clone, Copy, Debug, PartialEq, Serialize, Deserialize)]
@@ -29,7 +29,7 @@ impl Intensity {
     /// Checks the limits.
     ///
     /// ```
-    /// use fusion::stages::intensity::{Intensity, IntensityOptions};
+    /// use lidarfuse_fusion::stages::intensity::{Intensity, IntensityOptions};
     /// assert!(Intensity::new(&IntensityOptions { min: 9, max: 3 }).is_err());
     /// ```
     pub fn new(o: &IntensityOptions) -> crate::Result<Intensity> {
@@ -38,26 +38,24 @@ impl Intensity {
         }
         Ok(Intensity(*o))
     }
+}
 
-    /// Whether `p` is kept.
+impl PointFilter for Intensity {
+    const NAME: &'static str = "intensity";
     #[inline]
-    pub fn keeps(&self, p: &vlp16::Point) -> bool {
+    fn keeps(&self, p: &vlp16::Point) -> bool {
         p.intensity >= self.0.min && p.intensity <= self.0.max
     }
 }
 
-impl Stage for Intensity {
-    fn name(&self) -> &'static str {
-        "intensity"
-    }
-    fn frame(&self) -> StageFrame {
-        StageFrame::Sensor
-    }
-    fn process(&mut self, chunk: &mut Chunk) {
-        let me = *self;
-        retain_sensor(chunk, move |p| me.keeps(p));
-    }
-    fn point_test(&self) -> Option<PointTest> {
-        Some(PointTest::Intensity(*self))
+impl StageOptions for IntensityOptions {
+    const EXAMPLE: &'static str = r#"# Keep reflectivity min..max (0..255).
+[[stage]]
+kind = "intensity"
+min = 0
+max = 255
+"#;
+    fn build(&self, _origin_m: [f64; 3]) -> crate::Result<Box<dyn Stage>> {
+        Ok(Box::new(PerPoint(Intensity::new(self)?)))
     }
 }

@@ -7,6 +7,8 @@
 //! keeping what they need between chunks (voxel maps), so accepted points are written as they
 //! come. All sensor-frame stages run before the cloud stages.
 
+use std::sync::Arc;
+
 use serde::{Deserialize, Serialize};
 use vlp16::Frame;
 
@@ -69,36 +71,90 @@ pub trait Stage: Send {
     }
     /// For a sensor-frame stage that keeps or drops each point on its own, without state:
     /// its test. The pipeline runs such stages that open the list inside the decoder, on each
-    /// point before it is stored ([`crate::source::SweepSource`]), instead of one pass over
+    /// point before it is stored (`crate::source::SweepSource`), instead of one pass over
     /// the chunk per stage.
     fn point_test(&self) -> Option<PointTest> {
         None
     }
 }
 
-/// The test of a per-point sensor-frame stage ([`Stage::point_test`]).
+/// A sensor-frame stage that keeps or drops each point on its own, with no state between
+/// points (PDAL's `processOne`). [`PerPoint`] makes it a [`Stage`], run inside the decoder
+/// when it opens the list. A new one is its own file plus one line in the `stages!` list below:
+///
+/// ```
+/// use lidarfuse_fusion::stages::{Chunk, PerPoint, PointFilter, Stage};
+///
+/// /// Keeps the points of one laser.
+/// #[derive(Clone, Copy, Debug)]
+/// struct Laser(u8);
+///
+/// impl PointFilter for Laser {
+///     const NAME: &'static str = "laser";
+///     fn keeps(&self, p: &vlp16::Point) -> bool {
+///         p.laser_id == self.0
+///     }
+/// }
+///
+/// let point = |laser_id| vlp16::Point { laser_id, ..Default::default() };
+/// let mut chunk = Chunk::default();
+/// chunk.frames.push(vlp16::Frame {
+///     points: vec![point(3), point(5), point(3)],
+///     ..Default::default()
+/// });
+/// let mut stage = PerPoint(Laser(3));
+/// stage.process(&mut chunk);
+/// assert_eq!(chunk.sensor_points(), 2);
+/// assert_eq!(stage.name(), "laser");
+/// assert!(stage.point_test().unwrap().keeps(&point(3)));
+/// ```
+pub trait PointFilter: Copy + std::fmt::Debug + Send + Sync + 'static {
+    /// Its name in reports (the config's `kind`).
+    const NAME: &'static str;
+    /// Whether it keeps `p`, a sensor-frame point as decoded (time on the trajectory's base).
+    fn keeps(&self, p: &vlp16::Point) -> bool;
+}
+
+/// A [`PointFilter`] as a pipeline [`Stage`].
 #[derive(Clone, Copy, Debug)]
-pub enum PointTest {
-    /// [`crop::Crop`].
-    Crop(crop::Crop),
-    /// [`range::Range`].
-    Range(range::Range),
-    /// [`intensity::Intensity`].
-    Intensity(intensity::Intensity),
-    /// [`time_window::TimeWindow`].
-    TimeWindow(time_window::TimeWindow),
+pub struct PerPoint<F>(pub F);
+
+impl<F: PointFilter> Stage for PerPoint<F> {
+    fn name(&self) -> &'static str {
+        F::NAME
+    }
+    fn frame(&self) -> StageFrame {
+        StageFrame::Sensor
+    }
+    fn process(&mut self, chunk: &mut Chunk) {
+        use rayon::prelude::*;
+        let filter = self.0;
+        chunk
+            .frames
+            .par_iter_mut()
+            .for_each(|f| f.points.retain(|p| filter.keeps(p)));
+    }
+    fn point_test(&self) -> Option<PointTest> {
+        let filter = self.0;
+        Some(PointTest(Arc::new(move |p| filter.keeps(p))))
+    }
+}
+
+/// The test of a per-point sensor-frame stage ([`Stage::point_test`]).
+#[derive(Clone)]
+pub struct PointTest(Arc<dyn Fn(&vlp16::Point) -> bool + Send + Sync>);
+
+impl std::fmt::Debug for PointTest {
+    fn fmt(&self, f: &mut std::fmt::Formatter<'_>) -> std::fmt::Result {
+        f.write_str("PointTest")
+    }
 }
 
 impl PointTest {
     /// Whether the stage keeps `p`.
     #[inline]
     pub fn keeps(&self, p: &vlp16::Point) -> bool {
-        match self {
-            PointTest::Crop(s) => s.keeps(p),
-            PointTest::Range(s) => s.keeps(p),
-            PointTest::Intensity(s) => s.keeps(p),
-            PointTest::TimeWindow(s) => s.keeps(p),
-        }
+        (self.0)(p)
     }
 
     /// The index of the first of `tests` that drops `p`, `None` if all keep it.
@@ -108,42 +164,53 @@ impl PointTest {
     }
 }
 
-/// A stage as written in the config file (`[[stage]]` tables with a `kind`).
-#[derive(Clone, Debug, PartialEq, Serialize, Deserialize)]
-#[serde(tag = "kind", rename_all = "kebab-case")]
-pub enum StageConfig {
-    /// [`crop::Crop`].
-    Crop(crop::CropOptions),
-    /// [`range::Range`].
-    Range(range::RangeOptions),
-    /// [`intensity::Intensity`].
-    Intensity(intensity::IntensityOptions),
-    /// [`time_window::TimeWindow`].
-    TimeWindow(time_window::TimeWindowOptions),
-    /// [`sweeps::Sweeps`].
-    Sweeps(sweeps::SweepOptions),
-    /// [`voxel::Voxel`].
-    Voxel(voxel::VoxelOptions),
-    /// [`density::Density`].
-    Density(density::DensityOptions),
-    /// [`outliers::Outliers`].
-    Outliers(outliers::OutlierOptions),
+/// The settings of one kind of stage, as a `[[stage]]` table of the config file holds them.
+pub trait StageOptions {
+    /// Its entry in the file `lidarfuse config init` writes: comment lines (`# `) saying what
+    /// it does, then its `[[stage]]` table with every key at its default.
+    const EXAMPLE: &'static str;
+    /// The stage, its settings checked. `origin_m` anchors voxel grids (the LAS offset, CRS
+    /// metres).
+    fn build(&self, origin_m: [f64; 3]) -> crate::Result<Box<dyn Stage>>;
 }
 
-impl StageConfig {
-    /// The stage. `origin_m` anchors voxel grids (the LAS offset, CRS metres).
-    pub fn build(&self, origin_m: [f64; 3]) -> crate::Result<Box<dyn Stage>> {
-        Ok(match self {
-            StageConfig::Crop(o) => Box::new(crop::Crop::new(o)?),
-            StageConfig::Range(o) => Box::new(range::Range::new(o)?),
-            StageConfig::Intensity(o) => Box::new(intensity::Intensity::new(o)?),
-            StageConfig::TimeWindow(o) => Box::new(time_window::TimeWindow::new(o)?),
-            StageConfig::Sweeps(o) => Box::new(sweeps::Sweeps::new(o)?),
-            StageConfig::Voxel(o) => Box::new(voxel::Voxel::new(o, origin_m)?),
-            StageConfig::Density(o) => Box::new(density::Density::new(o, origin_m)?),
-            StageConfig::Outliers(o) => Box::new(outliers::Outliers::new(o)?),
-        })
-    }
+/// Declares the stages a config file can name: each line is a variant of [`StageConfig`] (its
+/// `kind` is the variant's name in kebab case) and the [`StageOptions`] it holds.
+macro_rules! stages {
+    ($($variant:ident($options:ty),)*) => {
+        /// A stage as written in the config file (`[[stage]]` tables with a `kind`).
+        #[derive(Clone, Debug, PartialEq, Serialize, Deserialize)]
+        #[serde(tag = "kind", rename_all = "kebab-case")]
+        pub enum StageConfig {
+            $(
+                #[doc = concat!("[`", stringify!($options), "`].")]
+                $variant($options),
+            )*
+        }
+
+        impl StageConfig {
+            /// The stage. `origin_m` anchors voxel grids (the LAS offset, CRS metres).
+            pub fn build(&self, origin_m: [f64; 3]) -> crate::Result<Box<dyn Stage>> {
+                match self {
+                    $(StageConfig::$variant(o) => o.build(origin_m),)*
+                }
+            }
+
+            /// Every kind's [`StageOptions::EXAMPLE`], in the order declared.
+            pub(crate) const EXAMPLES: &[&str] = &[$(<$options as StageOptions>::EXAMPLE),*];
+        }
+    };
+}
+
+stages! {
+    Crop(crop::CropOptions),
+    Range(range::RangeOptions),
+    Intensity(intensity::IntensityOptions),
+    TimeWindow(time_window::TimeWindowOptions),
+    Sweeps(sweeps::SweepOptions),
+    Voxel(voxel::VoxelOptions),
+    Density(density::DensityOptions),
+    Outliers(outliers::OutlierOptions),
 }
 
 /// A configuration error of a stage.
@@ -151,15 +218,6 @@ pub(crate) fn invalid(stage: &str, message: impl Into<String>) -> crate::Error {
     crate::Error::Config {
         message: format!("stage {stage}: {}", message.into()),
     }
-}
-
-/// Keeps the sensor points `keep` accepts, sweep by sweep in parallel.
-pub(crate) fn retain_sensor(chunk: &mut Chunk, keep: impl Fn(&vlp16::Point) -> bool + Sync) {
-    use rayon::prelude::*;
-    chunk
-        .frames
-        .par_iter_mut()
-        .for_each(|f| f.points.retain(|p| keep(p)));
 }
 
 #[cfg(test)]
@@ -281,7 +339,7 @@ mod tests {
         assert!(clean.iter().zip(kept).all(|(a, b)| a.xyz_m == b.xyz_m));
         assert!(all[2500..]
             .iter()
-            .all(|p| p.classification == crate::writer::class::NOISE));
+            .all(|p| p.classification == crate::record::class::NOISE));
         assert_eq!(o.marked(), 2502 - kept.len() as u64);
     }
 

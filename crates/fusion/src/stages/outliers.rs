@@ -14,9 +14,9 @@ use kiddo::{ImmutableKdTree, SquaredEuclidean};
 use rayon::prelude::*;
 use serde::{Deserialize, Serialize};
 
-use super::{invalid, Chunk, Stage, StageFrame};
+use super::{invalid, Chunk, Stage, StageFrame, StageOptions};
 use crate::place::Placed;
-use crate::writer::class;
+use crate::record::class;
 
 /// The test.
 #[derive(Clone, Copy, Debug, PartialEq, Serialize, Deserialize)]
@@ -58,7 +58,7 @@ impl Outliers {
     /// Checks the settings.
     ///
     /// ```
-    /// use fusion::stages::outliers::{Outliers, OutlierOptions};
+    /// use lidarfuse_fusion::stages::outliers::{Outliers, OutlierOptions};
     /// assert!(Outliers::new(&OutlierOptions { neighbours: 0, ..Default::default() }).is_err());
     /// ```
     pub fn new(o: &OutlierOptions) -> crate::Result<Outliers> {
@@ -100,12 +100,19 @@ impl Outliers {
         if xyz.len() <= k {
             return sweeps;
         }
-        let tree: ImmutableKdTree<f64, 3> = ImmutableKdTree::new_from_slice(&xyz);
+        // Fails only past u32::MAX points in one window, which the window's own memory (about
+        // 150 GB held) rules out first; such a window is left unmarked.
+        let Ok(tree) = ImmutableKdTree::<f64, 3>::new_from_slice(&xyz) else {
+            return sweeps;
+        };
         let qty = NonZero::new(k + 1).unwrap_or(NonZero::<usize>::MIN);
         let mean_d: Vec<f64> = xyz
             .par_iter()
             .map(|q| {
-                let nn = tree.nearest_n::<SquaredEuclidean>(q, qty);
+                let nn = tree
+                    .query(q)
+                    .nearest_n::<SquaredEuclidean<f64>>(qty)
+                    .execute();
                 // The nearest is the point itself.
                 nn.iter().skip(1).map(|n| n.distance.sqrt()).sum::<f64>() / k as f64
             })
@@ -159,5 +166,21 @@ impl Stage for Outliers {
 
     fn marked(&self) -> u64 {
         self.marked
+    }
+}
+
+impl StageOptions for OutlierOptions {
+    const EXAMPLE: &'static str = r#"# Statistical outliers: mark as noise (class 7) the points whose mean distance to their
+# neighbours is std_ratio standard deviations above the mean, in windows of window_s seconds;
+# drop = true removes them instead.
+[[stage]]
+kind = "outliers"
+neighbours = 8
+std_ratio = 3.0
+window_s = 2
+drop = false
+"#;
+    fn build(&self, _origin_m: [f64; 3]) -> crate::Result<Box<dyn Stage>> {
+        Ok(Box::new(Outliers::new(self)?))
     }
 }

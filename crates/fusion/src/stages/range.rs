@@ -3,7 +3,7 @@
 
 use serde::{Deserialize, Serialize};
 
-use super::{invalid, retain_sensor, Chunk, PointTest, Stage, StageFrame};
+use super::{invalid, PerPoint, PointFilter, Stage, StageOptions};
 
 /// The limits, metres.
 #[derive(Clone, Copy, Debug, PartialEq, Serialize, Deserialize)]
@@ -35,7 +35,7 @@ impl Range {
     /// Checks the limits.
     ///
     /// ```
-    /// use fusion::stages::range::{Range, RangeOptions};
+    /// use lidarfuse_fusion::stages::range::{Range, RangeOptions};
     /// assert!(Range::new(&RangeOptions { min_m: 5.0, max_m: 1.0 }).is_err());
     /// ```
     pub fn new(o: &RangeOptions) -> crate::Result<Range> {
@@ -47,27 +47,25 @@ impl Range {
             max2: (o.max_m * o.max_m) as f32,
         })
     }
+}
 
-    /// Whether a sensor-frame point is kept.
+impl PointFilter for Range {
+    const NAME: &'static str = "range";
     #[inline]
-    pub fn keeps(&self, p: &vlp16::Point) -> bool {
+    fn keeps(&self, p: &vlp16::Point) -> bool {
         let r2 = p.x_m * p.x_m + p.y_m * p.y_m + p.z_m * p.z_m;
         r2 >= self.min2 && r2 <= self.max2
     }
 }
 
-impl Stage for Range {
-    fn name(&self) -> &'static str {
-        "range"
-    }
-    fn frame(&self) -> StageFrame {
-        StageFrame::Sensor
-    }
-    fn process(&mut self, chunk: &mut Chunk) {
-        let me = *self;
-        retain_sensor(chunk, move |p| me.keeps(p));
-    }
-    fn point_test(&self) -> Option<PointTest> {
-        Some(PointTest::Range(*self))
+impl StageOptions for RangeOptions {
+    const EXAMPLE: &'static str = r#"# Keep ranges from the sensor between min_m and max_m, metres.
+[[stage]]
+kind = "range"
+min_m = 0.5
+max_m = 100.0
+"#;
+    fn build(&self, _origin_m: [f64; 3]) -> crate::Result<Box<dyn Stage>> {
+        Ok(Box::new(PerPoint(Range::new(self)?)))
     }
 }

@@ -3,7 +3,7 @@
 
 use serde::{Deserialize, Serialize};
 
-use super::{invalid, Chunk, Stage, StageFrame};
+use super::{invalid, Chunk, Stage, StageFrame, StageOptions};
 
 /// The period.
 #[derive(Clone, Copy, Debug, PartialEq, Serialize, Deserialize)]
@@ -30,7 +30,7 @@ impl Sweeps {
     /// Checks the period.
     ///
     /// ```
-    /// use fusion::stages::sweeps::{Sweeps, SweepOptions};
+    /// use lidarfuse_fusion::stages::sweeps::{Sweeps, SweepOptions};
     /// assert!(Sweeps::new(&SweepOptions { every_s: 0.0 }).is_err());
     /// ```
     pub fn new(o: &SweepOptions) -> crate::Result<Sweeps> {
@@ -60,5 +60,16 @@ impl Stage for Sweeps {
             *last = Some(k);
             keep
         });
+    }
+}
+
+impl StageOptions for SweepOptions {
+    const EXAMPLE: &'static str = r#"# Keep only the first sweep of each period of every_s seconds (olp: 1 s).
+[[stage]]
+kind = "sweeps"
+every_s = 1.0
+"#;
+    fn build(&self, _origin_m: [f64; 3]) -> crate::Result<Box<dyn Stage>> {
+        Ok(Box::new(Sweeps::new(self)?))
     }
 }

@@ -4,7 +4,7 @@
 use serde::{Deserialize, Serialize};
 use timebase::GpsTime;
 
-use super::{invalid, retain_sensor, Chunk, PointTest, Stage, StageFrame};
+use super::{invalid, PerPoint, PointFilter, Stage, StageOptions};
 
 /// The window, ISO 8601 UTC (e.g. `2019-10-14T18:41:00Z`); a side left out is open.
 #[derive(Clone, Debug, Default, PartialEq, Serialize, Deserialize)]
@@ -29,7 +29,7 @@ impl TimeWindow {
     /// Parses the instants.
     ///
     /// ```
-    /// use fusion::stages::time_window::{TimeWindow, TimeWindowOptions};
+    /// use lidarfuse_fusion::stages::time_window::{TimeWindow, TimeWindowOptions};
     /// let o = TimeWindowOptions { start_utc: Some("2019-10-14T18:41:00Z".into()), end_utc: None };
     /// assert!(TimeWindow::new(&o).is_ok());
     /// assert!(TimeWindow::new(&TimeWindowOptions { start_utc: Some("18:41".into()), end_utc: None }).is_err());
@@ -54,26 +54,24 @@ impl TimeWindow {
     }
 }
 
-impl TimeWindow {
-    /// Whether `p` is kept.
+impl TimeWindow {}
+
+impl PointFilter for TimeWindow {
+    const NAME: &'static str = "time-window";
     #[inline]
-    pub fn keeps(&self, p: &vlp16::Point) -> bool {
+    fn keeps(&self, p: &vlp16::Point) -> bool {
         p.time >= self.start && p.time <= self.end
     }
 }
 
-impl Stage for TimeWindow {
-    fn name(&self) -> &'static str {
-        "time-window"
-    }
-    fn frame(&self) -> StageFrame {
-        StageFrame::Sensor
-    }
-    fn process(&mut self, chunk: &mut Chunk) {
-        let me = *self;
-        retain_sensor(chunk, move |p| me.keeps(p));
-    }
-    fn point_test(&self) -> Option<PointTest> {
-        Some(PointTest::TimeWindow(*self))
+impl StageOptions for TimeWindowOptions {
+    const EXAMPLE: &'static str = r#"# Keep a UTC time window (either side may be left out).
+[[stage]]
+kind = "time-window"
+start_utc = "2019-10-14T18:41:00Z"
+end_utc = "2019-10-14T18:43:00Z"
+"#;
+    fn build(&self, _origin_m: [f64; 3]) -> crate::Result<Box<dyn Stage>> {
+        Ok(Box::new(PerPoint(TimeWindow::new(self)?)))
     }
 }

@@ -5,7 +5,7 @@
 
 use serde::{Deserialize, Serialize};
 
-use super::{invalid, Chunk, Stage, StageFrame};
+use super::{invalid, Chunk, Stage, StageFrame, StageOptions};
 use crate::voxel::VoxelMap;
 
 /// The grid.
@@ -38,7 +38,7 @@ impl Voxel {
     /// A grid anchored at `origin_m` (the LAS offset, CRS metres).
     ///
     /// ```
-    /// use fusion::stages::voxel::{Voxel, VoxelOptions};
+    /// use lidarfuse_fusion::stages::voxel::{Voxel, VoxelOptions};
     /// assert!(Voxel::new(&VoxelOptions { size_m: 0.0, ..Default::default() }, [0.0; 3]).is_err());
     /// ```
     pub fn new(o: &VoxelOptions, origin_m: [f64; 3]) -> crate::Result<Voxel> {
@@ -69,5 +69,17 @@ impl Stage for Voxel {
             let map = &mut self.occupied;
             f.points.retain(|p| map.insert(map.key(p.xyz_m)));
         }
+    }
+}
+
+impl StageOptions for VoxelOptions {
+    const EXAMPLE: &'static str = r#"# Keep the first point in each cube of size_m metres.
+[[stage]]
+kind = "voxel"
+size_m = 0.05
+forget_beyond_m = 150.0
+"#;
+    fn build(&self, origin_m: [f64; 3]) -> crate::Result<Box<dyn Stage>> {
+        Ok(Box::new(Voxel::new(self, origin_m)?))
     }
 }

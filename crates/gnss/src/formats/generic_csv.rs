@@ -49,8 +49,8 @@ impl std::str::FromStr for ColumnMap {
     type Err = Error;
 
     /// ```
-    /// let m: gnss::ColumnMap = "unix=0,lat=1,lon=2,h=3,sigma=4".parse().unwrap();
-    /// assert!("lat=1,lon=2".parse::<gnss::ColumnMap>().is_err()); // no time column
+    /// let m: lidarfuse_gnss::ColumnMap = "unix=0,lat=1,lon=2,h=3,sigma=4".parse().unwrap();
+    /// assert!("lat=1,lon=2".parse::<lidarfuse_gnss::ColumnMap>().is_err()); // no time column
     /// ```
     fn from_str(s: &str) -> Result<ColumnMap> {
         let mut m = ColumnMap::default();

@@ -111,9 +111,9 @@ pub struct ReadOptions {
 /// logs and lidarfuse's own GeoJSON write it.
 ///
 /// ```
-/// let t = gnss::parse_iso8601("2019-10-14T20:40:22.5+02:00").unwrap();
+/// let t = lidarfuse_gnss::parse_iso8601("2019-10-14T20:40:22.5+02:00").unwrap();
 /// assert_eq!(t, timebase::UtcTime::from_civil(2019, 10, 14, 18, 40, 22, 500_000_000).unwrap());
-/// assert!(gnss::parse_iso8601("2019-02-30T00:00:00Z").is_none());
+/// assert!(lidarfuse_gnss::parse_iso8601("2019-02-30T00:00:00Z").is_none());
 /// ```
 pub fn parse_iso8601(s: &str) -> Option<timebase::UtcTime> {
     csv::iso8601(s).map(|(t, _)| t)
@@ -301,7 +301,7 @@ pub fn open(path: &Path, opts: &ReadOptions) -> Result<Box<dyn FixReader>> {
 /// 20).
 ///
 /// ```no_run
-/// let log = gnss::read_log("rtk.nmea".as_ref(), &gnss::ReadOptions::default()).unwrap();
+/// let log = lidarfuse_gnss::read_log("rtk.nmea".as_ref(), &lidarfuse_gnss::ReadOptions::default()).unwrap();
 /// println!("{} fixes, {} warnings", log.fixes.len(), log.report.warning_count());
 /// ```
 pub fn read_log(path: &Path, opts: &ReadOptions) -> Result<Log> {
@@ -390,11 +390,11 @@ pub fn read_log(path: &Path, opts: &ReadOptions) -> Result<Log> {
 /// Recognises a log's format from its first bytes.
 ///
 /// ```
-/// use gnss::Format;
+/// use lidarfuse_gnss::Format;
 /// let nmea = b"# banner\n$GPGGA,213121.000,4404.1295864,N,12118.8685453,W,2,07,1.2,1102.537,M,-20.300,M,,0000*5F\n";
-/// assert_eq!(gnss::detect("x".as_ref(), nmea).unwrap(), Format::Nmea);
+/// assert_eq!(lidarfuse_gnss::detect("x".as_ref(), nmea).unwrap(), Format::Nmea);
 /// let phone = b"type,date time,latitude,longitude,accuracy(m),altitude(m)\n";
-/// assert_eq!(gnss::detect("x".as_ref(), phone).unwrap(), Format::GpsLoggerCsv);
+/// assert_eq!(lidarfuse_gnss::detect("x".as_ref(), phone).unwrap(), Format::GpsLoggerCsv);
 /// ```
 pub fn detect(path: &Path, head: &[u8]) -> Result<Format> {
     let text = String::from_utf8_lossy(head);

@@ -41,7 +41,7 @@ pub enum Skip {
 /// Parses a frame of `linktype` down to its UDP payload.
 ///
 /// ```
-/// use vlp16::capture::link::{udp_of_frame, Skip};
+/// use lidarfuse_vlp16::capture::link::{udp_of_frame, Skip};
 /// assert_eq!(udp_of_frame(1, &[0u8; 10]).unwrap_err(), Skip::Truncated);
 /// ```
 pub fn udp_of_frame(linktype: i32, frame: &[u8]) -> Result<Udp<'_>, Skip> {

@@ -498,7 +498,7 @@ impl<'a> PacketReader<'a> {
     /// Reads a capture held in memory, borrowing it (zero-copy). `name` labels errors.
     ///
     /// ```
-    /// let err = vlp16::capture::PacketReader::from_slice("x.pcap", b"not a capture").err().unwrap();
+    /// let err = lidarfuse_vlp16::capture::PacketReader::from_slice("x.pcap", b"not a capture").err().unwrap();
     /// assert!(err.to_string().contains("x.pcap"));
     /// ```
     pub fn from_slice(name: impl AsRef<Path>, data: &'a [u8]) -> Result<Self> {

@@ -18,9 +18,9 @@ const SENSOR_MAC: [u8; 6] = [0x60, 0x76, 0x88, 0x00, 0x00, 0x01];
 /// let mut frame = Vec::new();
 /// let from: SocketAddrV4 = "192.168.1.201:2368".parse().unwrap();
 /// let to: SocketAddrV4 = "255.255.255.255:2368".parse().unwrap();
-/// vlp16::capture::write::udp_frame(&mut frame, from, to, &[1, 2, 3]);
+/// lidarfuse_vlp16::capture::write::udp_frame(&mut frame, from, to, &[1, 2, 3]);
 /// assert_eq!(frame.len(), 14 + 20 + 8 + 3);
-/// let udp = vlp16::capture::link::udp_of_frame(1, &frame).unwrap();
+/// let udp = lidarfuse_vlp16::capture::link::udp_of_frame(1, &frame).unwrap();
 /// assert_eq!((udp.src_port, udp.dst_port, udp.payload), (2368, 2368, &[1u8, 2, 3][..]));
 /// ```
 pub fn udp_frame(out: &mut Vec<u8>, from: SocketAddrV4, to: SocketAddrV4, payload: &[u8]) {

@@ -3,7 +3,7 @@
 //!
 //! ```
 //! use std::sync::atomic::AtomicBool;
-//! use vlp16::live::{record, RecordOptions};
+//! use lidarfuse_vlp16::live::{record, RecordOptions};
 //! // Listen on free loopback ports for 0.2 s; nothing is sent, so nothing is recorded.
 //! let opts = RecordOptions {
 //!     bind: std::net::Ipv4Addr::LOCALHOST,

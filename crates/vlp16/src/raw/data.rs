@@ -21,7 +21,7 @@ impl ReturnMode {
     /// The mode of a factory byte; an error for anything but 0x37, 0x38, 0x39.
     ///
     /// ```
-    /// use vlp16::raw::ReturnMode;
+    /// use lidarfuse_vlp16::raw::ReturnMode;
     /// assert_eq!(ReturnMode::new(0x39), Ok(ReturnMode::Dual));
     /// assert!(ReturnMode::new(0x00).is_err());
     /// ```
@@ -64,11 +64,11 @@ impl<'a> DataPacket<'a> {
     ///
     /// ```
     /// let mut payload = [0u8; 1206];
-    /// assert!(vlp16::raw::DataPacket::new(&payload).is_err()); // no block flags
+    /// assert!(lidarfuse_vlp16::raw::DataPacket::new(&payload).is_err()); // no block flags
     /// for b in 0..12 { payload[b * 100] = 0xFF; payload[b * 100 + 1] = 0xEE; }
     /// payload[1204] = 0x37;
     /// payload[1205] = 0x22;
-    /// let p = vlp16::raw::DataPacket::new(&payload).unwrap();
+    /// let p = lidarfuse_vlp16::raw::DataPacket::new(&payload).unwrap();
     /// assert_eq!(p.product_id(), 0x22);
     /// ```
     pub fn new(payload: &'a [u8]) -> Result<Self, PacketError> {

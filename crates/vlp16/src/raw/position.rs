@@ -26,7 +26,7 @@ impl PpsStatus {
     /// The state of a status byte.
     ///
     /// ```
-    /// assert_eq!(vlp16::raw::PpsStatus::from_byte(2), vlp16::raw::PpsStatus::Locked);
+    /// assert_eq!(lidarfuse_vlp16::raw::PpsStatus::from_byte(2), lidarfuse_vlp16::raw::PpsStatus::Locked);
     /// ```
     pub fn from_byte(b: u8) -> Self {
         match b {
@@ -73,7 +73,7 @@ impl<'a> PositionPacket<'a> {
     ///
     /// ```
     /// let p = [0u8; 512];
-    /// let view = vlp16::raw::PositionPacket::new(&p).unwrap();
+    /// let view = lidarfuse_vlp16::raw::PositionPacket::new(&p).unwrap();
     /// assert_eq!(view.nmea(), None);
     /// ```
     pub fn new(payload: &'a [u8]) -> Result<Self, PacketError> {
