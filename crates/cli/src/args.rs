@@ -23,34 +23,65 @@ pub enum Command {
     /// Summarise a capture (model, frames, points, time, position packets, what was skipped),
     /// or a LAS/LAZ/COPC cloud (header, VLRs, CRS, classes, returns, time, a COPC octree;
     /// counts and bounds checked against the points, COPC points against their nodes).
+    #[command(
+        after_help = "Examples:\n  lidarfuse info drive.pcap\n  lidarfuse info drive.mcap --json\n  lidarfuse info cloud.copc.laz"
+    )]
     Info(InfoArgs),
     /// Decode a capture's points (sensor frame) to CSV, or LAS/LAZ/COPC when the output ends
     /// in .las, .laz or .copc.laz.
+    #[command(
+        after_help = "Examples:\n  lidarfuse decode drive.pcap -o points.csv --frames 100..110\n  lidarfuse decode drive.mcap -o sensor.laz"
+    )]
     Decode(DecodeArgs),
     /// Read GNSS logs, filter and smooth them into one trajectory, write it as CSV or GeoJSON.
+    #[command(
+        after_help = "Examples:\n  lidarfuse trajectory --gnss rtk.nmea --gnss phone.csv --crs EPSG:23700 -o traj.csv\n  lidarfuse trajectory --gnss drive.mcap -o traj.geojson"
+    )]
     Trajectory(TrajectoryArgs),
     /// Georeference a capture with GNSS logs into a LAS/LAZ cloud, with its trajectory and a
     /// JSON report beside it.
+    #[command(
+        after_help = "Examples:\n  lidarfuse process drive.pcap --gnss rtk.nmea -o cloud.laz\n  lidarfuse process drive.pcap --gnss rtk.nmea --gnss phone.csv --crs EPSG:23700+3855 -o cloud.copc.laz\n  lidarfuse process drive.mcap -o cloud.las --config lidarfuse.toml -v"
+    )]
     Process(Box<ProcessArgs>),
     /// Write the default pipeline config, every key commented, as a start for `--config`.
+    #[command(after_help = "Examples:\n  lidarfuse config init -o lidarfuse.toml")]
     Config(ConfigArgs),
     /// The built-in demo, no input files: simulate a walk, process it, score the cloud and
     /// the trajectory against the truth.
+    #[command(
+        after_help = "Examples:\n  lidarfuse demo\n  lidarfuse demo --duration 60 -o quick-demo"
+    )]
     Demo(DemoArgs),
     /// Simulate a drive: a VLP-16 capture, RTK and phone GNSS logs and the truth, into a
     /// directory the other commands read as it is.
+    #[command(
+        after_help = "Examples:\n  lidarfuse simulate -o sim-out\n  lidarfuse simulate --scenario street-s-bends --format mcap -o bend"
+    )]
     Simulate(SimulateArgs),
     /// Draw a LAS/LAZ cloud (ours or anyone's) as a PNG: from above or the side, coloured by
     /// height, intensity, time or class.
+    #[command(
+        after_help = "Examples:\n  lidarfuse render cloud.laz -o top.png\n  lidarfuse render cloud.laz -o side.png --view side --colour intensity"
+    )]
     Render(RenderArgs),
     /// Score a LAS/LAZ cloud against a simulated scene (distance of each point to the nearest
     /// surface, coverage per primitive) and a trajectory against the simulation's truth.
+    #[command(
+        after_help = "Examples:\n  lidarfuse eval cloud.laz --scene sim-out/scene.json\n  lidarfuse eval --scene sim-out/scene.json --trajectory cloud.trajectory.csv --truth sim-out/truth.csv"
+    )]
     Eval(EvalArgs),
     /// Record a live sensor's UDP traffic (data and position packets) to pcapng, with a live
     /// line of packets/s, lost packets, gaps, PPS and GPRMC state; Ctrl-C closes the file.
+    #[command(
+        after_help = "Examples:\n  lidarfuse record -o drive.pcapng\n  lidarfuse record -o drive.pcapng --duration 600 --split 5"
+    )]
     Record(RecordArgs),
     /// Send a capture's packets over UDP at their recorded pace, as the sensor would (to test
     /// a recorder without a sensor).
+    #[command(
+        after_help = "Examples:\n  lidarfuse replay drive.pcap\n  lidarfuse replay drive.mcap --to 192.168.1.20:2368 --speed 2"
+    )]
     Replay(ReplayArgs),
 }
 
@@ -169,78 +200,83 @@ pub struct EvalArgs {
 #[derive(Debug, Args)]
 pub struct ProcessArgs {
     /// What to read.
-    #[command(flatten)]
+    #[command(flatten, next_help_heading = "Capture")]
     pub capture: CaptureArgs,
     /// How to read the GNSS logs and estimate the trajectory.
-    #[command(flatten)]
+    #[command(flatten, next_help_heading = "GNSS and trajectory")]
     pub gnss: GnssArgs,
     /// Output CRS: EPSG:N, EPSG:N+V (projected + vertical: EPSG:23700+3855 is EOV with EGM2008
     /// heights), utm (of the first fix) or enu.
-    #[arg(long, default_value = "utm")]
+    #[arg(help_heading = "Output", long, default_value = "utm")]
     pub crs: gnss::CrsChoice,
     /// Output cloud: .las, .laz for compressed, or .copc.laz for COPC (an octree of LAZ
     /// chunks that viewers and queries read a region or a level of detail at a time).
-    #[arg(short, long)]
+    #[arg(help_heading = "Output", short, long)]
     pub output: PathBuf,
     /// Pipeline config (TOML; `lidarfuse config init` writes the defaults).
-    #[arg(long, value_name = "TOML", conflicts_with = "thesis")]
+    #[arg(
+        help_heading = "Config",
+        long,
+        value_name = "TOML",
+        conflicts_with = "thesis"
+    )]
     pub config: Option<PathBuf>,
     /// olp's whole method, for comparison: first sweep of each second, latest fix at or before,
     /// best source per second, one pose per sweep, 500 points within 3 m.
-    #[arg(long)]
+    #[arg(help_heading = "Config", long)]
     pub thesis: bool,
     /// Seconds added to every LiDAR time after the capture's own sync [config: time.lidar_offset_s].
-    #[arg(long, value_name = "SECONDS", allow_hyphen_values = true, value_parser = finite)]
+    #[arg(help_heading = "Time and pose", long, value_name = "SECONDS", allow_hyphen_values = true, value_parser = finite)]
     pub lidar_time_offset: Option<f64>,
     /// per-point poses (motion compensation) or per-frame (olp's one pose per sweep)
     /// [config: pose.motion].
-    #[arg(long, value_parser = ["per-point", "per-frame"])]
+    #[arg(help_heading = "Time and pose", long, value_parser = ["per-point", "per-frame"])]
     pub motion_compensation: Option<String>,
     /// GNSS antenna minus LiDAR origin in the vehicle frame (x right, y forward, z up), metres
-    /// [default 0,0,0.3].
-    #[arg(long, value_parser = parse_triple, value_name = "X,Y,Z", allow_hyphen_values = true)]
+    /// [default: 0,0,0.3].
+    #[arg(help_heading = "Time and pose", long, value_parser = parse_triple, value_name = "X,Y,Z", allow_hyphen_values = true)]
     pub lever_arm: Option<[f64; 3]>,
-    /// LiDAR boresight against the vehicle: roll, pitch, yaw in degrees [default 0,0,0].
-    #[arg(long, value_parser = parse_triple, value_name = "R,P,Y", allow_hyphen_values = true)]
+    /// LiDAR boresight against the vehicle: roll, pitch, yaw in degrees [default: 0,0,0].
+    #[arg(help_heading = "Time and pose", long, value_parser = parse_triple, value_name = "R,P,Y", allow_hyphen_values = true)]
     pub boresight: Option<[f64; 3]>,
     /// Heading and pitch from the track (chords), the velocity, or olp's latest fix
     /// [config: pose.attitude].
-    #[arg(long, value_parser = ["track", "velocity", "latest-fix"])]
+    #[arg(help_heading = "Time and pose", long, value_parser = ["track", "velocity", "latest-fix"])]
     pub attitude: Option<String>,
     /// Do not level sweeps against the ground they see (roll stays zero).
-    #[arg(long)]
+    #[arg(help_heading = "Time and pose", long)]
     pub no_level: bool,
     /// Poses from the GNSS trajectory, the track attitude and the ground's tilt alone (the
     /// estimator's seed), instead of the one estimator (LiDAR odometry on every sweep solved
     /// with the GNSS and the ground), for comparison [config: pose.estimator].
-    #[arg(long)]
+    #[arg(help_heading = "Time and pose", long)]
     pub no_estimator: bool,
     /// Keep the points of the 2 m x 2 m column around the sensor (the people pushing the cart).
-    #[arg(long)]
+    #[arg(help_heading = "Stages", long)]
     pub no_crop: bool,
     /// LAS intensity as the sensor's 0..255 (default: scaled to 16 bits, times 257).
-    #[arg(long)]
+    #[arg(help_heading = "Output", long)]
     pub raw_intensity: bool,
     /// Leave ground unclassified (default: the ground the levelling fits is class 2).
-    #[arg(long)]
+    #[arg(help_heading = "Output", long)]
     pub no_ground_class: bool,
     /// No top view (<cloud>.png) and no pictures in the report page.
-    #[arg(long)]
+    #[arg(help_heading = "Output", long)]
     pub no_pictures: bool,
-    /// Shortest range kept, metres [default 0.5].
-    #[arg(long, value_name = "M", value_parser = finite)]
+    /// Shortest range kept, metres [default: 0.5].
+    #[arg(help_heading = "Stages", long, value_name = "M", value_parser = finite)]
     pub min_range: Option<f64>,
-    /// Longest range kept, metres [default 100].
-    #[arg(long, value_name = "M", value_parser = finite)]
+    /// Longest range kept, metres [default: 100].
+    #[arg(help_heading = "Stages", long, value_name = "M", value_parser = finite)]
     pub max_range: Option<f64>,
     /// Worker threads (default: all cores; at most 256); the output is the same for any count.
-    #[arg(long, value_name = "N", value_parser = parse_threads)]
+    #[arg(help_heading = "Run", long, value_name = "N", value_parser = parse_threads)]
     pub threads: Option<usize>,
     /// Print nothing but errors.
-    #[arg(short, long, conflicts_with = "verbose")]
+    #[arg(help_heading = "Run", short, long, conflicts_with = "verbose")]
     pub quiet: bool,
     /// Also print the time sync, the stages and their times.
-    #[arg(short, long)]
+    #[arg(help_heading = "Run", short, long)]
     pub verbose: bool,
 }
 
@@ -433,8 +469,9 @@ pub struct GnssArgs {
     /// UERE for DOP-based sigmas, metres, per fix quality: `single=3,rtk-fixed=0.015,unknown=0.5`.
     #[arg(long, value_name = "Q=M,...")]
     pub uere: Option<String>,
-    /// Motion model (process noise): cart (pushed cart, walking) or car.
-    #[arg(long, default_value = "cart", value_parser = ["cart", "car"])]
+    /// What carries the antenna, for the GNSS filter's process noise: cart (pushed cart,
+    /// walking) or car (`--motion`, its old name, still works).
+    #[arg(long = "platform", alias = "motion", default_value = "cart", value_parser = ["cart", "car"])]
     pub motion: String,
     /// Filter dynamics: cv (constant velocity, white acceleration noise) or ca (constant
     /// acceleration, white jerk noise).

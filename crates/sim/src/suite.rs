@@ -34,11 +34,11 @@ pub struct Scenario {
 
 impl Scenario {
     /// The `lidarfuse process` flags a user of this rig gives: the lever arm and boresight
-    /// as mounted, and `--motion car` when nobody pushes it.
+    /// as mounted, and `--platform car` when nobody pushes it.
     ///
     /// ```
     /// let s = lidarfuse_sim::suite::scenarios().into_iter().find(|s| s.name == "trees-yawed-sensor").unwrap();
-    /// assert_eq!(s.process_flags(), "--lever-arm 0.2,0,0.3 --boresight 0,0,90 --motion cart");
+    /// assert_eq!(s.process_flags(), "--lever-arm 0.2,0,0.3 --boresight 0,0,90 --platform cart");
     /// ```
     pub fn process_flags(&self) -> String {
         let m = &self.config.mount;
@@ -49,7 +49,7 @@ impl Scenario {
             "car"
         };
         format!(
-            "--lever-arm {} --boresight {} --motion {motion}",
+            "--lever-arm {} --boresight {} --platform {motion}",
             list(m.lever_arm_m),
             list(m.boresight_deg)
         )

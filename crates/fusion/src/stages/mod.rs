@@ -14,15 +14,6 @@ use vlp16::Frame;
 
 use crate::place::Placed;
 
-pub mod crop;
-pub mod density;
-pub mod intensity;
-pub mod outliers;
-pub mod range;
-pub mod sweeps;
-pub mod time_window;
-pub mod voxel;
-
 /// A run of consecutive sweeps going through the pipeline.
 #[derive(Debug, Default)]
 pub struct Chunk {
@@ -80,10 +71,13 @@ pub trait Stage: Send {
 
 /// A sensor-frame stage that keeps or drops each point on its own, with no state between
 /// points (PDAL's `processOne`). [`PerPoint`] makes it a [`Stage`], run inside the decoder
-/// when it opens the list. A new one is its own file plus one line in the `stages!` list below:
+/// when it opens the list. A new one is one file, `stages/laser.rs` here (the filter, its
+/// options and their [`StageOptions`]), plus its line in the `stages!` list of
+/// `stages/mod.rs`: `laser::LaserOptions as Laser,`.
 ///
 /// ```
-/// use lidarfuse_fusion::stages::{Chunk, PerPoint, PointFilter, Stage};
+/// use lidarfuse_fusion::stages::{Chunk, PerPoint, PointFilter, Stage, StageOptions};
+/// use serde::{Deserialize, Serialize};
 ///
 /// /// Keeps the points of one laser.
 /// #[derive(Clone, Copy, Debug)]
@@ -96,17 +90,31 @@ pub trait Stage: Send {
 ///     }
 /// }
 ///
+/// /// `[[stage]] kind = "laser"`: the laser id kept.
+/// #[derive(Clone, Debug, PartialEq, Serialize, Deserialize)]
+/// struct LaserOptions {
+///     laser: u8,
+/// }
+///
+/// impl StageOptions for LaserOptions {
+///     const EXAMPLE: &'static str = "# Keep one laser's points.\n[[stage]]\nkind = \"laser\"\nlaser = 0\n";
+///     fn build(&self, _origin_m: [f64; 3]) -> lidarfuse_fusion::Result<Box<dyn Stage>> {
+///         Ok(Box::new(PerPoint(Laser(self.laser))))
+///     }
+/// }
+///
 /// let point = |laser_id| vlp16::Point { laser_id, ..Default::default() };
 /// let mut chunk = Chunk::default();
 /// chunk.frames.push(vlp16::Frame {
 ///     points: vec![point(3), point(5), point(3)],
 ///     ..Default::default()
 /// });
-/// let mut stage = PerPoint(Laser(3));
+/// let mut stage = LaserOptions { laser: 3 }.build([0.0; 3]).unwrap();
 /// stage.process(&mut chunk);
 /// assert_eq!(chunk.sensor_points(), 2);
 /// assert_eq!(stage.name(), "laser");
 /// assert!(stage.point_test().unwrap().keeps(&point(3)));
+/// assert!(!stage.point_test().unwrap().keeps(&point(5)));
 /// ```
 pub trait PointFilter: Copy + std::fmt::Debug + Send + Sync + 'static {
     /// Its name in reports (the config's `kind`).
@@ -174,17 +182,20 @@ pub trait StageOptions {
     fn build(&self, origin_m: [f64; 3]) -> crate::Result<Box<dyn Stage>>;
 }
 
-/// Declares the stages a config file can name: each line is a variant of [`StageConfig`] (its
-/// `kind` is the variant's name in kebab case) and the [`StageOptions`] it holds.
+/// Declares the stages a config file can name, one line each: the stage's file (a public
+/// module), the [`StageOptions`] it defines, and its variant of [`StageConfig`] (the config's
+/// `kind` is the variant's name in kebab case).
 macro_rules! stages {
-    ($($variant:ident($options:ty),)*) => {
+    ($($module:ident::$options:ident as $variant:ident,)*) => {
+        $(pub mod $module;)*
+
         /// A stage as written in the config file (`[[stage]]` tables with a `kind`).
         #[derive(Clone, Debug, PartialEq, Serialize, Deserialize)]
         #[serde(tag = "kind", rename_all = "kebab-case")]
         pub enum StageConfig {
             $(
-                #[doc = concat!("[`", stringify!($options), "`].")]
-                $variant($options),
+                #[doc = concat!("[`", stringify!($module), "::", stringify!($options), "`].")]
+                $variant($module::$options),
             )*
         }
 
@@ -197,20 +208,20 @@ macro_rules! stages {
             }
 
             /// Every kind's [`StageOptions::EXAMPLE`], in the order declared.
-            pub(crate) const EXAMPLES: &[&str] = &[$(<$options as StageOptions>::EXAMPLE),*];
+            pub(crate) const EXAMPLES: &[&str] = &[$(<$module::$options as StageOptions>::EXAMPLE),*];
         }
     };
 }
 
 stages! {
-    Crop(crop::CropOptions),
-    Range(range::RangeOptions),
-    Intensity(intensity::IntensityOptions),
-    TimeWindow(time_window::TimeWindowOptions),
-    Sweeps(sweeps::SweepOptions),
-    Voxel(voxel::VoxelOptions),
-    Density(density::DensityOptions),
-    Outliers(outliers::OutlierOptions),
+    crop::CropOptions as Crop,
+    range::RangeOptions as Range,
+    intensity::IntensityOptions as Intensity,
+    time_window::TimeWindowOptions as TimeWindow,
+    sweeps::SweepOptions as Sweeps,
+    voxel::VoxelOptions as Voxel,
+    density::DensityOptions as Density,
+    outliers::OutlierOptions as Outliers,
 }
 
 /// A configuration error of a stage.
