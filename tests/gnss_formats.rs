@@ -192,7 +192,7 @@ fn rtklib_pos_variants() {
 }
 
 /// Generic CSV through a column mapping: UNIX time with lat/lon, and EOV x/y back to the
-/// field-notes reference point.
+/// EOV reference point of `crs_reference_values`.
 #[test]
 fn generic_csv_mappings() {
     let dir = scratch("gnss_formats_generic");
@@ -302,7 +302,8 @@ fn nmea_midnight_without_rmc() {
     assert!(e.contains("no date"), "{e}");
 }
 
-/// The coordinate systems of field notes section 5: EOV and UTM 34N reference values.
+/// EOV (EPSG:23700) and UTM 34N (EPSG:32634) of a point in Budapest, as PROJ 9 gives them
+/// (`cs2cs EPSG:4326 EPSG:23700`; proj4rs agrees to nanometres).
 #[test]
 fn crs_reference_values() {
     let g = Geodetic {

@@ -4,6 +4,7 @@
 
 use std::path::{Path, PathBuf};
 use std::process::Output;
+use std::sync::OnceLock;
 
 use crate::util::{lidarfuse, read_png, scratch, simulate_and_process, text};
 
@@ -21,6 +22,25 @@ fn simulate(dir: &Path, seconds: &str, extra: &[&str]) -> PathBuf {
     let out = lidarfuse(&args);
     assert!(out.status.success(), "{}", text(&out.stderr));
     sim
+}
+
+/// The default walk's first 30 s with RTK fixed throughout, simulated once for the tests that
+/// process it.
+fn walk_30s() -> &'static Path {
+    static SIM: OnceLock<PathBuf> = OnceLock::new();
+    SIM.get_or_init(|| simulate(&scratch("process-walk-30s"), "30", &["--no-float"]))
+}
+
+/// [`walk_30s`] processed once with the defaults and both logs (RTK and the phone), as the
+/// tests that compare against the default cloud need it.
+fn walk_30s_cloud() -> &'static Path {
+    static CLOUD: OnceLock<PathBuf> = OnceLock::new();
+    CLOUD.get_or_init(|| {
+        let cloud = scratch("process-walk-30s-cloud").join("cloud.las");
+        let out = process(walk_30s(), &cloud, true, &[]);
+        assert!(out.status.success(), "{}", text(&out.stderr));
+        cloud
+    })
 }
 
 /// `process` of `sim` into `cloud` with RTK (and the phone with `phone`), extra flags after.
@@ -80,10 +100,9 @@ fn stage<'a>(r: &'a serde_json::Value, name: &str) -> &'a serde_json::Value {
 /// cropped, the report has the stages, the time sync and the effective config.
 #[test]
 fn process_a_simulated_walk() {
-    let dir = scratch("process-walk");
-    let sim = simulate(&dir, "30", &["--no-float"]);
+    let (dir, sim) = (scratch("process-walk"), walk_30s());
     let cloud = dir.join("cloud.laz");
-    let out = process(&sim, &cloud, false, &[]);
+    let out = process(sim, &cloud, false, &[]);
     assert!(out.status.success(), "{}", text(&out.stderr));
     let r = report(&cloud);
     assert!(r["points"]["written"].as_u64().unwrap() > 1_000_000, "{r}");
@@ -113,20 +132,20 @@ fn process_a_simulated_walk() {
         n(&poses["registered"]) + 3 >= n(&poses["sweeps"]),
         "{poses}"
     );
-    let good = eval(&sim, &cloud)["cloud"]["rmse_m"].as_f64().unwrap();
+    let good = eval(sim, &cloud)["cloud"]["rmse_m"].as_f64().unwrap();
 
     let plain = dir.join("plain.las");
     let out = process(
-        &sim,
+        sim,
         &plain,
         false,
         &["--no-estimator", "--no-level", "--attitude", "velocity"],
     );
     assert!(out.status.success(), "{}", text(&out.stderr));
-    let worse = eval(&sim, &plain)["cloud"]["rmse_m"].as_f64().unwrap();
+    let worse = eval(sim, &plain)["cloud"]["rmse_m"].as_f64().unwrap();
 
     let olp = dir.join("per-frame.las");
-    let out = process(&sim, &olp, false, &["--motion-compensation", "per-frame"]);
+    let out = process(sim, &olp, false, &["--motion-compensation", "per-frame"]);
     assert!(out.status.success(), "{}", text(&out.stderr));
     let wall = |v: &serde_json::Value| {
         v["cloud"]["primitives"]
@@ -139,8 +158,8 @@ fn process_a_simulated_walk() {
             .unwrap()
     };
     let (wall_pp, wall_pf) = (
-        wall(&eval_with(&sim, &cloud, &[])),
-        wall(&eval_with(&sim, &olp, &[])),
+        wall(&eval_with(sim, &cloud, &[])),
+        wall(&eval_with(sim, &olp, &[])),
     );
     eprintln!("RMSE within 20 m: {good:.4} m levelled, {worse:.4} m plain; wall ahead {wall_pp:.4} m per point, {wall_pf:.4} m per frame");
     assert!(good < 0.04, "{good}");
@@ -249,11 +268,9 @@ fn same_bytes_any_threads_and_chunks() {
 /// pose per sweep; and a clearly worse cloud than the default.
 #[test]
 fn thesis_preset() {
-    let dir = scratch("process-thesis");
-    let sim = simulate(&dir, "30", &["--no-float"]);
-    let (ours, olp) = (dir.join("ours.las"), dir.join("thesis.las"));
-    assert!(process(&sim, &ours, true, &[]).status.success());
-    let out = process(&sim, &olp, true, &["--thesis"]);
+    let (dir, sim) = (scratch("process-thesis"), walk_30s());
+    let (ours, olp) = (walk_30s_cloud(), dir.join("thesis.las"));
+    let out = process(sim, &olp, true, &["--thesis"]);
     assert!(out.status.success(), "{}", text(&out.stderr));
     let r = report(&olp);
     let frames = r["points"]["frames"].as_u64().unwrap();
@@ -268,8 +285,8 @@ fn thesis_preset() {
     assert_eq!(r["config"]["pose"]["motion"], "per-frame");
     assert_eq!(r["gnss_fusion"], "select");
     let (a, b) = (
-        eval(&sim, &ours)["cloud"]["rmse_m"].as_f64().unwrap(),
-        eval(&sim, &olp)["cloud"]["rmse_m"].as_f64().unwrap(),
+        eval(sim, ours)["cloud"]["rmse_m"].as_f64().unwrap(),
+        eval(sim, &olp)["cloud"]["rmse_m"].as_f64().unwrap(),
     );
     eprintln!("RMSE within 20 m: ours {a:.4} m, --thesis {b:.4} m");
     assert!(b > 2.0 * a, "{a} {b}");
@@ -397,8 +414,7 @@ fn demo_runs() {
 fn the_library_call_does_the_whole_job() {
     use lidarfuse::fusion::georeference::{georeference, Inputs};
     use lidarfuse::gnss::{self, ReadOptions};
-    let dir = scratch("process-library");
-    let sim = simulate(&dir, "30", &["--no-float"]);
+    let (dir, sim) = (scratch("process-library"), walk_30s());
     let fixes: Vec<Vec<gnss::Fix>> = ["rtk.nmea", "phone.csv"]
         .iter()
         .enumerate()
@@ -410,7 +426,7 @@ fn the_library_call_does_the_whole_job() {
             gnss::read_log(&sim.join(f), &opts).unwrap().fixes
         })
         .collect();
-    let (lib, cli) = (dir.join("lib.las"), dir.join("cli.las"));
+    let lib = dir.join("lib.las");
     let inputs = Inputs {
         capture: &sim.join("capture.pcap"),
         capture_opts: &Default::default(),
@@ -430,13 +446,12 @@ fn the_library_call_does_the_whole_job() {
         "{poses:?}"
     );
     assert_eq!(run.report.frames_outside, 0);
-    let e = eval(&sim, &lib);
+    let e = eval(sim, &lib);
     assert_eq!(e["by_rtk_state"][0]["state"], "RTK fixed");
     let rmse = e["by_rtk_state"][0]["score"]["rmse_m"].as_f64().unwrap();
     assert!(rmse < 0.04, "RTK fixed RMSE {rmse} m");
-    let out = process(&sim, &cli, true, &[]);
-    assert!(out.status.success(), "{}", text(&out.stderr));
-    assert!(std::fs::read(&lib).unwrap() == std::fs::read(&cli).unwrap());
+    // `lidarfuse process` of the same inputs wrote the same bytes.
+    assert!(std::fs::read(&lib).unwrap() == std::fs::read(walk_30s_cloud()).unwrap());
 }
 
 /// The verdict on a drive with an RTK dropout from 4 s to 10 s (RTK log alone, so nothing

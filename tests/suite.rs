@@ -19,6 +19,43 @@ fn s_bends() -> &'static Path {
     })
 }
 
+/// `process` of the S-bends with both logs in EOV (`extra` flags added) into `cloud`.
+fn process_s_bends(cloud: &Path, extra: &[&str]) {
+    let input = |f: &str| s_bends().join(f).to_string_lossy().into_owned();
+    let (capture, rtk, phone, out) = (
+        input("capture.pcap"),
+        input("rtk.nmea"),
+        input("phone.csv"),
+        cloud.to_string_lossy().into_owned(),
+    );
+    let mut args = vec![
+        "process",
+        &capture,
+        "--gnss",
+        &rtk,
+        "--gnss",
+        &phone,
+        "--crs",
+        "EPSG:23700",
+        "-o",
+        &out,
+    ];
+    args.extend(extra);
+    let o = lidarfuse(&args);
+    assert!(o.status.success(), "{}", text(&o.stderr));
+    assert!(text(&o.stdout).contains("self-consistency"));
+}
+
+/// The S-bends processed once with the defaults (the estimator), for the tests that read it.
+fn s_bends_estimated() -> &'static Path {
+    static CLOUD: OnceLock<PathBuf> = OnceLock::new();
+    CLOUD.get_or_init(|| {
+        let cloud = scratch("suite_s_bends_estimated").join("cloud.las");
+        process_s_bends(&cloud, &[]);
+        cloud
+    })
+}
+
 /// `lidarfuse eval` of `cloud` against the scenario in `sim`: points within 20 m of the path,
 /// every 10th, as JSON; `extra` flags added.
 fn scored_with(sim: &Path, cloud: &Path, extra: &[&str]) -> serde_json::Value {
@@ -123,37 +160,13 @@ fn rank_correlation(a: &[f64], b: &[f64]) -> f64 {
 fn the_self_consistency_finds_the_doubled_spans() {
     let sim = s_bends();
     let dir = scratch("suite_s_bends_consistency");
-    let input = |f: &str| sim.join(f).to_string_lossy().into_owned();
-    let run = |name: &str, extra: &[&str]| {
-        let cloud = dir.join(name);
-        let (capture, rtk, phone, out) = (
-            input("capture.pcap"),
-            input("rtk.nmea"),
-            input("phone.csv"),
-            cloud.to_string_lossy().into_owned(),
-        );
-        let mut args = vec![
-            "process",
-            &capture,
-            "--gnss",
-            &rtk,
-            "--gnss",
-            &phone,
-            "--crs",
-            "EPSG:23700",
-            "-o",
-            &out,
-        ];
-        args.extend(extra);
-        let o = lidarfuse(&args);
-        assert!(o.status.success(), "{}", text(&o.stderr));
-        assert!(text(&o.stdout).contains("self-consistency"));
+    // Per span: the misalignment, whether flagged, and the truth's RMSE.
+    let spans = |cloud: &Path| {
         let report: serde_json::Value = serde_json::from_str(
             &std::fs::read_to_string(cloud.with_extension("report.json")).unwrap(),
         )
         .unwrap();
-        let truth = truth_per_span(sim, &cloud);
-        // Per span: the misalignment, whether flagged, and the truth's RMSE.
+        let truth = truth_per_span(sim, cloud);
         report["points"]["consistency"]["spans"]
             .as_array()
             .unwrap()
@@ -164,7 +177,9 @@ fn the_self_consistency_finds_the_doubled_spans() {
             })
             .collect::<Vec<_>>()
     };
-    let seed = run("seed.las", &["--no-estimator"]);
+    let seed_cloud = dir.join("seed.las");
+    process_s_bends(&seed_cloud, &["--no-estimator"]);
+    let seed = spans(&seed_cloud);
     assert!(seed.len() >= 15, "{seed:?}");
     let (flagged, other): (Vec<&(f64, bool, f64)>, Vec<_>) = seed.iter().partition(|s| s.1);
     let worst_other = other.iter().map(|s| s.2).fold(0.0, f64::max);
@@ -179,7 +194,7 @@ fn the_self_consistency_finds_the_doubled_spans() {
     let (m, t): (Vec<f64>, Vec<f64>) = seed.iter().map(|s| (s.0, s.2)).unzip();
     let rho = rank_correlation(&m, &t);
     assert!(rho > 0.6, "rank correlation {rho}: {seed:?}");
-    let estimated = run("estimated.las", &[]);
+    let estimated = spans(s_bends_estimated());
     assert!(estimated.len() >= 15, "{estimated:?}");
     assert!(
         estimated.iter().all(|s| !s.1 && s.2 < 0.03),
@@ -194,41 +209,17 @@ fn the_self_consistency_finds_the_doubled_spans() {
 #[test]
 fn s_bends_with_the_estimator() {
     let (sim, dir) = (s_bends(), scratch("suite_s_bends_estimator"));
-    let d = |f: &str| dir.join(f).to_string_lossy().into_owned();
+    let cloud = s_bends_estimated();
+    let d = |suffix: &str| cloud.with_extension(suffix).to_string_lossy().into_owned();
     let input = |f: &str| sim.join(f).to_string_lossy().into_owned();
-    let run = |out: &str, threads: Option<&str>| {
-        let (capture, rtk, phone, out) = (
-            input("capture.pcap"),
-            input("rtk.nmea"),
-            input("phone.csv"),
-            d(out),
-        );
-        let mut args = vec![
-            "process",
-            &capture,
-            "--gnss",
-            &rtk,
-            "--gnss",
-            &phone,
-            "--crs",
-            "EPSG:23700",
-            "-o",
-            &out,
-        ];
-        if let Some(n) = threads {
-            args.extend(["--threads", n]);
-        }
-        let o = lidarfuse(&args);
-        assert!(o.status.success(), "{}", text(&o.stderr));
-    };
-    run("cloud.las", None);
-    run("one.las", Some("1"));
+    let one = dir.join("one.las");
+    process_s_bends(&one, &["--threads", "1"]);
     assert!(
-        std::fs::read(d("cloud.las")).unwrap() == std::fs::read(d("one.las")).unwrap(),
+        std::fs::read(cloud).unwrap() == std::fs::read(&one).unwrap(),
         "--threads 1 changed the cloud"
     );
     let report: serde_json::Value =
-        serde_json::from_str(&std::fs::read_to_string(d("cloud.report.json")).unwrap()).unwrap();
+        serde_json::from_str(&std::fs::read_to_string(d("report.json")).unwrap()).unwrap();
     let poses = &report["poses"];
     let sweeps = poses["sweeps"].as_u64().unwrap();
     assert!(sweeps > 800, "{poses}");
@@ -247,7 +238,7 @@ fn s_bends_with_the_estimator() {
             .map(|l| l.split(',').map(str::to_owned).collect())
             .collect()
     };
-    let (est, truth) = (table(d("cloud.poses.csv")), table(input("truth.csv")));
+    let (est, truth) = (table(d("poses.csv")), table(input("truth.csv")));
     let col = |t: &[Vec<String>], name: &str| t[0].iter().position(|c| c == name).unwrap();
     let (et, eh) = (col(&est, "gps_time_s"), col(&est, "heading_deg"));
     let (tt, th) = (col(&truth, "gps_time_s"), col(&truth, "heading_deg"));
@@ -273,7 +264,7 @@ fn s_bends_with_the_estimator() {
     );
     // The trajectory CSV carries the vehicle's roll, pitch and yaw per GNSS epoch: against
     // the truth at the same instant (the nearest of its 200 Hz rows).
-    let traj = table(d("cloud.trajectory.csv"));
+    let traj = table(d("trajectory.csv"));
     let tc = col(&traj, "gps_time_s");
     for (ours, theirs, bound) in [
         ("vehicle_yaw_deg", "heading_deg", 0.1),
@@ -298,7 +289,7 @@ fn s_bends_with_the_estimator() {
             sq.len()
         );
     }
-    let e = scored(sim, &dir.join("cloud.las"));
+    let e = scored(sim, cloud);
     for (i, state, bound) in [
         (0, "RTK fixed", 0.02),
         (1, "RTK float", 0.06),

@@ -1,5 +1,9 @@
 //! lidarfuse: georeferenced point clouds from a Velodyne capture and GNSS logs.
 //!
+//! *olp*, named in these docs, is the C++/PCL tool of the MSc thesis lidarfuse grew from (a
+//! VLP-16 on a push cart with a Stonex RTK receiver and a phone); `lidarfuse process --thesis`
+//! reproduces its method for comparison.
+//!
 //! This crate is the `lidarfuse` command and, for library users, one dependency that re-exports
 //! the workspace's crates:
 //!

@@ -1,6 +1,10 @@
 //! Fusion for lidarfuse: decoded LiDAR sweeps and a GNSS trajectory made into a georeferenced
 //! cloud.
 //!
+//! *olp*, named in these docs, is the C++/PCL tool of the MSc thesis lidarfuse grew from (a
+//! VLP-16 on a push cart with a Stonex RTK receiver and a phone); `lidarfuse process --thesis`
+//! reproduces its method for comparison.
+//!
 //! One call does the whole job: [`georeference()`] takes a capture, the fixes of
 //! each GNSS log and a [`PipelineConfig`], and writes the cloud; it returns the trajectory,
 //! the poses and what each step did (the CLI's `lidarfuse process` only parses flags, calls

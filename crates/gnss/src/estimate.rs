@@ -123,7 +123,7 @@ pub struct SourceBias {
 
 impl Default for SourceBias {
     /// On, for sources of 0.5 m per-axis sigma or worse; 80 % of the sigma is bias with a 60 s
-    /// correlation time (phones: field notes section 4, "biased, slowly varying").
+    /// correlation time (a phone's error is biased and varies slowly: 2-5 m, more under trees).
     fn default() -> Self {
         SourceBias {
             enabled: true,

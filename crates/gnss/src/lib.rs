@@ -1,6 +1,10 @@
 //! GNSS for lidarfuse: read the logs people have, put them in a real coordinate system, and
 //! estimate where the antenna was at any instant with an honest uncertainty.
 //!
+//! *olp*, named in these docs, is the C++/PCL tool of the MSc thesis lidarfuse grew from (a
+//! VLP-16 on a push cart with a Stonex RTK receiver and a phone); `lidarfuse process --thesis`
+//! reproduces its method for comparison.
+//!
 //! # Conventions
 //!
 //! * Time is [`timebase::GpsTime`] (continuous, nanoseconds since 1980-01-06). Logs in UTC are

@@ -15,7 +15,7 @@ fn p(name: &str, reflectivity: u8, shape: Shape) -> Primitive {
     }
 }
 
-/// The built-in scene, its ENU origin in Budapest (field notes section 5's reference point).
+/// The built-in scene, its ENU origin in Budapest (47.4979 N, 19.0402 E, the EOV and UTM reference point of the gnss tests).
 pub fn default_scene() -> SceneFile {
     let ground = |name: &str, x: [f64; 2], y: [f64; 2], z: f64, sx: f64| {
         p(

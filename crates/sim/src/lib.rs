@@ -1,6 +1,10 @@
 //! A ground-truth simulator for mobile LiDAR mapping: the files a VLP-16 and GNSS rig records,
 //! made from an analytic scene and a scripted drive, with the truth they were made from.
 //!
+//! *olp*, named in these docs, is the C++/PCL tool of the MSc thesis lidarfuse grew from (a
+//! VLP-16 on a push cart with a Stonex RTK receiver and a phone); `lidarfuse process --thesis`
+//! reproduces its method for comparison.
+//!
 //! # Conventions
 //!
 //! * The world is a local ENU frame (metres, x east, y north, z up) whose origin is a WGS84

@@ -1,7 +1,7 @@
 //! Absolute time for every packet: which hour the sensor's microseconds-past-the-hour belong to,
 //! and how the sensor clock relates to UTC.
 //!
-//! Sources, best first (field notes section 3):
+//! Sources, best first:
 //! 1. [`TimeSource::GpsPps`]: a position packet with PPS locked and a valid `$GPRMC`. The
 //!    sentence names the last whole second (it lags the packet by up to 1 s), so the hour is the
 //!    whole hour nearest to `RMC time - packet timestamp`.

@@ -1,6 +1,6 @@
 //! The CSV export of the Android app GPS Logger (BasicAirData).
 //!
-//! Layout (field notes section 1): a header
+//! Layout (the app's export, as the thesis's phone logs have it): a header
 //! `type,date time,latitude,longitude,accuracy(m),altitude(m),geoid_height(m),speed(m/s),bearing(deg),sat_used,sat_inview,name,desc`,
 //! then one row per point. `type` is `T` for a track point and `W` for a placemark (skipped and
 //! counted). Time is UTC `yyyy-MM-dd HH:mm:ss[.SSS]`. Accuracy is Android's horizontal 68 %

@@ -1,6 +1,6 @@
 //! olp's Stonex CSV: a Carlson RW5 export from a Stonex S9III Plus RTK receiver, re-saved.
 //!
-//! Layout (field notes section 1, from olp's reader): one header line, then rows separated by
+//! Layout (as olp, the thesis's C++ tool, reads it): one header line, then rows separated by
 //! `;` (or `,`), `"` quotes stripped, decimal comma allowed. Columns, 0-based: 0 point id;
 //! 1 latitude and 2 longitude as space-separated `D M S.s` (a leading `-` or a trailing
 //! hemisphere letter for south and west); 3 elevation, metres; 4-6 ECEF X, Y, Z, metres; 7-9 EOV
