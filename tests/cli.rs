@@ -1214,3 +1214,101 @@ fn geoid_grid_refusals() {
     );
     assert!(!dir.join("c.las").exists());
 }
+
+/// `-q` and `-v` mean the same on every command that can run long: `-q` leaves only the
+/// results asked for (here the JSON of `eval`), `-v` adds the seconds taken; every such
+/// command's help lists both under "Run" and ends with examples. `--sweeps` and `--platform`
+/// are the new names of `--frames` and `--motion`, which still work.
+#[test]
+fn quiet_and_verbose_on_every_long_command() {
+    use crate::util::ran;
+    let dir = scratch("cli-quiet-verbose");
+    let p = |f: &str| dir.join(f).to_string_lossy().into_owned();
+    let silent = |o: &std::process::Output| o.stdout.is_empty() && o.stderr.is_empty();
+    let o = ran(&["simulate", "--duration", "2", "-o", &p("sim"), "-q"]);
+    assert!(silent(&o), "{}{}", text(&o.stdout), text(&o.stderr));
+    let capture = p("sim/capture.pcap");
+    let o = ran(&[
+        "decode",
+        &capture,
+        "-o",
+        &p("a.csv"),
+        "--sweeps",
+        "3..5",
+        "-q",
+    ]);
+    assert!(silent(&o), "{}", text(&o.stderr));
+    let o = ran(&[
+        "decode",
+        &capture,
+        "-o",
+        &p("b.csv"),
+        "--frames",
+        "3..5",
+        "-v",
+    ]);
+    let said = text(&o.stderr);
+    assert!(
+        said.contains("of 2 sweeps") && said.ends_with(" s\n"),
+        "{said}"
+    );
+    let (a, b) = (
+        std::fs::read(p("a.csv")).unwrap(),
+        std::fs::read(p("b.csv")).unwrap(),
+    );
+    assert!(a == b && a.len() > 1000);
+    let sweeps: std::collections::BTreeSet<&str> = std::str::from_utf8(&a)
+        .unwrap()
+        .lines()
+        .skip(1)
+        .map(|l| l.split(',').next().unwrap())
+        .collect();
+    assert_eq!(sweeps.into_iter().collect::<Vec<_>>(), ["3", "4"]);
+    for platform in ["--platform", "--motion"] {
+        let (rtk, out) = (p("sim/rtk.nmea"), p(&format!("t{platform}.csv")));
+        ran(&[
+            "trajectory",
+            "--gnss",
+            &rtk,
+            platform,
+            "cart",
+            "-o",
+            &out,
+            "--json",
+        ]);
+    }
+    let (scene, truth, traj) = (
+        p("sim/scene.json"),
+        p("sim/truth.csv"),
+        p("t--platform.csv"),
+    );
+    let args = [
+        "eval",
+        "--scene",
+        &scene,
+        "--truth",
+        &truth,
+        "--trajectory",
+        &traj,
+    ];
+    let o = ran(&[&args[..], &["--json", "-q"]].concat());
+    assert!(o.stderr.is_empty(), "{}", text(&o.stderr));
+    let json: serde_json::Value = serde_json::from_slice(&o.stdout).unwrap();
+    assert!(json["trajectory"].is_object(), "{json}");
+    let o = ran(&[&args[..], &["-v"]].concat());
+    assert!(
+        text(&o.stderr).starts_with("scored in "),
+        "{}",
+        text(&o.stderr)
+    );
+    for command in ["simulate", "decode", "eval", "demo", "process"] {
+        let help = text(&ran(&[command, "--help"]).stdout);
+        assert!(
+            help.contains("Run:")
+                && help.contains("-q, --quiet")
+                && help.contains("-v, --verbose")
+                && help.contains("Examples:\n  lidarfuse "),
+            "{command}: {help}"
+        );
+    }
+}

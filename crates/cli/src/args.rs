@@ -30,7 +30,7 @@ pub enum Command {
     /// Decode a capture's points (sensor frame) to CSV, or LAS/LAZ/COPC when the output ends
     /// in .las, .laz or .copc.laz.
     #[command(
-        after_help = "Examples:\n  lidarfuse decode drive.pcap -o points.csv --frames 100..110\n  lidarfuse decode drive.mcap -o sensor.laz"
+        after_help = "Examples:\n  lidarfuse decode drive.pcap -o points.csv --sweeps 100..110\n  lidarfuse decode drive.mcap -o sensor.laz"
     )]
     Decode(DecodeArgs),
     /// Read GNSS logs, filter and smooth them into one trajectory, write it as CSV or GeoJSON.
@@ -193,6 +193,9 @@ pub struct EvalArgs {
     /// Print JSON instead of text.
     #[arg(long)]
     pub json: bool,
+    /// What it prints besides the scores.
+    #[command(flatten)]
+    pub say: Verbosity,
 }
 
 /// `lidarfuse process`. Settings come from the defaults, then `--config` (or `--thesis`),
@@ -272,12 +275,9 @@ pub struct ProcessArgs {
     /// Worker threads (default: all cores; at most 256); the output is the same for any count.
     #[arg(help_heading = "Run", long, value_name = "N", value_parser = parse_threads)]
     pub threads: Option<usize>,
-    /// Print nothing but errors.
-    #[arg(help_heading = "Run", short, long, conflicts_with = "verbose")]
-    pub quiet: bool,
-    /// Also print the time sync, the stages and their times.
-    #[arg(help_heading = "Run", short, long)]
-    pub verbose: bool,
+    /// What it prints (`-v`: also the stages, their points and seconds, and each phase's).
+    #[command(flatten)]
+    pub say: Verbosity,
 }
 
 /// `lidarfuse config`.
@@ -311,6 +311,9 @@ pub struct DemoArgs {
     /// Also process with `--thesis` and score it beside.
     #[arg(long)]
     pub thesis: bool,
+    /// What it prints (passed on to each step).
+    #[command(flatten)]
+    pub say: Verbosity,
 }
 
 /// `lidarfuse simulate`. Every option has a default; without any, the built-in campus walk is
@@ -400,6 +403,9 @@ pub struct SimulateArgs {
     /// UTC offset of the Stonex CSV's local time, e.g. +02:00.
     #[arg(long, default_value = "+00:00", value_parser = parse_utc_offset, allow_hyphen_values = true)]
     pub stonex_utc_offset: i64,
+    /// What it prints.
+    #[command(flatten)]
+    pub say: Verbosity,
 }
 
 /// Parses `a,b,c` as three numbers.
@@ -758,12 +764,27 @@ pub struct DecodeArgs {
     /// Output file: .csv, or .las / .laz / .copc.laz (LAS 1.4 point format 6, sensor frame).
     #[arg(short, long)]
     pub output: PathBuf,
-    /// Frames to write, `A..B` (B excluded), `A..` or `A`.
-    #[arg(long, value_parser = parse_frames, value_name = "A..B")]
+    /// Sweeps (rotations) to write, by index: `A..B` (B excluded), `A..` or `A` (`--frames`,
+    /// the old name, still works).
+    #[arg(long = "sweeps", alias = "frames", value_parser = parse_frames, value_name = "A..B")]
     pub frames: Option<(u64, u64)>,
     /// LAS intensity as the sensor's 0..255 (default: scaled to 16 bits, times 257).
     #[arg(long)]
     pub raw_intensity: bool,
+    /// What it prints.
+    #[command(flatten)]
+    pub say: Verbosity,
+}
+
+/// How much a command that can run long prints on the terminal, the same flags everywhere.
+#[derive(Clone, Copy, Debug, Default, Args)]
+pub struct Verbosity {
+    /// Print nothing but errors and the results asked for (a table, JSON); no progress line.
+    #[arg(short, long, conflicts_with = "verbose", help_heading = "Run")]
+    pub quiet: bool,
+    /// Also print what each step took, seconds of wall clock.
+    #[arg(short, long, help_heading = "Run")]
+    pub verbose: bool,
 }
 
 fn parse_frames(s: &str) -> Result<(u64, u64), String> {

@@ -4,6 +4,7 @@
 mod args;
 mod cmd;
 mod page;
+mod progress;
 
 use clap::Parser;
 

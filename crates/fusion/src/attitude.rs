@@ -357,44 +357,9 @@ mod examples {
     #[test]
     fn trackattitude_new() {
         use crate::attitude::{ChordOptions, TrackAttitude};
-        use gnss::{EnuFrame, EstimateOptions, Fix, FixQuality, Geodetic, Sigma};
         // A cart going north-east at 1 m/s on level ground, RTK fixes each second.
-        let frame = EnuFrame::new(Geodetic {
-            lat_deg: 47.5,
-            lon_deg: 19.0,
-            height_m: 100.0,
-        });
-        let fixes: Vec<Fix> = (0..=20i64)
-            .map(|i| {
-                let d = i as f64 / 2f64.sqrt();
-                Fix {
-                    time: timebase::GpsTime::from_nanos(
-                        1_300_000_000_000_000_000 + i * 1_000_000_000,
-                    ),
-                    time_base: gnss::TimeBase::Gps,
-                    position: frame.to_geodetic([d, d, 0.0]),
-                    quality: FixQuality::RtkFixed,
-                    sigma: Sigma {
-                        east_m: 0.01,
-                        north_m: 0.01,
-                        up_m: 0.02,
-                        origin: gnss::SigmaOrigin::Receiver,
-                    },
-                    dop: Default::default(),
-                    reported: Default::default(),
-                    satellites: None,
-                    speed_mps: None,
-                    course_deg: None,
-                    source: 0,
-                    line: 0,
-                }
-            })
-            .collect();
-        let opts = EstimateOptions {
-            crs: gnss::CrsChoice::Enu,
-            ..Default::default()
-        };
-        let (traj, _) = gnss::estimate(&[fixes], &opts).unwrap();
+        let d = 1.0 / 2f64.sqrt();
+        let traj = crate::test_util::trajectory(20, |t| [d * t, d * t, 0.0]);
         let att = TrackAttitude::new(&traj, &ChordOptions::default());
         let (h, p) = att.at(timebase::GpsTime::from_nanos(
             traj.start().as_nanos() + 10_000_000_000,

@@ -6,7 +6,7 @@ use lidarfuse::fusion::writer::IntensityScale;
 use lidarfuse::fusion::{LasOptions, LasWriter, OutPoint};
 use lidarfuse::vlp16::{self, FrameReader, Point};
 
-use crate::args::DecodeArgs;
+use crate::args::{DecodeArgs, Verbosity};
 
 /// The CSV header; one row per point.
 const HEADER: &str = "frame,x_m,y_m,z_m,intensity,laser_id,azimuth_deg,return_number,number_of_returns,sensor_micros,gps_time_s\n";
@@ -16,6 +16,7 @@ const SENSOR_FRAME_WKT: &str = "LOCAL_CS[\"lidarfuse sensor frame (metres; Velod
 
 /// Runs `lidarfuse decode`.
 pub fn run(a: &DecodeArgs) -> anyhow::Result<()> {
+    let started = std::time::Instant::now();
     let mut tx = lidarfuse::output::Transaction::begin(&[&a.output], &[&a.capture.capture])?;
     let options = vlp16::Options::try_from(&a.capture)?;
     let mut reader = FrameReader::open(&a.capture.capture, &options)?;
@@ -26,12 +27,12 @@ pub fn run(a: &DecodeArgs) -> anyhow::Result<()> {
         .and_then(|e| e.to_str())
         .is_some_and(|e| e.eq_ignore_ascii_case("las") || e.eq_ignore_ascii_case("laz"));
     if las {
-        return run_las(a, tx, &mut reader, first, end);
+        return run_las(a, tx, &mut reader, first, end, started);
     }
     let (mut frames, mut points) = (0u64, 0u64);
     lidarfuse::output::fill(&mut tx, &a.output, |w| {
         w.write_all(HEADER.as_bytes())?;
-        each_frame(&mut reader, first, end, |frame| {
+        each_frame(&mut reader, first, end, a.say, |frame| {
             frames += 1;
             points += frame.points.len() as u64;
             for p in &frame.points {
@@ -41,11 +42,7 @@ pub fn run(a: &DecodeArgs) -> anyhow::Result<()> {
         })
     })?;
     tx.commit()?;
-    eprintln!(
-        "wrote {points} points of {frames} frames to {}",
-        a.output.display()
-    );
-    warn_losses(&a.capture.capture, &reader);
+    finished(a, &reader, points, frames, started);
     Ok(())
 }
 
@@ -58,6 +55,7 @@ fn run_las(
     reader: &mut FrameReader<'_>,
     first: u64,
     end: u64,
+    started: std::time::Instant,
 ) -> anyhow::Result<()> {
     let opts = LasOptions {
         wkt: SENSOR_FRAME_WKT.to_string(),
@@ -73,7 +71,7 @@ fn run_las(
     let vertical = reader.detection().model.vertical_deg().to_vec();
     let mut w = LasWriter::staged(&mut tx, &a.output, &opts)?;
     let mut frames = 0u64;
-    each_frame(reader, first, end, |frame| {
+    each_frame(reader, first, end, a.say, |frame| {
         frames += 1;
         for p in &frame.points {
             let (x, y, z) = (f64::from(p.x_m), f64::from(p.y_m), f64::from(p.z_m));
@@ -96,43 +94,66 @@ fn run_las(
     })?;
     let s = w.finish()?;
     tx.commit()?;
-    eprintln!(
-        "wrote {} points of {frames} frames to {}",
-        s.points,
-        a.output.display()
-    );
-    warn_losses(&a.capture.capture, reader);
+    finished(a, reader, s.points, frames, started);
     Ok(())
 }
 
-/// Calls `each` on the frames with index in `first..end`, in order, stopping at `end`.
+/// Says what was written and what decoding skipped or lost (not with `-q`), and with `-v` how
+/// long it took.
+fn finished(
+    a: &DecodeArgs,
+    reader: &FrameReader<'_>,
+    points: u64,
+    sweeps: u64,
+    started: std::time::Instant,
+) {
+    if a.say.quiet {
+        return;
+    }
+    eprintln!(
+        "wrote {points} points of {sweeps} sweeps to {}",
+        a.output.display()
+    );
+    let losses = reader.stats().losses();
+    if !losses.is_empty() {
+        eprintln!(
+            "lidarfuse: warning: {}: skipped or lost: {}",
+            a.capture.capture.display(),
+            losses.join(", ")
+        );
+    }
+    if a.say.verbose {
+        eprintln!("{:.2} s", started.elapsed().as_secs_f64());
+    }
+}
+
+/// Calls `each` on the sweeps with index in `first..end`, in order, stopping at `end`; a
+/// person watching sees the sweeps and points so far.
 fn each_frame(
     reader: &mut FrameReader<'_>,
     first: u64,
     end: u64,
+    say: Verbosity,
     mut each: impl FnMut(&vlp16::Frame) -> anyhow::Result<()>,
 ) -> anyhow::Result<()> {
+    let spinner = crate::progress::spinner(crate::progress::shown(say), "decoding");
+    let mut points = 0u64;
     while let Some(frame) = reader.next_frame()? {
         if frame.index >= end {
             break;
         }
         if frame.index >= first {
             each(&frame)?;
+            points += frame.points.len() as u64;
+            if let Some(s) = &spinner {
+                s.set_message(format!("decoding: sweep {}, {points} points", frame.index));
+            }
         }
     }
-    Ok(())
-}
-
-/// Says on standard error what decoding skipped or lost, if anything.
-fn warn_losses(capture: &std::path::Path, reader: &FrameReader<'_>) {
-    let losses = reader.stats().losses();
-    if !losses.is_empty() {
-        eprintln!(
-            "lidarfuse: warning: {}: skipped or lost: {}",
-            capture.display(),
-            losses.join(", ")
-        );
+    if let Some(s) = spinner {
+        s.finish_and_clear();
     }
+    Ok(())
 }
 
 fn write_row(w: &mut impl Write, frame: u64, p: &Point) -> std::io::Result<()> {

@@ -10,7 +10,7 @@ use std::path::Path;
 
 use clap::Parser;
 
-use crate::args::{Cli, Command, DemoArgs};
+use crate::args::{Cli, Command, DemoArgs, Verbosity};
 
 /// Runs `lidarfuse demo`.
 pub fn run(a: &DemoArgs) -> anyhow::Result<()> {
@@ -20,7 +20,8 @@ pub fn run(a: &DemoArgs) -> anyhow::Result<()> {
     if let Some(d) = a.duration {
         simulate.extend(["--duration".into(), d.to_string().into()]);
     }
-    step(&simulate)?;
+    let say = a.say;
+    step(&simulate, say)?;
     let process = |out: &str, extra: &[&str]| -> Vec<OsString> {
         let mut v: Vec<OsString> = vec![
             "process".into(),
@@ -51,15 +52,16 @@ pub fn run(a: &DemoArgs) -> anyhow::Result<()> {
                 .replace(".laz", ".trajectory.csv")),
         ]
     };
-    step(&process("cloud.copc.laz", &[]))?;
-    say!("");
-    say!("== the cloud against the scene (points within 20 m of the path) and the trajectory against the truth ==");
-    step(&eval("cloud.copc.laz"))?;
+    step(&process("cloud.copc.laz", &[]), say)?;
+    heading(say, "the cloud against the scene (points within 20 m of the path) and the trajectory against the truth");
+    step(&eval("cloud.copc.laz"), say)?;
     if a.thesis {
-        say!("");
-        say!("== the same input with olp's method (--thesis) ==");
-        step(&process("thesis.laz", &["--thesis"]))?;
-        step(&eval("thesis.laz"))?;
+        heading(say, "the same input with olp's method (--thesis)");
+        step(&process("thesis.laz", &["--thesis"]), say)?;
+        step(&eval("thesis.laz"), say)?;
+    }
+    if say.quiet {
+        return Ok(());
     }
     say!("");
     say!(
@@ -69,22 +71,45 @@ pub fn run(a: &DemoArgs) -> anyhow::Result<()> {
     Ok(())
 }
 
-/// Runs one subcommand as if typed after `lidarfuse`.
-fn step(args: &[OsString]) -> anyhow::Result<()> {
+/// A blank line and a heading between steps (not with `-q`).
+fn heading(say: Verbosity, text: &str) {
+    if !say.quiet {
+        say!("");
+        say!("== {text} ==");
+    }
+}
+
+/// Runs one subcommand as if typed after `lidarfuse`, with the demo's `-q` or `-v`; with
+/// `-v`, says how long it took.
+fn step(args: &[OsString], say: Verbosity) -> anyhow::Result<()> {
+    let mut args = args.to_vec();
+    if say.quiet {
+        args.push("-q".into());
+    }
+    if say.verbose {
+        args.push("-v".into());
+    }
     let line: Vec<String> = args
         .iter()
         .map(|a| a.to_string_lossy().into_owned())
         .collect();
-    say!("$ lidarfuse {}", line.join(" "));
+    if !say.quiet {
+        say!("$ lidarfuse {}", line.join(" "));
+    }
     let cli = Cli::try_parse_from(
         std::iter::once(OsString::from("lidarfuse")).chain(args.iter().cloned()),
     )?;
+    let started = std::time::Instant::now();
     match cli.command {
         Command::Simulate(a) => crate::cmd::simulate::run(&a),
         Command::Process(a) => crate::cmd::process::run(&a),
         Command::Eval(a) => crate::cmd::eval::run(&a),
         _ => anyhow::bail!("the demo runs simulate, process and eval only"),
+    }?;
+    if say.verbose {
+        say!("({:.1} s)", started.elapsed().as_secs_f64());
     }
+    Ok(())
 }
 
 fn display(p: &Path) -> String {

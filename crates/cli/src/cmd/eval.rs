@@ -3,13 +3,37 @@
 
 use anyhow::Context;
 use lidarfuse::gnss::{self, EnuFrame, Geodetic};
-use lidarfuse::sim::{self, Scene, SceneFile, Truth};
+use lidarfuse::sim::{self, CloudScore, Scene, SceneFile, TrajectoryScore, Truth};
 use lidarfuse::timebase::GpsTime;
 
 use crate::args::EvalArgs;
 
 /// Runs `lidarfuse eval`.
 pub fn run(a: &EvalArgs) -> anyhow::Result<()> {
+    let started = std::time::Instant::now();
+    let spinner = crate::progress::spinner(crate::progress::shown(a.say), "scoring");
+    let scores = score(a);
+    if let Some(s) = spinner {
+        s.finish_and_clear();
+    }
+    print(a, scores?)?;
+    if a.say.verbose {
+        eprintln!("scored in {:.2} s", started.elapsed().as_secs_f64());
+    }
+    Ok(())
+}
+
+/// What `eval` found: the cloud's score overall, by RTK state and by time bin, and the
+/// trajectory's.
+struct Scores {
+    cloud: Option<CloudScore>,
+    by_state: Vec<(&'static str, CloudScore)>,
+    bins: Vec<(f64, CloudScore)>,
+    traj: Option<TrajectoryScore>,
+}
+
+/// Scores what `a` names.
+fn score(a: &EvalArgs) -> anyhow::Result<Scores> {
     let text = crate::cmd::read_text(&a.scene)?;
     let file: SceneFile = serde_json::from_str(&text)
         .with_context(|| format!("{}: not a scene file", a.scene.display()))?;
@@ -43,7 +67,7 @@ pub fn run(a: &EvalArgs) -> anyhow::Result<()> {
                 )?;
                 (
                     Some(s.all),
-                    sim::logs::RTK_STATES.iter().zip(s.classes).collect(),
+                    sim::logs::RTK_STATES.into_iter().zip(s.classes).collect(),
                 )
             }
             _ => {
@@ -89,6 +113,22 @@ pub fn run(a: &EvalArgs) -> anyhow::Result<()> {
         (Some(t), Some(truth)) => Some(score_trajectory(a, t, truth, config.as_ref(), &scene)?),
         _ => None,
     };
+    Ok(Scores {
+        cloud,
+        by_state,
+        bins,
+        traj,
+    })
+}
+
+/// Prints the scores, as text or JSON.
+fn print(a: &EvalArgs, s: Scores) -> anyhow::Result<()> {
+    let Scores {
+        cloud,
+        by_state,
+        bins,
+        traj,
+    } = s;
     if a.json {
         say!(
             "{}",

@@ -104,8 +104,16 @@ pub fn run(a: &SimulateArgs) -> anyhow::Result<()> {
     }
     let (scene, path, cfg) = inputs(a)?;
     let started = Instant::now();
-    let report = sim::simulate(scene, path, &cfg, &a.output)?;
+    let spinner = crate::progress::spinner(crate::progress::shown(a.say), "simulating");
+    let report = sim::simulate(scene, path, &cfg, &a.output);
+    if let Some(s) = spinner {
+        s.finish_and_clear();
+    }
+    let report = report?;
     let secs = started.elapsed().as_secs_f64();
+    if a.say.quiet {
+        return Ok(());
+    }
     say!(
         "simulated {:.1} s of drive in {secs:.1} s: {} data packets ({} lost), {} position packets, {} RTK and {} phone fixes",
         report.duration_s, report.capture.data_packets, report.capture.lost_packets, report.capture.position_packets, report.rtk_fixes, report.phone_fixes

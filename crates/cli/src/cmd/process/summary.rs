@@ -1,0 +1,161 @@
+//! `process`'s terminal summary: the logs, the trajectory and poses, the capture, time sync,
+//! sweeps, points, verdict, classes and self-consistency, and with `-v` the stages and times.
+
+use lidarfuse::fusion;
+
+use super::{Job, Outcome};
+
+/// The terminal summary.
+pub(super) fn summarise(job: &Job, o: &Outcome, verbose: bool) {
+    let r = &o.run.report;
+    for (i, log) in o.logs.iter().enumerate() {
+        say!(
+            "gnss {i}: {} ({} fixes, {} warnings)",
+            log.path.display(),
+            log.fixes,
+            log.warning_count()
+        );
+        let source = o.run.estimate.sources.get(i);
+        if let Some(lines) = source.and_then(crate::cmd::trajectory::rejected_lines) {
+            say!("  rejected by the motion model: lines {lines}");
+        }
+    }
+    match &o.run.poses {
+        Some((_, p)) => say!(
+            "trajectory: {} epochs in {}; poses: {} sweeps, {} registered by LiDAR odometry ({} with directions the scene left weak, taken from the GNSS), {} not registered, {} without ground",
+            o.run.estimate.epochs,
+            o.run.estimate.crs,
+            p.sweeps,
+            p.registered,
+            p.degenerate,
+            p.unregistered,
+            p.without_ground
+        ),
+        None => say!(
+            "trajectory: {} epochs in {}; poses from the trajectory, the track attitude and the ground alone (no estimator)",
+            o.run.estimate.epochs,
+            o.run.estimate.crs
+        ),
+    }
+    if let Some(note) = o.run.detection.sensors_note() {
+        say!("capture: {note}");
+    }
+    let losses = o.run.capture.losses();
+    if !losses.is_empty() {
+        say!(
+            "capture: {} data packets read; skipped or lost: {}",
+            o.run.capture.data_packets,
+            losses.join(", ")
+        );
+    }
+    let ts = &o.run.time_sync;
+    say!(
+        "time: LiDAR from {}, offset {} s; overlap with the trajectory {:.1} s",
+        ts.lidar_time_source,
+        job.config.time.lidar_offset_s,
+        ts.overlap_s.unwrap_or(0.0)
+    );
+    say!(
+        "frames: {} read, {} outside the trajectory, {} dropped by stages, {} levelled against the ground",
+        r.frames,
+        r.frames_outside,
+        r.frames_dropped,
+        r.frames_levelled
+    );
+    say!(
+        "points: {} in, {} written to {} ({:.1} s, {:.1} M input points/s)",
+        r.points_in,
+        r.written,
+        job.output.display(),
+        o.seconds,
+        r.points_in as f64 / o.seconds.max(1e-9) * 1e-6
+    );
+    say!("verdict: {}", o.run.verdict.summary);
+    let states: Vec<String> = o
+        .run
+        .verdict
+        .by_rtk_state
+        .iter()
+        .map(|(k, s)| format!("{} {:.1} %", k.name(), s.share * 100.0))
+        .collect();
+    say!("  points by RTK state: {}", states.join(", "));
+    let classes = &o.run.las.by_class;
+    say!(
+        "  classes: ground (2) {}, noise (7) {}, unclassified (0) {}",
+        classes[2],
+        classes[7],
+        classes[0]
+    );
+    if let Some(copc) = &o.run.las.copc {
+        say!(
+            "  COPC: {} nodes, points per level {:?} (root first), root spacing {:.2} m",
+            copc.nodes,
+            copc.points_by_depth,
+            copc.spacing_m
+        );
+    }
+    let c = &r.consistency;
+    if let (Some(moved), Some(moved_p90)) = (c.misalignment_median_m, c.misalignment_p90_m) {
+        let flagged: Vec<String> = c
+            .spans
+            .iter()
+            .filter(|s| s.flagged)
+            .map(|s| {
+                let t = lidarfuse::timebase::GpsTime::from_nanos(s.start_gps_s * 1_000_000_000);
+                t.to_utc().to_string()
+            })
+            .collect();
+        say!(
+            "self-consistency (each sweep registered on the one {} s before): misaligned by median {:.3} m, p90 {:.3} m; surfaces {:.3} m thick (median); {} of {} 5 s spans above {} m{}",
+            c.lag_s,
+            moved,
+            moved_p90,
+            c.median_m.unwrap_or(f64::NAN),
+            c.flagged_spans,
+            c.spans.len(),
+            fusion::report::FLAG_MISALIGNED_M,
+            if flagged.is_empty() {
+                String::new()
+            } else {
+                format!(" (from {})", flagged.join(", "))
+            }
+        );
+    }
+    if verbose {
+        say!(
+            "{:<12} {:>7} {:>12} {:>12} {:>8}",
+            "stage",
+            "frame",
+            "in",
+            "out",
+            "s"
+        );
+        for s in &r.stages {
+            say!(
+                "{:<12} {:>7} {:>12} {:>12} {:>8.2}",
+                s.name,
+                s.frame,
+                s.points_in,
+                s.points_out,
+                s.seconds
+            );
+        }
+        say!(
+            "busy seconds: decode {:.2}, place {:.2}, encode {:.2}, write {:.2}; {} points without a pose",
+            r.decode_seconds,
+            r.place_seconds,
+            r.encode_seconds,
+            r.write_seconds,
+            r.unposed
+        );
+        let phases: Vec<String> = o
+            .phases
+            .iter()
+            .map(|(k, v)| format!("{k} {v:.2}"))
+            .collect();
+        say!("phase seconds: {}", phases.join(", "));
+    }
+    for f in &o.sidecars {
+        say!("wrote {}", f.display());
+    }
+}
