@@ -10,7 +10,7 @@
 //! the poses and what each step did (the CLI's `lidarfuse process` only parses flags, calls
 //! it and writes the sidecars).
 //!
-//! The public API is six modules: [`georeference`] (the entry point), [`config`] (its
+//! The public API is six modules: [`georeference`](mod@georeference) (the entry point), [`config`] (its
 //! settings), [`report`] (what a run did), [`stages`] (the point stages and the trait to add
 //! one), [`writer`] (LAS/LAZ/COPC records) and [`cloud`] (reading and drawing a cloud already
 //! written). The rest is the flow's inside, one file per step (`src/`):
