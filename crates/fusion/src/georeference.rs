@@ -14,9 +14,9 @@ use gnss::{EstimateOptions, EstimateReport, Fix, Trajectory};
 use vlp16::FrameReader;
 
 use crate::pipeline::{ProcessReport, Progress};
-use crate::poses::{PoseReport, PoseTrack};
-use crate::time_sync::LidarClock;
+use crate::poses::PoseReport;
 pub use crate::time_sync::TimeSync;
+use crate::track::PoseTrack;
 use crate::{Error, LasOptions, LasWriter, PipelineConfig};
 use crate::{LasSummary, Result};
 
@@ -209,8 +209,12 @@ pub fn georeference(
     .map_err(in_capture("processing"))?;
     let las = writer.finish()?;
     phase("pipeline", &mut phases);
-    let clock = LidarClock::new(config.time.lidar_offset_s);
-    let time_sync = TimeSync::measure(&reader, clock, &trajectory, report.frames_outside);
+    let time_sync = TimeSync::measure(
+        &reader,
+        config.time.lidar_offset_s,
+        &trajectory,
+        report.frames_outside,
+    );
     let verdict = crate::verdict::verdict(&las.by_second, &trajectory, inputs.fixes);
     Ok(Georeferenced {
         trajectory,

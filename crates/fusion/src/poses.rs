@@ -33,7 +33,7 @@ use crate::pose::{attitude, Pose};
 use crate::register::register;
 use crate::source::SweepSource;
 use crate::time_sync::LidarClock;
-pub use crate::track::PoseTrack;
+use crate::track::PoseTrack;
 use crate::voxel::VoxelKey;
 use crate::{Error, Result};
 

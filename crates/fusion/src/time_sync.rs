@@ -81,14 +81,16 @@ pub struct TimeSync {
 }
 
 impl TimeSync {
-    /// How `reader`'s capture and `trajectory` were put on one time base by `clock`;
-    /// `frames_outside` sweeps fell outside the trajectory.
+    /// How `reader`'s capture and `trajectory` were put on one time base with `offset_s`
+    /// seconds added to the LiDAR's times (reported as configured); `frames_outside` sweeps
+    /// fell outside the trajectory.
     pub(crate) fn measure(
         reader: &FrameReader<'_>,
-        clock: LidarClock,
+        offset_s: f64,
         trajectory: &Trajectory,
         frames_outside: u64,
     ) -> TimeSync {
+        let clock = LidarClock::new(offset_s);
         let span = reader.time_span();
         let utc = |t: GpsTime| t.to_utc().to_string();
         let overlap_s = span.map(|(a, b)| {
@@ -100,7 +102,7 @@ impl TimeSync {
             lidar_time_source: reader.time_source().to_string(),
             gps_lag_s: reader.gps_lag_s(),
             capture_clock_minus_utc_s: reader.host_clock_minus_utc_s(),
-            lidar_offset_s: clock.offset_ns as f64 * 1e-9,
+            lidar_offset_s: offset_s,
             capture_start_utc: span.map(|s| utc(s.0)),
             capture_end_utc: span.map(|s| utc(s.1)),
             trajectory_start_utc: utc(trajectory.start()),

@@ -11,12 +11,9 @@ use crate::args::EvalArgs;
 /// Runs `lidarfuse eval`.
 pub fn run(a: &EvalArgs) -> anyhow::Result<()> {
     let started = std::time::Instant::now();
-    let spinner = crate::progress::spinner(crate::progress::shown(a.say), "scoring");
-    let scores = score(a);
-    if let Some(s) = spinner {
-        s.finish_and_clear();
-    }
-    print(a, scores?)?;
+    let show = crate::progress::shown(a.say);
+    let scores = crate::progress::spinning(show, "scoring", || score(a))?;
+    print(a, scores)?;
     if a.say.verbose {
         eprintln!("scored in {:.2} s", started.elapsed().as_secs_f64());
     }

@@ -104,12 +104,10 @@ pub fn run(a: &SimulateArgs) -> anyhow::Result<()> {
     }
     let (scene, path, cfg) = inputs(a)?;
     let started = Instant::now();
-    let spinner = crate::progress::spinner(crate::progress::shown(a.say), "simulating");
-    let report = sim::simulate(scene, path, &cfg, &a.output);
-    if let Some(s) = spinner {
-        s.finish_and_clear();
-    }
-    let report = report?;
+    let show = crate::progress::shown(a.say);
+    let report = crate::progress::spinning(show, "simulating", || {
+        sim::simulate(scene, path, &cfg, &a.output)
+    })?;
     let secs = started.elapsed().as_secs_f64();
     if a.say.quiet {
         return Ok(());
