@@ -415,31 +415,29 @@ fn the_library_call_does_the_whole_job() {
     use lidarfuse::fusion::georeference::{georeference, Inputs};
     use lidarfuse::gnss::{self, ReadOptions};
     let (dir, sim) = (scratch("process-library"), walk_30s());
-    let fixes: Vec<Vec<gnss::Fix>> = ["rtk.nmea", "phone.csv"]
-        .iter()
-        .enumerate()
-        .map(|(i, f)| {
-            let opts = ReadOptions {
-                source: i as u16,
-                ..Default::default()
-            };
-            gnss::read_log(&sim.join(f), &opts).unwrap().fixes
-        })
-        .collect();
+    let (rtk, phone) = (sim.join("rtk.nmea"), sim.join("phone.csv"));
+    let phone_opts = ReadOptions {
+        source: 1,
+        ..Default::default()
+    };
+    let logs = gnss::Logs::read(
+        &[(&rtk, ReadOptions::default()), (&phone, phone_opts)],
+        false,
+    )
+    .unwrap();
     let lib = dir.join("lib.las");
     let inputs = Inputs {
         capture: &sim.join("capture.pcap"),
         capture_opts: &Default::default(),
-        fixes: &fixes,
+        logs: &logs,
         estimate: &Default::default(),
         config: &Default::default(),
         output: &lib,
         system_identifier: "lidarfuse mobile LiDAR",
         force: false,
+        sidecars: true,
     };
-    let mut tx = lidarfuse::outputs::Transaction::begin(&[&lib], &[]).unwrap();
-    let run = georeference(inputs, &mut tx, &|_| {}).unwrap();
-    tx.commit().unwrap();
+    let run = georeference(inputs, &|_| {}).unwrap();
     let (_, poses) = run.poses.as_ref().expect("the estimator is the default");
     assert!(
         poses.sweeps >= 290 && poses.registered * 100 >= poses.sweeps * 95,
@@ -452,6 +450,27 @@ fn the_library_call_does_the_whole_job() {
     assert!(rmse < 0.04, "RTK fixed RMSE {rmse} m");
     // `lidarfuse process` of the same inputs wrote the same bytes.
     assert!(std::fs::read(&lib).unwrap() == std::fs::read(walk_30s_cloud()).unwrap());
+    // And the same files beside it: the trajectory and poses byte for byte; the report the
+    // same but for the paths and the seconds it took.
+    let cli = walk_30s_cloud();
+    for suffix in [
+        "trajectory.csv",
+        "trajectory.geojson",
+        "trajectory.sbet",
+        "poses.csv",
+    ] {
+        let (a, b) = (lib.with_extension(suffix), cli.with_extension(suffix));
+        assert!(
+            std::fs::read(&a).unwrap() == std::fs::read(&b).unwrap(),
+            "{suffix}"
+        );
+    }
+    assert_eq!(run.sidecars.len(), 7, "{:?}", run.sidecars);
+    let report: serde_json::Value =
+        serde_json::from_str(&std::fs::read_to_string(lib.with_extension("report.json")).unwrap())
+            .unwrap();
+    assert_eq!(report["points"]["written"], run.report.written);
+    assert_eq!(report["gnss"][1]["path"], phone.display().to_string());
 }
 
 /// The verdict on a drive with an RTK dropout from 4 s to 10 s (RTK log alone, so nothing

@@ -631,6 +631,14 @@ impl GnssArgs {
         })
     }
 
+    /// Reads every `--gnss` log with its options ([`gnss::Logs::read`]).
+    pub fn read_logs(&self) -> anyhow::Result<gnss::Logs> {
+        let logs = (self.gnss.iter().enumerate())
+            .map(|(i, path)| Ok((path.as_path(), self.read_options(i)?)))
+            .collect::<anyhow::Result<Vec<_>>>()?;
+        Ok(gnss::Logs::read(&logs, self.force)?)
+    }
+
     /// The estimate options these flags choose, for output CRS `crs`.
     pub fn estimate_options(
         &self,

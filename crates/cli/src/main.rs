@@ -3,7 +3,6 @@
 
 mod args;
 mod cmd;
-mod page;
 mod progress;
 
 use clap::Parser;

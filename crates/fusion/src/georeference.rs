@@ -4,69 +4,20 @@
 //! [`georeference`] estimates the trajectory from the fixes, runs the first pass
 //! (`crate::poses::estimate_poses`: every sweep registered and solved with the GNSS; left
 //! out with `pose.estimator = false`), then the pipeline (`crate::pipeline::process`) into
-//! the cloud. The sidecar files (trajectory CSV, report) are the caller's: everything they
-//! need is in [`Georeferenced`].
+//! the cloud, and writes the files beside it (the trajectory as CSV, GeoJSON and SBET, the
+//! poses, the JSON report, the top view and the report page), all named together at the end
+//! or not at all.
 
 use std::path::Path;
 use std::time::Instant;
 
-use gnss::{EstimateOptions, EstimateReport, Fix, Trajectory};
+use gnss::{Fix, Trajectory};
 use vlp16::FrameReader;
 
-use crate::pipeline::{ProcessReport, Progress};
-use crate::poses::PoseReport;
+use crate::pipeline::Progress;
+pub use crate::run::{Georeferenced, Inputs};
 pub use crate::time_sync::TimeSync;
-use crate::track::PoseTrack;
-use crate::{Error, LasOptions, LasWriter, PipelineConfig};
-use crate::{LasSummary, Result};
-
-/// What [`georeference`] is given.
-#[derive(Clone, Copy, Debug)]
-pub struct Inputs<'a> {
-    /// The capture (pcap or pcapng).
-    pub capture: &'a Path,
-    /// How to read it.
-    pub capture_opts: &'a vlp16::Options,
-    /// The fixes of each GNSS source (as `gnss::read_log` gives them), in any order.
-    pub fixes: &'a [Vec<Fix>],
-    /// How the trajectory is estimated from them (CRS, motion model, fusion of sources).
-    pub estimate: &'a EstimateOptions,
-    /// The pipeline: time sync, extrinsics, the estimator, stages.
-    pub config: &'a PipelineConfig,
-    /// The cloud (LAS, or LAZ by its extension).
-    pub output: &'a Path,
-    /// The LAS header's system identifier.
-    pub system_identifier: &'a str,
-    /// Runs even where the capture's own GPS (`$GPRMC`) puts it far from every fix.
-    pub force: bool,
-}
-
-/// What a run produced.
-#[derive(Debug)]
-pub struct Georeferenced {
-    /// The GNSS trajectory (antenna), in the output CRS.
-    pub trajectory: Trajectory,
-    /// What the trajectory estimate did.
-    pub estimate: EstimateReport,
-    /// The pipeline's counts and times.
-    pub report: ProcessReport,
-    /// The cloud's header, as written.
-    pub las: LasSummary,
-    /// With the estimator: the pose of every sweep, and what the first pass did (sweeps
-    /// registered, degenerate, not registered).
-    pub poses: Option<(PoseTrack, PoseReport)>,
-    /// How LiDAR and GNSS were put on one time base.
-    pub time_sync: TimeSync,
-    /// How much of the cloud is survey grade, by RTK state and trajectory sigma.
-    pub verdict: crate::verdict::Verdict,
-    /// What decoding the capture counted, skipped and lost (damaged places, dropped packets).
-    pub capture: vlp16::Stats,
-    /// What the capture's first look found (model, sensors, timing).
-    pub detection: vlp16::Detection,
-    /// Wall-clock seconds of each phase, in order: `gnss` (the trajectory estimated), `first
-    /// pass` (with the estimator), `pipeline`.
-    pub phases: Vec<(&'static str, f64)>,
-}
+use crate::{Error, LasOptions, LasWriter, PipelineConfig, Result};
 
 /// Refuses logs of another place: the sensor's own GPS (its first valid `$GPRMC`) must lie
 /// within the fixes' extent, give or take [`gnss::EXTENT_SLACK_M`]. A capture without one
@@ -90,46 +41,73 @@ fn check_place(capture: &Path, detection: &vlp16::Detection, fixes: &[Vec<Fix>])
     })
 }
 
-/// Runs the whole flow: the trajectory from `inputs.fixes`, the first pass, the pipeline into
-/// `inputs.output`, a target of `tx`: the cloud gets its name when the caller commits `tx`
-/// with whatever else the run writes, and never a partial one. `progress` is told the share
-/// of the trajectory's time covered as the pipeline goes.
+/// Runs the whole flow: the trajectory from `inputs.logs`, the first pass, the pipeline into
+/// `inputs.output` and the sidecars beside it. Every file is staged first and all get their
+/// names together when the run succeeds, never a partial one; an output that is an input, or
+/// a sidecar of another cloud still beside it, is refused before any work. `progress` is told
+/// the share of the trajectory's time covered as the pipeline goes.
 ///
 /// ```no_run
 /// # fn main() -> Result<(), Box<dyn std::error::Error>> {
-/// let fixes = vec![gnss::read_log("rtk.nmea".as_ref(), &Default::default())?.fixes];
-/// let cloud = std::path::Path::new("cloud.laz");
-/// let mut tx = outputs::Transaction::begin(&[cloud], &["capture.pcap".as_ref()])?;
+/// let logs = gnss::Logs::read(&[("rtk.nmea".as_ref(), Default::default())], false)?;
 /// let run = lidarfuse_fusion::georeference::georeference(
 ///     lidarfuse_fusion::georeference::Inputs {
 ///         capture: "capture.pcap".as_ref(),
 ///         capture_opts: &Default::default(),
-///         fixes: &fixes,
+///         logs: &logs,
 ///         estimate: &Default::default(),
 ///         config: &lidarfuse_fusion::PipelineConfig::default(),
-///         output: cloud,
+///         output: "cloud.laz".as_ref(),
 ///         system_identifier: "my tool",
 ///         force: false,
+///         sidecars: true,
 ///     },
-///     &mut tx,
 ///     &|_| {},
 /// )?;
-/// tx.commit()?;
-/// println!("{} points written", run.report.written);
+/// println!("{} points written, and {:?}", run.report.written, run.sidecars);
 /// # Ok(()) }
 /// ```
 pub fn georeference(
     inputs: Inputs<'_>,
+    progress: &(dyn Fn(Progress) + Sync),
+) -> Result<Georeferenced> {
+    let started = Instant::now();
+    let sidecars = crate::sidecars::paths(inputs.output);
+    let mut targets = vec![inputs.output];
+    if inputs.sidecars {
+        crate::sidecars::refuse_foreign(inputs.output, &sidecars.report)?;
+        targets.extend(sidecars.written(&inputs));
+    }
+    let mut read = vec![inputs.capture];
+    read.extend(inputs.logs.paths());
+    // Every file of the run is staged here and named together at the end, or not at all.
+    let mut tx = outputs::Transaction::begin(&targets, &read)?;
+    let mut run = flow(inputs, &mut tx, progress)?;
+    if inputs.sidecars {
+        let lap = Instant::now();
+        let seconds = inputs.logs.seconds + started.elapsed().as_secs_f64();
+        run.sidecars = crate::sidecars::write(&inputs, &run, seconds, &mut tx)?;
+        run.phases.push(("sidecars", lap.elapsed().as_secs_f64()));
+    }
+    tx.commit()?;
+    run.seconds = inputs.logs.seconds + started.elapsed().as_secs_f64();
+    Ok(run)
+}
+
+/// The flow into `tx`: the trajectory, the first pass, the pipeline.
+fn flow(
+    inputs: Inputs<'_>,
     tx: &mut outputs::Transaction,
     progress: &(dyn Fn(Progress) + Sync),
 ) -> Result<Georeferenced> {
+    let fixes = &inputs.logs.fixes[..];
     let Inputs {
         capture,
         capture_opts,
         config,
         ..
     } = inputs;
-    let mut phases = Vec::new();
+    let mut phases = vec![("logs", inputs.logs.seconds)];
     let mut lap = Instant::now();
     let mut phase = |name, phases: &mut Vec<_>| {
         phases.push((name, lap.elapsed().as_secs_f64()));
@@ -155,10 +133,10 @@ pub fn georeference(
     let mut checked = None;
     if !inputs.force {
         let reader = open()?;
-        check_place(capture, reader.detection(), inputs.fixes)?;
+        check_place(capture, reader.detection(), fixes)?;
         checked = Some(reader);
     }
-    let (trajectory, estimate) = gnss::estimate(inputs.fixes, inputs.estimate)?;
+    let (trajectory, estimate) = gnss::estimate(fixes, inputs.estimate)?;
     phase("gnss", &mut phases);
     let mut estimated = None;
     if config.pose.estimator {
@@ -215,7 +193,7 @@ pub fn georeference(
         &trajectory,
         report.frames_outside,
     );
-    let verdict = crate::verdict::verdict(&las.by_second, &trajectory, inputs.fixes);
+    let verdict = crate::verdict::verdict(&las.by_second, &trajectory, fixes);
     Ok(Georeferenced {
         trajectory,
         estimate,
@@ -227,6 +205,8 @@ pub fn georeference(
         capture: reader.stats(),
         detection: reader.detection().clone(),
         phases,
+        seconds: 0.0,
+        sidecars: Vec::new(),
     })
 }
 

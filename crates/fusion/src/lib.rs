@@ -5,10 +5,10 @@
 //! VLP-16 on a push cart with a Stonex RTK receiver and a phone); `lidarfuse process --thesis`
 //! reproduces its method for comparison.
 //!
-//! One call does the whole job: [`georeference()`] takes a capture, the fixes of
-//! each GNSS log and a [`PipelineConfig`], and writes the cloud; it returns the trajectory,
-//! the poses and what each step did (the CLI's `lidarfuse process` only parses flags, calls
-//! it and writes the sidecars).
+//! One call does the whole job: [`georeference()`] takes a capture, the GNSS logs read
+//! ([`gnss::Logs`]) and a [`PipelineConfig`], and writes the cloud and the files beside it
+//! (trajectory, poses, report, pictures, page); it returns the trajectory, the poses and what
+//! each step did (the CLI's `lidarfuse process` only parses flags, calls it and prints).
 //!
 //! The public API is six modules: [`georeference`](mod@georeference) (the entry point), [`config`] (its
 //! settings), [`report`] (what a run did), [`stages`] (the point stages and the trait to add
@@ -30,21 +30,20 @@
 //! ```no_run
 //! # fn main() -> Result<(), Box<dyn std::error::Error>> {
 //! use lidarfuse_fusion::georeference::{georeference, Inputs};
-//! let fixes = vec![gnss::read_log("rtk.nmea".as_ref(), &Default::default())?.fixes];
+//! let logs = gnss::Logs::read(&[("rtk.nmea".as_ref(), Default::default())], false)?;
 //! let inputs = Inputs {
 //!     capture: "capture.pcap".as_ref(),
 //!     capture_opts: &Default::default(),
-//!     fixes: &fixes,
+//!     logs: &logs,
 //!     estimate: &Default::default(),
 //!     config: &lidarfuse_fusion::PipelineConfig::default(),
 //!     output: "cloud.laz".as_ref(),
 //!     system_identifier: "my tool",
 //!     force: false,
+//!     sidecars: true,
 //! };
-//! // The cloud is staged in a transaction and named only when it commits.
-//! let mut tx = outputs::Transaction::begin(&[inputs.output], &[inputs.capture])?;
-//! let run = georeference(inputs, &mut tx, &|_| {})?;
-//! tx.commit()?;
+//! // The cloud and its sidecars appear together when the run succeeds, or not at all.
+//! let run = georeference(inputs, &|_| {})?;
 //! println!("{} points written", run.report.written);
 //! # Ok(()) }
 //! ```
@@ -67,6 +66,7 @@ mod estimator;
 pub mod georeference;
 mod level;
 mod local_map;
+mod page;
 mod pipeline;
 mod place;
 mod pose;
@@ -74,6 +74,8 @@ mod poses;
 mod record;
 mod register;
 mod render;
+mod run;
+mod sidecars;
 mod source;
 pub mod stages;
 #[cfg(test)]

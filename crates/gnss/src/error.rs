@@ -83,6 +83,28 @@ pub enum Error {
     /// A column mapping or option that cannot work.
     #[error("{0}")]
     Config(String),
+    /// One log given twice (by two names, or a link to it).
+    #[error("{path}: is the same file as {earlier}; give each GNSS log once")]
+    SameLog {
+        /// The second name.
+        path: PathBuf,
+        /// The first.
+        earlier: PathBuf,
+    },
+    /// Two logs that cannot be of one drive: their fixes lie apart (see [`crate::Logs::read`]).
+    #[error("{path}: its fixes lie {km:.1} km from those of {other} (within {radius_km:.1} and {other_radius_km:.1} km of their medians): logs of another drive or place (--force to fuse them anyway)")]
+    LogsApart {
+        /// The later log.
+        path: PathBuf,
+        /// The earlier one it is far from.
+        other: PathBuf,
+        /// Kilometres between the two logs' medians.
+        km: f64,
+        /// Kilometres around `path`'s median holding its fixes.
+        radius_km: f64,
+        /// The same for `other`.
+        other_radius_km: f64,
+    },
     /// Nothing to estimate a trajectory from.
     #[error("no GNSS fixes to estimate a trajectory from")]
     NoData,

@@ -41,6 +41,7 @@ mod fix;
 pub mod formats;
 mod geodesy;
 mod geoid;
+mod logs;
 mod motion;
 mod rtk_state;
 mod stationary;
@@ -62,6 +63,7 @@ pub use formats::{
 };
 pub use geodesy::{geoid_height_m, EnuFrame, Geodetic};
 pub use geoid::GeoidGrid;
+pub use logs::Logs;
 pub use motion::{Dynamics, MotionModel};
 pub use rtk_state::{RtkState, RtkStates, STATE_REACH_S};
 pub use trajectory::{Cursor, Sample, Trajectory};

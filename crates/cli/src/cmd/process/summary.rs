@@ -3,28 +3,30 @@
 
 use lidarfuse::fusion;
 
-use super::{Job, Outcome};
+use lidarfuse::gnss;
+
+use super::Job;
 
 /// The terminal summary.
-pub(super) fn summarise(job: &Job, o: &Outcome, verbose: bool) {
-    let r = &o.run.report;
-    for (i, log) in o.logs.iter().enumerate() {
+pub(super) fn summarise(job: &Job, logs: &gnss::Logs, run: &fusion::Georeferenced, verbose: bool) {
+    let r = &run.report;
+    for (i, log) in logs.reports.iter().enumerate() {
         say!(
             "gnss {i}: {} ({} fixes, {} warnings)",
             log.path.display(),
             log.fixes,
             log.warning_count()
         );
-        let source = o.run.estimate.sources.get(i);
+        let source = run.estimate.sources.get(i);
         if let Some(lines) = source.and_then(crate::cmd::trajectory::rejected_lines) {
             say!("  rejected by the motion model: lines {lines}");
         }
     }
-    match &o.run.poses {
+    match &run.poses {
         Some((_, p)) => say!(
             "trajectory: {} epochs in {}; poses: {} sweeps, {} registered by LiDAR odometry ({} with directions the scene left weak, taken from the GNSS), {} not registered, {} without ground",
-            o.run.estimate.epochs,
-            o.run.estimate.crs,
+            run.estimate.epochs,
+            run.estimate.crs,
             p.sweeps,
             p.registered,
             p.degenerate,
@@ -33,22 +35,22 @@ pub(super) fn summarise(job: &Job, o: &Outcome, verbose: bool) {
         ),
         None => say!(
             "trajectory: {} epochs in {}; poses from the trajectory, the track attitude and the ground alone (no estimator)",
-            o.run.estimate.epochs,
-            o.run.estimate.crs
+            run.estimate.epochs,
+            run.estimate.crs
         ),
     }
-    if let Some(note) = o.run.detection.sensors_note() {
+    if let Some(note) = run.detection.sensors_note() {
         say!("capture: {note}");
     }
-    let losses = o.run.capture.losses();
+    let losses = run.capture.losses();
     if !losses.is_empty() {
         say!(
             "capture: {} data packets read; skipped or lost: {}",
-            o.run.capture.data_packets,
+            run.capture.data_packets,
             losses.join(", ")
         );
     }
-    let ts = &o.run.time_sync;
+    let ts = &run.time_sync;
     say!(
         "time: LiDAR from {}, offset {} s; overlap with the trajectory {:.1} s",
         ts.lidar_time_source,
@@ -67,26 +69,25 @@ pub(super) fn summarise(job: &Job, o: &Outcome, verbose: bool) {
         r.points_in,
         r.written,
         job.output.display(),
-        o.seconds,
-        r.points_in as f64 / o.seconds.max(1e-9) * 1e-6
+        run.seconds,
+        r.points_in as f64 / run.seconds.max(1e-9) * 1e-6
     );
-    say!("verdict: {}", o.run.verdict.summary);
-    let states: Vec<String> = o
-        .run
+    say!("verdict: {}", run.verdict.summary);
+    let states: Vec<String> = run
         .verdict
         .by_rtk_state
         .iter()
         .map(|(k, s)| format!("{} {:.1} %", k.name(), s.share * 100.0))
         .collect();
     say!("  points by RTK state: {}", states.join(", "));
-    let classes = &o.run.las.by_class;
+    let classes = &run.las.by_class;
     say!(
         "  classes: ground (2) {}, noise (7) {}, unclassified (0) {}",
         classes[2],
         classes[7],
         classes[0]
     );
-    if let Some(copc) = &o.run.las.copc {
+    if let Some(copc) = &run.las.copc {
         say!(
             "  COPC: {} nodes, points per level {:?} (root first), root spacing {:.2} m",
             copc.nodes,
@@ -148,14 +149,14 @@ pub(super) fn summarise(job: &Job, o: &Outcome, verbose: bool) {
             r.write_seconds,
             r.unposed
         );
-        let phases: Vec<String> = o
+        let phases: Vec<String> = run
             .phases
             .iter()
             .map(|(k, v)| format!("{k} {v:.2}"))
             .collect();
         say!("phase seconds: {}", phases.join(", "));
     }
-    for f in &o.sidecars {
+    for f in &run.sidecars {
         say!("wrote {}", f.display());
     }
 }

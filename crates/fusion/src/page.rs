@@ -5,12 +5,13 @@
 
 use std::fmt::Write;
 
-use lidarfuse::fusion::report::StageReport;
-use lidarfuse::fusion::report::{Verdict, SURVEY_GRADE_M};
-use lidarfuse::gnss::{RtkState, RtkStates, Sample};
+use gnss::{RtkState, RtkStates, Sample};
+
+use crate::pipeline::StageReport;
+use crate::verdict::{Share, Verdict, SURVEY_GRADE_M};
 
 /// What the page shows.
-pub struct Page<'a> {
+pub(crate) struct Page<'a> {
     /// The cloud's file name.
     pub title: &'a str,
     /// The verdict.
@@ -51,7 +52,7 @@ fn css(s: RtkState) -> &'static str {
 }
 
 /// The page as HTML.
-pub fn html(p: &Page<'_>) -> String {
+pub(crate) fn html(p: &Page<'_>) -> String {
     let mut h = String::new();
     let _ = write!(
         h,
@@ -134,11 +135,7 @@ pub fn html(p: &Page<'_>) -> String {
 }
 
 /// A table of points and their share of the cloud, one row per (label as HTML, share).
-fn shares_table<'a>(
-    h: &mut String,
-    what: &str,
-    rows: impl Iterator<Item = (String, &'a lidarfuse::fusion::report::Share)>,
-) {
+fn shares_table<'a>(h: &mut String, what: &str, rows: impl Iterator<Item = (String, &'a Share)>) {
     let _ = writeln!(
         h,
         "<table><tr><th>{what}</th><th>points</th><th>share</th></tr>"
