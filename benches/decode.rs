@@ -17,7 +17,7 @@ use criterion::{criterion_group, criterion_main, Criterion, Throughput};
 use lidarfuse::timebase::GpsTime;
 use lidarfuse::vlp16::capture::PacketReader;
 use lidarfuse::vlp16::raw::DataPacket;
-use lidarfuse::vlp16::{Calibration, FrameReader, Geometry, Model, Options, SensorFrame};
+use lidarfuse::vlp16::{Calibration, Geometry, Model, Options, SensorFrame, SweepReader};
 
 fn capture() -> PathBuf {
     std::env::var_os("LIDARFUSE_BENCH_CAPTURE")
@@ -29,9 +29,9 @@ fn capture() -> PathBuf {
         })
 }
 
-fn decode_all(mut r: FrameReader<'_>) -> u64 {
+fn decode_all(mut r: SweepReader<'_>) -> u64 {
     let mut n = 0;
-    while let Some(f) = r.next_frame().unwrap() {
+    while let Some(f) = r.next_sweep().unwrap() {
         n += f.points.len() as u64;
     }
     n
@@ -41,7 +41,7 @@ fn bench(c: &mut Criterion) {
     let path = capture();
     let bytes = std::fs::read(&path).expect("benchmark capture");
     let options = Options::default();
-    let points = decode_all(FrameReader::from_slice(&path, &bytes, &options).unwrap());
+    let points = decode_all(SweepReader::from_slice(&path, &bytes, &options).unwrap());
 
     // The payloads of every data packet, decoded with the VLP-16 factory calibration.
     let mut payloads: Vec<Vec<u8>> = Vec::new();
@@ -84,10 +84,10 @@ fn bench(c: &mut Criterion) {
     });
     g.throughput(Throughput::Elements(points));
     g.bench_function("capture_from_memory", |b| {
-        b.iter(|| decode_all(FrameReader::from_slice(&path, &bytes, &options).unwrap()))
+        b.iter(|| decode_all(SweepReader::from_slice(&path, &bytes, &options).unwrap()))
     });
     g.bench_function("capture_from_file", |b| {
-        b.iter(|| decode_all(FrameReader::open(&path, &options).unwrap()))
+        b.iter(|| decode_all(SweepReader::open(&path, &options).unwrap()))
     });
     // Kept for the peers' run (scripts/bag-peer.py).
     let dir = PathBuf::from(env!("CARGO_TARGET_TMPDIR")).join("bench-data");
@@ -95,11 +95,11 @@ fn bench(c: &mut Criterion) {
     let mcap = dir.join("decode-bench.mcap");
     write_mcap(&path, &bytes, &mcap);
     assert_eq!(
-        decode_all(FrameReader::open(&mcap, &options).unwrap()),
+        decode_all(SweepReader::open(&mcap, &options).unwrap()),
         points
     );
     g.bench_function("mcap_from_file", |b| {
-        b.iter(|| decode_all(FrameReader::open(&mcap, &options).unwrap()))
+        b.iter(|| decode_all(SweepReader::open(&mcap, &options).unwrap()))
     });
     // The message layer alone: every message of the recording, bytes lent, nothing decoded.
     g.throughput(Throughput::Bytes(message_bytes(&mcap)));
@@ -160,19 +160,19 @@ fn drive(c: &mut Criterion) {
         files.push(dir.join(file));
     }
     let options = Options::default();
-    let points = decode_all(FrameReader::open(&files[0], &options).unwrap());
+    let points = decode_all(SweepReader::open(&files[0], &options).unwrap());
     assert_eq!(
-        decode_all(FrameReader::open(&files[1], &options).unwrap()),
+        decode_all(SweepReader::open(&files[1], &options).unwrap()),
         points
     );
     let mut g = c.benchmark_group("drive");
     g.sample_size(10);
     g.throughput(Throughput::Elements(points));
     g.bench_function("pcap_from_file", |b| {
-        b.iter(|| decode_all(FrameReader::open(&files[0], &options).unwrap()))
+        b.iter(|| decode_all(SweepReader::open(&files[0], &options).unwrap()))
     });
     g.bench_function("mcap_from_file", |b| {
-        b.iter(|| decode_all(FrameReader::open(&files[1], &options).unwrap()))
+        b.iter(|| decode_all(SweepReader::open(&files[1], &options).unwrap()))
     });
     let bytes = message_bytes(&files[1]);
     g.throughput(Throughput::Bytes(bytes));

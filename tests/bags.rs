@@ -10,9 +10,9 @@ use std::process::Command;
 
 use lidarfuse::timebase::UtcTime;
 use lidarfuse::vlp16::clock::{TimeAnchor, TimeSource};
-use lidarfuse::vlp16::{Frame, FrameReader, Options};
+use lidarfuse::vlp16::{Options, Sweep, SweepReader};
 
-use crate::util::{frames, lidarfuse, real, scratch, text};
+use crate::util::{lidarfuse, real, scratch, sweeps, text};
 
 const VLP16_BAG: &str = "nebula-velodyne/vlp16/1673400471837873222";
 const VLP16_PCAP: &str = "nebula-velodyne/derived/vlp16_nebula_rewrapped.pcap";
@@ -27,20 +27,20 @@ fn anchored() -> Options {
     }
 }
 
-fn assert_same_frames(a: &[Frame], b: &[Frame], what: &str) {
-    assert_eq!(a.len(), b.len(), "{what}: frames");
+fn assert_same_sweeps(a: &[Sweep], b: &[Sweep], what: &str) {
+    assert_eq!(a.len(), b.len(), "{what}: sweeps");
     for (fa, fb) in a.iter().zip(b) {
         assert_eq!(
             fa.points.len(),
             fb.points.len(),
-            "{what}: frame {} points",
+            "{what}: sweep {} points",
             fa.index
         );
-        assert!(fa.points == fb.points, "{what}: frame {} differs", fa.index);
+        assert!(fa.points == fb.points, "{what}: sweep {} differs", fa.index);
         assert_eq!(
             (fa.packets, fa.complete),
             (fb.packets, fb.complete),
-            "{what}: frame {}",
+            "{what}: sweep {}",
             fa.index
         );
     }
@@ -51,9 +51,9 @@ fn assert_same_frames(a: &[Frame], b: &[Frame], what: &str) {
 #[test]
 fn nebula_db3_decodes_as_its_rewrapped_pcap() {
     for (bag, pcap, packets) in [(VLP16_BAG, VLP16_PCAP, 603), (VLP32_BAG, VLP32_PCAP, 379)] {
-        let from_bag = frames(&real(bag), &anchored());
-        let from_pcap = frames(&real(pcap), &anchored());
-        assert_same_frames(&from_bag, &from_pcap, bag);
+        let from_bag = sweeps(&real(bag), &anchored());
+        let from_pcap = sweeps(&real(pcap), &anchored());
+        assert_same_sweeps(&from_bag, &from_pcap, bag);
         let info = lidarfuse::vlp16::info(&real(bag), &Options::default()).unwrap();
         assert_eq!(info.stats.data_packets, packets, "{bag}");
         // The .db3 file alone and the metadata.yaml read as the directory.
@@ -63,9 +63,9 @@ fn nebula_db3_decodes_as_its_rewrapped_pcap() {
             .map(|e| e.unwrap().path())
             .find(|p| p.extension().is_some_and(|e| e == "db3"))
             .unwrap();
-        assert_same_frames(&frames(&db3, &anchored()), &from_bag, "the .db3 file");
-        assert_same_frames(
-            &frames(&dir.join("metadata.yaml"), &anchored()),
+        assert_same_sweeps(&sweeps(&db3, &anchored()), &from_bag, "the .db3 file");
+        assert_same_sweeps(
+            &sweeps(&dir.join("metadata.yaml"), &anchored()),
             &from_bag,
             "metadata.yaml",
         );
@@ -77,7 +77,7 @@ fn nebula_db3_decodes_as_its_rewrapped_pcap() {
 /// the network delay, as SOURCE.md gives it (recorded 2023-01-11 01:27:51 UTC).
 #[test]
 fn nebula_db3_time_from_the_stamps() {
-    let r = FrameReader::open(&real(VLP16_BAG), &Options::default()).unwrap();
+    let r = SweepReader::open(&real(VLP16_BAG), &Options::default()).unwrap();
     assert_eq!(r.time_source(), TimeSource::CaptureAligned);
     let out = lidarfuse(&["info", "--json", real(VLP16_BAG).to_str().unwrap()]);
     assert!(out.status.success(), "{}", text(&out.stderr));
@@ -136,8 +136,8 @@ fn lidar_topic_choice() {
 /// Decodes a capture to its end: `Err` if that panicked, else the decoder's own result.
 fn read_through(path: &Path) -> std::thread::Result<Result<(), lidarfuse::vlp16::Error>> {
     std::panic::catch_unwind(|| {
-        let mut r = FrameReader::open(path, &Options::default())?;
-        while r.next_frame()?.is_some() {}
+        let mut r = SweepReader::open(path, &Options::default())?;
+        while r.next_sweep()?.is_some() {}
         Ok(())
     })
 }
@@ -174,10 +174,10 @@ fn independent_bags(dir: &Path) -> Vec<PathBuf> {
 #[ignore = "needs the Python environment of ./scripts/test"]
 fn independent_writers_decode_to_the_same_points() {
     let dir = scratch("bags-independent");
-    let reference = frames(&real(VLP16_BAG), &Options::default());
+    let reference = sweeps(&real(VLP16_BAG), &Options::default());
     for bag in independent_bags(&dir) {
-        let got = frames(&bag, &Options::default());
-        assert_same_frames(&got, &reference, &bag.display().to_string());
+        let got = sweeps(&bag, &Options::default());
+        assert_same_sweeps(&got, &reference, &bag.display().to_string());
     }
     let summaryless = lidarfuse::bags::BagReader::open(&dir.join("mcap-none.mcap")).unwrap();
     assert!(!summaryless.indexed());
@@ -268,7 +268,7 @@ fn damaged_bags_are_named() {
     b[chunk + 1 + 8 + 24] ^= 1;
     let path = dir.join("bad-crc.mcap");
     std::fs::write(&path, &b).unwrap();
-    let e = FrameReader::open(&path, &Options::default())
+    let e = SweepReader::open(&path, &Options::default())
         .err()
         .unwrap()
         .to_string();
@@ -295,7 +295,7 @@ fn damaged_bags_are_named() {
     b[count..count + 4].copy_from_slice(&100_000u32.to_le_bytes());
     let path = dir.join("cdr-past-the-end.mcap");
     std::fs::write(&path, &b).unwrap();
-    let e = FrameReader::open(&path, &Options::default())
+    let e = SweepReader::open(&path, &Options::default())
         .err()
         .unwrap()
         .to_string();
@@ -319,7 +319,7 @@ fn damaged_bags_are_named() {
     // Keep the name's length: the padded NUL makes it a different, unknown type name.
     let path = dir.join("wrong-schema.mcap");
     std::fs::write(&path, &b).unwrap();
-    let e = FrameReader::open(&path, &Options::default())
+    let e = SweepReader::open(&path, &Options::default())
         .err()
         .unwrap()
         .to_string();
@@ -369,7 +369,7 @@ fn simulated_mcap_processes_as_its_pcap() {
     let las = |p: &str| std::fs::read(p).unwrap();
     assert!(las(&a) == las(&b), "pcap and MCAP with one NMEA log differ");
     // The simulated sensor is GPS-synchronised: the hour of the stamps, not their time.
-    let r = FrameReader::open(Path::new(&cap_m), &Options::default()).unwrap();
+    let r = SweepReader::open(Path::new(&cap_m), &Options::default()).unwrap();
     assert_eq!(r.time_source(), TimeSource::CaptureHour);
     assert!(
         las(&a) == las(&c),

@@ -176,7 +176,7 @@ fn merge(a: &[u8], b: &[u8], shift_s: i64, b_addr: Option<[u8; 4]>) -> Vec<u8> {
 /// addresses: the one with most packets is decoded, with time from its own position packets,
 /// and the summary says so (before, time came from the other sensor's GPRMC, 749 s off,
 /// reported as "GPS with PPS locked"). From one address: refused, saying why (before, the two
-/// were merged into frames of 692 points, "skipped nothing").
+/// were merged into sweeps of 692 points, "skipped nothing").
 #[test]
 fn two_sensors_in_one_capture() {
     let dir = scratch("capture-faults-two");

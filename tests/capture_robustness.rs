@@ -1,25 +1,25 @@
 //! Damaged input never panics: truncated captures at many offsets, random bytes, and real
 //! captures with random bytes overwritten, through both the in-memory and the streaming reader.
 
-use lidarfuse::vlp16::{FrameReader, Options};
+use lidarfuse::vlp16::{Options, SweepReader};
 
 use crate::util::{real, record_offsets, scratch, Rng};
 
 /// Decodes to the end or to the first error; returns the number of points, or the error text.
 fn decode_slice(bytes: &[u8]) -> Result<u64, String> {
-    let mut r = FrameReader::from_slice("damaged.pcap", bytes, &Options::default())
+    let mut r = SweepReader::from_slice("damaged.pcap", bytes, &Options::default())
         .map_err(|e| e.to_string())?;
     let mut n = 0;
-    while let Some(f) = r.next_frame().map_err(|e| e.to_string())? {
+    while let Some(f) = r.next_sweep().map_err(|e| e.to_string())? {
         n += f.points.len() as u64;
     }
     Ok(n)
 }
 
 fn decode_file(path: &std::path::Path) -> Result<u64, String> {
-    let mut r = FrameReader::open(path, &Options::default()).map_err(|e| e.to_string())?;
+    let mut r = SweepReader::open(path, &Options::default()).map_err(|e| e.to_string())?;
     let mut n = 0;
-    while let Some(f) = r.next_frame().map_err(|e| e.to_string())? {
+    while let Some(f) = r.next_sweep().map_err(|e| e.to_string())? {
         n += f.points.len() as u64;
     }
     Ok(n)
@@ -114,11 +114,11 @@ fn decode_both(
     std::fs::write(&path, bytes).unwrap();
     let mut all = Vec::new();
     for mut r in [
-        FrameReader::from_slice("damaged.capture", bytes, &Options::default()).unwrap(),
-        FrameReader::open(&path, &Options::default()).unwrap(),
+        SweepReader::from_slice("damaged.capture", bytes, &Options::default()).unwrap(),
+        SweepReader::open(&path, &Options::default()).unwrap(),
     ] {
         let mut n = 0;
-        while let Some(f) = r.next_frame().unwrap_or_else(|e| panic!("{e}")) {
+        while let Some(f) = r.next_sweep().unwrap_or_else(|e| panic!("{e}")) {
             n += f.points.len() as u64;
         }
         all.push((n, r.stats().container));

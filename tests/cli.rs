@@ -46,14 +46,14 @@ fn info_text_and_json() {
     assert!(s.contains("2016-01-21T08:18:02.340595Z"), "{s}");
     let out = lidarfuse(&["info", "--json", cap.to_str().unwrap()]);
     let v: serde_json::Value = serde_json::from_slice(&out.stdout).expect("JSON");
-    assert_eq!(v["frames"]["total"], 5);
+    assert_eq!(v["sweeps"]["total"], 5);
     assert_eq!(v["stats"]["data_packets"], 293);
     // The name the --model flag takes.
     assert_eq!(v["detection"]["model"], "vlp16");
 }
 
 #[test]
-fn decode_writes_every_point_of_the_chosen_frames() {
+fn decode_writes_every_point_of_the_chosen_sweeps() {
     let dir = scratch("cli-decode");
     let out_csv = dir.join("points.csv");
     let cap = real("mrpt-velodyne/sample_velodyne_vlp16_gps.pcap");
@@ -62,14 +62,14 @@ fn decode_writes_every_point_of_the_chosen_frames() {
         cap.to_str().unwrap(),
         "-o",
         out_csv.to_str().unwrap(),
-        "--frames",
+        "--sweeps",
         "1..3",
     ]);
     assert!(out.status.success(), "{}", text(&out.stderr));
     let csv = std::fs::read_to_string(&out_csv).unwrap();
     let mut lines = csv.lines();
-    assert!(lines.next().unwrap().starts_with("frame,x_m,y_m,z_m,"));
-    // Frames 1 and 2 hold 18561 + 18554 points (mrpt-velodyne/SOURCE.md).
+    assert!(lines.next().unwrap().starts_with("sweep,x_m,y_m,z_m,"));
+    // Sweeps 1 and 2 hold 18561 + 18554 points (mrpt-velodyne/SOURCE.md).
     assert_eq!(lines.clone().count(), 18561 + 18554);
     assert!(lines.next().unwrap().starts_with("1,"));
     let names: Vec<_> = std::fs::read_dir(&dir)
@@ -154,7 +154,7 @@ fn help_documents_the_commands() {
     let out = lidarfuse(&["decode", "--help"]);
     let s = text(&out.stdout);
     for flag in [
-        "--frames",
+        "--sweeps",
         "--model",
         "--calibration",
         "--ros-frame",
@@ -438,7 +438,7 @@ fn simulate_help_files_and_determinism() {
     let out = lidarfuse(&["info", a.join("capture.pcap").to_str().unwrap(), "--json"]);
     let v: serde_json::Value = serde_json::from_slice(&out.stdout).expect("info JSON");
     assert_eq!(
-        v["frames"]["total"]
+        v["sweeps"]["total"]
             .as_u64()
             .map(|n| (20..=21).contains(&n)),
         Some(true),
@@ -611,7 +611,7 @@ fn nonsense_numbers_are_refused() {
         out,
         "--time-offset",
         "-0.5",
-        "--frames",
+        "--sweeps",
         "0..1",
     ]);
     assert!(ok.status.success(), "{}", text(&ok.stderr));

@@ -2,7 +2,7 @@
 //! big-endian pcap, pcapng with several interfaces, simple packet blocks and nanosecond
 //! resolution, VLAN tags, Linux cooked captures, and two sensors told apart by source address.
 
-use lidarfuse::vlp16::{Frame, FrameReader, Options};
+use lidarfuse::vlp16::{Options, Sweep, SweepReader};
 
 use crate::util::real;
 
@@ -159,18 +159,18 @@ fn pcapng(frames: &[(i64, Vec<u8>)], spb: bool) -> Vec<u8> {
     out
 }
 
-fn decode(bytes: &[u8], options: &Options) -> (Vec<Frame>, lidarfuse::vlp16::Stats) {
+fn decode(bytes: &[u8], options: &Options) -> (Vec<Sweep>, lidarfuse::vlp16::Stats) {
     let mut r =
-        FrameReader::from_slice("made.pcap", bytes, options).unwrap_or_else(|e| panic!("{e}"));
+        SweepReader::from_slice("made.pcap", bytes, options).unwrap_or_else(|e| panic!("{e}"));
     let mut v = Vec::new();
-    while let Some(f) = r.next_frame().unwrap() {
+    while let Some(f) = r.next_sweep().unwrap() {
         v.push(f);
     }
     (v, r.stats())
 }
 
 #[test]
-fn every_container_variant_gives_the_same_frames() {
+fn every_container_variant_gives_the_same_sweeps() {
     let pk = packets();
     let eth: Vec<(i64, Vec<u8>)> = pk
         .iter()
@@ -204,8 +204,8 @@ fn every_container_variant_gives_the_same_frames() {
         ("pcapng, two interfaces, ns", pcapng(&eth, false)),
     ];
     for (name, bytes) in &variants {
-        let (frames, stats) = decode(bytes, &Options::default());
-        assert_eq!(frames, reference, "{name}");
+        let (sweeps, stats) = decode(bytes, &Options::default());
+        assert_eq!(sweeps, reference, "{name}");
         if name.starts_with("pcapng") {
             assert_eq!(
                 stats.container.not_ipv4,
@@ -217,7 +217,7 @@ fn every_container_variant_gives_the_same_frames() {
         let path = crate::util::scratch("containers").join("v.pcap");
         std::fs::write(&path, bytes).unwrap();
         assert_eq!(
-            crate::util::frames(&path, &Options::default()),
+            crate::util::sweeps(&path, &Options::default()),
             reference,
             "{name}, streamed"
         );

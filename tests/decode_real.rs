@@ -2,7 +2,7 @@
 
 use lidarfuse::vlp16::{clock::TimeSource, Model, Options, Point};
 
-use crate::util::{frames, real};
+use crate::util::{real, sweeps};
 
 fn assert_point(p: &Point, xyz: [f64; 3], intensity: u8, tol_m: f64, what: &str) {
     let d = [
@@ -37,10 +37,10 @@ fn veloview(xml: &str) -> Options {
 fn vlp16_veloview_reference() {
     // vlp16-veloview-test/SOURCE.md, vlp-16.test.
     let path = real("vlp16-veloview-test/vlp-16-test-90deg-1-50-frames.pcap");
-    let f = frames(&path, &veloview("vlp16-veloview-test/VLP-16.xml"));
+    let f = sweeps(&path, &veloview("vlp16-veloview-test/VLP-16.xml"));
     assert_eq!(f.len(), 52);
     for (i, n) in [(0, 5736), (2, 13898), (16, 13860), (51, 274)] {
-        assert_eq!(f[i].points.len(), n, "frame {i}");
+        assert_eq!(f[i].points.len(), n, "sweep {i}");
     }
     let p = &f[16].points;
     assert_point(
@@ -48,14 +48,14 @@ fn vlp16_veloview_reference() {
         [0.0801272, 6.04037, -1.61865],
         4,
         1e-4,
-        "frame 16 point 0",
+        "sweep 16 point 0",
     );
     assert_point(
         &p[13859],
         [-0.0094354, 4.91462, 1.31687],
         29,
         1e-4,
-        "frame 16 point 13859",
+        "sweep 16 point 13859",
     );
     assert!(!f[0].complete && f[1].complete && !f[51].complete);
 }
@@ -94,10 +94,10 @@ fn vlp16_early_firmware_is_detected_and_time_aligned_to_capture() {
 fn hdl32e_monterey_reference() {
     // hdl32e-veloview-monterey/SOURCE.md: counts exact, points to 1 cm.
     let path = real("hdl32e-veloview-monterey/monterey-first-100-packets.pcap");
-    let f = frames(&path, &veloview("hdl32e-veloview-monterey/HDL-32.xml"));
+    let f = sweeps(&path, &veloview("hdl32e-veloview-monterey/HDL-32.xml"));
     assert_eq!(f.len(), 19);
     for (i, n) in [(0, 27649), (2, 49485), (8, 49737), (11, 49778), (18, 396)] {
-        assert_eq!(f[i].points.len(), n, "frame {i}");
+        assert_eq!(f[i].points.len(), n, "sweep {i}");
     }
     let p = &f[8].points;
     assert_point(&p[1], [0.0218793, 7.83493, -1.28724], 1, 1e-2, "point 1");
@@ -168,8 +168,8 @@ fn mrpt_vlp16_gps_time_and_scans() {
     assert!((h - 0.37).abs() < 0.05, "{h}");
     let rmc = info.positions.first_rmc.unwrap();
     assert!((rmc.lat_deg - 36.829131).abs() < 1e-6 && (rmc.lon_deg + 2.407572).abs() < 1e-6);
-    // Frames by block-azimuth wrap.
-    let f = frames(&path, &Options::default());
+    // Sweeps by block-azimuth wrap.
+    let f = sweeps(&path, &Options::default());
     let counts: Vec<usize> = f.iter().map(|f| f.points.len()).collect();
     assert_eq!(counts, [14522, 18561, 18554, 18482, 3367]);
     // MRPT's CVelodyneScanner emits a scan at each wrap and not the trailing partial rotation:
@@ -185,7 +185,7 @@ fn mrpt_vlp16_gps_time_and_scans() {
 fn mrpt_hdl32_source_port_443() {
     // mrpt-velodyne/SOURCE.md: source port 443 to destination port 2368, 500 packets.
     let path = real("mrpt-velodyne/sample_velodyne_hdl32.pcap");
-    let f = frames(&path, &Options::default());
+    let f = sweeps(&path, &Options::default());
     let counts: Vec<usize> = f.iter().map(|f| f.points.len()).collect();
     assert_eq!(counts, [23216, 57734, 57882, 7873]);
     // MRPT's test expects 3 scans (the trailing partial rotation is not emitted).
@@ -194,7 +194,7 @@ fn mrpt_hdl32_source_port_443() {
 
 #[test]
 fn rust_lidar_utils_captures() {
-    // rust-lidar-utils/SOURCE.md: frames by block-azimuth wrap.
+    // rust-lidar-utils/SOURCE.md: sweeps by block-azimuth wrap.
     for (file, model, counts) in [
         ("velodyne_example.pcap", Model::Vlp16, vec![9895, 21735]),
         ("velodyne_vlp16.pcap", Model::Vlp16, vec![5602, 13977]),
@@ -205,7 +205,7 @@ fn rust_lidar_utils_captures() {
         ),
     ] {
         let path = real(&format!("rust-lidar-utils/{file}"));
-        let f = frames(&path, &Options::default());
+        let f = sweeps(&path, &Options::default());
         let got: Vec<usize> = f.iter().map(|f| f.points.len()).collect();
         assert_eq!(got, counts, "{file}");
         let info = lidarfuse::vlp16::info(&path, &Options::default()).unwrap();
@@ -240,8 +240,8 @@ fn pcapng_copies_decode_identically() {
             "vlp16-veloview-test/vlp-16-test-90deg-1-50-frames.pcap",
         ),
     ] {
-        let a = frames(&real(ng), &Options::default());
-        let b = frames(&real(pcap), &Options::default());
+        let a = sweeps(&real(ng), &Options::default());
+        let b = sweeps(&real(pcap), &Options::default());
         assert_eq!(a, b, "{ng}");
         let ia = lidarfuse::vlp16::info(&real(ng), &Options::default()).unwrap();
         let ib = lidarfuse::vlp16::info(&real(pcap), &Options::default()).unwrap();
@@ -255,20 +255,20 @@ fn in_memory_and_streamed_reads_agree() {
     let path = real("mrpt-velodyne/sample_velodyne_vlp16_gps.pcap");
     let bytes = std::fs::read(&path).unwrap();
     let mut r =
-        lidarfuse::vlp16::FrameReader::from_slice(&path, &bytes, &Options::default()).unwrap();
+        lidarfuse::vlp16::SweepReader::from_slice(&path, &bytes, &Options::default()).unwrap();
     let mut a = Vec::new();
-    while let Some(f) = r.next_frame().unwrap() {
+    while let Some(f) = r.next_sweep().unwrap() {
         a.push(f);
     }
-    assert_eq!(a, frames(&path, &Options::default()));
+    assert_eq!(a, sweeps(&path, &Options::default()));
 }
 
 /// Share of nebula's points with one of ours within 1 cm, and the median distance, for the best
-/// matching frame.
+/// matching sweep.
 pub(crate) fn nebula_match(capture: &str, pcd: &str, options: &Options) -> (f64, f64, usize) {
     let reference = crate::util::read_pcd_xyz(&real(pcd));
     let mut best = (0.0, f64::INFINITY, 0);
-    for (i, f) in frames(&real(capture), options).iter().enumerate() {
+    for (i, f) in sweeps(&real(capture), options).iter().enumerate() {
         // nebula's test settings: ranges 0.3 m .. 300 m.
         let ours: Vec<[f32; 3]> = f
             .points
@@ -305,20 +305,20 @@ fn nebula_vlp16_dual_return_within_1cm() {
         info.detection.return_mode,
         lidarfuse::vlp16::raw::ReturnMode::Dual
     );
-    let (within, median, frame) = nebula_match(
+    let (within, median, sweep) = nebula_match(
         path,
         "nebula-velodyne/vlp16/1673400472138016708.pcd",
         &options,
     );
     eprintln!(
-        "VLP-16 dual: {:.1}% within 1 cm, median {:.2} mm (frame {frame})",
+        "VLP-16 dual: {:.1}% within 1 cm, median {:.2} mm (sweep {sweep})",
         within * 100.0,
         median * 1e3
     );
     assert!(within >= 0.95, "{within}");
     assert!(median <= 0.0005, "{median}");
-    // Dual return bookkeeping on that frame.
-    let f = &frames(&real(path), &options)[frame];
+    // Dual return bookkeeping on that sweep.
+    let f = &sweeps(&real(path), &options)[sweep];
     let identical = f.points.iter().filter(|p| p.ret.is_identical()).count();
     let pairs = f.points.iter().filter(|p| p.ret.count() == 2).count();
     assert!(identical > 14_000, "{identical}");
@@ -337,13 +337,13 @@ fn nebula_vlp32c_field_of_view_limited_within_1cm() {
     let info = lidarfuse::vlp16::info(&real(path), &options).unwrap();
     assert_eq!(info.detection.model, Model::Vlp32c);
     assert_eq!(info.stats.data_packets, 379);
-    let (within, median, frame) = nebula_match(
+    let (within, median, sweep) = nebula_match(
         path,
         "nebula-velodyne/vlp32/1713492677464078412.pcd",
         &options,
     );
     eprintln!(
-        "VLP-32C: {:.1}% within 1 cm, median {:.2} mm (frame {frame})",
+        "VLP-32C: {:.1}% within 1 cm, median {:.2} mm (sweep {sweep})",
         within * 100.0,
         median * 1e3
     );
@@ -351,26 +351,26 @@ fn nebula_vlp32c_field_of_view_limited_within_1cm() {
     assert!(median <= 0.007, "{median}");
 }
 
-/// `decode_only` a window around the third scan of the MRPT capture: the same frames with the
+/// `decode_only` a window around the third scan of the MRPT capture: the same sweeps with the
 /// same times and packet counts, the third one's points identical, the others' points only
 /// from the two packets they share with it (none for the first and the last).
 #[test]
 fn decode_only_a_window() {
     let path = real("mrpt-velodyne/sample_velodyne_vlp16_gps.pcap");
-    let all = frames(&path, &Options::default());
+    let all = sweeps(&path, &Options::default());
     let (a, b) = (all[2].first_time.unwrap(), all[2].last_time.unwrap());
-    let mut r = lidarfuse::vlp16::FrameReader::open(&path, &Options::default()).unwrap();
+    let mut r = lidarfuse::vlp16::SweepReader::open(&path, &Options::default()).unwrap();
     // From one packet period (1.33 ms) early: the packet that holds the wrap into the scan.
     r.decode_only(vec![(a.add_nanos(-1_400_000), b)]);
     let mut some = Vec::new();
-    while let Some(f) = r.next_frame().unwrap() {
+    while let Some(f) = r.next_sweep().unwrap() {
         some.push(f);
     }
     assert_eq!(some.len(), all.len());
     for (x, y) in some.iter().zip(&all) {
         assert_eq!((x.first_time, x.packets), (y.first_time, y.packets));
-        // Without its last points a frame ends at its last block's first firing.
-        let late = |f: &lidarfuse::vlp16::Frame| f.last_time.unwrap().as_nanos();
+        // Without its last points a sweep ends at its last block's first firing.
+        let late = |f: &lidarfuse::vlp16::Sweep| f.last_time.unwrap().as_nanos();
         assert!((0..100_000).contains(&(late(y) - late(x))));
         assert!(x.points.iter().all(|p| p.time >= a.add_nanos(-1_400_000)));
     }
@@ -380,8 +380,8 @@ fn decode_only_a_window() {
     assert!(some[3].points.len() < all[3].points.len() / 10);
 }
 
-/// A test run inside the decoder (`next_frame_keeping`) gives the frames of decoding all
-/// points and dropping the rejected after: the same frames, times and flags, the same points
+/// A test run inside the decoder (`next_sweep_keeping`) gives the sweeps of decoding all
+/// points and dropping the rejected after: the same sweeps, times and flags, the same points
 /// in the same order, every point tested once.
 #[test]
 fn filtered_decoding_equals_retain_after() {
@@ -397,21 +397,21 @@ fn filtered_decoding_equals_retain_after() {
         ),
     ] {
         let path = real(file);
-        let all = frames(&path, &Options::default());
-        // Points beyond a range, and not in the quarter of azimuths before the frames' cut
-        // at 0 degrees (x left of the forward y axis): every frame loses its last points.
+        let all = sweeps(&path, &Options::default());
+        // Points beyond a range, and not in the quarter of azimuths before the sweeps' cut
+        // at 0 degrees (x left of the forward y axis): every sweep loses its last points.
         let keep = |p: &Point| {
             let r2 = p.x_m * p.x_m + p.y_m * p.y_m + p.z_m * p.z_m;
             r2 > model_range_m * model_range_m && !(p.x_m < 0.0 && p.y_m > 0.0)
         };
-        let mut reader = lidarfuse::vlp16::FrameReader::open(&path, &Options::default()).unwrap();
+        let mut reader = lidarfuse::vlp16::SweepReader::open(&path, &Options::default()).unwrap();
         let mut tested = 0u64;
         let mut counting = |p: &Point| {
             tested += 1;
             keep(p)
         };
         let mut filtered = Vec::new();
-        while let Some(f) = reader.next_frame_keeping(&mut counting).unwrap() {
+        while let Some(f) = reader.next_sweep_keeping(&mut counting).unwrap() {
             filtered.push(f);
         }
         assert_eq!(filtered.len(), all.len(), "{file}");
@@ -423,7 +423,7 @@ fn filtered_decoding_equals_retain_after() {
             let mut want = a.clone();
             want.points.retain(keep);
             dropped += a.points.len() - want.points.len();
-            assert_eq!(f, &want, "{file}: frame {}", a.index);
+            assert_eq!(f, &want, "{file}: sweep {}", a.index);
         }
         assert!(
             dropped > decoded / 10,

@@ -2,7 +2,7 @@
 //! midnight, lost packets, the cut angle, a wrongly forced model.
 
 use lidarfuse::timebase::{GpsTime, UtcTime};
-use lidarfuse::vlp16::{clock::TimeSource, Calibration, Error, FrameReader, Model, Options};
+use lidarfuse::vlp16::{clock::TimeSource, Calibration, Error, Model, Options, SweepReader};
 
 use crate::util::{data_packet, decode_bytes, nmea, pcap, position_packet};
 
@@ -52,9 +52,9 @@ fn one_point_by_hand() {
         },
     );
     let bytes = pcap(&[(1_600_000_000_000_000, 2368, packet)]);
-    let (frames, stats, _) = decode_bytes(&bytes, &Options::default());
+    let (sweeps, stats, _) = decode_bytes(&bytes, &Options::default());
     assert_eq!(stats.points, 1);
-    let p = frames[0].points[0];
+    let p = sweeps[0].points[0];
     let az = (30.0f64 + 0.40 * 2.304 / 110.592).to_radians();
     let (w, r, off) = (1f64.to_radians(), 5.0, -0.0007);
     // VLP-16 manual geometry with the vertical offset along z, perpendicular to the beam.
@@ -87,10 +87,10 @@ fn dual_return_pairs() {
         },
     );
     let bytes = pcap(&[(1_600_000_000_000_000, 2368, packet)]);
-    let (frames, stats, _) = decode_bytes(&bytes, &Options::default());
+    let (sweeps, stats, _) = decode_bytes(&bytes, &Options::default());
     // Per firing: 1 identical + 2 distinct + 1 single = 4 points; 6 firings.
     assert_eq!(stats.points, 24);
-    let pts = &frames[0].points;
+    let pts = &sweeps[0].points;
     let firing0: Vec<_> = pts.iter().filter(|p| p.time == pts[0].time).collect();
     assert_eq!(
         firing0.len(),
@@ -130,13 +130,13 @@ fn top_of_the_hour_on_the_capture_clock() {
     let toh0 = 3_600_000_000 - 50 * 1327;
     let unix0 = hour.as_nanos() / 1000 - 50 * 1327;
     let bytes = pcap(&stream(100, toh0, unix0, &[]));
-    let (frames, stats, r) = decode_bytes(&bytes, &Options::default());
+    let (sweeps, stats, r) = decode_bytes(&bytes, &Options::default());
     assert_eq!(r.time_source(), TimeSource::CaptureHour);
     assert_eq!(
         (stats.dropped_packets, stats.time_gaps, stats.time_backwards),
         (0, 0, 0)
     );
-    let times: Vec<i64> = frames
+    let times: Vec<i64> = sweeps
         .iter()
         .flat_map(|f| f.points.iter().map(|p| p.time.as_nanos()))
         .collect();
@@ -150,7 +150,7 @@ fn top_of_the_hour_on_the_capture_clock() {
     ));
     assert_eq!(first, want_first);
     assert!((last.as_nanos() - first.as_nanos() - 99 * PERIOD_NS).abs() < 100_000);
-    assert!(frames
+    assert!(sweeps
         .iter()
         .any(|f| f.points.iter().any(|p| p.sensor_micros.0 < 1_000_000)));
 }
@@ -190,37 +190,37 @@ fn midnight_with_gps_time_and_a_host_clock_20_minutes_off() {
 }
 
 #[test]
-fn lost_packets_are_counted_on_their_frame() {
+fn lost_packets_are_counted_on_their_sweep() {
     let bytes = pcap(&stream(
         200,
         1_000_000_000,
         1_600_000_000_000_000,
         &[40, 41, 42],
     ));
-    let (frames, stats, _) = decode_bytes(&bytes, &Options::default());
+    let (sweeps, stats, _) = decode_bytes(&bytes, &Options::default());
     assert_eq!((stats.dropped_packets, stats.time_gaps), (3, 1));
     assert_eq!(stats.data_packets, 197);
-    let lossy: Vec<_> = frames.iter().filter(|f| f.dropped_packets > 0).collect();
+    let lossy: Vec<_> = sweeps.iter().filter(|f| f.dropped_packets > 0).collect();
     assert_eq!(lossy.len(), 1);
     assert_eq!(lossy[0].dropped_packets, 3);
     assert!(!lossy[0].complete);
-    // 200 packets x 1.327 ms at 10 Hz: frames 0 (partial), 1 (lossy), 2 complete, 3 partial.
-    assert_eq!(frames.iter().filter(|f| f.complete).count(), 1);
+    // 200 packets x 1.327 ms at 10 Hz: sweeps 0 (partial), 1 (lossy), 2 complete, 3 partial.
+    assert_eq!(sweeps.iter().filter(|f| f.complete).count(), 1);
 }
 
 #[test]
-fn cut_azimuth_moves_the_frame_boundary() {
+fn cut_azimuth_moves_the_sweep_boundary() {
     let bytes = pcap(&stream(200, 1_000_000_000, 1_600_000_000_000_000, &[]));
     let options = Options {
         cut_azimuth_cdeg: 18_000,
         ..Options::default()
     };
-    let (frames, _, _) = decode_bytes(&bytes, &options);
-    for f in &frames[1..] {
+    let (sweeps, _, _) = decode_bytes(&bytes, &options);
+    for f in &sweeps[1..] {
         let first = f.points[0].azimuth_cdeg;
         assert!(
             (18_000..18_100).contains(&first),
-            "frame {} starts at {first}",
+            "sweep {} starts at {first}",
             f.index
         );
     }
@@ -233,7 +233,7 @@ fn a_wrongly_forced_model_is_an_error() {
         model: Some(Model::Hdl32e),
         ..Options::default()
     };
-    let err = FrameReader::from_slice("forced.pcap", &bytes, &options)
+    let err = SweepReader::from_slice("forced.pcap", &bytes, &options)
         .err()
         .expect("error");
     assert!(matches!(err, Error::ModelMismatch { .. }), "{err}");
@@ -247,6 +247,6 @@ fn a_wrongly_forced_model_is_an_error() {
         model: Some(Model::Vlp16),
         ..Options::default()
     };
-    assert!(FrameReader::from_slice("forced.pcap", &bytes, &ok).is_ok());
+    assert!(SweepReader::from_slice("forced.pcap", &bytes, &ok).is_ok());
     assert_eq!(Calibration::factory(Model::Vlp16).lasers.len(), 16);
 }

@@ -7,7 +7,7 @@ use std::process::Command;
 
 use lidarfuse::vlp16::Options;
 
-use crate::util::{frames, lidarfuse, ran, read_png, real, scratch, text};
+use crate::util::{lidarfuse, ran, read_png, real, scratch, sweeps, text};
 
 /// laspy's view of a file.
 fn laspy(path: &std::path::Path) -> serde_json::Value {
@@ -39,7 +39,7 @@ fn laspy(path: &std::path::Path) -> serde_json::Value {
 fn decode_las_and_laz_read_by_laspy() {
     let dir = scratch("las_output_decode");
     let cap = real("mrpt-velodyne/sample_velodyne_vlp16_gps.pcap");
-    let f = frames(&cap, &Options::default());
+    let f = sweeps(&cap, &Options::default());
     let pts: Vec<_> = f
         .iter()
         .flat_map(|fr| fr.points.iter().map(move |p| (fr.index, p)))
@@ -87,7 +87,7 @@ fn decode_las_and_laz_read_by_laspy() {
                 "axis {axis} max {hmax} vs {hi}"
             );
         }
-        for (key, (frame, p)) in [("first", pts[0]), ("last", pts[pts.len() - 1])] {
+        for (key, (sweep, p)) in [("first", pts[0]), ("last", pts[pts.len() - 1])] {
             let q = &v[key];
             assert!(
                 (q["x"].as_f64().unwrap() - f64::from(p.x_m)).abs() <= 5e-4,
@@ -113,7 +113,7 @@ fn decode_las_and_laz_read_by_laspy() {
                 Some(u64::from(p.ret.count()))
             );
             assert_eq!(q["ring"].as_f64(), Some(f64::from(p.laser_id)));
-            assert_eq!(q["sweep"].as_f64(), Some(frame as f64));
+            assert_eq!(q["sweep"].as_f64(), Some(sweep as f64));
             assert_eq!(q["user_data"], 0);
             assert_eq!(q["scan_angle_deg"], 0.0);
             assert_eq!(q["classification"], 0);

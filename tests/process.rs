@@ -144,8 +144,8 @@ fn process_a_simulated_walk() {
     assert!(out.status.success(), "{}", text(&out.stderr));
     let worse = eval(sim, &plain)["cloud"]["rmse_m"].as_f64().unwrap();
 
-    let olp = dir.join("per-frame.las");
-    let out = process(sim, &olp, false, &["--motion-compensation", "per-frame"]);
+    let olp = dir.join("per-sweep.las");
+    let out = process(sim, &olp, false, &["--motion-compensation", "per-sweep"]);
     assert!(out.status.success(), "{}", text(&out.stderr));
     let wall = |v: &serde_json::Value| {
         v["cloud"]["primitives"]
@@ -161,7 +161,7 @@ fn process_a_simulated_walk() {
         wall(&eval_with(sim, &cloud, &[])),
         wall(&eval_with(sim, &olp, &[])),
     );
-    eprintln!("RMSE within 20 m: {good:.4} m levelled, {worse:.4} m plain; wall ahead {wall_pp:.4} m per point, {wall_pf:.4} m per frame");
+    eprintln!("RMSE within 20 m: {good:.4} m levelled, {worse:.4} m plain; wall ahead {wall_pp:.4} m per point, {wall_pf:.4} m per sweep");
     assert!(good < 0.04, "{good}");
     assert!(worse > 1.5 * good, "{worse} {good}");
     assert!(wall_pp < wall_pf, "{wall_pp} {wall_pf}");
@@ -215,7 +215,7 @@ fn same_bytes_any_threads_and_chunks() {
         std::fs::write(
             &path,
             format!(
-                "[run]\nchunk_frames = {chunk}\n\n[[stage]]\nkind = \"crop\"\n\n[[stage]]\nkind = \"range\"\nmax_m = 60.0\n\n\
+                "[run]\nchunk_sweeps = {chunk}\n\n[[stage]]\nkind = \"crop\"\n\n[[stage]]\nkind = \"range\"\nmax_m = 60.0\n\n\
                  [[stage]]\nkind = \"outliers\"\nwindow_s = 1\n\n[[stage]]\nkind = \"voxel\"\nsize_m = 0.05\n\n\
                  [[stage]]\nkind = \"density\"\nradius_m = 1.0\nmax_points = 200\n"
             ),
@@ -273,16 +273,16 @@ fn thesis_preset() {
     let out = process(sim, &olp, true, &["--thesis"]);
     assert!(out.status.success(), "{}", text(&out.stderr));
     let r = report(&olp);
-    let frames = r["points"]["frames"].as_u64().unwrap();
-    let dropped = r["points"]["frames_dropped"].as_u64().unwrap();
+    let sweeps = r["points"]["sweeps"].as_u64().unwrap();
+    let dropped = r["points"]["sweeps_dropped"].as_u64().unwrap();
     // 600 rpm: 10 sweeps a second, one kept.
     assert!(
-        (frames - dropped) * 10 >= frames - 20 && (frames - dropped) * 10 <= frames + 20,
-        "{frames} {dropped}"
+        (sweeps - dropped) * 10 >= sweeps - 20 && (sweeps - dropped) * 10 <= sweeps + 20,
+        "{sweeps} {dropped}"
     );
     let d = stage(&r, "density");
     assert!(d["points_out"].as_u64() < d["points_in"].as_u64(), "{r}");
-    assert_eq!(r["config"]["pose"]["motion"], "per-frame");
+    assert_eq!(r["config"]["pose"]["motion"], "per-sweep");
     assert_eq!(r["gnss_fusion"], "select");
     let (a, b) = (
         eval(sim, ours)["cloud"]["rmse_m"].as_f64().unwrap(),
@@ -443,7 +443,7 @@ fn the_library_call_does_the_whole_job() {
         poses.sweeps >= 290 && poses.registered * 100 >= poses.sweeps * 95,
         "{poses:?}"
     );
-    assert_eq!(run.report.frames_outside, 0);
+    assert_eq!(run.report.sweeps_outside, 0);
     let e = eval(sim, &lib);
     assert_eq!(e["by_rtk_state"][0]["state"], "RTK fixed");
     let rmse = e["by_rtk_state"][0]["score"]["rmse_m"].as_f64().unwrap();

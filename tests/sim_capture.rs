@@ -1,5 +1,5 @@
 //! The simulator's captures read back by the decoder: every point the simulator meant, to the
-//! 2 mm quantum, with its laser and firing time; frames and absolute time (from the simulated
+//! 2 mm quantum, with its laser and firing time; sweeps and absolute time (from the simulated
 //! position packets) included; pcap and pcapng alike.
 
 use std::io::BufWriter;
@@ -11,7 +11,7 @@ use lidarfuse::sim::{
 use lidarfuse::timebase::{GpsTime, UtcTime};
 use lidarfuse::vlp16::Options;
 
-use crate::util::{frames, scratch};
+use crate::util::{scratch, sweeps};
 
 /// A short drive: 1 s standing, then walking north and turning, so points move inside sweeps.
 fn short_path(seconds: f64) -> PathFile {
@@ -137,7 +137,7 @@ fn simulate(
 
 /// Every decoded point is the simulator's point: position to 0.1 mm (the decoder computes in
 /// f32), laser, and absolute firing time to the microsecond (the packet timestamp's
-/// resolution), found from the simulated `$GPRMC` and PPS; 30 frames in 3 s at 600 rpm; pcap
+/// resolution), found from the simulated `$GPRMC` and PPS; 30 sweeps in 3 s at 600 rpm; pcap
 /// and pcapng decode the same, across the top of an hour.
 #[test]
 fn decoder_reads_back_the_simulated_points() {
@@ -151,11 +151,11 @@ fn decoder_reads_back_the_simulated_points() {
     let (pcap, returns, packets) = simulate(&dir, "drive.pcap", CaptureFormat::Pcap, start, opts);
     let (pcapng, _, _) = simulate(&dir, "drive.pcapng", CaptureFormat::Pcapng, start, opts);
     assert_eq!(packets, (3.0e9 as i64 / 1_327_104) as u64);
-    let a = frames(&pcap, &Options::default());
-    let b = frames(&pcapng, &Options::default());
+    let a = sweeps(&pcap, &Options::default());
+    let b = sweeps(&pcapng, &Options::default());
     assert_eq!(a.len(), b.len());
     // 3 s at 10 Hz: 30 sweeps, cut at azimuth 0 (the first and last partial).
-    assert!((30..=31).contains(&a.len()), "{} frames", a.len());
+    assert!((30..=31).contains(&a.len()), "{} sweeps", a.len());
     let decoded: Vec<_> = a.iter().flat_map(|f| f.points.iter()).collect();
     assert_eq!(decoded.len(), returns.len());
     assert!(decoded.len() > 500_000);
@@ -185,7 +185,7 @@ fn decoder_reads_back_the_simulated_points() {
         .all(|r| r.sensor_m[0].abs() < 1.0 && r.sensor_m[1] < 0.0 && r.sensor_m[1] > -1.0 - 0.3));
 }
 
-/// Lost packets are lost to the decoder too (counted on their frames); dual return gives one
+/// Lost packets are lost to the decoder too (counted on their sweeps); dual return gives one
 /// point per firing, flagged identical, as a single surface does.
 #[test]
 fn packet_loss_and_dual_return() {
@@ -196,7 +196,7 @@ fn packet_loss_and_dual_return() {
         ..Default::default()
     };
     let (pcap, returns, packets) = simulate(&dir, "loss.pcap", CaptureFormat::Pcap, start, opts);
-    let f = frames(&pcap, &Options::default());
+    let f = sweeps(&pcap, &Options::default());
     let dropped: u32 = f.iter().map(|f| f.dropped_packets).sum();
     let total = (3.0e9 as i64 / 1_327_104) as u64;
     assert_eq!(u64::from(dropped), total - packets);
@@ -211,7 +211,7 @@ fn packet_loss_and_dual_return() {
         ..Default::default()
     };
     let (pcap, returns, _) = simulate(&dir, "dual.pcap", CaptureFormat::Pcap, start, opts);
-    let f = frames(&pcap, &Options::default());
+    let f = sweeps(&pcap, &Options::default());
     let pts: Vec<_> = f.iter().flat_map(|f| f.points.iter()).collect();
     assert_eq!(pts.len(), returns.len());
     assert!(pts.iter().all(|p| p.ret.is_identical()));
@@ -240,7 +240,7 @@ fn true_poses_put_decoded_points_on_the_surfaces() {
         let mut sq = 0.0;
         let mut worst = 0.0f64;
         let mut n = 0usize;
-        for f in frames(&pcap, &Options::default()) {
+        for f in sweeps(&pcap, &Options::default()) {
             for p in f.points.iter().step_by(7) {
                 // The decoder's time is the packet's whole microsecond plus the firing offset;
                 // the truth is the same instant to within that microsecond.

@@ -2,7 +2,7 @@
 
 use std::path::PathBuf;
 
-use lidarfuse::vlp16::{Frame, FrameReader, Options};
+use lidarfuse::vlp16::{Options, Sweep, SweepReader};
 
 /// Runs the `lidarfuse` binary with `args`.
 pub fn lidarfuse(args: &[&str]) -> std::process::Output {
@@ -30,11 +30,11 @@ pub fn real(rel: &str) -> PathBuf {
     p
 }
 
-/// Every frame of a capture file.
-pub fn frames(path: &std::path::Path, options: &Options) -> Vec<Frame> {
-    let mut r = FrameReader::open(path, options).unwrap_or_else(|e| panic!("{e}"));
+/// Every sweep of a capture file.
+pub fn sweeps(path: &std::path::Path, options: &Options) -> Vec<Sweep> {
+    let mut r = SweepReader::open(path, options).unwrap_or_else(|e| panic!("{e}"));
     let mut v = Vec::new();
-    while let Some(f) = r.next_frame().unwrap_or_else(|e| panic!("{e}")) {
+    while let Some(f) = r.next_sweep().unwrap_or_else(|e| panic!("{e}")) {
         v.push(f);
     }
     v
@@ -200,15 +200,15 @@ pub fn pcap(records: &[(i64, u16, Vec<u8>)]) -> Vec<u8> {
     out
 }
 
-/// Decodes an in-memory capture completely: frames and the reader's final state.
+/// Decodes an in-memory capture completely: sweeps and the reader's final state.
 pub fn decode_bytes<'a>(
     bytes: &'a [u8],
     options: &Options,
-) -> (Vec<Frame>, lidarfuse::vlp16::Stats, FrameReader<'a>) {
+) -> (Vec<Sweep>, lidarfuse::vlp16::Stats, SweepReader<'a>) {
     let mut r =
-        FrameReader::from_slice("synthetic.pcap", bytes, options).unwrap_or_else(|e| panic!("{e}"));
+        SweepReader::from_slice("synthetic.pcap", bytes, options).unwrap_or_else(|e| panic!("{e}"));
     let mut v = Vec::new();
-    while let Some(f) = r.next_frame().unwrap_or_else(|e| panic!("{e}")) {
+    while let Some(f) = r.next_sweep().unwrap_or_else(|e| panic!("{e}")) {
         v.push(f);
     }
     let s = r.stats();

@@ -20,7 +20,7 @@ pub struct Cli {
 /// The subcommands.
 #[derive(Debug, Subcommand)]
 pub enum Command {
-    /// Summarise a capture (model, frames, points, time, position packets, what was skipped),
+    /// Summarise a capture (model, sweeps, points, time, position packets, what was skipped),
     /// or a LAS/LAZ/COPC cloud (header, VLRs, CRS, classes, returns, time, a COPC octree;
     /// counts and bounds checked against the points, COPC points against their nodes).
     #[command(
@@ -231,9 +231,9 @@ pub struct ProcessArgs {
     /// Seconds added to every LiDAR time after the capture's own sync [config: time.lidar_offset_s].
     #[arg(help_heading = "Time and pose", long, value_name = "SECONDS", allow_hyphen_values = true, value_parser = finite)]
     pub lidar_time_offset: Option<f64>,
-    /// per-point poses (motion compensation) or per-frame (olp's one pose per sweep)
+    /// per-point poses (motion compensation) or per-sweep (olp's one pose per sweep)
     /// [config: pose.motion].
-    #[arg(help_heading = "Time and pose", long, value_parser = ["per-point", "per-frame"])]
+    #[arg(help_heading = "Time and pose", long, value_parser = motion_compensation())]
     pub motion_compensation: Option<String>,
     /// GNSS antenna minus LiDAR origin in the vehicle frame (x right, y forward, z up), metres
     /// [default: 0,0,0.3].
@@ -732,7 +732,7 @@ pub struct CaptureArgs {
     /// Only packets from this IPv4 source address.
     #[arg(long, value_name = "IPV4")]
     pub source: Option<std::net::Ipv4Addr>,
-    /// Azimuth in degrees at which frames are cut.
+    /// Azimuth in degrees at which sweeps are cut.
     #[arg(long, default_value_t = 0.0, value_name = "DEG", value_parser = finite)]
     pub cut_azimuth: f64,
     /// Emit points in the ROS frame (x forward, y left) instead of the Velodyne frame (y
@@ -774,8 +774,8 @@ pub struct DecodeArgs {
     pub output: PathBuf,
     /// Sweeps (rotations) to write, by index: `A..B` (B excluded), `A..` or `A` (`--frames`,
     /// the old name, still works).
-    #[arg(long = "sweeps", alias = "frames", value_parser = parse_frames, value_name = "A..B")]
-    pub frames: Option<(u64, u64)>,
+    #[arg(long = "sweeps", alias = "frames", value_parser = parse_sweeps, value_name = "A..B")]
+    pub sweeps: Option<(u64, u64)>,
     /// LAS intensity as the sensor's 0..255 (default: scaled to 16 bits, times 257).
     #[arg(long)]
     pub raw_intensity: bool,
@@ -795,18 +795,18 @@ pub struct Verbosity {
     pub verbose: bool,
 }
 
-fn parse_frames(s: &str) -> Result<(u64, u64), String> {
+fn parse_sweeps(s: &str) -> Result<(u64, u64), String> {
     let num = |t: &str| {
         t.trim()
             .parse::<u64>()
-            .map_err(|_| format!("'{t}' is not a frame number"))
+            .map_err(|_| format!("'{t}' is not a sweep number"))
     };
     match s.split_once("..") {
         Some((a, "")) => Ok((num(a)?, u64::MAX)),
         Some((a, b)) => {
             let (a, b) = (num(a)?, num(b)?);
             if b <= a {
-                return Err(format!("empty frame range {a}..{b}"));
+                return Err(format!("empty sweep range {a}..{b}"));
             }
             Ok((a, b))
         }
@@ -893,17 +893,62 @@ impl TryFrom<&CaptureArgs> for vlp16::Options {
     }
 }
 
+/// `--motion-compensation`'s values; `per-frame`, the old name of `per-sweep`, still works
+/// (hidden from the help).
+fn motion_compensation() -> clap::builder::PossibleValuesParser {
+    use clap::builder::PossibleValue;
+    let old = PossibleValue::new("per-frame").hide(true);
+    [
+        PossibleValue::new("per-point"),
+        PossibleValue::new("per-sweep"),
+        old,
+    ]
+    .into()
+}
+
 #[cfg(test)]
 mod tests {
     use super::*;
 
     #[test]
-    fn frame_ranges() {
-        assert_eq!(parse_frames("2..5"), Ok((2, 5)));
-        assert_eq!(parse_frames("7"), Ok((7, 8)));
-        assert_eq!(parse_frames("3.."), Ok((3, u64::MAX)));
-        assert!(parse_frames("5..2").is_err());
-        assert!(parse_frames("x").is_err());
+    fn per_frame_is_per_sweep() {
+        use clap::Parser;
+        let run = |value: &str| {
+            let args = [
+                "lidarfuse",
+                "process",
+                "c.pcap",
+                "-o",
+                "c.las",
+                "--motion-compensation",
+                value,
+            ];
+            match Cli::try_parse_from(args).map(|c| c.command) {
+                Ok(Command::Process(a)) => a.motion_compensation,
+                other => panic!("{value}: {:?}", other.err()),
+            }
+        };
+        assert_eq!(run("per-sweep").as_deref(), Some("per-sweep"));
+        assert_eq!(run("per-frame").as_deref(), Some("per-frame"));
+        assert!(Cli::try_parse_from([
+            "lidarfuse",
+            "process",
+            "c.pcap",
+            "-o",
+            "c.las",
+            "--motion-compensation",
+            "per-sweeps"
+        ])
+        .is_err());
+    }
+
+    #[test]
+    fn sweep_ranges() {
+        assert_eq!(parse_sweeps("2..5"), Ok((2, 5)));
+        assert_eq!(parse_sweeps("7"), Ok((7, 8)));
+        assert_eq!(parse_sweeps("3.."), Ok((3, u64::MAX)));
+        assert!(parse_sweeps("5..2").is_err());
+        assert!(parse_sweeps("x").is_err());
     }
 
     #[test]

@@ -7,7 +7,7 @@
 //! This crate is the `lidarfuse` command and, for library users, one dependency that re-exports
 //! the workspace's crates:
 //!
-//! * [`vlp16`]: zero-copy Velodyne capture decoding (pcap/pcapng, frames, absolute time).
+//! * [`vlp16`]: zero-copy Velodyne capture decoding (pcap/pcapng, sweeps, absolute time).
 //! * [`fusion`]: from points and a trajectory to a georeferenced cloud; the LAS/LAZ writer.
 //! * [`gnss`]: GNSS logs, coordinate systems, the Kalman filter and smoother, trajectories.
 //! * [`sim`]: the ground-truth simulator (scene, drive, VLP-16 packets, captures).

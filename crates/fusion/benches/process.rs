@@ -27,15 +27,15 @@ fn bench(c: &mut Criterion) {
         .fixes;
     let (traj, _) = gnss::estimate(&[fixes], &Default::default()).unwrap();
     let mut reader =
-        vlp16::FrameReader::open(&dir.join("capture.pcap"), &Default::default()).unwrap();
-    let mut frames = Vec::new();
-    while let Some(f) = reader.next_frame().unwrap() {
+        vlp16::SweepReader::open(&dir.join("capture.pcap"), &Default::default()).unwrap();
+    let mut sweeps = Vec::new();
+    while let Some(f) = reader.next_sweep().unwrap() {
         // Sweeps 20 s into the walk (moving at 1.2 m/s).
         if f.index >= 200 && f.index < 220 {
-            frames.push(f);
+            sweeps.push(f);
         }
     }
-    let points: u64 = frames.iter().map(|f| f.points.len() as u64).sum();
+    let points: u64 = sweeps.iter().map(|f| f.points.len() as u64).sum();
     let vertical = vlp16::Model::Vlp16.vertical_deg().to_vec();
     let placer = Placer::new(&traj, &PoseOptions::default(), &vertical, None);
     let encoder = Encoder::new(traj.knot_samples().next().unwrap().position_m);
@@ -44,7 +44,7 @@ fn bench(c: &mut Criterion) {
     g.throughput(Throughput::Elements(points));
     g.bench_function("place_and_encode", |b| {
         b.iter(|| {
-            frames
+            sweeps
                 .iter()
                 .map(|f| {
                     // As the pipeline does without cloud stages: records as points are placed.
@@ -58,7 +58,7 @@ fn bench(c: &mut Criterion) {
     g.bench_function("ground_tilt", |b| {
         let r = nalgebra::Rotation3::identity();
         b.iter(|| {
-            frames
+            sweeps
                 .iter()
                 .filter_map(|f| ground_tilt(&f.points, &r, &LevelOptions::default()))
                 .count()
@@ -76,7 +76,7 @@ fn bench(c: &mut Criterion) {
                 .unwrap(),
         ];
         b.iter(|| {
-            frames
+            sweeps
                 .iter()
                 .flat_map(|f| &f.points)
                 .filter(|p| PointTest::first_failed(&tests, p).is_none())
@@ -86,7 +86,7 @@ fn bench(c: &mut Criterion) {
     // As the first pass does for every sweep: the last of the 20, placed with the GNSS poses
     // and thinned to one point per 0.5 m cube, registered on a map of the 19 before.
     use nalgebra::Vector3;
-    let placed: Vec<(Vec<Vector3<f64>>, Vector3<f64>)> = frames
+    let placed: Vec<(Vec<Vector3<f64>>, Vector3<f64>)> = sweeps
         .iter()
         .map(|f| {
             let p = placer.place(f);
@@ -113,7 +113,7 @@ fn bench(c: &mut Criterion) {
     g.finish();
 
     let mut placed: Vec<OutPoint> = Vec::new();
-    for f in &frames {
+    for f in &sweeps {
         placer.place_each(f, |p| placed.push(*p));
     }
     let opts = LasOptions {

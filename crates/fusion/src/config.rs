@@ -84,7 +84,7 @@ pub struct TimeConfig {
 #[derive(Clone, Copy, Debug, PartialEq, Serialize, Deserialize)]
 #[serde(deny_unknown_fields, default)]
 pub struct PoseConfig {
-    /// `per-point` (motion compensation) or `per-frame` (olp's one pose per sweep).
+    /// `per-point` (motion compensation) or `per-sweep` (olp's one pose per sweep).
     pub motion: Motion,
     /// `track` (chords of the track), `velocity` (instantaneous) or `latest-fix` (olp).
     pub attitude: AttitudeSource,
@@ -130,12 +130,14 @@ impl Default for PoseConfig {
 #[serde(deny_unknown_fields, default)]
 pub struct RunConfig {
     /// Sweeps per chunk handed between threads (default 16; any value gives the same output).
-    pub chunk_frames: usize,
+    /// `chunk_frames`, its old name, still reads.
+    #[serde(alias = "chunk_frames")]
+    pub chunk_sweeps: usize,
 }
 
 impl Default for RunConfig {
     fn default() -> Self {
-        RunConfig { chunk_frames: 16 }
+        RunConfig { chunk_sweeps: 16 }
     }
 }
 
@@ -149,7 +151,7 @@ impl PipelineConfig {
         PipelineConfig {
             time: TimeConfig::default(),
             pose: PoseConfig {
-                motion: Motion::PerFrame,
+                motion: Motion::PerSweep,
                 attitude: AttitudeSource::LatestFix,
                 level: false,
                 estimator: false,
@@ -169,8 +171,13 @@ impl PipelineConfig {
     /// is not finite (TOML has `nan` and `inf`) is an error naming its key.
     ///
     /// ```
-    /// let c = lidarfuse_fusion::PipelineConfig::from_toml("[pose]\nmotion = \"per-frame\"\n", "x.toml".as_ref()).unwrap();
-    /// assert_eq!(c.pose.motion, lidarfuse_fusion::config::Motion::PerFrame);
+    /// let c = lidarfuse_fusion::PipelineConfig::from_toml("[pose]\nmotion = \"per-sweep\"\n", "x.toml".as_ref()).unwrap();
+    /// assert_eq!(c.pose.motion, lidarfuse_fusion::config::Motion::PerSweep);
+    /// // The old name still reads.
+    /// let old = lidarfuse_fusion::PipelineConfig::from_toml("[pose]\nmotion = \"per-frame\"\n", "x.toml".as_ref()).unwrap();
+    /// assert_eq!(old.pose.motion, lidarfuse_fusion::config::Motion::PerSweep);
+    /// let old = lidarfuse_fusion::PipelineConfig::from_toml("[run]\nchunk_frames = 3\n", "x.toml".as_ref()).unwrap();
+    /// assert_eq!(old.run.chunk_sweeps, 3);
     /// assert_eq!(c.stage.len(), 2, "stages not given keep the defaults");
     /// assert!(lidarfuse_fusion::PipelineConfig::from_toml("[pose]\nmotoin = 1\n", "x.toml".as_ref()).is_err());
     /// let e = lidarfuse_fusion::PipelineConfig::from_toml("[pose]\nlever_arm_m = [0.0, nan, 0.3]\n", "x.toml".as_ref());
@@ -265,7 +272,7 @@ const DEFAULT_TOML: &str = r#"# lidarfuse process configuration. Every key is op
 lidar_offset_s = 0.0
 
 [pose]
-# per-point (every point at the pose of its firing time) or per-frame (olp: one pose per sweep).
+# per-point (every point at the pose of its firing time) or per-sweep (olp: one pose per sweep).
 motion = "per-point"
 # Heading and pitch: track (chords of the track, low noise), velocity (instantaneous) or
 # latest-fix (olp: the fix at or before the sweep, heading from the fix before).
@@ -286,7 +293,7 @@ pitch_baseline_m = 10.0
 
 [run]
 # Sweeps per chunk handed between threads (any value gives the same output).
-chunk_frames = 16
+chunk_sweeps = 16
 
 [output]
 # LAS intensity: full16 (the sensor's 0..255 times 257, as LAS 1.4 asks) or raw (0..255).

@@ -51,11 +51,11 @@ pub enum Error {
         /// The largest distance of a fix from their median, kilometres.
         radius_km: f64,
     },
-    /// No frame of the capture falls inside the trajectory.
-    #[error("no time overlap: none of the capture's {frames} frames lies between the trajectory's start {start} and end {end} (check the GNSS logs belong to this capture, or give the LiDAR time offset)")]
+    /// No sweep of the capture falls inside the trajectory.
+    #[error("no time overlap: none of the capture's {sweeps} sweeps lies between the trajectory's start {start} and end {end} (check the GNSS logs belong to this capture, or give the LiDAR time offset)")]
     NoOverlap {
-        /// Frames in the capture.
-        frames: u64,
+        /// Sweeps in the capture.
+        sweeps: u64,
         /// Trajectory start, UTC.
         start: String,
         /// Trajectory end, UTC.

@@ -11,7 +11,7 @@
 //!   ([`GravityFactor`]), and a weak heading from the track ([`HeadingFactor`]).
 //!
 //! Long-term heading and position come from the GNSS (the odometry's translations, body
-//! frame, laid over the GNSS displacements), short-term rotation and roll/pitch from the
+//! sweep, laid over the GNSS displacements), short-term rotation and roll/pitch from the
 //! LiDAR. Each pose touches only its neighbours, so the normal equations are block
 //! tridiagonal: one forward and one backward pass solve them and, in the same recursion as a
 //! Rauch-Tung-Striebel smoother, give each pose's covariance. Hand-written on nalgebra's 6x6
@@ -72,7 +72,7 @@ pub struct RelativeFactor {
     pub rotation: Rotation3<f64>,
     /// Translation in `k`'s sensor frame, metres.
     pub translation_m: Vector3<f64>,
-    /// Information of the residual `[Log(rotationᵀ R_kᵀ R_{k+1}) (k + 1's frame), R_kᵀ (p_{k+1} -
+    /// Information of the residual `[Log(rotationᵀ R_kᵀ R_{k+1}) (k + 1's sweep), R_kᵀ (p_{k+1} -
     /// p_k) - translation_m]`, 1/rad² and 1/m².
     pub info: Matrix6<f64>,
 }

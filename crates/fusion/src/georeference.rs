@@ -12,7 +12,7 @@ use std::path::Path;
 use std::time::Instant;
 
 use gnss::{Fix, Trajectory};
-use vlp16::FrameReader;
+use vlp16::SweepReader;
 
 use crate::pipeline::Progress;
 pub use crate::run::{Georeferenced, Inputs};
@@ -114,7 +114,7 @@ fn flow(
         lap = Instant::now();
     };
     let open = || {
-        FrameReader::open(capture, capture_opts).map_err(|e| Error::Input {
+        SweepReader::open(capture, capture_opts).map_err(|e| Error::Input {
             message: e.to_string(),
         })
     };
@@ -191,7 +191,7 @@ fn flow(
         &reader,
         config.time.lidar_offset_s,
         &trajectory,
-        report.frames_outside,
+        report.sweeps_outside,
     );
     let verdict = crate::verdict::verdict(&las.by_second, &trajectory, fixes);
     Ok(Georeferenced {

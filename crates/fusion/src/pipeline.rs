@@ -60,11 +60,11 @@ pub struct StageReport {
 #[derive(Clone, Debug, Default, PartialEq, Serialize, Deserialize)]
 pub struct ProcessReport {
     /// Sweeps read.
-    pub frames: u64,
+    pub sweeps: u64,
     /// Sweeps dropped because the trajectory does not cover them (never placed at a stale pose).
-    pub frames_outside: u64,
+    pub sweeps_outside: u64,
     /// Sweeps dropped by stages (sweep selection).
-    pub frames_dropped: u64,
+    pub sweeps_dropped: u64,
     /// Points in the sweeps read.
     pub points_in: u64,
     /// Points in the sweeps outside the trajectory, of those the sensor-frame point tests
@@ -73,7 +73,7 @@ pub struct ProcessReport {
     /// Points without a pose (fired outside the trajectory in a sweep straddling its end).
     pub unposed: u64,
     /// Sweeps levelled against the ground.
-    pub frames_levelled: u64,
+    pub sweeps_levelled: u64,
     /// Points written.
     pub written: u64,
     /// The stages, in order.
@@ -91,8 +91,8 @@ pub struct ProcessReport {
     pub consistency: crate::consistency::Consistency,
 }
 
-/// Runs the pipeline: `frames` (a capture's sweeps, in order: a [`vlp16::FrameReader`], or
-/// any iterator of sweeps through [`crate::source::FromFrames`]) placed with the estimator's
+/// Runs the pipeline: `sweeps` (a capture's sweeps, in order: a [`vlp16::SweepReader`], or
+/// any iterator of sweeps through [`crate::source::FromSweeps`]) placed with the estimator's
 /// `poses` (else with `trajectory`, the track attitude and the ground) and written through
 /// `out`. `vertical_deg` is each laser's vertical angle (the LAS `vertical_angle_deg`).
 /// `progress` is called after each chunk.
@@ -100,7 +100,7 @@ pub struct ProcessReport {
 /// Sweeps wholly outside the trajectory are dropped and counted; if none overlaps it, the run
 /// is [`Error::NoOverlap`]. A decoding error stops the run with the decoder's message.
 pub fn process<S>(
-    frames: S,
+    sweeps: S,
     trajectory: &Trajectory,
     poses: Option<&PoseTrack>,
     config: &PipelineConfig,
@@ -139,7 +139,7 @@ where
     };
     let clock = LidarClock::new(config.time.lidar_offset_s);
     let span = (trajectory.start(), trajectory.end());
-    let chunk_frames = config.run.chunk_frames.max(1);
+    let chunk_sweeps = config.run.chunk_sweeps.max(1);
     let encoder = out.encoder();
     let mut tracker = crate::consistency::Tracker::default();
 
@@ -148,7 +148,7 @@ where
         let (enc_tx, enc_rx) = sync_channel::<Vec<Encoded>>(WRITE_QUEUE_CHUNKS);
         let tests = &tests;
         let decoder =
-            scope.spawn(move || decode(frames, clock, span, chunk_frames, tests, chunk_tx));
+            scope.spawn(move || decode(sweeps, clock, span, chunk_sweeps, tests, chunk_tx));
         let writer = scope.spawn(move || write(enc_rx, out));
         let mut result = Ok(());
         for read in chunk_rx.iter() {
@@ -159,12 +159,12 @@ where
                     break;
                 }
             };
-            report.frames += read.frames;
-            report.frames_outside += read.frames_outside;
+            report.sweeps += read.sweeps;
+            report.sweeps_outside += read.sweeps_outside;
             report.points_in += read.points_in;
             report.points_outside += read.points_outside;
             read.tested.add_to(&mut report.stages[..tests.len()]);
-            let last_time = read.chunk.frames.last().and_then(|f| f.last_time);
+            let last_time = read.chunk.sweeps.last().and_then(|f| f.last_time);
             let tested = tests.len();
             let encoded = match run_chunk(
                 read.chunk,
@@ -225,9 +225,9 @@ where
     for (r, s) in report.stages.iter_mut().zip(&stages) {
         r.marked = s.marked();
     }
-    if report.frames > 0 && report.frames_outside == report.frames {
+    if report.sweeps > 0 && report.sweeps_outside == report.sweeps {
         return Err(Error::NoOverlap {
-            frames: report.frames,
+            sweeps: report.sweeps,
             start: span.0.to_utc().to_string(),
             end: span.1.to_utc().to_string(),
         });
@@ -264,8 +264,8 @@ fn check_order(stages: &[Box<dyn Stage>]) -> Result<()> {
 /// A chunk as the decode thread hands it over, with the counts of what it dropped.
 struct Read {
     chunk: Chunk,
-    frames: u64,
-    frames_outside: u64,
+    sweeps: u64,
+    sweeps_outside: u64,
     points_in: u64,
     points_outside: u64,
     /// What the leading per-point stages did to its sweeps.
@@ -276,10 +276,10 @@ struct Read {
 /// shifted by the LiDAR time offset, those outside the trajectory dropped, grouped into
 /// chunks. Returns its busy time.
 fn decode<S>(
-    mut frames: S,
+    mut sweeps: S,
     clock: LidarClock,
     (start, end): (GpsTime, GpsTime),
-    chunk_frames: usize,
+    chunk_sweeps: usize,
     tests: &[PointTest],
     tx: SyncSender<Result<Read>>,
 ) -> Duration
@@ -290,8 +290,8 @@ where
     let mut t0 = Instant::now();
     let new_read = || Read {
         chunk: Chunk::default(),
-        frames: 0,
-        frames_outside: 0,
+        sweeps: 0,
+        sweeps_outside: 0,
         points_in: 0,
         points_outside: 0,
         tested: Tested::new(tests.len()),
@@ -307,12 +307,12 @@ where
     };
     loop {
         let next = if tests.is_empty() {
-            frames.next_sweep(&mut |_| true)
+            sweeps.next_sweep(&mut |_| true)
         } else {
-            frames.next_sweep(&mut |p| tested.test(tests, p, clock))
+            sweeps.next_sweep(&mut |p| tested.test(tests, p, clock))
         };
-        let Some(frame) = next else { break };
-        let mut frame = match frame {
+        let Some(sweep) = next else { break };
+        let mut sweep = match sweep {
             Ok(f) => f,
             Err(e) => {
                 let _ = tx.send(Err(Error::Input {
@@ -321,19 +321,19 @@ where
                 return busy;
             }
         };
-        clock.sweep(&mut frame);
-        read.frames += 1;
-        read.points_in += frame.points.len() as u64;
-        let (Some(first), Some(last)) = (frame.first_time, frame.last_time) else {
+        clock.sweep(&mut sweep);
+        read.sweeps += 1;
+        read.points_in += sweep.points.len() as u64;
+        let (Some(first), Some(last)) = (sweep.first_time, sweep.last_time) else {
             continue;
         };
         if last < start || first > end {
-            read.frames_outside += 1;
-            read.points_outside += frame.points.len() as u64;
+            read.sweeps_outside += 1;
+            read.points_outside += sweep.points.len() as u64;
             continue;
         }
-        read.chunk.frames.push(frame);
-        if read.chunk.frames.len() >= chunk_frames {
+        read.chunk.sweeps.push(sweep);
+        if read.chunk.sweeps.len() >= chunk_sweeps {
             hand_over(&mut read, &mut tested);
             busy += t0.elapsed();
             if tx
@@ -367,7 +367,7 @@ fn run_chunk(
         .iter()
         .position(|s| s.frame() == StageFrame::Cloud)
         .unwrap_or(stages.len());
-    let frames_before = chunk.frames.len();
+    let sweeps_before = chunk.sweeps.len();
     run_stages(
         &mut chunk,
         stages,
@@ -375,12 +375,12 @@ fn run_chunk(
         Chunk::sensor_points,
         report,
     );
-    report.frames_dropped += (frames_before - chunk.frames.len()) as u64;
+    report.sweeps_dropped += (sweeps_before - chunk.sweeps.len()) as u64;
     let t = Instant::now();
     if split == stages.len() {
         // No cloud stage: each sweep is encoded as soon as it is placed, while it is in cache.
         let done: Vec<_> = chunk
-            .frames
+            .sweeps
             .par_iter()
             .map(|f| {
                 let mut records = Encoded::with_capacity(f.points.len());
@@ -411,26 +411,26 @@ fn run_chunk(
         let mut samples = Vec::new();
         for (placed, e, sample) in done {
             report.unposed += placed.unposed;
-            report.frames_levelled += u64::from(placed.tilt.is_some());
+            report.sweeps_levelled += u64::from(placed.tilt.is_some());
             out.push(e.map_err(|message| Error::Input { message })?);
             samples.extend(sample);
         }
         tracker.add_all(samples);
         return Ok(out);
     }
-    chunk.placed = chunk.frames.par_iter().map(|f| placer.place(f)).collect();
+    chunk.placed = chunk.sweeps.par_iter().map(|f| placer.place(f)).collect();
     let samples = chunk
-        .frames
+        .sweeps
         .iter()
         .zip(&chunk.placed)
         .filter_map(|(f, p)| Sample::of_placed(f.first_time?, f.last_time?, p))
         .collect();
     tracker.add_all(samples);
-    chunk.frames.clear();
+    chunk.sweeps.clear();
     report.place_seconds += t.elapsed().as_secs_f64();
     for p in &chunk.placed {
         report.unposed += p.unposed;
-        report.frames_levelled += u64::from(p.tilt.is_some());
+        report.sweeps_levelled += u64::from(p.tilt.is_some());
     }
     let all = stages.len();
     run_stages(&mut chunk, stages, split..all, Chunk::placed_points, report);

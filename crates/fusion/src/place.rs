@@ -11,7 +11,7 @@
 
 use gnss::{Sample, Trajectory};
 use timebase::GpsTime;
-use vlp16::Frame;
+use vlp16::Sweep;
 
 use crate::attitude::{ChordOptions, TrackAttitude};
 use crate::level::{ground_tilt, LevelOptions, Tilt};
@@ -54,13 +54,13 @@ struct Hint {
 }
 
 impl SweepPoses {
-    fn new(frame: &Frame, step_ns: i64, mut pose: impl FnMut(GpsTime) -> Option<Pose>) -> Self {
+    fn new(sweep: &Sweep, step_ns: i64, mut pose: impl FnMut(GpsTime) -> Option<Pose>) -> Self {
         let mut s = SweepPoses {
             t0_ns: 0,
             per_ns: 1.0 / step_ns as f64,
             intervals: Vec::new(),
         };
-        if let (Some(a), Some(b)) = (frame.first_time, frame.last_time) {
+        if let (Some(a), Some(b)) = (sweep.first_time, sweep.last_time) {
             let n = (b.as_nanos() - a.as_nanos()).max(0) / step_ns + 2;
             if n <= MAX_POSE_KNOTS {
                 s.t0_ns = a.as_nanos();
@@ -121,8 +121,10 @@ pub enum Motion {
     /// The pose at each point's firing time.
     #[default]
     PerPoint,
-    /// One pose per sweep, at its first firing (olp's method, for comparison).
-    PerFrame,
+    /// One pose per sweep, at its first firing (olp's method, for comparison); `per-frame`,
+    /// its old name, still reads.
+    #[serde(alias = "per-frame")]
+    PerSweep,
 }
 
 /// Where the vehicle's heading and pitch come from.
@@ -286,9 +288,9 @@ impl<'a> Placer<'a> {
     }
 
     /// Places one sweep's (sensor-frame) points.
-    pub fn place(&self, frame: &Frame) -> Placed {
-        let mut points = Vec::with_capacity(frame.points.len());
-        let mut out = self.place_each(frame, |p| points.push(*p));
+    pub fn place(&self, sweep: &Sweep) -> Placed {
+        let mut points = Vec::with_capacity(sweep.points.len());
+        let mut out = self.place_each(sweep, |p| points.push(*p));
         out.points = points;
         out
     }
@@ -296,7 +298,7 @@ impl<'a> Placer<'a> {
     /// Places one sweep's points and hands each to `emit` in firing order, instead of
     /// collecting them (the returned [`Placed`] has no points): a sweep with no stage after
     /// placing goes straight into records.
-    pub fn place_each(&self, frame: &Frame, mut emit: impl FnMut(&OutPoint)) -> Placed {
+    pub fn place_each(&self, sweep: &Sweep, mut emit: impl FnMut(&OutPoint)) -> Placed {
         let mut out = Placed::default();
         let ext = &self.opts.extrinsics;
         let [roll_b, pitch_b, yaw_b] = ext.boresight_deg.map(f64::to_radians);
@@ -306,16 +308,16 @@ impl<'a> Placer<'a> {
             None => self
                 .opts
                 .level
-                .and_then(|o| ground_tilt(&frame.points, &boresight, &o)),
+                .and_then(|o| ground_tilt(&sweep.points, &boresight, &o)),
         };
         // The ground to classify: the estimator's first pass fitted it, or the levelling did;
         // else a fit of its own.
         let ground = self.classify_ground.and_then(|o| {
             let fit = match (self.poses, out.tilt) {
-                (Some(track), _) => track.ground_of(frame.index),
+                (Some(track), _) => track.ground_of(sweep.index),
                 (None, Some(t)) => Some(t),
                 (None, None) if self.opts.level.is_none() => {
-                    ground_tilt(&frame.points, &boresight, &o)
+                    ground_tilt(&sweep.points, &boresight, &o)
                 }
                 (None, None) => None,
             };
@@ -326,30 +328,30 @@ impl<'a> Placer<'a> {
             Some(track) => track.pose_at(t),
             None => self.prior_pose(cursor, t, out.tilt.as_ref()),
         };
-        let frame_pose = match (self.opts.motion, frame.first_time) {
-            (Motion::PerFrame, Some(t)) => {
+        let sweep_pose = match (self.opts.motion, sweep.first_time) {
+            (Motion::PerSweep, Some(t)) => {
                 let t = t.max(self.trajectory.start());
                 match pose_at(&mut cursor, t) {
                     Some(p) => Some(p),
                     None => {
-                        out.unposed = frame.points.len() as u64;
+                        out.unposed = sweep.points.len() as u64;
                         return out;
                     }
                 }
             }
             _ => None,
         };
-        let poses = frame_pose
+        let poses = sweep_pose
             .is_none()
-            .then(|| SweepPoses::new(frame, POSE_STEP_NS, |t| pose_at(&mut cursor, t)));
+            .then(|| SweepPoses::new(sweep, POSE_STEP_NS, |t| pose_at(&mut cursor, t)));
         // A sensor mounted level needs no turn into the vehicle frame to classify.
         let level_mount = boresight == nalgebra::Rotation3::identity();
         let mut cached: Option<(i64, Pose)> = None;
         let mut hint = Hint::default();
-        for p in &frame.points {
+        for p in &sweep.points {
             // Interpolated; exact by firing sequence at the trajectory's ends.
             let interpolated = || poses.as_ref().and_then(|s| s.at(p.time, &mut hint));
-            let pose = frame_pose
+            let pose = sweep_pose
                 .or_else(interpolated)
                 .or_else(|| sequence_pose(&mut cached, p.time, || pose_at(&mut cursor, p.time)));
             let Some(pose) = pose else {
@@ -388,7 +390,7 @@ impl<'a> Placer<'a> {
                 number_of_returns: p.ret.count(),
                 laser_id: p.laser_id,
                 vertical_angle_deg,
-                sweep: frame.index,
+                sweep: sweep.index,
                 classification,
             });
         }
@@ -415,12 +417,12 @@ mod tests {
             let hpr = [s, 0.05 * (3.0 * s).sin(), 0.01 * (7.0 * s).cos()];
             Some(Pose::new(at, hpr, 0.9996, &ext))
         };
-        let frame = Frame {
+        let sweep = Sweep {
             first_time: Some(GpsTime::from_nanos(t0)),
             last_time: Some(GpsTime::from_nanos(t0 + 99_999_000)),
             ..Default::default()
         };
-        let poses = SweepPoses::new(&frame, POSE_STEP_NS, exact);
+        let poses = SweepPoses::new(&sweep, POSE_STEP_NS, exact);
         let mut worst: f64 = 0.0;
         let mut hint = Hint::default();
         let times: Vec<GpsTime> = (0..2000)
@@ -439,7 +441,7 @@ mod tests {
             assert_eq!(poses.at(t, &mut hint), fresh);
         }
         assert!(poses.at(GpsTime::from_nanos(t0 - 1), &mut hint).is_none());
-        let holed = SweepPoses::new(&frame, POSE_STEP_NS, |t| {
+        let holed = SweepPoses::new(&sweep, POSE_STEP_NS, |t| {
             (t.as_nanos() < t0 + 50_000_000).then(|| exact(t)).flatten()
         });
         let mut hint = Hint::default();

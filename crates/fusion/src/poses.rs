@@ -20,7 +20,7 @@ use rayon::prelude::*;
 use rustc_hash::FxHashSet;
 use serde::{Deserialize, Serialize};
 use timebase::GpsTime;
-use vlp16::Frame;
+use vlp16::Sweep;
 
 use crate::config::PipelineConfig;
 use crate::estimator::{
@@ -211,11 +211,11 @@ fn unscaled(p: &Pose) -> (Rotation3<f64>, Vector3<f64>) {
     (Rotation3::from_matrix(&u), Vector3::from(p.origin_m))
 }
 
-/// Runs the first pass over `frames` and solves the chain: the pose track every point is then
+/// Runs the first pass over `sweeps` and solves the chain: the pose track every point is then
 /// placed with. `trajectory` is the GNSS estimate, `config` the run's (time offset,
 /// extrinsics, levelling).
 pub fn estimate_poses<S>(
-    frames: S,
+    sweeps: S,
     trajectory: &Trajectory,
     config: &PipelineConfig,
 ) -> Result<(PoseTrack, PoseReport)>
@@ -233,21 +233,21 @@ where
         .knot_samples()
         .next()
         .map_or([0.0; 3], |s| s.position_m);
-    let prepare = |frame: &Frame| -> Option<Prepared> {
-        let (a, b) = (frame.first_time?, frame.last_time?);
+    let prepare = |sweep: &Sweep| -> Option<Prepared> {
+        let (a, b) = (sweep.first_time?, sweep.last_time?);
         if b < span.0 || a > span.1 {
             return None;
         }
         let mid = GpsTime::from_nanos(a.as_nanos() + (b.as_nanos() - a.as_nanos()) / 2);
-        let tilt = ground_tilt(&frame.points, &boresight, &level);
+        let tilt = ground_tilt(&sweep.points, &boresight, &level);
         let seed = placer.prior_pose(&mut trajectory.cursor(), mid, tilt.as_ref())?;
         let [r0, r1] = RANGE_M.map(|r| r * r);
         // Sized for the sweep up front: grown from empty, rehashing was a tenth of the pass.
         let set =
-            || FxHashSet::with_capacity_and_hasher(frame.points.len() / 2, Default::default());
+            || FxHashSet::with_capacity_and_hasher(sweep.points.len() / 2, Default::default());
         let (mut seen, mut coarse) = (set(), set());
         let (mut points, mut rest) = (Vec::new(), Vec::new());
-        for p in &frame.points {
+        for p in &sweep.points {
             let v = Vector3::new(f64::from(p.x_m), f64::from(p.y_m), f64::from(p.z_m));
             let r2 = v.x * v.x + v.y * v.y;
             if !(r0..=r1).contains(&r2) || !seen.insert(VoxelKey::of(v.into(), THIN_CUBE_M)) {
@@ -263,7 +263,7 @@ where
         let registered = points.len();
         points.append(&mut rest);
         Some(Prepared {
-            sweep: frame.index,
+            sweep: sweep.index,
             mid,
             seed,
             tilt,
@@ -274,9 +274,9 @@ where
     };
     let mut chain = Chain::new(origin);
     std::thread::scope(|scope| -> Result<()> {
-        let (tx, rx) = sync_channel::<vlp16::Result<Vec<Frame>>>(2);
+        let (tx, rx) = sync_channel::<vlp16::Result<Vec<Sweep>>>(2);
         scope.spawn(move || {
-            let mut frames = frames;
+            let mut sweeps = sweeps;
             let mut count = 0u32;
             let mut keep = |_: &vlp16::Point| {
                 count = count.wrapping_add(1);
@@ -285,7 +285,7 @@ where
             loop {
                 let mut batch = Vec::with_capacity(BATCH);
                 while batch.len() < BATCH {
-                    match frames.next_sweep(&mut keep) {
+                    match sweeps.next_sweep(&mut keep) {
                         Some(Ok(mut f)) => {
                             clock.sweep(&mut f);
                             batch.push(f);

@@ -285,7 +285,7 @@ fn figures(inputs: &Inputs<'_>, run: &Georeferenced) -> Vec<(String, String)> {
             ),
         ),
         ("LiDAR time from".into(), ts.lidar_time_source.clone()),
-        ("sweeps read".into(), r.frames.to_string()),
+        ("sweeps read".into(), r.sweeps.to_string()),
         (
             "points in / written".into(),
             format!("{} / {}", r.points_in, r.written),

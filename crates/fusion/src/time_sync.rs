@@ -5,7 +5,7 @@
 use gnss::Trajectory;
 use serde::Serialize;
 use timebase::GpsTime;
-use vlp16::{Frame, FrameReader, Point};
+use vlp16::{Point, Sweep, SweepReader};
 
 /// The LiDAR's clock on the trajectory's time base: GPS time of a LiDAR point plus a fixed
 /// offset, whole nanoseconds.
@@ -43,13 +43,13 @@ impl LidarClock {
     }
 
     /// Moves a sweep's times (its span and every point's) onto the trajectory's time base.
-    pub(crate) fn sweep(self, frame: &mut Frame) {
+    pub(crate) fn sweep(self, sweep: &mut Sweep) {
         if self.is_identity() {
             return;
         }
-        frame.first_time = frame.first_time.map(|t| self.time(t));
-        frame.last_time = frame.last_time.map(|t| self.time(t));
-        for p in &mut frame.points {
+        sweep.first_time = sweep.first_time.map(|t| self.time(t));
+        sweep.last_time = sweep.last_time.map(|t| self.time(t));
+        for p in &mut sweep.points {
             p.time = self.time(p.time);
         }
     }
@@ -77,18 +77,18 @@ pub struct TimeSync {
     /// Seconds both cover, after the offset.
     pub overlap_s: Option<f64>,
     /// Sweeps outside the trajectory (not placed).
-    pub frames_outside: u64,
+    pub sweeps_outside: u64,
 }
 
 impl TimeSync {
     /// How `reader`'s capture and `trajectory` were put on one time base with `offset_s`
-    /// seconds added to the LiDAR's times (reported as configured); `frames_outside` sweeps
+    /// seconds added to the LiDAR's times (reported as configured); `sweeps_outside` sweeps
     /// fell outside the trajectory.
     pub(crate) fn measure(
-        reader: &FrameReader<'_>,
+        reader: &SweepReader<'_>,
         offset_s: f64,
         trajectory: &Trajectory,
-        frames_outside: u64,
+        sweeps_outside: u64,
     ) -> TimeSync {
         let clock = LidarClock::new(offset_s);
         let span = reader.time_span();
@@ -108,7 +108,7 @@ impl TimeSync {
             trajectory_start_utc: utc(trajectory.start()),
             trajectory_end_utc: utc(trajectory.end()),
             overlap_s,
-            frames_outside,
+            sweeps_outside,
         }
     }
 }
@@ -121,7 +121,7 @@ mod tests {
     #[test]
     fn offsets_move_sweeps_and_points() {
         let t = GpsTime::from_nanos(1_000_000_000_000);
-        let mut f = Frame {
+        let mut f = Sweep {
             first_time: Some(t),
             last_time: Some(t),
             points: vec![Point {

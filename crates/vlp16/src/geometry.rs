@@ -179,7 +179,7 @@ impl Geometry {
     /// `packet_time` is the absolute time of the packet's timestamp; `next_azimuth_cdeg` is the
     /// first block azimuth of the next packet when it directly follows this one. `block_start`
     /// receives, for each block, the index in `out` of its first point, so callers can split
-    /// frames between blocks. Channels with distance 0 (no return) are skipped; in dual return
+    /// sweeps between blocks. Channels with distance 0 (no return) are skipped; in dual return
     /// mode a strongest echo equal to the last echo is emitted once, flagged identical.
     ///
     /// ```
@@ -235,7 +235,7 @@ impl Geometry {
     /// As [`Geometry::decode`], appending only the points `keep` accepts: a filter run while
     /// each point is in a register instead of as a pass over the sweep after. `block_last` is
     /// each block's last return time, kept or not (`None` for a block without returns), so
-    /// that a frame's time span does not depend on the filter. Example: [`Geometry::decode`].
+    /// that a sweep's time span does not depend on the filter. Example: [`Geometry::decode`].
     #[allow(clippy::too_many_arguments)]
     #[inline]
     pub fn decode_keeping(

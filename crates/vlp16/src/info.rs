@@ -5,18 +5,18 @@ use std::path::Path;
 use crate::capture::Container;
 use crate::clock::TimeSource;
 use crate::error::Result;
-use crate::reader::{Detection, FrameReader, Options, PositionSummary, Stats};
+use crate::reader::{Detection, Options, PositionSummary, Stats, SweepReader};
 
-/// Frame counts.
+/// Sweep counts.
 #[derive(Clone, Copy, Debug, Default, PartialEq, serde::Serialize)]
-pub struct FrameCounts {
-    /// All frames.
+pub struct SweepCounts {
+    /// All sweeps.
     pub total: u64,
-    /// Frames that began and ended at the cut angle without loss.
+    /// Sweeps that began and ended at the cut angle without loss.
     pub complete: u64,
     /// The others (first, last, or with lost packets).
     pub partial: u64,
-    /// Mean points per complete frame.
+    /// Mean points per complete sweep.
     pub mean_points_complete: f64,
 }
 
@@ -50,8 +50,8 @@ pub struct Info {
     pub detection: Detection,
     /// Rotation rate, revolutions per minute.
     pub rpm: Option<f64>,
-    /// Frame counts.
-    pub frames: FrameCounts,
+    /// Sweep counts.
+    pub sweeps: SweepCounts,
     /// Points decoded.
     pub points: u64,
     /// Time.
@@ -87,7 +87,7 @@ pub struct TopicInfo {
     pub decoded: bool,
 }
 
-/// Decodes the whole capture at `path` and summarises it, holding one frame at a time.
+/// Decodes the whole capture at `path` and summarises it, holding one sweep at a time.
 ///
 /// ```
 /// # let path = std::path::Path::new(concat!(env!("CARGO_MANIFEST_DIR"),
@@ -98,20 +98,20 @@ pub struct TopicInfo {
 /// assert_eq!(info.positions.pps_counts[2], 57); // all locked
 /// ```
 pub fn info(path: &Path, options: &Options) -> Result<Info> {
-    let mut reader = FrameReader::open(path, options)?;
-    let mut frames = FrameCounts::default();
+    let mut reader = SweepReader::open(path, options)?;
+    let mut sweeps = SweepCounts::default();
     let mut complete_points = 0u64;
-    while let Some(f) = reader.next_frame()? {
-        frames.total += 1;
+    while let Some(f) = reader.next_sweep()? {
+        sweeps.total += 1;
         if f.complete {
-            frames.complete += 1;
+            sweeps.complete += 1;
             complete_points += f.points.len() as u64;
         } else {
-            frames.partial += 1;
+            sweeps.partial += 1;
         }
     }
-    if frames.complete > 0 {
-        frames.mean_points_complete = complete_points as f64 / frames.complete as f64;
+    if sweeps.complete > 0 {
+        sweeps.mean_points_complete = complete_points as f64 / sweeps.complete as f64;
     }
     let stats = reader.stats();
     let span = reader.time_span();
@@ -137,7 +137,7 @@ pub fn info(path: &Path, options: &Options) -> Result<Info> {
         path: path.display().to_string(),
         detection: reader.detection().clone(),
         rpm: reader.rpm(),
-        frames,
+        sweeps,
         points: stats.points,
         time: TimeInfo {
             source: reader.time_source(),

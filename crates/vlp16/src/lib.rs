@@ -18,24 +18,24 @@
 //! # Layers
 //!
 //! [`capture`] (pcap/pcapng to UDP datagrams) → [`raw`] (packet views) → [`Geometry`]
-//! (points) → [`FrameSplitter`] (rotations), tied together by [`FrameReader`].
+//! (points) → [`SweepSplitter`] (rotations), tied together by [`SweepReader`].
 //!
 //! ```
 //! # fn main() -> Result<(), lidarfuse_vlp16::Error> {
 //! # let path = std::path::Path::new(concat!(env!("CARGO_MANIFEST_DIR"),
 //! #     "/../../../shared/data/real/mrpt-velodyne/sample_velodyne_vlp16_gps.pcap"));
 //! # if !path.exists() { return Ok(()); }
-//! let mut reader = lidarfuse_vlp16::FrameReader::open(path, &lidarfuse_vlp16::Options::default())?;
-//! let mut frames = 0;
-//! while let Some(frame) = reader.next_frame()? {
-//!     frames += 1;
-//!     for p in &frame.points {
+//! let mut reader = lidarfuse_vlp16::SweepReader::open(path, &lidarfuse_vlp16::Options::default())?;
+//! let mut sweeps = 0;
+//! while let Some(sweep) = reader.next_sweep()? {
+//!     sweeps += 1;
+//!     for p in &sweep.points {
 //!         assert!(p.x_m.is_finite());
 //!     }
 //! }
 //! assert_eq!(reader.detection().model, lidarfuse_vlp16::Model::Vlp16);
 //! assert_eq!(reader.time_source(), lidarfuse_vlp16::clock::TimeSource::GpsPps);
-//! assert_eq!(frames, 5);
+//! assert_eq!(sweeps, 5);
 //! # Ok(()) }
 //! ```
 
@@ -43,7 +43,6 @@ pub mod calibration;
 pub mod capture;
 pub mod clock;
 mod error;
-pub mod frame;
 pub mod geometry;
 mod info;
 pub mod live;
@@ -52,12 +51,13 @@ pub mod nmea;
 mod point;
 pub mod raw;
 mod reader;
+pub mod sweep;
 
 pub use calibration::{Calibration, LaserCalibration};
 pub use error::{Error, PacketError, Result};
-pub use frame::{Frame, FrameSplitter};
 pub use geometry::Geometry;
-pub use info::{info, FrameCounts, Info, TimeInfo, TopicInfo};
+pub use info::{info, Info, SweepCounts, TimeInfo, TopicInfo};
 pub use model::Model;
 pub use point::{Point, ReturnInfo, SensorFrame};
-pub use reader::{Detection, FrameReader, Options, PositionSummary, Stats, PRESCAN_DATAGRAMS};
+pub use reader::{Detection, Options, PositionSummary, Stats, SweepReader, PRESCAN_DATAGRAMS};
+pub use sweep::{Sweep, SweepSplitter};

@@ -59,7 +59,7 @@ impl Model {
     /// Every supported model.
     pub const ALL: [Model; 4] = [Model::Vlp16, Model::PuckHiRes, Model::Hdl32e, Model::Vlp32c];
 
-    /// The model a product-id byte names; 0x21 is HDL-32E here ([`crate::FrameReader`] tells the
+    /// The model a product-id byte names; 0x21 is HDL-32E here ([`crate::SweepReader`] tells the
     /// early-firmware VLP-16 that also reports it apart by its packet timing).
     ///
     /// ```

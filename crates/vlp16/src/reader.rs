@@ -1,8 +1,8 @@
-//! The capture decoder: datagrams in, frames of points with absolute times out.
+//! The capture decoder: datagrams in, sweeps of points with absolute times out.
 //!
-//! [`FrameReader`] reads a capture twice: a short first look (the first
+//! [`SweepReader`] reads a capture twice: a short first look (the first
 //! [`PRESCAN_DATAGRAMS`] datagrams) detects the model and return mode and finds the time
-//! anchor, then the stream is decoded from the start. Memory stays bounded by one frame.
+//! anchor, then the stream is decoded from the start. Memory stays bounded by one sweep.
 
 use std::net::Ipv4Addr;
 use std::path::{Path, PathBuf};
@@ -13,12 +13,12 @@ use crate::calibration::Calibration;
 use crate::capture::{ContainerStats, Datagram, PacketReader};
 use crate::clock::{Clock, ClockEvidence, TimeAnchor, TimeSource};
 use crate::error::{Error, Result};
-use crate::frame::{Frame, FrameSplitter};
 use crate::geometry::Geometry;
 use crate::nmea::{self, Rmc, Sentence};
 use crate::point::Point;
 use crate::point::SensorFrame;
 use crate::raw::{layout, DataPacket, PositionPacket, PpsStatus, ReturnMode};
+use crate::sweep::{Sweep, SweepSplitter};
 use crate::Model;
 
 /// How many datagrams the first look reads at most.
@@ -46,7 +46,7 @@ pub struct Options {
     pub calibration_xml: Option<PathBuf>,
     /// Axes of the output points (default: the Velodyne manual's frame).
     pub frame: SensorFrame,
-    /// Azimuth at which frames are cut, 0.01 degree (default 0).
+    /// Azimuth at which sweeps are cut, 0.01 degree (default 0).
     pub cut_azimuth_cdeg: u16,
     /// How to find absolute time (default: the best source the capture offers).
     pub time: TimeAnchor,
@@ -247,8 +247,8 @@ pub struct PositionSummary {
     pub with_imu: u64,
 }
 
-/// Decodes a capture frame by frame.
-pub struct FrameReader<'a> {
+/// Decodes a capture sweep by sweep.
+pub struct SweepReader<'a> {
     reader: PacketReader<'a>,
     dec: Decoder,
 }
@@ -259,11 +259,11 @@ struct Decoder {
     geometry: Geometry,
     detection: Detection,
     clock: Clock,
-    splitter: FrameSplitter,
+    splitter: SweepSplitter,
     stats: Stats,
     positions: PositionSummary,
     pending: Option<Pending>,
-    ready: std::collections::VecDeque<Frame>,
+    ready: std::collections::VecDeque<Sweep>,
     finished: bool,
     host_offset: Vec<i64>,
     first_time: Option<GpsTime>,
@@ -280,20 +280,20 @@ struct Pending {
     time: GpsTime,
 }
 
-impl<'a> FrameReader<'a> {
+impl<'a> SweepReader<'a> {
     /// Opens a capture file.
-    pub fn open(path: &Path, options: &Options) -> Result<FrameReader<'static>> {
+    pub fn open(path: &Path, options: &Options) -> Result<SweepReader<'static>> {
         let open =
             || PacketReader::open_topic(path, options.lidar_topic.as_deref(), options.data_port);
         let (options, detection, clock) = look(options, open)?;
-        FrameReader::with(open()?, &options, detection, clock)
+        SweepReader::with(open()?, &options, detection, clock)
     }
 
     /// Decodes a capture held in memory (`name` labels errors).
     pub fn from_slice(name: impl AsRef<Path>, data: &'a [u8], options: &Options) -> Result<Self> {
         let (options, detection, clock) =
             look(options, || PacketReader::from_slice(name.as_ref(), data))?;
-        FrameReader::with(
+        SweepReader::with(
             PacketReader::from_slice(name, data)?,
             &options,
             detection,
@@ -311,14 +311,14 @@ impl<'a> FrameReader<'a> {
             Some(p) => Calibration::from_veloview_xml(detection.model, p)?,
             None => Calibration::factory(detection.model),
         };
-        Ok(FrameReader {
+        Ok(SweepReader {
             reader,
             dec: Decoder {
                 options: options.clone(),
                 geometry: Geometry::new(&calibration, options.frame),
                 detection,
                 clock,
-                splitter: FrameSplitter::new(options.cut_azimuth_cdeg),
+                splitter: SweepSplitter::new(options.cut_azimuth_cdeg),
                 stats: Stats::default(),
                 positions: PositionSummary::default(),
                 pending: None,
@@ -402,18 +402,18 @@ impl<'a> FrameReader<'a> {
 
     /// From now on, decodes the points of only those data packets whose time (GPS, the
     /// sensor's synchronised clock) falls inside one of `windows`; the others still cut and
-    /// time frames (`first_time`, `last_time`, `packets`) but add no points, at a fraction of
+    /// time sweeps (`first_time`, `last_time`, `packets`) but add no points, at a fraction of
     /// the cost. For a first pass that needs a few sweeps of a long capture.
     ///
     /// ```no_run
     /// # fn main() -> lidarfuse_vlp16::Result<()> {
     /// use timebase::GpsTime;
-    /// let mut reader = lidarfuse_vlp16::FrameReader::open("capture.pcap".as_ref(), &Default::default())?;
+    /// let mut reader = lidarfuse_vlp16::SweepReader::open("capture.pcap".as_ref(), &Default::default())?;
     /// let t = GpsTime::from_nanos(1_255_113_700_000_000_000);
     /// reader.decode_only(vec![(t, t.add_nanos(200_000_000))]);
-    /// while let Some(frame) = reader.next_frame()? {
+    /// while let Some(sweep) = reader.next_sweep()? {
     ///     // Only the sweeps around t have points.
-    ///     let _ = frame.points.len();
+    ///     let _ = sweep.points.len();
     /// }
     /// # Ok(())
     /// # }
@@ -430,37 +430,37 @@ impl<'a> FrameReader<'a> {
         self.dec.wanted = merged;
     }
 
-    /// The next frame, or `None` after the last one.
-    pub fn next_frame(&mut self) -> Result<Option<Frame>> {
-        self.next_frame_keeping(&mut |_| true)
+    /// The next sweep, or `None` after the last one.
+    pub fn next_sweep(&mut self) -> Result<Option<Sweep>> {
+        self.next_sweep_keeping(&mut |_| true)
     }
 
-    /// The next frame with only the points `keep` accepts, tested as they are decoded (see
+    /// The next sweep with only the points `keep` accepts, tested as they are decoded (see
     /// [`Geometry::decode_keeping`](crate::Geometry::decode_keeping)): a crop or range
-    /// limit without a second pass over each sweep. Frames are decoded a packet ahead, so a
-    /// call may test points of the frame after the one it returns: pass the same test on
+    /// limit without a second pass over each sweep. Sweeps are decoded a packet ahead, so a
+    /// call may test points of the sweep after the one it returns: pass the same test on
     /// every call. [`Stats::points`] counts the points decoded, kept or not.
     ///
     /// ```no_run
     /// # fn main() -> lidarfuse_vlp16::Result<()> {
     /// let path = std::path::Path::new("capture.pcap");
-    /// let mut reader = lidarfuse_vlp16::FrameReader::open(path, &Default::default())?;
+    /// let mut reader = lidarfuse_vlp16::SweepReader::open(path, &Default::default())?;
     /// let mut near = 0u64;
     /// let mut beyond_2m = |p: &lidarfuse_vlp16::Point| {
     ///     let far = p.x_m * p.x_m + p.y_m * p.y_m + p.z_m * p.z_m > 4.0;
     ///     near += u64::from(!far);
     ///     far
     /// };
-    /// while let Some(frame) = reader.next_frame_keeping(&mut beyond_2m)? {
-    ///     let _ = frame.points.len();
+    /// while let Some(sweep) = reader.next_sweep_keeping(&mut beyond_2m)? {
+    ///     let _ = sweep.points.len();
     /// }
     /// # Ok(())
     /// # }
     /// ```
-    pub fn next_frame_keeping(
+    pub fn next_sweep_keeping(
         &mut self,
         keep: &mut impl FnMut(&Point) -> bool,
-    ) -> Result<Option<Frame>> {
+    ) -> Result<Option<Sweep>> {
         loop {
             if let Some(f) = self.dec.ready.pop_front() {
                 return Ok(Some(f));
@@ -583,7 +583,7 @@ impl Decoder {
                 let lost = ((dt as f64 / period as f64).round() as i64 - 1).max(1) as u64;
                 self.stats.dropped_packets += lost;
                 self.stats.time_gaps += 1;
-                // Counted on the frame the next packet starts in.
+                // Counted on the sweep the next packet starts in.
                 self.splitter
                     .note_dropped(lost.min(u64::from(u32::MAX)) as u32);
             } else {
@@ -603,8 +603,8 @@ impl Decoder {
             let k = self.wanted.partition_point(|w| w.1 < p.time);
             self.wanted.get(k).is_some_and(|w| w.0 <= p.time)
         };
-        let frame = self.splitter.current();
-        let before = frame.points.len();
+        let sweep = self.splitter.current();
+        let before = sweep.points.len();
         let mut starts = [before; 12];
         let mut last = [None; 12];
         let mut decoded = 0u64;
@@ -617,7 +617,7 @@ impl Decoder {
                 &packet,
                 p.time,
                 next_az,
-                &mut frame.points,
+                &mut sweep.points,
                 &mut starts,
                 &mut last,
                 &mut counted,

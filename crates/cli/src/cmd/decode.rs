@@ -4,12 +4,12 @@ use std::io::Write;
 
 use lidarfuse::fusion::writer::IntensityScale;
 use lidarfuse::fusion::{LasOptions, LasWriter, OutPoint};
-use lidarfuse::vlp16::{self, FrameReader, Point};
+use lidarfuse::vlp16::{self, Point, SweepReader};
 
 use crate::args::{DecodeArgs, Verbosity};
 
 /// The CSV header; one row per point.
-const HEADER: &str = "frame,x_m,y_m,z_m,intensity,laser_id,azimuth_deg,return_number,number_of_returns,sensor_micros,gps_time_s\n";
+const HEADER: &str = "sweep,x_m,y_m,z_m,intensity,laser_id,azimuth_deg,return_number,number_of_returns,sensor_micros,gps_time_s\n";
 
 /// The sensor frame as a WKT `LOCAL_CS`, for LAS output of undisplaced points.
 const SENSOR_FRAME_WKT: &str = "LOCAL_CS[\"lidarfuse sensor frame (metres; Velodyne manual axes: x right, y forward, z up)\",LOCAL_DATUM[\"sensor\",0],UNIT[\"metre\",1],AXIS[\"X\",EAST],AXIS[\"Y\",NORTH],AXIS[\"Z\",UP]]";
@@ -19,8 +19,8 @@ pub fn run(a: &DecodeArgs) -> anyhow::Result<()> {
     let started = std::time::Instant::now();
     let mut tx = lidarfuse::output::Transaction::begin(&[&a.output], &[&a.capture.capture])?;
     let options = vlp16::Options::try_from(&a.capture)?;
-    let mut reader = FrameReader::open(&a.capture.capture, &options)?;
-    let (first, end) = a.frames.unwrap_or((0, u64::MAX));
+    let mut reader = SweepReader::open(&a.capture.capture, &options)?;
+    let (first, end) = a.sweeps.unwrap_or((0, u64::MAX));
     let las = a
         .output
         .extension()
@@ -29,20 +29,20 @@ pub fn run(a: &DecodeArgs) -> anyhow::Result<()> {
     if las {
         return run_las(a, tx, &mut reader, first, end, started);
     }
-    let (mut frames, mut points) = (0u64, 0u64);
+    let (mut sweeps, mut points) = (0u64, 0u64);
     lidarfuse::output::fill(&mut tx, &a.output, |w| {
         w.write_all(HEADER.as_bytes())?;
-        each_frame(&mut reader, first, end, a.say, |frame| {
-            frames += 1;
-            points += frame.points.len() as u64;
-            for p in &frame.points {
-                write_row(w, frame.index, p)?;
+        each_sweep(&mut reader, first, end, a.say, |sweep| {
+            sweeps += 1;
+            points += sweep.points.len() as u64;
+            for p in &sweep.points {
+                write_row(w, sweep.index, p)?;
             }
             Ok(())
         })
     })?;
     tx.commit()?;
-    finished(a, &reader, points, frames, started);
+    finished(a, &reader, points, sweeps, started);
     Ok(())
 }
 
@@ -52,7 +52,7 @@ pub fn run(a: &DecodeArgs) -> anyhow::Result<()> {
 fn run_las(
     a: &DecodeArgs,
     mut tx: lidarfuse::output::Transaction,
-    reader: &mut FrameReader<'_>,
+    reader: &mut SweepReader<'_>,
     first: u64,
     end: u64,
     started: std::time::Instant,
@@ -70,10 +70,10 @@ fn run_las(
     };
     let vertical = reader.detection().model.vertical_deg().to_vec();
     let mut w = LasWriter::staged(&mut tx, &a.output, &opts)?;
-    let mut frames = 0u64;
-    each_frame(reader, first, end, a.say, |frame| {
-        frames += 1;
-        for p in &frame.points {
+    let mut sweeps = 0u64;
+    each_sweep(reader, first, end, a.say, |sweep| {
+        sweeps += 1;
+        for p in &sweep.points {
             let (x, y, z) = (f64::from(p.x_m), f64::from(p.y_m), f64::from(p.z_m));
             w.write(&OutPoint {
                 xyz_m: [x, y, z],
@@ -86,7 +86,7 @@ fn run_las(
                     Some(&d) => d as f32,
                     None => z.atan2(x.hypot(y)).to_degrees() as f32,
                 },
-                sweep: frame.index,
+                sweep: sweep.index,
                 classification: 0,
             })?;
         }
@@ -94,7 +94,7 @@ fn run_las(
     })?;
     let s = w.finish()?;
     tx.commit()?;
-    finished(a, reader, s.points, frames, started);
+    finished(a, reader, s.points, sweeps, started);
     Ok(())
 }
 
@@ -102,7 +102,7 @@ fn run_las(
 /// long it took.
 fn finished(
     a: &DecodeArgs,
-    reader: &FrameReader<'_>,
+    reader: &SweepReader<'_>,
     points: u64,
     sweeps: u64,
     started: std::time::Instant,
@@ -129,24 +129,24 @@ fn finished(
 
 /// Calls `each` on the sweeps with index in `first..end`, in order, stopping at `end`; a
 /// person watching sees the sweeps and points so far.
-fn each_frame(
-    reader: &mut FrameReader<'_>,
+fn each_sweep(
+    reader: &mut SweepReader<'_>,
     first: u64,
     end: u64,
     say: Verbosity,
-    mut each: impl FnMut(&vlp16::Frame) -> anyhow::Result<()>,
+    mut each: impl FnMut(&vlp16::Sweep) -> anyhow::Result<()>,
 ) -> anyhow::Result<()> {
     let spinner = crate::progress::spinner(crate::progress::shown(say), "decoding");
     let mut points = 0u64;
-    while let Some(frame) = reader.next_frame()? {
-        if frame.index >= end {
+    while let Some(sweep) = reader.next_sweep()? {
+        if sweep.index >= end {
             break;
         }
-        if frame.index >= first {
-            each(&frame)?;
-            points += frame.points.len() as u64;
+        if sweep.index >= first {
+            each(&sweep)?;
+            points += sweep.points.len() as u64;
             if let Some(s) = &spinner {
-                s.set_message(format!("decoding: sweep {}, {points} points", frame.index));
+                s.set_message(format!("decoding: sweep {}, {points} points", sweep.index));
             }
         }
     }
@@ -156,11 +156,11 @@ fn each_frame(
     Ok(())
 }
 
-fn write_row(w: &mut impl Write, frame: u64, p: &Point) -> std::io::Result<()> {
+fn write_row(w: &mut impl Write, sweep: u64, p: &Point) -> std::io::Result<()> {
     let ns = p.time.as_nanos();
     writeln!(
         w,
-        "{frame},{:.4},{:.4},{:.4},{},{},{:.2},{},{},{},{}.{:09}",
+        "{sweep},{:.4},{:.4},{:.4},{},{},{:.2},{},{},{},{}.{:09}",
         p.x_m,
         p.y_m,
         p.z_m,

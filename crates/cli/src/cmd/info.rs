@@ -152,8 +152,8 @@ fn render(i: &Info) -> String {
     }
     let _ = writeln!(
         s,
-        "  frames       {} ({} complete, {} partial), {:.0} points per complete frame",
-        i.frames.total, i.frames.complete, i.frames.partial, i.frames.mean_points_complete
+        "  sweeps       {} ({} complete, {} partial), {:.0} points per complete sweep",
+        i.sweeps.total, i.sweeps.complete, i.sweeps.partial, i.sweeps.mean_points_complete
     );
     let _ = writeln!(s, "  points       {}", i.points);
     let _ = writeln!(

@@ -10,7 +10,7 @@
 use std::sync::Arc;
 
 use serde::{Deserialize, Serialize};
-use vlp16::Frame;
+use vlp16::Sweep;
 
 use crate::place::Placed;
 
@@ -18,15 +18,15 @@ use crate::place::Placed;
 #[derive(Debug, Default)]
 pub struct Chunk {
     /// The sweeps with their sensor-frame points, in capture order.
-    pub frames: Vec<Frame>,
-    /// The placed sweeps, one per frame once placed, in the same order.
+    pub sweeps: Vec<Sweep>,
+    /// The placed sweeps, one per sweep once placed, in the same order.
     pub placed: Vec<Placed>,
 }
 
 impl Chunk {
     /// Sensor-frame points held.
     pub fn sensor_points(&self) -> u64 {
-        self.frames.iter().map(|f| f.points.len() as u64).sum()
+        self.sweeps.iter().map(|f| f.points.len() as u64).sum()
     }
 
     /// Placed points held.
@@ -105,7 +105,7 @@ pub trait Stage: Send {
 ///
 /// let point = |laser_id| vlp16::Point { laser_id, ..Default::default() };
 /// let mut chunk = Chunk::default();
-/// chunk.frames.push(vlp16::Frame {
+/// chunk.sweeps.push(vlp16::Sweep {
 ///     points: vec![point(3), point(5), point(3)],
 ///     ..Default::default()
 /// });
@@ -138,7 +138,7 @@ impl<F: PointFilter> Stage for PerPoint<F> {
         use rayon::prelude::*;
         let filter = self.0;
         chunk
-            .frames
+            .sweeps
             .par_iter_mut()
             .for_each(|f| f.points.retain(|p| filter.keeps(p)));
     }
@@ -256,7 +256,7 @@ mod tests {
             })
             .collect();
         Chunk {
-            frames: Vec::new(),
+            sweeps: Vec::new(),
             placed,
         }
     }
@@ -358,8 +358,8 @@ mod tests {
     #[test]
     fn sweeps_first_of_each_second() {
         let mut s = sweeps::Sweeps::new(&sweeps::SweepOptions::default()).unwrap();
-        let frames = (0..25)
-            .map(|k| Frame {
+        let sweeps = (0..25)
+            .map(|k| Sweep {
                 index: k,
                 first_time: Some(GpsTime::from_nanos(
                     1_000_000_000_000 + k as i64 * 100_000_000,
@@ -368,11 +368,11 @@ mod tests {
             })
             .collect();
         let mut c = Chunk {
-            frames,
+            sweeps,
             placed: Vec::new(),
         };
         s.process(&mut c);
-        let kept: Vec<u64> = c.frames.iter().map(|f| f.index).collect();
+        let kept: Vec<u64> = c.sweeps.iter().map(|f| f.index).collect();
         assert_eq!(kept, vec![0, 10, 20]);
     }
 }

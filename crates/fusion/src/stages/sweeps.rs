@@ -53,7 +53,7 @@ impl Stage for Sweeps {
     }
     fn process(&mut self, chunk: &mut Chunk) {
         let (period, last) = (self.period_ns, &mut self.last_period);
-        chunk.frames.retain(|f| {
+        chunk.sweeps.retain(|f| {
             let Some(t) = f.first_time else { return false };
             let k = t.as_nanos().div_euclid(period);
             let keep = *last != Some(k);

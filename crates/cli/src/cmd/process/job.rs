@@ -36,8 +36,8 @@ pub(super) fn job(a: &ProcessArgs) -> anyhow::Result<Job> {
         config.time.lidar_offset_s = s;
     }
     if let Some(m) = &a.motion_compensation {
-        config.pose.motion = if m == "per-frame" {
-            Motion::PerFrame
+        config.pose.motion = if m == "per-sweep" || m == "per-frame" {
+            Motion::PerSweep
         } else {
             Motion::PerPoint
         };

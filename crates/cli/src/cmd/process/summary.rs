@@ -58,11 +58,11 @@ pub(super) fn summarise(job: &Job, logs: &gnss::Logs, run: &fusion::Georeference
         ts.overlap_s.unwrap_or(0.0)
     );
     say!(
-        "frames: {} read, {} outside the trajectory, {} dropped by stages, {} levelled against the ground",
-        r.frames,
-        r.frames_outside,
-        r.frames_dropped,
-        r.frames_levelled
+        "sweeps: {} read, {} outside the trajectory, {} dropped by stages, {} levelled against the ground",
+        r.sweeps,
+        r.sweeps_outside,
+        r.sweeps_dropped,
+        r.sweeps_levelled
     );
     say!(
         "points: {} in, {} written to {} ({:.1} s, {:.1} M input points/s)",
