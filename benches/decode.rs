@@ -119,7 +119,13 @@ fn write_mcap(path: &std::path::Path, bytes: &[u8], out: &std::path::Path) {
     let flush = |w: &mut BagWriter<_>, scan: &mut Vec<(i64, Vec<u8>)>| {
         if let Some(&(t, _)) = scan.last() {
             let packets: Vec<(i64, &[u8])> = scan.iter().map(|(t, p)| (*t, &p[..])).collect();
-            let m = msg::encode_scan(Encoding::Cdr, t, "velodyne", &packets);
+            let m = msg::encode_packets(
+                msg::Kind::VelodyneScan,
+                Encoding::Cdr,
+                t,
+                "velodyne",
+                &packets,
+            );
             w.write(topic, lidarfuse::timebase::UtcTime::from_nanos(t), &m)
                 .unwrap();
             scan.clear();

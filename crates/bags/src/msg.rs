@@ -98,7 +98,7 @@ pub struct Packet<'a> {
 /// use lidarfuse_bags::msg::{self, Kind, ScanCursor};
 /// use lidarfuse_bags::Encoding;
 /// let packet = [7u8; msg::VELODYNE_PACKET_LEN];
-/// let bytes = msg::encode_scan(Encoding::Cdr, 1_000_000_000, "velodyne", &[(1_000_000_000, &packet[..])]);
+/// let bytes = msg::encode_packets(Kind::VelodyneScan, Encoding::Cdr, 1_000_000_000, "velodyne", &[(1_000_000_000, &packet[..])]);
 /// let (mut cursor, stamp) = ScanCursor::new(&bytes, Encoding::Cdr, Kind::VelodyneScan).unwrap();
 /// assert_eq!(stamp.unwrap().as_nanos(), 1_000_000_000);
 /// assert_eq!(cursor.next(&bytes).unwrap().unwrap().data, &packet[..]);
@@ -268,46 +268,41 @@ pub fn encode_sentence(
     o.buf
 }
 
-/// Writes a `velodyne_msgs/msg/VelodyneScan` of `(stamp ns since the Unix epoch, 1206 bytes)`
-/// packets.
+/// Writes a packets message of `kind`: a `velodyne_msgs/msg/VelodyneScan` (each packet a
+/// fixed `uint8[1206]`) or a `nebula_msgs/msg/NebulaPackets` (packets of any length, each
+/// with its length first), of `(stamp ns since the Unix epoch, bytes)` packets.
 ///
 /// # Panics
-/// If a packet is not 1206 bytes long.
-pub fn encode_scan(
+/// If `kind` is neither, or a VelodyneScan packet is not 1206 bytes long.
+pub fn encode_packets(
+    kind: Kind,
     encoding: Encoding,
     stamp_ns: i64,
     frame_id: &str,
     packets: &[(i64, &[u8])],
 ) -> Vec<u8> {
+    let sized = match kind {
+        Kind::VelodyneScan => false,
+        Kind::NebulaPackets => true,
+        other => panic!("{other:?} is not a packets message"),
+    };
     let mut o = WireWriter::new(encoding);
     o.header(stamp_ns, frame_id);
     o.u32(packets.len() as u32);
-    o.buf.reserve(packets.len() * (VELODYNE_PACKET_LEN + 10));
-    for (t, p) in packets {
-        assert_eq!(
-            p.len(),
-            VELODYNE_PACKET_LEN,
-            "a Velodyne packet is 1206 bytes"
-        );
-        o.time(*t);
-        o.bytes(p);
-    }
     o.buf
-}
-
-/// Writes a `nebula_msgs/msg/NebulaPackets` (packets of any length).
-pub fn encode_nebula(
-    encoding: Encoding,
-    stamp_ns: i64,
-    frame_id: &str,
-    packets: &[(i64, &[u8])],
-) -> Vec<u8> {
-    let mut o = WireWriter::new(encoding);
-    o.header(stamp_ns, frame_id);
-    o.u32(packets.len() as u32);
+        .reserve(packets.iter().map(|(_, p)| p.len() + 14).sum());
     for (t, p) in packets {
+        if !sized {
+            assert_eq!(
+                p.len(),
+                VELODYNE_PACKET_LEN,
+                "a Velodyne packet is 1206 bytes"
+            );
+        }
         o.time(*t);
-        o.u32(p.len() as u32);
+        if sized {
+            o.u32(p.len() as u32);
+        }
         o.bytes(p);
     }
     o.buf
@@ -367,7 +362,8 @@ mod tests {
     fn velodyne_scan_cdr_layout_by_hand() {
         let a = [1u8; VELODYNE_PACKET_LEN];
         let b = [2u8; VELODYNE_PACKET_LEN];
-        let m = encode_scan(
+        let m = encode_packets(
+            Kind::VelodyneScan,
             Encoding::Cdr,
             5_000_000_001,
             "v",
@@ -404,7 +400,13 @@ mod tests {
     #[test]
     fn velodyne_scan_ros1_layout_by_hand() {
         let a = [9u8; VELODYNE_PACKET_LEN];
-        let m = encode_scan(Encoding::Ros1, 5_000_000_001, "v", &[(6_000_000_002, &a)]);
+        let m = encode_packets(
+            Kind::VelodyneScan,
+            Encoding::Ros1,
+            5_000_000_001,
+            "v",
+            &[(6_000_000_002, &a)],
+        );
         assert_eq!(m.len(), 4 + 8 + 4 + 1 + 4 + 8 + VELODYNE_PACKET_LEN);
         assert_eq!(&m[12..17], &[1, 0, 0, 0, b'v']);
         let (mut c, _) = ScanCursor::new(&m, Encoding::Ros1, Kind::VelodyneScan).unwrap();
@@ -413,7 +415,13 @@ mod tests {
 
     #[test]
     fn nebula_packets_of_any_length() {
-        let m = encode_nebula(Encoding::Cdr, 1, "n", &[(2, &[1, 2, 3]), (3, &[4; 1206])]);
+        let m = encode_packets(
+            Kind::NebulaPackets,
+            Encoding::Cdr,
+            1,
+            "n",
+            &[(2, &[1, 2, 3]), (3, &[4; 1206])],
+        );
         let (mut c, _) = ScanCursor::new(&m, Encoding::Cdr, Kind::NebulaPackets).unwrap();
         assert_eq!(c.next(&m).unwrap().unwrap().data, &[1, 2, 3]);
         assert_eq!(c.next(&m).unwrap().unwrap().data.len(), 1206);
@@ -423,7 +431,13 @@ mod tests {
     #[test]
     fn cut_scans_are_errors_not_panics() {
         let a = [1u8; VELODYNE_PACKET_LEN];
-        let m = encode_scan(Encoding::Cdr, 1, "v", &[(2, &a), (3, &a)]);
+        let m = encode_packets(
+            Kind::VelodyneScan,
+            Encoding::Cdr,
+            1,
+            "v",
+            &[(2, &a), (3, &a)],
+        );
         // A count too large for the bytes is refused at once; a last packet cut short when it
         // is reached.
         assert!(ScanCursor::new(&m[..m.len() - 1300], Encoding::Cdr, Kind::VelodyneScan).is_err());
@@ -443,7 +457,13 @@ mod tests {
         let mut big = m.clone();
         big[20..24].copy_from_slice(&u32::MAX.to_le_bytes());
         assert!(ScanCursor::new(&big, Encoding::Cdr, Kind::VelodyneScan).is_err());
-        let n = encode_nebula(Encoding::Cdr, 1, "n", &[(2, &[1, 2, 3])]);
+        let n = encode_packets(
+            Kind::NebulaPackets,
+            Encoding::Cdr,
+            1,
+            "n",
+            &[(2, &[1, 2, 3])],
+        );
         let mut bad = n.clone();
         let len_at = n.len() - 3 - 4;
         bad[len_at..len_at + 4].copy_from_slice(&1000u32.to_le_bytes());

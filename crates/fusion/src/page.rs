@@ -62,7 +62,7 @@ pub(crate) fn html(p: &Page<'_>) -> String {
     );
     h.push_str("<h2>Figures</h2>\n<table id=\"figures\">\n");
     for (k, v) in &p.figures {
-        let _ = writeln!(h, "<tr><td>{}</td><td>{}</td></tr>", esc(k), esc(v));
+        row(&mut h, &[&esc(k), &esc(v)]);
     }
     h.push_str("</table>\n<h2>Points by RTK state and trajectory sigma</h2>\n");
     let states = p.verdict.by_rtk_state.iter().map(|(s, share)| {
@@ -83,15 +83,18 @@ pub(crate) fn html(p: &Page<'_>) -> String {
         h.push_str("<h3>Spans above survey grade</h3>\n<table id=\"spans\"><tr><th>from (UTC)</th><th>to (UTC)</th><th>s</th><th>max sigma (m)</th><th>points</th><th>states</th></tr>\n");
         for s in &p.verdict.spans {
             let states: Vec<&str> = s.states.iter().map(|s| s.name()).collect();
-            let _ = writeln!(
-                h,
-                "<tr><td>{}</td><td>{}</td><td>{}</td><td>{:.3}</td><td>{}</td><td>{}</td></tr>",
-                esc(&s.start_utc),
-                esc(&s.end_utc),
-                s.seconds,
-                s.max_sigma_m,
-                s.points,
-                states.join(", ")
+            let max_sigma = format!("{:.3}", s.max_sigma_m);
+            let (start, end) = (esc(&s.start_utc), esc(&s.end_utc));
+            row(
+                &mut h,
+                &[
+                    &start,
+                    &end,
+                    &s.seconds,
+                    &max_sigma,
+                    &s.points,
+                    &states.join(", "),
+                ],
             );
         }
         h.push_str("</table>\n");
@@ -112,15 +115,18 @@ pub(crate) fn html(p: &Page<'_>) -> String {
     );
     h.push_str("<h2>Stages</h2>\n<table id=\"stages\"><tr><th>stage</th><th>points</th><th>in</th><th>out</th><th>marked</th><th>s</th></tr>\n");
     for s in p.stages {
-        let _ = writeln!(
-            h,
-            "<tr><td>{}</td><td>{}</td><td>{}</td><td>{}</td><td>{}</td><td>{:.2}</td></tr>",
-            esc(&s.name),
-            esc(&s.frame),
-            s.points_in,
-            s.points_out,
-            s.marked,
-            s.seconds
+        let seconds = format!("{:.2}", s.seconds);
+        let (name, frame) = (esc(&s.name), esc(&s.frame));
+        row(
+            &mut h,
+            &[
+                &name,
+                &frame,
+                &s.points_in,
+                &s.points_out,
+                &s.marked,
+                &seconds,
+            ],
         );
     }
     h.push_str("</table>\n<h2>Warnings</h2>\n<ul id=\"warnings\">\n");
@@ -141,14 +147,19 @@ fn shares_table<'a>(h: &mut String, what: &str, rows: impl Iterator<Item = (Stri
         "<table><tr><th>{what}</th><th>points</th><th>share</th></tr>"
     );
     for (label, share) in rows {
-        let _ = writeln!(
-            h,
-            "<tr><td>{label}</td><td>{}</td><td>{:.1} %</td></tr>",
-            share.points,
-            share.share * 100.0
-        );
+        let percent = format!("{:.1} %", share.share * 100.0);
+        row(h, &[&label, &share.points, &percent]);
     }
     h.push_str("</table>\n");
+}
+
+/// One table row of `cells`, each HTML already (text escaped).
+fn row(h: &mut String, cells: &[&dyn std::fmt::Display]) {
+    h.push_str("<tr>");
+    for c in cells {
+        let _ = write!(h, "<td>{c}</td>");
+    }
+    h.push_str("</tr>\n");
 }
 
 /// Standard base64 of `b` (the `base64` crate).

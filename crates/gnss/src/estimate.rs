@@ -697,24 +697,27 @@ fn knots(
             grid_scale: scale,
         });
     }
-    hold(
-        &mut out,
-        |k| k.heading_live,
-        |k| (k.heading_rad, k.heading_sigma_rad),
-        |k, v| {
-            k.heading_rad = v.0;
-            k.heading_sigma_rad = v.1;
-        },
+    // Heading, then pitch: whether the knot measured it, the angle and its sigma (radians).
+    type Angle = (
+        fn(&Knot) -> bool,
+        fn(&Knot) -> (f64, f64),
+        fn(&mut Knot, (f64, f64)),
     );
-    hold(
-        &mut out,
-        |k| k.pitch_live,
-        |k| (k.pitch_rad, k.pitch_sigma_rad),
-        |k, v| {
-            k.pitch_rad = v.0;
-            k.pitch_sigma_rad = v.1;
-        },
-    );
+    let angles: [Angle; 2] = [
+        (
+            |k| k.heading_live,
+            |k| (k.heading_rad, k.heading_sigma_rad),
+            |k, v| (k.heading_rad, k.heading_sigma_rad) = v,
+        ),
+        (
+            |k| k.pitch_live,
+            |k| (k.pitch_rad, k.pitch_sigma_rad),
+            |k, v| (k.pitch_rad, k.pitch_sigma_rad) = v,
+        ),
+    ];
+    for (live, get, set) in angles {
+        hold(&mut out, live, get, set);
+    }
     Ok(out)
 }
 

@@ -156,7 +156,13 @@ pub fn write_bag<W: Write + io::Seek>(
             next_gnss += 1;
         }
         let packets: Vec<(i64, &[u8])> = scan.iter().map(|(t, p)| (*t, &p[..])).collect();
-        let m = msg::encode_scan(bags::Encoding::Cdr, last, "velodyne", &packets);
+        let m = msg::encode_packets(
+            msg::Kind::VelodyneScan,
+            bags::Encoding::Cdr,
+            last,
+            "velodyne",
+            &packets,
+        );
         bag.write(scans, log, &m).map_err(bad)?;
         scan.clear();
         Ok(())
