@@ -7,7 +7,9 @@
 //! * [`Transaction::begin`] refuses targets that are inputs, not regular files, or named twice
 //!   ([`check`]), locks every target against a second run ([`lock`]), and creates each one's
 //!   temporary file at once, exclusively and under an unpredictable name in the target's own
-//!   directory (so a name the file system will not take fails before any work);
+//!   directory (so a name the file system will not take fails before any work): the
+//!   `tempfile` crate's `Builder` makes and names them, this crate adds the locks, the checks
+//!   and the all-or-nothing rename;
 //! * [`Transaction::commit`] syncs every file, renames them all to their names and syncs the
 //!   directories;
 //! * dropped uncommitted (an error anywhere), or on SIGINT, SIGTERM or SIGHUP once

@@ -1,5 +1,15 @@
 //! Small CSV helpers shared by the CSV formats: quote-aware splitting on `,` or `;`, and numbers
 //! with a decimal point or a decimal comma, ISO 8601 times.
+//!
+//! Why not the `csv` crate (1.4): the CSV formats read lines from the same [`super::LineReader`]
+//! as NMEA and RTKLIB (line numbers for every warning, bad bytes and CR/LF tolerated, the
+//! separator chosen per line), and this splitter is its only CSV-specific part. Measured on
+//! 100 000 GPS Logger rows (`cargo bench -p lidarfuse-gnss --features peers --bench peers`,
+//! 2026-12-22, one thread of a 2-core AMD EPYC): the whole reader, rows to checked fixes with
+//! times and sigmas, 107 ms, of which splitting is about a quarter (`perf record`); the `csv`
+//! crate splits the same rows and parses four numbers of each in 24 ms. Adopting it would save
+//! about 20 ms per 100 000 rows (a day of a phone at 1 Hz) at the cost of a second reading
+//! path beside the line reader.
 
 use timebase::UtcTime;
 
@@ -15,24 +25,51 @@ pub(crate) fn separator_of(line: &str) -> char {
 }
 
 /// Splits a line on `sep`, honouring `"` quotes (a doubled `""` is a literal quote) and trimming
-/// the fields.
+/// the fields. `out`'s strings are reused from line to line (no allocation per field once
+/// they have grown), and a line without quotes is split by `str::split`.
 pub(crate) fn split(line: &str, sep: char, out: &mut Vec<String>) {
-    out.clear();
-    let mut field = String::new();
-    let mut quoted = false;
-    let mut chars = line.chars().peekable();
-    while let Some(c) = chars.next() {
-        match c {
-            '"' if quoted && chars.peek() == Some(&'"') => {
-                field.push('"');
-                chars.next();
-            }
-            '"' => quoted = !quoted,
-            c if c == sep && !quoted => out.push(std::mem::take(&mut field).trim().to_string()),
-            c => field.push(c),
+    let mut n = 0;
+    let mut next = |out: &mut Vec<String>| -> usize {
+        if out.len() == n {
+            out.push(String::new());
         }
+        out[n].clear();
+        n += 1;
+        n - 1
+    };
+    if !line.contains('"') {
+        for field in line.split(sep) {
+            let i = next(out);
+            out[i].push_str(field.trim());
+        }
+    } else {
+        let mut i = next(out);
+        let mut quoted = false;
+        let mut chars = line.chars().peekable();
+        while let Some(c) = chars.next() {
+            match c {
+                '"' if quoted && chars.peek() == Some(&'"') => {
+                    out[i].push('"');
+                    chars.next();
+                }
+                '"' => quoted = !quoted,
+                c if c == sep && !quoted => {
+                    trim_in_place(&mut out[i]);
+                    i = next(out);
+                }
+                c => out[i].push(c),
+            }
+        }
+        trim_in_place(&mut out[i]);
     }
-    out.push(field.trim().to_string());
+    out.truncate(n);
+}
+
+/// `s` without its leading and trailing white space, in its own buffer.
+fn trim_in_place(s: &mut String) {
+    s.truncate(s.trim_end().len());
+    let start = s.len() - s.trim_start().len();
+    s.drain(..start);
 }
 
 /// A finite number written with a decimal point or a decimal comma; `None` when empty, not a
@@ -118,7 +155,14 @@ mod tests {
         let mut f = Vec::new();
         split(r#"T,"47,4979", "19,0402","x""y""#, ',', &mut f);
         assert_eq!(f, vec!["T", "47,4979", "19,0402", "x\"y"]);
-        assert_eq!(number(&f[1]), Some(47.4979));
+        // The strings of the line before are reused: a shorter line leaves nothing of it.
+        split(" a , b ,,c ", ',', &mut f);
+        assert_eq!(f, vec!["a", "b", "", "c"]);
+        split(" a ;\" b ;\"", ';', &mut f);
+        assert_eq!(f, vec!["a", "b ;"]);
+        split("", ',', &mut f);
+        assert_eq!(f, vec![""]);
+        assert_eq!(number("47,4979"), Some(47.4979));
         assert_eq!(number("NaN"), None);
         assert_eq!(number(" 12.5 "), Some(12.5));
         assert_eq!(separator_of("a;b,c"), ';');

@@ -15,6 +15,15 @@
 //! or ZDA; between dated epochs it is carried forward, and a time of day that falls by more than
 //! 12 hours is a midnight rollover. A GGA or GNS altitude without a geoid separation gets the
 //! EGM2008 geoid height added (counted in the report).
+//!
+//! Why not the `nmea` crate (0.7): measured on the real Garmin log of
+//! `../shared/data/real/gnss-nmea-nmeaparser` (58 100 lines, 4469 epochs; `cargo bench -p
+//! lidarfuse-gnss --features peers --bench peers`, 2026-12-22, one thread of a 2-core AMD EPYC),
+//! it refuses 8941 of the lines (`PGRME`, the receiver's own error estimate this reader turns
+//! into sigmas, and `PGRMZ`) and parses one sentence at a time into a struct, with no epochs,
+//! dates carried across midnight, sigmas or geoid: 19 ms for that, against 32 ms for this
+//! reader's whole job from bytes to 4469 fixes. The sentence fields it would save us are the
+//! smallest part of the work; the epoch assembly above it would stay ours either way.
 
 use timebase::{GpsTime, UtcTime};
 
