@@ -157,7 +157,7 @@ fn drive(c: &mut Criterion) {
         path.duration_s = Some(30.0);
         let mut cfg = sim::SimConfig::default();
         cfg.capture.format = format;
-        sim::simulate(sim::default_scene(), path, &cfg, &dir).unwrap();
+        sim::simulate(sim::default_scene(), path, &cfg, &dir, &|_| {}).unwrap();
         let file = if name == "drive-pcap" {
             "capture.pcap"
         } else {

@@ -123,8 +123,15 @@ fn simulate(
         host_offset_s: 0.37,
         ..Default::default()
     };
-    let summary = sim::write_capture(&mut w, &lidar, start, &opts, &antenna, 11).unwrap();
+    // The progress told rises to 1 (one report per batch of packets).
+    let told = std::cell::RefCell::new(Vec::new());
+    let progress = |share: f64| told.borrow_mut().push(share);
+    let summary =
+        sim::write_capture(&mut w, &lidar, start, &opts, &antenna, 11, &progress).unwrap();
     drop(w);
+    let told = told.into_inner();
+    assert!(told.windows(2).all(|w| w[0] < w[1]), "{told:?}");
+    assert_eq!(told.last(), Some(&1.0));
     let mut returns = Vec::new();
     let mut packet = [0u8; 1206];
     for k in 0..lidar.packet_count() {

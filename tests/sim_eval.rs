@@ -60,8 +60,15 @@ fn eval_scores_known_errors() {
     let s = sim::eval::score_las(&exact_las, &scene).unwrap();
     assert_eq!(s.points as usize, exact.len());
     // Every third point: the first, the fourth, ... of the file (across read batches).
+    let told = std::cell::RefCell::new(Vec::new());
+    let progress = |share: f64| told.borrow_mut().push(share);
     let third =
-        sim::eval::score_las_classified(&exact_las, &scene, None, 3, 0, &|_| Some(0)).unwrap();
+        sim::eval::score_las_classified(&exact_las, &scene, None, 3, 0, &|_| Some(0), &progress)
+            .unwrap();
+    // The share of the file read rises to 1 (one read batch here).
+    let told = told.into_inner();
+    assert!(told.windows(2).all(|w| w[0] < w[1]), "{told:?}");
+    assert_eq!(told.last(), Some(&1.0));
     assert_eq!(third.all.points as usize, exact.len().div_ceil(3));
     // The LAS scale rounds each coordinate to 1 mm: at most 0.87 mm off a surface.
     assert!(

@@ -24,16 +24,6 @@ pub fn bar(show: bool, len: u64) -> Option<ProgressBar> {
     })
 }
 
-/// Runs `work` with a [`spinner`] saying `what` turning meanwhile, when `show`.
-pub fn spinning<T>(show: bool, what: &str, work: impl FnOnce() -> T) -> T {
-    let spinner = spinner(show, what);
-    let done = work();
-    if let Some(s) = spinner {
-        s.finish_and_clear();
-    }
-    done
-}
-
 /// A spinner for work whose length is not known ahead: what is being done, and for how
 /// long, when `show`.
 pub fn spinner(show: bool, what: &str) -> Option<ProgressBar> {

@@ -21,7 +21,14 @@ fn bench(c: &mut Criterion) {
     let _ = std::fs::remove_dir_all(&dir);
     let mut path = sim::default_path();
     path.duration_s = Some(22.0);
-    sim::simulate(sim::default_scene(), path, &sim::SimConfig::default(), &dir).unwrap();
+    sim::simulate(
+        sim::default_scene(),
+        path,
+        &sim::SimConfig::default(),
+        &dir,
+        &|_| {},
+    )
+    .unwrap();
     let fixes = gnss::read_log(&dir.join("rtk.nmea"), &Default::default())
         .unwrap()
         .fixes;

@@ -80,7 +80,7 @@ pub type AntennaAt<'f> = dyn Fn(f64) -> (f64, f64, f64, f64) + Sync + 'f;
 
 /// Writes the whole drive's traffic as pcap or pcapng. `start` is the UTC instant of the
 /// drive's t = 0; the sensor clock is UTC microseconds past the hour (as a GPS-synchronised
-/// VLP-16's).
+/// VLP-16's). `progress` is told the share of the drive's packets written (0 to 1).
 pub fn write_capture(
     w: &mut impl Write,
     lidar: &Lidar<'_>,
@@ -88,12 +88,13 @@ pub fn write_capture(
     opts: &CaptureOptions,
     antenna: &AntennaAt<'_>,
     seed: u64,
+    progress: &dyn Fn(f64),
 ) -> io::Result<CaptureSummary> {
     let mut summary = CaptureSummary::default();
     let mut out = Sink::new(w, opts.format)?;
     let period = lidar.packet_period_ns();
     let mut frame = Vec::with_capacity(1300);
-    each_packet(lidar, start, |k, sent, p| {
+    each_packet(lidar, start, progress, |k, sent, p| {
         if let Some(p) = p {
             let host = host_time(sent, opts, seed, 2 * k);
             udp_frame(&mut frame, DATA_PORT, &p[..]);
@@ -128,6 +129,7 @@ pub fn write_bag<W: Write + io::Seek>(
     opts: &CaptureOptions,
     gnss: &[GnssMessage],
     seed: u64,
+    progress: &dyn Fn(f64),
 ) -> io::Result<CaptureSummary> {
     use bags::msg::{self, Kind};
     let bad = |e: bags::WriteError| io::Error::other(e.to_string());
@@ -167,7 +169,7 @@ pub fn write_bag<W: Write + io::Seek>(
         scan.clear();
         Ok(())
     };
-    each_packet(lidar, start, |k, sent, p| {
+    each_packet(lidar, start, progress, |k, sent, p| {
         let Some(p) = p else {
             summary.lost_packets += 1;
             return Ok(());
@@ -196,6 +198,7 @@ pub fn write_bag<W: Write + io::Seek>(
 fn each_packet(
     lidar: &Lidar<'_>,
     start: UtcTime,
+    progress: &dyn Fn(f64),
     mut f: impl FnMut(u64, UtcTime, Option<&[u8; layout::DATA_PACKET_LEN]>) -> io::Result<()>,
 ) -> io::Result<()> {
     let n = lidar.packet_count();
@@ -221,6 +224,7 @@ fn each_packet(
             f(k, sent, p.as_deref())?;
         }
         k0 = k1;
+        progress(k1 as f64 / n as f64);
     }
     Ok(())
 }

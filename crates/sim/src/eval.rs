@@ -271,7 +271,7 @@ pub fn score_las_near(
     scene: &Scene,
     near: Option<&NearPath>,
 ) -> crate::Result<CloudScore> {
-    Ok(score_las_classified(path, scene, near, 1, 0, &|_| Some(0))?.all)
+    Ok(score_las_classified(path, scene, near, 1, 0, &|_| Some(0), &|_| {})?.all)
 }
 
 /// Scores of a cloud split by time: all points, and each class.
@@ -288,7 +288,8 @@ pub struct ClassifiedScore {
 /// skip it (a class at or past `classes` counts in the whole only). Used to score the cloud
 /// while RTK is fixed, floating or lost, or per time bin, in one pass. Only every `stride`-th
 /// point of the file is scored (1 for all): a long drive's tens of millions of points give the
-/// same figures to a few tenths of a millimetre from a tenth of them.
+/// same figures to a few tenths of a millimetre from a tenth of them. `progress` is told the
+/// share of the file's points read (0 to 1).
 pub fn score_las_classified(
     path: &std::path::Path,
     scene: &Scene,
@@ -296,6 +297,7 @@ pub fn score_las_classified(
     stride: usize,
     classes: usize,
     classify: &(dyn Fn(f64) -> Option<usize> + Sync),
+    progress: &dyn Fn(f64),
 ) -> crate::Result<ClassifiedScore> {
     use rayon::prelude::*;
     let err = |m: String| crate::Error::File {
@@ -311,6 +313,7 @@ pub fn score_las_classified(
     // Adjusted standard GPS time is GPS seconds minus 1e9; week time cannot be classified.
     let adjusted = matches!(reader.header().gps_time_type(), las::GpsTimeType::Standard);
     let frame = gnss::EnuFrame::new(scene.file.origin);
+    let count = reader.header().number_of_points().max(1) as f64;
     // One scorer per class, and the last for the whole.
     let mut total: Vec<Scorer<'_>> = (0..=classes).map(|_| Scorer::new(scene)).collect();
     let stride = stride.max(1) as u64;
@@ -330,6 +333,7 @@ pub fn score_las_classified(
         };
         let skip = (stride - first % stride) % stride;
         first += batch.len() as u64;
+        progress(first as f64 / count);
         let xyzt: Vec<([f64; 3], f64)> = batch
             .x()
             .zip(batch.y())

@@ -112,12 +112,13 @@ pub fn attitude(r: &Rotation3<f64>) -> (f64, f64, f64) {
     (heading, pitch, m[(0, 2)].atan2(m[(0, 0)]))
 }
 
-/// Runs the simulation into `dir` (created if missing).
+/// Runs the simulation into `dir` (created if missing). `progress` is told the share of the
+/// capture written (0 to 1), most of the run's time.
 ///
 /// ```
 /// let dir = std::env::temp_dir().join("sim-doc-example");
 /// let path = lidarfuse_sim::PathFile { duration_s: Some(1.0), ..lidarfuse_sim::default_path() };
-/// let report = lidarfuse_sim::simulate(lidarfuse_sim::default_scene(), path, &lidarfuse_sim::SimConfig::default(), &dir).unwrap();
+/// let report = lidarfuse_sim::simulate(lidarfuse_sim::default_scene(), path, &lidarfuse_sim::SimConfig::default(), &dir, &|_| {}).unwrap();
 /// assert_eq!(report.capture.data_packets, 753); // 1 s at 1.327 ms a packet
 /// assert!(dir.join("capture.pcap").exists() && dir.join("truth.csv").exists());
 /// ```
@@ -126,6 +127,7 @@ pub fn simulate(
     path_file: PathFile,
     cfg: &SimConfig,
     dir: &FsPath,
+    progress: &dyn Fn(f64),
 ) -> Result<SimReport> {
     let io = |e: std::io::Error| Error::File {
         path: dir.to_path_buf(),
@@ -201,9 +203,25 @@ pub fn simulate(
         summary = match cfg.capture.format {
             CaptureFormat::Mcap => {
                 let gnss = logs::bag_messages(&rtk);
-                write_bag(w, &lidar, cfg.start, &cfg.capture, &gnss, cfg.seed)?
+                write_bag(
+                    w,
+                    &lidar,
+                    cfg.start,
+                    &cfg.capture,
+                    &gnss,
+                    cfg.seed,
+                    progress,
+                )?
             }
-            _ => write_capture(w, &lidar, cfg.start, &cfg.capture, &antenna, cfg.seed)?,
+            _ => write_capture(
+                w,
+                &lidar,
+                cfg.start,
+                &cfg.capture,
+                &antenna,
+                cfg.seed,
+                progress,
+            )?,
         };
         Ok(())
     })?;

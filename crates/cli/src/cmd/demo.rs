@@ -46,6 +46,10 @@ pub fn run(a: &DemoArgs) -> anyhow::Result<()> {
             f("truth.csv"),
             "--near-path".into(),
             "20".into(),
+            // Every 5th point: the figures of all of them to a few tenths of a millimetre, in
+            // a third of the time (decompressing the cloud is then most of it).
+            "--stride".into(),
+            "5".into(),
             "--trajectory".into(),
             f(&cloud
                 .replace(".copc.laz", ".laz")
@@ -53,7 +57,7 @@ pub fn run(a: &DemoArgs) -> anyhow::Result<()> {
         ]
     };
     step(&process("cloud.copc.laz", &[]), say)?;
-    heading(say, "the cloud against the scene (points within 20 m of the path) and the trajectory against the truth");
+    heading(say, "the cloud against the scene (every 5th point within 20 m of the path) and the trajectory against the truth");
     step(&eval("cloud.copc.laz"), say)?;
     if a.thesis {
         heading(say, "the same input with olp's method (--thesis)");

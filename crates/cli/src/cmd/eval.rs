@@ -11,9 +11,19 @@ use crate::args::EvalArgs;
 /// Runs `lidarfuse eval`.
 pub fn run(a: &EvalArgs) -> anyhow::Result<()> {
     let started = std::time::Instant::now();
-    let show = crate::progress::shown(a.say);
-    let scores = crate::progress::spinning(show, "scoring", || score(a))?;
-    print(a, scores)?;
+    let bar = crate::progress::bar(crate::progress::shown(a.say), 1000);
+    // Each pass over the cloud fills the bar once, named.
+    let tell = |pass: &str, share: f64| {
+        if let Some(b) = &bar {
+            b.set_message(pass.to_string());
+            b.set_position((share * 1000.0) as u64);
+        }
+    };
+    let scores = score(a, &tell);
+    if let Some(b) = bar {
+        b.finish_and_clear();
+    }
+    print(a, scores?)?;
     if a.say.verbose {
         eprintln!("scored in {:.2} s", started.elapsed().as_secs_f64());
     }
@@ -29,8 +39,10 @@ struct Scores {
     traj: Option<TrajectoryScore>,
 }
 
-/// Scores what `a` names.
-fn score(a: &EvalArgs) -> anyhow::Result<Scores> {
+/// Scores what `a` names; `tell` is told each pass over the cloud and the share of it read.
+fn score(a: &EvalArgs, tell: &dyn Fn(&str, f64)) -> anyhow::Result<Scores> {
+    let whole = |share: f64| tell("scoring the cloud", share);
+    let binned = |share: f64| tell("scoring the time bins", share);
     let text = crate::cmd::read_text(&a.scene)?;
     let file: SceneFile = serde_json::from_str(&text)
         .with_context(|| format!("{}: not a scene file", a.scene.display()))?;
@@ -61,6 +73,7 @@ fn score(a: &EvalArgs) -> anyhow::Result<Scores> {
                     a.stride as usize,
                     sim::logs::RTK_STATES.len(),
                     &classify,
+                    &whole,
                 )?;
                 (
                     Some(s.all),
@@ -75,6 +88,7 @@ fn score(a: &EvalArgs) -> anyhow::Result<Scores> {
                     a.stride as usize,
                     0,
                     &|_| Some(0),
+                    &whole,
                 )?;
                 (Some(s.all), Vec::new())
             }
@@ -92,6 +106,7 @@ fn score(a: &EvalArgs) -> anyhow::Result<Scores> {
                 a.stride as usize,
                 n,
                 &classify,
+                &binned,
             )?;
             scores
                 .classes

@@ -105,9 +105,20 @@ pub fn run(a: &SimulateArgs) -> anyhow::Result<()> {
     let (scene, path, cfg) = inputs(a)?;
     let started = Instant::now();
     let show = crate::progress::shown(a.say);
-    let report = crate::progress::spinning(show, "simulating", || {
-        sim::simulate(scene, path, &cfg, &a.output)
-    })?;
+    let bar = crate::progress::bar(show, 1000);
+    let tell = |share: f64| {
+        if let Some(b) = &bar {
+            b.set_position((share * 1000.0) as u64);
+        }
+    };
+    if let Some(b) = &bar {
+        b.set_message("simulating the capture");
+    }
+    let report = sim::simulate(scene, path, &cfg, &a.output, &tell);
+    if let Some(b) = bar {
+        b.finish_and_clear();
+    }
+    let report = report?;
     let secs = started.elapsed().as_secs_f64();
     if a.say.quiet {
         return Ok(());
