@@ -154,7 +154,14 @@ fn print(a: &EvalArgs, s: Scores) -> anyhow::Result<()> {
         return Ok(());
     }
     if let (Some(score), Some(path)) = (&cloud, &a.cloud) {
-        say!("{}: {} points", path.display(), score.points);
+        match a.stride {
+            0 | 1 => say!("{}: {} points", path.display(), score.points),
+            n => say!(
+                "{}: {} points scored, one in {n} (a primitive's coverage is of those)",
+                path.display(),
+                score.points
+            ),
+        }
         say!(
             "distance to the nearest surface: RMSE {:.4} m, median {:.4} m, p95 {:.4} m, p99 {:.4} m; {:.1} % within 5 cm, {:.1} % within 10 cm",
             score.rmse_m,
