@@ -924,22 +924,14 @@ mod tests {
                 value,
             ];
             match Cli::try_parse_from(args).map(|c| c.command) {
-                Ok(Command::Process(a)) => a.motion_compensation,
-                other => panic!("{value}: {:?}", other.err()),
+                Ok(Command::Process(a)) => Ok(a.motion_compensation),
+                Ok(_) => panic!("{value}: not process"),
+                Err(e) => Err(e.kind()),
             }
         };
-        assert_eq!(run("per-sweep").as_deref(), Some("per-sweep"));
-        assert_eq!(run("per-frame").as_deref(), Some("per-frame"));
-        assert!(Cli::try_parse_from([
-            "lidarfuse",
-            "process",
-            "c.pcap",
-            "-o",
-            "c.las",
-            "--motion-compensation",
-            "per-sweeps"
-        ])
-        .is_err());
+        assert_eq!(run("per-sweep"), Ok(Some("per-sweep".into())));
+        assert_eq!(run("per-frame"), Ok(Some("per-frame".into())));
+        assert_eq!(run("per-sweeps"), Err(clap::error::ErrorKind::InvalidValue));
     }
 
     #[test]
