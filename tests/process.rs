@@ -522,6 +522,18 @@ fn verdict_names_the_dropout() {
         s
     };
     let (a, b) = (secs("start_utc"), secs("end_utc"));
+    // The summary names the longest span and counts the others.
+    let summary = v["summary"].as_str().unwrap();
+    let spans = v["spans"].as_array().unwrap().len();
+    let rest = match spans {
+        1 => String::new(),
+        2 => " and 1 more span".into(),
+        n => format!(" and {} more spans", n - 1),
+    };
+    assert!(
+        summary.contains(span["start_utc"].as_str().unwrap()) && summary.ends_with(&rest),
+        "{summary}"
+    );
     // The smoothed sigma grows past 5 cm about a second before the last fix (the smoother
     // sees the gap coming) and falls back at the first fix after it.
     assert!(

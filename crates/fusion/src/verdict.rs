@@ -161,10 +161,11 @@ pub fn verdict(by_second: &[(i64, u64)], trajectory: &Trajectory, fixes: &[Vec<F
                 .map(|s| s.name())
                 .collect::<Vec<_>>()
                 .join("/"),
-            if span_count > 1 {
-                format!(" and {} shorter spans", span_count - 1)
-            } else {
-                String::new()
+            // The rest are no longer (longest first), and may be as long.
+            match span_count - 1 {
+                0 => String::new(),
+                1 => " and 1 more span".to_string(),
+                n => format!(" and {n} more spans"),
             }
         )),
     }
