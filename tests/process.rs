@@ -473,6 +473,44 @@ fn the_library_call_does_the_whole_job() {
     assert_eq!(report["gnss"][1]["path"], phone.display().to_string());
 }
 
+/// The library call without sidecars writes the cloud alone: no trajectory, report, picture or
+/// page beside it, none listed, no `sidecars` phase.
+#[test]
+fn the_library_call_can_write_the_cloud_alone() {
+    use lidarfuse::fusion::georeference::{georeference, Inputs};
+    use lidarfuse::gnss::{Logs, ReadOptions};
+    let dir = scratch("process-library-cloud-alone");
+    let sim = simulate(&dir, "4", &[]);
+    let logs = Logs::read(&[(&sim.join("rtk.nmea"), ReadOptions::default())], false).unwrap();
+    let out = dir.join("out");
+    std::fs::create_dir_all(&out).unwrap();
+    let cloud = out.join("alone.laz");
+    let inputs = Inputs {
+        capture: &sim.join("capture.pcap"),
+        capture_opts: &Default::default(),
+        logs: &logs,
+        estimate: &Default::default(),
+        config: &Default::default(),
+        output: &cloud,
+        system_identifier: "lidarfuse mobile LiDAR",
+        force: false,
+        sidecars: false,
+    };
+    let run = georeference(inputs, &|_| {}).unwrap();
+    assert!(run.report.written > 100_000, "{}", run.report.written);
+    assert!(run.sidecars.is_empty(), "{:?}", run.sidecars);
+    assert!(
+        run.phases.iter().all(|(name, _)| *name != "sidecars"),
+        "{:?}",
+        run.phases
+    );
+    let left: Vec<_> = std::fs::read_dir(&out)
+        .unwrap()
+        .map(|e| e.unwrap().file_name())
+        .collect();
+    assert_eq!(left, ["alone.laz"]);
+}
+
 /// The verdict on a drive with an RTK dropout from 4 s to 10 s (RTK log alone, so nothing
 /// covers it): the shares by RTK state and by sigma band add up to the points written, most
 /// are fixed, some have no fix, and the longest span above survey grade is the dropout, named
