@@ -83,71 +83,22 @@ impl GeoidGrid {
             reason,
         };
         let bytes = std::fs::read(path).map_err(|e| bad(e.to_string()))?;
-        if bytes.starts_with(b"II") || bytes.starts_with(b"MM") {
-            return read_tiff(path, &bytes, vertical_epsg).map_err(bad);
-        }
-        if bytes.len() < HEADER_LEN {
-            return Err(bad(format!(
-                "{} bytes: shorter than a GTX header ({HEADER_LEN})",
-                bytes.len()
-            )));
-        }
-        let f = |i: usize| f64::from_be_bytes(bytes[8 * i..8 * i + 8].try_into().expect("8"));
-        let n = |at: usize| i32::from_be_bytes(bytes[at..at + 4].try_into().expect("4"));
-        let (lat0, lon0, dlat, dlon) = (f(0), f(1), f(2), f(3));
-        let (rows, cols) = (n(32), n(36));
-        let sane = [lat0, lon0, dlat, dlon].iter().all(|v| v.is_finite())
-            && dlat > 0.0
-            && dlon > 0.0
-            && rows > 0
-            && cols > 0
-            && (-90.0..=90.0).contains(&lat0)
-            && lat0 + dlat * f64::from(rows - 1) <= 90.0 + 1e-9;
-        if !sane {
-            return Err(bad(format!(
-                "not a GTX grid: origin {lat0}, {lon0}, spacing {dlat} x {dlon} degrees, {rows} x {cols} nodes"
-            )));
-        }
-        let (rows, cols) = (rows as usize, cols as usize);
-        let want = rows
-            .checked_mul(cols)
-            .and_then(|c| c.checked_mul(4))
-            .and_then(|c| c.checked_add(HEADER_LEN));
-        if want != Some(bytes.len()) {
-            return Err(bad(format!(
-                "{} bytes where {rows} x {cols} nodes take {}",
-                bytes.len(),
-                want.map_or("more than memory holds".into(), |w| w.to_string())
-            )));
-        }
-        let values = bytes[HEADER_LEN..]
-            .chunks_exact(4)
-            .map(|b| f32::from_be_bytes(b.try_into().expect("4")))
-            .map(|v| if v == NO_DATA { f32::NAN } else { v })
-            .collect();
+        let nodes = if bytes.starts_with(b"II") || bytes.starts_with(b"MM") {
+            read_tiff(&bytes)
+        } else {
+            read_gtx(&bytes)
+        };
         Ok(GeoidGrid::of_nodes(
             path,
             vertical_epsg,
-            [lat0, lon0, dlat, dlon],
-            rows,
-            cols,
-            values,
+            nodes.map_err(bad)?,
         ))
     }
 
-    /// A grid of `rows` x `cols` nodes from the south-west node (`origin_and_spacing`: its
-    /// latitude and longitude, the spacing in latitude and longitude, degrees), values row by
-    /// row from the south (NaN where there is no data). A first longitude given as 180..360
-    /// degrees is taken as its negative equal.
-    fn of_nodes(
-        path: &Path,
-        vertical_epsg: u16,
-        origin_and_spacing: [f64; 4],
-        rows: usize,
-        cols: usize,
-        values: Vec<f32>,
-    ) -> GeoidGrid {
-        let [lat0, lon0, dlat, dlon] = origin_and_spacing;
+    /// A grid of the `nodes` a file held. A first longitude given as 180..360 degrees is taken
+    /// as its negative equal.
+    fn of_nodes(path: &Path, vertical_epsg: u16, nodes: Nodes) -> GeoidGrid {
+        let Nodes([lat0, lon0, dlat, dlon], rows, cols, values) = nodes;
         let lon0 = if lon0 >= 180.0 { lon0 - 360.0 } else { lon0 };
         GeoidGrid {
             path: path.to_path_buf(),
@@ -213,12 +164,57 @@ impl GeoidGrid {
     }
 }
 
+/// Reads a GTX grid (see the module's doc); errors say what is wrong with it.
+fn read_gtx(bytes: &[u8]) -> std::result::Result<Nodes, String> {
+    if bytes.len() < HEADER_LEN {
+        return Err(format!(
+            "{} bytes: shorter than a GTX header ({HEADER_LEN})",
+            bytes.len()
+        ));
+    }
+    let f = |i: usize| f64::from_be_bytes(bytes[8 * i..8 * i + 8].try_into().expect("8"));
+    let n = |at: usize| i32::from_be_bytes(bytes[at..at + 4].try_into().expect("4"));
+    let (lat0, lon0, dlat, dlon) = (f(0), f(1), f(2), f(3));
+    let (rows, cols) = (n(32), n(36));
+    let sane = [lat0, lon0, dlat, dlon].iter().all(|v| v.is_finite())
+        && dlat > 0.0
+        && dlon > 0.0
+        && rows > 0
+        && cols > 0
+        && (-90.0..=90.0).contains(&lat0)
+        && lat0 + dlat * f64::from(rows - 1) <= 90.0 + 1e-9;
+    if !sane {
+        return Err(format!(
+            "not a GTX grid: origin {lat0}, {lon0}, spacing {dlat} x {dlon} degrees, {rows} x {cols} nodes"
+        ));
+    }
+    let (rows, cols) = (rows as usize, cols as usize);
+    let want = rows
+        .checked_mul(cols)
+        .and_then(|c| c.checked_mul(4))
+        .and_then(|c| c.checked_add(HEADER_LEN));
+    if want != Some(bytes.len()) {
+        return Err(format!(
+            "{} bytes where {rows} x {cols} nodes take {}",
+            bytes.len(),
+            want.map_or("more than memory holds".into(), |w| w.to_string())
+        ));
+    }
+    let values = bytes[HEADER_LEN..]
+        .chunks_exact(4)
+        .map(|b| f32::from_be_bytes(b.try_into().expect("4")))
+        .map(|v| if v == NO_DATA { f32::NAN } else { v })
+        .collect();
+    Ok(Nodes([lat0, lon0, dlat, dlon], rows, cols, values))
+}
+
+/// A grid's nodes as a file holds them: the south-west node's latitude and longitude and the
+/// spacing in latitude and longitude (degrees), rows, columns, and the values row by row from
+/// the south (metres, NaN where there is no data).
+struct Nodes([f64; 4], usize, usize, Vec<f32>);
+
 /// Reads a GeoTIFF geoid grid (see the module's doc); errors say what is wrong with it.
-fn read_tiff(
-    path: &Path,
-    bytes: &[u8],
-    vertical_epsg: u16,
-) -> std::result::Result<GeoidGrid, String> {
+fn read_tiff(bytes: &[u8]) -> std::result::Result<Nodes, String> {
     use tiff::decoder::{Decoder, DecodingResult};
     use tiff::tags::Tag;
     let e = |x: tiff::TiffError| format!("GeoTIFF: {x}");
@@ -283,14 +279,7 @@ fn read_tiff(
             }
         }));
     }
-    Ok(GeoidGrid::of_nodes(
-        path,
-        vertical_epsg,
-        [lat0, lon0, dlat, dlon],
-        rows,
-        cols,
-        south_first,
-    ))
+    Ok(Nodes([lat0, lon0, dlat, dlon], rows, cols, south_first))
 }
 
 #[cfg(test)]

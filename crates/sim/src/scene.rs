@@ -203,6 +203,23 @@ pub struct Scene {
     nodes: Vec<Node>,
 }
 
+impl Shape {
+    /// A ground patch's plane at `x`/`y` (metres), inside its extent or not; `None` for the
+    /// other shapes.
+    fn plane_height(&self, x: f64, y: f64) -> Option<f64> {
+        match *self {
+            Shape::Ground {
+                x_m,
+                y_m,
+                z_m,
+                slope_x,
+                slope_y,
+            } => Some(z_m + slope_x * (x - x_m[0]) + slope_y * (y - y_m[0])),
+            _ => None,
+        }
+    }
+}
+
 /// Greater than zero (false for NaN).
 fn positive(x: f64) -> bool {
     x > 0.0
@@ -406,17 +423,11 @@ impl Scene {
         for (i, p) in file.primitives.iter().enumerate() {
             let bad = |why: &str| Error::Scene(format!("primitive {} ({:?}): {why}", i, p.name));
             match p.shape {
-                Shape::Ground {
-                    x_m,
-                    y_m,
-                    z_m,
-                    slope_x,
-                    slope_y,
-                } => {
+                Shape::Ground { x_m, y_m, .. } => {
                     if !positive(x_m[1] - x_m[0]) || !positive(y_m[1] - y_m[0]) {
                         return Err(bad("empty extent"));
                     }
-                    let z = |x: f64, y: f64| z_m + slope_x * (x - x_m[0]) + slope_y * (y - y_m[0]);
+                    let z = |x: f64, y: f64| p.shape.plane_height(x, y).unwrap_or(0.0);
                     let v = vec![
                         [x_m[0], y_m[0], z(x_m[0], y_m[0])],
                         [x_m[1], y_m[0], z(x_m[1], y_m[0])],
@@ -669,14 +680,10 @@ impl Scene {
             .primitives
             .iter()
             .filter_map(|p| match p.shape {
-                Shape::Ground {
-                    x_m,
-                    y_m,
-                    z_m,
-                    slope_x,
-                    slope_y,
-                } if (x_m[0]..=x_m[1]).contains(&x) && (y_m[0]..=y_m[1]).contains(&y) => {
-                    Some(z_m + slope_x * (x - x_m[0]) + slope_y * (y - y_m[0]))
+                Shape::Ground { x_m, y_m, .. }
+                    if (x_m[0]..=x_m[1]).contains(&x) && (y_m[0]..=y_m[1]).contains(&y) =>
+                {
+                    p.shape.plane_height(x, y)
                 }
                 _ => None,
             })
