@@ -54,15 +54,20 @@ fn bench(c: &mut Criterion) {
     let geometry = Geometry::new(&Calibration::factory(Model::Vlp16), SensorFrame::Velodyne);
     let mut out = Vec::with_capacity(400);
     let mut starts = [0usize; 12];
+    let mut last = [None; 12];
+    let t0 = GpsTime::from_nanos(0);
     let mut packet_points = 0u64;
     for p in &payloads {
         out.clear();
+        let packet = DataPacket::new(p).unwrap();
         geometry.decode(
-            &DataPacket::new(p).unwrap(),
-            GpsTime::from_nanos(0),
+            &packet,
+            t0,
             None,
             &mut out,
             &mut starts,
+            &mut last,
+            &mut |_| true,
         );
         packet_points += out.len() as u64;
     }
@@ -76,7 +81,15 @@ fn bench(c: &mut Criterion) {
             for p in &payloads {
                 out.clear();
                 let packet = DataPacket::new(p).unwrap();
-                geometry.decode(&packet, GpsTime::from_nanos(0), None, &mut out, &mut starts);
+                geometry.decode(
+                    &packet,
+                    t0,
+                    None,
+                    &mut out,
+                    &mut starts,
+                    &mut last,
+                    &mut |_| true,
+                );
                 n += out.len();
             }
             n

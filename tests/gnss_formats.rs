@@ -221,6 +221,28 @@ fn generic_csv_mappings() {
         "{p:?}"
     );
     assert_eq!(log.fixes[0].time, utc(2019, 10, 14, 18, 40, 22, 0));
+    assert_eq!(
+        (log.fixes[0].satellites, log.fixes[0].speed_mps),
+        (None, None)
+    );
+
+    // Satellites, speed and course where the log has them; a count that is no whole number is
+    // left out, not rounded.
+    let map: gnss::ColumnMap = "unix=0,lat=1,lon=2,sats=3,speed=4,course=5"
+        .parse()
+        .unwrap();
+    let text = "1571078422,47.4979,19.0402,14,1.25,271.5\n1571078423,47.4979,19.0402,7.5,0,0\n";
+    let opts_motion = ReadOptions {
+        columns: Some(map),
+        ..Default::default()
+    };
+    let log = read_log(&write(&dir, "motion.csv", text), &opts_motion).unwrap();
+    let f = &log.fixes[0];
+    assert_eq!(
+        (f.satellites, f.speed_mps, f.course_deg),
+        (Some(14), Some(1.25), Some(271.5))
+    );
+    assert_eq!(log.fixes[1].satellites, None);
 
     // One run can mix logs: with a mapping given, an NMEA log is still read as NMEA.
     let nmea = crate::util::real("gnss-nmea-nmeaparser/TrimbleR2SampleData.txt");

@@ -9,11 +9,13 @@ use std::path::PathBuf;
 #[derive(Debug, thiserror::Error)]
 #[non_exhaustive]
 pub enum Error {
-    /// The file could not be opened or read.
-    #[error("{path}: {source}")]
+    /// The file or directory could not be opened, listed or read.
+    #[error("{path}: {}{source}", reading_at(.offset))]
     Io {
-        /// The file.
+        /// The file or directory.
         path: PathBuf,
+        /// Where a read failed, bytes from the start of the file (`None`: opening it failed).
+        offset: Option<u64>,
         /// The operating system's error.
         #[source]
         source: std::io::Error,
@@ -77,3 +79,27 @@ pub type Result<T, E = Error> = std::result::Result<T, E>;
 #[derive(Clone, Debug, PartialEq, Eq, thiserror::Error)]
 #[error("{0}")]
 pub struct WireError(pub String);
+
+/// `"reading at byte offset N: "` for a failed read, nothing for a failed open.
+fn reading_at(offset: &Option<u64>) -> String {
+    offset.map_or_else(String::new, |o| format!("reading at byte offset {o}: "))
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    #[test]
+    fn a_failed_read_names_its_offset_and_a_failed_open_does_not() {
+        let io = |offset| Error::Io {
+            path: "drive.mcap".into(),
+            offset,
+            source: std::io::Error::other("the device went away"),
+        };
+        assert_eq!(
+            io(Some(4096)).to_string(),
+            "drive.mcap: reading at byte offset 4096: the device went away"
+        );
+        assert_eq!(io(None).to_string(), "drive.mcap: the device went away");
+    }
+}

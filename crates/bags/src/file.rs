@@ -19,6 +19,7 @@ impl BagFile {
     pub fn open(path: &Path) -> Result<BagFile> {
         let io = |source| Error::Io {
             path: path.to_path_buf(),
+            offset: None,
             source,
         };
         let file = File::open(path).map_err(io)?;
@@ -52,6 +53,7 @@ impl BagFile {
             }
             _ => Error::Io {
                 path: self.path.clone(),
+                offset: Some(at),
                 source: e,
             },
         })

@@ -286,6 +286,7 @@ fn probe_file(path: &Path) -> Option<Format> {
 fn parts_of(dir: &Path) -> Result<Vec<PathBuf>> {
     let io = |source| Error::Io {
         path: dir.to_path_buf(),
+        offset: None,
         source,
     };
     let mut parts = Vec::new();
@@ -347,6 +348,7 @@ impl BagReader {
     pub fn open(path: &Path) -> Result<BagReader> {
         let meta = std::fs::metadata(path).map_err(|source| Error::Io {
             path: path.to_path_buf(),
+            offset: None,
             source,
         })?;
         let dir = if meta.is_dir() {

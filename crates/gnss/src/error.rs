@@ -11,11 +11,13 @@ use std::path::PathBuf;
 #[derive(Debug, thiserror::Error)]
 #[non_exhaustive]
 pub enum Error {
-    /// The file could not be opened or read.
-    #[error("{path}: {source}")]
+    /// A log could not be opened or read, or an export not written.
+    #[error("{path}{}: {source}", at_line(.line))]
     Io {
         /// The file.
         path: PathBuf,
+        /// The 1-based line a read failed on (`None`: opening or writing the file failed).
+        line: Option<u64>,
         /// The operating system's error.
         #[source]
         source: std::io::Error,
@@ -118,3 +120,8 @@ pub enum Error {
 
 /// Result with this crate's [`Error`].
 pub type Result<T> = std::result::Result<T, Error>;
+
+/// `":N"` after a file's name for a read that failed on line N, as a parse error says it.
+fn at_line(line: &Option<u64>) -> String {
+    line.map_or_else(String::new, |n| format!(":{n}"))
+}

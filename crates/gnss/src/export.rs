@@ -208,10 +208,12 @@ pub fn write_geojson(
     let doc = serde_json::json!({ "type": "FeatureCollection", "features": features });
     serde_json::to_writer(&mut *w, &doc).map_err(|e| crate::Error::Io {
         path: "trajectory.geojson".into(),
+        line: None,
         source: e.into(),
     })?;
     writeln!(w).map_err(|e| crate::Error::Io {
         path: "trajectory.geojson".into(),
+        line: None,
         source: e,
     })
 }
@@ -234,6 +236,7 @@ pub fn write_sbet(
 ) -> Result<()> {
     let io = |e: io::Error| crate::Error::Io {
         path: "trajectory.sbet".into(),
+        line: None,
         source: e,
     };
     const WEEK_NS: i64 = 604_800_000_000_000;

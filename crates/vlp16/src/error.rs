@@ -44,6 +44,15 @@ pub enum Error {
         /// What the first bytes looked like.
         reason: String,
     },
+    /// Reading a capture stream failed part way (the pcap reader does not keep the operating
+    /// system's error).
+    #[error("{path}: read failed at byte offset {offset}")]
+    ReadFailed {
+        /// The file.
+        path: PathBuf,
+        /// Bytes read from the stream before the failed read.
+        offset: u64,
+    },
     /// The capture's container is damaged beyond the point where records can be found again.
     #[error("{path}: damaged capture at byte offset {offset}: {reason}")]
     Container {

@@ -174,12 +174,16 @@ impl Geometry {
         out
     }
 
-    /// Decodes every return of `packet` into `out` (appending), in block then channel order.
+    /// Decodes the returns of `packet` that `keep` accepts into `out` (appending), in block then
+    /// channel order; pass `&mut |_| true` for every return. Filtering here runs while each point
+    /// is in a register instead of as a pass over the sweep after.
     ///
     /// `packet_time` is the absolute time of the packet's timestamp; `next_azimuth_cdeg` is the
     /// first block azimuth of the next packet when it directly follows this one. `block_start`
     /// receives, for each block, the index in `out` of its first point, so callers can split
-    /// sweeps between blocks. Channels with distance 0 (no return) are skipped; in dual return
+    /// sweeps between blocks; `block_last` receives each block's last return time, kept or not
+    /// (`None` for a block without returns), so that a sweep's time span does not depend on the
+    /// filter. Channels with distance 0 (no return) are skipped; in dual return
     /// mode a strongest echo equal to the last echo is emitted once, flagged identical.
     ///
     /// ```
@@ -197,8 +201,9 @@ impl Geometry {
     /// let mut cal = Calibration::factory(Model::Vlp16);
     /// cal.lasers[1].vertical_offset_m = 0.0;
     /// let g = Geometry::new(&cal, SensorFrame::Velodyne);
-    /// let (mut pts, mut starts) = (Vec::new(), [0; 12]);
-    /// g.decode(&packet, timebase::GpsTime::from_nanos(0), None, &mut pts, &mut starts);
+    /// let (mut pts, mut starts, mut last) = (Vec::new(), [0; 12], [None; 12]);
+    /// let t0 = timebase::GpsTime::from_nanos(0);
+    /// g.decode(&packet, t0, None, &mut pts, &mut starts, &mut last, &mut |_| true);
     /// assert_eq!(pts.len(), 1);
     /// // Azimuth 90 degrees plus 2.304/110.592 of the 0.4 degree step: nearly along +X.
     /// let az = (90.0f64 + 0.4 * 2.304 / 110.592).to_radians();
@@ -206,39 +211,14 @@ impl Geometry {
     /// assert!((pts[0].z_m as f64 - 10.0 * 1f64.to_radians().sin()).abs() < 1e-5);
     /// assert_eq!(pts[0].time.as_nanos(), 2_304);
     /// // Through a filter that drops it, the block still reports its last return's time.
-    /// let (mut kept, mut last) = (Vec::new(), [None; 12]);
-    /// let t0 = timebase::GpsTime::from_nanos(0);
-    /// g.decode_keeping(&packet, t0, None, &mut kept, &mut starts, &mut last, &mut |_| false);
+    /// let mut kept = Vec::new();
+    /// g.decode(&packet, t0, None, &mut kept, &mut starts, &mut last, &mut |_| false);
     /// assert!(kept.is_empty());
     /// assert_eq!(last[0].unwrap().as_nanos(), 2_304);
     /// ```
-    pub fn decode(
-        &self,
-        packet: &DataPacket<'_>,
-        packet_time: GpsTime,
-        next_azimuth_cdeg: Option<u16>,
-        out: &mut Vec<Point>,
-        block_start: &mut [usize; 12],
-    ) {
-        let mut last = [None; 12];
-        self.decode_keeping(
-            packet,
-            packet_time,
-            next_azimuth_cdeg,
-            out,
-            block_start,
-            &mut last,
-            &mut |_| true,
-        );
-    }
-
-    /// As [`Geometry::decode`], appending only the points `keep` accepts: a filter run while
-    /// each point is in a register instead of as a pass over the sweep after. `block_last` is
-    /// each block's last return time, kept or not (`None` for a block without returns), so
-    /// that a sweep's time span does not depend on the filter. Example: [`Geometry::decode`].
     #[allow(clippy::too_many_arguments)]
     #[inline]
-    pub fn decode_keeping(
+    pub fn decode(
         &self,
         packet: &DataPacket<'_>,
         packet_time: GpsTime,

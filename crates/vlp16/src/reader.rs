@@ -436,7 +436,7 @@ impl<'a> SweepReader<'a> {
     }
 
     /// The next sweep with only the points `keep` accepts, tested as they are decoded (see
-    /// [`Geometry::decode_keeping`](crate::Geometry::decode_keeping)): a crop or range
+    /// [`Geometry::decode`](crate::Geometry::decode)): a crop or range
     /// limit without a second pass over each sweep. Sweeps are decoded a packet ahead, so a
     /// call may test points of the sweep after the one it returns: pass the same test on
     /// every call. [`Stats::points`] counts the points decoded, kept or not.
@@ -613,7 +613,7 @@ impl Decoder {
                 decoded += 1;
                 keep(q)
             };
-            self.geometry.decode_keeping(
+            self.geometry.decode(
                 &packet,
                 p.time,
                 next_az,

@@ -70,7 +70,7 @@ impl SweepSplitter {
     /// `block_azimuths` are its raw block azimuths, `block_start` the index in
     /// `current().points` of each block's first point, `block_times` each block's first firing
     /// time, `block_last` each block's last return time (kept or not, as
-    /// [`crate::Geometry::decode_keeping`] gives it). Sweeps completed by this packet are
+    /// [`crate::Geometry::decode`] gives it). Sweeps completed by this packet are
     /// appended to `done`.
     pub fn push_packet(
         &mut self,

@@ -10,6 +10,8 @@
 //!   `y=C`, optional `z=C` with `crs=EPSG:N` (projected metres, z ellipsoidal).
 //! * accuracy (optional): `sigma=C` (one-sigma horizontal per axis, m), `sigma_e`, `sigma_n`,
 //!   `sigma_u`, `hacc=C` (horizontal 68 % radius, m), `vacc=C`, or `hdop=C` / `vdop=C` / `pdop=C`.
+//! * motion (optional): `sats=C` (satellites used), `speed=C` (speed over ground, m/s),
+//!   `course=C` (course over ground, degrees clockwise from true north).
 //! * `quality=C` (NMEA GGA numbers), `header=N` lines to skip (default: 1 when the mapping uses
 //!   names, else 0), `sep=,` / `sep=;` / `sep=tab`.
 //!
@@ -83,7 +85,7 @@ impl std::str::FromStr for ColumnMap {
                 "timebase" => m.gps_time = v.eq_ignore_ascii_case("gps"),
                 "iso" | "unix" | "week" | "tow" | "lat" | "lon" | "h" | "x" | "y" | "z"
                 | "sigma" | "sigma_e" | "sigma_n" | "sigma_u" | "hacc" | "vacc" | "hdop"
-                | "vdop" | "pdop" | "quality" => {
+                | "vdop" | "pdop" | "quality" | "sats" | "speed" | "course" => {
                     let col = match v.parse::<usize>() {
                         Ok(i) => Column::Index(i),
                         Err(_) => Column::Name(v.to_ascii_lowercase()),
@@ -309,9 +311,12 @@ impl GenericCsvReader {
             sigma: self.uere.sigma(quality, &reported, &dop, has_height),
             dop,
             reported,
-            satellites: None,
-            speed_mps: None,
-            course_deg: None,
+            satellites: self
+                .num("sats")
+                .filter(|n| n.fract() == 0.0 && (0.0..=f64::from(u16::MAX)).contains(n))
+                .map(|n| n as u16),
+            speed_mps: self.num("speed"),
+            course_deg: self.num("course"),
             source: self.source,
             line,
         })

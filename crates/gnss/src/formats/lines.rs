@@ -70,8 +70,10 @@ impl LineReader {
     /// The next line, `None` at the end of the file.
     pub(crate) fn next_line(&mut self) -> Result<Option<Line<'_>>> {
         self.bytes.clear();
+        let line = self.line + 1;
         let io = |source| Error::Io {
             path: self.path.clone(),
+            line: Some(line),
             source,
         };
         let n = (&mut self.inner)
@@ -108,5 +110,37 @@ impl LineReader {
         self.text.clear();
         self.text.push_str(&String::from_utf8_lossy(&self.bytes));
         Ok(Some(Line::Text(&self.text)))
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    /// Gives `ok` and then fails, as a disk or a network file system can part way.
+    struct FailsAfter(&'static [u8]);
+
+    impl Read for FailsAfter {
+        fn read(&mut self, buf: &mut [u8]) -> std::io::Result<usize> {
+            if self.0.is_empty() {
+                return Err(std::io::Error::other("the device went away"));
+            }
+            let n = self.0.len().min(buf.len());
+            buf[..n].copy_from_slice(&self.0[..n]);
+            self.0 = &self.0[n..];
+            Ok(n)
+        }
+    }
+
+    #[test]
+    fn a_failed_read_names_its_line() {
+        let mut r = LineReader::new(
+            std::io::BufReader::new(FailsAfter(b"one\ntwo\n")),
+            Path::new("log.nmea"),
+        );
+        assert!(matches!(r.next_line(), Ok(Some(Line::Text("one")))));
+        assert!(matches!(r.next_line(), Ok(Some(Line::Text("two")))));
+        let e = r.next_line().err().map(|e| e.to_string());
+        assert_eq!(e.as_deref(), Some("log.nmea:3: the device went away"));
     }
 }

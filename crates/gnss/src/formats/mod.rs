@@ -256,6 +256,7 @@ pub fn open(path: &Path, opts: &ReadOptions) -> Result<Box<dyn FixReader>> {
     }
     let io = |source| Error::Io {
         path: path.to_path_buf(),
+        line: None,
         source,
     };
     let file = File::open(path).map_err(io)?;

@@ -241,13 +241,20 @@ impl FixReader for StonexReader {
 mod tests {
     use super::*;
 
+    /// Degrees, minutes and seconds with a decimal comma or point; a west or minus sign; no
+    /// minute of 60 or more.
     #[test]
-    fn fields() {
+    fn angles_in_degrees_minutes_seconds() {
         let v = dms("47 29 52,44").unwrap();
         assert!((v - (47.0 + 29.0 / 60.0 + 52.44 / 3600.0)).abs() < 1e-12);
         assert_eq!(dms("19 2 24.72 W").map(|v| v < 0.0), Some(true));
         assert_eq!(dms("-19 2 24.72").map(|v| v < 0.0), Some(true));
         assert_eq!(dms("19 62 0"), None);
+    }
+
+    /// The receiver's English date with a weekday; another language's month is refused.
+    #[test]
+    fn dates_with_a_weekday() {
         let t = parse_datetime("Mon. 14 Oct 2019 18:40:22").unwrap();
         assert_eq!(t, UtcTime::from_civil(2019, 10, 14, 18, 40, 22, 0).unwrap());
         assert!(parse_datetime("14 Okt 2019 18:40:22").is_none());

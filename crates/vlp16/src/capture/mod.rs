@@ -427,9 +427,9 @@ impl<'a> Blocks<'a> {
                     let at = reader.consumed() as u64;
                     // `next` parses from the start of `data()` and does not move the buffer.
                     let base = reader.data().as_ptr() as usize;
-                    let read_failed = |state: &State| Error::Io {
+                    let read_failed = |state: &State| Error::ReadFailed {
                         path: state.path.clone(),
-                        source: std::io::Error::other(format!("read failed at byte offset {at}")),
+                        offset: at,
                     };
                     let exhausted = reader.reader_exhausted();
                     match resync.step(state, reader.data(), at, exhausted) {
@@ -550,9 +550,9 @@ impl<'a> PacketReader<'a> {
     pub fn from_reader(name: impl AsRef<Path>, reader: impl Read + Send + 'a) -> Result<Self> {
         let path = name.as_ref().to_path_buf();
         let reader = pcap_parser::create_reader(STREAM_BUFFER, reader).map_err(|e| match e {
-            PcapError::ReadError => Error::Io {
+            PcapError::ReadError => Error::ReadFailed {
                 path: path.clone(),
-                source: std::io::Error::other("read failed at byte offset 0"),
+                offset: 0,
             },
             PcapError::Eof => Error::NotACapture {
                 path: path.clone(),
