@@ -404,9 +404,11 @@ for name, path in zip(["ell", "egm", "compound"], sys.argv[1:]):
     }
 utm = pyproj.CRS.from_epsg(32634)
 lon, lat = pyproj.Transformer.from_crs(utm, 4326, always_xy=True).transform(out["ell"]["x"], out["ell"]["y"])
+# Only the grid's own transformation: without the grid PROJ falls back to a ballpark one that
+# leaves heights as they are (an undulation of 0).
 try:
-    t = pyproj.Transformer.from_crs("EPSG:4979", "EPSG:4326+5773", always_xy=True)
-    _, _, h96 = t.transform(lon, lat, 0.0)
+    g = pyproj.transformer.TransformerGroup("EPSG:4979", "EPSG:4326+5773", always_xy=True)
+    _, _, h96 = g.transformers[0].transform(lon, lat, 0.0) if g.best_available else (0, 0, np.nan)
     out["egm96_undulation"] = -h96 if np.isfinite(h96) else None
 except Exception:
     out["egm96_undulation"] = None

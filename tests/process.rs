@@ -412,7 +412,6 @@ fn demo_runs() {
 /// parses flags around that call).
 #[test]
 fn the_library_call_does_the_whole_job() {
-    use lidarfuse::fusion::georeference::{georeference, Inputs};
     use lidarfuse::gnss::{self, ReadOptions};
     let (dir, sim) = (scratch("process-library"), walk_30s());
     let (rtk, phone) = (sim.join("rtk.nmea"), sim.join("phone.csv"));
@@ -426,18 +425,7 @@ fn the_library_call_does_the_whole_job() {
     )
     .unwrap();
     let lib = dir.join("lib.las");
-    let inputs = Inputs {
-        capture: &sim.join("capture.pcap"),
-        capture_opts: &Default::default(),
-        logs: &logs,
-        estimate: &Default::default(),
-        config: &Default::default(),
-        output: &lib,
-        system_identifier: "lidarfuse mobile LiDAR",
-        force: false,
-        sidecars: true,
-    };
-    let run = georeference(inputs, &|_| {}).unwrap();
+    let run = georeference_with_defaults(sim, &logs, &lib, true);
     let (_, poses) = run.poses.as_ref().expect("the estimator is the default");
     assert!(
         poses.sweeps >= 290 && poses.registered * 100 >= poses.sweeps * 95,
@@ -473,30 +461,40 @@ fn the_library_call_does_the_whole_job() {
     assert_eq!(report["gnss"][1]["path"], phone.display().to_string());
 }
 
+/// The library's entry point on the capture of the simulation in `sim` with `logs`, every
+/// option at its default, writing `output` (and its sidecars when `sidecars`).
+fn georeference_with_defaults(
+    sim: &Path,
+    logs: &lidarfuse::gnss::Logs,
+    output: &Path,
+    sidecars: bool,
+) -> lidarfuse::fusion::georeference::Georeferenced {
+    use lidarfuse::fusion::georeference::{georeference, Inputs};
+    let inputs = Inputs {
+        capture: &sim.join("capture.pcap"),
+        capture_opts: &Default::default(),
+        logs,
+        estimate: &Default::default(),
+        config: &Default::default(),
+        output,
+        system_identifier: "lidarfuse mobile LiDAR",
+        force: false,
+        sidecars,
+    };
+    georeference(inputs, &|_| {}).unwrap()
+}
+
 /// The library call without sidecars writes the cloud alone: no trajectory, report, picture or
 /// page beside it, none listed, no `sidecars` phase.
 #[test]
 fn the_library_call_can_write_the_cloud_alone() {
-    use lidarfuse::fusion::georeference::{georeference, Inputs};
     use lidarfuse::gnss::{Logs, ReadOptions};
     let dir = scratch("process-library-cloud-alone");
     let sim = simulate(&dir, "4", &[]);
     let logs = Logs::read(&[(&sim.join("rtk.nmea"), ReadOptions::default())], false).unwrap();
     let out = dir.join("out");
     std::fs::create_dir_all(&out).unwrap();
-    let cloud = out.join("alone.laz");
-    let inputs = Inputs {
-        capture: &sim.join("capture.pcap"),
-        capture_opts: &Default::default(),
-        logs: &logs,
-        estimate: &Default::default(),
-        config: &Default::default(),
-        output: &cloud,
-        system_identifier: "lidarfuse mobile LiDAR",
-        force: false,
-        sidecars: false,
-    };
-    let run = georeference(inputs, &|_| {}).unwrap();
+    let run = georeference_with_defaults(&sim, &logs, &out.join("alone.laz"), false);
     assert!(run.report.written > 100_000, "{}", run.report.written);
     assert!(run.sidecars.is_empty(), "{:?}", run.sidecars);
     assert!(

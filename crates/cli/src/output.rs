@@ -1,8 +1,8 @@
 //! Writing a command's outputs: every file staged in one [`outputs::Transaction`] and
-//! committed together ([`outputs`] says how), filled here through a buffered writer.
+//! committed together ([`outputs`] says how), filled through its buffered writer.
 
 use std::fs::File;
-use std::io::{BufWriter, Write};
+use std::io::BufWriter;
 use std::path::Path;
 
 pub use outputs::Transaction;
@@ -25,13 +25,12 @@ pub fn fill(
     target: &Path,
     write: impl FnOnce(&mut BufWriter<File>) -> anyhow::Result<()>,
 ) -> anyhow::Result<()> {
-    let mut w = BufWriter::with_capacity(1 << 20, tx.file(target)?);
-    write(&mut w)
-        .and_then(|()| Ok(w.flush()?))
-        .map_err(|e| match e.is::<std::io::Error>() {
+    tx.fill(target, |w| {
+        write(w).map_err(|e| match e.is::<std::io::Error>() {
             true => e.context(format!("writing {}", target.display())),
             false => e,
         })
+    })
 }
 
 /// Writes one file as a transaction of its own, checked against `inputs` first.

@@ -2,8 +2,7 @@
 //! cloud's CRS, GeoJSON in WGS84, SBET), the poses CSV, the top view, the report page and the
 //! JSON report; and the check that the ones already there do not belong to another cloud.
 
-use std::fs::File;
-use std::io::{BufWriter, Write};
+use std::io::Write;
 use std::path::{Path, PathBuf};
 
 use gnss::export;
@@ -106,16 +105,6 @@ pub(crate) fn refuse_foreign(output: &Path, report: &Path) -> Result<()> {
     Ok(())
 }
 
-/// Fills `target`, a target of `tx`, through a buffered writer; a write error names the file.
-fn fill(
-    tx: &mut outputs::Transaction,
-    target: &Path,
-    write: impl FnOnce(&mut BufWriter<File>) -> Result<()>,
-) -> Result<()> {
-    let mut w = BufWriter::with_capacity(1 << 20, tx.file(target)?);
-    write(&mut w).and_then(|()| w.flush().map_err(|e| io(target, e)))
-}
-
 /// A write error of `path`.
 fn io(path: &Path, e: impl std::fmt::Display) -> Error {
     Error::Output {
@@ -147,28 +136,21 @@ pub(crate) fn write(
         source_names: &names,
     };
     let p = &paths;
-    fill(tx, &p.trajectory_csv, |w| {
+    tx.fill(&p.trajectory_csv, |w| {
         export::write_csv(w, &samples, &extras).map_err(|e| io(&p.trajectory_csv, e))
     })?;
-    fill(tx, &p.geojson, |w| {
-        Ok(export::write_geojson(w, trajectory, &samples, &extras)?)
+    tx.fill(&p.geojson, |w| {
+        export::write_geojson(w, trajectory, &samples, &extras).map_err(Error::from)
     })?;
-    fill(tx, &p.sbet, |w| {
-        Ok(export::write_sbet(
-            w,
-            trajectory,
-            &samples,
-            attitude.as_deref(),
-        )?)
+    tx.fill(&p.sbet, |w| {
+        export::write_sbet(w, trajectory, &samples, attitude.as_deref()).map_err(Error::from)
     })?;
     let mut files = vec![p.trajectory_csv.clone(), p.geojson.clone(), p.sbet.clone()];
     if let Some(track) = poses {
-        fill(tx, &p.poses_csv, |w| {
+        tx.fill(&p.poses_csv, |w| {
             track.write_csv(w).map_err(|e| io(&p.poses_csv, e))
         })?;
         files.push(p.poses_csv.clone());
-    } else if inputs.config.pose.estimator {
-        tx.discard(&p.poses_csv)?;
     }
     // The pictures and the page sample the trajectory evenly (its knots are the fixes' epochs
     // and leave a dropout empty).
@@ -186,12 +168,10 @@ pub(crate) fn write(
         pngs.push(bytes);
     }
     if let Some(top) = pngs.first() {
-        fill(tx, &p.picture, |w| {
+        tx.fill(&p.picture, |w| {
             w.write_all(top).map_err(|e| io(&p.picture, e))
         })?;
         files.push(p.picture.clone());
-    } else if inputs.config.output.pictures {
-        tx.discard(&p.picture)?;
     }
     let html = crate::page::html(&crate::page::Page {
         title: &inputs
@@ -200,7 +180,7 @@ pub(crate) fn write(
             .unwrap_or_default()
             .to_string_lossy(),
         verdict: &run.verdict,
-        figures: figures(inputs, run),
+        figures: figures(inputs, run, &names),
         samples: &even,
         states: &states,
         top_png: pngs.first().map_or(&[][..], Vec::as_slice),
@@ -208,16 +188,23 @@ pub(crate) fn write(
         stages: &run.report.stages,
         warnings: warnings(inputs, run),
     });
-    fill(tx, &p.page, |w| {
+    tx.fill(&p.page, |w| {
         w.write_all(html.as_bytes()).map_err(|e| io(&p.page, e))
     })?;
     files.push(p.page.clone());
     let text = serde_json::to_string_pretty(&report_json(inputs, run, seconds))
         .map_err(|e| io(&p.report, e))?;
-    fill(tx, &p.report, |w| {
+    tx.fill(&p.report, |w| {
         w.write_all(text.as_bytes()).map_err(|e| io(&p.report, e))
     })?;
     files.push(p.report.clone());
+    // Staged but not written (the estimator gave no poses, the run drew no picture): the
+    // temporary goes, and a file of that name from an earlier run stays as it is.
+    for staged in p.written(inputs) {
+        if !files.iter().any(|f| f == staged) {
+            tx.discard(staged)?;
+        }
+    }
     Ok(files)
 }
 
@@ -268,13 +255,17 @@ fn report_json(inputs: &Inputs<'_>, run: &Georeferenced, seconds: f64) -> serde_
 }
 
 /// The report page's figures.
-fn figures(inputs: &Inputs<'_>, run: &Georeferenced) -> Vec<(String, String)> {
+fn figures(
+    inputs: &Inputs<'_>,
+    run: &Georeferenced,
+    log_names: &[String],
+) -> Vec<(String, String)> {
     let r = &run.report;
     let las = &run.las;
     let ts = &run.time_sync;
     let mut f = vec![
         ("capture".into(), inputs.capture.display().to_string()),
-        ("GNSS logs".into(), inputs.logs.names().join(", ")),
+        ("GNSS logs".into(), log_names.join(", ")),
         ("CRS".into(), run.trajectory.crs().name()),
         (
             "time".into(),

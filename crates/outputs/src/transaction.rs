@@ -1,6 +1,7 @@
 //! The transaction: every target's temporary file made at the start, all renamed at the end.
 
 use std::fs::{File, OpenOptions};
+use std::io::{BufWriter, Write};
 use std::path::{Path, PathBuf};
 
 use tempfile::TempPath;
@@ -61,6 +62,36 @@ impl Transaction {
             path: staged.target.clone(),
             source,
         })
+    }
+
+    /// Writes `target`'s content through a buffered writer on its temporary file and flushes
+    /// it. `write`'s own errors come back as they are (it names the file in them where it
+    /// can); a failed open or flush is an [`Error::Io`] naming the target.
+    ///
+    /// ```
+    /// use std::io::Write;
+    /// let dir = tempfile::tempdir().unwrap();
+    /// let target = dir.path().join("out.txt");
+    /// let mut tx = lidarfuse_outputs::Transaction::begin(&[&target], &[]).unwrap();
+    /// tx.fill(&target, |w| w.write_all(b"hello").map_err(|source| {
+    ///     lidarfuse_outputs::Error::Io { path: "out.txt".into(), source }
+    /// }))
+    /// .unwrap();
+    /// tx.commit().unwrap();
+    /// assert_eq!(std::fs::read(&target).unwrap(), b"hello");
+    /// ```
+    pub fn fill<E: From<Error>>(
+        &mut self,
+        target: &Path,
+        write: impl FnOnce(&mut BufWriter<File>) -> std::result::Result<(), E>,
+    ) -> std::result::Result<(), E> {
+        let mut w = BufWriter::with_capacity(1 << 20, self.file(target)?);
+        write(&mut w)?;
+        w.flush().map_err(|source| Error::Io {
+            path: target.to_path_buf(),
+            source,
+        })?;
+        Ok(())
     }
 
     /// The temporary file's current path (for a writer that must open it itself, as the

@@ -168,13 +168,12 @@ pub fn simulate(
                    fill: &mut dyn FnMut(&mut BufWriter<File>) -> std::io::Result<()>|
      -> Result<()> {
         let path = dir.join(name);
-        let mut w = BufWriter::new(tx.file(&path)?);
-        fill(&mut w)
-            .and_then(|()| w.flush())
-            .map_err(|e| Error::File {
+        tx.fill(&path, |w| {
+            fill(w).map_err(|e| Error::File {
                 path: path.clone(),
                 message: e.to_string(),
-            })?;
+            })
+        })?;
         files.push(PathBuf::from(name));
         Ok(())
     };
