@@ -52,49 +52,33 @@ fn bench(c: &mut Criterion) {
         }
     }
     let geometry = Geometry::new(&Calibration::factory(Model::Vlp16), SensorFrame::Velodyne);
-    let mut out = Vec::with_capacity(400);
-    let mut starts = [0usize; 12];
-    let mut last = [None; 12];
+    let (mut out, mut starts, mut last) = (Vec::with_capacity(400), [0usize; 12], [None; 12]);
     let t0 = GpsTime::from_nanos(0);
-    let mut packet_points = 0u64;
-    for p in &payloads {
-        out.clear();
-        let packet = DataPacket::new(p).unwrap();
-        geometry.decode(
-            &packet,
-            t0,
-            None,
-            &mut out,
-            &mut starts,
-            &mut last,
-            &mut |_| true,
-        );
-        packet_points += out.len() as u64;
-    }
+    // Every packet decoded into one reused buffer; the points decoded.
+    let mut decode_packets = || {
+        let mut n = 0u64;
+        for p in &payloads {
+            out.clear();
+            let packet = DataPacket::new(p).unwrap();
+            geometry.decode(
+                &packet,
+                t0,
+                None,
+                &mut out,
+                &mut starts,
+                &mut last,
+                &mut |_| true,
+            );
+            n += out.len() as u64;
+        }
+        n
+    };
+    let packet_points = decode_packets();
 
     let mut g = c.benchmark_group("decode");
     g.sample_size(30);
     g.throughput(Throughput::Elements(packet_points));
-    g.bench_function("packets_from_memory", |b| {
-        b.iter(|| {
-            let mut n = 0;
-            for p in &payloads {
-                out.clear();
-                let packet = DataPacket::new(p).unwrap();
-                geometry.decode(
-                    &packet,
-                    t0,
-                    None,
-                    &mut out,
-                    &mut starts,
-                    &mut last,
-                    &mut |_| true,
-                );
-                n += out.len();
-            }
-            n
-        })
-    });
+    g.bench_function("packets_from_memory", |b| b.iter(&mut decode_packets));
     g.throughput(Throughput::Elements(points));
     g.bench_function("capture_from_memory", |b| {
         b.iter(|| decode_all(SweepReader::from_slice(&path, &bytes, &options).unwrap()))
