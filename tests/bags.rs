@@ -181,6 +181,12 @@ fn independent_writers_decode_to_the_same_points() {
     }
     let summaryless = lidarfuse::bags::BagReader::open(&dir.join("mcap-none.mcap")).unwrap();
     assert!(!summaryless.indexed());
+    // The summaries the mcap package writes pass the check made before the mcap crate parses
+    // them (attachments and framing), and are used.
+    for name in ["mcap-zstd.mcap", "mcap-lz4.mcap", "mcap-overlap.mcap"] {
+        let bag = lidarfuse::bags::BagReader::open(&dir.join(name)).unwrap();
+        assert!(bag.indexed(), "{name}");
+    }
 }
 
 /// Damaged bags: cut anywhere, bytes flipped in chunks, a wrong CRC, a wrong schema. Each is a

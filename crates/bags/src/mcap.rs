@@ -123,6 +123,9 @@ impl McapSource {
     /// The summary section through the `mcap` crate, or `None` (no summary, or a damaged end:
     /// the data section is then walked instead).
     fn summary(&mut self) -> Option<mcap::Summary> {
+        if !self.summary_is_sound() {
+            return None;
+        }
         let mut reader = SummaryReader::new();
         while let Some(event) = reader.next_event() {
             match event.ok()? {
@@ -153,6 +156,48 @@ impl McapSource {
             encoding,
         );
         self.channels.insert(id, t);
+    }
+
+    /// Whether the records from the footer's summary start up to the footer are framed end to
+    /// end and hold no attachment, before the `mcap` crate parses them: the format puts no
+    /// attachment in the summary section, and mcap 0.26 panics on an attachment record too
+    /// short for its own header (slicing before its length check; found by `scripts/fuzz`)
+    /// instead of returning an error. A file without a summary passes (the crate says so
+    /// itself).
+    fn summary_is_sound(&mut self) -> bool {
+        // The footer record (opcode, length, summary start, summary offset start, CRC) and the
+        // closing magic.
+        const FOOTER_LEN: u64 = 1 + 8 + 8 + 8 + 4;
+        let Some(footer_at) = self.f.len.checked_sub(FOOTER_LEN + MAGIC.len() as u64) else {
+            return false;
+        };
+        let mut footer = [0u8; FOOTER_LEN as usize];
+        if self.f.read_at(footer_at, &mut footer, "footer").is_err() || footer[0] != op::FOOTER {
+            return false;
+        }
+        let le = |b: &[u8]| u64::from_le_bytes(b.try_into().expect("8 bytes"));
+        let summary_start = le(&footer[9..17]);
+        if summary_start == 0 {
+            return true;
+        }
+        let mut pos = summary_start;
+        let mut head = [0u8; 9];
+        while pos < footer_at {
+            if pos + 9 > footer_at || self.f.read_at(pos, &mut head, "record").is_err() {
+                return false;
+            }
+            if head[0] == op::ATTACHMENT {
+                return false;
+            }
+            match pos
+                .checked_add(9)
+                .and_then(|p| p.checked_add(le(&head[1..9])))
+            {
+                Some(end) if end <= footer_at => pos = end,
+                _ => return false,
+            }
+        }
+        pos == footer_at
     }
 
     /// Walks the data section's records (a file without a summary): chunks are read to find
@@ -459,5 +504,37 @@ impl Chunks for McapSource {
                 record: e.record as u64,
             }
         }
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    /// `scripts/fuzz`'s bag target found this file (2026-12-22): a footer whose summary
+    /// starts at an attachment record of 47 bytes, too short for the header it claims; mcap
+    /// 0.26's summary reader panicked slicing it. It is now read as a file whose summary cannot
+    /// be used: the data section is walked, and its damage is an error naming the place.
+    #[test]
+    fn an_attachment_in_the_summary_is_an_error_not_a_panic() {
+        let bytes: [u8; 106] = [
+            137, 77, 67, 65, 80, 48, 13, 10, 1, 0, 0, 0, 0, 0, 0, 11, 0, 0, 9, 47, 0, 0, 0, 0, 0,
+            0, 0, 0, 0, 0, 0, 0, 7, 0, 0, 0, 0, 0, 0, 0, 0, 0, 32, 2, 0, 0, 0, 0, 0, 10, 0, 0, 0,
+            0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 1, 2, 2, 0, 0, 34, 2, 61, 45, 6, 0, 18, 0, 0,
+            0, 0, 0, 0, 0, 0, 128, 0, 0, 61, 128, 142, 100, 247, 251, 189, 59, 137, 77, 67, 65, 80,
+            48, 13, 10,
+        ];
+        let dir = tempfile::tempdir().unwrap();
+        let path = dir.path().join("fuzzed.mcap");
+        std::fs::write(&path, bytes).unwrap();
+        let e = McapSource::open(&path).err().map(|e| e.to_string());
+        assert_eq!(
+            e.as_deref(),
+            Some(format!(
+                "{}: damaged record at byte offset 8: opcode 0x01 claims 3096224743817216 bytes, past the end of the file",
+                path.display()
+            ))
+            .as_deref()
+        );
     }
 }
