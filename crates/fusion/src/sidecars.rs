@@ -140,10 +140,12 @@ pub(crate) fn write(
         export::write_csv(w, &samples, &extras).map_err(|e| io(&p.trajectory_csv, e))
     })?;
     tx.fill(&p.geojson, |w| {
-        export::write_geojson(w, trajectory, &samples, &extras).map_err(Error::from)
+        export::write_geojson(w, trajectory, &samples, &extras)
+            .map_err(|e| Error::from(e.in_file(&p.geojson)))
     })?;
     tx.fill(&p.sbet, |w| {
-        export::write_sbet(w, trajectory, &samples, attitude.as_deref()).map_err(Error::from)
+        export::write_sbet(w, trajectory, &samples, attitude.as_deref())
+            .map_err(|e| Error::from(e.in_file(&p.sbet)))
     })?;
     let mut files = vec![p.trajectory_csv.clone(), p.geojson.clone(), p.sbet.clone()];
     if let Some(track) = poses {

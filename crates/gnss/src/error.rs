@@ -4,7 +4,7 @@
 //! Problems that cost one line or one sentence (a bad checksum, a placemark row, a NaN field) are
 //! not errors: they are counted in [`crate::ReadReport`] with the first few messages kept.
 
-use std::path::PathBuf;
+use std::path::{Path, PathBuf};
 
 /// Everything that can stop reading a log, building a coordinate system or estimating a
 /// trajectory.
@@ -120,6 +120,31 @@ pub enum Error {
 
 /// Result with this crate's [`Error`].
 pub type Result<T> = std::result::Result<T, Error>;
+
+impl Error {
+    /// This error with `path` as the file of an [`Error::Io`]. The export writers
+    /// ([`crate::export`]) write to any `impl Write` and so name only the kind of file
+    /// ("trajectory.geojson"); their callers know the file.
+    ///
+    /// ```
+    /// let e = lidarfuse_gnss::Error::Io {
+    ///     path: "trajectory.geojson".into(),
+    ///     line: None,
+    ///     source: std::io::Error::other("no space left"),
+    /// };
+    /// assert_eq!(e.in_file("out/a.geojson".as_ref()).to_string(), "out/a.geojson: no space left");
+    /// ```
+    pub fn in_file(self, path: &Path) -> Error {
+        match self {
+            Error::Io { line, source, .. } => Error::Io {
+                path: path.to_path_buf(),
+                line,
+                source,
+            },
+            e => e,
+        }
+    }
+}
 
 /// `":N"` after a file's name for a read that failed on line N, as a parse error says it.
 fn at_line(line: &Option<u64>) -> String {

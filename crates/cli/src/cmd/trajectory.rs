@@ -38,7 +38,8 @@ pub fn run(a: &TrajectoryArgs) -> anyhow::Result<()> {
     };
     lidarfuse::output::fill(&mut tx, &a.output, |w| {
         match geojson {
-            true => export::write_geojson(w, &trajectory, &samples, &extras)?,
+            true => export::write_geojson(w, &trajectory, &samples, &extras)
+                .map_err(|e| e.in_file(&a.output))?,
             false => export::write_csv(w, &samples, &extras)?,
         }
         Ok(())
