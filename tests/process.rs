@@ -511,9 +511,9 @@ fn the_library_call_can_write_the_cloud_alone() {
 
 /// The verdict on a drive with an RTK dropout from 4 s to 10 s (RTK log alone, so nothing
 /// covers it): the shares by RTK state and by sigma band add up to the points written, most
-/// are fixed, some have no fix, and the longest span above survey grade is the dropout, named
-/// with its UTC times (the drive starts 2019-10-14T18:40:00Z) and state `none`, in the report
-/// and on the terminal.
+/// are fixed, some have no fix, and the longest span not survey grade holds the dropout, named
+/// with its UTC times (the drive starts 2019-10-14T18:40:00Z), state `none` and its reason, in
+/// the report and on the terminal.
 #[test]
 fn verdict_names_the_dropout() {
     let dir = scratch("process_verdict");
@@ -570,15 +570,14 @@ fn verdict_names_the_dropout() {
         summary.contains(span["start_utc"].as_str().unwrap()) && summary.ends_with(&rest),
         "{summary}"
     );
-    // The smoothed sigma grows past 5 cm about a second before the last fix (the smoother
-    // sees the gap coming) and falls back at the first fix after it.
-    assert!(
-        (2.5..=5.0).contains(&a) && (9.5..=11.5).contains(&b),
-        "{span}"
-    );
+    // The span holds the whole dropout: a point's sigma is over the bound from before the
+    // last fix to after the first one after it (on this 14 s walk, which starts standing, the
+    // pose's pitch is doubted to about a degree throughout, so the span may be all of it).
+    assert!(a <= 4.0 && b >= 10.0, "{span}");
     assert!(span["max_sigma_m"].as_f64().unwrap() >= 0.05);
+    assert!(span["reasons"] == serde_json::json!(["sigma"]), "{span}");
     let survey = v["survey_grade"]["share"].as_f64().unwrap();
-    assert!(survey > 0.5 && survey < 0.95, "{v}");
+    assert!(survey < 0.95, "{v}");
     assert!(
         said.contains("verdict: ") && said.contains("survey grade"),
         "{said}"
@@ -745,6 +744,7 @@ fn pictures_show_the_track_by_rtk_state() {
         "id=\"side\" alt=\"side view\" src=\"data:image/png;base64,iVBOR",
         "<svg id=\"track\"",
         "<polyline id=\"sigma-line\"",
+        "<polyline id=\"point-sigma-line\"",
         "id=\"stages\"",
     ] {
         assert!(page.contains(needle), "the page lacks {needle}");

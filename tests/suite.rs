@@ -99,7 +99,9 @@ fn scenarios_are_listed_with_their_flags() {
     assert!(rows.len() >= 12, "{list}");
     assert!(rows
         .iter()
-        .all(|r| r.len() == 3 && r[1].contains("--lever-arm")));
+        .all(|r| r.len() == 4 && r[1].contains("--lever-arm") && r[3].contains(".")));
+    let phone = rows.iter().find(|r| r[0] == "street-phone-only").unwrap();
+    assert_eq!(phone[3], "phone.csv");
     let yawed = rows.iter().find(|r| r[0] == "trees-yawed-sensor").unwrap();
     assert!(yawed[1].contains("--boresight 0,0,90"), "{yawed:?}");
     let bad = lidarfuse(&["simulate", "--scenario", "nowhere", "-o", "/nonexistent"]);
@@ -299,4 +301,132 @@ fn s_bends_with_the_estimator() {
         let rmse = e["by_rtk_state"][i]["score"]["rmse_m"].as_f64().unwrap();
         assert!(rmse < bound, "{state} RMSE {rmse} m");
     }
+}
+
+/// The verdict's seconds from a report: GPS second, point sigma (infinite where none: `null`),
+/// survey grade.
+fn verdict_seconds(report: &serde_json::Value) -> Vec<(i64, f64, bool)> {
+    report["verdict"]["seconds"]
+        .as_array()
+        .unwrap()
+        .iter()
+        .map(|s| {
+            (
+                s["gps_s"].as_i64().unwrap(),
+                s["point_sigma_m"].as_f64().unwrap_or(f64::INFINITY),
+                s["not"].is_null(),
+            )
+        })
+        .collect()
+}
+
+/// A receiver that reports fixed solutions (centimetre sigmas) 1.0 m off for 12 s and 0.35 m
+/// off for 6 s on a street walk: the LiDAR contradicts them, every one of the 18 is rejected
+/// and named by its line of the NMEA log (a GGA of quality 4 inside those spans), the cloud
+/// holds to centimetres through them, and the verdict keeps those seconds out of survey grade
+/// (and says why) while calling the rest of the fixed walk survey grade.
+#[test]
+fn a_wrong_fix_is_rejected_named_and_kept_out_of_survey_grade() {
+    let dir = scratch("suite_wrong_fix");
+    let s = |p: &Path| p.to_string_lossy().into_owned();
+    let sim = lidarfuse(&[
+        "simulate",
+        "--scenario",
+        "street-wrong-fix-jump",
+        "-o",
+        &s(&dir),
+    ]);
+    assert!(sim.status.success(), "{}", text(&sim.stderr));
+    let cloud = dir.join("cloud.las");
+    let (capture, rtk, phone) = (
+        s(&dir.join("capture.pcap")),
+        s(&dir.join("rtk.nmea")),
+        s(&dir.join("phone.csv")),
+    );
+    let o = lidarfuse(&[
+        "process",
+        &capture,
+        "--gnss",
+        &rtk,
+        "--gnss",
+        &phone,
+        "--crs",
+        "EPSG:23700",
+        "--lever-arm",
+        "0,0,0.3",
+        "--platform",
+        "cart",
+        "-o",
+        &s(&cloud),
+    ]);
+    assert!(o.status.success(), "{}", text(&o.stderr));
+    let said = text(&o.stdout);
+    assert!(said.contains("contradicted by the LiDAR"), "{said}");
+    let report: serde_json::Value = serde_json::from_str(
+        &std::fs::read_to_string(cloud.with_extension("report.json")).unwrap(),
+    )
+    .unwrap();
+    let poses = &report["poses"];
+    assert_eq!(poses["gnss_rejected"], 18, "{poses}");
+    // Each named fix is a GGA of quality 4 at a second of the wrong spans (30-42 s and
+    // 75-81 s of the drive, whose first fix is at its first whole second).
+    let nmea = std::fs::read_to_string(&rtk).unwrap();
+    let lines: Vec<&str> = nmea.lines().collect();
+    let first = lines.iter().find(|l| l.contains("GGA")).unwrap();
+    let hms = |l: &str| -> f64 {
+        let f = l.split(',').nth(1).unwrap();
+        let v = |a: usize, b: usize| f[a..b].parse::<f64>().unwrap();
+        v(0, 2) * 3600.0 + v(2, 4) * 60.0 + f[4..].parse::<f64>().unwrap()
+    };
+    let config: serde_json::Value =
+        serde_json::from_str(&std::fs::read_to_string(dir.join("simulation.json")).unwrap())
+            .unwrap();
+    let start_s = config["config"]["start"].as_i64().unwrap() as f64 * 1e-9;
+    let day_s = start_s.rem_euclid(86_400.0);
+    assert!(hms(first) >= day_s);
+    let mut seconds = Vec::new();
+    for f in poses["gnss_rejected_fixes"].as_array().unwrap() {
+        assert_eq!(f["log"], "rtk.nmea", "{f}");
+        let line = lines[f["line"].as_u64().unwrap() as usize - 1];
+        assert!(
+            line.contains("GGA") && line.split(',').nth(6) == Some("4"),
+            "{line}"
+        );
+        let t = hms(line) - day_s;
+        assert!(
+            (30.0..42.0).contains(&t) || (75.0..81.0).contains(&t),
+            "{t} s: {line}"
+        );
+        seconds.push(f["gps_second"].as_i64().unwrap());
+    }
+    // The cloud through the wrong spans.
+    let e = scored(&dir, &cloud);
+    let wrong = e["by_rtk_state"]
+        .as_array()
+        .unwrap()
+        .iter()
+        .find(|s| s["state"] == "RTK wrong fix")
+        .unwrap();
+    let rmse = wrong["score"]["rmse_m"].as_f64().unwrap();
+    assert!(rmse < 0.03, "{wrong}");
+    // The verdict: those seconds not survey grade, for their rejected fix; most of the rest
+    // survey grade.
+    let v = verdict_seconds(&report);
+    for s in &seconds {
+        let Some(&(_, _, survey)) = v.iter().find(|x| x.0 == *s) else {
+            continue;
+        };
+        assert!(!survey, "second {s} called survey grade");
+    }
+    let rest: Vec<_> = v.iter().filter(|x| !seconds.contains(&x.0)).collect();
+    let survey = rest.iter().filter(|x| x.2).count();
+    assert!(survey * 10 >= rest.len() * 7, "{survey} of {}", rest.len());
+    assert!(
+        report["verdict"]["summary"]
+            .as_str()
+            .unwrap()
+            .contains("contradicted by the LiDAR"),
+        "{}",
+        report["verdict"]["summary"]
+    );
 }

@@ -75,9 +75,15 @@ fn bench(c: &mut Criterion) {
         // The default crop (the cart's pushers) and range tests on each point, as the decoder
         // runs them before storing it (the pipeline's sweep source).
         let tests = [
-            PerPoint(Crop::new(&Default::default()).unwrap())
-                .point_test()
+            PerPoint(
+                Crop::new(
+                    &Default::default(),
+                    &lidarfuse_fusion::stages::Anchor::at([0.0; 3]),
+                )
                 .unwrap(),
+            )
+            .point_test()
+            .unwrap(),
             PerPoint(Range::new(&Default::default()).unwrap())
                 .point_test()
                 .unwrap(),

@@ -97,7 +97,7 @@ pub struct PoseConfig {
     pub level: bool,
     /// Every pose from the one estimator (`crate::poses`): each sweep registered against a
     /// local map (LiDAR odometry), solved with the GNSS and the ground (default true). The
-    /// caller runs the first pass (`crate::poses::estimate_poses`); the track attitude and
+    /// caller runs the first pass (`crate::poses::register_sweeps`); the track attitude and
     /// the ground tilt then only seed it. `false` places with the seed itself (the GNSS
     /// trajectory, the track attitude and the ground's tilt), as olp's method and for
     /// comparison.
@@ -327,7 +327,10 @@ mod tests {
         let all = PipelineConfig::from_toml(&uncommented, "all.toml".as_ref()).unwrap();
         assert_eq!(all.stage.len(), 8);
         for s in &all.stage {
-            assert!(s.build([0.0; 3]).is_ok(), "{s:?}");
+            assert!(
+                s.build(&crate::stages::Anchor::at([0.0; 3])).is_ok(),
+                "{s:?}"
+            );
         }
     }
 

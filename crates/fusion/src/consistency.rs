@@ -59,7 +59,7 @@ const NEIGHBOUR_RADIUS_M: f64 = 0.6;
 const PLANARITY: f64 = 0.1;
 const SPREAD: f64 = 0.15;
 /// Span of GPS time each reported figure covers, seconds.
-const SPAN_S: i64 = 5;
+pub(crate) const SPAN_S: i64 = 5;
 /// A span where two sweeps a second apart are misaligned by more than this is flagged,
 /// metres: surfaces doubled by 5 cm stand out of a VLP-16's 1-3 cm of range noise.
 pub const FLAG_MISALIGNED_M: f64 = 0.05;

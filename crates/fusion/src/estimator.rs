@@ -56,6 +56,8 @@ pub struct GnssFactor {
     pub k: usize,
     /// Share of the way to the next knot, 0..1.
     pub w: f64,
+    /// The epoch's instant.
+    pub time: GpsTime,
     /// The antenna's position, CRS metres.
     pub antenna_m: Vector3<f64>,
     /// Its information, 1/m² (the inverse covariance).
@@ -149,7 +151,7 @@ fn jr_inv(r: &Vector3<f64>) -> Matrix3<f64> {
 }
 
 /// Residual and Jacobians (`k`, `k + 1`) of a GNSS factor.
-fn gnss_terms(
+pub(crate) fn gnss_terms(
     f: &GnssFactor,
     a: &Knot,
     b: &Knot,
@@ -169,7 +171,7 @@ fn gnss_terms(
 }
 
 /// Residual and Jacobians (`k`, `k + 1`) of a relative factor.
-fn relative_terms(
+pub(crate) fn relative_terms(
     f: &RelativeFactor,
     a: &Knot,
     b: &Knot,
@@ -195,7 +197,7 @@ fn relative_terms(
 }
 
 /// Residual and Jacobian of a gravity factor.
-fn gravity_terms(f: &GravityFactor, a: &Knot) -> (Vector3<f64>, SMatrix<f64, 3, 6>) {
+pub(crate) fn gravity_terms(f: &GravityFactor, a: &Knot) -> (Vector3<f64>, SMatrix<f64, 3, 6>) {
     let rt = a.rotation.matrix().transpose();
     let r = rt * Vector3::z() - f.up_sensor;
     let mut j = SMatrix::<f64, 3, 6>::zeros();
@@ -205,7 +207,7 @@ fn gravity_terms(f: &GravityFactor, a: &Knot) -> (Vector3<f64>, SMatrix<f64, 3, 
 }
 
 /// Residual and Jacobian of a heading factor.
-fn heading_terms(f: &HeadingFactor, a: &Knot) -> (SVector<f64, 1>, SMatrix<f64, 1, 6>) {
+pub(crate) fn heading_terms(f: &HeadingFactor, a: &Knot) -> (SVector<f64, 1>, SMatrix<f64, 1, 6>) {
     let v = a.rotation * f.forward_sensor;
     let h = v.x.atan2(v.y);
     let r = crate::pose::wrap_rad(h - f.heading_rad);
@@ -436,6 +438,7 @@ mod tests {
         let g = GnssFactor {
             k: 0,
             w: 0.3,
+            time: GpsTime::from_nanos(30_000_000),
             antenna_m: Vector3::new(650.1, 240.2, 110.4),
             info: Matrix3::identity(),
         };
@@ -576,6 +579,7 @@ mod tests {
             .map(|(i, k)| GnssFactor {
                 k,
                 w: 0.0,
+                time: knots[k].time,
                 antenna_m: Vector3::new(if i % 2 == 0 { 0.02 } else { -0.02 }, k as f64 * 0.1, 0.0),
                 info: Matrix3::identity() * 1e4,
             })
@@ -615,6 +619,81 @@ mod tests {
             .all(|c| c.diagonal().iter().all(|&v| v > 0.0)));
         assert!(s.rounds < MAX_ROUNDS);
     }
+
+    /// A ground-only stretch: the registration pins only height, roll and pitch (a plane
+    /// leaves x, y and heading free), the ground gives up, the GNSS its epochs once a second
+    /// on a 3 % climb. Started 0.5 m high and tilted by 2 degrees, the chain comes back to the
+    /// ramp's height to the millimetre and its tilt to a hundredth of a degree, the GNSS and the
+    /// weak track motion holding the free directions.
+    #[test]
+    fn a_ground_only_stretch_keeps_height_and_tilt() {
+        let n = 60;
+        let t = |k: usize| GpsTime::from_nanos(k as i64 * 100_000_000);
+        let truth = |k: usize| Vector3::new(0.0, 0.12 * k as f64, 0.0036 * k as f64);
+        let slope = (0.03f64).atan();
+        let knots: Vec<Knot> = (0..n)
+            .map(|k| Knot {
+                time: t(k),
+                rotation: Rotation3::from_euler_angles(0.035, slope - 0.035, 0.0),
+                origin_m: truth(k) + Vector3::new(0.0, 0.0, 0.5),
+            })
+            .collect();
+        // The sweep frame is pitched up by the slope: x right, y along the ramp, z its normal.
+        let pitched = Rotation3::from_euler_angles(slope, 0.0, 0.0);
+        let plane = Matrix6::from_diagonal(&Vector6::new(1e6, 1e6, 0.0, 0.0, 0.0, 1e6));
+        let weak = Matrix6::from_diagonal(&Vector6::new(1e2, 1e2, 1e2, 4e2, 4e2, 4e2));
+        let mut relative = Vec::new();
+        for k in 0..n - 1 {
+            let step = pitched.inverse() * (truth(k + 1) - truth(k));
+            relative.push(RelativeFactor {
+                k,
+                rotation: Rotation3::identity(),
+                translation_m: step,
+                info: plane,
+            });
+            relative.push(RelativeFactor {
+                k,
+                rotation: Rotation3::identity(),
+                translation_m: step,
+                info: weak,
+            });
+        }
+        let gnss = (0..n - 1)
+            .step_by(10)
+            .map(|k| GnssFactor {
+                k,
+                w: 0.0,
+                time: t(k),
+                antenna_m: truth(k) + pitched * Vector3::new(0.0, 0.0, 0.3),
+                info: Matrix3::from_diagonal(&Vector3::new(1e4, 1e4, 2.5e3)),
+            })
+            .collect();
+        let gravity = (0..n)
+            .map(|k| GravityFactor {
+                k,
+                up_sensor: pitched.inverse() * Vector3::z(),
+                info: Matrix3::identity() / (0.009f64 * 0.009),
+            })
+            .collect();
+        let p = Problem {
+            knots,
+            lever_sensor_m: Vector3::new(0.0, 0.0, 0.3),
+            gnss,
+            relative,
+            gravity,
+            heading: Vec::new(),
+        };
+        let s = solve(&p).unwrap();
+        for (k, knot) in s.knots.iter().enumerate() {
+            let dz = knot.origin_m.z - truth(k).z;
+            assert!(dz.abs() < 0.005, "knot {k}: {dz} m");
+            let tilt = log(&(pitched.inverse() * knot.rotation));
+            assert!(
+                tilt.x.abs().max(tilt.y.abs()) < 2e-4,
+                "knot {k}: {tilt:?} rad"
+            );
+        }
+    }
 }
 
 /// The examples of the items above, run as tests (their module is private, so rustdoc cannot run them).
@@ -647,6 +726,7 @@ mod examples {
             .map(|k| GnssFactor {
                 k,
                 w: 0.0,
+                time: t(k as i64),
                 antenna_m: Vector3::new(0.0, k as f64, 0.3),
                 info: Matrix3::identity() * 1e4,
             })

@@ -2,8 +2,9 @@
 //! cloud out, with the trajectory, the poses and what each step did.
 //!
 //! [`georeference`] estimates the trajectory from the fixes, runs the first pass
-//! (`crate::poses::estimate_poses`: every sweep registered and solved with the GNSS; left
-//! out with `pose.estimator = false`), then the pipeline (`crate::pipeline::process`) into
+//! (`crate::poses::register_sweeps`: every sweep registered; the GNSS epochs it contradicts,
+//! `crate::gate`, leave the trajectory, which is estimated again without them; then the chain
+//! is solved with the GNSS; left out with `pose.estimator = false`), then the pipeline (`crate::pipeline::process`) into
 //! the cloud, and writes the files beside it (the trajectory as CSV, GeoJSON and SBET, the
 //! poses, the JSON report, the top view and the report page), all named together at the end
 //! or not at all.
@@ -15,6 +16,7 @@ use gnss::{Fix, Trajectory};
 use vlp16::SweepReader;
 
 use crate::pipeline::Progress;
+pub use crate::poses::RejectedFix;
 pub use crate::run::{Georeferenced, Inputs};
 pub use crate::time_sync::TimeSync;
 use crate::{Error, LasOptions, LasWriter, PipelineConfig, Result};
@@ -136,17 +138,33 @@ fn flow(
         check_place(capture, reader.detection(), fixes)?;
         checked = Some(reader);
     }
-    let (trajectory, estimate) = gnss::estimate(fixes, inputs.estimate)?;
+    let (mut trajectory, mut estimate) = gnss::estimate(fixes, inputs.estimate)?;
     phase("gnss", &mut phases);
     let mut estimated = None;
+    let mut rejected: Vec<RejectedFix> = Vec::new();
     if config.pose.estimator {
         let mut reader = match checked.take() {
             Some(r) => r,
             None => open()?,
         };
-        let found = crate::poses::estimate_poses(&mut reader, &trajectory, config)
+        let registered = crate::poses::register_sweeps(&mut reader, &trajectory, config)
             .map_err(in_capture("estimating the poses of"))?;
-        estimated = Some(found);
+        // Fixes the LiDAR contradicts leave the trajectory, which is estimated again
+        // without them; the chain is solved with that one.
+        let contradicted = registered.contradicted(&trajectory);
+        if !contradicted.is_empty() {
+            let (kept, dropped) = without_contradicted(fixes, &contradicted, &inputs.logs.names());
+            if !dropped.is_empty() {
+                (trajectory, estimate) = gnss::estimate(&kept, inputs.estimate)?;
+                rejected = dropped;
+            }
+        }
+        let (track, mut report) = registered
+            .solve(&trajectory)
+            .map_err(in_capture("estimating the poses of"))?;
+        report.gnss_rejected = rejected.len() as u64;
+        report.gnss_rejected_fixes = rejected.iter().take(REJECTED_LISTED).cloned().collect();
+        estimated = Some((track, report));
         phase("first pass", &mut phases);
     }
     let first = trajectory
@@ -193,7 +211,23 @@ fn flow(
         &trajectory,
         report.sweeps_outside,
     );
-    let verdict = crate::verdict::verdict(&las.by_second, &trajectory, fixes);
+    let doubts = crate::verdict::Doubts {
+        rejected_gps_s: rejected.iter().map(|r| r.gps_second).collect(),
+        flagged_gps_s: report
+            .consistency
+            .spans
+            .iter()
+            .filter(|s| s.flagged)
+            .map(|s| [s.start_gps_s, s.start_gps_s + crate::consistency::SPAN_S])
+            .collect(),
+    };
+    let verdict = crate::verdict::verdict(
+        &las.by_second,
+        &trajectory,
+        estimated.as_ref().map(|(track, _)| track),
+        fixes,
+        &doubts,
+    );
     Ok(Georeferenced {
         trajectory,
         estimate,
@@ -208,6 +242,56 @@ fn flow(
         seconds: 0.0,
         sidecars: Vec::new(),
     })
+}
+
+/// Rejected fixes listed in the report (the count is of all).
+const REJECTED_LISTED: usize = 50;
+
+/// A fix's horizontal one-sigma (per axis) below which it is one the trajectory rests on, and
+/// so one a contradicted epoch is blamed on, metres (an RTK or DGPS receiver's, not a phone's).
+const SHARP_SIGMA_M: f64 = 0.3;
+
+/// How far from a contradicted epoch a fix is taken as that epoch's, seconds.
+const SAME_EPOCH_S: f64 = 0.05;
+
+/// `fixes` without the sharp fixes of the contradicted epochs, and those fixes named (file of
+/// `names`, line, time).
+fn without_contradicted(
+    fixes: &[Vec<Fix>],
+    contradicted: &[crate::poses::Contradicted],
+    names: &[String],
+) -> (Vec<Vec<Fix>>, Vec<RejectedFix>) {
+    let times: Vec<i64> = contradicted.iter().map(|c| c.time.as_nanos()).collect();
+    let window = (SAME_EPOCH_S * 1e9) as i64;
+    let mut dropped = Vec::new();
+    let kept = fixes
+        .iter()
+        .enumerate()
+        .map(|(log, list)| {
+            list.iter()
+                .filter(|f| {
+                    let t = f.time.as_nanos();
+                    let i = times.partition_point(|&x| x < t - window);
+                    let hit = times.get(i).is_some_and(|&x| x <= t + window);
+                    let sharp = f.sigma.east_m.max(f.sigma.north_m) < SHARP_SIGMA_M;
+                    if hit && sharp {
+                        let c = &contradicted[i];
+                        dropped.push(RejectedFix {
+                            log: names.get(log).cloned().unwrap_or_default(),
+                            line: f.line,
+                            utc: f.time.to_utc().to_string(),
+                            gps_second: t.div_euclid(1_000_000_000),
+                            sigmas: c.forward_d2.min(c.backward_d2).max(0.0).sqrt(),
+                        });
+                    }
+                    !(hit && sharp)
+                })
+                .cloned()
+                .collect()
+        })
+        .collect();
+    dropped.sort_by_key(|r| r.gps_second);
+    (kept, dropped)
 }
 
 /// The box the pictures show: the trajectory's, widened by the farthest range the stages keep

@@ -63,6 +63,7 @@ mod copc;
 mod detach;
 mod error;
 mod estimator;
+mod gate;
 pub mod georeference;
 mod level;
 mod local_map;
@@ -94,7 +95,9 @@ pub mod report {
     pub use crate::poses::PoseReport;
     pub use crate::time_sync::TimeSync;
     pub use crate::track::PoseTrack;
-    pub use crate::verdict::{Share, Span, Verdict, SIGMA_BANDS_M, SURVEY_GRADE_M};
+    pub use crate::verdict::{
+        Doubts, Reason, Second, Share, Span, Verdict, POINT_RANGE_M, SIGMA_BANDS_M, SURVEY_GRADE_M,
+    };
 }
 
 /// A cloud already written: its header and contents summarised (`lidarfuse info`) and drawn

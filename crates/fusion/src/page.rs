@@ -56,15 +56,21 @@ pub(crate) fn html(p: &Page<'_>) -> String {
     let mut h = String::new();
     let _ = write!(
         h,
-        "<!DOCTYPE html>\n<html lang=\"en\"><head><meta charset=\"utf-8\"><title>{t} - lidarfuse report</title>\n<style>body{{font-family:sans-serif;margin:2em;max-width:1100px;color:#222}}table{{border-collapse:collapse}}td,th{{border:1px solid #ccc;padding:2px 8px;text-align:right}}th{{background:#eee}}td:first-child,th:first-child{{text-align:left}}.verdict{{font-size:1.2em;padding:.6em;background:#f4f4f4;border-left:6px solid #1a7f37}}img{{max-width:100%;image-rendering:pixelated}}svg{{background:#fff;border:1px solid #ccc}}</style></head><body>\n<h1>{t}</h1>\n<p class=\"verdict\" id=\"verdict\">{v}</p>\n",
+        "<!DOCTYPE html>\n<html lang=\"en\"><head><meta charset=\"utf-8\"><title>{t} - lidarfuse report</title>\n<style>body{{font-family:sans-serif;margin:2em;max-width:1100px;color:#222}}table{{border-collapse:collapse}}td,th{{border:1px solid #ccc;padding:2px 8px;text-align:right}}th{{background:#eee}}td:first-child,th:first-child{{text-align:left}}.verdict{{font-size:1.2em;padding:.6em;background:#f4f4f4;border-left:6px solid {banner}}}img{{max-width:100%;image-rendering:pixelated}}svg{{background:#fff;border:1px solid #ccc}}</style></head><body>\n<h1>{t}</h1>\n<p class=\"verdict\" id=\"verdict\">{v}</p>\n",
         t = esc(p.title),
-        v = esc(&p.verdict.summary)
+        v = esc(&p.verdict.summary),
+        // Green for a cloud all or nearly all survey grade, amber for most, red otherwise.
+        banner = match p.verdict.survey_grade.share {
+            s if s >= 0.95 => "#1a7f37",
+            s if s >= 0.5 => "#b08800",
+            _ => "#cf222e",
+        }
     );
     h.push_str("<h2>Figures</h2>\n<table id=\"figures\">\n");
     for (k, v) in &p.figures {
         row(&mut h, &[&esc(k), &esc(v)]);
     }
-    h.push_str("</table>\n<h2>Points by RTK state and trajectory sigma</h2>\n");
+    h.push_str("</table>\n<h2>Points by RTK state and point sigma</h2>\n");
     let states = p.verdict.by_rtk_state.iter().map(|(s, share)| {
         (
             format!("<span style=\"color:{}\">{}</span>", css(*s), s.name()),
@@ -78,11 +84,13 @@ pub(crate) fn html(p: &Page<'_>) -> String {
         .by_sigma_band
         .iter()
         .map(|(b, share)| (esc(b), share));
-    shares_table(&mut h, "trajectory sigma", bands);
+    shares_table(&mut h, "point sigma (per axis)", bands);
     if !p.verdict.spans.is_empty() {
-        h.push_str("<h3>Spans above survey grade</h3>\n<table id=\"spans\"><tr><th>from (UTC)</th><th>to (UTC)</th><th>s</th><th>max sigma (m)</th><th>points</th><th>states</th></tr>\n");
+        h.push_str("<h3>Spans not survey grade</h3>\n<table id=\"spans\"><tr><th>from (UTC)</th><th>to (UTC)</th><th>s</th><th>why</th><th>max sigma (m)</th><th>points</th><th>states</th></tr>\n");
         for s in &p.verdict.spans {
             let states: Vec<&str> = s.states.iter().map(|s| s.name()).collect();
+            let why: Vec<&str> = s.reasons.iter().map(|r| r.words()).collect();
+            let why = esc(&why.join(", "));
             let max_sigma = format!("{:.3}", s.max_sigma_m);
             let (start, end) = (esc(&s.start_utc), esc(&s.end_utc));
             row(
@@ -91,6 +99,7 @@ pub(crate) fn html(p: &Page<'_>) -> String {
                     &start,
                     &end,
                     &s.seconds,
+                    &why,
                     &max_sigma,
                     &s.points,
                     &states.join(", "),
@@ -106,8 +115,8 @@ pub(crate) fn html(p: &Page<'_>) -> String {
     );
     h.push_str("<h2>Trajectory</h2>\n");
     h.push_str(&track_svg(p.samples, p.states));
-    h.push_str("<h2>Trajectory sigma over time</h2>\n");
-    h.push_str(&sigma_svg(p.samples, p.states));
+    h.push_str("<h2>Sigma over time: the trajectory's (black) and a point's (blue)</h2>\n");
+    h.push_str(&sigma_svg(p.samples, p.states, &p.verdict.seconds));
     let _ = write!(
         h,
         "<h2>Side view</h2>\n<p>From the south, height coloured.</p>\n<img id=\"side\" alt=\"side view\" src=\"data:image/png;base64,{}\">\n",
@@ -233,9 +242,10 @@ fn legend() -> String {
     s
 }
 
-/// The trajectory's 3D one-sigma over time on a log axis (1 mm to 10 m), the background
-/// striped by RTK state, the survey-grade limit dashed.
-fn sigma_svg(samples: &[Sample], states: &RtkStates) -> String {
+/// The trajectory's 3D one-sigma (black) and the verdict's point sigma per axis (blue) over
+/// time on a log axis (1 mm to 10 m), the background striped by RTK state, the survey-grade
+/// limit dashed.
+fn sigma_svg(samples: &[Sample], states: &RtkStates, seconds: &[crate::verdict::Second]) -> String {
     let mut s = format!(
         "<svg id=\"sigma\" xmlns=\"http://www.w3.org/2000/svg\" width=\"{W}\" height=\"{H}\" viewBox=\"0 0 {W} {H}\">\n"
     );
@@ -287,6 +297,15 @@ fn sigma_svg(samples: &[Sample], states: &RtkStates) -> String {
         let _ = writeln!(
             s,
             "<polyline id=\"sigma-line\" fill=\"none\" stroke=\"#222\" stroke-width=\"1.5\" points=\"{}\"/>",
+            points.join(" ")
+        );
+        let points: Vec<String> = seconds
+            .iter()
+            .map(|v| format!("{:.1},{:.1}", x(v.gps_s as f64 + 0.5), y(v.point_sigma_m)))
+            .collect();
+        let _ = writeln!(
+            s,
+            "<polyline id=\"point-sigma-line\" fill=\"none\" stroke=\"#0969da\" stroke-width=\"1.5\" points=\"{}\"/>",
             points.join(" ")
         );
         let _ = writeln!(

@@ -113,11 +113,16 @@ where
 {
     let placer = Placer::new(trajectory, &config.pose_options(), vertical_deg, poses)
         .classify_ground(config.output.classify_ground);
-    let origin = out.encoder().offset_m();
+    let [roll, pitch, yaw] = config.pose.boresight_deg.map(f64::to_radians);
+    let boresight = crate::pose::attitude(yaw, pitch, roll);
+    let at = crate::stages::Anchor {
+        origin_m: out.encoder().offset_m(),
+        sensor_to_vehicle: std::array::from_fn(|i| std::array::from_fn(|j| boresight[(i, j)])),
+    };
     let mut stages = config
         .stage
         .iter()
-        .map(|s| s.build(origin))
+        .map(|s| s.build(&at))
         .collect::<Result<Vec<_>>>()?;
     check_order(&stages)?;
     // The per-point stages that open the list run inside the decoder, on each point before it

@@ -77,6 +77,14 @@ const GRAVITY_SIGMA_RAD: (f64, f64) = (0.009, 0.05);
 /// nothing else does (standing still in an open field).
 const HEADING_SIGMA_RAD: f64 = 0.35;
 
+/// Doubt of the sideways and vertical motion of the vehicle from one sweep to the next, metres
+/// (its wheels roll forward: the non-holonomic constraint; a cart's sway and a car's body
+/// motion are millimetres a step), and how much it grows with the turn over the step, metres
+/// per radian (the LiDAR's distance from the axle the vehicle turns about, a car's at most).
+/// It ties the heading and the pitch to the GNSS track's direction where the scene holds
+/// neither (an open field, a ramp seen as ground only).
+const NON_HOLONOMIC_SIGMA: (f64, f64) = (0.01, 2.0);
+
 /// Least doubt of a GNSS epoch, metres (horizontal, vertical).
 const GNSS_FLOOR_M: (f64, f64) = (0.01, 0.02);
 
@@ -109,6 +117,28 @@ pub struct PoseReport {
     pub register_seconds: f64,
     /// Seconds solving the chain.
     pub solve_seconds: f64,
+    /// GNSS fixes left out because the odometry, the ground and the rest of the drive
+    /// contradict them (a fixed solution that is off, [`crate::gate`]).
+    #[serde(default)]
+    pub gnss_rejected: u64,
+    /// The first of them (up to 50), by log, line and time.
+    #[serde(default)]
+    pub gnss_rejected_fixes: Vec<RejectedFix>,
+}
+
+/// A GNSS fix left out because the LiDAR odometry and the rest of the drive contradict it.
+#[derive(Clone, Debug, PartialEq, serde::Serialize, serde::Deserialize)]
+pub struct RejectedFix {
+    /// The log's file name.
+    pub log: String,
+    /// Its line in the log.
+    pub line: u64,
+    /// Its time, UTC.
+    pub utc: String,
+    /// Its GPS second (whole seconds since the GPS epoch), as the verdict counts them.
+    pub gps_second: i64,
+    /// How improbable: the smaller of the two directions' innovation distances, sigmas.
+    pub sigmas: f64,
 }
 
 /// A sweep made ready for registration on a worker thread.
@@ -214,11 +244,11 @@ fn unscaled(p: &Pose) -> (Rotation3<f64>, Vector3<f64>) {
 /// Runs the first pass over `sweeps` and solves the chain: the pose track every point is then
 /// placed with. `trajectory` is the GNSS estimate, `config` the run's (time offset,
 /// extrinsics, levelling).
-pub fn estimate_poses<S>(
+pub fn register_sweeps<S>(
     sweeps: S,
     trajectory: &Trajectory,
     config: &PipelineConfig,
-) -> Result<(PoseTrack, PoseReport)>
+) -> Result<Registered>
 where
     S: SweepSource,
 {
@@ -326,7 +356,63 @@ where
         register_all(&mut chain, pending);
         Ok(())
     })?;
-    chain.solve(trajectory, &boresight, opts.extrinsics.lever_arm_m)
+    Ok(Registered {
+        chain,
+        boresight,
+        lever_arm_m: opts.extrinsics.lever_arm_m,
+    })
+}
+
+/// The first pass done: every sweep registered, the chain's knots and odometry kept, to be
+/// checked against the GNSS ([`Registered::contradicted`]) and solved with it
+/// ([`Registered::solve`]).
+pub struct Registered {
+    chain: Chain,
+    boresight: Rotation3<f64>,
+    lever_arm_m: [f64; 3],
+}
+
+/// A GNSS epoch the rest of the chain contradicts ([`crate::gate`]).
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub struct Contradicted {
+    /// The epoch (a knot of the trajectory).
+    pub time: GpsTime,
+    /// Squared Mahalanobis distance of its innovation, forward filter's.
+    pub forward_d2: f64,
+    /// The same, backward filter's.
+    pub backward_d2: f64,
+}
+
+impl Registered {
+    /// The trajectory's epochs that the odometry, the ground and the other epochs contradict
+    /// (see [`crate::gate`]), in time order.
+    pub fn contradicted(&self, trajectory: &Trajectory) -> Vec<Contradicted> {
+        if self.chain.knots.len() < 2 {
+            return Vec::new();
+        }
+        let (problem, ..) = self
+            .chain
+            .problem(trajectory, &self.boresight, self.lever_arm_m);
+        let gated = crate::gate::gate(&problem);
+        problem
+            .gnss
+            .iter()
+            .enumerate()
+            .filter(|&(i, _)| gated.rejected[i])
+            .map(|(i, f)| Contradicted {
+                time: f.time,
+                forward_d2: gated.forward[i].d2,
+                backward_d2: gated.backward[i].d2,
+            })
+            .collect()
+    }
+
+    /// The chain solved with `trajectory`'s epochs (the one the sweeps were registered with,
+    /// or one estimated again without the contradicted fixes).
+    pub fn solve(self, trajectory: &Trajectory) -> Result<(PoseTrack, PoseReport)> {
+        self.chain
+            .solve(trajectory, &self.boresight, self.lever_arm_m)
+    }
 }
 
 /// The first pass's state: the local map, the odometry's last pose and rate, and what each
@@ -505,17 +591,16 @@ impl Chain {
         self.report.sweeps += 1;
     }
 
-    /// The factors of the chain, solved.
-    fn solve(
-        mut self,
+    /// The chain's factors with `trajectory`'s epochs, and the steps held still and the
+    /// sweeps without ground among them.
+    fn problem(
+        &self,
         trajectory: &Trajectory,
         boresight: &Rotation3<f64>,
         lever_arm_m: [f64; 3],
-    ) -> Result<(PoseTrack, PoseReport)> {
+    ) -> (Problem, u64, u64) {
         let n = self.knots.len();
-        if n < 2 {
-            return Ok((PoseTrack::default(), self.report));
-        }
+        let (mut standing_steps, mut without_ground) = (0u64, 0u64);
         let mut problem = Problem {
             lever_sensor_m: boresight.inverse() * Vector3::from(lever_arm_m),
             ..Default::default()
@@ -526,6 +611,10 @@ impl Chain {
             Matrix6::from_diagonal(&Vector6::new(r, r, r, t, t, t))
         };
         let (motion_info, standing_info) = (info(MOTION_SIGMA), info(STANDING_SIGMA));
+        let (lateral, up) = (
+            boresight.inverse() * Vector3::x(),
+            boresight.inverse() * Vector3::z(),
+        );
         let mut cursor = trajectory.cursor();
         let standing: Vec<bool> = self
             .knots
@@ -540,8 +629,21 @@ impl Chain {
                 translation_m: a.rotation.inverse() * (b.origin_m - a.origin_m),
                 info: motion_info,
             });
+            // The wheels roll forward: no motion sideways or up in the vehicle's axes.
+            let turn = estimator::log(&(a.rotation.inverse() * b.rotation)).norm();
+            let sd = NON_HOLONOMIC_SIGMA.0 + NON_HOLONOMIC_SIGMA.1 * turn;
+            let mut rolling = Matrix6::zeros();
+            rolling
+                .fixed_view_mut::<3, 3>(3, 3)
+                .copy_from(&((lateral * lateral.transpose() + up * up.transpose()) / (sd * sd)));
+            problem.relative.push(RelativeFactor {
+                k,
+                rotation: Rotation3::identity(),
+                translation_m: Vector3::zeros(),
+                info: rolling,
+            });
             if standing[k] && standing[k + 1] {
-                self.report.standing += 1;
+                standing_steps += 1;
                 problem.relative.push(RelativeFactor {
                     k,
                     rotation: Rotation3::identity(),
@@ -565,7 +667,6 @@ impl Chain {
             }
         }
         let forward = boresight.inverse() * Vector3::y();
-        let lateral = boresight.inverse() * Vector3::x();
         let span_s = (self.knots[n - 1].time.as_nanos() - self.knots[0].time.as_nanos()) as f64;
         let knots_per_s = (n - 1) as f64 / (span_s * 1e-9).max(1e-9);
         for (k, knot) in self.knots.iter().enumerate() {
@@ -576,7 +677,7 @@ impl Chain {
             let ground = if self.grounded[k] {
                 GRAVITY_SIGMA_RAD.0
             } else {
-                self.report.without_ground += 1;
+                without_ground += 1;
                 GRAVITY_SIGMA_RAD.1
             };
             let (slope, shared_s) = self.pitch_doubts[k];
@@ -610,6 +711,7 @@ impl Chain {
             problem.gnss.push(GnssFactor {
                 k,
                 w,
+                time: s.time,
                 antenna_m: Vector3::from(s.position_m),
                 info: Matrix3::from_diagonal(&Vector3::new(
                     sd(s.sigma_position_m[0], GNSS_FLOOR_M.0),
@@ -618,7 +720,24 @@ impl Chain {
                 )),
             });
         }
-        problem.knots = std::mem::take(&mut self.knots);
+        problem.knots = self.knots.clone();
+        (problem, standing_steps, without_ground)
+    }
+
+    /// The factors of the chain, solved.
+    fn solve(
+        mut self,
+        trajectory: &Trajectory,
+        boresight: &Rotation3<f64>,
+        lever_arm_m: [f64; 3],
+    ) -> Result<(PoseTrack, PoseReport)> {
+        if self.knots.len() < 2 {
+            return Ok((PoseTrack::default(), self.report));
+        }
+        let (problem, standing, without_ground) = self.problem(trajectory, boresight, lever_arm_m);
+        self.report.standing += standing;
+        self.report.without_ground += without_ground;
+        self.knots = Vec::new();
         let t = std::time::Instant::now();
         let solution = estimator::solve(&problem)?;
         self.report.solve_seconds = t.elapsed().as_secs_f64();

@@ -130,10 +130,21 @@ pub(crate) fn write(
         poses.map(|track| samples.iter().map(|s| track.attitude_at(s.time)).collect());
     let states = gnss::RtkStates::new(inputs.logs.fixes.iter().flatten());
     let names = inputs.logs.names();
+    // Each sample with the verdict of its second, as report.json and the page give it.
+    let grades: Vec<Option<export::Grade>> = samples
+        .iter()
+        .map(|s| {
+            run.verdict.second_of(s.time).map(|v| export::Grade {
+                point_sigma_m: v.point_sigma_m,
+                grade: v.not.map_or("survey", |r| r.name()),
+            })
+        })
+        .collect();
     let extras = export::Extras {
         attitude: attitude.as_deref(),
         states: Some(&states),
         source_names: &names,
+        grades: Some(&grades),
     };
     let p = &paths;
     tx.fill(&p.trajectory_csv, |w| {

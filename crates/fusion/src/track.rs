@@ -153,6 +153,27 @@ impl PoseTrack {
         })
     }
 
+    /// The one-sigma error of a point seen at `t`, per axis (the RMS over the three CRS
+    /// axes), metres: the pose's position, its 3-D one-sigma held at least at
+    /// `position_floor_m` (what the GNSS can anchor it to), and its attitude at a horizontal
+    /// range of `range_m` (a heading error moves a point by the range times the angle, a tilt
+    /// error half as much on average over the directions). From the covariance of the knot
+    /// nearest `t`; `None` outside the track.
+    ///
+    /// ```
+    /// let track = lidarfuse_fusion::report::PoseTrack::default();
+    /// assert!(track.point_sigma_m(timebase::GpsTime::from_nanos(0), 10.0, 0.0).is_none());
+    /// ```
+    pub fn point_sigma_m(&self, t: GpsTime, range_m: f64, position_floor_m: f64) -> Option<f64> {
+        let (k, w, _) = self.between(t)?;
+        let c = &self.covariances[if w < 0.5 { k } else { k + 1 }];
+        let position2 = (c[(3, 3)] + c[(4, 4)] + c[(5, 5)])
+            .max(0.0)
+            .max(position_floor_m * position_floor_m);
+        let turn2 = (c[(2, 2)] + (c[(0, 0)] + c[(1, 1)]) / 2.0).max(0.0) * range_m * range_m;
+        Some(((position2 + turn2) / 3.0).sqrt())
+    }
+
     /// Roll, pitch and heading of the vehicle at knot `k` (radians; heading clockwise from
     /// grid north, `Rz(-heading) Rx(pitch) Ry(roll)` as `crate::pose::attitude`) and their
     /// one-sigma doubts.

@@ -1,12 +1,18 @@
-//! A verdict a user can act on: how much of the cloud rests on a trajectory good enough to
-//! survey with, and where it does not. Each written point is weighed by the GNSS state and
-//! the trajectory's one-sigma position at its firing second: the RTK state ([`RtkStates`]:
-//! the best of the sources' fixes within 1.5 s), the band of its sigma, and the spans where the
-//! sigma is above [`SURVEY_GRADE_M`] with their UTC times.
+//! A verdict a user can act on: how much of the cloud is good enough to survey with, and
+//! where it is not. Each written point is weighed by the GNSS state and the one-sigma error of
+//! a point at its firing second: the RTK state ([`RtkStates`]: the best of the sources' fixes
+//! within 1.5 s), the band of its sigma, and the spans that are not survey grade with their UTC
+//! times and why.
 //!
-//! The sigma is the smoother's own (3D, one-sigma, metres): it grows through a dropout as the
-//! motion model coasts, where olp's `confidence_pct` (horizontal sigma 0.5 m = 100 %) stays
-//! near 100 %.
+//! The sigma is a point's, per axis (metres): with the estimator, the fused pose's covariance
+//! (position, and attitude at [`POINT_RANGE_M`]; [`crate::report::PoseTrack::point_sigma_m`]),
+//! its position held at least at the GNSS trajectory's best sigma within [`ANCHOR_S`] (the
+//! chain counts a phone's epochs as independent, but a phone's error is a bias no averaging
+//! removes); without it, the trajectory's own. Through an RTK dropout the odometry keeps it
+//! small where the scene holds the sensor, where the trajectory's motion model coasting would
+//! grow it to metres. A second is survey grade only if its sigma is under the bound and
+//! nothing else doubts it ([`Doubts`]): no GNSS fix of it was rejected as contradicting the
+//! LiDAR, and the cloud's self-consistency did not flag its span.
 
 use std::collections::BTreeMap;
 
@@ -14,14 +20,84 @@ use gnss::{Fix, RtkState, RtkStates, Trajectory};
 use serde::Serialize;
 use timebase::GpsTime;
 
-/// One-sigma position, metres, under which a point counts as survey grade.
+use crate::track::PoseTrack;
+
+/// A point's one-sigma error per axis, metres, under which it counts as survey grade.
 pub const SURVEY_GRADE_M: f64 = 0.05;
+
+/// The horizontal range at which the pose's attitude doubt is turned into a point's, metres
+/// (the middle of what a VLP-16 on a cart maps well: ground 3-15 m, facades 5-20 m).
+pub const POINT_RANGE_M: f64 = 10.0;
+
+/// How far in time the GNSS trajectory's best sigma anchors a point's, seconds either side:
+/// the half of an RTK outage of two minutes that the odometry bridges, about as long as a
+/// phone's bias lasts.
+pub const ANCHOR_S: f64 = 60.0;
 
 /// Upper edges of the sigma bands, metres (the last band is open).
 pub const SIGMA_BANDS_M: [f64; 4] = [0.02, 0.05, 0.10, 0.30];
 
 /// Spans listed, longest first.
 const SPANS_LISTED: usize = 5;
+
+/// What besides the sigma says a second is not to be trusted, in GPS seconds (whole seconds
+/// since the GPS epoch).
+#[derive(Clone, Debug, Default, PartialEq)]
+pub struct Doubts {
+    /// Seconds holding a GNSS fix the LiDAR contradicted (rejected), in any order.
+    pub rejected_gps_s: Vec<i64>,
+    /// Spans `[start, end)` the self-consistency flagged as misaligned.
+    pub flagged_gps_s: Vec<[i64; 2]>,
+}
+
+/// Why a second is not survey grade, worst first.
+#[derive(Clone, Copy, Debug, PartialEq, Eq, PartialOrd, Ord, Serialize)]
+#[serde(rename_all = "kebab-case")]
+pub enum Reason {
+    /// A GNSS fix in it contradicted the LiDAR and was rejected.
+    RejectedFix,
+    /// The self-consistency flagged it: the cloud is likely doubled.
+    Misaligned,
+    /// The point sigma is above [`SURVEY_GRADE_M`].
+    Sigma,
+}
+
+impl Reason {
+    /// Its name in the trajectory's files (kebab case, as in `report.json`).
+    pub fn name(self) -> &'static str {
+        match self {
+            Reason::RejectedFix => "rejected-fix",
+            Reason::Misaligned => "misaligned",
+            Reason::Sigma => "sigma",
+        }
+    }
+
+    /// A few words for the summary line.
+    pub fn words(self) -> &'static str {
+        match self {
+            Reason::RejectedFix => "a GNSS fix contradicted by the LiDAR",
+            Reason::Misaligned => "the cloud misaligned with itself",
+            Reason::Sigma => "point sigma over the bound",
+        }
+    }
+}
+
+impl Doubts {
+    /// Why second `sec` is in doubt besides its sigma, if it is.
+    fn at(&self, sec: i64, rejected: &[i64]) -> Option<Reason> {
+        if rejected.binary_search(&sec).is_ok() {
+            Some(Reason::RejectedFix)
+        } else if self
+            .flagged_gps_s
+            .iter()
+            .any(|&[a, b]| (a..b).contains(&sec))
+        {
+            Some(Reason::Misaligned)
+        } else {
+            None
+        }
+    }
+}
 
 /// Points and their share of the cloud.
 #[derive(Clone, Copy, Debug, Default, PartialEq, Serialize)]
@@ -47,6 +123,33 @@ pub struct Span {
     pub points: u64,
     /// The RTK states seen in it.
     pub states: Vec<RtkState>,
+    /// Why it is not survey grade, each reason seen in it.
+    pub reasons: Vec<Reason>,
+}
+
+/// The verdict on the points of one second.
+#[derive(Clone, Copy, Debug, PartialEq, Serialize)]
+pub struct Second {
+    /// The GPS second (whole seconds since the GPS epoch).
+    pub gps_s: i64,
+    /// A point's one-sigma error per axis, metres.
+    pub point_sigma_m: f64,
+    /// Why it is not survey grade; `None` if it is.
+    pub not: Option<Reason>,
+}
+
+impl Verdict {
+    /// The verdict of the second holding `t`, if it has points.
+    ///
+    /// ```
+    /// let v = lidarfuse_fusion::report::Verdict::default();
+    /// assert!(v.second_of(timebase::GpsTime::from_nanos(0)).is_none());
+    /// ```
+    pub fn second_of(&self, t: GpsTime) -> Option<&Second> {
+        let s = t.as_nanos().div_euclid(1_000_000_000);
+        let i = self.seconds.binary_search_by_key(&s, |x| x.gps_s).ok()?;
+        Some(&self.seconds[i])
+    }
 }
 
 /// The verdict on one cloud.
@@ -58,9 +161,15 @@ pub struct Verdict {
     pub by_rtk_state: BTreeMap<RtkState, Share>,
     /// By trajectory sigma band, keyed `<0.02 m`, `0.02-0.05 m`, ..., `>=0.30 m`.
     pub by_sigma_band: Vec<(String, Share)>,
-    /// Share with sigma under [`SURVEY_GRADE_M`].
+    /// Share survey grade: sigma under [`SURVEY_GRADE_M`] and nothing else in doubt.
     pub survey_grade: Share,
-    /// The spans above [`SURVEY_GRADE_M`], longest first (at most five).
+    /// Points whose sigma is under the bound but whose second is in doubt otherwise, by
+    /// reason.
+    pub doubted: BTreeMap<Reason, Share>,
+    /// Every second with points, in time order: its point sigma and why it is not survey
+    /// grade (`null`: it is).
+    pub seconds: Vec<Second>,
+    /// The spans not survey grade, longest first (at most five).
     pub spans: Vec<Span>,
     /// How many such spans there are in all.
     pub span_count: usize,
@@ -69,10 +178,22 @@ pub struct Verdict {
 }
 
 /// Weighs `by_second` (points per GPS second, as [`crate::LasSummary::by_second`]) by the
-/// state of `fixes` (every source's) and the sigma of `trajectory` (in LiDAR time: the
-/// seconds are the points' own, already on the trajectory's time line).
-pub fn verdict(by_second: &[(i64, u64)], trajectory: &Trajectory, fixes: &[Vec<Fix>]) -> Verdict {
+/// state of `fixes` (every source's), a point's sigma (from `poses` where the estimator ran,
+/// anchored by `trajectory`; in LiDAR time: the seconds are the points' own, already on the
+/// trajectory's time line) and the `doubts`.
+pub fn verdict(
+    by_second: &[(i64, u64)],
+    trajectory: &Trajectory,
+    poses: Option<&PoseTrack>,
+    fixes: &[Vec<Fix>],
+    doubts: &Doubts,
+) -> Verdict {
+    let anchor = Anchor::new(trajectory);
     let states = RtkStates::new(fixes.iter().flatten());
+    let mut rejected = doubts.rejected_gps_s.clone();
+    rejected.sort_unstable();
+    let mut doubted: BTreeMap<Reason, u64> = BTreeMap::new();
+    let mut seconds = Vec::with_capacity(by_second.len());
     let total: u64 = by_second.iter().map(|&(_, n)| n).sum();
     let share = |points: u64| Share {
         points,
@@ -86,10 +207,12 @@ pub fn verdict(by_second: &[(i64, u64)], trajectory: &Trajectory, fixes: &[Vec<F
     let mut bands = [0u64; SIGMA_BANDS_M.len() + 1];
     let mut good = 0u64;
     let mut spans: Vec<Span> = Vec::new();
-    let mut open: Option<(i64, i64, f64, u64, Vec<RtkState>)> = None;
+    type Open = (i64, i64, f64, u64, Vec<RtkState>, Vec<Reason>);
+    let mut open: Option<Open> = None;
     let mut cursor = trajectory.cursor();
-    let close = |o: Option<(i64, i64, f64, u64, Vec<RtkState>)>, spans: &mut Vec<Span>| {
-        if let Some((a, b, max, points, states)) = o {
+    let close = |o: Option<Open>, spans: &mut Vec<Span>| {
+        if let Some((a, b, max, points, states, mut reasons)) = o {
+            reasons.sort_unstable();
             let utc = |s: i64| GpsTime::from_nanos(s * 1_000_000_000).to_utc().to_string();
             spans.push(Span {
                 start_utc: utc(a),
@@ -98,6 +221,7 @@ pub fn verdict(by_second: &[(i64, u64)], trajectory: &Trajectory, fixes: &[Vec<F
                 max_sigma_m: max,
                 points,
                 states,
+                reasons,
             });
         }
     };
@@ -105,27 +229,46 @@ pub fn verdict(by_second: &[(i64, u64)], trajectory: &Trajectory, fixes: &[Vec<F
         let mid = sec * 1_000_000_000 + 500_000_000;
         let st = states.at(GpsTime::from_nanos(mid));
         *by_state.entry(st).or_default() += n;
-        let sigma = cursor
-            .at(GpsTime::from_nanos(mid))
-            .map_or(f64::INFINITY, |s| s.sigma_3d_m());
+        let t = GpsTime::from_nanos(mid);
+        let own = cursor.at(t).map_or(f64::INFINITY, |s| s.sigma_3d_m());
+        let sigma = poses
+            .and_then(|p| p.point_sigma_m(t, POINT_RANGE_M, anchor.best_m(mid)))
+            .unwrap_or(own / 3f64.sqrt());
         bands[SIGMA_BANDS_M.partition_point(|&b| b <= sigma)] += n;
-        if sigma < SURVEY_GRADE_M {
+        let reason = if sigma < SURVEY_GRADE_M {
+            let doubt = doubts.at(sec, &rejected);
+            if let Some(r) = doubt {
+                *doubted.entry(r).or_default() += n;
+            }
+            doubt
+        } else {
+            Some(Reason::Sigma)
+        };
+        seconds.push(Second {
+            gps_s: sec,
+            point_sigma_m: sigma,
+            not: reason,
+        });
+        let Some(reason) = reason else {
             good += n;
             close(open.take(), &mut spans);
             continue;
-        }
+        };
         match &mut open {
-            Some((_, b, max, points, states)) if *b + 1 == sec => {
+            Some((_, b, max, points, states, reasons)) if *b + 1 == sec => {
                 *b = sec;
                 *max = max.max(sigma);
                 *points += n;
                 if !states.contains(&st) {
                     states.push(st);
                 }
+                if !reasons.contains(&reason) {
+                    reasons.push(reason);
+                }
             }
             _ => {
                 close(open.take(), &mut spans);
-                open = Some((sec, sec, sigma, n, vec![st]));
+                open = Some((sec, sec, sigma, n, vec![st], vec![reason]));
             }
         }
     }
@@ -144,17 +287,22 @@ pub fn verdict(by_second: &[(i64, u64)], trajectory: &Trajectory, fixes: &[Vec<F
     };
     let survey_grade = share(good);
     let mut summary = format!(
-        "{:.1} % of the cloud is survey grade (trajectory sigma < {} cm)",
+        "{:.1} % of the cloud is survey grade (point sigma < {} cm, no rejected fix, not misaligned)",
         survey_grade.share * 100.0,
         SURVEY_GRADE_M * 100.0
     );
     match spans.first() {
         None => summary.push_str(", all of it"),
         Some(s) => summary.push_str(&format!(
-            "; not from {} to {} ({} s, sigma up to {:.2} m, {}){}",
+            "; not from {} to {} ({} s, {}, sigma up to {:.2} m, {}){}",
             s.start_utc,
             s.end_utc,
             s.seconds,
+            s.reasons
+                .iter()
+                .map(|r| r.words())
+                .collect::<Vec<_>>()
+                .join(", "),
             s.max_sigma_m,
             s.states
                 .iter()
@@ -178,8 +326,116 @@ pub fn verdict(by_second: &[(i64, u64)], trajectory: &Trajectory, fixes: &[Vec<F
             .map(|(i, &n)| (band_name(i), share(n)))
             .collect(),
         survey_grade,
+        doubted: doubted.into_iter().map(|(k, v)| (k, share(v))).collect(),
+        seconds,
         spans,
         span_count,
         summary,
+    }
+}
+
+/// The GNSS trajectory's knots' 3-D sigmas in time order, for the best one near an instant.
+struct Anchor {
+    times_ns: Vec<i64>,
+    sigmas_m: Vec<f64>,
+}
+
+impl Anchor {
+    fn new(trajectory: &Trajectory) -> Anchor {
+        let (times_ns, sigmas_m) = trajectory
+            .knot_samples()
+            .map(|s| (s.time.as_nanos(), s.sigma_3d_m()))
+            .unzip();
+        Anchor { times_ns, sigmas_m }
+    }
+
+    /// The smallest knot sigma within [`ANCHOR_S`] of `t_ns`, or the nearest knot's where none
+    /// is that close, metres (infinite without knots).
+    fn best_m(&self, t_ns: i64) -> f64 {
+        let w = (ANCHOR_S * 1e9) as i64;
+        let a = self.times_ns.partition_point(|&x| x < t_ns - w);
+        let b = self.times_ns.partition_point(|&x| x <= t_ns + w);
+        if a < b {
+            return self.sigmas_m[a..b]
+                .iter()
+                .copied()
+                .fold(f64::INFINITY, f64::min);
+        }
+        // None within the window: a is the first knot after it (or the end).
+        [a.checked_sub(1), (a < self.sigmas_m.len()).then_some(a)]
+            .into_iter()
+            .flatten()
+            .min_by_key(|&i| (self.times_ns[i] - t_ns).abs())
+            .map_or(f64::INFINITY, |i| self.sigmas_m[i])
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+    use gnss::{EstimateOptions, FixQuality, Geodetic, Sigma, SigmaOrigin, TimeBase};
+
+    /// 60 s of RTK fixes (2 cm) walking north, one a second, from GPS second `T0`.
+    const T0: i64 = 1_300_000_000;
+
+    fn walk() -> (Trajectory, Vec<Vec<Fix>>) {
+        let fixes: Vec<Fix> = (0..60)
+            .map(|i| Fix {
+                time: GpsTime::from_nanos((T0 + i) * 1_000_000_000),
+                time_base: TimeBase::Gps,
+                position: Geodetic {
+                    lat_deg: 47.0 + i as f64 / 111_200.0,
+                    lon_deg: 19.0,
+                    height_m: 100.0,
+                },
+                quality: FixQuality::RtkFixed,
+                sigma: Sigma {
+                    east_m: 0.01,
+                    north_m: 0.01,
+                    up_m: 0.02,
+                    origin: SigmaOrigin::Receiver,
+                },
+                dop: Default::default(),
+                reported: Default::default(),
+                satellites: None,
+                speed_mps: None,
+                course_deg: None,
+                source: 0,
+                line: i as u64 + 1,
+            })
+            .collect();
+        let (t, _) = gnss::estimate(&[&fixes[..]], &EstimateOptions::default()).unwrap();
+        (t, vec![fixes])
+    }
+
+    /// With nothing in doubt every second of a fixed walk is survey grade; a flagged span and
+    /// a rejected fix take their seconds out, each with its reason, and the summary names the
+    /// longest.
+    #[test]
+    fn doubted_seconds_are_not_survey_grade() {
+        let (trajectory, fixes) = walk();
+        let by_second: Vec<(i64, u64)> = (5..55).map(|s| (T0 + s, 100)).collect();
+        let clear = verdict(&by_second, &trajectory, None, &fixes, &Doubts::default());
+        assert_eq!(clear.survey_grade.points, 5000, "{}", clear.summary);
+        assert!(clear.seconds.iter().all(|s| s.not.is_none()));
+        let doubts = Doubts {
+            rejected_gps_s: vec![T0 + 40, T0 + 41],
+            flagged_gps_s: vec![[T0 + 20, T0 + 25]],
+        };
+        let v = verdict(&by_second, &trajectory, None, &fixes, &doubts);
+        assert_eq!(v.survey_grade.points, 5000 - 700);
+        assert_eq!(v.doubted[&Reason::Misaligned].points, 500);
+        assert_eq!(v.doubted[&Reason::RejectedFix].points, 200);
+        let at = |s: i64| {
+            v.second_of(GpsTime::from_nanos(s * 1_000_000_000 + 3))
+                .unwrap()
+        };
+        assert_eq!(at(T0 + 22).not, Some(Reason::Misaligned));
+        assert_eq!(at(T0 + 41).not, Some(Reason::RejectedFix));
+        assert_eq!(at(T0 + 30).not, None);
+        assert_eq!(v.span_count, 2);
+        assert_eq!(v.spans[0].seconds, 5);
+        assert_eq!(v.spans[0].reasons, vec![Reason::Misaligned]);
+        assert!(v.summary.contains("misaligned"), "{}", v.summary);
     }
 }

@@ -14,7 +14,7 @@ use crate::{Result, RtkStates};
 /// knot by name; the vehicle's roll, pitch and yaw with their one-sigma doubts, degrees, where
 /// an estimator gave them (empty otherwise); olp's confidence percentage last, as a legacy
 /// figure (its 0.5 m = 100 % scale reads near 100 % through an RTK dropout).
-pub const CSV_HEADER: &str = "gps_time_s,utc,x_m,y_m,z_m,sigma_x_m,sigma_y_m,sigma_z_m,vx_mps,vy_mps,vz_mps,heading_deg,sigma_heading_deg,heading_held,pitch_deg,sigma_pitch_deg,stationary,rtk_state,sources,las_gps_time_s,vehicle_roll_deg,vehicle_pitch_deg,vehicle_yaw_deg,sigma_vehicle_roll_deg,sigma_vehicle_pitch_deg,sigma_vehicle_yaw_deg,legacy_confidence_pct\n";
+pub const CSV_HEADER: &str = "gps_time_s,utc,x_m,y_m,z_m,sigma_x_m,sigma_y_m,sigma_z_m,vx_mps,vy_mps,vz_mps,heading_deg,sigma_heading_deg,heading_held,pitch_deg,sigma_pitch_deg,stationary,rtk_state,sources,las_gps_time_s,vehicle_roll_deg,vehicle_pitch_deg,vehicle_yaw_deg,sigma_vehicle_roll_deg,sigma_vehicle_pitch_deg,sigma_vehicle_yaw_deg,legacy_confidence_pct,point_sigma_m,grade\n";
 
 /// The vehicle's attitude at a sample, as an estimator that also sees the LiDAR gives it
 /// (a single antenna gives no roll): degrees, yaw clockwise from grid north (the CRS's), with
@@ -31,6 +31,16 @@ pub struct Attitude {
     pub sigma_deg: [f64; 3],
 }
 
+/// The verdict on the points of a sample's second, as a caller that placed them gives it: their
+/// one-sigma error per axis, metres, and a word for their grade (`survey`, or why not).
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub struct Grade {
+    /// A point's one-sigma error per axis, metres.
+    pub point_sigma_m: f64,
+    /// `survey`, or the reason it is not (kebab case).
+    pub grade: &'static str,
+}
+
 /// What a trajectory file carries besides its samples; each part may be left out.
 #[derive(Clone, Copy, Debug, Default)]
 pub struct Extras<'a> {
@@ -41,11 +51,17 @@ pub struct Extras<'a> {
     pub states: Option<&'a RtkStates>,
     /// The sources' names by index (the log files'); without them, sources are indices.
     pub source_names: &'a [String],
+    /// The verdict per sample (one entry per sample; `None` where no point was placed).
+    pub grades: Option<&'a [Option<Grade>]>,
 }
 
 impl Extras<'_> {
     fn attitude(&self, i: usize) -> Option<Attitude> {
         self.attitude.and_then(|a| a.get(i).copied().flatten())
+    }
+
+    fn grade(&self, i: usize) -> Option<Grade> {
+        self.grades.and_then(|g| g.get(i).copied().flatten())
     }
 
     fn state(&self, s: &Sample) -> &'static str {
@@ -134,7 +150,11 @@ pub fn write_csv(w: &mut impl Write, samples: &[Sample], extras: &Extras<'_>) ->
                 a.roll_deg, a.pitch_deg, a.yaw_deg, a.sigma_deg[0], a.sigma_deg[1], a.sigma_deg[2]
             )?,
         }
-        writeln!(w, "{:.1}", s.confidence_pct)?;
+        write!(w, "{:.1},", s.confidence_pct)?;
+        match extras.grade(i) {
+            None => writeln!(w, ",")?,
+            Some(g) => writeln!(w, "{:.4},{}", g.point_sigma_m, g.grade)?,
+        }
     }
     Ok(())
 }
@@ -198,6 +218,11 @@ pub fn write_geojson(
             ] {
                 m.insert(k.into(), serde_json::json!(v));
             }
+        }
+        if let Some(g) = extras.grade(i) {
+            let m = props.as_object_mut().expect("an object");
+            m.insert("point_sigma_m".into(), serde_json::json!(g.point_sigma_m));
+            m.insert("grade".into(), serde_json::json!(g.grade));
         }
         features.push(serde_json::json!({
             "type": "Feature",

@@ -37,6 +37,56 @@ pub struct RtkOptions {
     /// One-sigma per axis of the reported (Doppler) velocity, m/s.
     #[serde(default = "rtk_doppler")]
     pub doppler_sigma_mps: f64,
+    /// Spans where the receiver reports a fixed solution, with its fixed sigmas, that is wrong
+    /// (ambiguities fixed to the wrong integers).
+    #[serde(default)]
+    pub wrong_fixes: Vec<WrongFix>,
+    /// A slowly varying part of the fixed solution's error (multipath, the base's own error),
+    /// on top of its white noise: one-sigma east/north and up, metres, and its correlation
+    /// time, seconds. The receiver's sigmas do not include it.
+    #[serde(default)]
+    pub fixed_bias: Option<FixedBias>,
+}
+
+/// A wrong fixed solution: from `span[0]` to `span[1]` (seconds from the start) the reported
+/// position is off by `offset_m` (east, north, up, metres), reached at once (`drift_s` 0, a
+/// jump) or linearly over the first `drift_s` seconds (a slow drift in); at the span's end the
+/// receiver is right again (a jump back).
+#[derive(Clone, Copy, Debug, PartialEq, Serialize, Deserialize)]
+#[serde(deny_unknown_fields)]
+pub struct WrongFix {
+    /// When, seconds from the start.
+    pub span: Span,
+    /// How far off at its worst, east/north/up metres.
+    pub offset_m: [f64; 3],
+    /// Seconds over which the offset grows from nothing; 0 for a jump.
+    #[serde(default)]
+    pub drift_s: f64,
+}
+
+impl WrongFix {
+    /// The offset `t_s` seconds from the start, ENU metres (zero outside the span).
+    pub fn offset_at(&self, t_s: f64) -> [f64; 3] {
+        if t_s < self.span[0] || t_s >= self.span[1] {
+            return [0.0; 3];
+        }
+        let share = if self.drift_s > 0.0 {
+            ((t_s - self.span[0]) / self.drift_s).min(1.0)
+        } else {
+            1.0
+        };
+        self.offset_m.map(|v| v * share)
+    }
+}
+
+/// A first-order Gauss-Markov error of a fixed solution.
+#[derive(Clone, Copy, Debug, PartialEq, Serialize, Deserialize)]
+#[serde(deny_unknown_fields)]
+pub struct FixedBias {
+    /// One-sigma east/north and up, metres.
+    pub sigma_m: [f64; 2],
+    /// Correlation time, seconds.
+    pub tau_s: f64,
 }
 
 fn rtk_doppler() -> f64 {
@@ -55,27 +105,44 @@ impl Default for RtkOptions {
             float_sigma_m: [0.3, 0.5],
             dropouts: vec![[160.0, 180.0]],
             doppler_sigma_mps: rtk_doppler(),
+            wrong_fixes: Vec::new(),
+            fixed_bias: None,
         }
     }
 }
 
 impl RtkOptions {
     /// The receiver's state `t_s` seconds after the drive's start: 0 fixed, 1 float, 2 no
-    /// output (a dropout wins over a float span). Indexes [`RTK_STATES`].
+    /// output, 3 a wrong fix reported as fixed (a dropout wins over a wrong fix, a wrong fix
+    /// over a float span). Indexes [`RTK_STATES`].
     pub fn state_at(&self, t_s: f64) -> usize {
         let inside = |spans: &[Span]| spans.iter().any(|s| t_s >= s[0] && t_s < s[1]);
         if inside(&self.dropouts) {
             2
+        } else if self
+            .wrong_fixes
+            .iter()
+            .any(|w| t_s >= w.span[0] && t_s < w.span[1])
+        {
+            3
         } else if inside(&self.float_spans) {
             1
         } else {
             0
         }
     }
+
+    /// The wrong fixes' offset `t_s` seconds from the start, ENU metres.
+    fn wrong_offset(&self, t_s: f64) -> [f64; 3] {
+        self.wrong_fixes.iter().fold([0.0; 3], |acc, w| {
+            let o = w.offset_at(t_s);
+            [acc[0] + o[0], acc[1] + o[1], acc[2] + o[2]]
+        })
+    }
 }
 
 /// Names of the receiver states [`RtkOptions::state_at`] returns.
-pub const RTK_STATES: [&str; 3] = ["RTK fixed", "RTK float", "RTK dropout"];
+pub const RTK_STATES: [&str; 4] = ["RTK fixed", "RTK float", "RTK dropout", "RTK wrong fix"];
 
 /// The phone's behaviour.
 #[derive(Clone, Copy, Debug, PartialEq, Serialize, Deserialize)]
@@ -204,12 +271,22 @@ pub fn rtk_fixes(
     let frame = EnuFrame::new(scene.file.origin);
     let mut bias = [0.0f64; 3];
     let a = (-1.0f64 / 30.0).exp();
+    let mut fixed_bias = [0.0f64; 3];
     let mut out = Vec::new();
     let mut t = first_whole_second(start);
     let mut k = 0u64;
     while t <= path.duration_s() {
         let mut rng = Rng::keyed(seed ^ 0x27c, k);
-        let float = inside(&o.float_spans, t);
+        if let Some(fb) = o.fixed_bias {
+            // Its own stream, so that a drive without it draws the same noise as before.
+            let mut brng = Rng::keyed(seed ^ 0xb1a5, k);
+            let a = (-1.0 / fb.tau_s.max(1e-3)).exp();
+            for (i, b) in fixed_bias.iter_mut().enumerate() {
+                let s = fb.sigma_m[usize::from(i == 2)];
+                *b = a * *b + (1.0 - a * a).sqrt() * s * brng.normal();
+            }
+        }
+        let float = inside(&o.float_spans, t) && o.state_at(t) != 3;
         for (i, b) in bias.iter_mut().enumerate() {
             let s = if i == 2 {
                 o.float_sigma_m[1]
@@ -221,10 +298,11 @@ pub fn rtk_fixes(
         if !inside(&o.dropouts, t) {
             let (truth, enu, speed, course) = antenna(scene, path, mount, &frame, t);
             let [h, v] = o.fixed_sigma_m;
+            let wrong = o.wrong_offset(t);
             let mut e = [
-                enu[0] + h * rng.normal(),
-                enu[1] + h * rng.normal(),
-                enu[2] + v * rng.normal(),
+                enu[0] + h * rng.normal() + fixed_bias[0] + wrong[0],
+                enu[1] + h * rng.normal() + fixed_bias[1] + wrong[1],
+                enu[2] + v * rng.normal() + fixed_bias[2] + wrong[2],
             ];
             let sigma = if float {
                 for (x, b) in e.iter_mut().zip(bias) {

@@ -30,6 +30,37 @@ pub struct Scenario {
     pub path: PathFile,
     /// The rig, the receiver's outages, the seed.
     pub config: SimConfig,
+    /// Which of the simulated logs a user of this rig has.
+    pub logs: Logs,
+}
+
+/// The GNSS logs a scenario is processed with.
+#[derive(Clone, Copy, Debug, PartialEq, Eq)]
+pub enum Logs {
+    /// The RTK receiver's NMEA and the phone's CSV.
+    Both,
+    /// The RTK receiver's alone.
+    RtkOnly,
+    /// The phone's alone (no survey receiver on the rig).
+    PhoneOnly,
+}
+
+impl Logs {
+    /// The file names in a simulation's directory, in the order `--gnss` is given them.
+    ///
+    /// ```
+    /// use lidarfuse_sim::suite::Logs;
+    /// assert_eq!(Logs::Both.files(), ["rtk.nmea", "phone.csv"]);
+    /// assert_eq!(Logs::PhoneOnly.files(), ["phone.csv"]);
+    /// ```
+    pub fn files(self) -> &'static [&'static str] {
+        use crate::run::names::{PHONE, RTK_NMEA};
+        match self {
+            Logs::Both => &[RTK_NMEA, PHONE],
+            Logs::RtkOnly => &[RTK_NMEA],
+            Logs::PhoneOnly => &[PHONE],
+        }
+    }
 }
 
 impl Scenario {
@@ -97,6 +128,7 @@ pub fn scenarios() -> Vec<Scenario> {
         scene: crate::default_scene(),
         path: crate::default_path(),
         config: SimConfig::default(),
+        logs: Logs::Both,
     });
 
     // The built-in campus walked with turns whose curvature ramps in and out, the LiDAR 1.8 m
@@ -124,6 +156,7 @@ pub fn scenarios() -> Vec<Scenario> {
             rtk: rtk(&[[40.0, 52.0]], &[[68.0, 83.0]]),
             ..SimConfig::default()
         },
+        logs: Logs::Both,
     });
 
     // Streets: walked, driven, through long dropouts.
@@ -326,6 +359,199 @@ pub fn scenarios() -> Vec<Scenario> {
             ..car()
         },
     ));
+
+    // Where the sensors mislead. A receiver that reports a fixed solution (its centimetre
+    // sigmas) that is a metre off: as a jump in open sky, and drifting in slowly right after a
+    // dropout.
+    out.push(laid(
+        "street-wrong-fix-jump",
+        "a fixed solution 1.0 m off for 12 s (a jump in open sky), and 0.35 m off for 6 s",
+        Surroundings::Street,
+        walk(vec![
+            stop(8.0),
+            straight(30.0, v),
+            curve(90.0, 9.0, 5.0, v),
+            straight(45.0, v),
+            curve(-60.0, 12.0, 5.0, v),
+            straight(20.0, v),
+            stop(5.0),
+        ]),
+        SimConfig {
+            seed: 13,
+            rtk: RtkOptions {
+                wrong_fixes: vec![
+                    wrong([30.0, 42.0], [0.6, -0.8, 0.1], 0.0),
+                    wrong([75.0, 81.0], [-0.3, 0.15, -0.1], 0.0),
+                ],
+                ..rtk(&[], &[])
+            },
+            ..SimConfig::default()
+        },
+    ));
+    out.push(laid(
+        "street-wrong-fix-drift",
+        "after a 15 s dropout, a fixed solution drifting 1.6 m off over 20 s, wrong for 30 s",
+        Surroundings::Street,
+        walk(vec![
+            stop(8.0),
+            straight(25.0, v),
+            curve(-90.0, 10.0, 6.0, v),
+            straight(50.0, v),
+            curve(90.0, 10.0, 6.0, v),
+            straight(25.0, v),
+            stop(5.0),
+        ]),
+        SimConfig {
+            seed: 14,
+            rtk: RtkOptions {
+                wrong_fixes: vec![wrong([40.0, 70.0], [-1.2, 1.0, 0.3], 20.0)],
+                ..rtk(&[], &[[25.0, 40.0]])
+            },
+            ..SimConfig::default()
+        },
+    ));
+
+    // Nearly empty: ground with ramps and a cross slope, eight posts, none on the way back.
+    let field = walk(vec![
+        stop(6.0),
+        straight(90.0, v),
+        curve(180.0, 8.0, 5.0, v),
+        straight(90.0, v),
+        stop(4.0),
+    ]);
+    out.push(Scenario {
+        name: "field-ramps-empty",
+        about: "an open field with 10 % ramps and a cross slope, eight posts, ground only on the way back, 15 s dropout",
+        scene: ramped_field(&field, 15),
+        path: field,
+        config: SimConfig {
+            seed: 15,
+            rtk: rtk(&[], &[[95.0, 110.0]]),
+            ..SimConfig::default()
+        },
+        logs: Logs::Both,
+    });
+
+    // A road-mapping mount: pitched down, turned round.
+    out.push(laid(
+        "street-pitched-mount",
+        "the sensor pitched 25 degrees down and yawed 180 on the cart, 15 s dropout in a turn",
+        Surroundings::Street,
+        walk(vec![
+            stop(6.0),
+            straight(25.0, v),
+            curve(90.0, 8.0, 5.0, v),
+            straight(35.0, v),
+            curve(90.0, 8.0, 5.0, v),
+            straight(15.0, v),
+            stop(4.0),
+        ]),
+        SimConfig {
+            seed: 16,
+            mount: crate::Mount {
+                lidar_m: [0.0, 0.0, 1.6],
+                boresight_deg: [0.0, -25.0, 180.0],
+                lever_arm_m: [0.1, -0.1, 0.35],
+            },
+            rtk: rtk(&[], &[[40.0, 55.0]]),
+            ..SimConfig::default()
+        },
+    ));
+
+    // A car on a road: 18 m/s, radii of 60-200 m, 45 s without RTK (trees, a tunnel).
+    out.push(laid(
+        "road-car-18mps-outage",
+        "a car at 18 m/s on radii of 200 m and 60 m, a 45 s RTK outage across a curve",
+        Surroundings::Street,
+        drive(vec![
+            stop(6.0),
+            straight(300.0, 18.0),
+            curve(50.0, 200.0, 40.0, 18.0),
+            straight(250.0, 18.0),
+            curve(-80.0, 60.0, 30.0, 14.0),
+            straight(300.0, 18.0),
+            stop(5.0),
+        ]),
+        SimConfig {
+            seed: 17,
+            mount: mount(2.1, [0.3, 0.0, 0.25], 0.0),
+            rtk: rtk(&[], &[[25.0, 70.0]]),
+            ..car()
+        },
+    ));
+
+    // Revisits: two laps of a block, the fixed solution's error correlated over 20 s.
+    let lap = || {
+        vec![
+            straight(24.0, v),
+            curve(90.0, 6.0, 4.0, v),
+            straight(10.0, v),
+            curve(90.0, 6.0, 4.0, v),
+            straight(24.0, v),
+            curve(90.0, 6.0, 4.0, v),
+            straight(10.0, v),
+            curve(90.0, 6.0, 4.0, v),
+        ]
+    };
+    let mut laps = vec![stop(6.0)];
+    laps.extend(lap());
+    laps.extend(lap());
+    laps.push(stop(4.0));
+    out.push(laid(
+        "street-two-laps",
+        "two laps of a block (revisits), the fixed solution's error correlated over 20 s",
+        Surroundings::Street,
+        walk(laps),
+        SimConfig {
+            seed: 18,
+            rtk: RtkOptions {
+                fixed_bias: Some(crate::logs::FixedBias {
+                    sigma_m: [0.015, 0.025],
+                    tau_s: 20.0,
+                }),
+                ..rtk(&[], &[[100.0, 112.0]])
+            },
+            ..SimConfig::default()
+        },
+    ));
+
+    // One log only.
+    let streets = walk(vec![
+        stop(8.0),
+        straight(30.0, v),
+        curve(90.0, 10.0, 6.0, v),
+        straight(40.0, v),
+        curve(-90.0, 10.0, 6.0, v),
+        straight(20.0, v),
+        stop(5.0),
+    ]);
+    out.push(Scenario {
+        logs: Logs::PhoneOnly,
+        ..laid(
+            "street-phone-only",
+            "a phone and no survey receiver",
+            Surroundings::Street,
+            streets.clone(),
+            SimConfig {
+                seed: 19,
+                ..SimConfig::default()
+            },
+        )
+    });
+    out.push(Scenario {
+        logs: Logs::RtkOnly,
+        ..laid(
+            "street-rtk-only",
+            "the RTK receiver and no phone, a 15 s dropout in a turn",
+            Surroundings::Street,
+            streets,
+            SimConfig {
+                seed: 20,
+                rtk: rtk(&[], &[[35.0, 50.0]]),
+                ..SimConfig::default()
+            },
+        )
+    });
     out
 }
 
@@ -382,6 +608,50 @@ fn rtk(float_spans: &[[f64; 2]], dropouts: &[[f64; 2]]) -> RtkOptions {
     }
 }
 
+/// A wrong fix over `span` (seconds from the start), `offset_m` off (ENU metres), reached over
+/// `drift_s` seconds.
+fn wrong(span: [f64; 2], offset_m: [f64; 3], drift_s: f64) -> crate::logs::WrongFix {
+    crate::logs::WrongFix {
+        span,
+        offset_m,
+        drift_s,
+    }
+}
+
+/// An open field for a drive that goes north and comes back: flat ground, a 10 % ramp up to a
+/// plateau 1.5 m high and a 10 % ramp down (both passes climb and descend them), eight poles beside the way out
+/// and none beside the way back (which runs 16 m to the east, within their view).
+fn ramped_field(path: &PathFile, seed: u64) -> SceneFile {
+    let mut scene = surroundings(Surroundings::Field, path, seed);
+    scene.primitives.retain(|p| p.name == "ground");
+    let patch = |name: &str, y_m: [f64; 2], z_m: f64, slope_y: f64| Primitive {
+        name: name.into(),
+        shape: Shape::Ground {
+            x_m: [-40.0, 60.0],
+            y_m,
+            z_m,
+            slope_x: 0.0,
+            slope_y,
+        },
+        reflectivity: 20,
+    };
+    // The heights meet at every x: 0 at y 25, 1.5 m from y 40 to 60, 0 at y 75.
+    scene.primitives.extend([
+        patch("ramp-up", [25.0, 40.0], 0.0, 0.1),
+        patch("plateau", [40.0, 60.0], 1.5, 0.0),
+        patch("ramp-down", [60.0, 75.0], 1.5, -0.1),
+    ]);
+    let mut rng = Rng::keyed(seed, 0xF1E1D);
+    for i in 0..8 {
+        let y = 8.0 + 10.0 * i as f64 + 4.0 * rng.uniform();
+        let x = if i % 2 == 0 { -7.0 } else { 6.0 } - 3.0 * rng.uniform();
+        scene
+            .primitives
+            .push(pole(format!("pole-{i}"), [x, y], 0.1, 5.0));
+    }
+    scene
+}
+
 /// A scenario whose scene is laid out around its drive.
 fn laid(
     name: &'static str,
@@ -396,6 +666,7 @@ fn laid(
         scene: surroundings(kind, &path, config.seed),
         path,
         config,
+        logs: Logs::Both,
     }
 }
 

@@ -97,8 +97,15 @@ fn capture_format(name: &str) -> CaptureFormat {
 pub fn run(a: &SimulateArgs) -> anyhow::Result<()> {
     if a.list_scenarios {
         for s in sim::suite::scenarios() {
-            // Tab-separated for scripts (scripts/accuracy-suite reads it).
-            say!("{}\t{}\t{}", s.name, s.process_flags(), s.about);
+            // Tab-separated for scripts (scripts/accuracy-suite reads it): the name, the
+            // process flags, what it tests, the GNSS logs a user of the rig has.
+            say!(
+                "{}\t{}\t{}\t{}",
+                s.name,
+                s.process_flags(),
+                s.about,
+                s.logs.files().join(" ")
+            );
         }
         return Ok(());
     }

@@ -35,6 +35,7 @@ pub fn run(a: &TrajectoryArgs) -> anyhow::Result<()> {
         attitude: None,
         states: Some(&states),
         source_names: &names,
+        grades: None,
     };
     lidarfuse::output::fill(&mut tx, &a.output, |w| {
         match geojson {

@@ -9,7 +9,7 @@
 
 use serde::{Deserialize, Serialize};
 
-use super::{invalid, Chunk, Stage, StageFrame, StageOptions};
+use super::{invalid, Chunk, Stage, StageFrame, StageOptions, Anchor};
 use crate::voxel::VoxelMap;
 
 /// The limit.
@@ -119,7 +119,7 @@ max_points = 500
 min_spacing_m = 0.0
 forget_beyond_m = 150.0
 "#;
-    fn build(&self, origin_m: [f64; 3]) -> crate::Result<Box<dyn Stage>> {
-        Ok(Box::new(Density::new(self, origin_m)?))
+    fn build(&self, at: &Anchor) -> crate::Result<Box<dyn Stage>> {
+        Ok(Box::new(Density::new(self, at.origin_m)?))
     }
 }

@@ -3,7 +3,7 @@
 
 use serde::{Deserialize, Serialize};
 
-use super::{invalid, PerPoint, PointFilter, Stage, StageOptions};
+use super::{invalid, PerPoint, PointFilter, Stage, StageOptions, Anchor};
 
 /// The limits, reflectivity 0..255, inclusive.
 #[derive(Clone, Copy, Debug, PartialEq, Serialize, Deserialize)]
@@ -55,7 +55,7 @@ kind = "intensity"
 min = 0
 max = 255
 "#;
-    fn build(&self, _origin_m: [f64; 3]) -> crate::Result<Box<dyn Stage>> {
+    fn build(&self, _at: &Anchor) -> crate::Result<Box<dyn Stage>> {
         Ok(Box::new(PerPoint(Intensity::new(self)?)))
     }
 }

@@ -76,7 +76,7 @@ pub trait Stage: Send {
 /// `stages/mod.rs`: `laser::LaserOptions as Laser,`.
 ///
 /// ```
-/// use lidarfuse_fusion::stages::{Chunk, PerPoint, PointFilter, Stage, StageOptions};
+/// use lidarfuse_fusion::stages::{Anchor, Chunk, PerPoint, PointFilter, Stage, StageOptions};
 /// use serde::{Deserialize, Serialize};
 ///
 /// /// Keeps the points of one laser.
@@ -98,7 +98,7 @@ pub trait Stage: Send {
 ///
 /// impl StageOptions for LaserOptions {
 ///     const EXAMPLE: &'static str = "# Keep one laser's points.\n[[stage]]\nkind = \"laser\"\nlaser = 0\n";
-///     fn build(&self, _origin_m: [f64; 3]) -> lidarfuse_fusion::Result<Box<dyn Stage>> {
+///     fn build(&self, _at: &Anchor) -> lidarfuse_fusion::Result<Box<dyn Stage>> {
 ///         Ok(Box::new(PerPoint(Laser(self.laser))))
 ///     }
 /// }
@@ -109,7 +109,7 @@ pub trait Stage: Send {
 ///     points: vec![point(3), point(5), point(3)],
 ///     ..Default::default()
 /// });
-/// let mut stage = LaserOptions { laser: 3 }.build([0.0; 3]).unwrap();
+/// let mut stage = LaserOptions { laser: 3 }.build(&Anchor::at([0.0; 3])).unwrap();
 /// stage.process(&mut chunk);
 /// assert_eq!(chunk.sensor_points(), 2);
 /// assert_eq!(stage.name(), "laser");
@@ -177,9 +177,32 @@ pub trait StageOptions {
     /// Its entry in the file `lidarfuse config init` writes: comment lines (`# `) saying what
     /// it does, then its `[[stage]]` table with every key at its default.
     const EXAMPLE: &'static str;
-    /// The stage, its settings checked. `origin_m` anchors voxel grids (the LAS offset, CRS
-    /// metres).
-    fn build(&self, origin_m: [f64; 3]) -> crate::Result<Box<dyn Stage>>;
+    /// The stage, its settings checked, for a run anchored `at` (the LAS offset, the mount).
+    fn build(&self, at: &Anchor) -> crate::Result<Box<dyn Stage>>;
+}
+
+/// What a run gives every stage it builds.
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub struct Anchor {
+    /// Where voxel grids are anchored: the LAS offset, CRS metres.
+    pub origin_m: [f64; 3],
+    /// Sensor axes into vehicle axes (the boresight; x right, y forward, z up), rows.
+    pub sensor_to_vehicle: [[f64; 3]; 3],
+}
+
+impl Anchor {
+    /// Anchored at `origin_m`, the sensor mounted level and facing forward.
+    ///
+    /// ```
+    /// let a = lidarfuse_fusion::stages::Anchor::at([1.0, 2.0, 3.0]);
+    /// assert_eq!(a.sensor_to_vehicle[1], [0.0, 1.0, 0.0]);
+    /// ```
+    pub fn at(origin_m: [f64; 3]) -> Anchor {
+        Anchor {
+            origin_m,
+            sensor_to_vehicle: [[1.0, 0.0, 0.0], [0.0, 1.0, 0.0], [0.0, 0.0, 1.0]],
+        }
+    }
 }
 
 /// Declares the stages a config file can name, one line each: the stage's file (a public
@@ -201,9 +224,9 @@ macro_rules! stages {
 
         impl StageConfig {
             /// The stage. `origin_m` anchors voxel grids (the LAS offset, CRS metres).
-            pub fn build(&self, origin_m: [f64; 3]) -> crate::Result<Box<dyn Stage>> {
+            pub fn build(&self, at: &Anchor) -> crate::Result<Box<dyn Stage>> {
                 match self {
-                    $(StageConfig::$variant(o) => o.build(origin_m),)*
+                    $(StageConfig::$variant(o) => o.build(at),)*
                 }
             }
 

@@ -14,7 +14,7 @@ use kiddo::{ImmutableKdTree, SquaredEuclidean};
 use rayon::prelude::*;
 use serde::{Deserialize, Serialize};
 
-use super::{invalid, Chunk, Stage, StageFrame, StageOptions};
+use super::{invalid, Chunk, Stage, StageFrame, StageOptions, Anchor};
 use crate::place::Placed;
 use crate::record::class;
 
@@ -180,7 +180,7 @@ std_ratio = 3.0
 window_s = 2
 drop = false
 "#;
-    fn build(&self, _origin_m: [f64; 3]) -> crate::Result<Box<dyn Stage>> {
+    fn build(&self, _at: &Anchor) -> crate::Result<Box<dyn Stage>> {
         Ok(Box::new(Outliers::new(self)?))
     }
 }

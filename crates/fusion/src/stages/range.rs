@@ -3,7 +3,7 @@
 
 use serde::{Deserialize, Serialize};
 
-use super::{invalid, PerPoint, PointFilter, Stage, StageOptions};
+use super::{invalid, PerPoint, PointFilter, Stage, StageOptions, Anchor};
 
 /// The limits, metres.
 #[derive(Clone, Copy, Debug, PartialEq, Serialize, Deserialize)]
@@ -65,7 +65,7 @@ kind = "range"
 min_m = 0.5
 max_m = 100.0
 "#;
-    fn build(&self, _origin_m: [f64; 3]) -> crate::Result<Box<dyn Stage>> {
+    fn build(&self, _at: &Anchor) -> crate::Result<Box<dyn Stage>> {
         Ok(Box::new(PerPoint(Range::new(self)?)))
     }
 }

@@ -3,7 +3,7 @@
 
 use serde::{Deserialize, Serialize};
 
-use super::{invalid, Chunk, Stage, StageFrame, StageOptions};
+use super::{invalid, Chunk, Stage, StageFrame, StageOptions, Anchor};
 
 /// The period.
 #[derive(Clone, Copy, Debug, PartialEq, Serialize, Deserialize)]
@@ -69,7 +69,7 @@ impl StageOptions for SweepOptions {
 kind = "sweeps"
 every_s = 1.0
 "#;
-    fn build(&self, _origin_m: [f64; 3]) -> crate::Result<Box<dyn Stage>> {
+    fn build(&self, _at: &Anchor) -> crate::Result<Box<dyn Stage>> {
         Ok(Box::new(Sweeps::new(self)?))
     }
 }

@@ -4,7 +4,7 @@
 use serde::{Deserialize, Serialize};
 use timebase::GpsTime;
 
-use super::{invalid, PerPoint, PointFilter, Stage, StageOptions};
+use super::{invalid, PerPoint, PointFilter, Stage, StageOptions, Anchor};
 
 /// The window, ISO 8601 UTC (e.g. `2019-10-14T18:41:00Z`); a side left out is open.
 #[derive(Clone, Debug, Default, PartialEq, Serialize, Deserialize)]
@@ -71,7 +71,7 @@ kind = "time-window"
 start_utc = "2019-10-14T18:41:00Z"
 end_utc = "2019-10-14T18:43:00Z"
 "#;
-    fn build(&self, _origin_m: [f64; 3]) -> crate::Result<Box<dyn Stage>> {
+    fn build(&self, _at: &Anchor) -> crate::Result<Box<dyn Stage>> {
         Ok(Box::new(PerPoint(TimeWindow::new(self)?)))
     }
 }

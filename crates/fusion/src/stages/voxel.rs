@@ -5,7 +5,7 @@
 
 use serde::{Deserialize, Serialize};
 
-use super::{invalid, Chunk, Stage, StageFrame, StageOptions};
+use super::{invalid, Chunk, Stage, StageFrame, StageOptions, Anchor};
 use crate::voxel::VoxelMap;
 
 /// The grid.
@@ -79,7 +79,7 @@ kind = "voxel"
 size_m = 0.05
 forget_beyond_m = 150.0
 "#;
-    fn build(&self, origin_m: [f64; 3]) -> crate::Result<Box<dyn Stage>> {
-        Ok(Box::new(Voxel::new(self, origin_m)?))
+    fn build(&self, at: &Anchor) -> crate::Result<Box<dyn Stage>> {
+        Ok(Box::new(Voxel::new(self, at.origin_m)?))
     }
 }

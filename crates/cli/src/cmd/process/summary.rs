@@ -21,6 +21,26 @@ pub(super) fn summarise(job: &Job, logs: &gnss::Logs, run: &fusion::Georeference
         if let Some(lines) = source.and_then(crate::cmd::trajectory::rejected_lines) {
             say!("  rejected by the motion model: lines {lines}");
         }
+        if let Some((_, p)) = &run.poses {
+            let name = log.path.file_name().map(|n| n.to_string_lossy());
+            let lines: Vec<String> = p
+                .gnss_rejected_fixes
+                .iter()
+                .filter(|f| name.as_deref() == Some(f.log.as_str()))
+                .map(|f| f.line.to_string())
+                .collect();
+            if !lines.is_empty() {
+                let listed = p.gnss_rejected_fixes.len() as u64;
+                let more = match p.gnss_rejected.saturating_sub(listed) {
+                    0 => String::new(),
+                    n => format!(" (and {n} more in all logs)"),
+                };
+                say!(
+                    "  contradicted by the LiDAR and left out: lines {}{more}",
+                    lines.join(", ")
+                );
+            }
+        }
     }
     match &run.poses {
         Some((_, p)) => say!(
