@@ -325,42 +325,53 @@ fn verdict_seconds(report: &serde_json::Value) -> Vec<(i64, f64, bool)> {
 /// and named by its line of the NMEA log (a GGA of quality 4 inside those spans), the cloud
 /// holds to centimetres through them, and the verdict keeps those seconds out of survey grade
 /// (and says why) while calling the rest of the fixed walk survey grade.
+/// The street-wrong-fix-jump scenario simulated and processed once (both logs, EOV, the rig's
+/// flags): its directory (the cloud is `cloud.las`) and what `process` printed.
+fn wrong_fix_run() -> &'static (PathBuf, String) {
+    static RUN: OnceLock<(PathBuf, String)> = OnceLock::new();
+    RUN.get_or_init(|| {
+        let dir = scratch("suite_wrong_fix");
+        let s = |p: &Path| p.to_string_lossy().into_owned();
+        let sim = lidarfuse(&[
+            "simulate",
+            "--scenario",
+            "street-wrong-fix-jump",
+            "-o",
+            &s(&dir),
+        ]);
+        assert!(sim.status.success(), "{}", text(&sim.stderr));
+        let (capture, rtk, phone, cloud) = (
+            s(&dir.join("capture.pcap")),
+            s(&dir.join("rtk.nmea")),
+            s(&dir.join("phone.csv")),
+            s(&dir.join("cloud.las")),
+        );
+        let o = lidarfuse(&[
+            "process",
+            &capture,
+            "--gnss",
+            &rtk,
+            "--gnss",
+            &phone,
+            "--crs",
+            "EPSG:23700",
+            "--lever-arm",
+            "0,0,0.3",
+            "--platform",
+            "cart",
+            "-o",
+            &cloud,
+        ]);
+        assert!(o.status.success(), "{}", text(&o.stderr));
+        (dir, text(&o.stdout))
+    })
+}
+
 #[test]
 fn a_wrong_fix_is_rejected_named_and_kept_out_of_survey_grade() {
-    let dir = scratch("suite_wrong_fix");
-    let s = |p: &Path| p.to_string_lossy().into_owned();
-    let sim = lidarfuse(&[
-        "simulate",
-        "--scenario",
-        "street-wrong-fix-jump",
-        "-o",
-        &s(&dir),
-    ]);
-    assert!(sim.status.success(), "{}", text(&sim.stderr));
+    let (dir, said) = wrong_fix_run();
     let cloud = dir.join("cloud.las");
-    let (capture, rtk, phone) = (
-        s(&dir.join("capture.pcap")),
-        s(&dir.join("rtk.nmea")),
-        s(&dir.join("phone.csv")),
-    );
-    let o = lidarfuse(&[
-        "process",
-        &capture,
-        "--gnss",
-        &rtk,
-        "--gnss",
-        &phone,
-        "--crs",
-        "EPSG:23700",
-        "--lever-arm",
-        "0,0,0.3",
-        "--platform",
-        "cart",
-        "-o",
-        &s(&cloud),
-    ]);
-    assert!(o.status.success(), "{}", text(&o.stderr));
-    let said = text(&o.stdout);
+    let rtk = dir.join("rtk.nmea");
     assert!(said.contains("contradicted by the LiDAR"), "{said}");
     let report: serde_json::Value = serde_json::from_str(
         &std::fs::read_to_string(cloud.with_extension("report.json")).unwrap(),
@@ -400,7 +411,7 @@ fn a_wrong_fix_is_rejected_named_and_kept_out_of_survey_grade() {
         seconds.push(f["gps_second"].as_i64().unwrap());
     }
     // The cloud through the wrong spans.
-    let e = scored(&dir, &cloud);
+    let e = scored(dir, &cloud);
     let wrong = e["by_rtk_state"]
         .as_array()
         .unwrap()
@@ -429,4 +440,49 @@ fn a_wrong_fix_is_rejected_named_and_kept_out_of_survey_grade() {
         "{}",
         report["verdict"]["summary"]
     );
+}
+
+/// The truth's RMSE per second of a cloud over the verdict's point sigma, RMS over RMS, over
+/// the seconds with points scored (`eval --time-bins 1`, the bin's middle taken as its GPS
+/// second).
+fn error_over_sigma(sim: &Path, cloud: &Path) -> f64 {
+    let e = scored_with(sim, cloud, &["--time-bins", "1"]);
+    let config: serde_json::Value =
+        serde_json::from_str(&std::fs::read_to_string(sim.join("simulation.json")).unwrap())
+            .unwrap();
+    let t0_gps_s = config["config"]["start"].as_i64().unwrap() as f64 * 1e-9 - 315_964_800.0 + 18.0;
+    let report: serde_json::Value = serde_json::from_str(
+        &std::fs::read_to_string(cloud.with_extension("report.json")).unwrap(),
+    )
+    .unwrap();
+    let v = verdict_seconds(&report);
+    let (mut err, mut sig, mut n) = (0.0, 0.0, 0);
+    for b in e["time_bins"].as_array().unwrap() {
+        let Some(rmse) = b["score"]["rmse_m"].as_f64() else {
+            continue;
+        };
+        let s = (t0_gps_s + b["start_s"].as_f64().unwrap() + 0.5).floor() as i64;
+        let Some(&(_, sigma, _)) = v.iter().find(|x| x.0 == s) else {
+            continue;
+        };
+        if sigma.is_finite() {
+            err += rmse * rmse;
+            sig += sigma * sigma;
+            n += 1;
+        }
+    }
+    assert!(n >= 50, "{n} seconds scored");
+    (err / sig).sqrt()
+}
+
+/// The verdict's sigma is calibrated against the truth on two seeded scenarios (a street of
+/// S-bends with a float stretch and a dropout, and the wrong fixes): the truth's error is 0.5-1.5
+/// of the point sigma, neither optimistic nor many times pessimistic.
+#[test]
+fn the_point_sigma_is_calibrated() {
+    let ratio = error_over_sigma(s_bends(), s_bends_estimated());
+    assert!((0.5..=1.5).contains(&ratio), "S-bends: {ratio}");
+    let (dir, _) = wrong_fix_run();
+    let ratio = error_over_sigma(dir, &dir.join("cloud.las"));
+    assert!((0.5..=1.5).contains(&ratio), "wrong fix: {ratio}");
 }
