@@ -19,9 +19,10 @@ fn s_bends() -> &'static Path {
     })
 }
 
-/// `process` of the S-bends with both logs in EOV (`extra` flags added) into `cloud`.
-fn process_s_bends(cloud: &Path, extra: &[&str]) {
-    let input = |f: &str| s_bends().join(f).to_string_lossy().into_owned();
+/// `process` of the simulation in `sim` with both logs in EOV (`extra` flags added) into
+/// `cloud`; what it printed.
+fn process_in(sim: &Path, cloud: &Path, extra: &[&str]) -> String {
+    let input = |f: &str| sim.join(f).to_string_lossy().into_owned();
     let (capture, rtk, phone, out) = (
         input("capture.pcap"),
         input("rtk.nmea"),
@@ -43,7 +44,14 @@ fn process_s_bends(cloud: &Path, extra: &[&str]) {
     args.extend(extra);
     let o = lidarfuse(&args);
     assert!(o.status.success(), "{}", text(&o.stderr));
-    assert!(text(&o.stdout).contains("self-consistency"));
+    let said = text(&o.stdout);
+    assert!(said.contains("self-consistency"));
+    said
+}
+
+/// `process` of the S-bends (see [`process_in`]).
+fn process_s_bends(cloud: &Path, extra: &[&str]) {
+    process_in(s_bends(), cloud, extra);
 }
 
 /// The S-bends processed once with the defaults (the estimator), for the tests that read it.
@@ -340,30 +348,9 @@ fn wrong_fix_run() -> &'static (PathBuf, String) {
             &s(&dir),
         ]);
         assert!(sim.status.success(), "{}", text(&sim.stderr));
-        let (capture, rtk, phone, cloud) = (
-            s(&dir.join("capture.pcap")),
-            s(&dir.join("rtk.nmea")),
-            s(&dir.join("phone.csv")),
-            s(&dir.join("cloud.las")),
-        );
-        let o = lidarfuse(&[
-            "process",
-            &capture,
-            "--gnss",
-            &rtk,
-            "--gnss",
-            &phone,
-            "--crs",
-            "EPSG:23700",
-            "--lever-arm",
-            "0,0,0.3",
-            "--platform",
-            "cart",
-            "-o",
-            &cloud,
-        ]);
-        assert!(o.status.success(), "{}", text(&o.stderr));
-        (dir, text(&o.stdout))
+        let flags = ["--lever-arm", "0,0,0.3", "--platform", "cart"];
+        let said = process_in(&dir, &dir.join("cloud.las"), &flags);
+        (dir, said)
     })
 }
 

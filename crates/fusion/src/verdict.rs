@@ -373,39 +373,17 @@ impl Anchor {
 #[cfg(test)]
 mod tests {
     use super::*;
-    use gnss::{EstimateOptions, FixQuality, Geodetic, Sigma, SigmaOrigin, TimeBase};
 
-    /// 60 s of RTK fixes (2 cm) walking north, one a second, from GPS second `T0`.
+    /// GPS second of the first fix of [`crate::test_util::trajectory`].
     const T0: i64 = 1_300_000_000;
 
+    /// 60 s of noise-free RTK fixes walking north, one a second, from GPS second `T0`; no
+    /// fixes for the RTK states (they are not what these tests check).
     fn walk() -> (Trajectory, Vec<Vec<Fix>>) {
-        let fixes: Vec<Fix> = (0..60)
-            .map(|i| Fix {
-                time: GpsTime::from_nanos((T0 + i) * 1_000_000_000),
-                time_base: TimeBase::Gps,
-                position: Geodetic {
-                    lat_deg: 47.0 + i as f64 / 111_200.0,
-                    lon_deg: 19.0,
-                    height_m: 100.0,
-                },
-                quality: FixQuality::RtkFixed,
-                sigma: Sigma {
-                    east_m: 0.01,
-                    north_m: 0.01,
-                    up_m: 0.02,
-                    origin: SigmaOrigin::Receiver,
-                },
-                dop: Default::default(),
-                reported: Default::default(),
-                satellites: None,
-                speed_mps: None,
-                course_deg: None,
-                source: 0,
-                line: i as u64 + 1,
-            })
-            .collect();
-        let (t, _) = gnss::estimate(&[&fixes[..]], &EstimateOptions::default()).unwrap();
-        (t, vec![fixes])
+        (
+            crate::test_util::trajectory(60, |t| [0.0, 1.2 * t, 0.0]),
+            Vec::new(),
+        )
     }
 
     /// With nothing in doubt every second of a fixed walk is survey grade; a flagged span and
