@@ -118,7 +118,7 @@ pub struct PoseReport {
     /// Seconds solving the chain.
     pub solve_seconds: f64,
     /// GNSS fixes left out because the odometry, the ground and the rest of the drive
-    /// contradict them (a fixed solution that is off, [`crate::gate`]).
+    /// contradict them (a fixed solution that is off; the gate of `gate.rs`).
     #[serde(default)]
     pub gnss_rejected: u64,
     /// The first of them (up to 50), by log, line and time.
