@@ -189,8 +189,10 @@ fn print(a: &EvalArgs, s: Scores) -> anyhow::Result<()> {
             );
         }
     }
+    // The states the drive never had (no wrong fix, say) are left out of the text.
     let rows = by_state
         .iter()
+        .filter(|(_, s)| s.points > 0)
         .map(|(k, s)| (k.to_string(), s))
         .chain(bins.iter().map(|(t, s)| (format!("from {t:.0} s"), s)));
     for (i, (name, s)) in rows.enumerate() {
