@@ -254,6 +254,9 @@ pub struct Consistency {
     pub flagged_spans: usize,
     /// The spans with compared points, in time order.
     pub spans: Vec<Span>,
+    /// The passes over one place compared with each other ([`Revisits`](crate::report::Revisits)).
+    #[serde(default)]
+    pub revisits: crate::revisit::Revisits,
 }
 
 /// Gathers sampled sweeps in capture order into groups, and compares each group with the
@@ -271,6 +274,8 @@ struct Comparisons {
     recent: std::collections::VecDeque<Sample>,
     /// Per span start (GPS seconds), what its comparisons found.
     by_span: std::collections::BTreeMap<i64, Compared>,
+    /// The groups kept as earlier passes, and the revisits found.
+    revisits: crate::revisit::RevisitTracker,
 }
 
 /// The sample `all[i]` is compared with: the one of `all[..i]` nearest to a lag before it,
@@ -318,6 +323,7 @@ impl Comparisons {
                 })
             })
             .collect();
+        self.revisits.add(&samples);
         for (s, r) in samples.into_iter().zip(found) {
             self.push(s, r);
         }
@@ -365,6 +371,7 @@ impl Comparisons {
             misalignment_p90_m: q(&mut moved, 0.9),
             flagged_spans: spans.iter().filter(|s| s.flagged).count(),
             spans,
+            revisits: self.revisits.figures(),
         }
     }
 }
@@ -452,48 +459,9 @@ mod tests {
     /// weak (few cross walls), and the part of the turn that couples with it is held still.
     #[test]
     fn misalignment_sees_the_placement_not_the_roughness() {
-        // The street as one sweep sees it: every view draws its own scatter.
-        let street = |seed: u64| {
-            let mut rng = seed;
-            let mut uniform = || {
-                rng ^= rng << 13;
-                rng ^= rng >> 7;
-                rng ^= rng << 17;
-                (rng >> 11) as f64 / (1u64 << 53) as f64 - 0.5
-            };
-            let mut street = Vec::new();
-            // In firing order, as a sweep would give them: a wall, the ground, the hedge.
-            for i in 0..400 {
-                let y = -20.0 + 0.1 * i as f64;
-                for j in 0..30 {
-                    street.push([-6.0 + 0.02 * uniform(), y, -1.8 + 0.12 * j as f64]);
-                }
-                for k in 0..50 {
-                    street.push([-5.8 + 0.24 * k as f64, y, -1.8 + 0.02 * uniform()]);
-                }
-            }
-            for i in 0..400 {
-                let y = -20.0 + 0.1 * i as f64;
-                for j in 0..30 {
-                    let z = -1.8 + 0.12 * j as f64;
-                    street.push([6.0 + 0.12 * uniform(), y + 0.1 * uniform(), z]);
-                }
-            }
-            for j in 0..30 {
-                for k in 0..20 {
-                    // Door recesses every 8 m in the left wall: their sides pin the length.
-                    let (x, z) = (-6.3 + 0.015 * k as f64, -1.8 + 0.12 * j as f64);
-                    for y0 in [-16.0, -8.0, 0.0, 8.0, 16.0] {
-                        street.push([x, y0 + 0.02 * uniform(), z]);
-                        street.push([x, y0 + 0.4 + 0.02 * uniform(), z]);
-                    }
-                }
-            }
-            street
-        };
         let view = |seed: u64, origin: [f64; 3], shift: [f64; 3], turn_rad: f64| {
             let (c, s) = (turn_rad.cos(), turn_rad.sin());
-            let points = street(seed)
+            let points = crate::test_util::street(seed)
                 .iter()
                 .map(|p| {
                     let (x, y) = (p[0] - origin[0], p[1] - origin[1]);

@@ -75,6 +75,7 @@ mod poses;
 mod record;
 mod register;
 mod render;
+mod revisit;
 mod run;
 mod sidecars;
 mod source;
@@ -93,6 +94,11 @@ pub mod report {
     pub use crate::consistency::{Consistency, Span as ConsistencySpan, FLAG_MISALIGNED_M};
     pub use crate::pipeline::{ProcessReport, Progress, StageReport};
     pub use crate::poses::PoseReport;
+    pub use crate::revisit::{
+        sigma_floor_m as revisit_sigma_floor_m, RevisitSpan, Revisits, CELL_M as REVISIT_CELL_M,
+        FLAG_M as REVISIT_FLAG_M, KEEP_RANGE_M as REVISIT_KEEP_RANGE_M,
+        MAX_PLACES as REVISIT_MAX_PLACES, MIN_APART_S as REVISIT_MIN_APART_S,
+    };
     pub use crate::time_sync::TimeSync;
     pub use crate::track::PoseTrack;
     pub use crate::verdict::{

@@ -320,6 +320,19 @@ fn figures(
             ),
         ));
     }
+    let v = &r.consistency.revisits;
+    if let Some(m) = v.median_m {
+        f.push((
+            "revisits".into(),
+            format!(
+                "{} groups compared with a pass {} s or more before, misaligned by median {m:.3} m; {} of {} 5 s spans flagged",
+                v.compared,
+                crate::revisit::MIN_APART_S,
+                v.flagged_spans,
+                v.spans.len()
+            ),
+        ));
+    }
     f
 }
 
@@ -344,6 +357,22 @@ fn warnings(inputs: &Inputs<'_>, run: &Georeferenced) -> Vec<String> {
             "self-consistency: the 5 s from {} misaligned beyond {} m",
             t.to_utc(),
             crate::consistency::FLAG_MISALIGNED_M
+        ));
+    }
+    for s in run
+        .report
+        .consistency
+        .revisits
+        .spans
+        .iter()
+        .filter(|s| s.flagged)
+    {
+        let at = |g: i64| timebase::GpsTime::from_nanos(g * 1_000_000_000).to_utc();
+        w.push(format!(
+            "revisit: the 5 s from {} disagree with the pass at {} by {:.3} m",
+            at(s.start_gps_s),
+            at(s.earlier_gps_s[0]),
+            s.misalignment_m
         ));
     }
     w

@@ -57,3 +57,45 @@ pub fn spread(seed: u64, n: usize, decades: u64) -> Vec<f64> {
         })
         .collect()
 }
+
+/// A street 40 m long (y from -20 to 20 m, metres) as one sweep sees it, with the sensor's
+/// height 1.8 m above the ground: a wall at x = -6 m with door recesses every 8 m (their sides
+/// pin the length), the ground, and a hedge at x = 6 m whose leaves scatter the points over
+/// 12 cm. Each `seed` draws its own scatter, as each sweep would.
+pub fn street(seed: u64) -> Vec<[f64; 3]> {
+    let mut rng = seed;
+    let mut uniform = || {
+        rng ^= rng << 13;
+        rng ^= rng >> 7;
+        rng ^= rng << 17;
+        (rng >> 11) as f64 / (1u64 << 53) as f64 - 0.5
+    };
+    let mut street = Vec::new();
+    // In firing order, as a sweep would give them: a wall, the ground, the hedge.
+    for i in 0..400 {
+        let y = -20.0 + 0.1 * i as f64;
+        for j in 0..30 {
+            street.push([-6.0 + 0.02 * uniform(), y, -1.8 + 0.12 * j as f64]);
+        }
+        for k in 0..50 {
+            street.push([-5.8 + 0.24 * k as f64, y, -1.8 + 0.02 * uniform()]);
+        }
+    }
+    for i in 0..400 {
+        let y = -20.0 + 0.1 * i as f64;
+        for j in 0..30 {
+            let z = -1.8 + 0.12 * j as f64;
+            street.push([6.0 + 0.12 * uniform(), y + 0.1 * uniform(), z]);
+        }
+    }
+    for j in 0..30 {
+        for k in 0..20 {
+            let (x, z) = (-6.3 + 0.015 * k as f64, -1.8 + 0.12 * j as f64);
+            for y0 in [-16.0, -8.0, 0.0, 8.0, 16.0] {
+                street.push([x, y0 + 0.02 * uniform(), z]);
+                street.push([x, y0 + 0.4 + 0.02 * uniform(), z]);
+            }
+        }
+    }
+    street
+}

@@ -12,7 +12,9 @@
 //! small where the scene holds the sensor, where the trajectory's motion model coasting would
 //! grow it to metres. A second is survey grade only if its sigma is under the bound and
 //! nothing else doubts it ([`Doubts`]): no GNSS fix of it was rejected as contradicting the
-//! LiDAR, and the cloud's self-consistency did not flag its span.
+//! LiDAR, and the cloud's self-consistency did not flag its span. Where the drive passed the
+//! place at another time, the two passes' disagreement holds the sigma of both to a floor
+//! ([`Doubts::revisits`]).
 
 use std::collections::BTreeMap;
 
@@ -48,6 +50,10 @@ pub struct Doubts {
     pub rejected_gps_s: Vec<i64>,
     /// Spans `[start, end)` the self-consistency flagged as misaligned.
     pub flagged_gps_s: Vec<[i64; 2]>,
+    /// Seconds `[start, end)` of passes over a place the drive passed at another time, with
+    /// how far the two disagree (RMS, metres): each pass's point sigma is at least the
+    /// revisit floor of it (the disagreement over √6) there.
+    pub revisits: Vec<([i64; 2], f64)>,
 }
 
 /// Why a second is not survey grade, worst first.
@@ -58,6 +64,9 @@ pub enum Reason {
     RejectedFix,
     /// The self-consistency flagged it: the cloud is likely doubled.
     Misaligned,
+    /// It passes a place the drive passed at another time, and the two passes disagree by
+    /// more than two survey-grade ones could.
+    Revisit,
     /// The point sigma is above [`SURVEY_GRADE_M`].
     Sigma,
 }
@@ -68,6 +77,7 @@ impl Reason {
         match self {
             Reason::RejectedFix => "rejected-fix",
             Reason::Misaligned => "misaligned",
+            Reason::Revisit => "revisit",
             Reason::Sigma => "sigma",
         }
     }
@@ -77,6 +87,7 @@ impl Reason {
         match self {
             Reason::RejectedFix => "a GNSS fix contradicted by the LiDAR",
             Reason::Misaligned => "the cloud misaligned with itself",
+            Reason::Revisit => "two passes over one place disagreeing",
             Reason::Sigma => "point sigma over the bound",
         }
     }
@@ -96,6 +107,16 @@ impl Doubts {
         } else {
             None
         }
+    }
+
+    /// The point sigma per axis (metres) the passes over second `sec`'s place hold it to:
+    /// the largest disagreement over √6, zero where the place was passed once.
+    fn revisit_floor_m(&self, sec: i64) -> f64 {
+        self.revisits
+            .iter()
+            .filter(|([a, b], _)| (*a..*b).contains(&sec))
+            .map(|&(_, d)| crate::revisit::sigma_floor_m(d))
+            .fold(0.0, f64::max)
     }
 }
 
@@ -231,18 +252,21 @@ pub fn verdict(
         *by_state.entry(st).or_default() += n;
         let t = GpsTime::from_nanos(mid);
         let own = cursor.at(t).map_or(f64::INFINITY, |s| s.sigma_3d_m());
-        let sigma = poses
+        let pose_sigma = poses
             .and_then(|p| p.point_sigma_m(t, POINT_RANGE_M, anchor.best_m(mid)))
             .unwrap_or(own / 3f64.sqrt());
+        let sigma = pose_sigma.max(doubts.revisit_floor_m(sec));
         bands[SIGMA_BANDS_M.partition_point(|&b| b <= sigma)] += n;
-        let reason = if sigma < SURVEY_GRADE_M {
-            let doubt = doubts.at(sec, &rejected);
+        let reason = if pose_sigma >= SURVEY_GRADE_M {
+            Some(Reason::Sigma)
+        } else {
+            let doubt = doubts
+                .at(sec, &rejected)
+                .or((sigma >= SURVEY_GRADE_M).then_some(Reason::Revisit));
             if let Some(r) = doubt {
                 *doubted.entry(r).or_default() += n;
             }
             doubt
-        } else {
-            Some(Reason::Sigma)
         };
         seconds.push(Second {
             gps_s: sec,
@@ -287,7 +311,7 @@ pub fn verdict(
     };
     let survey_grade = share(good);
     let mut summary = format!(
-        "{:.1} % of the cloud is survey grade (point sigma < {} cm, no rejected fix, not misaligned)",
+        "{:.1} % of the cloud is survey grade (point sigma < {} cm, no rejected fix, not misaligned, passes agreeing)",
         survey_grade.share * 100.0,
         SURVEY_GRADE_M * 100.0
     );
@@ -386,9 +410,9 @@ mod tests {
         )
     }
 
-    /// With nothing in doubt every second of a fixed walk is survey grade; a flagged span and
-    /// a rejected fix take their seconds out, each with its reason, and the summary names the
-    /// longest.
+    /// With nothing in doubt every second of a fixed walk is survey grade; a flagged span, a
+    /// rejected fix and two passes that disagree take their seconds out, each with its reason
+    /// (a rejected fix before a flag), and the summary names the longest.
     #[test]
     fn doubted_seconds_are_not_survey_grade() {
         let (trajectory, fixes) = walk();
@@ -399,9 +423,16 @@ mod tests {
         let doubts = Doubts {
             rejected_gps_s: vec![T0 + 40, T0 + 41],
             flagged_gps_s: vec![[T0 + 20, T0 + 25]],
+            revisits: vec![
+                ([T0 + 8, T0 + 11], 0.13),
+                ([T0 + 48, T0 + 50], 0.13),
+                ([T0 + 40, T0 + 41], 0.13),
+                ([T0 + 30, T0 + 32], 0.12),
+            ],
         };
         let v = verdict(&by_second, &trajectory, None, &fixes, &doubts);
-        assert_eq!(v.survey_grade.points, 5000 - 700);
+        assert_eq!(v.survey_grade.points, 5000 - 1200);
+        assert_eq!(v.doubted[&Reason::Revisit].points, 500);
         assert_eq!(v.doubted[&Reason::Misaligned].points, 500);
         assert_eq!(v.doubted[&Reason::RejectedFix].points, 200);
         let at = |s: i64| {
@@ -411,7 +442,13 @@ mod tests {
         assert_eq!(at(T0 + 22).not, Some(Reason::Misaligned));
         assert_eq!(at(T0 + 41).not, Some(Reason::RejectedFix));
         assert_eq!(at(T0 + 30).not, None);
-        assert_eq!(v.span_count, 2);
+        assert_eq!(at(T0 + 10).not, Some(Reason::Revisit));
+        assert!((at(T0 + 10).point_sigma_m - 0.13 / 6f64.sqrt()).abs() < 1e-12);
+        assert_eq!(at(T0 + 11).not, None);
+        // Two passes 12 cm apart could both be within the bound.
+        assert_eq!(at(T0 + 31).not, None);
+        assert!((at(T0 + 31).point_sigma_m - 0.12 / 6f64.sqrt()).abs() < 1e-12);
+        assert_eq!(v.span_count, 4);
         assert_eq!(v.spans[0].seconds, 5);
         assert_eq!(v.spans[0].reasons, vec![Reason::Misaligned]);
         assert!(v.summary.contains("misaligned"), "{}", v.summary);

@@ -142,6 +142,39 @@ pub(super) fn summarise(job: &Job, logs: &gnss::Logs, run: &fusion::Georeference
             }
         );
     }
+    let v = &c.revisits;
+    if let (Some(median), Some(p90), Some(max)) = (v.median_m, v.p90_m, v.max_m) {
+        let flagged: Vec<String> = v
+            .spans
+            .iter()
+            .filter(|s| s.flagged)
+            .map(|s| {
+                let at = |g: i64| lidarfuse::timebase::GpsTime::from_nanos(g * 1_000_000_000);
+                format!(
+                    "{} against {}",
+                    at(s.start_gps_s).to_utc(),
+                    at(s.earlier_gps_s[0]).to_utc()
+                )
+            })
+            .collect();
+        say!(
+            "revisits (a place passed again at least {} s later, the sensor within {} m): {} compared, misaligned by median {:.3} m, p90 {:.3} m, max {:.3} m; {} of {} 5 s spans above {} m{}",
+            fusion::report::REVISIT_MIN_APART_S,
+            fusion::report::REVISIT_CELL_M,
+            v.compared,
+            median,
+            p90,
+            max,
+            v.flagged_spans,
+            v.spans.len(),
+            fusion::report::REVISIT_FLAG_M,
+            if flagged.is_empty() {
+                String::new()
+            } else {
+                format!(" ({})", flagged.join("; "))
+            }
+        );
+    }
     if verbose {
         say!(
             "{:<12} {:>7} {:>12} {:>12} {:>8}",
