@@ -43,11 +43,9 @@ impl Lock {
             match file.try_lock() {
                 Ok(()) => {}
                 Err(std::fs::TryLockError::WouldBlock) => {
-                    let mut text = String::new();
-                    let _ = (&mut file).take(32).read_to_string(&mut text);
-                    let holder = match text.trim().parse::<u32>() {
-                        Ok(pid) => format!(" (pid {pid})"),
-                        Err(_) => String::new(),
+                    let holder = match holder_pid(&mut file) {
+                        Some(pid) => format!(" (pid {pid})"),
+                        None => String::new(),
                     };
                     return Err(Error::Locked {
                         path: target.to_path_buf(),
@@ -73,6 +71,25 @@ impl Lock {
         )))
     }
 }
+
+/// The process id the holder of the lock wrote into `file`: it writes it right after taking
+/// the lock, so a file still empty is read again for up to [`PID_WAIT_MS`].
+fn holder_pid(file: &mut File) -> Option<u32> {
+    use std::io::Seek;
+    for _ in 0..PID_WAIT_MS {
+        let mut text = String::new();
+        let _ = file.rewind();
+        let _ = (&mut *file).take(32).read_to_string(&mut text);
+        if let Ok(pid) = text.trim().parse::<u32>() {
+            return Some(pid);
+        }
+        std::thread::sleep(std::time::Duration::from_millis(1));
+    }
+    None
+}
+
+/// How long a refused run waits for the holder's process id, milliseconds.
+const PID_WAIT_MS: u32 = 50;
 
 /// Opens (creating) the lock file, never through a link planted at its name.
 fn open(path: &Path) -> std::io::Result<File> {
