@@ -254,9 +254,6 @@ pub struct Consistency {
     pub flagged_spans: usize,
     /// The spans with compared points, in time order.
     pub spans: Vec<Span>,
-    /// The passes over one place compared with each other ([`Revisits`](crate::report::Revisits)).
-    #[serde(default)]
-    pub revisits: crate::revisit::Revisits,
 }
 
 /// Gathers sampled sweeps in capture order into groups, and compares each group with the
@@ -274,8 +271,6 @@ struct Comparisons {
     recent: std::collections::VecDeque<Sample>,
     /// Per span start (GPS seconds), what its comparisons found.
     by_span: std::collections::BTreeMap<i64, Compared>,
-    /// The groups kept as earlier passes, and the revisits found.
-    revisits: crate::revisit::RevisitTracker,
 }
 
 /// The sample `all[i]` is compared with: the one of `all[..i]` nearest to a lag before it,
@@ -323,7 +318,6 @@ impl Comparisons {
                 })
             })
             .collect();
-        self.revisits.add(&samples);
         for (s, r) in samples.into_iter().zip(found) {
             self.push(s, r);
         }
@@ -371,7 +365,6 @@ impl Comparisons {
             misalignment_p90_m: q(&mut moved, 0.9),
             flagged_spans: spans.iter().filter(|s| s.flagged).count(),
             spans,
-            revisits: self.revisits.figures(),
         }
     }
 }
@@ -379,8 +372,24 @@ impl Comparisons {
 impl Tracker {
     /// Adds a run of sampled sweeps (in time order, after those added before). Each group
     /// they complete is compared with its partner (the group a lag before it), the groups of
-    /// the run on the worker threads.
+    /// the run on the worker threads (the pipeline goes through `crate::self_check`).
+    #[cfg(test)]
     pub fn add_all(&mut self, sweeps: Vec<Sample>) {
+        let groups = self.gather(sweeps);
+        self.compare(groups);
+    }
+
+    /// The figures, once the last group is compared.
+    #[cfg(test)]
+    pub fn finish(&mut self) -> Consistency {
+        let last = self.flush();
+        self.compare(last);
+        self.figures()
+    }
+
+    /// Gathers a run of sampled sweeps (in time order, after those added before) into their
+    /// groups: those completed, thinned, to be [`Tracker::compare`]d.
+    pub fn gather(&mut self, sweeps: Vec<Sample>) -> Vec<Sample> {
         let mut groups = Vec::new();
         for s in sweeps {
             match &mut self.gathering {
@@ -391,13 +400,26 @@ impl Tracker {
                 gathering => groups.extend(gathering.replace(s).map(Sample::thinned)),
             }
         }
+        groups
+    }
+
+    /// The group still being gathered, thinned: the last, once every sweep is in.
+    pub fn flush(&mut self) -> Vec<Sample> {
+        self.gathering
+            .take()
+            .map(Sample::thinned)
+            .into_iter()
+            .collect()
+    }
+
+    /// Compares each of `groups` (from [`Tracker::gather`], in time order) with its partner,
+    /// on the worker threads.
+    pub fn compare(&mut self, groups: Vec<Sample>) {
         self.done.compare(groups);
     }
 
-    /// The figures, once the last group is compared.
-    pub fn finish(&mut self) -> Consistency {
-        let last = self.gathering.take().map(Sample::thinned);
-        self.done.compare(last.into_iter().collect());
+    /// The figures of the groups compared so far.
+    pub fn figures(&self) -> Consistency {
         self.done.figures()
     }
 }

@@ -220,7 +220,7 @@ fn flow(
             .filter(|s| s.flagged)
             .map(|s| [s.start_gps_s, s.start_gps_s + crate::consistency::SPAN_S])
             .collect(),
-        revisits: report.consistency.revisits.disagreements(),
+        revisits: report.revisits.disagreements(),
     };
     let verdict = crate::verdict::verdict(
         &las.by_second,

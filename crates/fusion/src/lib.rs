@@ -77,6 +77,7 @@ mod register;
 mod render;
 mod revisit;
 mod run;
+mod self_check;
 mod sidecars;
 mod source;
 pub mod stages;
@@ -93,7 +94,7 @@ pub mod writer;
 pub mod report {
     pub use crate::consistency::{Consistency, Span as ConsistencySpan, FLAG_MISALIGNED_M};
     pub use crate::pipeline::{ProcessReport, Progress, StageReport};
-    pub use crate::poses::PoseReport;
+    pub use crate::poses::{Axis, AxisCounts, PoseReport, WeakSpan};
     pub use crate::revisit::{
         sigma_floor_m as revisit_sigma_floor_m, RevisitSpan, Revisits, CELL_M as REVISIT_CELL_M,
         FLAG_M as REVISIT_FLAG_M, KEEP_RANGE_M as REVISIT_KEEP_RANGE_M,

@@ -89,6 +89,10 @@ pub struct ProcessReport {
     /// How well the placed sweeps agree with those a second before (see
     /// `crate::consistency`): a figure of trust that needs no truth.
     pub consistency: crate::consistency::Consistency,
+    /// Where the drive passed a place again, how far the passes disagree (see
+    /// `crate::revisit`).
+    #[serde(default)]
+    pub revisits: crate::revisit::Revisits,
 }
 
 /// Runs the pipeline: `sweeps` (a capture's sweeps, in order: a [`vlp16::SweepReader`], or
@@ -146,7 +150,7 @@ where
     let span = (trajectory.start(), trajectory.end());
     let chunk_sweeps = config.run.chunk_sweeps.max(1);
     let encoder = out.encoder();
-    let mut tracker = crate::consistency::Tracker::default();
+    let mut tracker = crate::self_check::SelfCheck::default();
 
     std::thread::scope(|scope| -> Result<()> {
         let (chunk_tx, chunk_rx) = sync_channel::<Result<Read>>(QUEUE_CHUNKS);
@@ -226,7 +230,7 @@ where
         }
         result
     })?;
-    report.consistency = tracker.finish();
+    (report.consistency, report.revisits) = tracker.finish();
     for (r, s) in report.stages.iter_mut().zip(&stages) {
         r.marked = s.marked();
     }
@@ -365,7 +369,7 @@ fn run_chunk(
     tested: usize,
     report: &mut ProcessReport,
     encoder: &crate::writer::Encoder,
-    tracker: &mut crate::consistency::Tracker,
+    tracker: &mut crate::self_check::SelfCheck,
 ) -> Result<Vec<Encoded>> {
     use crate::consistency::Sample;
     let split = stages

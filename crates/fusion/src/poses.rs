@@ -124,6 +124,131 @@ pub struct PoseReport {
     /// The first of them (up to 50), by log, line and time.
     #[serde(default)]
     pub gnss_rejected_fixes: Vec<RejectedFix>,
+    /// Per axis of the vehicle, the registered sweeps whose scene left it weak (more than half
+    /// of it in the directions the normal equations do not pin): there the estimator took it
+    /// from the GNSS, the ground and the motion model alone.
+    #[serde(default)]
+    pub weak_axes: AxisCounts,
+    /// The 5 s spans of GPS time where some axis was weak in at least half the registered
+    /// sweeps, or half the sweeps were not registered, in time order.
+    #[serde(default)]
+    pub weak_spans: Vec<WeakSpan>,
+}
+
+/// An axis of the vehicle a registration may leave weak: the translations along its track,
+/// across it and up, and the rotations about them.
+#[derive(Clone, Copy, Debug, PartialEq, Eq, PartialOrd, Ord, Serialize, Deserialize)]
+#[serde(rename_all = "kebab-case")]
+pub enum Axis {
+    /// Translation along the vehicle's forward axis (a corridor, an open field).
+    Along,
+    /// Translation across it, level (an open field with no wall).
+    Across,
+    /// Translation up (no ground in view).
+    Up,
+    /// Rotation about the forward axis.
+    Roll,
+    /// Rotation about the across axis.
+    Pitch,
+    /// Rotation about the up axis (ground only: a field, a car park).
+    Yaw,
+}
+
+impl Axis {
+    /// Every axis, in the order of [`AxisCounts`] and of the bits of a sweep's mask.
+    pub const ALL: [Axis; 6] = [
+        Axis::Along,
+        Axis::Across,
+        Axis::Up,
+        Axis::Roll,
+        Axis::Pitch,
+        Axis::Yaw,
+    ];
+
+    /// Its name in `report.json` and on the summary line.
+    pub fn name(self) -> &'static str {
+        ["along", "across", "up", "roll", "pitch", "yaw"][self as usize]
+    }
+}
+
+/// Sweeps per vehicle axis.
+#[derive(Clone, Copy, Debug, Default, PartialEq, Eq, Serialize, Deserialize)]
+pub struct AxisCounts {
+    /// Translation along the track.
+    pub along: u64,
+    /// Translation across it.
+    pub across: u64,
+    /// Translation up.
+    pub up: u64,
+    /// Rotation about the track.
+    pub roll: u64,
+    /// Rotation about the across axis.
+    pub pitch: u64,
+    /// Rotation about the up axis.
+    pub yaw: u64,
+}
+
+impl AxisCounts {
+    /// Counts one sweep for each axis set in `mask` (bit `i` for [`Axis::ALL`]`[i]`).
+    fn add(&mut self, mask: u8) {
+        let counts = [
+            &mut self.along,
+            &mut self.across,
+            &mut self.up,
+            &mut self.roll,
+            &mut self.pitch,
+            &mut self.yaw,
+        ];
+        for (i, c) in counts.into_iter().enumerate() {
+            *c += u64::from(mask >> i & 1);
+        }
+    }
+
+    /// The count of `axis`.
+    pub fn of(&self, axis: Axis) -> u64 {
+        [
+            self.along,
+            self.across,
+            self.up,
+            self.roll,
+            self.pitch,
+            self.yaw,
+        ][axis as usize]
+    }
+}
+
+/// A 5 s span where the scene left the odometry weak.
+#[derive(Clone, Debug, PartialEq, Serialize, Deserialize)]
+pub struct WeakSpan {
+    /// Start, GPS seconds since 1980-01-06 (a multiple of 5).
+    pub start_gps_s: i64,
+    /// Sweeps in it.
+    pub sweeps: u64,
+    /// Of those, sweeps not registered at all (every axis from the GNSS and the motion).
+    pub unregistered: u64,
+    /// The axes weak in at least half its registered sweeps.
+    pub weak: Vec<Axis>,
+}
+
+/// A registration leaves an axis weak when more than this share of it lies in the directions
+/// the scene does not pin.
+const WEAK_SHARE: f64 = 0.5;
+
+impl PoseReport {
+    /// Each axis the scene left weak in at least 0.5 % of the registered sweeps, with that
+    /// share in per cent.
+    pub fn weak_shares(&self) -> Vec<(Axis, f64)> {
+        Axis::ALL
+            .into_iter()
+            .filter(|&a| self.registered > 0 && 200 * self.weak_axes.of(a) >= self.registered)
+            .map(|a| {
+                (
+                    a,
+                    self.weak_axes.of(a) as f64 / self.registered as f64 * 100.0,
+                )
+            })
+            .collect()
+    }
 }
 
 /// A GNSS fix left out because the LiDAR odometry and the rest of the drive contradict it.
@@ -302,7 +427,7 @@ where
             registered,
         })
     };
-    let mut chain = Chain::new(origin);
+    let mut chain = Chain::new(origin, boresight);
     std::thread::scope(|scope| -> Result<()> {
         let (tx, rx) = sync_channel::<vlp16::Result<Vec<Sweep>>>(2);
         scope.spawn(move || {
@@ -436,6 +561,11 @@ struct Chain {
     pitch_doubts: Vec<(f64, f64)>,
     /// The CRS's grid scale at each knot.
     grid_scales: Vec<f64>,
+    /// Per knot: the vehicle axes its registration left weak (bits of [`Axis::ALL`]), `None`
+    /// where the sweep was not registered.
+    weak_axes: Vec<Option<u8>>,
+    /// The sensor-to-vehicle rotation.
+    boresight: Rotation3<f64>,
     report: PoseReport,
 }
 
@@ -457,8 +587,10 @@ const REDESKEW_TURN_RAD_S: f64 = 0.005;
 const MAX_STEP_S: f64 = 0.3;
 
 impl Chain {
-    fn new(origin_m: [f64; 3]) -> Chain {
+    fn new(origin_m: [f64; 3], boresight: Rotation3<f64>) -> Chain {
         Chain {
+            weak_axes: Vec::new(),
+            boresight,
             map: LocalMap::new(origin_m),
             knots: Vec::new(),
             registered: Vec::new(),
@@ -562,10 +694,14 @@ impl Chain {
                 if f.registration.weak > 0 {
                     self.report.degenerate += 1;
                 }
+                let mask = self.weak_mask(&f.registration, &f.pose.0);
+                self.report.weak_axes.add(mask);
+                self.weak_axes.push(Some(mask));
                 (f.pose, f.points, Some(f.registration.info))
             }
             None => {
                 self.report.unregistered += 1;
+                self.weak_axes.push(None);
                 let deskew = Deskew::new(&rate, &predicted);
                 let points = p.points.iter().map(|&(v, tau)| deskew.apply(&v, tau));
                 (predicted, points.collect(), None)
@@ -589,6 +725,71 @@ impl Chain {
         self.pitch_doubts.push(p.pitch_doubt);
         self.grid_scales.push(p.seed.sensor_to_crs.row(0).norm());
         self.report.sweeps += 1;
+    }
+
+    /// The vehicle axes (bits of [`Axis::ALL`]) that `registration` of a sweep at sensor
+    /// rotation `sensor_to_crs` left weak.
+    fn weak_mask(
+        &self,
+        registration: &crate::register::Registration,
+        sensor_to_crs: &Rotation3<f64>,
+    ) -> u8 {
+        if registration.weak == 0 {
+            return 0;
+        }
+        let to_crs = sensor_to_crs * self.boresight.inverse();
+        let axes = [Vector3::y(), Vector3::x(), Vector3::z()].map(|a| to_crs * a);
+        let zero = Vector3::zeros();
+        let shares = [
+            registration.weak_share(&zero, &axes[0]),
+            registration.weak_share(&zero, &axes[1]),
+            registration.weak_share(&zero, &axes[2]),
+            registration.weak_share(&axes[0], &zero),
+            registration.weak_share(&axes[1], &zero),
+            registration.weak_share(&axes[2], &zero),
+        ];
+        shares
+            .iter()
+            .enumerate()
+            .filter(|(_, &w)| w > WEAK_SHARE)
+            .fold(0u8, |m, (i, _)| m | 1 << i)
+    }
+
+    /// The 5 s spans where the scene left some axis weak in at least half the registered
+    /// sweeps, or half the sweeps were not registered.
+    fn weak_spans(&self) -> Vec<WeakSpan> {
+        let mut spans: Vec<(WeakSpan, [u64; 6])> = Vec::new();
+        for (knot, mask) in self.knots.iter().zip(&self.weak_axes) {
+            let start = knot.time.as_nanos().div_euclid(1_000_000_000).div_euclid(5) * 5;
+            if spans.last().is_none_or(|(s, _)| s.start_gps_s != start) {
+                let span = WeakSpan {
+                    start_gps_s: start,
+                    sweeps: 0,
+                    unregistered: 0,
+                    weak: Vec::new(),
+                };
+                spans.push((span, [0; 6]));
+            }
+            let (span, counts) = spans.last_mut().expect("pushed above");
+            span.sweeps += 1;
+            match mask {
+                None => span.unregistered += 1,
+                Some(m) => (0..6).for_each(|i| counts[i] += u64::from(m >> i & 1)),
+            }
+        }
+        spans
+            .into_iter()
+            .filter_map(|(mut span, counts)| {
+                let registered = span.sweeps - span.unregistered;
+                span.weak = Axis::ALL
+                    .into_iter()
+                    .zip(counts)
+                    .filter(|&(_, c)| registered > 0 && 2 * c >= registered)
+                    .map(|(a, _)| a)
+                    .collect();
+                (!span.weak.is_empty() || 2 * span.unregistered >= span.sweeps).then_some(span)
+            })
+            .collect()
     }
 
     /// The chain's factors with `trajectory`'s epochs, and the steps held still and the
@@ -735,6 +936,7 @@ impl Chain {
             return Ok((PoseTrack::default(), self.report));
         }
         let (problem, standing, without_ground) = self.problem(trajectory, boresight, lever_arm_m);
+        self.report.weak_spans = self.weak_spans();
         self.report.standing += standing;
         self.report.without_ground += without_ground;
         self.knots = Vec::new();
@@ -789,7 +991,7 @@ mod tests {
                 room.extend([[3.0 + a, 5.0, z], [3.0, 5.0 + a, z], [-6.0, -4.0 + a, z]]);
             }
         }
-        let mut chain = Chain::new([0.0; 3]);
+        let mut chain = Chain::new([0.0; 3], Rotation3::identity());
         let map_points: Vec<Vector3<f64>> = room.iter().map(|&p| p.into()).collect();
         chain.map.insert(&map_points, [0.0; 3]);
         // The sweep: each point fired when the beam, turning at 10 Hz, faces it.
@@ -841,6 +1043,81 @@ mod tests {
             twice < 0.7 * once && once > 1e-4,
             "heading off by {once} rad deskewed once, {twice} rad twice"
         );
+    }
+
+    /// A registration that leaves one translation free along `axis` (CRS axes), as a corridor
+    /// does.
+    fn corridor_along(axis: Vector3<f64>) -> crate::register::Registration {
+        let e = Vector6::new(0.0, 0.0, 0.0, axis.x, axis.y, axis.z);
+        crate::register::Registration {
+            rotation: Rotation3::identity(),
+            translation_m: Vector3::zeros(),
+            info: Matrix6::identity() - e * e.transpose(),
+            weak: 1,
+            weak_projector: e * e.transpose(),
+            matched: 1000,
+            rms_sigmas: 1.0,
+        }
+    }
+
+    /// A corridor along the CRS's x, the sensor facing north: with the sensor square on the
+    /// vehicle, x is across the track; with it yawed 90 degrees on the vehicle (the vehicle
+    /// then drives east), along it; and a corridor tilted 30 degrees up from x is still mostly
+    /// along (cos² 30 = 0.75 of it).
+    #[test]
+    fn the_weak_axis_is_named_in_the_vehicle_frame() {
+        let facing_north = Rotation3::identity();
+        let square = Chain::new([0.0; 3], Rotation3::identity());
+        let along_x = corridor_along(Vector3::x());
+        assert_eq!(
+            square.weak_mask(&along_x, &facing_north),
+            1 << Axis::Across as u8
+        );
+        let yawed = Chain::new([0.0; 3], attitude(90f64.to_radians(), 0.0, 0.0));
+        assert_eq!(
+            yawed.weak_mask(&along_x, &facing_north),
+            1 << Axis::Along as u8
+        );
+        let (c, s) = (30f64.to_radians().cos(), 30f64.to_radians().sin());
+        let tilted = corridor_along(Vector3::new(c, 0.0, s));
+        assert_eq!(
+            yawed.weak_mask(&tilted, &facing_north),
+            1 << Axis::Along as u8
+        );
+    }
+
+    /// Spans of 5 s list the axes weak in at least half their registered sweeps, and spans
+    /// mostly unregistered; the others are left out.
+    #[test]
+    fn weak_spans_name_their_axes() {
+        let mut chain = Chain::new([0.0; 3], Rotation3::identity());
+        let t0 = 1_300_000_000i64;
+        let yaw = 1u8 << Axis::Yaw as u8;
+        let along = 1u8 << Axis::Along as u8;
+        // 0-5 s: all fine; 5-10 s: yaw weak in 30 of 50, along in 20; 10-15 s: 30 of 50 not
+        // registered.
+        for k in 0..150i64 {
+            chain.knots.push(Knot {
+                time: GpsTime::from_nanos((t0 + k / 10) * 1_000_000_000 + (k % 10) * 100_000_000),
+                rotation: Rotation3::identity(),
+                origin_m: Vector3::zeros(),
+            });
+            chain.weak_axes.push(match (k / 50, k % 50) {
+                (1, i) if i < 20 => Some(yaw | along),
+                (1, i) if i < 30 => Some(yaw),
+                (2, i) if i < 30 => None,
+                _ => Some(0),
+            });
+        }
+        let spans = chain.weak_spans();
+        assert_eq!(spans.len(), 2, "{spans:?}");
+        assert_eq!(
+            (spans[0].start_gps_s, spans[0].sweeps, spans[0].unregistered),
+            (t0 + 5, 50, 0)
+        );
+        assert_eq!(spans[0].weak, vec![Axis::Yaw]);
+        assert_eq!((spans[1].start_gps_s, spans[1].unregistered), (t0 + 10, 30));
+        assert!(spans[1].weak.is_empty());
     }
 
     fn track() -> PoseTrack {

@@ -67,10 +67,34 @@ pub struct Registration {
     /// How many directions the scene leaves weak (0 to 5; a sweep with all six weak is not
     /// registered).
     pub weak: usize,
+    /// The projector onto the weak directions, in lever-scaled parameters (`[θ·`[`LEVER_M`]`,
+    /// t]`, metres): [`Registration::weak_share`] of a direction.
+    pub weak_projector: Matrix6<f64>,
     /// Points matched to a surface in the last round.
     pub matched: usize,
     /// RMS distance of the matched points to their surfaces, sigmas.
     pub rms_sigmas: f64,
+}
+
+impl Registration {
+    /// How much of a rotation about `rotation_axis` (a unit vector, CRS axes) or a translation
+    /// along `translation_axis` lies in the directions the scene leaves weak, 0 to 1 (pass a
+    /// zero vector for the other).
+    pub fn weak_share(&self, rotation_axis: &Vector3<f64>, translation_axis: &Vector3<f64>) -> f64 {
+        let e = Vector6::new(
+            rotation_axis.x,
+            rotation_axis.y,
+            rotation_axis.z,
+            translation_axis.x,
+            translation_axis.y,
+            translation_axis.z,
+        );
+        let n2 = e.norm_squared();
+        if n2 == 0.0 {
+            return 0.0;
+        }
+        (e.transpose() * self.weak_projector * e)[(0, 0)] / n2
+    }
 }
 
 /// The row `nᵀ J` of [`jacobian`] along a direction `n`, for a point `d` from the pivot:
@@ -115,6 +139,18 @@ impl Split {
             }
         }
         s * x
+    }
+
+    /// The projector onto the weak directions (lever-scaled parameters).
+    fn weak_projector(&self) -> Matrix6<f64> {
+        let mut p = Matrix6::zeros();
+        for i in 0..6 {
+            if self.eig.eigenvalues[i] < STRONG_INFO {
+                let v = self.eig.eigenvectors.column(i);
+                p += v * v.transpose();
+            }
+        }
+        p
     }
 
     /// The information within the strong directions, unscaled.
@@ -182,6 +218,7 @@ pub fn register(
         translation_m: Vector3::new(x[3], x[4], x[5]),
         info: split.strong_info(),
         weak: split.weak,
+        weak_projector: split.weak_projector(),
         matched,
         rms_sigmas: (cost / matched as f64).sqrt(),
     })
@@ -437,6 +474,16 @@ mod tests {
                 assert!(r.translation_m.x.abs() < 1e-4, "moved along the corridor");
                 let along = Vector6::new(0.0, 0.0, 0.0, 1.0, 0.0, 0.0);
                 assert!((r.info * along).norm() < 1e-5 * r.info.norm());
+            }
+            // The weak share names the corridor's length, and nothing else.
+            let (zero, [x, y, z]) = (Vector3::zeros(), [Vector3::x(), Vector3::y(), Vector3::z()]);
+            let along = r.weak_share(&zero, &x);
+            assert!(
+                (along - weak as f64).abs() < 1e-6,
+                "{walls:?}: along {along}"
+            );
+            for (rot, t) in [(zero, y), (zero, z), (x, zero), (y, zero), (z, zero)] {
+                assert!(r.weak_share(&rot, &t) < 1e-6, "{walls:?}: {rot} {t}");
             }
         }
     }

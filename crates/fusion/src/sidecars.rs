@@ -320,7 +320,24 @@ fn figures(
             ),
         ));
     }
-    let v = &r.consistency.revisits;
+    if let Some((_, p)) = &run.poses {
+        let weak: Vec<String> = p
+            .weak_shares()
+            .into_iter()
+            .map(|(a, share)| format!("{} {share:.0} %", a.name()))
+            .collect();
+        if !weak.is_empty() {
+            f.push((
+                "scene".into(),
+                format!(
+                    "axes the odometry left to the GNSS and the motion (share of registered sweeps): {}; {} 5 s spans",
+                    weak.join(", "),
+                    p.weak_spans.len()
+                ),
+            ));
+        }
+    }
+    let v = &r.revisits;
     if let Some(m) = v.median_m {
         f.push((
             "revisits".into(),
@@ -359,14 +376,7 @@ fn warnings(inputs: &Inputs<'_>, run: &Georeferenced) -> Vec<String> {
             crate::consistency::FLAG_MISALIGNED_M
         ));
     }
-    for s in run
-        .report
-        .consistency
-        .revisits
-        .spans
-        .iter()
-        .filter(|s| s.flagged)
-    {
+    for s in run.report.revisits.spans.iter().filter(|s| s.flagged) {
         let at = |g: i64| timebase::GpsTime::from_nanos(g * 1_000_000_000).to_utc();
         w.push(format!(
             "revisit: the 5 s from {} disagree with the pass at {} by {:.3} m",

@@ -59,6 +59,9 @@ pub(super) fn summarise(job: &Job, logs: &gnss::Logs, run: &fusion::Georeference
             run.estimate.crs
         ),
     }
+    if let Some((_, p)) = &run.poses {
+        scene_axes(p, &mut |line| say!("{line}"));
+    }
     if let Some(note) = run.detection.sensors_note() {
         say!("capture: {note}");
     }
@@ -142,7 +145,7 @@ pub(super) fn summarise(job: &Job, logs: &gnss::Logs, run: &fusion::Georeference
             }
         );
     }
-    let v = &c.revisits;
+    let v = &r.revisits;
     if let (Some(median), Some(p90), Some(max)) = (v.median_m, v.p90_m, v.max_m) {
         let flagged: Vec<String> = v
             .spans
@@ -212,4 +215,38 @@ pub(super) fn summarise(job: &Job, logs: &gnss::Logs, run: &fusion::Georeference
     for f in &run.sidecars {
         say!("wrote {}", f.display());
     }
+}
+
+/// The line on the axes the scene left weak: per axis the share of the registered sweeps, and
+/// the first spans where it held, with their UTC times.
+fn scene_axes(p: &fusion::report::PoseReport, say: &mut dyn FnMut(String)) {
+    let shares: Vec<String> = p
+        .weak_shares()
+        .into_iter()
+        .map(|(a, share)| format!("{} {share:.0} %", a.name()))
+        .collect();
+    if shares.is_empty() && p.weak_spans.is_empty() {
+        return;
+    }
+    let utc = |g: i64| lidarfuse::timebase::GpsTime::from_nanos(g * 1_000_000_000).to_utc();
+    let listed: Vec<String> = p
+        .weak_spans
+        .iter()
+        .take(5)
+        .map(|s| {
+            let mut what: Vec<&str> = s.weak.iter().map(|a| a.name()).collect();
+            if 2 * s.unregistered >= s.sweeps {
+                what.push("not registered");
+            }
+            format!("{} ({})", utc(s.start_gps_s), what.join(", "))
+        })
+        .collect();
+    let more = p.weak_spans.len().saturating_sub(listed.len());
+    say(format!(
+        "scene: axes left weak by the odometry (taken from the GNSS, the ground and the motion instead), share of registered sweeps: {}; {} 5 s spans{}{}",
+        if shares.is_empty() { "none".to_string() } else { shares.join(", ") },
+        p.weak_spans.len(),
+        if listed.is_empty() { String::new() } else { format!(", from {}", listed.join("; ")) },
+        if more > 0 { format!(" and {more} more") } else { String::new() },
+    ));
 }
