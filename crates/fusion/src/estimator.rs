@@ -233,6 +233,17 @@ fn huber(e: f64) -> f64 {
 /// The step of each pose, and (when asked for) each pose's covariance.
 type Steps = (Vec<Vector6<f64>>, Vec<Matrix6<f64>>);
 
+/// A factor's share of the normal equations: `(Jᵀ I J, Jᵀ I r)` for its residual `r`, Jacobian
+/// `j` and information `info` (the estimator's and the gate's filter alike).
+pub(crate) fn normal_terms<const R: usize, const C: usize>(
+    j: &SMatrix<f64, R, C>,
+    info: &SMatrix<f64, R, R>,
+    r: &SVector<f64, R>,
+) -> (SMatrix<f64, C, C>, SVector<f64, C>) {
+    let jt_i = j.transpose() * info;
+    (jt_i * j, jt_i * r)
+}
+
 /// The normal equations of the chain: diagonal blocks, the blocks between each knot and the
 /// next, the gradient.
 struct Normal {
@@ -257,9 +268,9 @@ impl Normal {
         info: &SMatrix<f64, R, R>,
         r: &SVector<f64, R>,
     ) {
-        let jt_i = j.transpose() * info;
-        self.diag[k] += jt_i * j;
-        self.grad[k] += jt_i * r;
+        let (h, g) = normal_terms(j, info, r);
+        self.diag[k] += h;
+        self.grad[k] += g;
     }
 
     fn pair<const R: usize>(

@@ -25,7 +25,9 @@
 
 use nalgebra::{SMatrix, SVector, Vector3};
 
-use crate::estimator::{gnss_terms, gravity_terms, heading_terms, relative_terms, Knot, Problem};
+use crate::estimator::{
+    gnss_terms, gravity_terms, heading_terms, normal_terms, relative_terms, Knot, Problem,
+};
 
 /// Chi-square of 3 degrees of freedom beyond which an epoch's innovation is improbable:
 /// probability 1e-5 for an epoch whose sigma is right (the gate rejects one honest epoch in
@@ -78,8 +80,9 @@ pub struct Gated {
 /// Tests every GNSS factor of `p` against the rest of the chain (see the module doc).
 /// Factors must be in time order (as the chain builds them).
 pub fn gate(p: &Problem) -> Gated {
-    let forward = pass(p, false);
-    let backward = pass(p, true);
+    let at = Index::of(p);
+    let forward = pass(p, &at, false);
+    let backward = pass(p, &at, true);
     let n = p.gnss.len();
     let mut rejected: Vec<bool> = (0..n)
         .map(|i| forward[i].rejected && backward[i].rejected)
@@ -118,18 +121,18 @@ pub fn gate(p: &Problem) -> Gated {
     }
 }
 
-/// Adds a factor's linearised terms to an information matrix and vector over `at` (the
-/// 12-vector's blocks) for a residual `r` with Jacobian `j` and information `info`.
-fn add<const R: usize>(
-    lambda: &mut M12,
-    eta: &mut V12,
-    j: &SMatrix<f64, R, 12>,
+/// Adds a factor's linearised terms to an information matrix and vector (a knot's 6 or a
+/// pair's 12) for a residual `r` with Jacobian `j` and information `info`.
+fn add<const R: usize, const C: usize>(
+    lambda: &mut SMatrix<f64, C, C>,
+    eta: &mut SVector<f64, C>,
+    j: &SMatrix<f64, R, C>,
     info: &SMatrix<f64, R, R>,
     r: &SVector<f64, R>,
 ) {
-    let jt_i = j.transpose() * info;
-    *lambda += jt_i * j;
-    *eta -= jt_i * r;
+    let (h, g) = normal_terms(j, info, r);
+    *lambda += h;
+    *eta -= g;
 }
 
 /// A 6-column Jacobian placed in the 12 columns of the pair `[δ_k, δ_{k+1}]`.
@@ -147,29 +150,46 @@ fn widen<const R: usize>(
     j
 }
 
+/// The factors of a problem by the pair (or knot) they touch: indices into its lists.
+struct Index {
+    gnss: Vec<Vec<usize>>,
+    relative: Vec<Vec<usize>>,
+    /// Gravity and heading factors.
+    unary: Vec<(Vec<usize>, Vec<usize>)>,
+}
+
+impl Index {
+    fn of(p: &Problem) -> Index {
+        let n = p.knots.len();
+        let mut at = Index {
+            gnss: vec![Vec::new(); n],
+            relative: vec![Vec::new(); n],
+            unary: vec![(Vec::new(), Vec::new()); n],
+        };
+        for (i, f) in p.gnss.iter().enumerate() {
+            at.gnss[f.k].push(i);
+        }
+        for (i, f) in p.relative.iter().enumerate() {
+            at.relative[f.k].push(i);
+        }
+        for (i, f) in p.gravity.iter().enumerate() {
+            at.unary[f.k].0.push(i);
+        }
+        for (i, f) in p.heading.iter().enumerate() {
+            at.unary[f.k].1.push(i);
+        }
+        at
+    }
+}
+
 /// One direction's filter over the chain: the test of every GNSS factor, in `p.gnss` order.
-fn pass(p: &Problem, backward: bool) -> Vec<Test> {
+fn pass(p: &Problem, at: &Index, backward: bool) -> Vec<Test> {
     let n = p.knots.len();
     let mut tests = vec![Test::default(); p.gnss.len()];
     if n < 2 {
         return tests;
     }
-    // Factors by the pair (or knot) they touch.
-    let mut gnss_at: Vec<Vec<usize>> = vec![Vec::new(); n];
-    for (i, f) in p.gnss.iter().enumerate() {
-        gnss_at[f.k].push(i);
-    }
-    let mut relative_at: Vec<Vec<usize>> = vec![Vec::new(); n];
-    for (i, f) in p.relative.iter().enumerate() {
-        relative_at[f.k].push(i);
-    }
-    let mut unary_at: Vec<(Vec<usize>, Vec<usize>)> = vec![(Vec::new(), Vec::new()); n];
-    for (i, f) in p.gravity.iter().enumerate() {
-        unary_at[f.k].0.push(i);
-    }
-    for (i, f) in p.heading.iter().enumerate() {
-        unary_at[f.k].1.push(i);
-    }
+    let (gnss_at, relative_at, unary_at) = (&at.gnss, &at.relative, &at.unary);
     let knots: &[Knot] = &p.knots;
     // The known knot's block in the pair (0: δ_k, 6: δ_{k+1}), and the new one's.
     let (known, new) = if backward { (6, 0) } else { (0, 6) };
@@ -306,16 +326,12 @@ fn add_unary(
     for &i in gravity {
         let f = &p.gravity[i];
         let (r, j) = gravity_terms(f, &knots[f.k]);
-        let jt_i = j.transpose() * f.info;
-        *lambda += jt_i * j;
-        *eta -= jt_i * r;
+        add(lambda, eta, &j, &f.info, &r);
     }
     for &i in heading {
         let f = &p.heading[i];
         let (r, j) = heading_terms(f, &knots[f.k]);
-        let jt_i = j.transpose() * f.info;
-        *lambda += jt_i * j;
-        *eta -= jt_i * r;
+        add(lambda, eta, &j, &SMatrix::<f64, 1, 1>::new(f.info), &r);
     }
 }
 

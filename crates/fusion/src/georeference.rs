@@ -151,17 +151,17 @@ fn flow(
             .map_err(in_capture("estimating the poses of"))?;
         // Fixes the LiDAR contradicts leave the trajectory, which is estimated again
         // without them; the chain is solved with that one.
-        let contradicted = registered.contradicted(&trajectory);
-        if !contradicted.is_empty() {
-            let (kept, dropped) = without_contradicted(fixes, &contradicted, &inputs.logs.names());
-            if !dropped.is_empty() {
-                (trajectory, estimate) = gnss::estimate(&kept, inputs.estimate)?;
-                rejected = dropped;
-            }
-        }
-        let (track, mut report) = registered
-            .solve(&trajectory)
-            .map_err(in_capture("estimating the poses of"))?;
+        let checked = registered.check(&trajectory);
+        let (kept, dropped) =
+            without_contradicted(fixes, &checked.contradicted, &inputs.logs.names());
+        let solved = if dropped.is_empty() {
+            registered.solve(checked)
+        } else {
+            (trajectory, estimate) = gnss::estimate(&kept, inputs.estimate)?;
+            rejected = dropped;
+            registered.solve_with(&trajectory)
+        };
+        let (track, mut report) = solved.map_err(in_capture("estimating the poses of"))?;
         report.gnss_rejected = rejected.len() as u64;
         report.gnss_rejected_fixes = rejected.iter().take(REJECTED_LISTED).cloned().collect();
         estimated = Some((track, report));

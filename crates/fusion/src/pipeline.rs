@@ -115,10 +115,10 @@ pub fn process<S>(
 where
     S: SweepSource,
 {
-    let placer = Placer::new(trajectory, &config.pose_options(), vertical_deg, poses)
+    let pose_options = config.pose_options();
+    let placer = Placer::new(trajectory, &pose_options, vertical_deg, poses)
         .classify_ground(config.output.classify_ground);
-    let [roll, pitch, yaw] = config.pose.boresight_deg.map(f64::to_radians);
-    let boresight = crate::pose::attitude(yaw, pitch, roll);
+    let boresight = pose_options.extrinsics.boresight();
     let at = crate::stages::Anchor {
         origin_m: out.encoder().offset_m(),
         sensor_to_vehicle: std::array::from_fn(|i| std::array::from_fn(|j| boresight[(i, j)])),

@@ -15,7 +15,7 @@ use vlp16::Sweep;
 
 use crate::attitude::{ChordOptions, TrackAttitude};
 use crate::level::{ground_tilt, LevelOptions, Tilt};
-use crate::pose::{attitude, Extrinsics, Pose, PoseInterval};
+use crate::pose::{Extrinsics, Pose, PoseInterval};
 use crate::track::PoseTrack;
 use crate::writer::{class, OutPoint};
 
@@ -301,8 +301,7 @@ impl<'a> Placer<'a> {
     pub fn place_each(&self, sweep: &Sweep, mut emit: impl FnMut(&OutPoint)) -> Placed {
         let mut out = Placed::default();
         let ext = &self.opts.extrinsics;
-        let [roll_b, pitch_b, yaw_b] = ext.boresight_deg.map(f64::to_radians);
-        let boresight = attitude(yaw_b, pitch_b, roll_b);
+        let boresight = ext.boresight();
         out.tilt = match self.poses {
             Some(_) => None,
             None => self

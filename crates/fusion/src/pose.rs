@@ -22,6 +22,14 @@ pub struct Extrinsics {
     pub boresight_deg: [f64; 3],
 }
 
+impl Extrinsics {
+    /// The LiDAR's axes into the vehicle's (`boresight_deg` as a rotation).
+    pub fn boresight(&self) -> Rotation3<f64> {
+        let [roll, pitch, yaw] = self.boresight_deg.map(f64::to_radians);
+        attitude(yaw, pitch, roll)
+    }
+}
+
 impl Default for Extrinsics {
     fn default() -> Self {
         Extrinsics {
@@ -78,8 +86,7 @@ impl Pose {
         ext: &Extrinsics,
     ) -> Pose {
         let rv = attitude(heading_rad, pitch_rad, roll_rad);
-        let [roll, pitch, yaw] = ext.boresight_deg.map(f64::to_radians);
-        let rs = rv * attitude(yaw, pitch, roll);
+        let rs = rv * ext.boresight();
         let scale = Matrix3::from_diagonal(&Vector3::new(grid_scale, grid_scale, 1.0));
         let lever = scale * (rv * Vector3::from(ext.lever_arm_m));
         let origin = Vector3::from(antenna_m) - lever;

@@ -29,7 +29,7 @@ use crate::estimator::{
 use crate::level::{ground_tilt, Tilt};
 use crate::local_map::LocalMap;
 use crate::place::Placer;
-use crate::pose::{attitude, Pose};
+use crate::pose::Pose;
 use crate::register::register;
 use crate::source::SweepSource;
 use crate::time_sync::LidarClock;
@@ -380,8 +380,7 @@ where
     let opts = config.pose_options();
     let level = opts.level.unwrap_or_default();
     let placer = Placer::new(trajectory, &opts, &[], None);
-    let [roll_b, pitch_b, yaw_b] = opts.extrinsics.boresight_deg.map(f64::to_radians);
-    let boresight = attitude(yaw_b, pitch_b, roll_b);
+    let boresight = opts.extrinsics.boresight();
     let clock = LidarClock::new(config.time.lidar_offset_s);
     let span = (trajectory.start(), trajectory.end());
     let origin = trajectory
@@ -483,7 +482,6 @@ where
     })?;
     Ok(Registered {
         chain,
-        boresight,
         lever_arm_m: opts.extrinsics.lever_arm_m,
     })
 }
@@ -493,7 +491,6 @@ where
 /// ([`Registered::solve`]).
 pub struct Registered {
     chain: Chain,
-    boresight: Rotation3<f64>,
     lever_arm_m: [f64; 3],
 }
 
@@ -509,35 +506,51 @@ pub struct Contradicted {
 }
 
 impl Registered {
-    /// The trajectory's epochs that the odometry, the ground and the other epochs contradict
-    /// (see [`crate::gate`]), in time order.
-    pub fn contradicted(&self, trajectory: &Trajectory) -> Vec<Contradicted> {
-        if self.chain.knots.len() < 2 {
-            return Vec::new();
+    /// The chain's factors with `trajectory`'s epochs, and those epochs that the odometry, the
+    /// ground and the other epochs contradict (see [`crate::gate`]), in time order.
+    pub fn check(&self, trajectory: &Trajectory) -> Checked {
+        let built =
+            (self.chain.knots.len() >= 2).then(|| self.chain.problem(trajectory, self.lever_arm_m));
+        let contradicted = built.as_ref().map_or_else(Vec::new, |(problem, ..)| {
+            let gated = crate::gate::gate(problem);
+            problem
+                .gnss
+                .iter()
+                .enumerate()
+                .filter(|&(i, _)| gated.rejected[i])
+                .map(|(i, f)| Contradicted {
+                    time: f.time,
+                    forward_d2: gated.forward[i].d2,
+                    backward_d2: gated.backward[i].d2,
+                })
+                .collect()
+        });
+        Checked {
+            built,
+            contradicted,
         }
-        let (problem, ..) = self
-            .chain
-            .problem(trajectory, &self.boresight, self.lever_arm_m);
-        let gated = crate::gate::gate(&problem);
-        problem
-            .gnss
-            .iter()
-            .enumerate()
-            .filter(|&(i, _)| gated.rejected[i])
-            .map(|(i, f)| Contradicted {
-                time: f.time,
-                forward_d2: gated.forward[i].d2,
-                backward_d2: gated.backward[i].d2,
-            })
-            .collect()
     }
 
-    /// The chain solved with `trajectory`'s epochs (the one the sweeps were registered with,
-    /// or one estimated again without the contradicted fixes).
-    pub fn solve(self, trajectory: &Trajectory) -> Result<(PoseTrack, PoseReport)> {
-        self.chain
-            .solve(trajectory, &self.boresight, self.lever_arm_m)
+    /// The chain solved with the trajectory it was checked with.
+    pub fn solve(self, checked: Checked) -> Result<(PoseTrack, PoseReport)> {
+        self.chain.solve(checked.built)
     }
+
+    /// The chain solved with `trajectory` (one estimated again without the contradicted
+    /// fixes).
+    pub fn solve_with(self, trajectory: &Trajectory) -> Result<(PoseTrack, PoseReport)> {
+        let built =
+            (self.chain.knots.len() >= 2).then(|| self.chain.problem(trajectory, self.lever_arm_m));
+        self.chain.solve(built)
+    }
+}
+
+/// The chain's factors with one trajectory's epochs (and the steps held still and the sweeps
+/// without ground among them; `None` with fewer than two knots), checked.
+pub struct Checked {
+    built: Option<(Problem, u64, u64)>,
+    /// The epochs contradicted, in time order.
+    pub contradicted: Vec<Contradicted>,
 }
 
 /// The first pass's state: the local map, the odometry's last pose and rate, and what each
@@ -794,12 +807,8 @@ impl Chain {
 
     /// The chain's factors with `trajectory`'s epochs, and the steps held still and the
     /// sweeps without ground among them.
-    fn problem(
-        &self,
-        trajectory: &Trajectory,
-        boresight: &Rotation3<f64>,
-        lever_arm_m: [f64; 3],
-    ) -> (Problem, u64, u64) {
+    fn problem(&self, trajectory: &Trajectory, lever_arm_m: [f64; 3]) -> (Problem, u64, u64) {
+        let boresight = &self.boresight;
         let n = self.knots.len();
         let (mut standing_steps, mut without_ground) = (0u64, 0u64);
         let mut problem = Problem {
@@ -925,17 +934,11 @@ impl Chain {
         (problem, standing_steps, without_ground)
     }
 
-    /// The factors of the chain, solved.
-    fn solve(
-        mut self,
-        trajectory: &Trajectory,
-        boresight: &Rotation3<f64>,
-        lever_arm_m: [f64; 3],
-    ) -> Result<(PoseTrack, PoseReport)> {
-        if self.knots.len() < 2 {
+    /// The factors of the chain (built by [`Chain::problem`]), solved.
+    fn solve(mut self, built: Option<(Problem, u64, u64)>) -> Result<(PoseTrack, PoseReport)> {
+        let Some((problem, standing, without_ground)) = built else {
             return Ok((PoseTrack::default(), self.report));
-        }
-        let (problem, standing, without_ground) = self.problem(trajectory, boresight, lever_arm_m);
+        };
         self.report.weak_spans = self.weak_spans();
         self.report.standing += standing;
         self.report.without_ground += without_ground;
@@ -948,7 +951,7 @@ impl Chain {
             &solution.knots,
             solution.covariance,
             self.grid_scales,
-            boresight,
+            &self.boresight,
             &self.odometry,
         );
         self.ground.sort_unstable_by_key(|g| g.0);
@@ -1073,7 +1076,10 @@ mod tests {
             square.weak_mask(&along_x, &facing_north),
             1 << Axis::Across as u8
         );
-        let yawed = Chain::new([0.0; 3], attitude(90f64.to_radians(), 0.0, 0.0));
+        let yawed = Chain::new(
+            [0.0; 3],
+            crate::pose::attitude(90f64.to_radians(), 0.0, 0.0),
+        );
         assert_eq!(
             yawed.weak_mask(&along_x, &facing_north),
             1 << Axis::Along as u8
