@@ -50,9 +50,13 @@ const MIN_MATCHED: usize = 50;
 /// radian counts as this many metres of a point's travel.
 pub const LEVER_M: f64 = 10.0;
 
-/// A direction is weak when the scene pins it less than this many points 2 cm thin facing it
-/// squarely would: information in 1/m² (rotations scaled by [`LEVER_M`]).
-const STRONG_INFO: f64 = 20.0 / (0.02 * 0.02);
+/// A direction is weak when the scene pins it less than ten points 2 cm thin facing it
+/// squarely would (a one-sigma of 6 mm): information in 1/m² (rotations scaled by
+/// [`LEVER_M`]). A weak direction is held at the prediction and left to the GNSS and the
+/// motion. On the accuracy suite twenty threw away what a few posts say of the yaw and what a
+/// sensor pitched down sees of its own pitch (an RTK dropout there: 7 cm RMSE, 2 cm with ten);
+/// five let an open field's sparse posts turn the sweeps (BENCHMARKS.md).
+const STRONG_INFO: f64 = 10.0 / (0.02 * 0.02);
 
 /// A registered sweep.
 #[derive(Clone, Copy, Debug, PartialEq)]
