@@ -152,8 +152,11 @@ fn flow(
         // Fixes the LiDAR contradicts leave the trajectory, which is estimated again
         // without them; the chain is solved with that one.
         let checked = registered.check(&trajectory);
-        let (kept, dropped) =
-            without_contradicted(fixes, &checked.contradicted, &inputs.logs.names());
+        let (kept, dropped) = if checked.contradicted.is_empty() {
+            (Vec::new(), Vec::new())
+        } else {
+            without_contradicted(fixes, &checked.contradicted, &inputs.logs.names())
+        };
         let solved = if dropped.is_empty() {
             registered.solve(checked)
         } else {

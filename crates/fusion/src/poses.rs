@@ -249,6 +249,16 @@ impl PoseReport {
             })
             .collect()
     }
+
+    /// [`PoseReport::weak_shares`] as text, `along 100 %, yaw 80 %` (empty with none).
+    pub fn weak_shares_text(&self) -> String {
+        let shares: Vec<String> = self
+            .weak_shares()
+            .into_iter()
+            .map(|(a, share)| format!("{} {share:.0} %", a.name()))
+            .collect();
+        shares.join(", ")
+    }
 }
 
 /// A GNSS fix left out because the LiDAR odometry and the rest of the drive contradict it.
@@ -509,8 +519,7 @@ impl Registered {
     /// The chain's factors with `trajectory`'s epochs, and those epochs that the odometry, the
     /// ground and the other epochs contradict (see [`crate::gate`]), in time order.
     pub fn check(&self, trajectory: &Trajectory) -> Checked {
-        let built =
-            (self.chain.knots.len() >= 2).then(|| self.chain.problem(trajectory, self.lever_arm_m));
+        let built = self.build(trajectory);
         let contradicted = built.as_ref().map_or_else(Vec::new, |(problem, ..)| {
             let gated = crate::gate::gate(problem);
             problem
@@ -539,9 +548,13 @@ impl Registered {
     /// The chain solved with `trajectory` (one estimated again without the contradicted
     /// fixes).
     pub fn solve_with(self, trajectory: &Trajectory) -> Result<(PoseTrack, PoseReport)> {
-        let built =
-            (self.chain.knots.len() >= 2).then(|| self.chain.problem(trajectory, self.lever_arm_m));
+        let built = self.build(trajectory);
         self.chain.solve(built)
+    }
+
+    /// The chain's factors with `trajectory`'s epochs, if it has two knots or more.
+    fn build(&self, trajectory: &Trajectory) -> Option<(Problem, u64, u64)> {
+        (self.chain.knots.len() >= 2).then(|| self.chain.problem(trajectory, self.lever_arm_m))
     }
 }
 
@@ -773,7 +786,13 @@ impl Chain {
     fn weak_spans(&self) -> Vec<WeakSpan> {
         let mut spans: Vec<(WeakSpan, [u64; 6])> = Vec::new();
         for (knot, mask) in self.knots.iter().zip(&self.weak_axes) {
-            let start = knot.time.as_nanos().div_euclid(1_000_000_000).div_euclid(5) * 5;
+            let span_s = crate::consistency::SPAN_S;
+            let start = knot
+                .time
+                .as_nanos()
+                .div_euclid(1_000_000_000)
+                .div_euclid(span_s)
+                * span_s;
             if spans.last().is_none_or(|(s, _)| s.start_gps_s != start) {
                 let span = WeakSpan {
                     start_gps_s: start,

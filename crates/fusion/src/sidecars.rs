@@ -321,17 +321,13 @@ fn figures(
         ));
     }
     if let Some((_, p)) = &run.poses {
-        let weak: Vec<String> = p
-            .weak_shares()
-            .into_iter()
-            .map(|(a, share)| format!("{} {share:.0} %", a.name()))
-            .collect();
+        let weak = p.weak_shares_text();
         if !weak.is_empty() {
             f.push((
                 "scene".into(),
                 format!(
                     "axes the odometry left to the GNSS and the motion (share of registered sweeps): {}; {} 5 s spans",
-                    weak.join(", "),
+                    weak,
                     p.weak_spans.len()
                 ),
             ));
@@ -369,7 +365,7 @@ fn warnings(inputs: &Inputs<'_>, run: &Georeferenced) -> Vec<String> {
         w.push(format!("capture: {note}"));
     }
     for s in run.report.consistency.spans.iter().filter(|s| s.flagged) {
-        let t = timebase::GpsTime::from_nanos(s.start_gps_s * 1_000_000_000);
+        let t = timebase::GpsTime::from_seconds(s.start_gps_s);
         w.push(format!(
             "self-consistency: the 5 s from {} misaligned beyond {} m",
             t.to_utc(),
@@ -377,7 +373,7 @@ fn warnings(inputs: &Inputs<'_>, run: &Georeferenced) -> Vec<String> {
         ));
     }
     for s in run.report.revisits.spans.iter().filter(|s| s.flagged) {
-        let at = |g: i64| timebase::GpsTime::from_nanos(g * 1_000_000_000).to_utc();
+        let at = |g: i64| timebase::GpsTime::from_seconds(g).to_utc();
         w.push(format!(
             "revisit: the 5 s from {} disagree with the pass at {} by {:.3} m",
             at(s.start_gps_s),

@@ -234,7 +234,7 @@ pub fn verdict(
     let close = |o: Option<Open>, spans: &mut Vec<Span>| {
         if let Some((a, b, max, points, states, mut reasons)) = o {
             reasons.sort_unstable();
-            let utc = |s: i64| GpsTime::from_nanos(s * 1_000_000_000).to_utc().to_string();
+            let utc = |s: i64| GpsTime::from_seconds(s).to_utc().to_string();
             spans.push(Span {
                 start_utc: utc(a),
                 end_utc: utc(b + 1),

@@ -143,6 +143,16 @@ impl GpsTime {
         GpsTime(ns)
     }
 
+    /// From whole seconds since the GPS epoch (the GPS seconds reports count spans in).
+    ///
+    /// ```
+    /// use lidarfuse_timebase::GpsTime;
+    /// assert_eq!(GpsTime::from_seconds(2).as_nanos(), 2_000_000_000);
+    /// ```
+    pub const fn from_seconds(s: i64) -> Self {
+        GpsTime(s * 1_000_000_000)
+    }
+
     /// Nanoseconds since the GPS epoch.
     pub const fn as_nanos(self) -> i64 {
         self.0

@@ -125,7 +125,7 @@ pub(super) fn summarise(job: &Job, logs: &gnss::Logs, run: &fusion::Georeference
             .iter()
             .filter(|s| s.flagged)
             .map(|s| {
-                let t = lidarfuse::timebase::GpsTime::from_nanos(s.start_gps_s * 1_000_000_000);
+                let t = lidarfuse::timebase::GpsTime::from_seconds(s.start_gps_s);
                 t.to_utc().to_string()
             })
             .collect();
@@ -152,7 +152,7 @@ pub(super) fn summarise(job: &Job, logs: &gnss::Logs, run: &fusion::Georeference
             .iter()
             .filter(|s| s.flagged)
             .map(|s| {
-                let at = |g: i64| lidarfuse::timebase::GpsTime::from_nanos(g * 1_000_000_000);
+                let at = lidarfuse::timebase::GpsTime::from_seconds;
                 format!(
                     "{} against {}",
                     at(s.start_gps_s).to_utc(),
@@ -220,15 +220,11 @@ pub(super) fn summarise(job: &Job, logs: &gnss::Logs, run: &fusion::Georeference
 /// The line on the axes the scene left weak: per axis the share of the registered sweeps, and
 /// the first spans where it held, with their UTC times.
 fn scene_axes(p: &fusion::report::PoseReport, say: &mut dyn FnMut(String)) {
-    let shares: Vec<String> = p
-        .weak_shares()
-        .into_iter()
-        .map(|(a, share)| format!("{} {share:.0} %", a.name()))
-        .collect();
+    let shares = p.weak_shares_text();
     if shares.is_empty() && p.weak_spans.is_empty() {
         return;
     }
-    let utc = |g: i64| lidarfuse::timebase::GpsTime::from_nanos(g * 1_000_000_000).to_utc();
+    let utc = |g: i64| lidarfuse::timebase::GpsTime::from_seconds(g).to_utc();
     let listed: Vec<String> = p
         .weak_spans
         .iter()
@@ -244,7 +240,7 @@ fn scene_axes(p: &fusion::report::PoseReport, say: &mut dyn FnMut(String)) {
     let more = p.weak_spans.len().saturating_sub(listed.len());
     say(format!(
         "scene: axes left weak by the odometry (taken from the GNSS, the ground and the motion instead), share of registered sweeps: {}; {} 5 s spans{}{}",
-        if shares.is_empty() { "none".to_string() } else { shares.join(", ") },
+        if shares.is_empty() { "none" } else { &shares },
         p.weak_spans.len(),
         if listed.is_empty() { String::new() } else { format!(", from {}", listed.join("; ")) },
         if more > 0 { format!(" and {more} more") } else { String::new() },
