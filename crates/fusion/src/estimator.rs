@@ -8,7 +8,9 @@
 //!   motion, so that a sweep the odometry could not register still has a neighbour
 //!   ([`RelativeFactor`]);
 //! - the direction of up in the sensor frame, from the ground each sweep sees
-//!   ([`GravityFactor`]), and a weak heading from the track ([`HeadingFactor`]).
+//!   ([`GravityFactor`]), and a weak heading from the track ([`HeadingFactor`]);
+//! - where the drive comes back to a place, the relative pose of a later sweep and an earlier
+//!   pass's, from registering the one on the other ([`LoopFactor`], [`crate::loops`]).
 //!
 //! Long-term heading and position come from the GNSS (the odometry's translations, body
 //! sweep, laid over the GNSS displacements), short-term rotation and roll/pitch from the
@@ -16,7 +18,10 @@
 //! tridiagonal: one forward and one backward pass solve them and, in the same recursion as a
 //! Rauch-Tung-Striebel smoother, give each pose's covariance. Hand-written on nalgebra's 6x6
 //! blocks: a sparse solver or factor-graph crate would bring a general graph for what is a
-//! chain.
+//! chain. The few loops between passes add blocks off the band: the chain's own recursion
+//! then serves as the preconditioner of conjugate gradients on the whole system (exact in a
+//! few iterations, as the loops are of low rank), and the covariance stays the chain's
+//! without them (a little pessimistic where a loop closed).
 //!
 //! Poses: `R` turns sensor axes into CRS axes, `p` is the LiDAR origin (CRS metres). Each pose
 //! is perturbed on the left: `R <- Exp(δθ) R`, `p <- p + δp`, parameters `[δθ, δp]` (radians
@@ -105,6 +110,16 @@ pub struct HeadingFactor {
     pub info: f64,
 }
 
+/// The pose of knot `later` relative to an earlier pass's knot `relative.k`: the residual
+/// and information of a [`RelativeFactor`], between two knots a lap apart.
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub struct LoopFactor {
+    /// The relative pose; its `k` is the earlier knot.
+    pub relative: RelativeFactor,
+    /// The later knot.
+    pub later: usize,
+}
+
 /// Everything known about the chain.
 #[derive(Clone, Debug, Default)]
 pub struct Problem {
@@ -120,6 +135,8 @@ pub struct Problem {
     pub gravity: Vec<GravityFactor>,
     /// Heading from the track.
     pub heading: Vec<HeadingFactor>,
+    /// Relative poses between the passes of a revisit.
+    pub loops: Vec<LoopFactor>,
 }
 
 /// The solved chain.
@@ -245,11 +262,83 @@ pub(crate) fn normal_terms<const R: usize, const C: usize>(
 }
 
 /// The normal equations of the chain: diagonal blocks, the blocks between each knot and the
-/// next, the gradient.
+/// next, the gradient; and the loops' terms, off the band.
 struct Normal {
     diag: Vec<Matrix6<f64>>,
     next: Vec<Matrix6<f64>>,
     grad: Vec<Vector6<f64>>,
+    loops: Vec<LoopTerms>,
+}
+
+/// One loop's share of the normal equations between knots `a < b`: the blocks `H_aa`,
+/// `H_ab` and `H_bb` (its gradient is in [`Normal::grad`]).
+struct LoopTerms {
+    a: usize,
+    b: usize,
+    aa: Matrix6<f64>,
+    ab: Matrix6<f64>,
+    bb: Matrix6<f64>,
+}
+
+/// Most conjugate-gradient iterations of a system with loops: each loop adds six directions
+/// the chain's recursion does not precondition, and the iteration is exact after that many.
+const MAX_CG_ITERATIONS: usize = 500;
+
+/// Conjugate gradients stop when the residual is this share of the right-hand side's norm: a
+/// Gauss-Newton round's step need not be exact, the next round mends it (on the two-lap drive,
+/// 90 iterations a round instead of 120 at 1e-8, the same poses to 0.01 mm).
+const CG_TOLERANCE: f64 = 1e-6;
+
+/// The chain's block recursion, factored once and applied to any right-hand side: the
+/// inverted Schur complements and the multipliers of the forward elimination.
+struct Factor<'a> {
+    next: &'a [Matrix6<f64>],
+    s_inv: Vec<Matrix6<f64>>,
+    bt_sinv: Vec<Matrix6<f64>>,
+}
+
+impl Factor<'_> {
+    /// `T⁻¹ rhs` for the chain's band `T`.
+    fn apply(&self, rhs: &[Vector6<f64>]) -> Vec<Vector6<f64>> {
+        let n = rhs.len();
+        let mut y: Vec<Vector6<f64>> = Vec::with_capacity(n);
+        for k in 0..n {
+            let mut yk = rhs[k];
+            if k > 0 {
+                yk -= self.bt_sinv[k] * y[k - 1];
+            }
+            y.push(yk);
+        }
+        let mut x = vec![Vector6::zeros(); n];
+        for k in (0..n).rev() {
+            let mut r = y[k];
+            if k + 1 < n {
+                r -= self.next[k] * x[k + 1];
+            }
+            x[k] = self.s_inv[k] * r;
+        }
+        x
+    }
+
+    /// The diagonal blocks of `T⁻¹`, as the Rauch-Tung-Striebel smoother's backward pass.
+    fn covariance(&self) -> Vec<Matrix6<f64>> {
+        let n = self.s_inv.len();
+        let mut cov = vec![Matrix6::zeros(); n];
+        for k in (0..n).rev() {
+            cov[k] = self.s_inv[k];
+            if k + 1 < n {
+                let g = self.s_inv[k] * self.next[k];
+                let later = cov[k + 1];
+                cov[k] += g * later * g.transpose();
+            }
+        }
+        cov
+    }
+}
+
+/// The sum over knots of `a_k · b_k`.
+fn dot(a: &[Vector6<f64>], b: &[Vector6<f64>]) -> f64 {
+    a.iter().zip(b).map(|(x, y)| x.dot(y)).sum()
 }
 
 impl Normal {
@@ -258,6 +347,7 @@ impl Normal {
             diag: vec![Matrix6::zeros(); n],
             next: vec![Matrix6::zeros(); n.saturating_sub(1)],
             grad: vec![Vector6::zeros(); n],
+            loops: Vec::new(),
         }
     }
 
@@ -289,44 +379,105 @@ impl Normal {
         self.grad[k + 1] += jb_i * r;
     }
 
-    /// Solves `H x = -g` by block elimination forward and substitution back; with
-    /// `covariance`, also the diagonal blocks of `H⁻¹` (each pose's covariance).
-    fn solve(&self, covariance: bool) -> Option<Steps> {
+    /// A loop's share between knots `a < b` (not neighbours).
+    fn far<const R: usize>(
+        &mut self,
+        (a, b): (usize, usize),
+        ja: &SMatrix<f64, R, 6>,
+        jb: &SMatrix<f64, R, 6>,
+        info: &SMatrix<f64, R, R>,
+        r: &SVector<f64, R>,
+    ) {
+        let (ja_i, jb_i) = (ja.transpose() * info, jb.transpose() * info);
+        self.grad[a] += ja_i * r;
+        self.grad[b] += jb_i * r;
+        self.loops.push(LoopTerms {
+            a,
+            b,
+            aa: ja_i * ja,
+            ab: ja_i * jb,
+            bb: jb_i * jb,
+        });
+    }
+
+    /// The band factored by block elimination forward; `None` where a Schur complement is
+    /// not positive definite (a knot the factors leave undetermined).
+    fn factor(&self) -> Option<Factor<'_>> {
         let n = self.diag.len();
         let mut s_inv: Vec<Matrix6<f64>> = Vec::with_capacity(n);
-        let mut y: Vec<Vector6<f64>> = Vec::with_capacity(n);
+        let mut bt_sinv: Vec<Matrix6<f64>> = Vec::with_capacity(n);
         for k in 0..n {
-            let (mut s, mut yk) = (self.diag[k], -self.grad[k]);
+            let mut s = self.diag[k];
+            let mut m = Matrix6::zeros();
             if k > 0 {
                 let b = &self.next[k - 1];
-                let bt_sinv = b.transpose() * s_inv[k - 1];
-                s -= bt_sinv * b;
-                yk -= bt_sinv * y[k - 1];
+                m = b.transpose() * s_inv[k - 1];
+                s -= m * b;
             }
-            let inv = s.cholesky()?.inverse();
-            s_inv.push(inv);
-            y.push(yk);
+            s_inv.push(s.cholesky()?.inverse());
+            bt_sinv.push(m);
         }
-        let mut x = vec![Vector6::zeros(); n];
-        for k in (0..n).rev() {
-            let mut rhs = y[k];
-            if k + 1 < n {
-                rhs -= self.next[k] * x[k + 1];
-            }
-            x[k] = s_inv[k] * rhs;
+        Some(Factor {
+            next: &self.next,
+            s_inv,
+            bt_sinv,
+        })
+    }
+
+    /// `H v`, the band's and the loops' blocks.
+    fn mul(&self, v: &[Vector6<f64>]) -> Vec<Vector6<f64>> {
+        let n = v.len();
+        let mut out: Vec<Vector6<f64>> = (0..n).map(|k| self.diag[k] * v[k]).collect();
+        for k in 0..n.saturating_sub(1) {
+            out[k] += self.next[k] * v[k + 1];
+            out[k + 1] += self.next[k].transpose() * v[k];
         }
-        let mut cov = Vec::new();
-        if covariance {
-            cov = vec![Matrix6::zeros(); n];
-            for k in (0..n).rev() {
-                cov[k] = s_inv[k];
-                if k + 1 < n {
-                    let g = s_inv[k] * self.next[k];
-                    let later = cov[k + 1];
-                    cov[k] += g * later * g.transpose();
+        for l in &self.loops {
+            out[l.a] += l.aa * v[l.a] + l.ab * v[l.b];
+            out[l.b] += l.ab.transpose() * v[l.a] + l.bb * v[l.b];
+        }
+        out
+    }
+
+    /// Solves `H x = -g`: by the band's recursion (forward elimination, substitution back),
+    /// and with loops by conjugate gradients preconditioned with it; with `covariance`, also
+    /// the band's diagonal blocks of the inverse (each pose's covariance, the loops' information
+    /// left out).
+    fn solve(&self, covariance: bool) -> Option<Steps> {
+        let f = self.factor()?;
+        let b: Vec<Vector6<f64>> = self.grad.iter().map(|g| -g).collect();
+        let mut x = f.apply(&b);
+        if !self.loops.is_empty() {
+            let hx = self.mul(&x);
+            let mut r: Vec<Vector6<f64>> = b.iter().zip(&hx).map(|(b, h)| b - h).collect();
+            let mut z = f.apply(&r);
+            let mut p = z.clone();
+            let mut rz = dot(&r, &z);
+            let stop = CG_TOLERANCE * dot(&b, &b).sqrt();
+            for _ in 0..MAX_CG_ITERATIONS {
+                if dot(&r, &r).sqrt() <= stop || rz <= 0.0 {
+                    break;
+                }
+                let q = self.mul(&p);
+                let alpha = rz / dot(&p, &q);
+                for k in 0..x.len() {
+                    x[k] += p[k] * alpha;
+                    r[k] -= q[k] * alpha;
+                }
+                z = f.apply(&r);
+                let rz_next = dot(&r, &z);
+                let beta = rz_next / rz;
+                rz = rz_next;
+                for k in 0..p.len() {
+                    p[k] = z[k] + p[k] * beta;
                 }
             }
         }
+        let cov = if covariance {
+            f.covariance()
+        } else {
+            Vec::new()
+        };
         Some((x, cov))
     }
 }
@@ -351,6 +502,12 @@ fn linearise(p: &Problem, at: &[Knot]) -> Normal {
     for f in &p.heading {
         let (r, j) = heading_terms(f, &at[f.k]);
         n.unary(f.k, &j, &SMatrix::<f64, 1, 1>::new(f.info), &r);
+    }
+    for f in &p.loops {
+        let (a, b) = (f.relative.k, f.later);
+        let (r, ja, jb) = relative_terms(&f.relative, &at[a], &at[b]);
+        let info = f.relative.info * huber(r.dot(&(f.relative.info * r)));
+        n.far((a, b), &ja, &jb, &info, &r);
     }
     n
 }
@@ -557,6 +714,137 @@ mod tests {
         }
     }
 
+    /// With loops off the band (knots 0-5 and 2-7 of eight, strong against the band), the
+    /// preconditioned conjugate gradients give the dense solve's step, and the covariance is
+    /// the band's alone.
+    #[test]
+    fn loops_solve_matches_dense() {
+        let n = 8;
+        let mut sys = Normal::new(n);
+        let mut seed = 0x2545_F491_4F6C_DD1Du64;
+        let mut rnd = || {
+            seed ^= seed << 13;
+            seed ^= seed >> 7;
+            seed ^= seed << 17;
+            (seed % 2001) as f64 / 1000.0 - 1.0
+        };
+        for k in 0..n {
+            let a = Matrix6::from_fn(|_, _| rnd());
+            sys.diag[k] = a * a.transpose() + Matrix6::identity() * 6.0;
+            sys.grad[k] = Vector6::from_fn(|_, _| rnd());
+            if k + 1 < n {
+                sys.next[k] = Matrix6::from_fn(|_, _| rnd());
+            }
+        }
+        let band = sys.solve(true).unwrap().1;
+        for (a, b) in [(0, 5), (2, 7)] {
+            let ja = Matrix6::from_fn(|_, _| rnd());
+            let jb = Matrix6::from_fn(|_, _| rnd());
+            let r = Vector6::from_fn(|_, _| rnd());
+            sys.far((a, b), &ja, &jb, &(Matrix6::identity() * 1e3), &r);
+        }
+        let mut dense = nalgebra::DMatrix::<f64>::zeros(6 * n, 6 * n);
+        let mut put = |i: usize, j: usize, m: &Matrix6<f64>| {
+            let mut v = dense.view_mut((6 * i, 6 * j), (6, 6));
+            v += m;
+        };
+        for k in 0..n {
+            put(k, k, &sys.diag[k]);
+            if k + 1 < n {
+                put(k, k + 1, &sys.next[k]);
+                put(k + 1, k, &sys.next[k].transpose());
+            }
+        }
+        for l in &sys.loops {
+            put(l.a, l.a, &l.aa);
+            put(l.b, l.b, &l.bb);
+            put(l.a, l.b, &l.ab);
+            put(l.b, l.a, &l.ab.transpose());
+        }
+        let (x, cov) = sys.solve(true).unwrap();
+        let g = nalgebra::DVector::from_iterator(
+            6 * n,
+            sys.grad.iter().flat_map(|v| v.iter().copied()),
+        );
+        let want = -(dense.try_inverse().unwrap() * g);
+        for k in 0..n {
+            let got = nalgebra::DVector::from_column_slice(x[k].as_slice());
+            let err = (got - want.rows(6 * k, 6)).norm();
+            assert!(err < 1e-6 * want.norm(), "knot {k}: {err}");
+            assert_eq!(cov[k], band[k]);
+        }
+    }
+
+    /// Two passes along one line, 30 s of drift apart (the step between them barely known),
+    /// their GNSS off by +3 cm and -3 cm across: alone each pass follows its own bias; tied by
+    /// one loop at their middles (the same place, the same pose: 0.1 mm, 10 µrad), both lie on
+    /// the line to 2 mm and agree to a millimetre.
+    #[test]
+    fn a_loop_makes_two_passes_agree() {
+        let n = 40;
+        let along = |k: usize| 0.5 * (k % 20) as f64;
+        let knots: Vec<Knot> = (0..n)
+            .map(|k| knot(k as i64, [0.0; 3], [0.0, along(k), 0.0]))
+            .collect();
+        let relative = (0..n - 1)
+            .map(|k| RelativeFactor {
+                k,
+                rotation: Rotation3::identity(),
+                translation_m: Vector3::new(0.0, along(k + 1) - along(k), 0.0),
+                info: if k == 19 {
+                    Matrix6::identity()
+                } else {
+                    Matrix6::from_diagonal(&Vector6::new(1e12, 1e12, 1e12, 1e8, 1e8, 1e8))
+                },
+            })
+            .collect();
+        // Each pass's epochs at its first 19 knots (the chain's last knot takes none).
+        let gnss = (0..n - 1)
+            .filter(|&k| k != 19)
+            .map(|k| GnssFactor {
+                k,
+                w: 0.0,
+                time: knots[k].time,
+                antenna_m: Vector3::new(if k < 20 { 0.03 } else { -0.03 }, along(k), 0.0),
+                info: Matrix3::identity() / (0.02f64 * 0.02),
+            })
+            .collect();
+        let gravity = (0..n)
+            .map(|k| GravityFactor {
+                k,
+                up_sensor: Vector3::z(),
+                info: Matrix3::identity() * 1e6,
+            })
+            .collect();
+        let mut p = Problem {
+            knots,
+            lever_sensor_m: Vector3::zeros(),
+            gnss,
+            relative,
+            gravity,
+            heading: Vec::new(),
+            loops: Vec::new(),
+        };
+        let alone = solve(&p).unwrap();
+        assert!((alone.knots[10].origin_m.x - 0.03).abs() < 0.002);
+        assert!((alone.knots[30].origin_m.x + 0.03).abs() < 0.002);
+        p.loops.push(LoopFactor {
+            relative: RelativeFactor {
+                k: 10,
+                rotation: Rotation3::identity(),
+                translation_m: Vector3::zeros(),
+                info: Matrix6::from_diagonal(&Vector6::new(1e10, 1e10, 1e10, 1e8, 1e8, 1e8)),
+            },
+            later: 30,
+        });
+        let tied = solve(&p).unwrap();
+        for k in 0..20 {
+            let (a, b) = (tied.knots[k].origin_m, tied.knots[k + 20].origin_m);
+            assert!(a.x.abs() < 0.002 && b.x.abs() < 0.002, "knot {k}: {a} {b}");
+            assert!((a - b).norm() < 0.001, "knot {k}: {a} {b}");
+        }
+    }
+
     /// The Huber weight is 1 near the solution, falls off beyond three sigmas, and is never
     /// NaN for a squared norm rounded below zero.
     #[test]
@@ -615,6 +903,7 @@ mod tests {
             relative,
             gravity,
             heading,
+            loops: Vec::new(),
         };
         let s = solve(&p).unwrap();
         for k in 0..n - 1 {
@@ -693,6 +982,7 @@ mod tests {
             relative,
             gravity,
             heading: Vec::new(),
+            loops: Vec::new(),
         };
         let s = solve(&p).unwrap();
         for (k, knot) in s.knots.iter().enumerate() {
@@ -756,6 +1046,7 @@ mod examples {
             relative,
             gravity,
             heading: vec![],
+            loops: Vec::new(),
         };
         let s = solve(&p).unwrap();
         assert!(s

@@ -439,6 +439,7 @@ mod tests {
             relative,
             gravity,
             heading: Vec::new(),
+            loops: Vec::new(),
         }
     }
 

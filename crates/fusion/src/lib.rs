@@ -67,6 +67,7 @@ mod gate;
 pub mod georeference;
 mod level;
 mod local_map;
+mod loops;
 mod page;
 mod pipeline;
 mod place;

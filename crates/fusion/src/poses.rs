@@ -28,6 +28,7 @@ use crate::estimator::{
 };
 use crate::level::{ground_tilt, Tilt};
 use crate::local_map::LocalMap;
+use crate::loops::{Loops, Seen};
 use crate::place::Placer;
 use crate::pose::Pose;
 use crate::register::register;
@@ -133,6 +134,19 @@ pub struct PoseReport {
     /// sweeps, or half the sweeps were not registered, in time order.
     #[serde(default)]
     pub weak_spans: Vec<WeakSpan>,
+    /// Sweeps registered on an earlier pass of the same place, at least 30 s before, to tie
+    /// the two passes (a loop, `loops.rs`).
+    #[serde(default)]
+    pub loops_tried: u64,
+    /// Of those, the loops that tie the two passes in the estimator (the others found too
+    /// little to register on, turned or slid further than the seeds could be off, or
+    /// contradicted the chain's attitude).
+    #[serde(default)]
+    pub loops: u64,
+    /// Loops registered but left out: they contradicted the chain solved without them by
+    /// more than the chain's and the GNSS's sigmas allow.
+    #[serde(default)]
+    pub loops_rejected: u64,
 }
 
 /// An axis of the vehicle a registration may leave weak: the translations along its track,
@@ -292,6 +306,8 @@ struct Prepared {
     points: Vec<(Vector3<f64>, f64)>,
     /// How many of `points` are registered.
     registered: usize,
+    /// The GNSS trajectory's horizontal sigma at the middle, metres (the larger axis).
+    seed_sigma_m: f64,
 }
 
 /// A rate of motion in the sensor frame: turn (radians per second about the sensor axes)
@@ -434,6 +450,9 @@ where
             pitch_doubt: placer.pitch_doubt(mid),
             points,
             registered,
+            seed_sigma_m: trajectory.cursor().at(mid).map_or(f64::INFINITY, |s| {
+                s.sigma_position_m[0].max(s.sigma_position_m[1])
+            }),
         })
     };
     let mut chain = Chain::new(origin, boresight);
@@ -592,6 +611,8 @@ struct Chain {
     weak_axes: Vec<Option<u8>>,
     /// The sensor-to-vehicle rotation.
     boresight: Rotation3<f64>,
+    /// Places kept and loops found between passes.
+    loops: Loops,
     report: PoseReport,
 }
 
@@ -617,6 +638,7 @@ impl Chain {
         Chain {
             weak_axes: Vec::new(),
             boresight,
+            loops: Loops::default(),
             map: LocalMap::new(origin_m),
             knots: Vec::new(),
             registered: Vec::new(),
@@ -716,6 +738,15 @@ impl Chain {
         };
         let (pose, points, info) = match found {
             Some(f) => {
+                self.loops.see(&Seen {
+                    knot: self.knots.len(),
+                    mid: p.mid,
+                    seed,
+                    seed_sigma_m: p.seed_sigma_m,
+                    odometry: f.pose,
+                    points_m: &f.points,
+                    registered: p.registered,
+                });
                 self.report.registered += 1;
                 if f.registration.weak > 0 {
                     self.report.degenerate += 1;
@@ -960,10 +991,23 @@ impl Chain {
         };
         self.report.weak_spans = self.weak_spans();
         self.report.standing += standing;
+        self.report.loops_tried = self.loops.tried;
         self.report.without_ground += without_ground;
         self.knots = Vec::new();
         let t = std::time::Instant::now();
-        let solution = estimator::solve(&problem)?;
+        let mut problem = problem;
+        let mut solution = estimator::solve(&problem)?;
+        let (kept, left_out) =
+            crate::loops::consistent(&self.loops.found, &solution.knots, &solution.covariance);
+        self.report.loops = kept.len() as u64;
+        self.report.loops_rejected = left_out;
+        if !kept.is_empty() {
+            problem.knots = std::mem::take(&mut solution.knots);
+            problem.loops = kept;
+            let rounds = solution.rounds;
+            solution = estimator::solve(&problem)?;
+            solution.rounds += rounds;
+        }
         self.report.solve_seconds = t.elapsed().as_secs_f64();
         self.report.rounds = solution.rounds;
         let mut track = PoseTrack::new(
@@ -1049,6 +1093,7 @@ mod tests {
             pitch_doubt: (0.01, 1.0),
             registered: points.len(),
             points,
+            seed_sigma_m: 0.02,
         };
         let lagging = Rate {
             turn: Vector3::new(0.0, 0.0, chain.rate.turn.z),

@@ -332,6 +332,18 @@ fn figures(
                 ),
             ));
         }
+        if p.loops_tried > 0 {
+            f.push((
+                "loops".into(),
+                format!(
+                    "{} sweeps registered on a pass {} s or more before; {} tie the passes in the estimator, {} left out (they contradicted the chain)",
+                    p.loops_tried,
+                    crate::loops::MIN_APART_S,
+                    p.loops,
+                    p.loops_rejected
+                ),
+            ));
+        }
     }
     let v = &r.revisits;
     if let Some(m) = v.median_m {

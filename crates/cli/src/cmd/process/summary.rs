@@ -145,6 +145,15 @@ pub(super) fn summarise(job: &Job, logs: &gnss::Logs, run: &fusion::Georeference
             }
         );
     }
+    if let Some((_, p)) = run.poses.as_ref().filter(|(_, p)| p.loops_tried > 0) {
+        say!(
+            "loops: {} sweeps registered on a pass at least {} s before, {} of them tie the passes in the estimator ({} contradicted the chain and were left out)",
+            p.loops_tried,
+            fusion::report::REVISIT_MIN_APART_S,
+            p.loops,
+            p.loops_rejected
+        );
+    }
     let v = &r.revisits;
     if let (Some(median), Some(p90), Some(max)) = (v.median_m, v.p90_m, v.max_m) {
         let flagged: Vec<String> = v
