@@ -323,13 +323,18 @@ pub struct SimulateArgs {
     /// Output directory (created if missing; files of the same names are replaced).
     #[arg(short, long, default_value = "sim-out")]
     pub output: PathBuf,
-    /// One of the accuracy suite's scenarios (scene, drive, rig and receiver together; see
-    /// --list-scenarios) instead of the built-in walk. Only --duration and --format still apply.
+    /// One of the accuracy suite's scenarios or held-out drives (scene, drive, rig and receiver
+    /// together; see --list-scenarios) instead of the built-in walk. Only --duration and
+    /// --format still apply.
     #[arg(long, value_name = "NAME", conflicts_with_all = ["scene", "path", "seed", "lidar_position", "boresight", "lever_arm", "no_float", "no_dropout", "dropout", "no_operator", "no_resonance"])]
     pub scenario: Option<String>,
     /// List the accuracy suite's scenarios (name and what each tests) and exit.
     #[arg(long)]
     pub list_scenarios: bool,
+    /// With --list-scenarios: list the held-out drives instead (the suite's kinds in shapes,
+    /// speeds and mounts no constant was chosen on).
+    #[arg(long, requires = "list_scenarios")]
+    pub held_out: bool,
     /// Scene file (JSON: origin and primitives) instead of the built-in campus.
     #[arg(long, value_name = "JSON")]
     pub scene: Option<PathBuf>,

@@ -555,6 +555,198 @@ pub fn scenarios() -> Vec<Scenario> {
     out
 }
 
+/// Drives of the suite's kinds in shapes, speeds, mounts and seeds the suite does not hold:
+/// whether what was set on [`scenarios`] carries over. No constant of the pipeline was chosen
+/// on them; `scripts/accuracy-suite` runs them with `SUITE_SET=held-out`.
+///
+/// ```
+/// let held = lidarfuse_sim::suite::held_out();
+/// assert!(held.iter().all(|h| h.name.starts_with("held-out-")));
+/// assert!(held.iter().all(|h| lidarfuse_sim::suite::scenarios().iter().all(|s| s.name != h.name)));
+/// ```
+pub fn held_out() -> Vec<Scenario> {
+    let curve = |angle_deg: f64, radius_m: f64, ramp_m: f64, speed_mps: f64| Segment::Curve {
+        angle_deg,
+        radius_m,
+        ramp_m,
+        speed_mps,
+    };
+    let straight = |length_m: f64, speed_mps: f64| Segment::Straight {
+        length_m,
+        speed_mps,
+    };
+    let stop = |duration_s: f64| Segment::Stop { duration_s };
+    let v = 1.3;
+    let mut out = Vec::new();
+    out.push(laid(
+        "held-out-wrong-fix-turn",
+        "a fixed solution 0.5 m off for 20 s just after a turn, another drifting 0.8 m off over 12 s",
+        Surroundings::Street,
+        walk(vec![
+            stop(7.0),
+            straight(30.0, v),
+            curve(-120.0, 12.0, 6.0, v),
+            straight(45.0, v),
+            curve(60.0, 15.0, 6.0, v),
+            straight(30.0, v),
+            stop(5.0),
+        ]),
+        SimConfig {
+            seed: 101,
+            rtk: RtkOptions {
+                wrong_fixes: vec![
+                    wrong([36.0, 56.0], [0.3, 0.4, 0.05], 0.0),
+                    wrong([85.0, 100.0], [-0.5, -0.6, 0.2], 12.0),
+                ],
+                ..rtk(&[], &[])
+            },
+            ..SimConfig::default()
+        },
+    ));
+    out.push(laid(
+        "held-out-field-car-12mps",
+        "a car at 12 m/s in an open field, curves of 100 m and 40 m, a 20 s dropout",
+        Surroundings::Field,
+        drive(vec![
+            stop(6.0),
+            straight(150.0, 12.0),
+            curve(90.0, 100.0, 30.0, 12.0),
+            straight(100.0, 12.0),
+            curve(-120.0, 40.0, 20.0, 10.0),
+            straight(120.0, 12.0),
+            stop(5.0),
+        ]),
+        SimConfig {
+            seed: 102,
+            mount: mount(1.9, [0.0, -0.5, 0.25], 0.0),
+            rtk: rtk(&[], &[[40.0, 60.0]]),
+            ..car()
+        },
+    ));
+    let square = || {
+        let mut s = Vec::new();
+        for _ in 0..4 {
+            s.push(straight(30.0, v));
+            s.push(curve(90.0, 5.0, 4.0, v));
+        }
+        s
+    };
+    let mut loops = vec![stop(6.0)];
+    loops.extend(square());
+    loops.extend(square());
+    loops.push(stop(4.0));
+    out.push(laid(
+        "held-out-field-loop",
+        "an open field walked round a square twice (revisits with only posts to see), 15 s float",
+        Surroundings::Field,
+        walk(loops),
+        SimConfig {
+            seed: 103,
+            rtk: rtk(&[[60.0, 75.0]], &[]),
+            ..SimConfig::default()
+        },
+    ));
+    out.push(laid(
+        "held-out-pitched-up",
+        "the sensor pitched 15 degrees up and yawed 90 on the cart, a 20 s dropout on a straight",
+        Surroundings::Street,
+        walk(vec![
+            stop(6.0),
+            straight(40.0, v),
+            curve(-90.0, 9.0, 5.0, v),
+            straight(45.0, v),
+            curve(-90.0, 9.0, 5.0, v),
+            straight(20.0, v),
+            stop(4.0),
+        ]),
+        SimConfig {
+            seed: 104,
+            mount: crate::Mount {
+                lidar_m: [0.0, 0.0, 1.4],
+                boresight_deg: [0.0, 15.0, 90.0],
+                lever_arm_m: [-0.1, 0.1, 0.4],
+            },
+            rtk: rtk(&[], &[[30.0, 50.0]]),
+            ..SimConfig::default()
+        },
+    ));
+    out.push(laid(
+        "held-out-road-car-outage",
+        "a car at 12 m/s on radii of 120 m and 40 m, RTK lost for good after 30 s (the phone alone for the last 66 s)",
+        Surroundings::Street,
+        drive(vec![
+            stop(6.0),
+            straight(200.0, 12.0),
+            curve(70.0, 120.0, 30.0, 12.0),
+            straight(300.0, 12.0),
+            curve(-90.0, 40.0, 20.0, 10.0),
+            straight(250.0, 12.0),
+            stop(5.0),
+        ]),
+        SimConfig {
+            seed: 105,
+            mount: mount(1.8, [0.2, 0.4, 0.3], 0.0),
+            rtk: rtk(&[], &[[30.0, 100.0]]),
+            ..car()
+        },
+    ));
+    let lap = || {
+        vec![
+            straight(20.0, v),
+            curve(90.0, 6.0, 4.0, v),
+            straight(14.0, v),
+            curve(90.0, 6.0, 4.0, v),
+            straight(20.0, v),
+            curve(90.0, 6.0, 4.0, v),
+            straight(14.0, v),
+            curve(90.0, 6.0, 4.0, v),
+        ]
+    };
+    let mut laps = vec![stop(6.0)];
+    (0..3).for_each(|_| laps.extend(lap()));
+    laps.push(stop(4.0));
+    out.push(laid(
+        "held-out-three-laps",
+        "three laps of a block, the fixed solution's error correlated over 30 s",
+        Surroundings::Street,
+        walk(laps),
+        SimConfig {
+            seed: 106,
+            rtk: RtkOptions {
+                fixed_bias: Some(crate::logs::FixedBias {
+                    sigma_m: [0.02, 0.03],
+                    tau_s: 30.0,
+                }),
+                ..rtk(&[], &[])
+            },
+            ..SimConfig::default()
+        },
+    ));
+    out.push(Scenario {
+        logs: Logs::RtkOnly,
+        ..laid(
+            "held-out-trees-rtk-only",
+            "woodland with the RTK log alone, a 20 s dropout",
+            Surroundings::Trees,
+            walk(vec![
+                stop(6.0),
+                straight(35.0, v),
+                curve(100.0, 10.0, 6.0, v),
+                straight(40.0, v),
+                curve(-60.0, 12.0, 6.0, v),
+                straight(25.0, v),
+                stop(4.0),
+            ]),
+            SimConfig {
+                seed: 107,
+                rtk: rtk(&[], &[[40.0, 60.0]]),
+                ..SimConfig::default()
+            },
+        )
+    });
+    out
+}
+
 /// A cart walk: the default resonance, speed changes over 2 s.
 fn walk(segments: Vec<Segment>) -> PathFile {
     PathFile {
@@ -841,13 +1033,14 @@ fn pole(name: String, c: [f64; 2], radius_m: f64, height_m: f64) -> Primitive {
 mod tests {
     use super::*;
 
-    /// Every scenario builds, is a drive of 40-200 s, and keeps its structures off the path.
+    /// Every scenario, held-out ones included, builds, is a drive of 40-300 s, and keeps its
+    /// structures off the path.
     #[test]
     fn scenarios_are_sound() {
-        for s in scenarios() {
+        for s in scenarios().into_iter().chain(held_out()) {
             let path = Path::new(s.path.clone()).unwrap();
             let d = path.duration_s();
-            assert!((40.0..=230.0).contains(&d), "{}: {d} s", s.name);
+            assert!((40.0..=300.0).contains(&d), "{}: {d} s", s.name);
             let scene = crate::Scene::new(s.scene.clone()).unwrap();
             let mut t = 0.0;
             while t < d {

@@ -16,7 +16,10 @@ fn json<T: serde::de::DeserializeOwned>(path: &std::path::Path) -> anyhow::Resul
 /// The scene, drive and settings the flags describe.
 fn inputs(a: &SimulateArgs) -> anyhow::Result<(SceneFile, PathFile, SimConfig)> {
     if let Some(name) = &a.scenario {
-        let Some(s) = sim::suite::scenarios().into_iter().find(|s| s.name == name) else {
+        let all = sim::suite::scenarios()
+            .into_iter()
+            .chain(sim::suite::held_out());
+        let Some(s) = all.into_iter().find(|s| s.name == name) else {
             anyhow::bail!("no scenario '{name}' (lidarfuse simulate --list-scenarios names them)");
         };
         let (mut path, mut cfg) = (s.path, s.config);
@@ -96,7 +99,12 @@ fn capture_format(name: &str) -> CaptureFormat {
 /// Runs `lidarfuse simulate`.
 pub fn run(a: &SimulateArgs) -> anyhow::Result<()> {
     if a.list_scenarios {
-        for s in sim::suite::scenarios() {
+        let list = if a.held_out {
+            sim::suite::held_out()
+        } else {
+            sim::suite::scenarios()
+        };
+        for s in list {
             // Tab-separated for scripts (scripts/accuracy-suite reads it): the name, the
             // process flags, what it tests, the GNSS logs a user of the rig has.
             say!(
