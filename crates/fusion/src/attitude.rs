@@ -75,6 +75,16 @@ impl TrackAttitude {
                 cursor.at(GpsTime::from_nanos(t))
             })
             .collect();
+        // Per sample, the trajectory's epochs up to it: a half window is judged a line only
+        // over epochs of its own.
+        let epoch_times: Vec<i64> = trajectory
+            .knot_samples()
+            .map(|k| k.time.as_nanos())
+            .collect();
+        let epochs: Vec<usize> = samples
+            .iter()
+            .map(|x| epoch_times.partition_point(|&t| t <= x.time.as_nanos()))
+            .collect();
         // Horizontal travel from the start, metres.
         let mut s = Vec::with_capacity(samples.len());
         let mut acc = 0.0;
@@ -119,7 +129,13 @@ impl TrackAttitude {
         for (i, w) in windows(opts.heading_baseline_m).into_iter().enumerate() {
             let quarter = 0.25 * opts.heading_baseline_m;
             let fit = w.and_then(|(a, b)| {
-                kink_aware((a, i, b), &s, quarter, KINK_HEADING_RAD, heading_fit)
+                kink_aware(
+                    (a, i, b),
+                    (&s, &epochs),
+                    quarter,
+                    KINK_HEADING_RAD,
+                    heading_fit,
+                )
             });
             let h = fit.unwrap_or(samples[i].heading_rad);
             let h = match heading_rad.last() {
@@ -192,6 +208,10 @@ const KINK_HEADING_RAD: f64 = 1.0 * std::f64::consts::PI / 180.0;
 /// half-windows' sum of squares for heading).
 const LINE_RMS_M: f64 = 0.02;
 
+/// Fewest epochs of the trajectory a half window spans to be judged a line: a car at 8 m/s
+/// crosses a 4 m half in half a second, between two epochs of a 1 Hz receiver.
+const MIN_HALF_EPOCHS: usize = 3;
+
 /// Most samples one fit uses: a longer window (a long stop) is thinned evenly.
 const MAX_FIT_SAMPLES: usize = 64;
 
@@ -240,19 +260,25 @@ fn slope(
 /// kink (a turn's start or a slope's edge) lies inside it: then the half before or after `i`
 /// on which a line still fits, and which differs from the whole by more than `kink`, is the
 /// one the vehicle is on. When both halves fit but disagree, the one with the smaller
-/// residual (the other holds the kink near its end). `fit` gives the slope (of any form) and the fit's mean square residual.
+/// residual (the other holds the kink near its end). A half is judged only over
+/// [`MIN_HALF_EPOCHS`] epochs of the trajectory: between two, its motion model interpolates a
+/// line whatever the vehicle did, and on a car's steady arc each half would be one, a quarter
+/// of the window's turn off the tangent. `fit` gives the slope (of any form) and the fit's
+/// mean square residual.
 fn kink_aware(
     (a, i, b): (usize, usize, usize),
-    s: &[f64],
+    (s, epochs): (&[f64], &[usize]),
     min_half_m: f64,
     kink: f64,
     fit: impl Fn(usize, usize) -> Option<(f64, f64)>,
 ) -> Option<f64> {
     let (whole, _) = fit(a, b)?;
-    // A half is a candidate only with travel enough for a line, and only where a line fits
-    // (not on the arc of a turn, where the whole window's symmetry is what is right).
+    let long =
+        |x: usize, y: usize| s[y] - s[x] >= min_half_m && epochs[y] - epochs[x] >= MIN_HALF_EPOCHS;
+    // A half is a candidate only with travel and epochs enough for a line, and only where a
+    // line fits (not on the arc of a turn, where the whole window's symmetry is what is right).
     let half = |x: usize, y: usize| {
-        (s[y] - s[x] >= min_half_m)
+        long(x, y)
             .then(|| fit(x, y))
             .flatten()
             .filter(|&(_, ms)| ms <= LINE_RMS_M * LINE_RMS_M)
@@ -263,8 +289,8 @@ fn kink_aware(
         (Some((x, rx)), Some((y, ry))) if (crate::pose::wrap_rad(x - y)).abs() > kink => {
             Some(if rx <= ry { x } else { y })
         }
-        (Some((x, _)), None) if differ(x) && s[b] - s[i] >= min_half_m => Some(x),
-        (None, Some((y, _))) if differ(y) && s[i] - s[a] >= min_half_m => Some(y),
+        (Some((x, _)), None) if differ(x) && long(i, b) => Some(x),
+        (None, Some((y, _))) if differ(y) && long(a, i) => Some(y),
         _ => Some(whole),
     }
 }
@@ -328,6 +354,33 @@ mod tests {
         let att = TrackAttitude::new(&traj, &ChordOptions::default());
         let (h, _) = at(&att, t_turn - 1.0 / v);
         assert!(h.to_degrees().abs() < 0.5, "{}", h.to_degrees());
+    }
+
+    /// A car at 8 m/s on steady arcs of 30 m and 100 m radius with RTK fixes each second:
+    /// each 4 m half window is half a second between two epochs, a line whatever the track
+    /// did, and the halves disagree by 2-8 degrees; neither is taken for the vehicle's side
+    /// of a kink, and the heading is the tangent to 0.3 degrees (judging halves of fewer
+    /// epochs, the one that fits a little better was taken: 0.9-1.6 degrees off on the
+    /// 100 m arc).
+    #[test]
+    fn a_wide_steady_arc_keeps_the_tangent() {
+        for r in [30.0, 100.0] {
+            let w = 8.0 / r;
+            let traj = crate::test_util::car_trajectory(30, |t| {
+                [r * (w * t).sin(), r * (1.0 - (w * t).cos()), 0.0]
+            });
+            let att = TrackAttitude::new(&traj, &ChordOptions::default());
+            for k in 0..=24 {
+                let t = 8.0 + 0.5 * k as f64;
+                let (h, _) = at(&att, t);
+                let err = crate::pose::wrap_rad(h - (std::f64::consts::FRAC_PI_2 - w * t));
+                assert!(
+                    err.abs() < 0.3f64.to_radians(),
+                    "r {r} t {t}: {}",
+                    err.to_degrees()
+                );
+            }
+        }
     }
 
     /// The pitch's doubt follows its chord: on the move, the track's vertical doubt over 10 m

@@ -10,6 +10,21 @@ pub fn trajectory(n: i64, path: impl Fn(f64) -> [f64; 3]) -> Trajectory {
 
 /// [`trajectory`] with fixes whose up sigma is `up_m` (RTK float is decimetres).
 pub fn trajectory_with_up_sigma(n: i64, path: impl Fn(f64) -> [f64; 3], up_m: f64) -> Trajectory {
+    trajectory_with(n, path, up_m, gnss::MotionModel::CART)
+}
+
+/// [`trajectory`] of a car (the GNSS filter's car motion model).
+pub fn car_trajectory(n: i64, path: impl Fn(f64) -> [f64; 3]) -> Trajectory {
+    trajectory_with(n, path, 0.02, gnss::MotionModel::CAR)
+}
+
+/// [`trajectory`] with fixes whose up sigma is `up_m`, filtered with `motion`.
+fn trajectory_with(
+    n: i64,
+    path: impl Fn(f64) -> [f64; 3],
+    up_m: f64,
+    motion: gnss::MotionModel,
+) -> Trajectory {
     let frame = EnuFrame::new(Geodetic {
         lat_deg: 47.5,
         lon_deg: 19.0,
@@ -38,6 +53,7 @@ pub fn trajectory_with_up_sigma(n: i64, path: impl Fn(f64) -> [f64; 3], up_m: f6
         .collect();
     let opts = EstimateOptions {
         crs: CrsChoice::Enu,
+        motion,
         ..Default::default()
     };
     gnss::estimate(&[fixes], &opts).unwrap().0
