@@ -665,84 +665,39 @@ mod tests {
         );
     }
 
-    /// The block recursion gives the same step and the same covariance blocks as a dense
-    /// solve of the same normal equations.
-    #[test]
-    fn block_solve_matches_dense() {
-        let n = 5;
-        let mut sys = Normal::new(n);
-        let mut dense = nalgebra::DMatrix::<f64>::zeros(6 * n, 6 * n);
-        let mut seed = 0x9E37_79B9_7F4A_7C15u64;
-        let mut rnd = || {
-            seed ^= seed << 13;
-            seed ^= seed >> 7;
-            seed ^= seed << 17;
-            (seed % 2001) as f64 / 1000.0 - 1.0
-        };
-        for k in 0..n {
-            let a = Matrix6::from_fn(|_, _| rnd());
-            sys.diag[k] = a * a.transpose() + Matrix6::identity() * 6.0;
-            sys.grad[k] = Vector6::from_fn(|_, _| rnd());
-            if k + 1 < n {
-                sys.next[k] = Matrix6::from_fn(|_, _| rnd());
-            }
+    /// Uniform draws in [-1, 1] from a seeded xorshift.
+    struct Draws(u64);
+
+    impl Draws {
+        fn next(&mut self) -> f64 {
+            self.0 ^= self.0 << 13;
+            self.0 ^= self.0 >> 7;
+            self.0 ^= self.0 << 17;
+            (self.0 % 2001) as f64 / 1000.0 - 1.0
         }
-        for k in 0..n {
-            dense
-                .view_mut((6 * k, 6 * k), (6, 6))
-                .copy_from(&sys.diag[k]);
-            if k + 1 < n {
-                dense
-                    .view_mut((6 * k, 6 * k + 6), (6, 6))
-                    .copy_from(&sys.next[k]);
-                dense
-                    .view_mut((6 * k + 6, 6 * k), (6, 6))
-                    .copy_from(&sys.next[k].transpose());
-            }
-        }
-        let (x, cov) = sys.solve(true).unwrap();
-        let inv = dense.clone().try_inverse().unwrap();
-        let g = nalgebra::DVector::from_iterator(
-            6 * n,
-            sys.grad.iter().flat_map(|v| v.iter().copied()),
-        );
-        let want = -(&inv * g);
-        for k in 0..n {
-            let got = nalgebra::DVector::from_column_slice(x[k].as_slice());
-            assert!((got - want.rows(6 * k, 6)).norm() < 1e-9);
-            assert!((cov[k] - inv.view((6 * k, 6 * k), (6, 6))).norm() < 1e-9);
+
+        fn matrix(&mut self) -> Matrix6<f64> {
+            Matrix6::from_fn(|_, _| self.next())
         }
     }
 
-    /// With loops off the band (knots 0-5 and 2-7 of eight, strong against the band), the
-    /// preconditioned conjugate gradients give the dense solve's step, and the covariance is
-    /// the band's alone.
-    #[test]
-    fn loops_solve_matches_dense() {
-        let n = 8;
+    /// A random positive definite band of `n` knots, with a gradient.
+    fn random_band(n: usize, draws: &mut Draws) -> Normal {
         let mut sys = Normal::new(n);
-        let mut seed = 0x2545_F491_4F6C_DD1Du64;
-        let mut rnd = || {
-            seed ^= seed << 13;
-            seed ^= seed >> 7;
-            seed ^= seed << 17;
-            (seed % 2001) as f64 / 1000.0 - 1.0
-        };
         for k in 0..n {
-            let a = Matrix6::from_fn(|_, _| rnd());
+            let a = draws.matrix();
             sys.diag[k] = a * a.transpose() + Matrix6::identity() * 6.0;
-            sys.grad[k] = Vector6::from_fn(|_, _| rnd());
+            sys.grad[k] = Vector6::from_fn(|_, _| draws.next());
             if k + 1 < n {
-                sys.next[k] = Matrix6::from_fn(|_, _| rnd());
+                sys.next[k] = draws.matrix();
             }
         }
-        let band = sys.solve(true).unwrap().1;
-        for (a, b) in [(0, 5), (2, 7)] {
-            let ja = Matrix6::from_fn(|_, _| rnd());
-            let jb = Matrix6::from_fn(|_, _| rnd());
-            let r = Vector6::from_fn(|_, _| rnd());
-            sys.far((a, b), &ja, &jb, &(Matrix6::identity() * 1e3), &r);
-        }
+        sys
+    }
+
+    /// `sys`'s whole matrix, the band's blocks and the loops', and its gradient.
+    fn dense(sys: &Normal) -> (nalgebra::DMatrix<f64>, nalgebra::DVector<f64>) {
+        let n = sys.diag.len();
         let mut dense = nalgebra::DMatrix::<f64>::zeros(6 * n, 6 * n);
         let mut put = |i: usize, j: usize, m: &Matrix6<f64>| {
             let mut v = dense.view_mut((6 * i, 6 * j), (6, 6));
@@ -761,11 +716,46 @@ mod tests {
             put(l.a, l.b, &l.ab);
             put(l.b, l.a, &l.ab.transpose());
         }
-        let (x, cov) = sys.solve(true).unwrap();
         let g = nalgebra::DVector::from_iterator(
             6 * n,
             sys.grad.iter().flat_map(|v| v.iter().copied()),
         );
+        (dense, g)
+    }
+
+    /// The block recursion gives the same step and the same covariance blocks as a dense
+    /// solve of the same normal equations.
+    #[test]
+    fn block_solve_matches_dense() {
+        let n = 5;
+        let sys = random_band(n, &mut Draws(0x9E37_79B9_7F4A_7C15));
+        let (dense, g) = dense(&sys);
+        let (x, cov) = sys.solve(true).unwrap();
+        let inv = dense.try_inverse().unwrap();
+        let want = -(&inv * g);
+        for k in 0..n {
+            let got = nalgebra::DVector::from_column_slice(x[k].as_slice());
+            assert!((got - want.rows(6 * k, 6)).norm() < 1e-9);
+            assert!((cov[k] - inv.view((6 * k, 6 * k), (6, 6))).norm() < 1e-9);
+        }
+    }
+
+    /// With loops off the band (knots 0-5 and 2-7 of eight, strong against the band), the
+    /// preconditioned conjugate gradients give the dense solve's step, and the covariance is
+    /// the band's alone.
+    #[test]
+    fn loops_solve_matches_dense() {
+        let n = 8;
+        let mut draws = Draws(0x2545_F491_4F6C_DD1D);
+        let mut sys = random_band(n, &mut draws);
+        let band = sys.solve(true).unwrap().1;
+        for (a, b) in [(0, 5), (2, 7)] {
+            let (ja, jb) = (draws.matrix(), draws.matrix());
+            let r = Vector6::from_fn(|_, _| draws.next());
+            sys.far((a, b), &ja, &jb, &(Matrix6::identity() * 1e3), &r);
+        }
+        let (dense, g) = dense(&sys);
+        let (x, cov) = sys.solve(true).unwrap();
         let want = -(dense.try_inverse().unwrap() * g);
         for k in 0..n {
             let got = nalgebra::DVector::from_column_slice(x[k].as_slice());

@@ -108,17 +108,6 @@ enum Surroundings {
 /// assert_eq!(names.len(), suite.len(), "names are unique");
 /// ```
 pub fn scenarios() -> Vec<Scenario> {
-    let curve = |angle_deg: f64, radius_m: f64, ramp_m: f64, speed_mps: f64| Segment::Curve {
-        angle_deg,
-        radius_m,
-        ramp_m,
-        speed_mps,
-    };
-    let straight = |length_m: f64, speed_mps: f64| Segment::Straight {
-        length_m,
-        speed_mps,
-    };
-    let stop = |duration_s: f64| Segment::Stop { duration_s };
     let mut out = Vec::new();
 
     // The built-in walk, as the demo runs it.
@@ -481,21 +470,8 @@ pub fn scenarios() -> Vec<Scenario> {
     ));
 
     // Revisits: two laps of a block, the fixed solution's error correlated over 20 s.
-    let lap = || {
-        vec![
-            straight(24.0, v),
-            curve(90.0, 6.0, 4.0, v),
-            straight(10.0, v),
-            curve(90.0, 6.0, 4.0, v),
-            straight(24.0, v),
-            curve(90.0, 6.0, 4.0, v),
-            straight(10.0, v),
-            curve(90.0, 6.0, 4.0, v),
-        ]
-    };
     let mut laps = vec![stop(6.0)];
-    laps.extend(lap());
-    laps.extend(lap());
+    (0..2).for_each(|_| laps.extend(block(24.0, 10.0, v)));
     laps.push(stop(4.0));
     out.push(laid(
         "street-two-laps",
@@ -565,17 +541,6 @@ pub fn scenarios() -> Vec<Scenario> {
 /// assert!(held.iter().all(|h| lidarfuse_sim::suite::scenarios().iter().all(|s| s.name != h.name)));
 /// ```
 pub fn held_out() -> Vec<Scenario> {
-    let curve = |angle_deg: f64, radius_m: f64, ramp_m: f64, speed_mps: f64| Segment::Curve {
-        angle_deg,
-        radius_m,
-        ramp_m,
-        speed_mps,
-    };
-    let straight = |length_m: f64, speed_mps: f64| Segment::Straight {
-        length_m,
-        speed_mps,
-    };
-    let stop = |duration_s: f64| Segment::Stop { duration_s };
     let v = 1.3;
     let mut out = Vec::new();
     out.push(laid(
@@ -690,20 +655,8 @@ pub fn held_out() -> Vec<Scenario> {
             ..car()
         },
     ));
-    let lap = || {
-        vec![
-            straight(20.0, v),
-            curve(90.0, 6.0, 4.0, v),
-            straight(14.0, v),
-            curve(90.0, 6.0, 4.0, v),
-            straight(20.0, v),
-            curve(90.0, 6.0, 4.0, v),
-            straight(14.0, v),
-            curve(90.0, 6.0, 4.0, v),
-        ]
-    };
     let mut laps = vec![stop(6.0)];
-    (0..3).for_each(|_| laps.extend(lap()));
+    (0..3).for_each(|_| laps.extend(block(20.0, 14.0, v)));
     laps.push(stop(4.0));
     out.push(laid(
         "held-out-three-laps",
@@ -745,6 +698,37 @@ pub fn held_out() -> Vec<Scenario> {
         )
     });
     out
+}
+
+/// A turn by `angle_deg` (positive left) on `radius_m`, its curvature ramped over `ramp_m`.
+fn curve(angle_deg: f64, radius_m: f64, ramp_m: f64, speed_mps: f64) -> Segment {
+    Segment::Curve {
+        angle_deg,
+        radius_m,
+        ramp_m,
+        speed_mps,
+    }
+}
+
+/// A straight of `length_m`.
+fn straight(length_m: f64, speed_mps: f64) -> Segment {
+    Segment::Straight {
+        length_m,
+        speed_mps,
+    }
+}
+
+/// Standing still for `duration_s`.
+fn stop(duration_s: f64) -> Segment {
+    Segment::Stop { duration_s }
+}
+
+/// One lap of a block `long_m` by `short_m` (metres of straight), left turns of 6 m radius.
+fn block(long_m: f64, short_m: f64, speed_mps: f64) -> Vec<Segment> {
+    [long_m, short_m, long_m, short_m]
+        .into_iter()
+        .flat_map(|l| [straight(l, speed_mps), curve(90.0, 6.0, 4.0, speed_mps)])
+        .collect()
 }
 
 /// A cart walk: the default resonance, speed changes over 2 s.
