@@ -110,6 +110,39 @@ pub struct HeadingFactor {
     pub info: f64,
 }
 
+impl RelativeFactor {
+    /// The relative pose of two registered poses, earlier `a` and later `b` (rotation, origin
+    /// in CRS metres), whose registration's information `info_crs` is over a correction
+    /// `[δθ, δp]` in CRS axes (1/rad², 1/m²): turned into the residual's axes
+    /// ([`residual_axes`]).
+    pub fn between(
+        k: usize,
+        (ra, pa): (&Rotation3<f64>, &Vector3<f64>),
+        (rb, pb): (&Rotation3<f64>, &Vector3<f64>),
+        info_crs: &Matrix6<f64>,
+    ) -> RelativeFactor {
+        let m = residual_axes(ra, rb);
+        RelativeFactor {
+            k,
+            rotation: ra.inverse() * rb,
+            translation_m: ra.inverse() * (pb - pa),
+            info: m * info_crs * m.transpose(),
+        }
+    }
+}
+
+/// The rotation of CRS-axes parameters `[δθ, δp]` into a relative factor's residual axes:
+/// the rotation into the later knot's sensor axes (`rb`), the translation into the earlier's
+/// (`ra`).
+pub(crate) fn residual_axes(ra: &Rotation3<f64>, rb: &Rotation3<f64>) -> Matrix6<f64> {
+    let mut m = Matrix6::zeros();
+    m.fixed_view_mut::<3, 3>(0, 0)
+        .copy_from(&rb.matrix().transpose());
+    m.fixed_view_mut::<3, 3>(3, 3)
+        .copy_from(&ra.matrix().transpose());
+    m
+}
+
 /// The pose of knot `later` relative to an earlier pass's knot `relative.k`: the residual
 /// and information of a [`RelativeFactor`], between two knots a lap apart.
 #[derive(Clone, Copy, Debug, PartialEq)]

@@ -6,9 +6,9 @@
 //! alike within each, so nothing a second apart sees it; tied, the two passes are made to
 //! agree, each pulled towards the other by what the rest of the chain holds it to.
 //!
-//! The first [`GATHER_S`] of sweeps seen in each square of [`CELL_M`] (by the seed's position)
+//! The first [`GATHER_S`] of sweeps seen in each square of [`CELL_M`](crate::revisit::CELL_M) (by the seed's position)
 //! are kept, gathered into the first sweep's frame by the odometry; a later sweep whose seed
-//! stands within [`CELL_M`] of a kept place is registered on it, at most once every
+//! stands within [`CELL_M`](crate::revisit::CELL_M) of a kept place is registered on it, at most once every
 //! [`EVERY_S`]. Both poses start from the GNSS seed, so loops are sought only where the
 //! trajectory's sigma leaves the registration within reach ([`MAX_SEED_SIGMA_M`]). Memory is
 //! bounded by [`MAX_PLACES`] places of [`MAX_POINTS`] points (about 60 MB), not by the drive's
@@ -19,13 +19,10 @@ use nalgebra::{Matrix6, Rotation3, Vector3};
 use rustc_hash::FxHashMap;
 use timebase::GpsTime;
 
-use crate::estimator::{LoopFactor, RelativeFactor};
+use crate::estimator::{residual_axes, LoopFactor, RelativeFactor};
 use crate::local_map::LocalMap;
 use crate::register::register;
-
-/// Side of the squares of sensor position one place is kept for, and how far apart the sensor
-/// may stand in two passes tied, metres (the revisit residual's).
-pub const CELL_M: f64 = crate::revisit::CELL_M;
+use crate::revisit::{cell, nearest_earlier};
 
 /// Least time between two passes tied, seconds (the revisit residual's): a pass crosses a
 /// square in seconds, and its own sweeps are tied by the odometry.
@@ -44,7 +41,7 @@ pub const MAX_POINTS: usize = 12_000;
 /// Sweeps of [`GATHER_S`] sharing a place's [`MAX_POINTS`].
 const SWEEPS_PER_PLACE: usize = 4;
 
-/// Most places kept: 400 squares of [`CELL_M`] (2 km of new road) in at most 58 MB; a drive
+/// Most places kept: 400 squares of [`CELL_M`](crate::revisit::CELL_M) (2 km of new road) in at most 58 MB; a drive
 /// that covers more ties its later passes to the first 400 squares only.
 pub const MAX_PLACES: usize = 400;
 
@@ -112,11 +109,6 @@ struct Place {
     points_m: Vec<[f32; 3]>,
 }
 
-/// The square of sensor position `o` (CRS metres) is in.
-fn cell(o: &Vector3<f64>) -> (i64, i64) {
-    ((o.x / CELL_M).floor() as i64, (o.y / CELL_M).floor() as i64)
-}
-
 /// A loop found, with the GNSS's doubt of the two seeds (their horizontal sigmas added in
 /// quadrature, metres).
 #[derive(Clone, Copy, Debug)]
@@ -154,18 +146,6 @@ impl Loops {
         self.keep(s);
     }
 
-    /// The nearest kept place at least [`MIN_APART_S`] older than `s` within [`CELL_M`].
-    fn earlier(&self, s: &Seen<'_>) -> Option<&Place> {
-        let earliest_ns = s.mid.as_nanos() - MIN_APART_S * 1_000_000_000;
-        let (cx, cy) = cell(&s.seed.1);
-        let apart = |p: &Place| (p.seed.1 - s.seed.1).xy().norm();
-        (-1..=1)
-            .flat_map(|dx| (-1..=1).map(move |dy| (cx + dx, cy + dy)))
-            .filter_map(|c| self.places.get(&c))
-            .filter(|p| p.mid.as_nanos() <= earliest_ns && apart(p) <= CELL_M)
-            .min_by(|a, b| apart(a).total_cmp(&apart(b)).then(a.mid.cmp(&b.mid)))
-    }
-
     /// Registers `s` on the nearest earlier pass, if one is due: the loop between the two
     /// knots.
     fn tie(&mut self, s: &Seen<'_>) -> Option<Loop> {
@@ -175,13 +155,15 @@ impl Loops {
         if !due {
             return None;
         }
-        let place = self.earlier(s)?;
+        let place = nearest_earlier(&self.places, &s.seed.1.into(), s.mid, |p| {
+            (p.seed.1.into(), p.mid)
+        })?;
         let (ra, pa) = place.seed;
         let (knot, seed_sigma_m) = (place.knot, place.seed_sigma_m);
         if (ra.inverse() * s.seed.0).angle() > MAX_TURN_RAD {
             return None;
         }
-        let key = cell(&pa);
+        let key = cell(&pa.into());
         if self.cache.as_ref().is_none_or(|(k, _)| *k != key) {
             let mut map = LocalMap::new(pa.into());
             let placed: Vec<Vector3<f64>> = place
@@ -225,21 +207,14 @@ impl Loops {
         {
             return None;
         }
-        // The registration's information is over its correction in CRS axes; the residual's
-        // rotation is in the later sensor's axes, its translation in the earlier's.
-        let mut m = Matrix6::zeros();
-        m.fixed_view_mut::<3, 3>(0, 0)
-            .copy_from(&rb.matrix().transpose());
-        m.fixed_view_mut::<3, 3>(3, 3)
-            .copy_from(&ra.matrix().transpose());
         Some(Loop {
             factor: LoopFactor {
-                relative: RelativeFactor {
-                    k: knot,
-                    rotation: ra.inverse() * rb,
-                    translation_m: ra.inverse() * (pb - pa),
-                    info: m * reg.info * m.transpose() / INFLATE,
-                },
+                relative: RelativeFactor::between(
+                    knot,
+                    (&ra, &pa),
+                    (&rb, &pb),
+                    &(reg.info / INFLATE),
+                ),
                 later: s.knot,
             },
             seed_sigma_m: seed_sigma_m.hypot(s.seed_sigma_m),
@@ -250,7 +225,7 @@ impl Loops {
     /// first [`GATHER_S`] it falls in.
     fn keep(&mut self, s: &Seen<'_>) {
         let full = self.places.len() >= MAX_PLACES;
-        let place = match self.places.entry(cell(&s.seed.1)) {
+        let place = match self.places.entry(cell(&s.seed.1.into())) {
             std::collections::hash_map::Entry::Occupied(e) => {
                 let p = e.into_mut();
                 let young = (s.mid.as_nanos() - p.mid.as_nanos()) as f64 * 1e-9 <= GATHER_S;
@@ -310,11 +285,7 @@ pub fn consistent(
             // The chain's doubt of the two poses in the residual's axes (rotation in the later
             // sensor's, translation in the earlier's), and the GNSS's own at both ends: the
             // chain averages many epochs as if independent, which a slow bias is not.
-            let mut to = Matrix6::zeros();
-            to.fixed_view_mut::<3, 3>(0, 0)
-                .copy_from(&knots[b].rotation.matrix().transpose());
-            to.fixed_view_mut::<3, 3>(3, 3)
-                .copy_from(&knots[a].rotation.matrix().transpose());
+            let to = residual_axes(&knots[a].rotation, &knots[b].rotation);
             let mut doubt = to * (covariance[a] + covariance[b]) * to.transpose();
             for i in 3..6 {
                 doubt[(i, i)] += l.seed_sigma_m * l.seed_sigma_m;

@@ -913,17 +913,12 @@ impl Chain {
             }
             if let Some(h) = &self.registered[k + 1] {
                 let ((ra, pa), (rb, pb)) = (self.odometry[k], self.odometry[k + 1]);
-                let mut m = Matrix6::zeros();
-                m.fixed_view_mut::<3, 3>(0, 0)
-                    .copy_from(&rb.matrix().transpose());
-                m.fixed_view_mut::<3, 3>(3, 3)
-                    .copy_from(&ra.matrix().transpose());
-                problem.relative.push(RelativeFactor {
+                problem.relative.push(RelativeFactor::between(
                     k,
-                    rotation: ra.inverse() * rb,
-                    translation_m: ra.inverse() * (pb - pa),
-                    info: m * h * m.transpose() / ODOMETRY_INFLATE,
-                });
+                    (&ra, &pa),
+                    (&rb, &pb),
+                    &(h / ODOMETRY_INFLATE),
+                ));
             }
         }
         let forward = boresight.inverse() * Vector3::y();

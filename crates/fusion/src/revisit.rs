@@ -97,11 +97,33 @@ impl Place {
 }
 
 /// The square of sensor position `o` (CRS metres) is in.
-fn cell(o: &[f64; 3]) -> (i64, i64) {
+pub(crate) fn cell(o: &[f64; 3]) -> (i64, i64) {
     (
         (o[0] / CELL_M).floor() as i64,
         (o[1] / CELL_M).floor() as i64,
     )
+}
+
+/// The place of `places` (kept by [`cell`]) nearest `origin_m` horizontally, within
+/// [`CELL_M`], kept at least [`MIN_APART_S`] before `mid`; `at` gives a place's sensor
+/// position (CRS metres) and instant. Of two as near, the earlier.
+pub(crate) fn nearest_earlier<'a, P>(
+    places: &'a FxHashMap<(i64, i64), P>,
+    origin_m: &[f64; 3],
+    mid: GpsTime,
+    at: impl Fn(&P) -> ([f64; 3], GpsTime),
+) -> Option<&'a P> {
+    let earliest_ns = mid.as_nanos() - MIN_APART_S * 1_000_000_000;
+    let (cx, cy) = cell(origin_m);
+    let apart = |p: &P| {
+        let (o, _) = at(p);
+        (o[0] - origin_m[0]).hypot(o[1] - origin_m[1])
+    };
+    (-1..=1)
+        .flat_map(|dx| (-1..=1).map(move |dy| (cx + dx, cy + dy)))
+        .filter_map(|c| places.get(&c))
+        .filter(|p| at(p).1.as_nanos() <= earliest_ns && apart(p) <= CELL_M)
+        .min_by(|a, b| apart(a).total_cmp(&apart(b)).then(at(a).1.cmp(&at(b).1)))
 }
 
 /// One comparison of a group with an earlier pass's.
@@ -186,16 +208,7 @@ impl RevisitTracker {
         let found: Vec<Revisit> = groups
             .par_iter()
             .filter_map(|g| {
-                let earliest_ns = g.mid.as_nanos() - MIN_APART_S * 1_000_000_000;
-                let (cx, cy) = cell(&g.origin_m);
-                let apart = |p: &Place| {
-                    (p.origin_m[0] - g.origin_m[0]).hypot(p.origin_m[1] - g.origin_m[1])
-                };
-                let place = (-1..=1)
-                    .flat_map(|dx| (-1..=1).map(move |dy| (cx + dx, cy + dy)))
-                    .filter_map(|c| places.get(&c))
-                    .filter(|p| p.mid.as_nanos() <= earliest_ns && apart(p) <= CELL_M)
-                    .min_by(|a, b| apart(a).total_cmp(&apart(b)).then(a.mid.cmp(&b.mid)))?;
+                let place = nearest_earlier(places, &g.origin_m, g.mid, |p| (p.origin_m, p.mid))?;
                 let misalignment_m = misalignment(&place.sample(), g)?;
                 Some(Revisit {
                     later_gps_s: g.mid.as_nanos().div_euclid(1_000_000_000),
