@@ -954,7 +954,7 @@ impl Chain {
             });
         }
         let times: Vec<i64> = self.knots.iter().map(|k| k.time.as_nanos()).collect();
-        for s in trajectory.knot_samples() {
+        for (s, info) in gnss_information(trajectory) {
             let t = s.time.as_nanos();
             let i = times.partition_point(|&x| x <= t);
             if i == 0 || i >= n {
@@ -962,17 +962,12 @@ impl Chain {
             }
             let k = i - 1;
             let w = (t - times[k]) as f64 / (times[k + 1] - times[k]).max(1) as f64;
-            let sd = |v: f64, floor: f64| v.max(floor).powi(-2);
             problem.gnss.push(GnssFactor {
                 k,
                 w,
                 time: s.time,
                 antenna_m: Vector3::from(s.position_m),
-                info: Matrix3::from_diagonal(&Vector3::new(
-                    sd(s.sigma_position_m[0], GNSS_FLOOR_M.0),
-                    sd(s.sigma_position_m[1], GNSS_FLOOR_M.0),
-                    sd(s.sigma_position_m[2], GNSS_FLOOR_M.1),
-                )),
+                info: Matrix3::from_diagonal(&info),
             });
         }
         problem.knots = self.knots.clone();
@@ -1016,6 +1011,43 @@ impl Chain {
         track.ground = self.ground;
         Ok((track, self.report))
     }
+}
+
+/// Each GNSS knot with the information of its position for the chain, per CRS axis (1/m²): the
+/// white part of its variance as it is (at least [`GNSS_FLOOR_M`]), its bias part (a phone's,
+/// an RTK float solution's; [`gnss::Trajectory::knot_biases`]) shared by the knots within the
+/// bias's correlation time that carry it, so that each holds only its share: a minute of
+/// phone fixes anchors the chain as one phone fix does, not as sixty.
+fn gnss_information(trajectory: &Trajectory) -> Vec<(gnss::Sample, Vector3<f64>)> {
+    let knots: Vec<_> = trajectory
+        .knot_samples()
+        .zip(trajectory.knot_biases())
+        .collect();
+    // The running sum of each knot's share of its variance that is a bias (a phone's knot
+    // about one, an RTK fixed knot next to none).
+    let mut biased = Vec::with_capacity(knots.len() + 1);
+    biased.push(0.0);
+    for (s, bias) in &knots {
+        let var: f64 = s.sigma_position_m.iter().map(|x| x * x).sum();
+        let b: f64 = bias.sigma_m.iter().map(|x| x * x).sum();
+        biased.push(biased[biased.len() - 1] + if var > 0.0 { b / var } else { 0.0 });
+    }
+    let times: Vec<i64> = knots.iter().map(|(s, _)| s.time.as_nanos()).collect();
+    knots
+        .iter()
+        .map(|(s, bias)| {
+            let (t, tau_ns) = (s.time.as_nanos(), (bias.tau_s * 1e9) as i64);
+            let a = times.partition_point(|&x| x < t - tau_ns);
+            let b = times.partition_point(|&x| x <= t + tau_ns);
+            let shared = (biased[b] - biased[a]).max(1.0);
+            let floors = [GNSS_FLOOR_M.0, GNSS_FLOOR_M.0, GNSS_FLOOR_M.1];
+            let info = Vector3::from_fn(|axis, _| {
+                let (var, b) = (s.sigma_position_m[axis].powi(2), bias.sigma_m[axis].powi(2));
+                ((var - b).max(floors[axis].powi(2)) + b * shared).recip()
+            });
+            (*s, info)
+        })
+        .collect()
 }
 
 #[cfg(test)]
@@ -1104,6 +1136,38 @@ mod tests {
         assert!(
             twice < 0.7 * once && once > 1e-4,
             "heading off by {once} rad deskewed once, {twice} rad twice"
+        );
+    }
+
+    /// RTK for 20 s, then a phone alone: the RTK knots keep their own information; a minute
+    /// of phone knots, long after the RTK (the bias learned under it forgotten), together
+    /// anchors the chain about as one phone knot's bias does (0.4-1.5x of it; counted as
+    /// independent, 95x), so the odometry, not the phone's bias, shapes that minute.
+    #[test]
+    fn a_phone_minute_counts_as_one_fix() {
+        let trajectory = crate::test_util::rtk_then_phone(240, 20);
+        let knots = gnss_information(&trajectory);
+        let biases: Vec<_> = trajectory.knot_biases().collect();
+        let t0 = trajectory.start().as_nanos();
+        let at = |s: &gnss::Sample| (s.time.as_nanos() - t0) as f64 * 1e-9;
+        for (s, info) in knots.iter().filter(|(s, _)| at(s) < 15.0) {
+            let want = s.sigma_position_m[2].max(GNSS_FLOOR_M.1).powi(-2);
+            assert!((info.z / want - 1.0).abs() < 0.05, "{} {want}", info.z);
+        }
+        let tail: Vec<usize> = (0..knots.len())
+            .filter(|&i| (150.0..210.0).contains(&at(&knots[i].0)))
+            .collect();
+        assert_eq!(tail.len(), 60);
+        let mid = tail[tail.len() / 2];
+        let one = biases[mid].sigma_m[2].powi(-2);
+        let sum: f64 = tail.iter().map(|&i| knots[i].1.z).sum();
+        let naive: f64 = tail
+            .iter()
+            .map(|&i| knots[i].0.sigma_position_m[2].powi(-2))
+            .sum();
+        assert!(
+            (0.4..1.5).contains(&(sum / one)) && naive > 20.0 * sum,
+            "a minute of phone knots: {sum} 1/m², one knot's bias {one}, as independent {naive}"
         );
     }
 

@@ -18,6 +18,47 @@ pub fn car_trajectory(n: i64, path: impl Fn(f64) -> [f64; 3]) -> Trajectory {
     trajectory_with(n, path, 0.02, gnss::MotionModel::CAR)
 }
 
+/// A walk north at 1 m/s for `n` seconds: RTK fixed (1 cm, 2 cm up) for the first `rtk_s`
+/// seconds, a phone (3 m, 6 m up; its error a slowly varying bias) throughout, both at 1 Hz
+/// and noise-free.
+pub fn rtk_then_phone(n: i64, rtk_s: i64) -> Trajectory {
+    let frame = EnuFrame::new(Geodetic {
+        lat_deg: 47.5,
+        lon_deg: 19.0,
+        height_m: 100.0,
+    });
+    let fix = |i: i64, quality, h_m: f64, source| Fix {
+        time: GpsTime::from_nanos(1_300_000_000_000_000_000 + i * 1_000_000_000),
+        time_base: gnss::TimeBase::Gps,
+        position: frame.to_geodetic([0.0, i as f64, 0.0]),
+        quality,
+        sigma: Sigma {
+            east_m: h_m,
+            north_m: h_m,
+            up_m: 2.0 * h_m,
+            origin: gnss::SigmaOrigin::Receiver,
+        },
+        dop: Default::default(),
+        reported: Default::default(),
+        satellites: None,
+        speed_mps: None,
+        course_deg: None,
+        source,
+        line: i as u64 + 1,
+    };
+    let rtk: Vec<Fix> = (0..rtk_s)
+        .map(|i| fix(i, FixQuality::RtkFixed, 0.01, 0))
+        .collect();
+    let phone: Vec<Fix> = (0..=n)
+        .map(|i| fix(i, FixQuality::Single, 3.0, 1))
+        .collect();
+    let opts = EstimateOptions {
+        crs: CrsChoice::Enu,
+        ..Default::default()
+    };
+    gnss::estimate(&[rtk, phone], &opts).unwrap().0
+}
+
 /// [`trajectory`] with fixes whose up sigma is `up_m`, filtered with `motion`.
 fn trajectory_with(
     n: i64,

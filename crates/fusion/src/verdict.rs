@@ -7,8 +7,8 @@
 //! The sigma is a point's, per axis (metres): with the estimator, the fused pose's covariance
 //! (position, and attitude at [`POINT_RANGE_M`]; [`crate::report::PoseTrack::point_sigma_m`]),
 //! its position held at least at the GNSS trajectory's best sigma within [`ANCHOR_S`] (the
-//! chain counts a phone's epochs as independent, but a phone's error is a bias no averaging
-//! removes); without it, the trajectory's own. Through an RTK dropout the odometry keeps it
+//! chain shares a phone's bias among its epochs by counting them, not by their correlation,
+//! and no averaging removes a bias); without it, the trajectory's own. Through an RTK dropout the odometry keeps it
 //! small where the scene holds the sensor, where the trajectory's motion model coasting would
 //! grow it to metres. A second is survey grade only if its sigma is under the bound and
 //! nothing else doubts it ([`Doubts`]): no GNSS fix of it was rejected as contradicting the

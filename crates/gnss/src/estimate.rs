@@ -7,7 +7,7 @@ use timebase::GpsTime;
 
 use crate::crs::{Backend, CrsChoice};
 use crate::filter::{
-    self, BiasModel, FilterConfig, Forward, Measurement, Outcome, GATE_999, MAX_BIASED,
+    self, BiasModel, Cov, FilterConfig, Forward, Measurement, Outcome, GATE_999, MAX_BIASED,
 };
 use crate::fix::{accuracy_percent, Fix, FixQuality};
 use crate::geodesy::{EnuFrame, Geodetic};
@@ -486,6 +486,11 @@ struct Smoothed {
     cov_p: Matrix3<f64>,
     cov_v: Matrix3<f64>,
     cov_a: Matrix3<f64>,
+    /// The part of `cov_p` that the sources' bias states explain (filter frame, m²): the
+    /// error this step shares with its neighbours over the biases' correlation time.
+    bias_cov_p: Matrix3<f64>,
+    /// That correlation time, seconds (the biases' own, weighted by what each explains).
+    bias_tau_s: f64,
 }
 
 /// Runs the forward filter over the epochs (and the smoother, if asked), counting outcomes per
@@ -538,25 +543,59 @@ fn run<const N: usize>(
     }
     let out = steps
         .iter()
-        .map(|s| Smoothed {
-            t_s: s.t_s,
-            p: Vector3::new(s.x[0], s.x[1], s.x[2]),
-            v: Vector3::new(s.x[3], s.x[4], s.x[5]),
-            a: if cfg.order == 3 {
-                Vector3::new(s.x[6], s.x[7], s.x[8])
-            } else {
-                Vector3::zeros()
-            },
-            cov_p: s.p.fixed_view::<3, 3>(0, 0).into_owned(),
-            cov_v: s.p.fixed_view::<3, 3>(3, 3).into_owned(),
-            cov_a: if cfg.order == 3 {
-                s.p.fixed_view::<3, 3>(6, 6).into_owned()
-            } else {
-                Matrix3::zeros()
-            },
+        .map(|s| {
+            let (bias_cov_p, bias_tau_s) = explained_by_bias(&s.p, &cfg);
+            Smoothed {
+                t_s: s.t_s,
+                p: Vector3::new(s.x[0], s.x[1], s.x[2]),
+                v: Vector3::new(s.x[3], s.x[4], s.x[5]),
+                a: if cfg.order == 3 {
+                    Vector3::new(s.x[6], s.x[7], s.x[8])
+                } else {
+                    Vector3::zeros()
+                },
+                cov_p: s.p.fixed_view::<3, 3>(0, 0).into_owned(),
+                cov_v: s.p.fixed_view::<3, 3>(3, 3).into_owned(),
+                cov_a: if cfg.order == 3 {
+                    s.p.fixed_view::<3, 3>(6, 6).into_owned()
+                } else {
+                    Matrix3::zeros()
+                },
+                bias_cov_p,
+                bias_tau_s,
+            }
         })
         .collect();
     (out, masks)
+}
+
+/// The part of a step's position covariance that its bias states explain, `Σ_j C_pb C_bb⁻¹
+/// C_bp` over the bias blocks `j` (m², filter frame), and the blocks' correlation time weighted
+/// by the variance each explains (seconds; zero without biases). Where a phone alone holds the
+/// position, nearly all of it; where RTK holds it, next to none.
+fn explained_by_bias<const N: usize>(p: &Cov<N>, cfg: &FilterConfig) -> (Matrix3<f64>, f64) {
+    let mut sum = Matrix3::zeros();
+    let mut weighted_tau = 0.0;
+    for (j, model) in cfg.biases.iter().enumerate() {
+        let Some(model) = model else { continue };
+        let b = 3 * cfg.order + 3 * j;
+        let c_pb = p.fixed_view::<3, 3>(0, b).into_owned();
+        let Some(c_bb_inv) = p.fixed_view::<3, 3>(b, b).into_owned().try_inverse() else {
+            continue;
+        };
+        let e = c_pb * c_bb_inv * c_pb.transpose();
+        weighted_tau += e.trace().max(0.0) * model.tau_s;
+        sum += e;
+    }
+    let total = sum.trace();
+    (
+        sum,
+        if total > 0.0 {
+            weighted_tau / total
+        } else {
+            0.0
+        },
+    )
 }
 
 /// olp's selection: per epoch, the fixes of the source with the best accuracy percentage.
@@ -663,6 +702,7 @@ fn knots(
         let pp = m * s.cov_p * m.transpose();
         let pv = m * s.cov_v * m.transpose();
         let pa = m * s.cov_a * m.transpose();
+        let pb = m * s.bias_cov_p * m.transpose();
         let speed_h = v.x.hypot(v.y);
         let var_vh = 0.5 * (pv[(0, 0)] + pv[(1, 1)]);
         let moving = !still[i];
@@ -678,6 +718,8 @@ fn knots(
             var_p: [pp[(0, 0)], pp[(1, 1)], pp[(2, 2)]],
             var_v: [pv[(0, 0)], pv[(1, 1)], pv[(2, 2)]],
             var_a: [pa[(0, 0)], pa[(1, 1)], pa[(2, 2)]],
+            bias_var_p: [0, 1, 2].map(|i| pb[(i, i)].clamp(0.0, pp[(i, i)].max(0.0))),
+            bias_tau_s: s.bias_tau_s,
             heading_rad: v.x.atan2(v.y),
             heading_sigma_rad: if speed_h > 0.0 {
                 (var_vh.sqrt() / speed_h).min(std::f64::consts::PI)

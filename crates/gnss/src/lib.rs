@@ -66,4 +66,4 @@ pub use geoid::GeoidGrid;
 pub use logs::Logs;
 pub use motion::{Dynamics, MotionModel};
 pub use rtk_state::{RtkState, RtkStates, STATE_REACH_S};
-pub use trajectory::{Cursor, Sample, Trajectory};
+pub use trajectory::{Cursor, KnotBias, Sample, Trajectory};

@@ -34,6 +34,10 @@ pub(crate) struct Knot {
     pub var_v: [f64; 3],
     /// Acceleration variance per CRS axis, (m/s²)² (zero with constant-velocity dynamics).
     pub var_a: [f64; 3],
+    /// The part of `var_p` that is a source's slowly varying bias, per CRS axis, m².
+    pub bias_var_p: [f64; 3],
+    /// That part's correlation time, seconds (zero where the error is white).
+    pub bias_tau_s: f64,
     /// Heading, radians clockwise from grid north, held through stops.
     pub heading_rad: f64,
     pub heading_sigma_rad: f64,
@@ -48,6 +52,16 @@ pub(crate) struct Knot {
     pub sources: u32,
     /// Grid scale factor (grid metres per true metre) at the knot.
     pub grid_scale: f64,
+}
+
+/// The part of a knot's position error that is a source's slowly varying bias
+/// ([`Trajectory::knot_biases`]).
+#[derive(Clone, Copy, Debug, Default, PartialEq, Serialize)]
+pub struct KnotBias {
+    /// One-sigma of the bias part per CRS axis, metres (at most the knot's own sigma).
+    pub sigma_m: [f64; 3],
+    /// Its correlation time, seconds (zero where the error is white).
+    pub tau_s: f64,
 }
 
 /// The trajectory at one instant. Positions and velocities are in the trajectory's CRS: x east
@@ -140,6 +154,40 @@ impl Trajectory {
         (0..self.knots.len()).map(|i| {
             let k = i.min(self.knots.len().saturating_sub(2));
             self.eval(k, self.knots[i].t)
+        })
+    }
+
+    /// The part of each knot's position error that is a source's slowly varying bias (a
+    /// phone's, an RTK float solution's), in knot order as [`Trajectory::knot_samples`]: what a
+    /// knot shares with its neighbours, so that a consumer weighing the knots as independent
+    /// measurements counts it once per correlation time, not once per knot.
+    ///
+    /// ```
+    /// use lidarfuse_gnss::{estimate, Fix, FixQuality, Geodetic, Sigma, SigmaOrigin, TimeBase};
+    /// use timebase::GpsTime;
+    /// // Walking north at 1 m/s: RTK for the first 20 s, a phone (3 m) throughout 60 s.
+    /// let fix = |i: i64, quality, sigma_m: f64| Fix {
+    ///     time: GpsTime::from_nanos(1_300_000_000_000_000_000 + i * 1_000_000_000),
+    ///     time_base: TimeBase::Gps,
+    ///     position: Geodetic { lat_deg: 47.0 + i as f64 / 111_200.0, lon_deg: 19.0, height_m: 100.0 },
+    ///     quality,
+    ///     sigma: Sigma { east_m: sigma_m, north_m: sigma_m, up_m: 2.0 * sigma_m, origin: SigmaOrigin::Receiver },
+    ///     dop: Default::default(), reported: Default::default(), satellites: None,
+    ///     speed_mps: None, course_deg: None, source: 0, line: 1,
+    /// };
+    /// let rtk: Vec<Fix> = (0..20).map(|i| fix(i, FixQuality::RtkFixed, 0.02)).collect();
+    /// let phone: Vec<Fix> = (0..60).map(|i| fix(i, FixQuality::Single, 3.0)).collect();
+    /// let (traj, _) = estimate(&[rtk, phone], &Default::default()).unwrap();
+    /// let (samples, biases): (Vec<_>, Vec<_>) = traj.knot_samples().zip(traj.knot_biases()).unzip();
+    /// // Under RTK the phone's bias explains next to nothing; on the phone alone, most of it.
+    /// assert!(biases[5].sigma_m[1] < 0.5 * samples[5].sigma_position_m[1]);
+    /// assert!(biases[50].sigma_m[1] > 0.5 * samples[50].sigma_position_m[1]);
+    /// assert_eq!(biases[50].tau_s, 60.0);
+    /// ```
+    pub fn knot_biases(&self) -> impl Iterator<Item = KnotBias> + '_ {
+        self.knots.iter().map(|k| KnotBias {
+            sigma_m: k.bias_var_p.map(f64::sqrt),
+            tau_s: k.bias_tau_s,
         })
     }
 
@@ -369,6 +417,8 @@ mod tests {
             var_p: [0.0; 3],
             var_v: [0.0; 3],
             var_a: [0.0; 3],
+            bias_var_p: [0.0; 3],
+            bias_tau_s: 0.0,
             heading_rad: 0.0,
             heading_sigma_rad: 0.0,
             pitch_rad: 0.0,
