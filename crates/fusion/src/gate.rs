@@ -44,6 +44,11 @@ pub const WINDOW: usize = 5;
 /// improbable together: the current one is rejected.
 pub const WINDOW_CHI2: f64 = 51.0;
 
+/// Longest run of passed epochs between two rejected ones that is rejected with them,
+/// seconds: a wrong fix lasts for tens of seconds, and the few epochs of it that the gate
+/// lets through in its middle (a drift that the filters followed for a moment) are as wrong.
+pub const HOLE_S: f64 = 5.0;
+
 /// Seconds of rejecting every epoch after which a direction forgets its position, metres.
 pub const RESET_S: f64 = 60.0;
 
@@ -114,10 +119,30 @@ pub fn gate(p: &Problem) -> Gated {
             *r = t.rejected;
         }
     }
+    let times: Vec<i64> = p.gnss.iter().map(|g| g.time.as_nanos()).collect();
+    fill_holes(&mut rejected, &times);
     Gated {
         forward,
         backward,
         rejected,
+    }
+}
+
+/// Rejects the epochs (at `times_ns`, in order) that passed between two rejected ones at most
+/// [`HOLE_S`] apart.
+fn fill_holes(rejected: &mut [bool], times_ns: &[i64]) {
+    let hole_ns = (HOLE_S * 1e9) as i64;
+    let mut last: Option<usize> = None;
+    for i in 0..rejected.len() {
+        if !rejected[i] {
+            continue;
+        }
+        if let Some(j) = last {
+            if i > j + 1 && times_ns[i] - times_ns[j] <= hole_ns {
+                rejected[j + 1..i].fill(true);
+            }
+        }
+        last = Some(i);
     }
 }
 
@@ -493,6 +518,23 @@ mod tests {
         // Seconds 0-19 are epochs 0-19, the dropout none, 40 s is epoch 20.
         assert_eq!(rejected_seconds(&g), (20..35).collect::<Vec<_>>());
         assert!(!g.forward[20].rejected, "the forward filter followed it");
+    }
+
+    /// Epochs let through between two rejected ones up to 5 s apart are rejected with them;
+    /// a longer run of passed epochs, and those before the first or after the last rejected,
+    /// are not.
+    #[test]
+    fn holes_in_a_wrong_fix_are_rejected() {
+        let s = 1_000_000_000i64;
+        let times: Vec<i64> = (0..30).map(|i| i * s).collect();
+        let mut r = vec![false; 30];
+        for i in [3, 4, 7, 8, 15, 22] {
+            r[i] = true;
+        }
+        fill_holes(&mut r, &times);
+        let rejected: Vec<usize> = (0..30).filter(|&i| r[i]).collect();
+        // 4 -> 7 is 3 s (filled), 8 -> 15 is 7 s (not), 15 -> 22 is 7 s (not).
+        assert_eq!(rejected, vec![3, 4, 5, 6, 7, 8, 15, 22]);
     }
 
     /// A fix drifting in slowly (to 1 m over 15 s, then a jump back) is rejected once it is
