@@ -140,3 +140,62 @@ fn eval_scores_known_errors() {
     assert_eq!(v["cloud"]["points"].as_u64(), Some(s.points));
     assert!((v["cloud"]["rmse_m"].as_f64().unwrap() - s.rmse_m).abs() < 1e-12);
 }
+
+/// `eval --poses` against a truth walking north at 1 m/s: poses 3 cm east and 4 cm north of
+/// it, heading 0.1 and roll 0.2 degrees off, are 5 cm and those angles off, and a point at
+/// 10 m is `√((0.05² + (0.1² + 0.2² / 2) (π/180)² 10²) / 3)` per axis off (hand computed).
+#[test]
+fn eval_scores_poses_with_known_errors() {
+    let dir = scratch("sim_eval_poses");
+    let scene = sim::default_scene();
+    std::fs::write(
+        dir.join("scene.json"),
+        serde_json::to_string(&scene).unwrap(),
+    )
+    .unwrap();
+    let t0 = 1_300_000_000i64;
+    let mut truth = String::from(
+        "time_s,utc,gps_time_s,e_m,n_m,u_m,lat_deg,lon_deg,h_m,heading_deg,pitch_deg,roll_deg,speed_mps\n",
+    );
+    let mut poses = String::from("gps_time_s,x_m,y_m,z_m,roll_deg,pitch_deg,heading_deg\n");
+    for i in 0..=10 {
+        let n = i as f64;
+        truth.push_str(&format!(
+            "{n},-,{}.000000000,0,{n},1.5,0,0,0,0,0,0,1\n",
+            t0 + i
+        ));
+        if i > 0 && i < 10 {
+            poses.push_str(&format!("{}.0,0.03,{},1.5,0.2,0,0.1\n", t0 + i, n + 0.04));
+        }
+    }
+    std::fs::write(dir.join("truth.csv"), truth).unwrap();
+    std::fs::write(dir.join("cloud.poses.csv"), poses).unwrap();
+    let out = lidarfuse(&[
+        "eval",
+        "--poses",
+        dir.join("cloud.poses.csv").to_str().unwrap(),
+        "--scene",
+        dir.join("scene.json").to_str().unwrap(),
+        "--truth",
+        dir.join("truth.csv").to_str().unwrap(),
+        "--trajectory-crs",
+        "enu",
+        "--json",
+    ]);
+    assert!(out.status.success(), "{}", text(&out.stderr));
+    let v: serde_json::Value = serde_json::from_slice(&out.stdout).unwrap();
+    let p = &v["poses"];
+    assert_eq!(p["samples"].as_u64(), Some(9));
+    let near = |x: &serde_json::Value, want: f64| (x.as_f64().unwrap() - want).abs() < 1e-6;
+    assert!(near(&p["position_rmse_m"], 0.05), "{p}");
+    // The two turns compose into 0.2 * 0.1 degrees (in radians) of pitch: 2e-4 degrees.
+    let angles = &p["roll_pitch_heading_rmse_deg"];
+    let close = |x: &serde_json::Value, want: f64| (x.as_f64().unwrap() - want).abs() < 3e-4;
+    assert!(
+        close(&angles[0], 0.2) && close(&angles[1], 0.0) && close(&angles[2], 0.1),
+        "{p}"
+    );
+    let r = std::f64::consts::PI / 180.0;
+    let want = ((0.05f64.powi(2) + (0.01 + 0.04 / 2.0) * r * r * 100.0) / 3.0).sqrt();
+    assert!(near(&p["point_rmse_m"], want), "{p} against {want}");
+}

@@ -157,7 +157,7 @@ pub struct RenderArgs {
 
 /// `lidarfuse eval`.
 #[derive(Debug, Args)]
-#[command(group = clap::ArgGroup::new("what").required(true).multiple(true).args(["cloud", "trajectory"]))]
+#[command(group = clap::ArgGroup::new("what").required(true).multiple(true).args(["cloud", "trajectory", "poses"]))]
 pub struct EvalArgs {
     /// The cloud (LAS or LAZ with a WKT coordinate system record).
     pub cloud: Option<PathBuf>,
@@ -167,6 +167,11 @@ pub struct EvalArgs {
     /// A trajectory to score against the truth: `lidarfuse trajectory` CSV or GeoJSON.
     #[arg(long, value_name = "FILE", requires = "truth")]
     pub trajectory: Option<PathBuf>,
+    /// The LiDAR poses to score against the truth (`CLOUD.poses.csv` of `process`, in the CRS
+    /// of --trajectory-crs): their position and attitude error, and a point's at 10 m, overall
+    /// and per --time-bins.
+    #[arg(long, value_name = "CSV", requires = "truth")]
+    pub poses: Option<PathBuf>,
     /// The truth (`truth.csv` of the simulation; its `simulation.json` beside it gives the
     /// lever arm).
     #[arg(long, value_name = "CSV")]

@@ -470,6 +470,90 @@ impl Truth {
     }
 }
 
+/// One pose of the LiDAR to score: GPS time, its origin (ENU metres, the scene's frame) and the
+/// vehicle's rotation (vehicle axes into ENU, as [`crate::path::vehicle_rotation`]).
+pub type PoseSample = (timebase::GpsTime, [f64; 3], nalgebra::Rotation3<f64>);
+
+/// How far poses are from the truth, and what that does to a point.
+#[derive(Clone, Debug, Default, PartialEq, Serialize)]
+pub struct PoseScore {
+    /// Poses compared (inside the truth's time span).
+    pub samples: u64,
+    /// RMS 3-D error of the LiDAR origin, metres.
+    pub position_rmse_m: f64,
+    /// RMS error of the vehicle's roll, pitch and heading, degrees (the rotation error's
+    /// components about its forward, right and up axes).
+    pub roll_pitch_heading_rmse_deg: [f64; 3],
+    /// RMS error per axis of a point at [`POSE_POINT_RANGE_M`] that these poses place, metres:
+    /// `√((|δp|² + (δh² + (δr² + δp²) / 2) r²) / 3)`, the truth's counterpart of the verdict's
+    /// point sigma (which weighs the pose covariance the same way).
+    pub point_rmse_m: f64,
+}
+
+/// The horizontal range at which a pose's attitude error is turned into a point's, metres (the
+/// verdict's `POINT_RANGE_M`).
+pub const POSE_POINT_RANGE_M: f64 = 10.0;
+
+/// Scores poses against the truth (whose rotation is the sensor's: `boresight`, sensor to
+/// vehicle axes, turns a pose's vehicle into it): all of them, and with `bins` (the drive's
+/// start and a width in seconds) per bin, as `(bin start in seconds from the start, score)`.
+pub fn score_poses(
+    samples: &[PoseSample],
+    truth: &Truth,
+    boresight: &nalgebra::Rotation3<f64>,
+    bins: Option<(timebase::GpsTime, f64)>,
+) -> (PoseScore, Vec<(f64, PoseScore)>) {
+    #[derive(Default)]
+    struct Sums {
+        n: u64,
+        position: f64,
+        angles: [f64; 3],
+        point: f64,
+    }
+    let done = |s: &Sums| {
+        let n = s.n.max(1) as f64;
+        PoseScore {
+            samples: s.n,
+            position_rmse_m: (s.position / n).sqrt(),
+            roll_pitch_heading_rmse_deg: s.angles.map(|a| (a / n).sqrt().to_degrees()),
+            point_rmse_m: (s.point / n).sqrt(),
+        }
+    };
+    let mut all = Sums::default();
+    let mut binned: std::collections::BTreeMap<i64, Sums> = Default::default();
+    let r2 = POSE_POINT_RANGE_M * POSE_POINT_RANGE_M;
+    for (t, origin, rotation) in samples {
+        let Some((o, truth_rotation)) = truth.at(*t) else {
+            continue;
+        };
+        let dp = nalgebra::Vector3::from(*origin) - nalgebra::Vector3::from(o);
+        // In vehicle axes: x right (pitch), y forward (roll), z up (heading).
+        let turn = boresight * (truth_rotation.inverse() * rotation * boresight).scaled_axis();
+        let [roll, pitch, heading] = [turn.y, turn.x, turn.z].map(|a| a * a);
+        let point = (dp.norm_squared() + (heading + (roll + pitch) / 2.0) * r2) / 3.0;
+        let sums = std::iter::once(&mut all).chain(bins.and_then(|(t0, w)| {
+            let s = (t.as_nanos() - t0.as_nanos()) as f64 * 1e-9;
+            (s >= 0.0).then(|| binned.entry((s / w) as i64).or_default())
+        }));
+        for x in sums {
+            x.n += 1;
+            x.position += dp.norm_squared();
+            x.angles[0] += roll;
+            x.angles[1] += pitch;
+            x.angles[2] += heading;
+            x.point += point;
+        }
+    }
+    let w = bins.map_or(0.0, |b| b.1);
+    (
+        done(&all),
+        binned
+            .iter()
+            .map(|(&k, s)| (k as f64 * w, done(s)))
+            .collect(),
+    )
+}
+
 /// Horizontal and vertical error of a trajectory against the truth.
 #[derive(Clone, Debug, PartialEq, Serialize)]
 pub struct TrajectoryScore {

@@ -43,7 +43,7 @@ pub mod suite;
 pub use capture::{write_capture, CaptureFormat, CaptureOptions, CaptureSummary};
 pub use defaults::{default_path, default_scene};
 pub use error::{Error, Result};
-pub use eval::{CloudScore, PrimitiveScore, Scorer, TrajectoryScore, Truth};
+pub use eval::{CloudScore, PoseScore, PrimitiveScore, Scorer, TrajectoryScore, Truth};
 pub use lidar::{Lidar, LidarOptions, Return};
 pub use mount::Mount;
 pub use path::{Path, PathFile, Pose, Resonance, Segment};

@@ -3,7 +3,7 @@
 
 use anyhow::Context;
 use lidarfuse::gnss::{self, EnuFrame, Geodetic};
-use lidarfuse::sim::{self, CloudScore, Scene, SceneFile, TrajectoryScore, Truth};
+use lidarfuse::sim::{self, CloudScore, PoseScore, Scene, SceneFile, TrajectoryScore, Truth};
 use lidarfuse::timebase::GpsTime;
 
 use crate::args::EvalArgs;
@@ -37,6 +37,8 @@ struct Scores {
     by_state: Vec<(&'static str, CloudScore)>,
     bins: Vec<(f64, CloudScore)>,
     traj: Option<TrajectoryScore>,
+    /// The poses' score overall and per time bin.
+    poses: Option<(PoseScore, Vec<(f64, PoseScore)>)>,
 }
 
 /// Scores what `a` names; `tell` is told each pass over the cloud and the share of it read.
@@ -125,11 +127,30 @@ fn score(a: &EvalArgs, tell: &dyn Fn(&str, f64)) -> anyhow::Result<Scores> {
         (Some(t), Some(truth)) => Some(score_trajectory(a, t, truth, config.as_ref(), &scene)?),
         _ => None,
     };
+    let poses = match (&a.poses, &truth) {
+        (Some(p), Some(truth)) => {
+            let samples = pose_samples(a, p, &scene)?;
+            let bins = match (a.time_bins, start_s) {
+                (Some(w), Some(t0)) if w > 0.0 => {
+                    Some((GpsTime::from_nanos((t0 * 1e9).round() as i64), w))
+                }
+                _ => None,
+            };
+            let boresight = config
+                .as_ref()
+                .map(|c| c.mount)
+                .unwrap_or_default()
+                .sensor_rotation();
+            Some(sim::eval::score_poses(&samples, truth, &boresight, bins))
+        }
+        _ => None,
+    };
     Ok(Scores {
         cloud,
         by_state,
         bins,
         traj,
+        poses,
     })
 }
 
@@ -140,6 +161,7 @@ fn print(a: &EvalArgs, s: Scores) -> anyhow::Result<()> {
         by_state,
         bins,
         traj,
+        poses,
     } = s;
     if a.json {
         say!(
@@ -149,6 +171,8 @@ fn print(a: &EvalArgs, s: Scores) -> anyhow::Result<()> {
                 "by_rtk_state": by_state.iter().map(|(k, s)| serde_json::json!({"state": k, "score": s})).collect::<Vec<_>>(),
                 "time_bins": bins.iter().map(|(t, s)| serde_json::json!({"start_s": t, "score": s})).collect::<Vec<_>>(),
                 "trajectory": traj,
+                "poses": poses.as_ref().map(|p| &p.0),
+                "pose_bins": poses.as_ref().map(|p| p.1.iter().map(|(t, s)| serde_json::json!({"start_s": t, "score": s})).collect::<Vec<_>>()),
             }))?
         );
         return Ok(());
@@ -223,6 +247,16 @@ fn print(a: &EvalArgs, s: Scores) -> anyhow::Result<()> {
             t.samples, t.horizontal_rmse_m, t.horizontal_p95_m, t.horizontal_max_m, t.vertical_rmse_m, t.vertical_max_m
         );
     }
+    if let Some((p, _)) = &poses {
+        let [r, pi, h] = p.roll_pitch_heading_rmse_deg;
+        say!(
+            "poses: {} samples; position RMSE {:.4} m; roll {r:.3}, pitch {pi:.3}, heading {h:.3} degrees RMSE; a point at {} m: {:.4} m RMSE per axis",
+            p.samples,
+            p.position_rmse_m,
+            sim::eval::POSE_POINT_RANGE_M,
+            p.point_rmse_m
+        );
+    }
     Ok(())
 }
 
@@ -257,6 +291,40 @@ fn score_trajectory(
         [0.0; 3]
     };
     Ok(sim::eval::score_trajectory(&samples, truth, offset))
+}
+
+/// The poses of a `CLOUD.poses.csv` (GPS seconds, the LiDAR origin's CRS x/y/z, the vehicle's
+/// roll, pitch and grid heading in degrees) in the scene's ENU frame.
+fn pose_samples(
+    a: &EvalArgs,
+    path: &std::path::Path,
+    scene: &Scene,
+) -> anyhow::Result<Vec<sim::eval::PoseSample>> {
+    let frame = EnuFrame::new(scene.file.origin);
+    let crs = a
+        .trajectory_crs
+        .resolve(&scene.file.origin, gnss::Backend::Proj4rs)?;
+    let text = crate::cmd::read_text(path)?;
+    let mut out = Vec::new();
+    for (i, line) in text.lines().enumerate().skip(1) {
+        let at = || format!("{}: line {}", path.display(), i + 1);
+        let f: Vec<&str> = line.split(',').collect();
+        anyhow::ensure!(f.len() >= 7, "{}: too few columns", at());
+        let num = |k: usize| f[k].parse::<f64>().with_context(at);
+        let t = GpsTime::from_nanos((num(0)? * 1e9).round() as i64);
+        let xyz = [num(1)?, num(2)?, num(3)?];
+        let origin = frame.to_enu(&crs.inverse(xyz)?);
+        // Grid north's true azimuth here: a metre up the grid's y axis, in ENU.
+        let north = frame.to_enu(&crs.inverse([xyz[0], xyz[1] + 1.0, xyz[2]])?);
+        let convergence = (north[0] - origin[0]).atan2(north[1] - origin[1]);
+        let rotation = sim::path::vehicle_rotation(
+            num(6)?.to_radians() + convergence,
+            num(5)?.to_radians(),
+            num(4)?.to_radians(),
+        );
+        out.push((t, origin, rotation));
+    }
+    Ok(out)
 }
 
 /// Samples of a `lidarfuse trajectory` CSV: GPS seconds and CRS x/y/z.
