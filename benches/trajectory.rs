@@ -7,7 +7,7 @@
 use criterion::{criterion_group, criterion_main, Criterion, Throughput};
 use lidarfuse::gnss::{
     estimate, CrsChoice, Dynamics, EnuFrame, EstimateOptions, Fix, FixQuality, Geodetic,
-    MotionModel, Sigma, SigmaOrigin, TimeBase,
+    MotionModel, Sigma, SigmaOrigin,
 };
 use lidarfuse::timebase::GpsTime;
 
@@ -45,25 +45,21 @@ fn fixes(rate_hz: f64, seconds: f64, sigma: f64, source: u16, seed: u64) -> Vec<
                 500.0 * (1.0 - a.cos()) + sigma * rng.noise(),
                 sigma * rng.noise(),
             ];
-            Fix {
-                time: GpsTime::from_nanos(T0_NS + (t * 1e9) as i64),
-                time_base: TimeBase::Gps,
-                position: frame.to_geodetic(p),
-                quality: FixQuality::RtkFixed,
-                sigma: Sigma {
-                    east_m: sigma,
-                    north_m: sigma,
-                    up_m: 2.0 * sigma,
-                    origin: SigmaOrigin::Receiver,
-                },
-                dop: Default::default(),
-                reported: Default::default(),
-                satellites: None,
-                speed_mps: None,
-                course_deg: None,
+            let sigma = Sigma {
+                east_m: sigma,
+                north_m: sigma,
+                up_m: 2.0 * sigma,
+                origin: SigmaOrigin::Receiver,
+            };
+            let time = GpsTime::from_nanos(T0_NS + (t * 1e9) as i64);
+            Fix::new(
+                time,
+                frame.to_geodetic(p),
+                FixQuality::RtkFixed,
+                sigma,
                 source,
-                line: 0,
-            }
+                0,
+            )
         })
         .collect()
 }

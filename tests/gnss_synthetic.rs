@@ -4,7 +4,7 @@
 
 use lidarfuse::gnss::{
     estimate, CrsChoice, EnuFrame, EstimateOptions, Fix, FixQuality, FusionMode, Geodetic, Sigma,
-    SigmaOrigin, TimeBase,
+    SigmaOrigin,
 };
 use lidarfuse::timebase::GpsTime;
 
@@ -65,25 +65,14 @@ fn fix(
     quality: FixQuality,
     source: u16,
 ) -> Fix {
-    Fix {
-        time: GpsTime::from_nanos(T0_NS + (t_s * 1e9).round() as i64),
-        time_base: TimeBase::Gps,
-        position: frame.to_geodetic(enu),
-        quality,
-        sigma: Sigma {
-            east_m: sigma[0],
-            north_m: sigma[1],
-            up_m: sigma[2],
-            origin: SigmaOrigin::Receiver,
-        },
-        dop: Default::default(),
-        reported: Default::default(),
-        satellites: None,
-        speed_mps: None,
-        course_deg: None,
-        source,
-        line: 0,
-    }
+    let sigma = Sigma {
+        east_m: sigma[0],
+        north_m: sigma[1],
+        up_m: sigma[2],
+        origin: SigmaOrigin::Receiver,
+    };
+    let time = GpsTime::from_nanos(T0_NS + (t_s * 1e9).round() as i64);
+    Fix::new(time, frame.to_geodetic(enu), quality, sigma, source, 0)
 }
 
 /// RTK fixes at 1 Hz, 2 cm horizontal and 4 cm vertical noise, none during `dropout`.

@@ -22,35 +22,12 @@ pub fn car_trajectory(n: i64, path: impl Fn(f64) -> [f64; 3]) -> Trajectory {
 /// seconds, a phone (3 m, 6 m up; its error a slowly varying bias) throughout, both at 1 Hz
 /// and noise-free.
 pub fn rtk_then_phone(n: i64, rtk_s: i64) -> Trajectory {
-    let frame = EnuFrame::new(Geodetic {
-        lat_deg: 47.5,
-        lon_deg: 19.0,
-        height_m: 100.0,
-    });
-    let fix = |i: i64, quality, h_m: f64, source| Fix {
-        time: GpsTime::from_nanos(1_300_000_000_000_000_000 + i * 1_000_000_000),
-        time_base: gnss::TimeBase::Gps,
-        position: frame.to_geodetic([0.0, i as f64, 0.0]),
-        quality,
-        sigma: Sigma {
-            east_m: h_m,
-            north_m: h_m,
-            up_m: 2.0 * h_m,
-            origin: gnss::SigmaOrigin::Receiver,
-        },
-        dop: Default::default(),
-        reported: Default::default(),
-        satellites: None,
-        speed_mps: None,
-        course_deg: None,
-        source,
-        line: i as u64 + 1,
-    };
+    let north = |i: i64| [0.0, i as f64, 0.0];
     let rtk: Vec<Fix> = (0..rtk_s)
-        .map(|i| fix(i, FixQuality::RtkFixed, 0.01, 0))
+        .map(|i| fix(i, north(i), FixQuality::RtkFixed, [0.01, 0.02], 0))
         .collect();
     let phone: Vec<Fix> = (0..=n)
-        .map(|i| fix(i, FixQuality::Single, 3.0, 1))
+        .map(|i| fix(i, north(i), FixQuality::Single, [3.0, 6.0], 1))
         .collect();
     let opts = EstimateOptions {
         crs: CrsChoice::Enu,
@@ -66,31 +43,8 @@ fn trajectory_with(
     up_m: f64,
     motion: gnss::MotionModel,
 ) -> Trajectory {
-    let frame = EnuFrame::new(Geodetic {
-        lat_deg: 47.5,
-        lon_deg: 19.0,
-        height_m: 100.0,
-    });
     let fixes: Vec<Fix> = (0..=n)
-        .map(|i| Fix {
-            time: GpsTime::from_nanos(1_300_000_000_000_000_000 + i * 1_000_000_000),
-            time_base: gnss::TimeBase::Gps,
-            position: frame.to_geodetic(path(i as f64)),
-            quality: FixQuality::RtkFixed,
-            sigma: Sigma {
-                east_m: 0.01,
-                north_m: 0.01,
-                up_m,
-                origin: gnss::SigmaOrigin::Receiver,
-            },
-            dop: Default::default(),
-            reported: Default::default(),
-            satellites: None,
-            speed_mps: None,
-            course_deg: None,
-            source: 0,
-            line: 0,
-        })
+        .map(|i| fix(i, path(i as f64), FixQuality::RtkFixed, [0.01, up_m], 0))
         .collect();
     let opts = EstimateOptions {
         crs: CrsChoice::Enu,
@@ -98,6 +52,31 @@ fn trajectory_with(
         ..Default::default()
     };
     gnss::estimate(&[fixes], &opts).unwrap().0
+}
+
+/// A fix of `source` at second `i` of the test drives at `enu_m` (ENU metres about 47.5 N,
+/// 19 E), with horizontal and vertical sigmas `sigma_m` (metres).
+fn fix(i: i64, enu_m: [f64; 3], quality: FixQuality, sigma_m: [f64; 2], source: u16) -> Fix {
+    let frame = EnuFrame::new(Geodetic {
+        lat_deg: 47.5,
+        lon_deg: 19.0,
+        height_m: 100.0,
+    });
+    let sigma = Sigma {
+        east_m: sigma_m[0],
+        north_m: sigma_m[0],
+        up_m: sigma_m[1],
+        origin: gnss::SigmaOrigin::Receiver,
+    };
+    let time = GpsTime::from_nanos(1_300_000_000_000_000_000 + i * 1_000_000_000);
+    Fix::new(
+        time,
+        frame.to_geodetic(enu_m),
+        quality,
+        sigma,
+        source,
+        i as u64 + 1,
+    )
 }
 
 /// `n` values spread over magnitudes from 1 to 10^(`decades` - 1), both signs, from a seeded

@@ -216,6 +216,41 @@ pub struct Fix {
 }
 
 impl Fix {
+    /// A fix in GPS time with nothing reported beyond its position, quality and sigma (no
+    /// DOP, satellites or Doppler), of log `source` at its `line`: what a test or a generated
+    /// log starts from.
+    ///
+    /// ```
+    /// use lidarfuse_gnss::{Fix, FixQuality, Geodetic, Sigma, SigmaOrigin};
+    /// let here = Geodetic { lat_deg: 47.5, lon_deg: 19.0, height_m: 100.0 };
+    /// let sigma = Sigma { east_m: 0.01, north_m: 0.01, up_m: 0.02, origin: SigmaOrigin::Receiver };
+    /// let f = Fix::new(timebase::GpsTime::from_seconds(1_300_000_000), here, FixQuality::RtkFixed, sigma, 0, 1);
+    /// assert_eq!((f.satellites, f.speed_mps, f.line), (None, None, 1));
+    /// ```
+    pub fn new(
+        time: GpsTime,
+        position: Geodetic,
+        quality: FixQuality,
+        sigma: Sigma,
+        source: SourceId,
+        line: u64,
+    ) -> Fix {
+        Fix {
+            time,
+            time_base: TimeBase::Gps,
+            position,
+            quality,
+            sigma,
+            dop: Dop::default(),
+            reported: Reported::default(),
+            satellites: None,
+            speed_mps: None,
+            course_deg: None,
+            source,
+            line,
+        }
+    }
+
     /// The "metres" olp graded a fix by: the reported horizontal accuracy (a phone's figure), else
     /// PDOP times `uere_m` (olp used 0.5 m for its RTK receiver), else the horizontal sigma.
     pub fn olp_accuracy_m(&self, uere_m: f64) -> f64 {
