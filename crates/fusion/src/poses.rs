@@ -1033,6 +1033,7 @@ fn gnss_information(trajectory: &Trajectory) -> Vec<(gnss::Sample, Vector3<f64>)
         biased.push(biased[biased.len() - 1] + if var > 0.0 { b / var } else { 0.0 });
     }
     let times: Vec<i64> = knots.iter().map(|(s, _)| s.time.as_nanos()).collect();
+    let floors = [GNSS_FLOOR_M.0, GNSS_FLOOR_M.0, GNSS_FLOOR_M.1];
     knots
         .iter()
         .map(|(s, bias)| {
@@ -1040,7 +1041,6 @@ fn gnss_information(trajectory: &Trajectory) -> Vec<(gnss::Sample, Vector3<f64>)
             let a = times.partition_point(|&x| x < t - tau_ns);
             let b = times.partition_point(|&x| x <= t + tau_ns);
             let shared = (biased[b] - biased[a]).max(1.0);
-            let floors = [GNSS_FLOOR_M.0, GNSS_FLOOR_M.0, GNSS_FLOOR_M.1];
             let info = Vector3::from_fn(|axis, _| {
                 let (var, b) = (s.sigma_position_m[axis].powi(2), bias.sigma_m[axis].powi(2));
                 ((var - b).max(floors[axis].powi(2)) + b * shared).recip()

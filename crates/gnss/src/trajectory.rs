@@ -163,18 +163,17 @@ impl Trajectory {
     /// measurements counts it once per correlation time, not once per knot.
     ///
     /// ```
-    /// use lidarfuse_gnss::{estimate, Fix, FixQuality, Geodetic, Sigma, SigmaOrigin, TimeBase};
+    /// use lidarfuse_gnss::{estimate, Fix, FixQuality, Geodetic, Sigma, SigmaOrigin};
     /// use timebase::GpsTime;
     /// // Walking north at 1 m/s: RTK for the first 20 s, a phone (3 m) throughout 60 s.
-    /// let fix = |i: i64, quality, sigma_m: f64| Fix {
-    ///     time: GpsTime::from_nanos(1_300_000_000_000_000_000 + i * 1_000_000_000),
-    ///     time_base: TimeBase::Gps,
-    ///     position: Geodetic { lat_deg: 47.0 + i as f64 / 111_200.0, lon_deg: 19.0, height_m: 100.0 },
+    /// let fix = |i: i64, quality, sigma_m: f64| Fix::new(
+    ///     GpsTime::from_nanos(1_300_000_000_000_000_000 + i * 1_000_000_000),
+    ///     Geodetic { lat_deg: 47.0 + i as f64 / 111_200.0, lon_deg: 19.0, height_m: 100.0 },
     ///     quality,
-    ///     sigma: Sigma { east_m: sigma_m, north_m: sigma_m, up_m: 2.0 * sigma_m, origin: SigmaOrigin::Receiver },
-    ///     dop: Default::default(), reported: Default::default(), satellites: None,
-    ///     speed_mps: None, course_deg: None, source: 0, line: 1,
-    /// };
+    ///     Sigma { east_m: sigma_m, north_m: sigma_m, up_m: 2.0 * sigma_m, origin: SigmaOrigin::Receiver },
+    ///     0,
+    ///     1,
+    /// );
     /// let rtk: Vec<Fix> = (0..20).map(|i| fix(i, FixQuality::RtkFixed, 0.02)).collect();
     /// let phone: Vec<Fix> = (0..60).map(|i| fix(i, FixQuality::Single, 3.0)).collect();
     /// let (traj, _) = estimate(&[rtk, phone], &Default::default()).unwrap();

@@ -311,18 +311,16 @@ fn pose_samples(
         let f: Vec<&str> = line.split(',').collect();
         anyhow::ensure!(f.len() >= 7, "{}: too few columns", at());
         let num = |k: usize| f[k].parse::<f64>().with_context(at);
-        let t = GpsTime::from_nanos((num(0)? * 1e9).round() as i64);
-        let xyz = [num(1)?, num(2)?, num(3)?];
-        let origin = frame.to_enu(&crs.inverse(xyz)?);
-        // Grid north's true azimuth here: a metre up the grid's y axis, in ENU.
-        let north = frame.to_enu(&crs.inverse([xyz[0], xyz[1] + 1.0, xyz[2]])?);
-        let convergence = (north[0] - origin[0]).atan2(north[1] - origin[1]);
+        let t = gps_seconds(f[0]).with_context(at)?;
+        let g = crs.inverse([num(1)?, num(2)?, num(3)?])?;
+        // The grid heading turned to true north here (true = grid - convergence).
+        let (convergence, _) = crs.grid_at(&g)?;
         let rotation = sim::path::vehicle_rotation(
-            num(6)?.to_radians() + convergence,
+            num(6)?.to_radians() - convergence,
             num(5)?.to_radians(),
             num(4)?.to_radians(),
         );
-        out.push((t, origin, rotation));
+        out.push((t, frame.to_enu(&g), rotation));
     }
     Ok(out)
 }
@@ -337,14 +335,19 @@ fn csv_samples(
     for (i, line) in text.lines().enumerate().skip(1) {
         let f: Vec<&str> = line.split(',').collect();
         anyhow::ensure!(f.len() >= 5, "line {}: too few columns", i + 1);
-        let (s, ns) = f[0].split_once('.').unwrap_or((f[0], "0"));
-        let t = GpsTime::from_nanos(
-            s.parse::<i64>()? * 1_000_000_000 + format!("{ns:0<9}")[..9].parse::<i64>()?,
-        );
+        let t = gps_seconds(f[0])?;
         let xyz = [f[2].parse()?, f[3].parse()?, f[4].parse()?];
         out.push((t, frame.to_enu(&crs.inverse(xyz)?)));
     }
     Ok(out)
+}
+
+/// GPS seconds written with up to nine decimals (`1255113618.050041`), read exactly.
+fn gps_seconds(text: &str) -> anyhow::Result<GpsTime> {
+    let (s, ns) = text.split_once('.').unwrap_or((text, "0"));
+    Ok(GpsTime::from_nanos(
+        s.parse::<i64>()? * 1_000_000_000 + format!("{ns:0<9}")[..9].parse::<i64>()?,
+    ))
 }
 
 /// Samples of a `lidarfuse trajectory` GeoJSON: its Point features' UTC and position.
