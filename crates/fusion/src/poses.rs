@@ -56,9 +56,42 @@ const REGISTER_CUBE_M: f64 = 0.5;
 /// Sweeps decoded and prepared together.
 const BATCH: usize = 16;
 
-/// How many times the registration's own covariance the odometry's relative poses are
-/// trusted to: its points are not independent (the map is built from the sweeps before).
-const ODOMETRY_INFLATE: f64 = 4.0;
+/// How far the odometry's relative pose over one step is doubted, in multiples of its
+/// registration's own covariance: a share per step and a share per metre travelled.
+/// Consecutive sweeps are registered on one local map and share its error, so the odometry's
+/// error does not add up step by step: measured against the truth on three suite walks, its
+/// relative error from 0.1 to 32 m stays 0.4-1.2 mrad of tilt and 3-17 mm across the ground,
+/// while the per-step doubt it had (4 covariances a step) grows 17-fold over those 300 steps
+/// (error over its sigma 1.0-1.8 at one step, 0.12-0.19 at 300); it grows with the distance
+/// driven (a car at 18 m/s: 7 mm over 18 m, 53 mm over 177 m, as 2 covariances a metre do).
+/// A chain of poses cannot hold an error shared over a map's life exactly (that takes the
+/// map's error as a state of its own); a doubt by the metre keeps a car's drift through a
+/// dropout as measured, and the small share by the step keeps a slow walk's or a stop's
+/// many sweeps from counting as many independent registrations.
+const ODOMETRY_DOUBT: (f64, f64) = (0.25, 2.0);
+
+/// How far the odometry's relative pose over one step is doubted where an epoch is tested
+/// against the seconds before it (the gate, `crate::gate`), in registration covariances: at
+/// one step the relative error measured on five suite drives is 0.6-1.8 times this doubt's
+/// sigma, before the shared error cancels; with the doubt by the metre the gate took 29
+/// honest epochs of one walk as contradicted.
+const ODOMETRY_STEP_DOUBT: f64 = 4.0;
+
+/// Each registered sweep's own error, in its registration's covariances: half a step's doubt
+/// ([`ODOMETRY_STEP_DOUBT`], which carries both ends' errors). The chain follows the
+/// odometry from sweep to sweep and cannot smooth it out, so it is added to each pose's
+/// covariance, which the verdict's sigmas read.
+const ODOMETRY_OWN: f64 = ODOMETRY_STEP_DOUBT / 2.0;
+
+/// Which doubt of the odometry a chain's factors carry.
+#[derive(Clone, Copy, Debug, PartialEq)]
+enum Doubt {
+    /// By the step ([`ODOMETRY_STEP_DOUBT`]): an epoch tested against the seconds before it.
+    Step,
+    /// By the metre and a little by the step ([`ODOMETRY_DOUBT`]): the chain solved over the
+    /// drive.
+    Drive,
+}
 
 /// Doubt of the GNSS trajectory's motion from one sweep to the next (rotation radians,
 /// translation metres): the chain's fallback where a sweep is not registered.
@@ -538,21 +571,23 @@ impl Registered {
     /// The chain's factors with `trajectory`'s epochs, and those epochs that the odometry, the
     /// ground and the other epochs contradict (see [`crate::gate`]), in time order.
     pub fn check(&self, trajectory: &Trajectory) -> Checked {
-        let built = self.build(trajectory);
-        let contradicted = built.as_ref().map_or_else(Vec::new, |(problem, ..)| {
-            let gated = crate::gate::gate(problem);
-            problem
-                .gnss
-                .iter()
-                .enumerate()
-                .filter(|&(i, _)| gated.rejected[i])
-                .map(|(i, f)| Contradicted {
-                    time: f.time,
-                    forward_d2: gated.forward[i].d2,
-                    backward_d2: gated.backward[i].d2,
-                })
-                .collect()
-        });
+        let built = self.build(trajectory, Doubt::Drive);
+        let contradicted =
+            self.build(trajectory, Doubt::Step)
+                .map_or_else(Vec::new, |(problem, ..)| {
+                    let gated = crate::gate::gate(&problem);
+                    problem
+                        .gnss
+                        .iter()
+                        .enumerate()
+                        .filter(|&(i, _)| gated.rejected[i])
+                        .map(|(i, f)| Contradicted {
+                            time: f.time,
+                            forward_d2: gated.forward[i].d2,
+                            backward_d2: gated.backward[i].d2,
+                        })
+                        .collect()
+                });
         Checked {
             built,
             contradicted,
@@ -567,13 +602,15 @@ impl Registered {
     /// The chain solved with `trajectory` (one estimated again without the contradicted
     /// fixes).
     pub fn solve_with(self, trajectory: &Trajectory) -> Result<(PoseTrack, PoseReport)> {
-        let built = self.build(trajectory);
+        let built = self.build(trajectory, Doubt::Drive);
         self.chain.solve(built)
     }
 
-    /// The chain's factors with `trajectory`'s epochs, if it has two knots or more.
-    fn build(&self, trajectory: &Trajectory) -> Option<(Problem, u64, u64)> {
-        (self.chain.knots.len() >= 2).then(|| self.chain.problem(trajectory, self.lever_arm_m))
+    /// The chain's factors with `trajectory`'s epochs and the odometry doubted so, if it has
+    /// two knots or more.
+    fn build(&self, trajectory: &Trajectory, doubt: Doubt) -> Option<(Problem, u64, u64)> {
+        (self.chain.knots.len() >= 2)
+            .then(|| self.chain.problem(trajectory, self.lever_arm_m, doubt))
     }
 }
 
@@ -857,7 +894,12 @@ impl Chain {
 
     /// The chain's factors with `trajectory`'s epochs, and the steps held still and the
     /// sweeps without ground among them.
-    fn problem(&self, trajectory: &Trajectory, lever_arm_m: [f64; 3]) -> (Problem, u64, u64) {
+    fn problem(
+        &self,
+        trajectory: &Trajectory,
+        lever_arm_m: [f64; 3],
+        doubt: Doubt,
+    ) -> (Problem, u64, u64) {
         let boresight = &self.boresight;
         let n = self.knots.len();
         let (mut standing_steps, mut without_ground) = (0u64, 0u64);
@@ -917,7 +959,10 @@ impl Chain {
                     k,
                     (&ra, &pa),
                     (&rb, &pb),
-                    &(h / ODOMETRY_INFLATE),
+                    &match doubt {
+                        Doubt::Step => h / ODOMETRY_STEP_DOUBT,
+                        Doubt::Drive => odometry_information(h, (pb - pa).norm()),
+                    },
                 ));
             }
         }
@@ -1000,6 +1045,11 @@ impl Chain {
         }
         self.report.solve_seconds = t.elapsed().as_secs_f64();
         self.report.rounds = solution.rounds;
+        for (c, h) in solution.covariance.iter_mut().zip(&self.registered) {
+            if let Some(h) = h {
+                *c += own_covariance(h);
+            }
+        }
         let mut track = PoseTrack::new(
             &solution.knots,
             solution.covariance,
@@ -1048,6 +1098,29 @@ fn gnss_information(trajectory: &Trajectory) -> Vec<(gnss::Sample, Vector3<f64>)
             (*s, info)
         })
         .collect()
+}
+
+/// The information of the odometry's relative pose over a step of `step_m` metres whose
+/// registration had information `h` (over `[δθ, δp]`, 1/rad² and 1/m²): see
+/// [`ODOMETRY_DOUBT`].
+fn odometry_information(h: &Matrix6<f64>, step_m: f64) -> Matrix6<f64> {
+    h / (ODOMETRY_DOUBT.0 + ODOMETRY_DOUBT.1 * step_m)
+}
+
+/// A registered sweep's own error ([`ODOMETRY_OWN`]) from its registration's information `h`
+/// (over `[δθ, δp]`, CRS axes): its inverse where the scene pinned the pose, nothing in the
+/// directions it left weak (the GNSS holds those, and the chain's covariance has them).
+fn own_covariance(h: &Matrix6<f64>) -> Matrix6<f64> {
+    let eig = nalgebra::SymmetricEigen::new(*h);
+    let top = eig.eigenvalues.max();
+    let mut c = Matrix6::zeros();
+    for (i, &l) in eig.eigenvalues.iter().enumerate() {
+        if l > top * 1e-9 {
+            let v = eig.eigenvectors.column(i);
+            c += v * v.transpose() * (ODOMETRY_OWN / l);
+        }
+    }
+    c
 }
 
 #[cfg(test)]
@@ -1169,6 +1242,90 @@ mod tests {
             (0.4..1.5).contains(&(sum / one)) && naive > 20.0 * sum,
             "a minute of phone knots: {sum} 1/m², one knot's bias {one}, as independent {naive}"
         );
+    }
+
+    /// The odometry's doubt grows with the distance travelled, not with the sweeps: 60 m
+    /// between two GNSS fixes, walked in 600 steps of 0.1 m or driven in 60 of 1 m (each
+    /// registration 1 cm), leaves the middle as doubted as the steps' summed doubts say for a
+    /// chain pinned at both ends (a quarter of their sum: 270 and 135 registration
+    /// covariances), so the walk is doubted 1.4 times the drive; by the step alike it was 3.2.
+    #[test]
+    fn the_odometry_drifts_by_the_metre() {
+        let mid_sigma = |steps: usize, step_m: f64| {
+            let knots: Vec<Knot> = (0..=steps)
+                .map(|k| Knot {
+                    time: GpsTime::from_nanos(k as i64 * 100_000_000),
+                    rotation: Rotation3::identity(),
+                    origin_m: Vector3::new(0.0, k as f64 * step_m, 0.0),
+                })
+                .collect();
+            let h = Matrix6::from_diagonal(&Vector6::new(1e10, 1e10, 1e10, 1e4, 1e4, 1e4));
+            let info = odometry_information(&h, step_m);
+            let relative = (0..steps)
+                .map(|k| RelativeFactor {
+                    k,
+                    rotation: Rotation3::identity(),
+                    translation_m: Vector3::new(0.0, step_m, 0.0),
+                    info,
+                })
+                .collect();
+            let fix = |k: usize, w: f64| GnssFactor {
+                k,
+                w,
+                time: knots[k].time,
+                antenna_m: knots[k].origin_m + Vector3::new(0.0, w * step_m, 0.0),
+                info: Matrix3::identity() * 1e10,
+            };
+            let problem = Problem {
+                gnss: vec![fix(0, 0.0), fix(steps - 1, 1.0)],
+                relative,
+                gravity: vec![GravityFactor {
+                    k: 0,
+                    up_sensor: Vector3::z(),
+                    info: Matrix3::identity() * 1e10,
+                }],
+                heading: vec![HeadingFactor {
+                    k: 0,
+                    forward_sensor: Vector3::y(),
+                    heading_rad: 0.0,
+                    info: 1e10,
+                }],
+                knots,
+                ..Default::default()
+            };
+            let solution = estimator::solve(&problem).unwrap();
+            let c = solution.covariance[steps / 2];
+            let summed = steps as f64 * (ODOMETRY_DOUBT.0 + ODOMETRY_DOUBT.1 * step_m) * 1e-4;
+            for axis in [3, 4, 5] {
+                let ratio = c[(axis, axis)] / (summed / 4.0);
+                assert!(
+                    (ratio - 1.0).abs() < 0.02,
+                    "{steps} steps, axis {axis}: {ratio}"
+                );
+            }
+            c[(4, 4)].sqrt()
+        };
+        let (walked, driven) = (mid_sigma(600, 0.1), mid_sigma(60, 1.0));
+        assert!(
+            (walked / driven - 2f64.sqrt()).abs() < 0.03,
+            "walked {walked} m, driven {driven} m"
+        );
+    }
+
+    /// A sweep's own error is its registration's covariance taken [`ODOMETRY_OWN`] times where
+    /// the scene pinned it, and nothing along a corridor it left free (the chain's covariance
+    /// carries that direction).
+    #[test]
+    fn a_sweeps_own_error_leaves_its_weak_direction_to_the_chain() {
+        let along = Vector6::new(0.0, 0.0, 0.0, 0.6, 0.8, 0.0);
+        let h = Matrix6::from_diagonal(&Vector6::new(4e6, 4e6, 1e6, 1e4, 1e4, 2.5e3))
+            - along * along.transpose() * 1e4;
+        let c = own_covariance(&h);
+        assert!((c * along).norm() < 1e-12, "{c}");
+        let across = Vector6::new(0.0, 0.0, 0.0, -0.8, 0.6, 0.0);
+        assert!(((across.transpose() * c * across)[0] - ODOMETRY_OWN * 1e-4).abs() < 1e-12);
+        assert!((c[(5, 5)] - ODOMETRY_OWN / 2.5e3).abs() < 1e-12);
+        assert!((c[(2, 2)] - ODOMETRY_OWN * 1e-6).abs() < 1e-15);
     }
 
     /// A registration that leaves one translation free along `axis` (CRS axes), as a corridor
