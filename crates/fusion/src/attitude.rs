@@ -85,11 +85,14 @@ impl TrackAttitude {
             .iter()
             .map(|x| epoch_times.partition_point(|&t| t <= x.time.as_nanos()))
             .collect();
-        // Horizontal travel from the start, metres.
+        // Horizontal travel from the start, metres; none between samples the trajectory
+        // calls stationary. Over an hour's stand, a fixed solution's wander (a centimetre or
+        // two, correlated over seconds) summed sample by sample to metres of travel: windows
+        // of pure wander, whose lines pointed anywhere.
         let mut s = Vec::with_capacity(samples.len());
         let mut acc = 0.0;
         for (i, x) in samples.iter().enumerate() {
-            if i > 0 {
+            if i > 0 && !(x.stationary && samples[i - 1].stationary) {
                 let p = samples[i - 1].position_m;
                 acc += (x.position_m[0] - p[0]).hypot(x.position_m[1] - p[1]);
             }
@@ -381,6 +384,59 @@ mod tests {
                 );
             }
         }
+    }
+
+    /// A 20 m walk north on a float solution (5 cm) and then an hour standing on a fixed one
+    /// (1 cm), the fixes wandering by a centimetre and a half over 15 s (seeded): through the
+    /// stand the heading stays the way in. With the stand's wander counted as travel, the
+    /// window's half after an instant was a line of wander alone, taken for the vehicle's side
+    /// of a kink: the heading pointed anywhere, 73 degrees off here (on an hour-long simulated
+    /// drive it was the chain's seed, and its Gauss-Newton diverged).
+    #[test]
+    fn a_long_stand_keeps_the_heading_of_the_way_in() {
+        use gnss::FixQuality;
+        // Seeded uniform draws in [-0.5, 0.5).
+        let mut state = 0x2545_F491_4F6C_DD1Du64;
+        let mut draw = move || {
+            state ^= state << 13;
+            state ^= state >> 7;
+            state ^= state << 17;
+            (state >> 11) as f64 / (1u64 << 53) as f64 - 0.5
+        };
+        // The stand's fix error: white 5 mm and a bias of 1.5 cm correlated over 15 s, as
+        // a receiver's multipath leaves it.
+        let (mut bias, keep) = ([0.0f64; 3], (-1.0f64 / 15.0).exp());
+        let fixes: Vec<gnss::Fix> = (0..=3620)
+            .map(|i| {
+                if i <= 20 {
+                    let p = [0.0, i as f64, 0.0];
+                    crate::test_util::fix(i, p, FixQuality::RtkFloat, [0.05, 0.1], 0)
+                } else {
+                    for b in &mut bias {
+                        *b = keep * *b + (1.0 - keep * keep).sqrt() * 0.052 * draw();
+                    }
+                    let p = [
+                        bias[0] + 0.017 * draw(),
+                        20.0 + bias[1] + 0.017 * draw(),
+                        bias[2] + 0.017 * draw(),
+                    ];
+                    crate::test_util::fix(i, p, FixQuality::RtkFixed, [0.01, 0.02], 0)
+                }
+            })
+            .collect();
+        let opts = gnss::EstimateOptions {
+            crs: gnss::CrsChoice::Enu,
+            ..Default::default()
+        };
+        let traj = gnss::estimate(&[fixes], &opts).unwrap().0;
+        let att = TrackAttitude::new(&traj, &ChordOptions::default());
+        let worst = (0..360)
+            .map(|k| {
+                let t = 30.0 + 10.0 * k as f64;
+                (crate::pose::wrap_rad(at(&att, t).0).abs().to_degrees(), t)
+            })
+            .fold((0.0, 0.0), |a, b| if b.0 > a.0 { b } else { a });
+        assert!(worst.0 < 1.0, "{worst:?}");
     }
 
     /// The pitch's doubt follows its chord: on the move, the track's vertical doubt over 10 m

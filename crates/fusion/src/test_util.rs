@@ -56,7 +56,7 @@ fn trajectory_with(
 
 /// A fix of `source` at second `i` of the test drives at `enu_m` (ENU metres about 47.5 N,
 /// 19 E), with horizontal and vertical sigmas `sigma_m` (metres).
-fn fix(i: i64, enu_m: [f64; 3], quality: FixQuality, sigma_m: [f64; 2], source: u16) -> Fix {
+pub fn fix(i: i64, enu_m: [f64; 3], quality: FixQuality, sigma_m: [f64; 2], source: u16) -> Fix {
     let frame = EnuFrame::new(Geodetic {
         lat_deg: 47.5,
         lon_deg: 19.0,
