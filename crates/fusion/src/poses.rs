@@ -212,6 +212,11 @@ impl Axis {
         Axis::Yaw,
     ];
 
+    /// Its bit in a sweep's mask of weak axes.
+    fn bit(self) -> u8 {
+        1 << self as u8
+    }
+
     /// Its name in `report.json` and on the summary line.
     pub fn name(self) -> &'static str {
         ["along", "across", "up", "roll", "pitch", "yaw"][self as usize]
@@ -736,11 +741,16 @@ impl Chain {
         // The predicted pose: from the last sweep's odometry pose, the trajectory's motion
         // (GNSS translation, the ground's roll and pitch) with the odometry's own turn rate
         // about the sensor's z carried on (the track's heading lags where a turn tightens);
-        // at the start and after a gap, the trajectory's motion alone.
+        // at the start, after a gap, and where the last sweep's scene left its yaw weak, the
+        // trajectory's motion alone. A weak yaw is held at the prediction, so a rate carried
+        // through ground-only sweeps carried itself: the odometry spun on at whatever rate
+        // it had (27-48 degrees RMS per 10 s on the suite's fields; 2-4 with the track's).
         let (predicted, rate) = match (self.knots.last(), self.odometry.last(), dt) {
             (Some(last), Some(odo), Some(dt)) => {
                 let mut rate = Rate::between(&(last.rotation, last.origin_m), &seed, dt);
-                if dt <= MAX_STEP_S && self.registered.last().is_some_and(Option::is_some) {
+                let yaw_pinned =
+                    matches!(self.weak_axes.last(), Some(Some(m)) if m & Axis::Yaw.bit() == 0);
+                if dt <= MAX_STEP_S && yaw_pinned {
                     rate.turn.z = self.rate.turn.z;
                 }
                 (rate.advance(odo, dt), rate)
@@ -1179,6 +1189,7 @@ mod tests {
         });
         chain.odometry.push(last);
         chain.registered.push(Some(Matrix6::identity()));
+        chain.weak_axes.push(Some(0));
         // The last step's rate: at its middle, 0.05 s before this step's.
         chain.rate.turn.z = w_mid + accel * (before - 0.05);
         let seed = Pose {
@@ -1209,6 +1220,62 @@ mod tests {
         assert!(
             twice < 0.7 * once && once > 1e-4,
             "heading off by {once} rad deskewed once, {twice} rad twice"
+        );
+    }
+
+    /// A sweep of ground alone after another: the scene cannot pin its yaw, which is held at
+    /// the prediction, so the prediction turns as the trajectory does (here not at all), not
+    /// at the rate the last step's odometry had (0.5 rad/s, itself held): carried on, that
+    /// rate turned this sweep by 0.05 rad and every later one alike.
+    #[test]
+    fn ground_alone_turns_as_the_track_does() {
+        let t0 = 1_300_000_000_000_000_000i64;
+        let mut ground = Vec::new();
+        for i in 0..160 {
+            for j in 0..160 {
+                let (x, y) = (-20.0 + 0.25 * i as f64, -20.0 + 0.25 * j as f64);
+                if x.hypot(y) > 3.0 {
+                    ground.push(Vector3::new(x, y, -1.5));
+                }
+            }
+        }
+        let mut chain = Chain::new([0.0; 3], Rotation3::identity());
+        chain.map.insert(&ground, [0.0; 3]);
+        let last = (Rotation3::identity(), Vector3::zeros());
+        chain.knots.push(Knot {
+            time: GpsTime::from_nanos(t0 - 100_000_000),
+            rotation: last.0,
+            origin_m: last.1,
+        });
+        chain.odometry.push(last);
+        chain.registered.push(Some(Matrix6::identity()));
+        chain.weak_axes.push(Some(
+            Axis::Yaw.bit() | Axis::Along.bit() | Axis::Across.bit(),
+        ));
+        chain.rate.turn.z = 0.5;
+        let points: Vec<(Vector3<f64>, f64)> = ground
+            .iter()
+            .step_by(2)
+            .map(|&q| (q, (q.x.atan2(q.y) / std::f64::consts::TAU) * 0.1))
+            .collect();
+        chain.push(Prepared {
+            sweep: 1,
+            mid: GpsTime::from_nanos(t0),
+            seed: Pose {
+                origin_m: [0.0; 3],
+                sensor_to_crs: Matrix3::identity(),
+            },
+            tilt: None,
+            pitch_doubt: (0.01, 1.0),
+            registered: points.len(),
+            points,
+            seed_sigma_m: 0.02,
+        });
+        assert_eq!(chain.report.registered, 1);
+        let yaw = crate::estimator::log(&chain.odometry[1].0).z;
+        assert!(
+            yaw.abs() < 0.005,
+            "the ground-only sweep turned by {yaw} rad"
         );
     }
 
