@@ -9,9 +9,9 @@
 //!
 //! Records wait in a spill on disk grouped by 32.768 m cube (module `spill`) until the last one is
 //! in; the octree is then built a part at a time (at most 4 million points: a spill cube that
-//! holds more is read once per part of it), in Morton order, while a second thread compresses
-//! the finished nodes on every core. Memory is one part and the compression in flight, not
-//! the cloud.
+//! holds more has its records spilled again by cube an eighth of the side, and so on, each
+//! read once), in Morton order, while a second thread compresses the finished nodes on every
+//! core. Memory is one part and the compression in flight, not the cloud.
 //!
 //! [`crate::writer::LasWriter`] writes COPC for a name ending in `.copc.laz`:
 //!
@@ -155,7 +155,7 @@ pub(crate) fn write(
     let tree = Octree::around(min, max, CELL_SHIFT, limits.max_leaf);
     // A part is never smaller than a leaf: the nodes above a part must all be split.
     let budget = limits.part_points.max(limits.max_leaf as u64);
-    let parts = parts(&tree, cells, budget)?;
+    let parts = parts(&tree, cells, budget);
     file.seek(SeekFrom::Start(points_at))?;
     let (tx, rx) = mpsc::sync_channel::<Vec<Node>>(1);
     let compress = |file: File| -> io::Result<(File, Vec<(NodeKey, u64)>)> {
@@ -177,7 +177,7 @@ pub(crate) fn write(
     };
     let (placed, compressed) = std::thread::scope(|s| {
         let worker = s.spawn(move || compress(file));
-        let placed = place(&tree, cells, &parts, tx);
+        let placed = place(&tree, cells, parts, budget, tx);
         (
             placed,
             worker.join().expect("the compressor does not panic"),
@@ -267,18 +267,19 @@ fn bad(m: &str) -> io::Error {
     io::Error::new(io::ErrorKind::InvalidData, format!("COPC: {m}"))
 }
 
-/// One part of the octree built at once: a node and the spill cells it holds or lies in.
+/// One part of the octree built at once: a node and the groups of records it holds, in one
+/// spill (0: the spill by cell; `k`: the `k`-th spill of an over-full cell's records by finer
+/// node, [`refine`]).
 struct Part {
     depth: u32,
+    source: usize,
     cells: Vec<Cell>,
-    /// The node's id, when it is smaller than its one cell (only its records are read).
-    within: Option<u64>,
 }
 
 /// Splits the cube into parts of at most `budget` points, in Morton order: a node with more
-/// is split, down to the depth of the spill cells, and a cell with more is counted by
-/// finer node and split further (each part of it reads the cell again).
-fn parts(tree: &Octree, cells: &Cells, budget: u64) -> io::Result<Vec<Part>> {
+/// is split, down to the depth of the spill cells. A cell with more is one part here, which
+/// [`refine`] splits as it comes to be placed.
+fn parts(tree: &Octree, cells: &Cells, budget: u64) -> Vec<Part> {
     let cell_depth = (tree.bits - CELL_SHIFT).min(tree.max_depth);
     let mut by_node: Vec<(u64, Cell, u64)> = (cells.counts.iter())
         .map(|(c, &n)| {
@@ -288,49 +289,71 @@ fn parts(tree: &Octree, cells: &Cells, budget: u64) -> io::Result<Vec<Part>> {
         })
         .collect();
     by_node.sort_unstable();
-    let mut coarse = Vec::new();
-    split(&by_node, 0, cell_depth, budget, false, &mut coarse);
-    let fine = (cell_depth + 3).min(tree.max_depth);
-    let mut out = Vec::with_capacity(coarse.len());
-    for part in coarse {
-        let total = part.cells.first().map_or(0, |c| cells.counts[c]);
-        if part.cells.len() > 1 || total <= budget || fine == cell_depth {
-            out.push(part);
-            continue;
-        }
-        // The cell's nodes at the finer depth (512 of them at most), counted in place.
-        let cell = part.cells[0];
-        let below = 3 * (fine - cell_depth);
-        let mut counts = vec![0u64; 1 << below];
-        let mut base = 0;
-        cells.read_where(
-            cell,
-            |rec| {
-                let id = tree.node_id(tree.key(tree.steps(rec)), fine);
-                base = id >> below << below;
-                counts[(id - base) as usize] += 1;
-                false
-            },
-            &mut Vec::new(),
-        )?;
-        let by_fine: Vec<(u64, Cell, u64)> = (counts.iter().enumerate())
-            .filter(|(_, &n)| n > 0)
-            .map(|(i, &n)| (base | i as u64, cell, n))
-            .collect();
-        split(&by_fine, cell_depth, fine, budget, true, &mut out);
-    }
-    Ok(out)
+    let mut out = Vec::new();
+    split(&by_node, 0, cell_depth, budget, 0, &mut out);
+    out
 }
 
-/// Parts of at most `budget` points from `cells` (node ids at depth `last`, their cells and
-/// points, in Morton order) in the node at `depth`; `within` parts read only their node's
-/// records of their cell.
+/// `part` as it is if it holds at most `budget` points or is as deep as the tree goes; else
+/// (one group of records over the budget) its records spilled again by node three levels
+/// down (into `finer`), read once, and the parts of those, refined in turn. Reading an
+/// over-full cell once per part of it instead made the work grow with the square of the
+/// points in one place: an hour standing put 400 million points in a few cells.
+fn refine(
+    tree: &Octree,
+    cells: &Cells,
+    finer: &mut Vec<Cells>,
+    part: Part,
+    budget: u64,
+    out: &mut Vec<Part>,
+) -> io::Result<()> {
+    let deeper = (part.depth + 3).min(tree.max_depth);
+    let src = if part.source == 0 {
+        cells
+    } else {
+        &finer[part.source - 1]
+    };
+    let total: u64 = part.cells.iter().map(|c| src.counts[c]).sum();
+    if total <= budget || part.cells.len() != 1 || deeper == part.depth {
+        out.push(part);
+        return Ok(());
+    }
+    let key = |rec: &[u8]| -> Cell {
+        let node = tree.node(tree.steps(rec), deeper);
+        node.xyz.map(|v| v as i32)
+    };
+    let mut spill = spill::Spill::create(&src.dir)?;
+    let mut ids: rustc_hash::FxHashMap<Cell, u64> = Default::default();
+    src.for_each_block(part.cells[0], |records| {
+        for rec in records.chunks_exact(RECORD_LEN) {
+            ids.entry(key(rec))
+                .or_insert_with(|| tree.node_id(tree.key(tree.steps(rec)), deeper));
+        }
+        spill.write_keyed(records, key)
+    })?;
+    let spilled = spill.finish()?;
+    let mut by_node: Vec<(u64, Cell, u64)> = (spilled.counts.iter())
+        .map(|(c, &n)| (ids[c], *c, n))
+        .collect();
+    by_node.sort_unstable();
+    finer.push(spilled);
+    let k = finer.len();
+    let mut parts = Vec::new();
+    split(&by_node, part.depth, deeper, budget, k, &mut parts);
+    for p in parts {
+        refine(tree, cells, finer, p, budget, out)?;
+    }
+    Ok(())
+}
+
+/// Parts of at most `budget` points from `cells` (node ids at depth `last`, their groups in
+/// spill `source` and points, in Morton order) in the node at `depth`.
 fn split(
     cells: &[(u64, Cell, u64)],
     depth: u32,
     last: u32,
     budget: u64,
-    within: bool,
+    source: usize,
     out: &mut Vec<Part>,
 ) {
     if cells.is_empty() {
@@ -342,8 +365,8 @@ fn split(
         in_part.dedup();
         out.push(Part {
             depth,
+            source,
             cells: in_part,
-            within: within.then(|| cells[0].0 >> (3 * (last - depth))),
         });
         return;
     }
@@ -352,17 +375,19 @@ fn split(
     while a < cells.len() {
         let id = child(cells[a].0);
         let b = a + cells[a..].partition_point(|c| child(c.0) == id);
-        split(&cells[a..b], depth + 1, last, budget, within, out);
+        split(&cells[a..b], depth + 1, last, budget, source, out);
         a = b;
     }
 }
 
-/// Feeds every part, sorted, through the placer; finished nodes go to `tx` in batches. Gives
+/// Feeds every part, refined to `budget` ([`refine`]) and sorted, through the placer; finished
+/// nodes go to `tx` in batches. Gives
 /// the GPS time span (adjusted standard seconds) and the points at each depth.
 fn place(
     tree: &Octree,
     cells: &Cells,
-    parts: &[Part],
+    parts: Vec<Part>,
+    budget: u64,
     tx: mpsc::SyncSender<Vec<Node>>,
 ) -> io::Result<((f64, f64), Vec<u64>)> {
     let mut batch = Vec::new();
@@ -383,46 +408,51 @@ fn place(
     let mut order: Vec<(u64, u32)> = Vec::new();
     let mut leaves = Vec::new();
     let mut gathered = Vec::with_capacity(GATHER * RECORD_LEN);
-    for part in parts {
-        records.clear();
-        for &c in &part.cells {
-            match part.within {
-                None => cells.read(c, &mut records)?,
-                Some(id) => cells.read_where(
-                    c,
-                    |r| tree.node_id(tree.key(tree.steps(r)), part.depth) == id,
-                    &mut records,
-                )?,
+    let (mut finer, mut fine_parts) = (Vec::new(), Vec::new());
+    for coarse in parts {
+        // An over-full cell's finer spills are made as it comes and dropped once it is
+        // placed: the disk holds the spill and one cell's copy at most.
+        finer.clear();
+        fine_parts.clear();
+        refine(tree, cells, &mut finer, coarse, budget, &mut fine_parts)?;
+        for part in &fine_parts {
+            records.clear();
+            let source = match part.source {
+                0 => cells,
+                k => &finer[k - 1],
+            };
+            for &c in &part.cells {
+                source.read(c, &mut records)?;
             }
-        }
-        let n = records.len() / RECORD_LEN;
-        let rec = |i: u32| &records[i as usize * RECORD_LEN..(i as usize + 1) * RECORD_LEN];
-        order.clear();
-        order.par_extend(
-            (0..n as u32)
-                .into_par_iter()
-                .map(|i| (tree.key(tree.steps(rec(i))), i)),
-        );
-        // Equal keys are in one spill cell, which keeps the order records came in: the
-        // index breaks their ties the same whatever the parts.
-        order.par_sort_unstable();
-        tree.leaf_depths(&order, part.depth, &mut leaves);
-        // The records in sorted order are scattered over the part: gathered a run at a time
-        // in a loop of independent loads (the memory's misses overlap; in the placer's
-        // loop each one stalled it, half of its time).
-        for (run, leaves) in order.chunks(GATHER).zip(leaves.chunks(GATHER)) {
-            gathered.clear();
-            for &(_, i) in run {
-                gathered.extend_from_slice(rec(i));
-            }
-            for ((&(key, _), &leaf), r) in run
-                .iter()
-                .zip(leaves)
-                .zip(gathered.chunks_exact(RECORD_LEN))
-            {
-                let t = f64::from_le_bytes(r[22..30].try_into().expect("8 bytes"));
-                gps = (gps.0.min(t), gps.1.max(t));
-                placer.push(r, key, u32::from(leaf));
+            let n = records.len() / RECORD_LEN;
+            let rec = |i: u32| &records[i as usize * RECORD_LEN..(i as usize + 1) * RECORD_LEN];
+            order.clear();
+            order.par_extend(
+                (0..n as u32)
+                    .into_par_iter()
+                    .map(|i| (tree.key(tree.steps(rec(i))), i)),
+            );
+            // Equal keys are in one spill group, which keeps the order records came in: the
+            // index breaks their ties the same whatever the parts.
+            order.par_sort_unstable();
+            tree.leaf_depths(&order, part.depth, &mut leaves);
+            // The records in sorted order are scattered over the part: gathered a run at a
+            // time in a loop of independent loads (the memory's misses overlap; in the
+            // placer's loop each one stalled it, half of its time).
+            for (run, leaves) in order.chunks(GATHER).zip(leaves.chunks(GATHER)) {
+                gathered.clear();
+                for &(_, i) in run {
+                    gathered.extend_from_slice(rec(i));
+                }
+                for ((&(key, _), &leaf), r) in run
+                    .iter()
+                    .zip(leaves)
+                    .zip(gathered.chunks_exact(RECORD_LEN))
+                {
+                    let t = f64::from_le_bytes(r[22..30].try_into().expect("8 bytes"));
+                    gps = (gps.0.min(t), gps.1.max(t));
+                    placer.push(r, key, u32::from(leaf));
+                }
             }
         }
     }
@@ -503,6 +533,62 @@ mod tests {
             w.write(p).unwrap();
         }
         w.finish().unwrap()
+    }
+
+    /// A cell of 20 000 records, half of them in one 0.5 m cube, parted with a budget of
+    /// 1 000: its records are spilled again by finer node, the over-full of those again, and
+    /// every part holds at most the budget, each record in exactly one part.
+    #[test]
+    fn an_overfull_cell_is_spilled_again_until_its_parts_fit() {
+        let dir = tempfile::tempdir().unwrap();
+        let mut spill = spill::Spill::create(dir.path()).unwrap();
+        let mut x: u64 = 0x9E37_79B9_7F4A_7C15;
+        let mut next = move |range: i32| {
+            x ^= x << 13;
+            x ^= x >> 7;
+            x ^= x << 17;
+            (x % range as u64) as i32
+        };
+        let mut records = Vec::new();
+        for i in 0..20_000 {
+            let side = if i % 2 == 0 { 500 } else { 32_768 };
+            let mut rec = [0u8; RECORD_LEN];
+            for axis in 0..3 {
+                rec[4 * axis..4 * axis + 4].copy_from_slice(&next(side).to_le_bytes());
+            }
+            records.extend_from_slice(&rec);
+        }
+        spill.write(&records).unwrap();
+        let cells = spill.finish().unwrap();
+        let tree = Octree::around([0; 3], [32_767; 3], CELL_SHIFT, 100);
+        let budget = 1_000;
+        let coarse = parts(&tree, &cells, budget);
+        assert_eq!(coarse.len(), 1);
+        let (mut finer, mut parts) = (Vec::new(), Vec::new());
+        for c in coarse {
+            refine(&tree, &cells, &mut finer, c, budget, &mut parts).unwrap();
+        }
+        assert!(finer.len() >= 2, "{} finer spills", finer.len());
+        let mut total = 0;
+        for p in &parts {
+            let source = if p.source == 0 {
+                &cells
+            } else {
+                &finer[p.source - 1]
+            };
+            let n: u64 = p.cells.iter().map(|c| source.counts[c]).sum();
+            assert!(
+                n <= budget || p.depth == tree.max_depth,
+                "{n} at depth {}",
+                p.depth
+            );
+            total += n;
+        }
+        assert_eq!(total, 20_000);
+        assert!(
+            parts.iter().any(|p| p.depth >= 6),
+            "no part two refinements deep"
+        );
     }
 
     /// No point and one point: valid files, read back by the las crate with their counts.

@@ -7,7 +7,7 @@
 use std::fs::{File, OpenOptions};
 use std::io;
 use std::os::unix::fs::FileExt;
-use std::path::Path;
+use std::path::{Path, PathBuf};
 
 use rustc_hash::FxHashMap;
 
@@ -64,6 +64,8 @@ fn padded(records: usize) -> usize {
 
 /// Records on disk by cell.
 pub(crate) struct Spill {
+    /// The directory the file is in (a spill of a cell's records by finer cube goes beside).
+    dir: PathBuf,
     direct: Option<File>,
     plain: File,
     /// Where the next block goes.
@@ -87,6 +89,7 @@ impl Spill {
         // Unnamed from here on: the open handles keep it until the spill is dropped.
         drop(path);
         Ok(Spill {
+            dir: dir.to_path_buf(),
             direct,
             plain,
             end: 0,
@@ -97,12 +100,21 @@ impl Spill {
         })
     }
 
-    /// Appends whole records.
+    /// Appends whole records, each to its cell ([`cell_of`]).
     pub(crate) fn write(&mut self, records: &[u8]) -> io::Result<()> {
+        self.write_keyed(records, cell_of)
+    }
+
+    /// Appends whole records, each to the group `key` gives it.
+    pub(crate) fn write_keyed(
+        &mut self,
+        records: &[u8],
+        key: impl Fn(&[u8]) -> Cell,
+    ) -> io::Result<()> {
         self.tick += 1;
         let mut last: Option<(Cell, usize)> = None;
         for rec in records.chunks_exact(RECORD_LEN) {
-            let cell = cell_of(rec);
+            let cell = key(rec);
             let slot = match last {
                 Some((c, s)) if c == cell => s,
                 _ => {
@@ -186,6 +198,7 @@ impl Spill {
             .map(|(c, b)| (*c, b.iter().map(|&(_, n)| n as u64).sum()))
             .collect();
         Ok(Cells {
+            dir: self.dir,
             direct: self.direct,
             plain: self.plain,
             blocks: self.blocks,
@@ -196,6 +209,7 @@ impl Spill {
 
 /// The spilled records, read back a cell at a time.
 pub(crate) struct Cells {
+    pub(crate) dir: PathBuf,
     direct: Option<File>,
     plain: File,
     blocks: FxHashMap<Cell, Vec<(u64, usize)>>,
@@ -206,16 +220,17 @@ pub(crate) struct Cells {
 impl Cells {
     /// Appends the records of `cell` to `out` (in the order they came).
     pub(crate) fn read(&self, cell: Cell, out: &mut Vec<u8>) -> io::Result<()> {
-        self.read_where(cell, |_| true, out)
+        self.for_each_block(cell, |records| {
+            out.extend_from_slice(records);
+            Ok(())
+        })
     }
 
-    /// Appends the records of `cell` for which `keep` holds to `out` (in the order they
-    /// came), a block at a time.
-    pub(crate) fn read_where(
+    /// Hands the records of `cell` to `f` a block at a time (in the order they came).
+    pub(crate) fn for_each_block(
         &self,
         cell: Cell,
-        mut keep: impl FnMut(&[u8]) -> bool,
-        out: &mut Vec<u8>,
+        mut f: impl FnMut(&[u8]) -> io::Result<()>,
     ) -> io::Result<()> {
         let mut b = Block::new();
         for &(at, records) in self.blocks.get(&cell).into_iter().flatten() {
@@ -225,11 +240,7 @@ impl Cells {
                 Some(f) => f.read_exact_at(buf, at)?,
                 None => self.plain.read_exact_at(buf, at)?,
             }
-            for rec in buf[..records * RECORD_LEN].chunks_exact(RECORD_LEN) {
-                if keep(rec) {
-                    out.extend_from_slice(rec);
-                }
-            }
+            f(&buf[..records * RECORD_LEN])?;
         }
         Ok(())
     }
