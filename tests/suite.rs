@@ -97,7 +97,8 @@ fn scored(sim: &Path, cloud: &Path) -> serde_json::Value {
     scored_with(sim, cloud, &[])
 }
 
-/// The list names every scenario once, each with the flags for `process` and a description.
+/// The list names every scenario once, each with the flags for `process` and a description;
+/// `--long` lists the hour-long drives instead.
 #[test]
 fn scenarios_are_listed_with_their_flags() {
     let out = lidarfuse(&["simulate", "--list-scenarios"]);
@@ -112,6 +113,14 @@ fn scenarios_are_listed_with_their_flags() {
     assert_eq!(phone[3], "phone.csv");
     let yawed = rows.iter().find(|r| r[0] == "trees-yawed-sensor").unwrap();
     assert!(yawed[1].contains("--boresight 0,0,90"), "{yawed:?}");
+    // The hour-long drives are listed on their own, not among the suite's.
+    let long = lidarfuse(&["simulate", "--list-scenarios", "--long"]);
+    assert!(long.status.success(), "{}", text(&long.stderr));
+    let names: Vec<String> = (text(&long.stdout).lines())
+        .map(|l| l.split('\t').next().unwrap_or("").to_string())
+        .collect();
+    assert_eq!(names, ["hour-cart-block", "hour-car-block"]);
+    assert!(rows.iter().all(|r| !r[0].starts_with("hour-")));
     let bad = lidarfuse(&["simulate", "--scenario", "nowhere", "-o", "/nonexistent"]);
     assert_eq!(bad.status.code(), Some(1));
     assert!(text(&bad.stderr).contains("no scenario 'nowhere'"));

@@ -340,6 +340,10 @@ pub struct SimulateArgs {
     /// speeds and mounts no constant was chosen on).
     #[arg(long, requires = "list_scenarios")]
     pub held_out: bool,
+    /// With --list-scenarios: list the hour-long drives instead (laps of a block at a cart's
+    /// and a car's speed, for the speed and memory of long jobs).
+    #[arg(long, requires = "list_scenarios", conflicts_with = "held_out")]
+    pub long: bool,
     /// Scene file (JSON: origin and primitives) instead of the built-in campus.
     #[arg(long, value_name = "JSON")]
     pub scene: Option<PathBuf>,

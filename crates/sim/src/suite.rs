@@ -723,6 +723,73 @@ fn stop(duration_s: f64) -> Segment {
     Segment::Stop { duration_s }
 }
 
+/// Drives of an hour, for the speed and memory of a long job rather than accuracy: laps of a
+/// block at the suite's cart and car speeds, with a float stretch and a dropout every twenty
+/// minutes or so, the scene laid out from one lap (each lap drives the same streets again).
+/// Not in the accuracy suite (each is an hour of capture, 3.6 GB); `scripts/speed-ab` and
+/// BENCHMARKS.md run them through `simulate --scenario NAME`.
+///
+/// ```
+/// let long = lidarfuse_sim::suite::long_drives();
+/// assert!(long.iter().all(|d| d.path.duration_s == Some(3600.0)));
+/// ```
+pub fn long_drives() -> Vec<Scenario> {
+    const HOUR_S: f64 = 3600.0;
+    // A start standing, then `lap` again and again for the hour.
+    let looped = |lap: Vec<Segment>, shape: fn(Vec<Segment>) -> PathFile| {
+        let one = shape(lap.clone());
+        let lap_s = Path::new(one.clone()).map_or(60.0, |p| p.duration_s());
+        let mut segments = vec![stop(6.0)];
+        for _ in 0..(HOUR_S / lap_s).ceil() as usize {
+            segments.extend(lap.iter().cloned());
+        }
+        let path = PathFile {
+            duration_s: Some(HOUR_S),
+            ..shape(segments)
+        };
+        (one, path)
+    };
+    let rtk = rtk(
+        &[[1200.0, 1230.0], [2400.0, 2440.0]],
+        &[[600.0, 630.0], [1800.0, 1845.0], [3000.0, 3020.0]],
+    );
+    let mut out = Vec::new();
+    let (lap, path) = looped(block(24.0, 10.0, 1.3), walk);
+    out.push(Scenario {
+        name: "hour-cart-block",
+        about: "an hour of a cart going round a block at 1.3 m/s",
+        scene: surroundings(Surroundings::Street, &lap, 21),
+        path,
+        config: SimConfig {
+            seed: 21,
+            rtk: rtk.clone(),
+            ..SimConfig::default()
+        },
+        logs: Logs::Both,
+    });
+    // One speed all round: the path's speed ramps at a change of speed would turn a corner
+    // by more or less than its angle, and the laps would not close.
+    let car_block: Vec<Segment> = [200.0, 120.0, 200.0, 120.0]
+        .into_iter()
+        .flat_map(|l| [straight(l, 12.0), curve(90.0, 40.0, 20.0, 12.0)])
+        .collect();
+    let (lap, path) = looped(car_block, drive);
+    out.push(Scenario {
+        name: "hour-car-block",
+        about: "an hour of a car going round a block at 12 m/s, 40 m corners",
+        scene: surroundings(Surroundings::Street, &lap, 22),
+        path,
+        config: SimConfig {
+            seed: 22,
+            mount: mount(2.0, [0.0, 0.3, 0.2], 0.0),
+            rtk,
+            ..car()
+        },
+        logs: Logs::Both,
+    });
+    out
+}
+
 /// One lap of a block `long_m` by `short_m` (metres of straight), left turns of 6 m radius.
 fn block(long_m: f64, short_m: f64, speed_mps: f64) -> Vec<Segment> {
     [long_m, short_m, long_m, short_m]
@@ -1016,6 +1083,31 @@ fn pole(name: String, c: [f64; 2], radius_m: f64, height_m: f64) -> Primitive {
 #[cfg(test)]
 mod tests {
     use super::*;
+
+    /// The hour-long drives last the hour and their laps close: every lap runs on the first
+    /// one's streets (within 0.1 m of where the first lap passed), so the scene laid out from
+    /// one lap holds them all.
+    #[test]
+    fn long_drives_lap_the_same_streets() {
+        for s in long_drives() {
+            let path = Path::new(s.path.clone()).unwrap();
+            assert!((path.duration_s() - 3600.0).abs() < 1e-6, "{}", s.name);
+            // Every 1 cm of travel at 14 m/s and less at 1.3 m/s.
+            let first: Vec<[f64; 2]> = (0..120_000)
+                .map(|k| path.position_xy(k as f64 * 0.001))
+                .collect();
+            let mut t = 120.0;
+            while t < 3600.0 {
+                let [x, y] = path.position_xy(t);
+                let near = first
+                    .iter()
+                    .map(|p| (p[0] - x).hypot(p[1] - y))
+                    .fold(f64::INFINITY, f64::min);
+                assert!(near < 0.1, "{} at {t} s: {near} m", s.name);
+                t += 7.3;
+            }
+        }
+    }
 
     /// Every scenario, held-out ones included, builds, is a drive of 40-300 s, and keeps its
     /// structures off the path.

@@ -18,7 +18,8 @@ fn inputs(a: &SimulateArgs) -> anyhow::Result<(SceneFile, PathFile, SimConfig)> 
     if let Some(name) = &a.scenario {
         let all = sim::suite::scenarios()
             .into_iter()
-            .chain(sim::suite::held_out());
+            .chain(sim::suite::held_out())
+            .chain(sim::suite::long_drives());
         let Some(s) = all.into_iter().find(|s| s.name == name) else {
             anyhow::bail!("no scenario '{name}' (lidarfuse simulate --list-scenarios names them)");
         };
@@ -101,6 +102,8 @@ pub fn run(a: &SimulateArgs) -> anyhow::Result<()> {
     if a.list_scenarios {
         let list = if a.held_out {
             sim::suite::held_out()
+        } else if a.long {
+            sim::suite::long_drives()
         } else {
             sim::suite::scenarios()
         };
