@@ -147,7 +147,7 @@ fn flow(
             Some(r) => r,
             None => open()?,
         };
-        let registered = crate::poses::register_sweeps(&mut reader, &trajectory, config)
+        let registered = crate::poses::register_sweeps(&mut reader, &trajectory, config, progress)
             .map_err(in_capture("estimating the poses of"))?;
         // Fixes the LiDAR contradicts leave the trajectory, which is estimated again
         // without them; the chain is solved with that one.

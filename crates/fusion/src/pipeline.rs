@@ -31,10 +31,29 @@ const WRITE_QUEUE_CHUNKS: usize = 8;
 /// How far the run has got, for a progress bar.
 #[derive(Clone, Copy, Debug, PartialEq)]
 pub struct Progress {
-    /// Input points read so far.
+    /// The pass under way, from 1: with the estimator, pass 1 registers every sweep and
+    /// solves the poses and pass 2 writes the cloud; without it, pass 1 writes the cloud.
+    pub pass: u8,
+    /// Passes of the run (2 with the estimator, else 1).
+    pub passes: u8,
+    /// Input points read so far in this pass.
     pub points_in: u64,
-    /// Share of the trajectory's time span covered so far, 0..1.
+    /// Share of the trajectory's time span this pass has covered, 0..1.
     pub done: f64,
+}
+
+impl Progress {
+    /// Share of the whole run done, 0..1, counting each pass alike.
+    ///
+    /// ```
+    /// use lidarfuse_fusion::report::Progress;
+    /// let halfway_through_the_cloud = Progress { pass: 2, passes: 2, points_in: 0, done: 0.5 };
+    /// assert_eq!(halfway_through_the_cloud.overall(), 0.75);
+    /// ```
+    pub fn overall(&self) -> f64 {
+        let passes = f64::from(self.passes.max(1));
+        ((f64::from(self.pass.max(1)) - 1.0 + self.done) / passes).clamp(0.0, 1.0)
+    }
 }
 
 /// Figures of one stage.
@@ -193,7 +212,10 @@ where
             if enc_tx.send(encoded).is_err() {
                 break;
             }
+            let passes = 1 + u8::from(poses.is_some());
             progress(Progress {
+                pass: passes,
+                passes,
                 points_in: report.points_in,
                 done: last_time.map_or(0.0, |t| share(t, span)),
             });
@@ -245,7 +267,7 @@ where
 }
 
 /// Share of `span` before `t`, 0..1.
-fn share(t: GpsTime, (start, end): (GpsTime, GpsTime)) -> f64 {
+pub(crate) fn share(t: GpsTime, (start, end): (GpsTime, GpsTime)) -> f64 {
     let total = (end.as_nanos() - start.as_nanos()).max(1) as f64;
     ((t.as_nanos() - start.as_nanos()) as f64 / total).clamp(0.0, 1.0)
 }

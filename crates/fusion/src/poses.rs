@@ -437,6 +437,7 @@ pub fn register_sweeps<S>(
     sweeps: S,
     trajectory: &Trajectory,
     config: &PipelineConfig,
+    progress: &(dyn Fn(crate::pipeline::Progress) + Sync),
 ) -> Result<Registered>
 where
     S: SweepSource,
@@ -494,14 +495,17 @@ where
         })
     };
     let mut chain = Chain::new(origin, boresight);
+    let decoded = std::sync::atomic::AtomicU64::new(0);
     std::thread::scope(|scope| -> Result<()> {
         let (tx, rx) = sync_channel::<vlp16::Result<Vec<Sweep>>>(2);
+        let decoded = &decoded;
         scope.spawn(move || {
             let mut sweeps = sweeps;
-            let mut count = 0u32;
+            // Points decoded so far (every one, kept or not).
+            let count = std::cell::Cell::new(0u64);
             let mut keep = |_: &vlp16::Point| {
-                count = count.wrapping_add(1);
-                count.is_multiple_of(POINT_STRIDE)
+                count.set(count.get() + 1);
+                count.get().is_multiple_of(u64::from(POINT_STRIDE))
             };
             loop {
                 let mut batch = Vec::with_capacity(BATCH);
@@ -510,6 +514,7 @@ where
                         Some(Ok(mut f)) => {
                             clock.sweep(&mut f);
                             batch.push(f);
+                            decoded.store(count.get(), std::sync::atomic::Ordering::Relaxed);
                         }
                         Some(Err(e)) => {
                             let _ = tx.send(Err(e));
@@ -538,6 +543,14 @@ where
             let batch = batch.map_err(|e| Error::Input {
                 message: e.to_string(),
             })?;
+            if let Some(t) = batch.last().and_then(|s| s.last_time) {
+                progress(crate::pipeline::Progress {
+                    pass: 1,
+                    passes: 2,
+                    points_in: decoded.load(std::sync::atomic::Ordering::Relaxed),
+                    done: crate::pipeline::share(t, span),
+                });
+            }
             let (prepared, ()) = rayon::join(
                 || batch.par_iter().map(prepare).collect::<Vec<_>>(),
                 || register_all(&mut chain, std::mem::take(&mut pending)),

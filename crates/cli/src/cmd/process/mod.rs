@@ -55,12 +55,28 @@ pub fn run(a: &ProcessArgs) -> anyhow::Result<()> {
 pub fn execute(job: &Job) -> anyhow::Result<(gnss::Logs, fusion::Georeferenced)> {
     let logs = job.gnss.read_logs()?;
     let bar = crate::progress::bar(job.progress, 1000);
-    let t0 = Instant::now();
+    // The pass under way and when it began, for its rate.
+    let pass = std::sync::Mutex::new((0u8, Instant::now()));
     let tick = |p: fusion::report::Progress| {
         if let Some(b) = &bar {
-            b.set_position((p.done * 1000.0) as u64);
-            let rate = p.points_in as f64 / t0.elapsed().as_secs_f64().max(1e-3);
-            b.set_message(format!("{:.1} M points/s", rate * 1e-6));
+            b.set_position((p.overall() * 1000.0) as u64);
+            let mut pass = pass
+                .lock()
+                .unwrap_or_else(std::sync::PoisonError::into_inner);
+            if pass.0 != p.pass {
+                *pass = (p.pass, Instant::now());
+            }
+            let rate = p.points_in as f64 / pass.1.elapsed().as_secs_f64().max(1e-3);
+            let what = match (p.pass, p.passes) {
+                (1, 2) => "the poses",
+                _ => "the cloud",
+            };
+            b.set_message(format!(
+                "pass {} of {}, {what}: {:.1} M points/s",
+                p.pass,
+                p.passes,
+                rate * 1e-6
+            ));
         }
     };
     let inputs = fusion::Inputs {
