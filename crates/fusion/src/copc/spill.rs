@@ -1,8 +1,9 @@
 //! Where a COPC file's records wait until the last point is in: on disk, grouped by cube of
 //! the file's integer grid ([`CELL_SHIFT`]), so that the octree is built a part at a time
-//! with bounded memory. The file has no name once open (it goes with the process, whatever
-//! ends it) and is written and read past the page cache where the file system allows
-//! (`O_DIRECT`, as the plain LAS output: [`crate::append`]).
+//! with bounded memory. Each block is compressed (zstd, the fastest level), so that the spill
+//! takes about the room of the output. The file has no name once open (it goes with the
+//! process, whatever ends it) and is written and read past the page cache where the file
+//! system allows (`O_DIRECT`, as the plain LAS output: [`crate::append`]).
 
 use std::fs::{File, OpenOptions};
 use std::io;
@@ -57,9 +58,46 @@ impl Block {
     }
 }
 
-/// Bytes on disk of a block of `records`.
+/// Bytes of a block of `records`, padded to [`ALIGN`].
 fn padded(records: usize) -> usize {
     (records * RECORD_LEN).div_ceil(ALIGN) * ALIGN
+}
+
+/// Level of the blocks' zstd compression: the fastest. A drive's records come to about a
+/// quarter (3.85x on the 300 s walk's; COPC's own LAZ is 4.6x): the spill of an hour is the
+/// output's size, not 31 GB beside a 6.7 GB file.
+const ZSTD_LEVEL: i32 = 1;
+
+/// Bytes on disk, at most, of a compressed block of [`BLOCK_RECORDS`].
+fn packed_len() -> usize {
+    zstd::zstd_safe::compress_bound(BLOCK_RECORDS * RECORD_LEN).div_ceil(ALIGN) * ALIGN
+}
+
+/// A buffer whose first byte is on an [`ALIGN`] boundary, for direct I/O.
+struct Aligned {
+    buf: Vec<u8>,
+    start: usize,
+}
+
+impl Aligned {
+    fn new(len: usize) -> Aligned {
+        let buf = vec![0u8; len + ALIGN];
+        let start = buf.as_ptr().align_offset(ALIGN);
+        Aligned { buf, start }
+    }
+
+    fn bytes(&mut self, len: usize) -> &mut [u8] {
+        &mut self.buf[self.start..self.start + len]
+    }
+}
+
+/// Where a block is on disk: its offset, its records, its compressed bytes (the disk holds
+/// them padded to [`ALIGN`]).
+#[derive(Clone, Copy)]
+struct Stored {
+    at: u64,
+    records: usize,
+    bytes: usize,
 }
 
 /// Records on disk by cell.
@@ -72,9 +110,12 @@ pub(crate) struct Spill {
     end: u64,
     slots: Vec<(Cell, Block)>,
     slot_of: FxHashMap<Cell, usize>,
-    /// Blocks on disk by cell: offset and records.
-    blocks: FxHashMap<Cell, Vec<(u64, usize)>>,
+    /// Blocks on disk by cell.
+    blocks: FxHashMap<Cell, Vec<Stored>>,
     tick: u64,
+    zstd: zstd::bulk::Compressor<'static>,
+    /// A block compressed, padded for the disk.
+    packed: Aligned,
 }
 
 impl Spill {
@@ -97,6 +138,8 @@ impl Spill {
             slot_of: FxHashMap::default(),
             blocks: FxHashMap::default(),
             tick: 0,
+            zstd: zstd::bulk::Compressor::new(ZSTD_LEVEL)?,
+            packed: Aligned::new(packed_len()),
         })
     }
 
@@ -160,31 +203,45 @@ impl Spill {
         Ok(self.slots.len() - 1)
     }
 
-    /// Writes the block of `slot` to the end of the file and empties it.
+    /// Writes the block of `slot`, compressed, to the end of the file and empties it.
     fn write_out(&mut self, slot: usize) -> io::Result<()> {
-        let (cell, b) = &mut self.slots[slot];
+        let Spill {
+            slots,
+            zstd,
+            packed,
+            direct,
+            plain,
+            blocks,
+            end,
+            ..
+        } = self;
+        let (cell, b) = &mut slots[slot];
         if b.records == 0 {
             return Ok(());
         }
-        let n = padded(b.records);
-        b.buf[b.start + b.records * RECORD_LEN..b.start + n].fill(0);
-        let bytes = &b.buf[b.start..b.start + n];
-        let done = match &self.direct {
-            Some(f) => match f.write_all_at(bytes, self.end) {
+        let raw = &b.buf[b.start..b.start + b.records * RECORD_LEN];
+        let room = packed_len();
+        let bytes = zstd.compress_to_buffer(raw, packed.bytes(room))?;
+        let n = bytes.div_ceil(ALIGN) * ALIGN;
+        let out = packed.bytes(n);
+        out[bytes..].fill(0);
+        let done = match direct.as_ref() {
+            Some(f) => match f.write_all_at(out, *end) {
                 Err(e) if e.kind() == io::ErrorKind::InvalidInput => false,
                 r => r.map(|_| true)?,
             },
             None => false,
         };
         if !done {
-            self.direct = None;
-            self.plain.write_all_at(bytes, self.end)?;
+            *direct = None;
+            plain.write_all_at(out, *end)?;
         }
-        self.blocks
-            .entry(*cell)
-            .or_default()
-            .push((self.end, b.records));
-        self.end += n as u64;
+        blocks.entry(*cell).or_default().push(Stored {
+            at: *end,
+            records: b.records,
+            bytes,
+        });
+        *end += n as u64;
         b.records = 0;
         Ok(())
     }
@@ -195,7 +252,7 @@ impl Spill {
             self.write_out(s)?;
         }
         let counts = (self.blocks.iter())
-            .map(|(c, b)| (*c, b.iter().map(|&(_, n)| n as u64).sum()))
+            .map(|(c, b)| (*c, b.iter().map(|s| s.records as u64).sum()))
             .collect();
         Ok(Cells {
             dir: self.dir,
@@ -212,7 +269,7 @@ pub(crate) struct Cells {
     pub(crate) dir: PathBuf,
     direct: Option<File>,
     plain: File,
-    blocks: FxHashMap<Cell, Vec<(u64, usize)>>,
+    blocks: FxHashMap<Cell, Vec<Stored>>,
     /// Records of each cell.
     pub(crate) counts: FxHashMap<Cell, u64>,
 }
@@ -232,15 +289,26 @@ impl Cells {
         cell: Cell,
         mut f: impl FnMut(&[u8]) -> io::Result<()>,
     ) -> io::Result<()> {
-        let mut b = Block::new();
-        for &(at, records) in self.blocks.get(&cell).into_iter().flatten() {
-            let n = padded(records);
-            let buf = &mut b.buf[b.start..b.start + n];
+        let Some(stored) = self.blocks.get(&cell) else {
+            return Ok(());
+        };
+        let mut packed = Aligned::new(packed_len());
+        let mut raw = vec![0u8; BLOCK_RECORDS * RECORD_LEN];
+        let mut unzstd = zstd::bulk::Decompressor::new()?;
+        for s in stored {
+            let buf = packed.bytes(s.bytes.div_ceil(ALIGN) * ALIGN);
             match &self.direct {
-                Some(f) => f.read_exact_at(buf, at)?,
-                None => self.plain.read_exact_at(buf, at)?,
+                Some(f) => f.read_exact_at(buf, s.at)?,
+                None => self.plain.read_exact_at(buf, s.at)?,
             }
-            f(&buf[..records * RECORD_LEN])?;
+            let n = unzstd.decompress_to_buffer(&buf[..s.bytes], &mut raw[..])?;
+            if n != s.records * RECORD_LEN {
+                return Err(io::Error::new(
+                    io::ErrorKind::InvalidData,
+                    "COPC spill: a block came back short",
+                ));
+            }
+            f(&raw[..n])?;
         }
         Ok(())
     }
@@ -249,6 +317,34 @@ impl Cells {
 #[cfg(test)]
 mod tests {
     use super::*;
+
+    /// Records of a street (coordinates within a few metres, intensity and time varying
+    /// slowly) take under a third of their bytes on disk, and come back the same.
+    #[test]
+    fn blocks_are_compressed() {
+        let dir = tempfile::tempdir().unwrap();
+        let mut s = Spill::create(dir.path()).unwrap();
+        let mut records = Vec::new();
+        for i in 0..100_000u32 {
+            let mut rec = [0u8; RECORD_LEN];
+            let xyz = [i % 4000, (i / 4000) * 100, 1500 + i % 37];
+            for (k, v) in xyz.iter().enumerate() {
+                rec[4 * k..4 * k + 4].copy_from_slice(&v.to_le_bytes());
+            }
+            rec[12..14].copy_from_slice(&((i % 200) as u16).to_le_bytes());
+            rec[22..30].copy_from_slice(&(1e5 + f64::from(i) * 1e-5).to_le_bytes());
+            records.extend_from_slice(&rec);
+        }
+        s.write(&records).unwrap();
+        for slot in 0..s.slots.len() {
+            s.write_out(slot).unwrap();
+        }
+        assert!(s.end * 3 < records.len() as u64, "{} bytes on disk", s.end);
+        let cells = s.finish().unwrap();
+        let mut got = Vec::new();
+        cells.read([0, 0, 0], &mut got).unwrap();
+        assert!(got == records);
+    }
 
     /// Records of many cells, more than fit in memory at once and more than a block per
     /// cell, come back cell by cell in the order they went in, and the spill leaves no file.
