@@ -1195,14 +1195,7 @@ mod tests {
             .collect();
         let before = -0.1;
         let last = (turn(before), Vector3::zeros());
-        chain.knots.push(Knot {
-            time: GpsTime::from_nanos(t0 - 100_000_000),
-            rotation: last.0,
-            origin_m: last.1,
-        });
-        chain.odometry.push(last);
-        chain.registered.push(Some(Matrix6::identity()));
-        chain.weak_axes.push(Some(0));
+        registered_before(&mut chain, t0, last, 0);
         // The last step's rate: at its middle, 0.05 s before this step's.
         chain.rate.turn.z = w_mid + accel * (before - 0.05);
         let seed = Pose {
@@ -1236,6 +1229,24 @@ mod tests {
         );
     }
 
+    /// Gives `chain` a registered sweep 0.1 s before `t0_ns` at odometry pose `pose`, its
+    /// seed the same, whose scene left the axes of `weak` (bits of [`Axis::bit`]) weak.
+    fn registered_before(
+        chain: &mut Chain,
+        t0_ns: i64,
+        pose: (Rotation3<f64>, Vector3<f64>),
+        weak: u8,
+    ) {
+        chain.knots.push(Knot {
+            time: GpsTime::from_nanos(t0_ns - 100_000_000),
+            rotation: pose.0,
+            origin_m: pose.1,
+        });
+        chain.odometry.push(pose);
+        chain.registered.push(Some(Matrix6::identity()));
+        chain.weak_axes.push(Some(weak));
+    }
+
     /// A sweep of ground alone after another: the scene cannot pin its yaw, which is held at
     /// the prediction, so the prediction turns as the trajectory does (here not at all), not
     /// at the rate the last step's odometry had (0.5 rad/s, itself held): carried on, that
@@ -1255,16 +1266,8 @@ mod tests {
         let mut chain = Chain::new([0.0; 3], Rotation3::identity());
         chain.map.insert(&ground, [0.0; 3]);
         let last = (Rotation3::identity(), Vector3::zeros());
-        chain.knots.push(Knot {
-            time: GpsTime::from_nanos(t0 - 100_000_000),
-            rotation: last.0,
-            origin_m: last.1,
-        });
-        chain.odometry.push(last);
-        chain.registered.push(Some(Matrix6::identity()));
-        chain.weak_axes.push(Some(
-            Axis::Yaw.bit() | Axis::Along.bit() | Axis::Across.bit(),
-        ));
+        let ground_only = Axis::Yaw.bit() | Axis::Along.bit() | Axis::Across.bit();
+        registered_before(&mut chain, t0, last, ground_only);
         chain.rate.turn.z = 0.5;
         let points: Vec<(Vector3<f64>, f64)> = ground
             .iter()
