@@ -323,17 +323,10 @@ fn refine(
         node.xyz.map(|v| v as i32)
     };
     let mut spill = spill::Spill::create(&src.dir)?;
-    let mut ids: rustc_hash::FxHashMap<Cell, u64> = Default::default();
-    src.for_each_block(part.cells[0], |records| {
-        for rec in records.chunks_exact(RECORD_LEN) {
-            ids.entry(key(rec))
-                .or_insert_with(|| tree.node_id(tree.key(tree.steps(rec)), deeper));
-        }
-        spill.write_keyed(records, key)
-    })?;
+    src.for_each_block(part.cells[0], |records| spill.write_keyed(records, key))?;
     let spilled = spill.finish()?;
     let mut by_node: Vec<(u64, Cell, u64)> = (spilled.counts.iter())
-        .map(|(c, &n)| (ids[c], *c, n))
+        .map(|(c, &n)| (tree.id_of(c.map(|v| v as u32), deeper), *c, n))
         .collect();
     by_node.sort_unstable();
     finer.push(spilled);

@@ -118,6 +118,12 @@ impl Octree {
         key >> (3 * (self.key_bits - depth))
     }
 
+    /// The id ([`Octree::node_id`]) of the node at `depth` at position `xyz` (among the
+    /// 2^depth nodes on each side, as [`Octree::node`] gives it).
+    pub(crate) fn id_of(&self, xyz: [u32; 3], depth: u32) -> u64 {
+        self.node_id(self.key(xyz.map(|v| v << (self.bits - depth))), depth)
+    }
+
     /// Depths shared by the nodes of two keys: nodes at depth up to it are the same.
     #[inline]
     fn common_depth(&self, a: u64, b: u64) -> u32 {

@@ -19,7 +19,7 @@ use crate::record::RECORD_LEN;
 /// octree is built in.
 pub(crate) const CELL_SHIFT: u32 = 15;
 
-/// Bytes of one block of records: whole records, padded to [`ALIGN`] on disk.
+/// Records of one block: 256 KiB of whole records, compressed and padded to [`ALIGN`] on disk.
 const BLOCK_RECORDS: usize = (256 << 10) / RECORD_LEN;
 
 /// Cells with a block in memory at most; past it the least recently used half is written
@@ -37,30 +37,22 @@ pub(crate) fn cell_of(rec: &[u8]) -> Cell {
     })
 }
 
-/// An aligned buffer of one block.
+/// The records of one cell gathered in memory, a block's worth at most, until they go to the
+/// disk compressed (the compressed copy is what needs alignment: [`Aligned`]).
 struct Block {
     buf: Vec<u8>,
-    start: usize,
     records: usize,
     used: u64,
 }
 
 impl Block {
     fn new() -> Block {
-        let buf = vec![0u8; padded(BLOCK_RECORDS) + ALIGN];
-        let start = buf.as_ptr().align_offset(ALIGN);
         Block {
-            buf,
-            start,
+            buf: vec![0u8; BLOCK_RECORDS * RECORD_LEN],
             records: 0,
             used: 0,
         }
     }
-}
-
-/// Bytes of a block of `records`, padded to [`ALIGN`].
-fn padded(records: usize) -> usize {
-    (records * RECORD_LEN).div_ceil(ALIGN) * ALIGN
 }
 
 /// Level of the blocks' zstd compression: the fastest. A drive's records come to about a
@@ -167,7 +159,7 @@ impl Spill {
                 }
             };
             let (_, b) = &mut self.slots[slot];
-            let at = b.start + b.records * RECORD_LEN;
+            let at = b.records * RECORD_LEN;
             b.buf[at..at + RECORD_LEN].copy_from_slice(rec);
             b.records += 1;
             b.used = self.tick;
@@ -219,7 +211,7 @@ impl Spill {
         if b.records == 0 {
             return Ok(());
         }
-        let raw = &b.buf[b.start..b.start + b.records * RECORD_LEN];
+        let raw = &b.buf[..b.records * RECORD_LEN];
         let room = packed_len();
         let bytes = zstd.compress_to_buffer(raw, packed.bytes(room))?;
         let n = bytes.div_ceil(ALIGN) * ALIGN;
