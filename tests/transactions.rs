@@ -159,22 +159,83 @@ fn a_run_killed_at_any_moment_leaves_one_complete_set() {
         }
         let mut names = listing(&dir);
         if signal == "KILL" {
-            // The kernel gives no chance to clean up; hidden leftovers are removed here, and
-            // the next run must not be blocked by them.
-            for n in names.iter().filter(|n| n.starts_with('.')) {
-                std::fs::remove_file(dir.join(n)).unwrap();
-            }
-            names = listing(&dir);
+            // The kernel gives no chance to clean up: hidden leftovers stay until a later run
+            // removes them, and must not block it.
+            names.retain(|n| !n.starts_with('.'));
         }
         let mut want = SET.map(String::from).to_vec();
         want.sort();
         assert_eq!(names, want, "kill {i} (SIG{signal} at {at_s:.2} s)");
     }
     eprintln!("20 kills: {interrupted} stopped the run, {completed} came after it ended");
+    let o = process(&dir, 0).output().unwrap();
+    assert!(o.status.success(), "{}", text(&o.stderr));
+    let mut want = SET.map(String::from).to_vec();
+    want.sort();
+    assert_eq!(
+        listing(&dir),
+        want,
+        "a run after them all leaves its set alone"
+    );
     // The moments are spread over the run: most kills land in it.
     assert!(
         interrupted >= 10,
         "{interrupted} interrupted, {completed} completed"
+    );
+}
+
+/// Killed by SIGKILL five times running at seeded moments in its run, `process` leaves its
+/// temporaries and locks (the kernel gives it no chance); each run after removes those of
+/// the runs before and says so on stderr, and the run that completes leaves its whole set
+/// and nothing else.
+#[test]
+fn a_run_after_kills_removes_what_they_left() {
+    let refs = references();
+    let dir = scratch("transactions-kill9");
+    let t0 = Instant::now();
+    let o = process(&dir, 1).output().unwrap();
+    assert!(o.status.success(), "{}", text(&o.stderr));
+    let run_s = t0.elapsed().as_secs_f64();
+    let mut seed: u64 = 0x5EED_0031;
+    let (mut left, mut told) = (0, 0);
+    for i in 0..5 {
+        seed = seed
+            .wrapping_mul(6_364_136_223_846_793_005)
+            .wrapping_add(1_442_695_040_888_963_407);
+        // Within the run: after the files are staged, before they are committed.
+        let at_s = (0.2 + 0.6 * (seed >> 11) as f64 / (1u64 << 53) as f64) * run_s;
+        let child = process(&dir, 0).spawn().unwrap();
+        std::thread::sleep(Duration::from_secs_f64(at_s));
+        send(&child, "KILL");
+        let o = child.wait_with_output().unwrap();
+        if text(&o.stderr).contains("left by an earlier run") {
+            told += 1;
+        }
+        let hidden = listing(&dir).iter().filter(|n| n.starts_with('.')).count();
+        eprintln!("kill {i} at {at_s:.2} s: {hidden} hidden files");
+        left += usize::from(hidden > 0);
+    }
+    assert!(
+        left >= 4,
+        "{left} of 5 kills left files: the moments miss the run"
+    );
+    let o = process(&dir, 0).output().unwrap();
+    assert!(o.status.success(), "{}", text(&o.stderr));
+    let said = text(&o.stderr);
+    assert!(
+        said.contains("removed") && said.contains("left by an earlier run"),
+        "{said}"
+    );
+    let mut want = SET.map(String::from).to_vec();
+    want.sort();
+    assert_eq!(listing(&dir), want, "nothing left but the set");
+    assert!(
+        fingerprint(&dir).as_ref() == Some(&refs[0]),
+        "the set whole"
+    );
+    assert!(
+        told >= 3,
+        "only {told} of the killed runs said what they removed"
     );
 }
 

@@ -16,6 +16,7 @@ fn main() {
             eprintln!("lidarfuse: warning: cannot watch for signals ({e}); a stopped run may leave temporary files");
         }
     }
+    lidarfuse::outputs::on_swept(tell_swept);
     let result = match cli.command {
         args::Command::Info(a) => cmd::info::run(&a),
         args::Command::Decode(a) => cmd::decode::run(&a),
@@ -32,6 +33,33 @@ fn main() {
     if let Err(e) = result {
         eprintln!("lidarfuse: error: {}", one_line(&e));
         std::process::exit(1);
+    }
+}
+
+/// Says on stderr which leftovers of killed runs a transaction removed: one line per run
+/// and directory, with up to three of the names.
+fn tell_swept(swept: &[lidarfuse::outputs::Swept]) {
+    let key =
+        |s: &lidarfuse::outputs::Swept| (s.path.parent().map(|d| d.to_path_buf()), s.owner.pid);
+    let mut keys: Vec<_> = swept.iter().map(key).collect();
+    keys.sort();
+    keys.dedup();
+    for (dir, pid) in keys {
+        let names: Vec<String> = swept
+            .iter()
+            .filter(|s| key(s) == (dir.clone(), pid))
+            .filter_map(|s| Some(s.path.file_name()?.to_string_lossy().into_owned()))
+            .collect();
+        let more = match names.len() {
+            0..=3 => String::new(),
+            n => format!(" and {} more", n - 3),
+        };
+        let dir = dir.map_or(String::new(), |d| format!(" in {}", d.display()));
+        eprintln!(
+            "lidarfuse: removed {} file(s){dir} left by an earlier run (pid {pid}) that was stopped without cleaning up: {}{more}",
+            names.len(),
+            names[..names.len().min(3)].join(", ")
+        );
     }
 }
 

@@ -14,7 +14,10 @@
 //!   directories;
 //! * dropped uncommitted (an error anywhere), or on SIGINT, SIGTERM or SIGHUP once
 //!   [`remove_temporaries_on_signals`] is installed, every temporary and lock file is removed
-//!   and the existing outputs are untouched.
+//!   and the existing outputs are untouched;
+//! * killed by SIGKILL, a run leaves its temporaries and lock files; each names its writer
+//!   ([`Owner`]: process id, start time, host), and the next transaction in that directory
+//!   removes those whose writer has ended ([`sweep`], told through [`on_swept`]).
 //!
 //! ```
 //! use std::io::Write;
@@ -32,11 +35,15 @@
 pub mod check;
 pub mod lock;
 mod names;
+pub mod owner;
 mod signals;
+pub mod sweep;
 mod transaction;
 
 pub use check::{check_outputs, same_file};
+pub use owner::Owner;
 pub use signals::remove_temporaries_on_signals;
+pub use sweep::{on_swept, Swept};
 pub use transaction::{Staged, Transaction};
 
 use std::path::PathBuf;

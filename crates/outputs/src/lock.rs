@@ -1,6 +1,8 @@
 //! One writer per target: a lock file `.<name>.lock` beside the target, held with `flock` for
-//! the whole run and removed when the run ends. The lock is the kernel's, so a run killed by
-//! SIGKILL leaves at most a stale file that the next run takes over.
+//! the whole run and removed when the run ends; it holds its writer ([`crate::owner::Owner`]).
+//! The lock is the kernel's, so a run killed by SIGKILL leaves at most a stale file that the
+//! next run on that target takes over, or any later run in that directory removes
+//! ([`crate::sweep`]).
 
 use std::fs::{File, OpenOptions};
 use std::io::{Read, Write};
@@ -62,7 +64,7 @@ impl Lock {
                 continue;
             }
             file.set_len(0).map_err(io)?;
-            writeln!(file, "{}", std::process::id()).map_err(io)?;
+            writeln!(file, "{}", crate::owner::Owner::this()).map_err(io)?;
             signals::register(&mut list, &path);
             return Ok(Lock { path, _file: file });
         }
@@ -80,7 +82,8 @@ fn holder_pid(file: &mut File) -> Option<u32> {
         let mut text = String::new();
         let _ = file.rewind();
         let _ = (&mut *file).take(32).read_to_string(&mut text);
-        if let Ok(pid) = text.trim().parse::<u32>() {
+        // `PID-START-HOST` ([`crate::owner::Owner`]), or a bare id as earlier versions wrote.
+        if let Some(Ok(pid)) = text.trim().split('-').next().map(str::parse::<u32>) {
             return Some(pid);
         }
         std::thread::sleep(std::time::Duration::from_millis(1));

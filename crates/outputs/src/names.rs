@@ -4,6 +4,8 @@
 use std::ffi::{OsStr, OsString};
 use std::path::Path;
 
+use crate::owner::Owner;
+
 /// The longest file name in bytes on the file systems in use (Linux's `NAME_MAX`).
 const NAME_MAX: usize = 255;
 
@@ -18,21 +20,43 @@ pub(crate) fn dir_of(target: &Path) -> &Path {
     }
 }
 
-/// Prefix and suffix of the target's temporary file: `.<name>.` + random + `.tmp`, the name
+/// Suffix of every temporary file.
+const SUFFIX: &str = ".tmp";
+
+/// Prefix and suffix of the target's temporary file: `.<name>.<owner>.` + random + `.tmp`
+/// (the writer, [`Owner`], so a later run can tell a killed writer's leftovers), the name
 /// cut so the whole is no longer than `max(name, its untruncated form)` allows.
-pub(crate) fn temp_affixes(target: &Path) -> (OsString, &'static str) {
-    const SUFFIX: &str = ".tmp";
+pub(crate) fn temp_affixes(target: &Path, owner: &Owner) -> (OsString, &'static str) {
+    let mut prefix = temp_stem(target, owner);
+    prefix.push(format!(".{owner}."));
+    (prefix, SUFFIX)
+}
+
+/// The `.<name>` part of the target's temporaries (the name cut as [`temp_affixes`] needs),
+/// as [`read_temp`] gives it back.
+pub(crate) fn temp_stem(target: &Path, owner: &Owner) -> OsString {
     let name = file_name(target);
-    let overhead = 2 + RANDOM_CHARS + SUFFIX.len();
+    let overhead = 3 + owner.to_string().len() + RANDOM_CHARS + SUFFIX.len();
     let keep = if name.len() + overhead > NAME_MAX {
         name.len().saturating_sub(overhead)
     } else {
         name.len()
     };
-    let mut prefix = OsString::from(".");
-    prefix.push(cut(name, keep));
-    prefix.push(".");
-    (prefix, SUFFIX)
+    let mut stem = OsString::from(".");
+    stem.push(cut(name, keep));
+    stem
+}
+
+/// A temporary's name read back: the `.<name>` part it was made for (the name possibly cut)
+/// and its writer; `None` for any other name.
+pub(crate) fn read_temp(file_name: &OsStr) -> Option<(&str, Owner)> {
+    let rest = file_name.to_str()?.strip_suffix(SUFFIX)?;
+    let (rest, random) = rest.rsplit_once('.')?;
+    let (stem, owner) = rest.rsplit_once('.')?;
+    if random.len() != RANDOM_CHARS || !stem.starts_with('.') {
+        return None;
+    }
+    Some((stem, Owner::parse(owner)?))
 }
 
 /// The target's lock file: `.<name>.lock`, or for a name too long for that, the name cut
@@ -72,7 +96,7 @@ fn cut(name: &OsStr, n: usize) -> OsString {
 }
 
 /// FNV-1a, 64 bits: a hash that is the same in every build, for lock names.
-fn fnv1a(bytes: &[u8]) -> u64 {
+pub(crate) fn fnv1a(bytes: &[u8]) -> u64 {
     bytes.iter().fold(0xcbf2_9ce4_8422_2325, |h, &b| {
         (h ^ u64::from(b)).wrapping_mul(0x0100_0000_01b3)
     })
@@ -86,11 +110,24 @@ mod tests {
     /// of at most its own length, so both fit wherever it does.
     #[test]
     fn names_fit_where_the_target_fits() {
-        let (p, s) = temp_affixes(Path::new("/x/cloud.las"));
-        assert_eq!((p.to_str().unwrap(), s), (".cloud.las.", ".tmp"));
+        let me = Owner {
+            pid: 42,
+            start: 7,
+            host: 0xab,
+        };
+        let (p, s) = temp_affixes(Path::new("/x/cloud.las"), &me);
+        assert_eq!(
+            (p.to_str().unwrap(), s),
+            (".cloud.las.42-7-000000ab.", ".tmp")
+        );
+        let made = format!("{}AbC123{s}", p.to_str().unwrap());
+        assert_eq!(read_temp(OsStr::new(&made)), Some((".cloud.las", me)));
+        assert_eq!(temp_stem(Path::new("/x/cloud.las"), &me), ".cloud.las");
+        assert_eq!(read_temp(OsStr::new(".cloud.las.AbC123.tmp")), None);
+        assert_eq!(read_temp(OsStr::new(".cloud.las.lock")), None);
         assert_eq!(lock_name(Path::new("cloud.las")), ".cloud.las.lock");
         let long = "é".repeat(125); // 250 bytes
-        let (p, s) = temp_affixes(Path::new(&long));
+        let (p, s) = temp_affixes(Path::new(&long), &me);
         assert!(p.len() + RANDOM_CHARS + s.len() <= 250, "{}", p.len());
         let lock = lock_name(Path::new(&long));
         assert!(lock.len() <= 250 && lock.to_str().is_some(), "{lock:?}");

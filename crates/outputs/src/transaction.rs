@@ -7,6 +7,8 @@ use std::path::{Path, PathBuf};
 use tempfile::TempPath;
 
 use crate::lock::Lock;
+use crate::owner::Owner;
+use crate::sweep::Swept;
 use crate::{check, names, signals, Error, Result};
 
 /// The output files of one run, written under temporary names and committed together.
@@ -14,6 +16,7 @@ use crate::{check, names, signals, Error, Result};
 pub struct Transaction {
     staged: Vec<Staged>,
     locks: Vec<Lock>,
+    swept: Vec<Swept>,
 }
 
 /// One target and its temporary file.
@@ -34,18 +37,23 @@ impl Staged {
 }
 
 impl Transaction {
-    /// Checks `targets` against `inputs` ([`check::check_outputs`]), locks each target and
-    /// creates its temporary file (see the crate's documentation). Nothing is written under a
-    /// target's name until [`Transaction::commit`].
+    /// Checks `targets` against `inputs` ([`check::check_outputs`]), locks each target,
+    /// removes what killed writers left in the targets' directories ([`crate::sweep`]; see
+    /// [`Transaction::swept`]) and creates each target's temporary file (see the crate's
+    /// documentation). Nothing is written under a target's name until
+    /// [`Transaction::commit`].
     pub fn begin(targets: &[&Path], inputs: &[&Path]) -> Result<Transaction> {
         check::check_outputs(targets, inputs)?;
         let mut locks = Vec::with_capacity(targets.len());
         for target in targets {
             locks.push(Lock::acquire(target)?);
         }
+        let swept = crate::sweep::sweep(targets, &Owner::this());
+        crate::sweep::tell(&swept);
         let mut tx = Transaction {
             staged: Vec::with_capacity(targets.len()),
             locks,
+            swept,
         };
         for target in targets {
             let staged = stage(target)?;
@@ -111,6 +119,11 @@ impl Transaction {
         let staged = self.staged.remove(i);
         remove(staged);
         Ok(())
+    }
+
+    /// The leftovers of ended writers that [`Transaction::begin`] removed.
+    pub fn swept(&self) -> &[Swept] {
+        &self.swept
     }
 
     /// The targets still in the transaction, in the order given to [`Transaction::begin`].
@@ -179,7 +192,7 @@ impl Drop for Transaction {
 /// Creates `target`'s temporary file, exclusively (never through a planted link), readable as
 /// the target will be (mode 0666 less the umask, where `tempfile` alone gives 0600).
 fn stage(target: &Path) -> Result<Staged> {
-    let (prefix, suffix) = names::temp_affixes(target);
+    let (prefix, suffix) = names::temp_affixes(target, &Owner::this());
     let mut list = signals::live();
     let named = tempfile::Builder::new()
         .prefix(&prefix)
