@@ -349,6 +349,10 @@ fn a_full_disk_leaves_nothing() {
             err.contains(names) && err.contains("No space left"),
             "{ext} in {size} B: {err}"
         );
+        assert!(
+            !err.contains("IoError") && err.lines().count() == 1,
+            "the cause said once, in one line: {err}"
+        );
         assert!(left.is_empty(), "{ext} in {size} B: left {left:?}");
     }
 }

@@ -187,8 +187,8 @@ impl PipelineConfig {
         let error = |message: String| Error::Config {
             message: format!("{}: {message}", path.display()),
         };
-        let config = toml::from_str(text).map_err(|e| error(e.to_string()))?;
-        let table: toml::Table = toml::from_str(text).map_err(|e| error(e.to_string()))?;
+        let config = toml::from_str(text).map_err(|e| error(toml_error(text, &e)))?;
+        let table: toml::Table = toml::from_str(text).map_err(|e| error(toml_error(text, &e)))?;
         match non_finite(&toml::Value::Table(table), String::new()) {
             Some(key) => Err(error(format!("{key} is not a finite number"))),
             None => Ok(config),
@@ -239,6 +239,41 @@ impl PipelineConfig {
         }
         format!("{DEFAULT_TOML}{on}# More stages, off by default:\n{off}")
     }
+}
+
+/// Characters of an offending line an error shows, at most.
+const EXCERPT_CHARS: usize = 200;
+
+/// A TOML error in one line: where (line and column, from 1), what, and the offending line
+/// cut to [`EXCERPT_CHARS`] about the column (the parser's own text echoes the whole line,
+/// megabytes for one long line, and its nesting).
+fn toml_error(text: &str, e: &toml::de::Error) -> String {
+    let what = e.message().lines().next().unwrap_or("invalid TOML").trim();
+    let Some(span) = e.span() else {
+        return what.to_string();
+    };
+    let mut at = span.start.min(text.len());
+    while !text.is_char_boundary(at) {
+        at -= 1;
+    }
+    let line_start = text[..at].rfind('\n').map_or(0, |i| i + 1);
+    let line_end = text[at..].find('\n').map_or(text.len(), |i| at + i);
+    let line_no = text[..at].matches('\n').count() + 1;
+    let column = text[line_start..at].chars().count() + 1;
+    let line: Vec<char> = text[line_start..line_end].chars().collect();
+    let from = (column - 1).saturating_sub(EXCERPT_CHARS / 2);
+    let to = (from + EXCERPT_CHARS).min(line.len());
+    let from = to.saturating_sub(EXCERPT_CHARS).min(from);
+    let excerpt: String = line[from..to].iter().collect();
+    let (pre, post) = (
+        if from > 0 { "..." } else { "" },
+        if to < line.len() { "..." } else { "" },
+    );
+    let what: String = what.chars().take(EXCERPT_CHARS).collect();
+    format!(
+        "line {line_no}, column {column}: {what}: `{pre}{}{post}`",
+        excerpt.trim_end()
+    )
 }
 
 /// The key (`pose.lever_arm_m[1]`) of the first number in `v` that is not finite, if any.
@@ -312,6 +347,33 @@ pictures = true
 #[cfg(test)]
 mod tests {
     use super::*;
+
+    /// A TOML error is one short line naming the line and column, however long the
+    /// offending line (20 MB here) or deep its nesting: the parser's own text echoed it all.
+    #[test]
+    fn toml_errors_are_short() {
+        let long = format!(
+            "[pose]\nlever_arm_m = [0.0, 0.0, 0.3]\nlevel = {}x\n",
+            "1".repeat(20_000_000)
+        );
+        let deep = format!("[pose]\nlever_arm_m = {}\n", "[".repeat(100_000));
+        let cut = format!("[run]\nchunk_sweeps = 16 {}é\n", "é".repeat(300));
+        for (text, line) in [(long, 3), (deep, 2), (cut, 2)] {
+            let e = PipelineConfig::from_toml(&text, "x.toml".as_ref())
+                .unwrap_err()
+                .to_string();
+            assert!(
+                e.len() < 600 && !e.contains('\n'),
+                "{} bytes: {}",
+                e.len(),
+                &e[..e.len().min(800)]
+            );
+            assert!(
+                e.starts_with(&format!("x.toml: line {line}, column ")),
+                "{e}"
+            );
+        }
+    }
 
     /// The file `config init` writes is the defaults, and its commented stages parse too.
     #[test]

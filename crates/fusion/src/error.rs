@@ -65,3 +65,14 @@ pub enum Error {
 
 /// Result with this crate's [`Error`].
 pub type Result<T> = std::result::Result<T, Error>;
+
+/// A wrapped error's text with each wrapper's name said once: the LAZ writer wraps an I/O
+/// error twice ("IoError: IoError: No space left on device (os error 28)"), which reads as
+/// the cause alone.
+pub(crate) fn said_once(text: &str) -> String {
+    let mut rest = text;
+    while let Some(inner) = rest.strip_prefix("IoError: ") {
+        rest = inner;
+    }
+    rest.to_string()
+}

@@ -474,7 +474,7 @@ impl LasWriter {
     pub fn staged(tx: &mut Transaction, path: &Path, opts: &LasOptions) -> Result<LasWriter> {
         let err = |m: String| Error::Output {
             path: path.to_path_buf(),
-            message: m,
+            message: crate::error::said_once(&m),
         };
         let compress = path
             .extension()
@@ -617,7 +617,7 @@ impl LasWriter {
         let target = self.target.clone();
         let err = |m: String| Error::Output {
             path: target.clone(),
-            message: m,
+            message: crate::error::said_once(&m),
         };
         self.guid.update(&chunk.bytes);
         for p in &mut self.pictures {
@@ -659,7 +659,7 @@ impl LasWriter {
         self.write_encoded(pending)?;
         let err = |m: String| Error::Output {
             path: self.target.clone(),
-            message: m,
+            message: crate::error::said_once(&m),
         };
         let mut summary = self.stats.summary(self.encoder.offset_m);
         let fields = HeaderFields {
