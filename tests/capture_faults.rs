@@ -5,7 +5,7 @@
 use std::path::{Path, PathBuf};
 use std::sync::OnceLock;
 
-use crate::util::{lidarfuse, record_offsets, refused, scratch, text};
+use crate::util::{lidarfuse, real, record_offsets, refused, scratch, text};
 
 /// UDP payload lengths of VLP-16 data and position packets, and where their sensor timestamp
 /// (microseconds past the hour, little-endian) sits in them (VLP-16 manual, 9.3 and 9.4).
@@ -58,8 +58,8 @@ fn step_clock(capture: &[u8], from: f64, step_s: f64) -> Vec<u8> {
     b
 }
 
-/// Processes `capture` with the drive's RTK log into `dir`; the summary and the RTK-fixed
-/// RMSE against the truth, metres.
+/// Processes `capture` with the drive's RTK log into `dir`; the summary and warnings (stdout
+/// and stderr) and the RTK-fixed RMSE against the truth, metres.
 fn process_and_score(capture: &Path, dir: &Path) -> (String, f64) {
     let sim = drive();
     let cloud = dir.join(format!(
@@ -88,7 +88,7 @@ fn process_and_score(capture: &Path, dir: &Path) -> (String, f64) {
     let v: serde_json::Value = serde_json::from_slice(&e.stdout).unwrap();
     assert_eq!(v["by_rtk_state"][0]["state"], "RTK fixed");
     let rmse = v["by_rtk_state"][0]["score"]["rmse_m"].as_f64().unwrap();
-    (text(&o.stdout), rmse)
+    (text(&o.stdout) + &text(&o.stderr), rmse)
 }
 
 /// The sensor clock stepping 2 s back (or 1.5 s on) mid-capture is found against the capture
@@ -116,6 +116,157 @@ fn a_sensor_clock_step_is_repaired() {
             "step {step_s} s: RMSE {rmse} m, clean {clean_rmse} m"
         );
     }
+}
+
+/// Moves the capture clock (each classic-pcap record's time) by `step_s` from `from` (a share
+/// of the records) on, as a laptop's clock corrected by NTP mid-capture; the packets' own
+/// times and their `$GPRMC` do not move.
+fn step_capture_clock(capture: &[u8], from: f64, step_s: f64) -> Vec<u8> {
+    let mut b = capture.to_vec();
+    let records = record_offsets(&b);
+    let first = (records.len() as f64 * from) as usize;
+    for &at in &records[first..] {
+        let sec = i64::from(u32::from_le_bytes(b[at..at + 4].try_into().unwrap()));
+        let us = i64::from(u32::from_le_bytes(b[at + 4..at + 8].try_into().unwrap()));
+        let t = sec * 1_000_000 + us + (step_s * 1e6) as i64;
+        b[at..at + 4].copy_from_slice(&((t / 1_000_000) as u32).to_le_bytes());
+        b[at + 4..at + 8].copy_from_slice(&((t % 1_000_000) as u32).to_le_bytes());
+    }
+    b
+}
+
+/// The capture clock stepping mid-capture (2 h on or back, 7 s on, 30 s back) while the
+/// sensor's clock holds to its GPS: the sensor's time is kept, every sweep is placed, the cloud
+/// scores as the clean capture's does, and the summary says which clock stepped. Taken for a
+/// step of the sensor clock, a 2 h step dated the capture over 7 210 s and dropped half of it
+/// with exit 0.
+#[test]
+fn a_capture_clock_step_keeps_the_sensor_time() {
+    let dir = scratch("capture-faults-capture-step");
+    let clean = std::fs::read(drive().join("capture.pcap")).unwrap();
+    let (_, clean_rmse) = process_and_score(&drive().join("capture.pcap"), &dir);
+    for (step_s, name) in [
+        (7200.0, "on2h.pcap"),
+        (-7200.0, "back2h.pcap"),
+        (7.0, "on7s.pcap"),
+        (-30.0, "back30s.pcap"),
+    ] {
+        let path = dir.join(name);
+        std::fs::write(&path, step_capture_clock(&clean, 0.5, step_s)).unwrap();
+        let (said, rmse) = process_and_score(&path, &dir);
+        assert!(
+            said.contains(&format!(
+                "capture clock steps 1 (the sensor's GPS-locked time kept, {step_s:+.3} s in all)"
+            )),
+            "{said}"
+        );
+        assert!(said.contains(" 0 outside the trajectory"), "{name}: {said}");
+        assert!(
+            said.contains(&format!(
+                "the capture clock stepped 1 time(s), {step_s:+.3} s in all"
+            )),
+            "said on stderr: {said}"
+        );
+        let report = dir.join(format!("{}.report.json", name.trim_end_matches(".pcap")));
+        let report: serde_json::Value =
+            serde_json::from_slice(&std::fs::read(report).unwrap()).unwrap();
+        assert_eq!(report["capture"]["capture_clock_steps"], 1);
+        assert!(
+            report["lost"]["share"].as_f64().unwrap() < 0.01,
+            "{}",
+            report["lost"]
+        );
+        assert!(
+            rmse <= clean_rmse * 1.1 + 0.005,
+            "step {step_s} s: RMSE {rmse} m, clean {clean_rmse} m"
+        );
+    }
+}
+
+/// The same with a real VLP-16 capture (mrpt-velodyne, PPS locked, `$GPRMC` in every
+/// position packet): with its capture times stepped 2 h on or back half way, `info` dates it
+/// as the clean capture (08:18:02.340595 to 08:18:02.728110 UTC, SOURCE.md's times) and says
+/// the capture clock stepped.
+#[test]
+fn a_real_capture_with_stepped_capture_times_keeps_its_dates() {
+    let dir = scratch("capture-faults-real-step");
+    let clean = std::fs::read(real("mrpt-velodyne/sample_velodyne_vlp16_gps.pcap")).unwrap();
+    for step_s in [7200.0, -7200.0] {
+        let path = dir.join(format!("stepped{step_s}.pcap"));
+        std::fs::write(&path, step_capture_clock(&clean, 0.5, step_s)).unwrap();
+        let o = lidarfuse(&["info", path.to_str().unwrap()]);
+        assert!(o.status.success(), "{}", text(&o.stderr));
+        let said = text(&o.stdout);
+        assert!(
+            said.contains(
+                "2016-01-21T08:18:02.340595Z .. 2016-01-21T08:18:02.728110Z UTC (0.388 s)"
+            ),
+            "{said}"
+        );
+        assert!(
+            said.contains(&format!(
+                "capture clock steps 1 (the sensor's GPS-locked time kept, {step_s:+.3} s in all)"
+            )),
+            "{said}"
+        );
+    }
+}
+
+/// A run that loses more than 1 % of the capture's points (here the LiDAR's time put 6 s
+/// late, so the last 6 s lie outside the trajectory) says so on stderr even with `-q`, with
+/// exit 0; with `--strict` it exits 1 (the files written all the same). A clean run says
+/// nothing. Before, the only hint was on stdout, which `-q` hides.
+#[test]
+fn a_run_losing_points_says_so_even_when_quiet() {
+    let dir = scratch("capture-faults-lost");
+    let sim = drive();
+    let run = |extra: &[&str]| {
+        let mut args: Vec<String> = vec![
+            "process".into(),
+            sim.join("capture.pcap").to_str().unwrap().to_owned(),
+            "--gnss".into(),
+            sim.join("rtk.nmea").to_str().unwrap().to_owned(),
+            "-o".into(),
+            dir.join("cloud.las").to_str().unwrap().to_owned(),
+            "-q".into(),
+        ];
+        args.extend(extra.iter().map(|s| s.to_string()));
+        let args: Vec<&str> = args.iter().map(String::as_str).collect();
+        lidarfuse(&args)
+    };
+    let clean = run(&[]);
+    assert!(
+        clean.status.success() && clean.stderr.is_empty(),
+        "{}",
+        text(&clean.stderr)
+    );
+    let late = run(&["--lidar-time-offset", "6"]);
+    let said = text(&late.stderr);
+    assert!(late.status.success(), "{said}");
+    assert!(
+        said.starts_with("lidarfuse: warning: ")
+            && said.contains("% of the capture's points")
+            && said.contains("in sweeps outside the trajectory"),
+        "{said}"
+    );
+    let report: serde_json::Value =
+        serde_json::from_slice(&std::fs::read(dir.join("cloud.report.json")).unwrap()).unwrap();
+    let share = report["lost"]["share"].as_f64().unwrap();
+    assert!((0.4..0.6).contains(&share), "6 s of 12 lost: {share}");
+    std::fs::remove_file(dir.join("cloud.las")).unwrap();
+    let strict = run(&["--lidar-time-offset", "6", "--strict"]);
+    assert_eq!(strict.status.code(), Some(1), "{}", text(&strict.stderr));
+    assert!(text(&strict.stderr).contains("--strict allows at most 1 %"));
+    assert!(
+        dir.join("cloud.las").exists(),
+        "the files are written all the same"
+    );
+    let strict_clean = run(&["--strict"]);
+    assert!(
+        strict_clean.status.success(),
+        "{}",
+        text(&strict_clean.stderr)
+    );
 }
 
 /// A second sensor's 6 s capture made 749 s later on its own clock, for merging into the

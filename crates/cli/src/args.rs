@@ -280,6 +280,11 @@ pub struct ProcessArgs {
     /// Worker threads (default: all cores; at most 256); the output is the same for any count.
     #[arg(help_heading = "Run", long, value_name = "N", value_parser = parse_threads)]
     pub threads: Option<usize>,
+    /// Fail (exit 1, the files written all the same) when the run lost more than 1 % of the
+    /// capture's points, for any reason (packets of doubtful time, sweeps outside the
+    /// trajectory); without it that is a warning on stderr, said even with --quiet.
+    #[arg(help_heading = "Run", long)]
+    pub strict: bool,
     /// What it prints (`-v`: also the stages, their points and seconds, and each phase's).
     #[command(flatten)]
     pub say: Verbosity,

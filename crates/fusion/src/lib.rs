@@ -132,4 +132,5 @@ pub mod internals {
 pub use config::PipelineConfig;
 pub use error::{Error, Result};
 pub use georeference::{georeference, Georeferenced, Inputs};
+pub use run::{Lost, LOST_SAID_SHARE};
 pub use writer::{LasOptions, LasSummary, LasWriter, OutPoint};

@@ -66,3 +66,60 @@ pub struct Georeferenced {
     /// The files written beside the cloud.
     pub sidecars: Vec<PathBuf>,
 }
+
+/// Share of the points a run may lose before it says so even when told to be quiet
+/// ([`Georeferenced::lost`]).
+pub const LOST_SAID_SHARE: f64 = 0.01;
+
+/// What a run lost of what the capture held, whatever the reason.
+#[derive(Clone, Debug, Default, PartialEq)]
+pub struct Lost {
+    /// Points lost (those of packets not decoded estimated at the capture's points per
+    /// packet).
+    pub points: u64,
+    /// Points there were: decoded, and those of the packets not decoded.
+    pub of: u64,
+    /// Why, as `reason count` phrases, largest first.
+    pub reasons: Vec<String>,
+}
+
+impl Lost {
+    /// The share lost, 0 to 1.
+    pub fn share(&self) -> f64 {
+        self.points as f64 / self.of.max(1) as f64
+    }
+}
+
+impl Georeferenced {
+    /// The points this run lost: in packets it did not decode (of doubtful time, damaged,
+    /// of the wrong length) and decoded but not placed (sweeps outside the trajectory,
+    /// points without a pose). What the stages drop is asked for and not counted.
+    pub fn lost(&self) -> Lost {
+        let c = &self.capture;
+        let r = &self.report;
+        let per_packet = r.points_in as f64 / c.data_packets.max(1) as f64;
+        let packets = |n: u64| (n as f64 * per_packet).round() as u64;
+        let mut reasons: Vec<(u64, String)> = [
+            (
+                packets(c.clock_doubtful_packets),
+                "in packets of doubtful time",
+            ),
+            (packets(c.bad_data_packets), "in damaged data packets"),
+            (packets(c.wrong_length), "in datagrams of the wrong length"),
+            (r.points_outside, "in sweeps outside the trajectory"),
+            (r.unposed, "without a pose"),
+        ]
+        .into_iter()
+        .filter(|(n, _)| *n > 0)
+        .map(|(n, why)| (n, format!("{n} {why}")))
+        .collect();
+        reasons.sort_by_key(|r| std::cmp::Reverse(r.0));
+        let points = reasons.iter().map(|(n, _)| n).sum();
+        let not_decoded = packets(c.clock_doubtful_packets + c.bad_data_packets + c.wrong_length);
+        Lost {
+            points,
+            of: r.points_in + not_decoded,
+            reasons: reasons.into_iter().map(|(_, why)| why).collect(),
+        }
+    }
+}

@@ -225,6 +225,7 @@ pub(crate) fn write(
 fn report_json(inputs: &Inputs<'_>, run: &Georeferenced, seconds: f64) -> serde_json::Value {
     let las = &run.las;
     let trajectory = &run.trajectory;
+    let lost = run.lost();
     let classes: serde_json::Map<_, _> = las
         .by_class
         .iter()
@@ -253,6 +254,12 @@ fn report_json(inputs: &Inputs<'_>, run: &Georeferenced, seconds: f64) -> serde_
         "detection": run.detection,
         "config": inputs.config,
         "points": run.report,
+        "lost": {
+            "points": lost.points,
+            "of": lost.of,
+            "share": lost.share(),
+            "reasons": lost.reasons,
+        },
         "cloud": {
             "points": las.points,
             "min_m": las.min_m,

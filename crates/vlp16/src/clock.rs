@@ -201,6 +201,10 @@ impl ClockEvidence {
                 .gps
                 .map(|(s, _, rmc)| gps_hour_base(s, rmc) + s.as_nanos_past_hour() - rmc.as_nanos()),
             steps: Steps::default(),
+            last_sensor: None,
+            resolved: 0,
+            off_from: 0,
+            gps_seen: None,
         })
     }
 }
@@ -218,7 +222,7 @@ fn wrap_hour(d: i64) -> i64 {
 }
 
 /// How far a packet's capture time may lie from where the sensor clock puts it, beyond the
-/// usual, before the sensor clock is suspected of a step, ns. Network delays on the sensor's
+/// usual, before one of the clocks is suspected of a step, ns. Network delays on the sensor's
 /// link are a few milliseconds.
 const STEP_SUSPECT_NS: i64 = 50_000_000;
 
@@ -226,13 +230,31 @@ const STEP_SUSPECT_NS: i64 = 50_000_000;
 /// longer than any burst of delayed packets on a direct link.
 const STEP_CONFIRM_PACKETS: u32 = 20;
 
+/// Packets a step's confirmation may wait for a position packet to say which clock stepped
+/// (they come every 13 ms): past this, the sensor clock is taken to have stepped.
+const STEP_WAIT_PACKETS: u32 = 400;
+
+/// A sensor clock that shows less than this since the last packet has not paused, whatever
+/// the capture clock says, ns: data packets are 1.3 ms apart.
+const CONTINUOUS_NS: i64 = NANOS_PER_SECOND;
+
+/// How far the sensor clock may lie outside the usual 0 to 1 s ahead of the `$GPRMC` second
+/// it carries and still agree with the GPS, ns.
+const GPS_SLACK_NS: i64 = 100_000_000;
+
 /// Places sensor timestamps on the UTC time line.
 ///
 /// It also watches the sensor clock against the capture clock: a packet whose capture time
 /// lies more than 50 ms off the usual is doubtful; when 20 in a row agree on the new offset,
-/// the sensor clock has stepped (not an hour rollover, which is placed as usual), and every
-/// later timestamp is shifted back onto the time line the clock was on. A step of 2 s back mid-capture, unrepaired, turned an
-/// RTK-fixed RMSE of 0.034 m into 0.55 m.
+/// one of the clocks has stepped (not an hour rollover, which is placed as usual). Which one
+/// the GPS tells where the sensor is locked to it: a sensor clock that still agrees with the
+/// `$GPRMC` seconds of its position packets is kept and the capture clock's step is followed
+/// (a laptop's clock corrected by NTP); one that no longer agrees, or a sensor without GPS,
+/// has stepped, and every later timestamp is shifted back onto the time line it was on. A
+/// step of whole hours without position packets can only be the capture clock's (the hour
+/// is all a synchronised sensor clock takes from it). A sensor step of 2 s back mid-capture,
+/// unrepaired, turned an RTK-fixed RMSE of 0.034 m into 0.55 m; a capture clock step of 2 h,
+/// taken for the sensor's, dropped half the drive.
 #[derive(Clone, Debug)]
 pub struct Clock {
     source: TimeSource,
@@ -244,15 +266,29 @@ pub struct Clock {
     gps_lag_ns: Option<i64>,
     /// Steps found so far and their total, ns (added to every timestamp since).
     steps: Steps,
+    /// The last packet placed (not doubtful): its sensor time (base and corrections added,
+    /// before the hour) and its instant, ns.
+    last_sensor: Option<(i64, i64)>,
+    /// Data packets resolved so far.
+    resolved: u64,
+    /// The packet count at which the current run of doubtful packets began.
+    off_from: u64,
+    /// The last locked position packet with a valid `$GPRMC`: the packet count then, and
+    /// whether the sensor clock agreed with the GPS second.
+    gps_seen: Option<(u64, bool)>,
 }
 
-/// The sensor clock's steps against the capture clock.
+/// The sensor clock's and the capture clock's steps against each other.
 #[derive(Clone, Copy, Debug, Default, PartialEq, Eq)]
 pub struct Steps {
-    /// Steps found and repaired.
+    /// Steps of the sensor clock found and repaired.
     pub count: u64,
     /// Sum of the corrections applied, ns (a step back of 2 s is +2e9).
     pub correction_ns: i64,
+    /// Steps of the capture clock found while the sensor clock held (its time kept).
+    pub capture_count: u64,
+    /// Sum of the capture clock's steps, ns (a clock put 2 h ahead is +7.2e12).
+    pub capture_step_ns: i64,
     /// Packets whose time was doubtful (off the usual offset, before a step was confirmed,
     /// or never confirmed): not decoded.
     pub doubtful_packets: u64,
@@ -264,13 +300,22 @@ pub struct Steps {
     last_doubtful: bool,
 }
 
+/// What one packet's offset showed.
+enum Seen {
+    /// The usual offset (or the first).
+    Usual,
+    /// Off the usual by `step_ns`, the `run`-th packet in a row to show that offset.
+    Off { run: u32, step_ns: i64 },
+}
+
 impl Steps {
-    /// Takes the offset `gap` (capture time minus corrected sensor time, ns) of one packet.
-    fn observe(&mut self, gap: i64) {
+    /// Takes the offset `gap` (capture time minus corrected sensor time, ns) of one packet;
+    /// a packet off the usual is doubtful until the step is confirmed ([`Steps::repaired`]).
+    fn observe(&mut self, gap: i64) -> Seen {
         self.last_doubtful = false;
         let Some(usual) = self.usual_ns else {
             self.usual_ns = Some(gap);
-            return;
+            return Seen::Usual;
         };
         if (gap - usual).abs() <= STEP_SUSPECT_NS {
             // The least-delayed packets tell the offset; it may drift slowly with the host clock.
@@ -280,28 +325,27 @@ impl Steps {
                 usual + (gap - usual) / 1000
             });
             self.candidate = None;
-            return;
+            return Seen::Usual;
         }
-        let n = match self.candidate {
-            Some((g, n)) if (gap - g).abs() <= STEP_SUSPECT_NS => n + 1,
-            _ => 1,
+        let (first, run) = match self.candidate {
+            Some((g, n)) if (gap - g).abs() <= STEP_SUSPECT_NS => (g, n + 1),
+            _ => (gap, 1),
         };
-        if n < STEP_CONFIRM_PACKETS {
-            let first = match (n, self.candidate) {
-                (1, _) | (_, None) => gap,
-                (_, Some((g, _))) => g,
-            };
-            self.candidate = Some((first, n));
-            self.last_doubtful = true;
-            self.doubtful_packets += 1;
-            return;
+        self.candidate = Some((first, run));
+        self.last_doubtful = true;
+        self.doubtful_packets += 1;
+        Seen::Off {
+            run,
+            step_ns: gap - usual,
         }
-        // Confirmed: the packets since the first of the run were dropped as doubtful; this
-        // one and all later ones are shifted by the step.
-        let step = gap - usual;
-        self.correction_ns += step;
-        self.count += 1;
+    }
+
+    /// The step the last packet confirmed is repaired: that packet and the later ones are
+    /// placed (the run's earlier packets stay dropped as doubtful).
+    fn repaired(&mut self) {
         self.candidate = None;
+        self.last_doubtful = false;
+        self.doubtful_packets -= 1;
     }
 }
 
@@ -322,29 +366,101 @@ impl Clock {
     /// assert_eq!(t.to_string(), "2012-12-11T23:00:00.100000Z");
     /// ```
     pub fn resolve(&mut self, sensor: SensorMicros, capture: Option<UtcTime>) -> UtcTime {
-        let t = self.base_ns.saturating_add(sensor.as_nanos_past_hour());
-        let predicted = match (capture, self.capture_offset_ns) {
+        self.resolved += 1;
+        let t = self
+            .base_ns
+            .saturating_add(sensor.as_nanos_past_hour())
+            .saturating_add(self.steps.correction_ns);
+        let captured = match (capture, self.capture_offset_ns) {
             (Some(c), Some(off)) => Some(c.as_nanos().saturating_add(off)),
-            _ => self.last_ns,
+            _ => None,
         };
-        let t = t.saturating_add(self.steps.correction_ns);
-        let mut abs = match predicted {
-            Some(p) => {
+        // A sensor clock that ran on from the last packet keeps its hour; else the hour is the
+        // one nearest the capture time (or the last packet, without capture times).
+        let continuous = self.last_sensor.and_then(|(t0, abs0)| {
+            let d = wrap_hour(t.saturating_sub(t0));
+            (d.abs() < CONTINUOUS_NS).then(|| abs0.saturating_add(d))
+        });
+        let mut abs = match (continuous, captured.or(self.last_ns)) {
+            (Some(a), _) => a,
+            (None, Some(p)) => {
                 let hours = (p as f64 - t as f64) / HOUR_NS as f64;
                 t.saturating_add((hours.round() as i64).saturating_mul(HOUR_NS))
             }
-            None => t,
+            (None, None) => t,
         };
-        if let (Some(c), Some(off)) = (capture, self.capture_offset_ns) {
-            let before = self.steps.correction_ns;
-            self.steps
-                .observe(c.as_nanos().saturating_add(off).saturating_sub(abs));
-            abs = abs.saturating_add(self.steps.correction_ns - before);
+        if let Some(p) = captured {
+            if let Seen::Off { run, step_ns } = self.steps.observe(p.saturating_sub(abs)) {
+                if run == 1 {
+                    self.off_from = self.resolved;
+                }
+                abs = abs.saturating_add(self.confirm(run, step_ns));
+            }
         }
         if !self.steps.last_doubtful {
             self.last_ns = Some(abs);
+            self.last_sensor = Some((
+                self.base_ns
+                    .saturating_add(sensor.as_nanos_past_hour())
+                    .saturating_add(self.steps.correction_ns),
+                abs,
+            ));
         }
         UtcTime::from_nanos(abs)
+    }
+
+    /// Decides, on the `run`-th packet in a row off the usual offset by `step_ns`, whether a
+    /// step is confirmed and whose it is; the shift of this packet's instant, ns.
+    fn confirm(&mut self, run: u32, step_ns: i64) -> i64 {
+        if run < STEP_CONFIRM_PACKETS {
+            return 0;
+        }
+        let gps_says = self
+            .gps_seen
+            .filter(|&(at, _)| at >= self.off_from)
+            .map(|(_, agrees)| agrees);
+        let whole_hours =
+            (step_ns.rem_euclid(HOUR_NS) + STEP_SUSPECT_NS) % HOUR_NS <= 2 * STEP_SUSPECT_NS;
+        let capture_stepped = match self.source {
+            TimeSource::GpsPps => match gps_says {
+                Some(agrees) => agrees,
+                None if run < STEP_WAIT_PACKETS => return 0,
+                None => false,
+            },
+            TimeSource::CaptureHour => whole_hours,
+            _ => false,
+        };
+        self.steps.repaired();
+        if capture_stepped {
+            self.steps.capture_count += 1;
+            self.steps.capture_step_ns += step_ns;
+            if let Some(off) = self.capture_offset_ns.as_mut() {
+                *off -= step_ns;
+            }
+            0
+        } else {
+            self.steps.correction_ns += step_ns;
+            self.steps.count += 1;
+            step_ns
+        }
+    }
+
+    /// Takes a position packet: with PPS locked and a valid `$GPRMC`, whether the sensor
+    /// clock (as corrected) still agrees with the GPS second, which tells a capture clock's
+    /// step from the sensor's.
+    pub fn position(&mut self, sensor: SensorMicros, pps: PpsStatus, rmc: Option<&Rmc>) {
+        if pps != PpsStatus::Locked {
+            return;
+        }
+        let Some(r) = rmc.filter(|r| r.valid) else {
+            return;
+        };
+        let t = sensor
+            .as_nanos_past_hour()
+            .saturating_add(self.steps.correction_ns);
+        let lag = wrap_hour(t.saturating_sub(r.time.as_nanos()));
+        let agrees = (-GPS_SLACK_NS..=NANOS_PER_SECOND + GPS_SLACK_NS).contains(&lag);
+        self.gps_seen = Some((self.resolved, agrees));
     }
 
     /// Whether the last resolved timestamp is doubtful (off the sensor clock's usual offset to
@@ -420,5 +536,38 @@ mod tests {
         // Aligned by the least-delayed packet (the second): 1_327_000 - 1_378_981_404 us later.
         let t = c.resolve(SensorMicros(1_378_981_404), Some(host));
         assert_eq!(t, host.add_nanos(1_327_000));
+    }
+
+    /// Without position packets (a ROS recording of a synchronised sensor), a capture clock
+    /// put an hour on mid-recording is the capture clock's step: the sensor's time runs on.
+    #[test]
+    fn an_hour_step_of_the_capture_clock_keeps_the_sensor_time() {
+        let host = UtcTime::from_civil(2024, 5, 6, 10, 20, 30, 0).unwrap();
+        let past_hour = |k: i64| SensorMicros(((20 * 60 + 30) * 1_000_000 + k * 1_327) as u32);
+        let capture = |k: i64| {
+            let jump = if k >= 100 { HOUR_NS } else { 0 };
+            Some(host.add_nanos(k * 1_327_000 + 200_000 + jump))
+        };
+        let mut ev = ClockEvidence::default();
+        ev.without_position_channel();
+        ev.data(past_hour(0), capture(0));
+        let mut c = ev.resolve(TimeAnchor::Auto).unwrap();
+        assert_eq!(c.source(), TimeSource::CaptureHour);
+        let mut placed = Vec::new();
+        for k in 0..300 {
+            let t = c.resolve(past_hour(k), capture(k));
+            if !c.last_doubtful() {
+                placed.push((k, t));
+            }
+        }
+        for (k, t) in &placed {
+            assert_eq!(*t, host.add_nanos(k * 1_327_000), "packet {k}");
+        }
+        assert_eq!(placed.len(), 300 - 19);
+        let steps = c.steps();
+        assert_eq!(
+            (steps.capture_count, steps.capture_step_ns, steps.count),
+            (1, HOUR_NS, 0)
+        );
     }
 }

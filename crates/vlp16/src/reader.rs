@@ -110,6 +110,11 @@ pub struct Stats {
     pub clock_steps: u64,
     /// Their total correction, ns (a step back of 2 s is +2e9).
     pub clock_step_correction_ns: i64,
+    /// Steps of the capture clock while the sensor clock held to the GPS, found and followed
+    /// ([`crate::clock::Clock`]): the sensor's time is kept.
+    pub capture_clock_steps: u64,
+    /// Their total, ns (a capture clock put 2 h ahead is +7.2e12).
+    pub capture_clock_step_ns: i64,
     /// Data packets not decoded because their time was doubtful (off the clock's usual
     /// offset while a step was being confirmed, or two clocks interleaved).
     pub clock_doubtful_packets: u64,
@@ -135,6 +140,13 @@ impl Stats {
                 "sensor clock steps {} (repaired from the capture clock, {:+.3} s in all)",
                 self.clock_steps,
                 self.clock_step_correction_ns as f64 * 1e-9
+            ));
+        }
+        if self.capture_clock_steps > 0 {
+            v.push(format!(
+                "capture clock steps {} (the sensor's GPS-locked time kept, {:+.3} s in all)",
+                self.capture_clock_steps,
+                self.capture_clock_step_ns as f64 * 1e-9
             ));
         }
         if c.damaged_spots > 0 {
@@ -366,6 +378,8 @@ impl<'a> SweepReader<'a> {
             container: self.reader.stats(),
             clock_steps: steps.count,
             clock_step_correction_ns: steps.correction_ns,
+            capture_clock_steps: steps.capture_count,
+            capture_clock_step_ns: steps.capture_step_ns,
             clock_doubtful_packets: steps.doubtful_packets,
             ..self.dec.stats
         }
@@ -656,18 +670,21 @@ impl Decoder {
         if p.imu().is_some() {
             self.positions.with_imu += 1;
         }
+        let mut rmc = None;
         if let Some(s) = p.nmea() {
             match nmea::parse(s) {
                 Ok(Sentence::Rmc(r)) => {
                     self.positions.rmc += 1;
                     self.positions.first_rmc.get_or_insert(r);
                     self.positions.last_rmc = Some(r);
+                    rmc = Some(r);
                 }
                 Ok(Sentence::Gga(_)) => self.positions.gga += 1,
                 Err(nmea::NmeaError::Unsupported(_)) => {}
                 Err(_) => self.stats.nmea_errors += 1,
             }
         }
+        self.clock.position(p.timestamp(), p.pps(), rmc.as_ref());
     }
 }
 

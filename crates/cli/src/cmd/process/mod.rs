@@ -47,6 +47,39 @@ pub fn run(a: &ProcessArgs) -> anyhow::Result<()> {
     if !a.say.quiet {
         summary::summarise(&job, &logs, &run, a.say.verbose);
     }
+    // Repaired, but a sign of a rig whose clocks need a look: said even with --quiet.
+    let c = &run.capture;
+    if c.capture_clock_steps > 0 {
+        eprintln!(
+            "lidarfuse: warning: {}: the capture clock stepped {} time(s), {:+.3} s in all, while the sensor's clock held to its GPS; the sensor's time was kept",
+            job.capture.display(),
+            c.capture_clock_steps,
+            c.capture_clock_step_ns as f64 * 1e-9
+        );
+    }
+    if c.clock_steps > 0 {
+        eprintln!(
+            "lidarfuse: warning: {}: the sensor clock stepped {} time(s), {:+.3} s in all; repaired from the capture clock",
+            job.capture.display(),
+            c.clock_steps,
+            c.clock_step_correction_ns as f64 * 1e-9
+        );
+    }
+    let lost = run.lost();
+    if lost.share() > fusion::LOST_SAID_SHARE {
+        let said = format!(
+            "{} lost {:.1} % of the capture's points ({} of {}: {})",
+            job.output.display(),
+            lost.share() * 100.0,
+            lost.points,
+            lost.of,
+            lost.reasons.join(", ")
+        );
+        if a.strict {
+            anyhow::bail!("{said}; the files are written, but --strict allows at most 1 %");
+        }
+        eprintln!("lidarfuse: warning: {said}");
+    }
     Ok(())
 }
 
