@@ -617,6 +617,103 @@ fn nonsense_numbers_are_refused() {
     assert!(ok.status.success(), "{}", text(&ok.stderr));
 }
 
+/// Settings that are numbers but nonsense for any rig are refused before any work, from a
+/// config file or a flag alike, naming the key (or flag), the value and its range: all were
+/// accepted (exit 0) before, `--time-offset 1e300` and `--boresight 1e20,0,0` included.
+#[test]
+fn nonsense_settings_are_refused_naming_the_range() {
+    let cap = real("mrpt-velodyne/sample_velodyne_vlp16_gps.pcap");
+    let cap = cap.to_str().unwrap();
+    let dir = scratch("cli-nonsense-settings");
+    let out = dir.join("cloud.las");
+    let out = out.to_str().unwrap();
+    let configs = [
+        (
+            "[pose]\npitch_baseline_m = -10\n",
+            "pose.pitch_baseline_m = -10 is out of its range, 0.5 to 1000 m",
+        ),
+        (
+            "[pose]\nheading_baseline_m = 0\n",
+            "pose.heading_baseline_m = 0 is out of its range, 0.5 to 1000 m",
+        ),
+        (
+            "[run]\nchunk_sweeps = 0\n",
+            "run.chunk_sweeps = 0 is out of its range, 1 to 10000 sweeps",
+        ),
+        (
+            "[[stage]]\nkind = \"outliers\"\nneighbours = 1000000000\n",
+            "stage[0].outliers.neighbours = 1e9 is out of its range, 1 to 1000 points",
+        ),
+    ];
+    for (i, (toml, want)) in configs.iter().enumerate() {
+        let cfg = dir.join(format!("{i}.toml"));
+        std::fs::write(&cfg, toml).unwrap();
+        let cfg = cfg.to_str().unwrap();
+        let said = refused(&[
+            "process", cap, "--gnss", "x.nmea", "-o", out, "--config", cfg,
+        ]);
+        assert!(said.contains(&format!("{cfg}: {want}")), "{said}");
+    }
+    let said = refused(&[
+        "process",
+        cap,
+        "--gnss",
+        "x.nmea",
+        "-o",
+        out,
+        "--boresight",
+        "1e20,0,0",
+    ]);
+    assert!(
+        said.contains(
+            "--boresight: pose.boresight_deg[0] = 1e20 is out of its range, -360 to 360 degrees"
+        ),
+        "{said}"
+    );
+    for (args, want) in [
+        (
+            vec!["decode", cap, "-o", out, "--time-offset", "1e300"],
+            "1e300 is out of its range, -4e9 to 4e9 s",
+        ),
+        (
+            vec![
+                "process",
+                cap,
+                "--gnss",
+                "x.nmea",
+                "-o",
+                out,
+                "--max-range",
+                "5000",
+            ],
+            "5000 is out of its range, 0 to 1000 m",
+        ),
+        (
+            vec![
+                "process",
+                cap,
+                "--gnss",
+                "x.nmea",
+                "-o",
+                out,
+                "--lidar-time-offset",
+                "1e6",
+            ],
+            "1000000 is out of its range, -86400 to 86400 s",
+        ),
+        (
+            vec!["decode", cap, "-o", out, "--cut-azimuth", "400"],
+            "400 is out of its range, 0 to 360 degrees",
+        ),
+    ] {
+        let o = lidarfuse(&args);
+        let said = text(&o.stderr);
+        assert_eq!(o.status.code(), Some(2), "{args:?}: {said}");
+        assert!(said.contains(want), "{args:?}: {said}");
+    }
+    assert!(!dir.join("cloud.las").exists());
+}
+
 /// An output that is one of the run's inputs is refused before any work and the input is left
 /// as it was, under any name for it (and one GNSS log may not be given twice): `trajectory --gnss log -o log` (the log was replaced by
 /// the trajectory, exit 0), a `process` whose sidecar `<cloud>.trajectory.csv` is its GNSS

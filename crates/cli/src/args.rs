@@ -101,10 +101,10 @@ pub struct RecordArgs {
     #[arg(long, value_name = "IPV4", default_value = "0.0.0.0")]
     pub bind: std::net::Ipv4Addr,
     /// Stop after this many seconds (default: at Ctrl-C).
-    #[arg(long, value_name = "SECONDS", value_parser = finite)]
+    #[arg(long, value_name = "SECONDS", value_parser = within(0.001, 604_800.0, "s"))]
     pub duration: Option<f64>,
     /// Start a new file every this many minutes.
-    #[arg(long, value_name = "MINUTES", value_parser = finite)]
+    #[arg(long, value_name = "MINUTES", value_parser = within(0.01, 10_080.0, "minutes"))]
     pub split: Option<f64>,
     /// Nothing on standard error (the JSON summary still goes to standard output).
     #[arg(short, long)]
@@ -129,7 +129,7 @@ pub struct ReplayArgs {
     #[arg(long, value_name = "ADDR:PORT")]
     pub position_to: Option<std::net::SocketAddr>,
     /// Times the recorded pace; 0 sends as fast as possible.
-    #[arg(long, default_value_t = 1.0, value_parser = finite)]
+    #[arg(long, default_value_t = 1.0, value_parser = within(0.0, 1000.0, "times the recorded pace"))]
     pub speed: f64,
     /// The topic of Velodyne packets in a ROS recording, when it has several.
     #[arg(long, value_name = "TOPIC")]
@@ -182,11 +182,11 @@ pub struct EvalArgs {
     pub trajectory_crs: gnss::CrsChoice,
     /// Score only cloud points within this horizontal distance of the drive (needs --truth),
     /// metres.
-    #[arg(long, value_name = "M", requires = "truth", value_parser = finite)]
+    #[arg(long, value_name = "M", requires = "truth", value_parser = within(0.001, 10_000.0, "m"))]
     pub near_path: Option<f64>,
     /// Also score the cloud in bins of this many seconds of the drive (needs --truth, whose
     /// `simulation.json` gives the drive's start).
-    #[arg(long, value_name = "S", requires = "truth", value_parser = finite)]
+    #[arg(long, value_name = "S", requires = "truth", value_parser = within(0.01, 86_400.0, "s"))]
     pub time_bins: Option<f64>,
     /// Which point the trajectory follows: antenna (as `lidarfuse trajectory` writes) or lidar.
     #[arg(long, default_value = "antenna", value_parser = ["antenna", "lidar"])]
@@ -234,7 +234,7 @@ pub struct ProcessArgs {
     #[arg(help_heading = "Config", long)]
     pub thesis: bool,
     /// Seconds added to every LiDAR time after the capture's own sync [config: time.lidar_offset_s].
-    #[arg(help_heading = "Time and pose", long, value_name = "SECONDS", allow_hyphen_values = true, value_parser = finite)]
+    #[arg(help_heading = "Time and pose", long, value_name = "SECONDS", allow_hyphen_values = true, value_parser = config_range("time.lidar_offset_s"))]
     pub lidar_time_offset: Option<f64>,
     /// per-point poses (motion compensation) or per-sweep (olp's one pose per sweep)
     /// [config: pose.motion].
@@ -272,10 +272,10 @@ pub struct ProcessArgs {
     #[arg(help_heading = "Output", long)]
     pub no_pictures: bool,
     /// Shortest range kept, metres [default: 0.5].
-    #[arg(help_heading = "Stages", long, value_name = "M", value_parser = finite)]
+    #[arg(help_heading = "Stages", long, value_name = "M", value_parser = config_range("stage.range.min_m"))]
     pub min_range: Option<f64>,
     /// Longest range kept, metres [default: 100].
-    #[arg(help_heading = "Stages", long, value_name = "M", value_parser = finite)]
+    #[arg(help_heading = "Stages", long, value_name = "M", value_parser = config_range("stage.range.max_m"))]
     pub max_range: Option<f64>,
     /// Worker threads (default: all cores; at most 256); the output is the same for any count.
     #[arg(help_heading = "Run", long, value_name = "N", value_parser = parse_threads)]
@@ -316,7 +316,7 @@ pub struct DemoArgs {
     #[arg(short, long, default_value = "demo-out")]
     pub output: PathBuf,
     /// Length of the walk, seconds (default: the whole 194 s campus walk).
-    #[arg(long, value_name = "SECONDS", value_parser = finite)]
+    #[arg(long, value_name = "SECONDS", value_parser = within(0.001, 604_800.0, "s"))]
     pub duration: Option<f64>,
     /// Also process with `--thesis` and score it beside.
     #[arg(long)]
@@ -362,23 +362,23 @@ pub struct SimulateArgs {
     #[arg(long, value_name = "UTC", value_parser = parse_utc)]
     pub start: Option<UtcTime>,
     /// Length of the drive, seconds: shorter cuts it, longer stands at the end.
-    #[arg(long, value_name = "SECONDS", value_parser = finite)]
+    #[arg(long, value_name = "SECONDS", value_parser = within(0.001, 604_800.0, "s"))]
     pub duration: Option<f64>,
     /// Capture container: pcap, pcapng, or mcap (a ROS 2 recording: VelodyneScan, and the RTK
     /// receiver's NavSatFix and NMEA sentences).
     #[arg(long, default_value = "pcap", value_parser = ["pcap", "pcapng", "mcap"])]
     pub format: String,
     /// One-sigma LiDAR range noise, metres (0 for exact ranges).
-    #[arg(long, default_value_t = 0.01, value_name = "M", value_parser = finite)]
+    #[arg(long, default_value_t = 0.01, value_name = "M", value_parser = within(0.0, 10.0, "m"))]
     pub range_noise: f64,
     /// LiDAR rotation rate, revolutions per minute.
-    #[arg(long, default_value_t = 600.0, value_parser = finite)]
+    #[arg(long, default_value_t = 600.0, value_parser = within(300.0, 1200.0, "rpm (the VLP-16 manual's range)"))]
     pub rpm: f64,
     /// Dual return mode.
     #[arg(long)]
     pub dual_return: bool,
     /// Share of data packets lost, 0..1.
-    #[arg(long, default_value_t = 0.0, value_name = "SHARE", value_parser = finite)]
+    #[arg(long, default_value_t = 0.0, value_name = "SHARE", value_parser = within(0.0, 1.0, "(a share)"))]
     pub packet_loss: f64,
     /// Laptop clock minus UTC, seconds (the capture timestamps' offset).
     #[arg(
@@ -386,10 +386,10 @@ pub struct SimulateArgs {
         default_value_t = 0.37,
         value_name = "SECONDS",
         allow_hyphen_values = true
-    , value_parser = finite)]
+    , value_parser = within(-4e9, 4e9, "s"))]
     pub host_offset: f64,
     /// One-sigma receive-time jitter of the laptop, seconds.
-    #[arg(long, default_value_t = 0.0002, value_name = "SECONDS", value_parser = finite)]
+    #[arg(long, default_value_t = 0.0002, value_name = "SECONDS", value_parser = within(0.0, 10.0, "s"))]
     pub host_jitter: f64,
     /// Send no position packets (no GPS time in the capture).
     #[arg(long)]
@@ -436,6 +436,39 @@ fn finite(s: &str) -> Result<f64, String> {
         Ok(_) => Err(format!("'{s}' is not a finite number")),
         Err(_) => Err(format!("'{s}' is not a number")),
     }
+}
+
+/// A finite number from `low` to `high` (inclusive), its unit said in the error: a flag's
+/// valid range, in the flag's definition.
+fn within(
+    low: f64,
+    high: f64,
+    unit: &'static str,
+) -> impl Fn(&str) -> Result<f64, String> + Clone + Send + Sync + 'static {
+    move |s| {
+        let v = finite(s)?;
+        if (low..=high).contains(&v) {
+            Ok(v)
+        } else {
+            let shown = lidarfuse::fusion::config::limits::shown;
+            Err(format!(
+                "{} is out of its range, {} to {} {unit}",
+                shown(v),
+                shown(low),
+                shown(high)
+            ))
+        }
+    }
+}
+
+/// The range of the config key a flag sets ([`lidarfuse::fusion::config::limits`]): one definition
+/// for both.
+fn config_range(
+    key: &'static str,
+) -> impl Fn(&str) -> Result<f64, String> + Clone + Send + Sync + 'static {
+    let l = lidarfuse::fusion::config::limits::limit_of(key)
+        .unwrap_or_else(|| panic!("{key} has no range in fusion::config::limits"));
+    within(l.low, l.high, l.unit)
 }
 
 /// Most worker threads `--threads` takes: far more than any machine this runs on has cores,
@@ -556,7 +589,7 @@ pub struct TrajectoryArgs {
     #[arg(short, long)]
     pub output: PathBuf,
     /// Samples per second instead of one per fix epoch.
-    #[arg(long, value_name = "HZ", value_parser = finite)]
+    #[arg(long, value_name = "HZ", value_parser = within(0.001, 1000.0, "Hz"))]
     pub rate: Option<f64>,
     /// Print the summary as JSON.
     #[arg(long)]
@@ -752,7 +785,7 @@ pub struct CaptureArgs {
     #[arg(long, value_name = "IPV4")]
     pub source: Option<std::net::Ipv4Addr>,
     /// Azimuth in degrees at which sweeps are cut.
-    #[arg(long, default_value_t = 0.0, value_name = "DEG", value_parser = finite)]
+    #[arg(long, default_value_t = 0.0, value_name = "DEG", value_parser = within(0.0, 360.0, "degrees"))]
     pub cut_azimuth: f64,
     /// Emit points in the ROS frame (x forward, y left) instead of the Velodyne frame (y
     /// forward, x right).
@@ -763,7 +796,7 @@ pub struct CaptureArgs {
     #[arg(long, value_name = "UTC", conflicts_with = "time_offset")]
     pub start_time: Option<String>,
     /// Seconds to add to the capture clock to get UTC (the sensor clock is aligned to it).
-    #[arg(long, value_name = "SECONDS", allow_hyphen_values = true, value_parser = finite)]
+    #[arg(long, value_name = "SECONDS", allow_hyphen_values = true, value_parser = within(-4e9, 4e9, "s"))]
     pub time_offset: Option<f64>,
     /// Reuse the previous block's azimuth step for a packet's last block (as VeloView does)
     /// instead of interpolating toward the next packet.

@@ -14,6 +14,11 @@ use crate::stages::density::DensityOptions;
 use crate::stages::range::RangeOptions;
 use crate::stages::sweeps::SweepOptions;
 use crate::stages::StageConfig;
+
+/// The valid range of every number of the config (see the module's own doc in `limits.rs`).
+pub mod limits {
+    pub use crate::limits::{check, limit_of, shown, Limit, LIMITS};
+}
 use crate::{Error, Result};
 
 /// Everything `process` needs besides its inputs.
@@ -189,10 +194,11 @@ impl PipelineConfig {
         };
         let config = toml::from_str(text).map_err(|e| error(toml_error(text, &e)))?;
         let table: toml::Table = toml::from_str(text).map_err(|e| error(toml_error(text, &e)))?;
-        match non_finite(&toml::Value::Table(table), String::new()) {
-            Some(key) => Err(error(format!("{key} is not a finite number"))),
-            None => Ok(config),
+        if let Some(key) = non_finite(&toml::Value::Table(table), String::new()) {
+            return Err(error(format!("{key} is not a finite number")));
         }
+        crate::limits::check(&config).map_err(|e| error(e.to_string()))?;
+        Ok(config)
     }
 
     /// The pose settings as `PoseOptions`.

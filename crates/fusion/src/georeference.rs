@@ -74,6 +74,7 @@ pub fn georeference(
     progress: &(dyn Fn(Progress) + Sync),
 ) -> Result<Georeferenced> {
     let started = Instant::now();
+    crate::limits::check(inputs.config)?;
     let sidecars = crate::sidecars::paths(inputs.output);
     let mut targets = vec![inputs.output];
     if inputs.sidecars {

@@ -66,6 +66,7 @@ mod estimator;
 mod gate;
 pub mod georeference;
 mod level;
+mod limits;
 mod local_map;
 mod loops;
 mod page;

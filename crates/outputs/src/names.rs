@@ -4,7 +4,7 @@
 use std::ffi::{OsStr, OsString};
 use std::path::Path;
 
-use crate::owner::Owner;
+use crate::owner::{fnv1a, Owner};
 
 /// The longest file name in bytes on the file systems in use (Linux's `NAME_MAX`).
 const NAME_MAX: usize = 255;
@@ -93,13 +93,6 @@ fn cut(name: &OsStr, n: usize) -> OsString {
             cut(OsStr::new(lossy.as_ref()), n)
         }
     }
-}
-
-/// FNV-1a, 64 bits: a hash that is the same in every build, for lock names.
-pub(crate) fn fnv1a(bytes: &[u8]) -> u64 {
-    bytes.iter().fold(0xcbf2_9ce4_8422_2325, |h, &b| {
-        (h ^ u64::from(b)).wrapping_mul(0x0100_0000_01b3)
-    })
 }
 
 #[cfg(test)]

@@ -88,12 +88,19 @@ fn host_tag() -> u32 {
         (Ok(boot), Ok(ns)) => {
             let mut bytes = boot.trim().as_bytes().to_vec();
             bytes.extend_from_slice(ns.as_os_str().as_encoded_bytes());
-            let h = crate::names::fnv1a(&bytes);
+            let h = fnv1a(&bytes);
             // Folded to 32 bits, never 0 (the "unknown" tag).
             ((h >> 32) as u32 ^ h as u32).max(1)
         }
         _ => 0,
     }
+}
+
+/// FNV-1a, 64 bits: a hash that is the same in every build, for lock names and host tags.
+pub(crate) fn fnv1a(bytes: &[u8]) -> u64 {
+    bytes.iter().fold(0xcbf2_9ce4_8422_2325, |h, &b| {
+        (h ^ u64::from(b)).wrapping_mul(0x0100_0000_01b3)
+    })
 }
 
 #[cfg(test)]

@@ -11,6 +11,15 @@ use lidarfuse::vlp16;
 use super::Job;
 use crate::args::ProcessArgs;
 
+/// The flags that set a config key, by the key's start.
+const FLAGS: &[(&str, &str)] = &[
+    ("time.lidar_offset_s", "--lidar-time-offset"),
+    ("pose.lever_arm_m", "--lever-arm"),
+    ("pose.boresight_deg", "--boresight"),
+    ("range.min_m", "--min-range"),
+    ("range.max_m", "--max-range"),
+];
+
 /// The flags made into a [`Job`].
 pub(super) fn job(a: &ProcessArgs) -> anyhow::Result<Job> {
     let ext = a
@@ -89,6 +98,15 @@ pub(super) fn job(a: &ProcessArgs) -> anyhow::Result<Job> {
             Some(i) => config.stage[i] = StageConfig::Range(r),
             None => config.stage.insert(0, StageConfig::Range(r)),
         }
+    }
+    // The file's settings were checked as it was read: what fails now came from a flag.
+    if let Err(e) = fusion::config::limits::check(&config) {
+        let e = e.to_string();
+        let flag = FLAGS
+            .iter()
+            .find(|(key, _)| e.starts_with(key) || e.contains(&format!(".{key}")))
+            .map_or("a flag", |(_, flag)| flag);
+        anyhow::bail!("{flag}: {e}");
     }
     let mut estimate = a.gnss.estimate_options(a.crs, false)?;
     if a.thesis {
