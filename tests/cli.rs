@@ -1041,11 +1041,67 @@ fn inputs_from_another_place_are_refused() {
     let (code, err) = run(&utm1);
     assert_eq!(code, Some(1), "{err}");
     assert!(
-        err.contains("outside its area of use (scale error"),
+        err.contains("outside its area of use (World - N hemisphere - 180°W to 174°W"),
         "{err}"
     );
     let (code, err) = run(&[&utm1[..], &["--force"]].concat());
     assert_eq!(code, Some(0), "{err}");
+}
+
+/// A CRS is held to its area of use in the EPSG dataset (give or take 50 km), named with
+/// its area and the drive's position: for a drive in Budapest, Swiss LV95 (EPSG:2056) and
+/// Dutch RD + NAP (EPSG:7415) were accepted without a word; UTM 1N and 60S and the British
+/// National Grid are refused by their areas now, Web Mercator (defined over the world) by
+/// its scale error, 48 % there. EOV and UTM 34N are the CRSs of the place; `--crs-anywhere`
+/// takes any.
+#[test]
+fn a_crs_far_from_the_drive_is_refused_by_its_area_of_use() {
+    let dir = scratch("cli-crs-area");
+    let o = lidarfuse(&["simulate", "-o", dir.to_str().unwrap(), "--duration", "2"]);
+    assert!(o.status.success(), "{}", text(&o.stderr));
+    let rtk = dir.join("rtk.nmea");
+    let out = dir.join("t.csv");
+    let trajectory = |crs: &str, extra: &[&str]| {
+        let mut args = vec![
+            "trajectory",
+            "--gnss",
+            rtk.to_str().unwrap(),
+            "-o",
+            out.to_str().unwrap(),
+            "--crs",
+            crs,
+        ];
+        args.extend_from_slice(extra);
+        lidarfuse(&args)
+    };
+    for (code, area) in [
+        ("2056", "Europe - Liechtenstein and Switzerland, 45.82 to 47.81 N, 5.96 to 10.49 E, 642 km away"),
+        ("7415", "Netherlands - onshore, 50.75 to 53.70 N, 3.20 to 7.22 E, 959 km away"),
+        ("32601", "World - N hemisphere - 180°W to 174°W - by country"),
+        ("32760", "World - S hemisphere - 174°E to 180°E - by country"),
+        ("27700", "UK - Britain and UKCS 49°45'N to 61°N, 9°W to 2°E"),
+    ] {
+        let o = trajectory(&format!("EPSG:{code}"), &[]);
+        let err = text(&o.stderr);
+        assert_eq!(o.status.code(), Some(1), "{code}: {err}");
+        assert!(
+            err.contains(&format!("EPSG:{code}"))
+                && err.contains("the drive at 47.4979 N, 19.0402 E is outside its area of use (")
+                && err.contains(area)
+                && err.contains("--crs-anywhere"),
+            "{code}: {err}"
+        );
+    }
+    let o = trajectory("EPSG:3857", &[]);
+    let err = text(&o.stderr);
+    assert_eq!(o.status.code(), Some(1), "{err}");
+    assert!(err.contains("its scale is +48.2 % off"), "{err}");
+    for code in ["EPSG:23700", "EPSG:32634"] {
+        let o = trajectory(code, &[]);
+        assert!(o.status.success(), "{code}: {}", text(&o.stderr));
+    }
+    let o = trajectory("EPSG:2056", &["--crs-anywhere"]);
+    assert!(o.status.success(), "{}", text(&o.stderr));
 }
 
 /// Inputs read whole are bounded: `/dev/zero` given as a config, a calibration or a scene

@@ -570,6 +570,10 @@ pub struct GnssArgs {
     /// far from the capture's own GPS position, a CRS whose area of use does not hold them.
     #[arg(long)]
     pub force: bool,
+    /// Take the output CRS even where the drive lies outside its area of use (the EPSG
+    /// dataset's, give or take 50 km) or its scale error passes 1 %.
+    #[arg(long)]
+    pub crs_anywhere: bool,
 }
 
 /// `lidarfuse trajectory`.
@@ -754,7 +758,7 @@ impl GnssArgs {
                 enabled: !self.no_source_bias,
                 ..Default::default()
             },
-            check_area: !self.force,
+            check_area: !(self.force || self.crs_anywhere),
             ..Default::default()
         })
     }

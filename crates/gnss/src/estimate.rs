@@ -261,7 +261,11 @@ pub fn estimate<S: AsRef<[Fix]>>(
         None => {}
     }
     if opts.check_area {
+        // Where the drive starts and where it ends: a long one may leave the area on the way.
         crs.check_area(&first.position)?;
+        if let Some(last) = all.last() {
+            crs.check_area(&last.1.position)?;
+        }
     }
     let frame = EnuFrame::new(first.position);
     let t0 = first.time;

@@ -31,6 +31,7 @@
 
 mod accuracy;
 mod angle;
+mod area_of_use;
 mod crs;
 mod error;
 mod estimate;
@@ -48,7 +49,7 @@ mod stationary;
 mod trajectory;
 
 pub use accuracy::Uere;
-pub use crs::{utm_epsg, Backend, Crs, CrsChoice, Heights, MAX_SCALE_ERROR};
+pub use crs::{utm_epsg, Area, Backend, Crs, CrsChoice, Heights, AREA_SLACK_KM, MAX_SCALE_ERROR};
 pub use error::{Error, Result};
 pub use estimate::{
     estimate, Doppler, EstimateOptions, EstimateReport, FusionMode, SourceBias, SourceReport,
