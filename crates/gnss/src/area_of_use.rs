@@ -10,7 +10,15 @@
 // The dataset's degrees (3.14 N is Bioko's south coast), not a rounded constant.
 #![allow(clippy::approx_constant)]
 
-use crate::crs::KnownArea as Area;
+/// One area: its bounding box, degrees, and its name.
+#[derive(Clone, Copy, Debug)]
+pub(crate) struct Area {
+    pub(crate) south_deg: f64,
+    pub(crate) west_deg: f64,
+    pub(crate) north_deg: f64,
+    pub(crate) east_deg: f64,
+    pub(crate) name: &'static str,
+}
 
 /// The areas, by EPSG extent code: south, west, north, east (degrees; west > east where
 /// the area crosses the antimeridian) and name.

@@ -37,18 +37,8 @@ pub struct Area {
     pub name: String,
 }
 
-/// An area of the table generated into this crate (`area_of_use.rs`).
-#[derive(Clone, Copy, Debug)]
-pub(crate) struct KnownArea {
-    pub(crate) south_deg: f64,
-    pub(crate) west_deg: f64,
-    pub(crate) north_deg: f64,
-    pub(crate) east_deg: f64,
-    pub(crate) name: &'static str,
-}
-
-impl From<KnownArea> for Area {
-    fn from(a: KnownArea) -> Area {
+impl From<crate::area_of_use::Area> for Area {
+    fn from(a: crate::area_of_use::Area) -> Area {
         Area {
             south_deg: a.south_deg,
             west_deg: a.west_deg,
