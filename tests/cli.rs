@@ -705,12 +705,38 @@ fn nonsense_settings_are_refused_naming_the_range() {
             vec!["decode", cap, "-o", out, "--cut-azimuth", "400"],
             "400 is out of its range, 0 to 360 degrees",
         ),
+        (
+            vec![
+                "trajectory",
+                "--gnss",
+                "x.nmea",
+                "-o",
+                out,
+                "--process-noise",
+                "1e9,1",
+            ],
+            "each above 0 and at most 10000",
+        ),
     ] {
         let o = lidarfuse(&args);
         let said = text(&o.stderr);
         assert_eq!(o.status.code(), Some(2), "{args:?}: {said}");
         assert!(said.contains(want), "{args:?}: {said}");
     }
+    let csv = dir.join("t.csv");
+    let said = refused(&[
+        "trajectory",
+        "--gnss",
+        "x.nmea",
+        "-o",
+        csv.to_str().unwrap(),
+        "--uere",
+        "single=1e9",
+    ]);
+    assert!(
+        said.contains("--uere: 1e9 is out of its range, 0.001 to 1000 m"),
+        "{said}"
+    );
     assert!(!dir.join("cloud.las").exists());
 }
 

@@ -622,13 +622,14 @@ fn parse_utc_offset(s: &str) -> Result<i64, String> {
 
 /// Parses `H,V` as two positive numbers.
 fn parse_psd(s: &str) -> Result<(f64, f64), String> {
-    let bad = || format!("'{s}' is not two positive numbers H,V (m²/s³)");
+    let bad =
+        || format!("'{s}' is not two numbers H,V, each above 0 and at most {PSD_MAX} (m²/s³)");
     let (h, v) = s.split_once(',').ok_or_else(bad)?;
     let (h, v): (f64, f64) = (
         h.trim().parse().map_err(|_| bad())?,
         v.trim().parse().map_err(|_| bad())?,
     );
-    if !(h > 0.0 && v > 0.0 && h.is_finite() && v.is_finite()) {
+    if !(h > 0.0 && v > 0.0 && h <= PSD_MAX && v <= PSD_MAX) {
         return Err(bad());
     }
     Ok((h, v))
@@ -649,6 +650,14 @@ fn parse_date(s: &str) -> Result<(i32, u32, u32), String> {
     UtcTime::from_civil(v.0, v.1, v.2, 0, 0, 0, 0).ok_or_else(bad)?;
     Ok(v)
 }
+
+/// The range of a `--uere` value, metres: a millimetre (better than any receiver) to a
+/// kilometre (worse than any fix worth reading).
+const UERE_M: (f64, f64) = (0.001, 1000.0);
+
+/// The range of each `--process-noise` density (m²/s³ or m²/s⁵): a car's is 4, a rocket's
+/// would not reach this.
+const PSD_MAX: f64 = 1e4;
 
 impl GnssArgs {
     /// The read options of log `i`.
@@ -671,8 +680,13 @@ impl GnssArgs {
                 .trim()
                 .parse()
                 .map_err(|_| anyhow::anyhow!("--uere: {m:?} is not metres"))?;
-            if !(m > 0.0 && m.is_finite()) {
-                anyhow::bail!("--uere: {m} must be a positive number of metres");
+            if !(UERE_M.0..=UERE_M.1).contains(&m) {
+                anyhow::bail!(
+                    "--uere: {} is out of its range, {} to {} m",
+                    lidarfuse::fusion::config::limits::shown(m),
+                    UERE_M.0,
+                    UERE_M.1
+                );
             }
             uere.set(q, m);
         }
