@@ -205,6 +205,7 @@ impl ClockEvidence {
             resolved: 0,
             off_from: 0,
             gps_seen: None,
+            gps_band: None,
         })
     }
 }
@@ -238,8 +239,8 @@ const STEP_WAIT_PACKETS: u32 = 400;
 /// the capture clock says, ns: data packets are 1.3 ms apart.
 const CONTINUOUS_NS: i64 = NANOS_PER_SECOND;
 
-/// How far the sensor clock may lie outside the usual 0 to 1 s ahead of the `$GPRMC` second
-/// it carries and still agree with the GPS, ns.
+/// How far the sensor clock may lie outside the lags behind the `$GPRMC` second seen so far
+/// and still agree with the GPS, ns.
 const GPS_SLACK_NS: i64 = 100_000_000;
 
 /// Places sensor timestamps on the UTC time line.
@@ -276,6 +277,9 @@ pub struct Clock {
     /// The last locked position packet with a valid `$GPRMC`: the packet count then, and
     /// whether the sensor clock agreed with the GPS second.
     gps_seen: Option<(u64, bool)>,
+    /// The lags of the sensor clock behind the `$GPRMC` second seen while the clocks agreed,
+    /// lowest and highest, ns.
+    gps_band: Option<(i64, i64)>,
 }
 
 /// The sensor clock's and the capture clock's steps against each other.
@@ -459,7 +463,20 @@ impl Clock {
             .as_nanos_past_hour()
             .saturating_add(self.steps.correction_ns);
         let lag = wrap_hour(t.saturating_sub(r.time.as_nanos()));
-        let agrees = (-GPS_SLACK_NS..=NANOS_PER_SECOND + GPS_SLACK_NS).contains(&lag);
+        // The sentence names the second of the last pulse and arrives some time L after it,
+        // so the lag sweeps L to 1 s + L through each second: the band learnt while the clocks
+        // agreed, once it has seen a whole second of it, else a latency of up to half a second.
+        let (lo, hi) = self
+            .gps_band
+            .filter(|(lo, hi)| hi - lo >= NANOS_PER_SECOND * 9 / 10)
+            .unwrap_or((0, NANOS_PER_SECOND * 3 / 2));
+        let agrees = (lo - GPS_SLACK_NS..=hi + GPS_SLACK_NS).contains(&lag);
+        if !self.steps.last_doubtful {
+            self.gps_band = Some(match self.gps_band {
+                Some((lo, hi)) => (lo.min(lag), hi.max(lag)),
+                None => (lag, lag),
+            });
+        }
         self.gps_seen = Some((self.resolved, agrees));
     }
 
@@ -568,6 +585,64 @@ mod tests {
         assert_eq!(
             (steps.capture_count, steps.capture_step_ns, steps.count),
             (1, HOUR_NS, 0)
+        );
+    }
+
+    /// A PPS-locked sensor whose `$GPRMC` arrives 0.3 s after each pulse (lags 0.3 to 1.3 s
+    /// behind the sentence's second): a capture clock step of 10 s at 4.25 s, where the lag is
+    /// 1.25 s, is the capture clock's; a sensor step of 2 s at the same moment is the
+    /// sensor's.
+    #[test]
+    fn the_gps_tells_whose_step_it_is() {
+        let t0 = UtcTime::from_civil(2024, 5, 6, 10, 20, 30, 0).unwrap();
+        let run = |capture_step_s: i64, sensor_step_s: i64| {
+            let at = |k: i64| k * 1_327_000; // ns after t0
+            let stepped = |k: i64| at(k) >= 4_250_000_000;
+            let sensor = |k: i64| {
+                let s = if stepped(k) { sensor_step_s } else { 0 } * NANOS_PER_SECOND;
+                SensorMicros((((20 * 60 + 30) * NANOS_PER_SECOND + at(k) + s) / 1000) as u32)
+            };
+            let capture = |k: i64| {
+                let s = if stepped(k) { capture_step_s } else { 0 } * NANOS_PER_SECOND;
+                Some(t0.add_nanos(at(k) + 300_000 + s))
+            };
+            // The sentence in force: the last second whose pulse was 0.3 s ago or more.
+            let sentence = |k: i64| {
+                let whole = (at(k) - 300_000_000).div_euclid(NANOS_PER_SECOND);
+                rmc(t0.add_nanos(whole * NANOS_PER_SECOND))
+            };
+            let mut ev = ClockEvidence::default();
+            ev.data(sensor(0), capture(0));
+            ev.position(sensor(0), capture(0), PpsStatus::Locked, Some(&sentence(0)));
+            let mut c = ev.resolve(TimeAnchor::Auto).unwrap();
+            assert_eq!(c.source(), TimeSource::GpsPps);
+            let mut last = None;
+            for k in 0..6000 {
+                let t = c.resolve(sensor(k), capture(k));
+                if !c.last_doubtful() {
+                    last = Some((k, t));
+                }
+                if k % 10 == 0 {
+                    c.position(sensor(k), PpsStatus::Locked, Some(&sentence(k)));
+                }
+            }
+            let (k, t) = last.unwrap();
+            assert_eq!(
+                t,
+                t0.add_nanos(at(k)),
+                "the last packet placed at its true time"
+            );
+            c.steps()
+        };
+        let steps = run(10, 0);
+        assert_eq!(
+            (steps.capture_count, steps.capture_step_ns, steps.count),
+            (1, 10 * NANOS_PER_SECOND, 0)
+        );
+        let steps = run(0, 2);
+        assert_eq!(
+            (steps.capture_count, steps.count, steps.correction_ns),
+            (0, 1, -2 * NANOS_PER_SECOND)
         );
     }
 }
