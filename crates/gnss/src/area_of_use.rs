@@ -23,7 +23,7 @@ pub(crate) struct Area {
 /// The areas, by EPSG extent code: south, west, north, east (degrees; west > east where
 /// the area crosses the antimeridian) and name.
 #[rustfmt::skip]
-pub(crate) const AREAS: &[Area] = &[
+pub(crate) static AREAS: &[Area] = &[
     Area { south_deg: 29.4, west_deg: 60.5, north_deg: 38.48, east_deg: 74.92, name: "Afghanistan" },
     Area { south_deg: 39.63, west_deg: 18.46, north_deg: 42.67, east_deg: 21.06, name: "Albania" },
     Area { south_deg: 18.97, west_deg: -8.67, north_deg: 38.8, east_deg: 11.99, name: "Algeria" },
@@ -2488,7 +2488,7 @@ pub(crate) const AREAS: &[Area] = &[
 
 /// Each code's areas (indices into [`AREAS`]; most codes have one), sorted by code.
 #[rustfmt::skip]
-pub(crate) const OF_CODE: &[(u16, u16)] = &[
+pub(crate) static OF_CODE: &[(u16, u16)] = &[
     (2000, 1461), (2001, 116), (2002, 1472), (2003, 348), (2004, 1495), (2005, 1503), (2006, 1504), (2007, 1506),
     (2008, 220), (2009, 246), (2010, 222), (2011, 223), (2012, 224), (2013, 225), (2014, 226), (2015, 227),
     (2016, 228), (2017, 229), (2018, 230), (2019, 231), (2020, 232), (2021, 233), (2022, 234), (2023, 235),
