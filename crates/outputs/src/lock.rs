@@ -41,7 +41,7 @@ impl Lock {
         };
         for _ in 0..ATTEMPTS {
             let mut list = signals::live();
-            let mut file = open(&path).map_err(io)?;
+            let mut file = open(&path, true).map_err(io)?;
             match file.try_lock() {
                 Ok(()) => {}
                 Err(std::fs::TryLockError::WouldBlock) => {
@@ -58,9 +58,7 @@ impl Lock {
             }
             // The holder before us removes the file as it lets go; a file locked after that
             // is no longer the one under the name.
-            let named = std::fs::symlink_metadata(&path);
-            let held = file.metadata().map_err(io)?;
-            if !named.is_ok_and(|named| crate::check::same_inode(&named, &held)) {
+            if !still_named(&path, &file).map_err(io)? {
                 continue;
             }
             file.set_len(0).map_err(io)?;
@@ -94,10 +92,21 @@ fn holder_pid(file: &mut File) -> Option<u32> {
 /// How long a refused run waits for the holder's process id, milliseconds.
 const PID_WAIT_MS: u32 = 50;
 
-/// Opens (creating) the lock file, never through a link planted at its name.
-fn open(path: &Path) -> std::io::Result<File> {
+/// Whether `file` is still the one under `path` (a holder before removed it as it let go,
+/// and another may have made a new one since).
+pub(crate) fn still_named(path: &Path, file: &File) -> std::io::Result<bool> {
+    let held = file.metadata()?;
+    Ok(std::fs::symlink_metadata(path).is_ok_and(|named| crate::check::same_inode(&named, &held)))
+}
+
+/// Opens the lock file (creating it with `create`), never through a link planted at its name.
+pub(crate) fn open(path: &Path, create: bool) -> std::io::Result<File> {
     let mut options = OpenOptions::new();
-    options.read(true).write(true).create(true).truncate(false);
+    options
+        .read(true)
+        .write(true)
+        .create(create)
+        .truncate(false);
     #[cfg(unix)]
     {
         use std::os::unix::fs::OpenOptionsExt;

@@ -5,13 +5,12 @@
 //! host or container sharing the disk), are left alone.
 
 use std::ffi::OsStr;
-use std::fs::OpenOptions;
 use std::io::Read;
 use std::path::{Path, PathBuf};
 use std::sync::OnceLock;
 
+use crate::names;
 use crate::owner::Owner;
-use crate::{check, names};
 
 /// A file an ended writer left behind, removed by this run.
 #[derive(Clone, Debug, PartialEq, Eq)]
@@ -105,21 +104,12 @@ fn remove_regular(path: &Path) -> bool {
 /// as its owner would have (a run that opened it before sees it replaced, [`crate::lock`]).
 /// The writer it names.
 fn remove_unheld_lock(path: &Path, me: &Owner) -> Option<Owner> {
-    let mut options = OpenOptions::new();
-    options.read(true).write(true);
-    #[cfg(unix)]
-    {
-        use std::os::unix::fs::OpenOptionsExt;
-        options.custom_flags(libc::O_NOFOLLOW);
-    }
-    let mut file = options.open(path).ok()?;
+    let mut file = crate::lock::open(path, false).ok()?;
     file.try_lock().ok()?;
     let mut text = String::new();
     (&mut file).take(64).read_to_string(&mut text).ok()?;
     let owner = Owner::parse(text.trim()).filter(|o| o != me)?;
-    let named = std::fs::symlink_metadata(path).ok()?;
-    let held = file.metadata().ok()?;
-    if !check::same_inode(&named, &held) {
+    if !crate::lock::still_named(path, &file).ok()? {
         return None;
     }
     std::fs::remove_file(path).ok()?;
