@@ -196,7 +196,6 @@ impl ClockEvidence {
             source,
             base_ns: base,
             capture_offset_ns: offset,
-            last_ns: None,
             gps_lag_ns: self
                 .gps
                 .map(|(s, _, rmc)| gps_hour_base(s, rmc) + s.as_nanos_past_hour() - rmc.as_nanos()),
@@ -263,7 +262,6 @@ pub struct Clock {
     base_ns: i64,
     /// UTC minus capture clock, ns; `None` when the capture has no usable times.
     capture_offset_ns: Option<i64>,
-    last_ns: Option<i64>,
     gps_lag_ns: Option<i64>,
     /// Steps found so far and their total, ns (added to every timestamp since).
     steps: Steps,
@@ -385,7 +383,8 @@ impl Clock {
             let d = wrap_hour(t.saturating_sub(t0));
             (d.abs() < CONTINUOUS_NS).then(|| abs0.saturating_add(d))
         });
-        let mut abs = match (continuous, captured.or(self.last_ns)) {
+        let last_ns = self.last_sensor.map(|(_, abs)| abs);
+        let mut abs = match (continuous, captured.or(last_ns)) {
             (Some(a), _) => a,
             (None, Some(p)) => {
                 let hours = (p as f64 - t as f64) / HOUR_NS as f64;
@@ -393,22 +392,19 @@ impl Clock {
             }
             (None, None) => t,
         };
+        // A sensor step confirmed here moves this packet and the sensor's time line alike.
+        let mut shift = 0;
         if let Some(p) = captured {
             if let Seen::Off { run, step_ns } = self.steps.observe(p.saturating_sub(abs)) {
                 if run == 1 {
                     self.off_from = self.resolved;
                 }
-                abs = abs.saturating_add(self.confirm(run, step_ns));
+                shift = self.confirm(run, step_ns);
+                abs = abs.saturating_add(shift);
             }
         }
         if !self.steps.last_doubtful {
-            self.last_ns = Some(abs);
-            self.last_sensor = Some((
-                self.base_ns
-                    .saturating_add(sensor.as_nanos_past_hour())
-                    .saturating_add(self.steps.correction_ns),
-                abs,
-            ));
+            self.last_sensor = Some((t.saturating_add(shift), abs));
         }
         UtcTime::from_nanos(abs)
     }
