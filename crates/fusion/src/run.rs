@@ -99,23 +99,25 @@ impl Georeferenced {
         let r = &self.report;
         let per_packet = r.points_in as f64 / c.data_packets.max(1) as f64;
         let packets = |n: u64| (n as f64 * per_packet).round() as u64;
-        let mut reasons: Vec<(u64, String)> = [
-            (
-                packets(c.clock_doubtful_packets),
-                "in packets of doubtful time",
-            ),
-            (packets(c.bad_data_packets), "in damaged data packets"),
-            (packets(c.wrong_length), "in datagrams of the wrong length"),
+        let undecoded = [
+            (c.clock_doubtful_packets, "in packets of doubtful time"),
+            (c.bad_data_packets, "in damaged data packets"),
+            (c.wrong_length, "in datagrams of the wrong length"),
+        ]
+        .map(|(n, why)| (packets(n), why));
+        let not_decoded: u64 = undecoded.iter().map(|(n, _)| n).sum();
+        let not_placed = [
             (r.points_outside, "in sweeps outside the trajectory"),
             (r.unposed, "without a pose"),
-        ]
-        .into_iter()
-        .filter(|(n, _)| *n > 0)
-        .map(|(n, why)| (n, format!("{n} {why}")))
-        .collect();
+        ];
+        let mut reasons: Vec<(u64, String)> = undecoded
+            .into_iter()
+            .chain(not_placed)
+            .filter(|(n, _)| *n > 0)
+            .map(|(n, why)| (n, format!("{n} {why}")))
+            .collect();
         reasons.sort_by_key(|r| std::cmp::Reverse(r.0));
         let points = reasons.iter().map(|(n, _)| n).sum();
-        let not_decoded = packets(c.clock_doubtful_packets + c.bad_data_packets + c.wrong_length);
         Lost {
             points,
             of: r.points_in + not_decoded,
