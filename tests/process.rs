@@ -6,7 +6,7 @@ use std::path::{Path, PathBuf};
 use std::process::Output;
 use std::sync::OnceLock;
 
-use crate::util::{lidarfuse, read_png, scratch, simulate_and_process, text};
+use crate::util::{lidarfuse, ran, read_png, scratch, simulate_and_process, text};
 
 fn s(p: &Path) -> String {
     p.to_str().unwrap().to_string()
@@ -510,22 +510,35 @@ fn the_library_call_can_write_the_cloud_alone() {
 }
 
 /// The verdict on a drive with an RTK dropout from 4 s to 10 s (RTK log alone, so nothing
-/// covers it): the shares by RTK state and by sigma band add up to the points written, most
-/// are fixed, some have no fix, and the longest span not survey grade holds the dropout, named
-/// with its UTC times (the drive starts 2019-10-14T18:40:00Z), state `none` and its reason, in
-/// the report and on the terminal.
+/// covers it), graded by the GNSS trajectory's own sigma (`--no-estimator`; with the LiDAR
+/// odometry among the campus's buildings the dropout is placed as well as the fixed seconds
+/// around it, 3.9-4.1 cm against 4.2 cm by the truth, and its sigma says so): the shares by
+/// RTK state and by sigma band add up to the points written, most are fixed, some have no
+/// fix, and the longest span not survey grade holds the dropout, named with its UTC times
+/// (the drive starts 2019-10-14T18:40:00Z), state `none` and its reason, in the report and on
+/// the terminal.
 #[test]
 fn verdict_names_the_dropout() {
     let dir = scratch("process_verdict");
-    let out = simulate_and_process(
+    simulate_and_process(
         &dir,
         &["--duration", "14", "--dropout", "4..10", "--no-float"],
         &["rtk.nmea"],
         "c.las",
     );
+    let p = |x: &str| dir.join(x).to_str().unwrap().to_string();
+    let out = ran(&[
+        "process",
+        &p("sim/capture.pcap"),
+        "--gnss",
+        &p("sim/rtk.nmea"),
+        "--no-estimator",
+        "-o",
+        &p("n.las"),
+    ]);
     let said = format!("{}{}", text(&out.stdout), text(&out.stderr));
     let r: serde_json::Value =
-        serde_json::from_str(&std::fs::read_to_string(dir.join("c.report.json")).unwrap()).unwrap();
+        serde_json::from_str(&std::fs::read_to_string(dir.join("n.report.json")).unwrap()).unwrap();
     let v = &r["verdict"];
     let written = r["points"]["written"].as_u64().unwrap();
     let states = v["by_rtk_state"].as_object().unwrap();
@@ -571,8 +584,7 @@ fn verdict_names_the_dropout() {
         "{summary}"
     );
     // The span holds the whole dropout: a point's sigma is over the bound from before the
-    // last fix to after the first one after it (on this 14 s walk, which starts standing, the
-    // pose's pitch is doubted to about a degree throughout, so the span may be all of it).
+    // last fix to after the first one after it.
     assert!(a <= 4.0 && b >= 10.0, "{span}");
     assert!(span["max_sigma_m"].as_f64().unwrap() >= 0.05);
     assert!(span["reasons"] == serde_json::json!(["sigma"]), "{span}");

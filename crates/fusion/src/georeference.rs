@@ -225,6 +225,10 @@ fn flow(
             .map(|s| [s.start_gps_s, s.start_gps_s + crate::consistency::SPAN_S])
             .collect(),
         revisits: report.revisits.disagreements(),
+        unpinned_gps_s: estimated
+            .as_ref()
+            .map(|(_, poses)| poses.unpinned_spans())
+            .unwrap_or_default(),
     };
     let verdict = crate::verdict::verdict(
         &las.by_second,

@@ -84,7 +84,7 @@ pub(crate) fn html(p: &Page<'_>) -> String {
         .by_sigma_band
         .iter()
         .map(|(b, share)| (esc(b), share));
-    shares_table(&mut h, "point sigma (per axis)", bands);
+    shares_table(&mut h, "point sigma (off the surface)", bands);
     if !p.verdict.spans.is_empty() {
         h.push_str("<h3>Spans not survey grade</h3>\n<table id=\"spans\"><tr><th>from (UTC)</th><th>to (UTC)</th><th>s</th><th>why</th><th>max sigma (m)</th><th>points</th><th>states</th></tr>\n");
         for s in &p.verdict.spans {
@@ -242,7 +242,7 @@ fn legend() -> String {
     s
 }
 
-/// The trajectory's 3D one-sigma (black) and the verdict's point sigma per axis (blue) over
+/// The trajectory's 3D one-sigma (black) and the verdict's point sigma (blue) over
 /// time on a log axis (1 mm to 10 m), the background striped by RTK state, the survey-grade
 /// limit dashed.
 fn sigma_svg(samples: &[Sample], states: &RtkStates, seconds: &[crate::verdict::Second]) -> String {

@@ -302,6 +302,21 @@ impl PoseReport {
             .collect()
     }
 
+    /// The spans `[start, end)`, GPS seconds, where the scene left the heading or a
+    /// horizontal direction of travel weak in at least half the registered sweeps, or half
+    /// the sweeps were not registered: where those rest on the GNSS and the motion model alone
+    /// ([`crate::verdict::Doubts::unpinned_gps_s`]).
+    pub fn unpinned_spans(&self) -> Vec<[i64; 2]> {
+        let horizontal = [Axis::Yaw, Axis::Along, Axis::Across];
+        self.weak_spans
+            .iter()
+            .filter(|s| {
+                s.weak.iter().any(|a| horizontal.contains(a)) || 2 * s.unregistered >= s.sweeps
+            })
+            .map(|s| [s.start_gps_s, s.start_gps_s + crate::consistency::SPAN_S])
+            .collect()
+    }
+
     /// [`PoseReport::weak_shares`] as text, `along 100 %, yaw 80 %` (empty with none).
     pub fn weak_shares_text(&self) -> String {
         let shares: Vec<String> = self
@@ -648,6 +663,9 @@ struct Chain {
     /// Per knot: the registration's information over its correction, if the sweep was
     /// registered.
     registered: Vec<Option<Matrix6<f64>>>,
+    /// Per knot: how the pose's errors move the registered points off their surfaces
+    /// ([`crate::register::Registration::surface`], the map's axes), if it was registered.
+    surfaces: Vec<Option<Matrix6<f64>>>,
     /// Odometry pose per knot (the map's frame): rotation and origin.
     odometry: Vec<(Rotation3<f64>, Vector3<f64>)>,
     /// The odometry's rate at the last knot (constant-velocity prediction and deskew).
@@ -697,6 +715,7 @@ impl Chain {
             map: LocalMap::new(origin_m),
             knots: Vec::new(),
             registered: Vec::new(),
+            surfaces: Vec::new(),
             odometry: Vec::new(),
             rate: Rate::default(),
             grounded: Vec::new(),
@@ -796,7 +815,7 @@ impl Chain {
             }
             (first, ..) => first,
         };
-        let (pose, points, info) = match found {
+        let (pose, points, info, surface) = match found {
             Some(f) => {
                 self.loops.see(&Seen {
                     knot: self.knots.len(),
@@ -814,14 +833,19 @@ impl Chain {
                 let mask = self.weak_mask(&f.registration, &f.pose.0);
                 self.report.weak_axes.add(mask);
                 self.weak_axes.push(Some(mask));
-                (f.pose, f.points, Some(f.registration.info))
+                (
+                    f.pose,
+                    f.points,
+                    Some(f.registration.info),
+                    Some(f.registration.surface),
+                )
             }
             None => {
                 self.report.unregistered += 1;
                 self.weak_axes.push(None);
                 let deskew = Deskew::new(&rate, &predicted);
                 let points = p.points.iter().map(|&(v, tau)| deskew.apply(&v, tau));
-                (predicted, points.collect(), None)
+                (predicted, points.collect(), None, None)
             }
         };
         self.map.insert(&points, pose.1.into());
@@ -830,6 +854,7 @@ impl Chain {
         }
         self.odometry.push(pose);
         self.registered.push(info);
+        self.surfaces.push(surface);
         self.knots.push(Knot {
             time: p.mid,
             rotation: seed.0,
@@ -1079,6 +1104,7 @@ impl Chain {
             self.grid_scales,
             &self.boresight,
             &self.odometry,
+            self.surfaces,
         );
         self.ground.sort_unstable_by_key(|g| g.0);
         track.ground = self.ground;
@@ -1423,6 +1449,7 @@ mod tests {
             weak_projector: e * e.transpose(),
             matched: 1000,
             rms_sigmas: 1.0,
+            surface: Matrix6::identity(),
         }
     }
 
@@ -1505,6 +1532,7 @@ mod tests {
             vec![1.0, 1.0, 0.9996],
             &Rotation3::identity(),
             &odometry,
+            vec![None; 3],
         )
     }
 

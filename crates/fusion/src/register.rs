@@ -78,6 +78,13 @@ pub struct Registration {
     pub matched: usize,
     /// RMS distance of the matched points to their surfaces, sigmas.
     pub rms_sigmas: f64,
+    /// How the pose's errors move the matched points off their surfaces: the mean over the
+    /// points of `Jᵀ J`, `J` a point's rows of [`jacobian_row`] with unit normals, about the
+    /// pivot, parameters `[θ, t]` (m²/rad², m²/(rad·m), 1). A pose covariance `C` in these
+    /// parameters gives the points' mean squared distance off the true surfaces as
+    /// `trace(C · surface)`, m²: a heading error moves ground points along the ground and
+    /// counts only on what stands up from it.
+    pub surface: Matrix6<f64>,
 }
 
 impl Registration {
@@ -217,6 +224,7 @@ pub fn register(
         }
     }
     let (split, matched, cost) = best?;
+    let surface = surface_sensitivity(points, &found, &pivot, &x);
     Some(Registration {
         rotation: Rotation3::new(Vector3::new(x[0], x[1], x[2])),
         translation_m: Vector3::new(x[3], x[4], x[5]),
@@ -225,7 +233,44 @@ pub fn register(
         weak_projector: split.weak_projector(),
         matched,
         rms_sigmas: (cost / matched as f64).sqrt(),
+        surface,
     })
+}
+
+/// [`Registration::surface`] of `points` moved by the correction `x` about `pivot`, each on
+/// the surface `found` for it (those within the gate), unweighted: the scene's geometry, not
+/// the robust fit's trust in each point.
+fn surface_sensitivity(
+    points: &[Vector3<f64>],
+    found: &[Option<&Surface>],
+    pivot: &Vector3<f64>,
+    x: &Vector6<f64>,
+) -> Matrix6<f64> {
+    let m = Rotation3::new(Vector3::new(x[0], x[1], x[2])).into_inner();
+    let shift = pivot + Vector3::new(x[3], x[4], x[5]) - m * pivot;
+    let gate = GATE_SIGMAS * GATE_SIGMAS;
+    let mut hu = [0.0; 21];
+    let mut count = 0usize;
+    for (p, s) in points.iter().zip(found) {
+        let Some(s) = s else { continue };
+        let q = crate::pose::mul(&m, p) + shift;
+        if s.distance2(&q) > gate {
+            continue;
+        }
+        let d = q - pivot;
+        for n in &s.scaled_normals[..usize::from(s.thin)] {
+            let j = jacobian_row(&d, &n.normalize());
+            let mut idx = 0;
+            for a in 0..6 {
+                for jb in &j[a..] {
+                    hu[idx] += j[a] * jb;
+                    idx += 1;
+                }
+            }
+        }
+        count += 1;
+    }
+    symmetric(&hu) / count.max(1) as f64
 }
 
 /// Points per share of the normal equations summed on one thread: a fixed size, so the sums
@@ -281,16 +326,26 @@ fn normal_equations<'m>(
         total.matched += t.matched;
         total.cost += t.cost;
     }
+    (
+        symmetric(&total.hu),
+        Vector6::from(total.gv),
+        total.matched,
+        total.cost,
+    )
+}
+
+/// The symmetric matrix of an upper triangle given row by row.
+fn symmetric(upper: &[f64; 21]) -> Matrix6<f64> {
     let mut h = Matrix6::zeros();
     let mut idx = 0;
     for a in 0..6 {
         for b in a..6 {
-            h[(a, b)] = total.hu[idx];
-            h[(b, a)] = total.hu[idx];
+            h[(a, b)] = upper[idx];
+            h[(b, a)] = upper[idx];
             idx += 1;
         }
     }
-    (h, Vector6::from(total.gv), total.matched, total.cost)
+    h
 }
 
 /// The normal equations' share of `points` (see [`normal_equations`]); `m` and `shift` move
@@ -490,6 +545,61 @@ mod tests {
                 assert!(r.weak_share(&rot, &t) < 1e-6, "{walls:?}: {rot} {t}");
             }
         }
+    }
+
+    /// The surface sensitivity gives how far a pose error moves the points off the surfaces
+    /// they lie on: in the closed room, for turns and shifts, the mean squared distance of the
+    /// moved points (those on a surface of the map) to the room's nearest wall or floor is its
+    /// quadratic form, within 2 %; on
+    /// the floor alone a turn about the vertical moves nothing off it, a shift up everything.
+    #[test]
+    fn surface_sensitivity_is_the_mean_square_off_the_surfaces() {
+        let pivot = Vector3::new(0.3, -0.2, 0.0);
+        let half = [6.0, 4.0];
+        let off = |q: &Vector3<f64>| {
+            [
+                (q.z + 1.5).abs(),
+                (q.y.abs() - half[1]).abs(),
+                (q.x.abs() - half[0]).abs(),
+            ]
+            .into_iter()
+            .fold(f64::INFINITY, f64::min)
+        };
+        let scene = room(half, [true, true]);
+        let mut map = LocalMap::new([0.0; 3]);
+        map.insert(&scene, [0.0; 3]);
+        let sweep: Vec<_> = scene.iter().step_by(5).copied().collect();
+        let r = register(&map, &sweep, pivot).unwrap();
+        // The points on a surface of the map (not those in a corner's cube), as it counts.
+        let on: Vec<_> = sweep
+            .iter()
+            .filter(|&&p| {
+                map.nearest_surface(p)
+                    .is_some_and(|(s, _)| s.distance2(&p) <= GATE_SIGMAS * GATE_SIGMAS)
+            })
+            .collect();
+        assert!(on.len() > sweep.len() / 2);
+        for e in [
+            Vector6::new(0.0, 0.0, 1e-3, 0.0, 0.0, 0.0),
+            Vector6::new(1e-3, 0.0, 0.0, 0.0, 0.0, 0.0),
+            Vector6::new(0.0, 0.0, 0.0, 0.01, 0.0, 0.0),
+            Vector6::new(-4e-4, 7e-4, 5e-4, 0.004, -0.006, 0.003),
+        ] {
+            let want = (e.transpose() * r.surface * e)[(0, 0)];
+            let got = on
+                .iter()
+                .map(|p| off(&apply(&e, p, &pivot)).powi(2))
+                .sum::<f64>()
+                / on.len() as f64;
+            assert!((got - want).abs() < 0.02 * want, "{e}: {got} vs {want}");
+        }
+        let floor = room(half, [false, false]);
+        let mut map = LocalMap::new([0.0; 3]);
+        map.insert(&floor, [0.0; 3]);
+        let sweep: Vec<_> = floor.iter().step_by(5).copied().collect();
+        let r = register(&map, &sweep, pivot).unwrap();
+        assert!(r.surface[(2, 2)].abs() < 1e-12, "{}", r.surface);
+        assert!((r.surface[(5, 5)] - 1.0).abs() < 1e-12, "{}", r.surface);
     }
 }
 

@@ -27,21 +27,41 @@ pub struct PoseTrack {
     odometry_heading_rad: Vec<f64>,
     /// Each pose's covariance, `[δθ, δp]` (rad², m²; see [`crate::estimator`]).
     covariances: Vec<Matrix6<f64>>,
+    /// Per knot: how the pose's errors move the points of its sweep off their surfaces
+    /// ([`crate::register::Registration::surface`], turned into CRS axes), `None` where the
+    /// sweep was not registered.
+    surfaces: Vec<Option<Matrix6<f64>>>,
     /// The ground the first pass fitted, by sweep index (sorted): what classifies ground
     /// without fitting it again.
     pub(crate) ground: Vec<(u64, Tilt)>,
 }
 
 impl PoseTrack {
-    /// From solved knots and their covariances.
+    /// From solved knots and their covariances. `odometry` is each knot's pose in the local
+    /// map's frame, `surfaces` each registered sweep's surface sensitivity in that frame.
     pub(crate) fn new(
         knots: &[Knot],
         covariances: Vec<Matrix6<f64>>,
         grid_scales: Vec<f64>,
         boresight: &Rotation3<f64>,
         odometry: &[(Rotation3<f64>, Vector3<f64>)],
+        surfaces: Vec<Option<Matrix6<f64>>>,
     ) -> PoseTrack {
         let vehicle_to_sensor = boresight.inverse();
+        // The map's axes into the CRS's at each knot, for rotation and translation alike.
+        let surfaces = surfaces
+            .into_iter()
+            .zip(knots.iter().zip(odometry))
+            .map(|(m, (knot, odo))| {
+                m.map(|m| {
+                    let q = (knot.rotation * odo.0.inverse()).into_inner();
+                    let mut b = Matrix6::zeros();
+                    b.fixed_view_mut::<3, 3>(0, 0).copy_from(&q);
+                    b.fixed_view_mut::<3, 3>(3, 3).copy_from(&q);
+                    b * m * b.transpose()
+                })
+            })
+            .collect();
         PoseTrack {
             times_ns: knots.iter().map(|k| k.time.as_nanos()).collect(),
             rotations: knots.iter().map(|k| k.rotation).collect(),
@@ -53,6 +73,7 @@ impl PoseTrack {
                 .collect(),
             vehicle_to_sensor,
             covariances,
+            surfaces,
             ground: Vec::new(),
         }
     }
@@ -153,12 +174,16 @@ impl PoseTrack {
         })
     }
 
-    /// The one-sigma error of a point seen at `t`, per axis (the RMS over the three CRS
-    /// axes), metres: the pose's position, its 3-D one-sigma held at least at
-    /// `position_floor_m` (what the GNSS can anchor it to), and its attitude at a horizontal
-    /// range of `range_m` (a heading error moves a point by the range times the angle, a tilt
-    /// error half as much on average over the directions). From the covariance of the knot
-    /// nearest `t`; `None` outside the track.
+    /// The one-sigma distance of a point seen at `t` off the true surface it lies on, along
+    /// the surface's normal, metres (the RMS over the sweep's points): the pose's covariance
+    /// through [`crate::register::Registration::surface`] of the sweep nearest `t`, so that
+    /// a heading error counts on what stands up from the ground and a tilt error on the
+    /// ground farther off. The position's part is held at least at `position_floor_m`, a 3-D
+    /// one-sigma (what the GNSS can anchor it to), shared evenly by the three axes. Where
+    /// that sweep was not registered, a point at a horizontal range of `range_m` in no
+    /// particular direction (the position's sigma per axis; a heading error moves it by the
+    /// range times the angle, a tilt error half as much on average). `None` outside the
+    /// track.
     ///
     /// ```
     /// let track = lidarfuse_fusion::report::PoseTrack::default();
@@ -166,12 +191,25 @@ impl PoseTrack {
     /// ```
     pub fn point_sigma_m(&self, t: GpsTime, range_m: f64, position_floor_m: f64) -> Option<f64> {
         let (k, w, _) = self.between(t)?;
-        let c = &self.covariances[if w < 0.5 { k } else { k + 1 }];
-        let position2 = (c[(3, 3)] + c[(4, 4)] + c[(5, 5)])
-            .max(0.0)
-            .max(position_floor_m * position_floor_m);
-        let turn2 = (c[(2, 2)] + (c[(0, 0)] + c[(1, 1)]) / 2.0).max(0.0) * range_m * range_m;
-        Some(((position2 + turn2) / 3.0).sqrt())
+        let near = if w < 0.5 { k } else { k + 1 };
+        let c = &self.covariances[near];
+        let floor2 = position_floor_m * position_floor_m / 3.0;
+        let cp = c.fixed_view::<3, 3>(3, 3);
+        let variance = match self.surfaces.get(near).copied().flatten() {
+            Some(m) => {
+                let mp = m.fixed_view::<3, 3>(3, 3);
+                let position = (cp * mp).trace().max(floor2 * mp.trace());
+                let turn = (c.fixed_view::<3, 3>(0, 0) * m.fixed_view::<3, 3>(0, 0)).trace()
+                    + 2.0 * (c.fixed_view::<3, 3>(0, 3) * m.fixed_view::<3, 3>(3, 0)).trace();
+                position + turn
+            }
+            None => {
+                let position = (cp.trace() / 3.0).max(floor2);
+                let turn = (c[(2, 2)] + (c[(0, 0)] + c[(1, 1)]) / 2.0) * range_m * range_m / 3.0;
+                position + turn
+            }
+        };
+        Some(variance.max(0.0).sqrt())
     }
 
     /// Roll, pitch and heading of the vehicle at knot `k` (radians; heading clockwise from

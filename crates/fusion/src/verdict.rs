@@ -4,15 +4,19 @@
 //! within 1.5 s), the band of its sigma, and the spans that are not survey grade with their UTC
 //! times and why.
 //!
-//! The sigma is a point's, per axis (metres): with the estimator, the fused pose's covariance
-//! (position, and attitude at [`POINT_RANGE_M`]; [`crate::report::PoseTrack::point_sigma_m`]),
-//! its position held at least at the GNSS trajectory's best sigma within [`ANCHOR_S`] (the
+//! The sigma is a point's distance off the true surface it lies on, along the surface's normal
+//! (metres, one-sigma): with the estimator, the fused pose's covariance carried through the
+//! surfaces the sweep's registration matched ([`crate::report::PoseTrack::point_sigma_m`]:
+//! a heading error counts on what stands up from the ground, a tilt error more on the ground
+//! far off), its position held at least at the GNSS trajectory's best sigma within [`ANCHOR_S`] (the
 //! chain shares a phone's bias among its epochs by counting them, not by their correlation,
 //! and no averaging removes a bias); without it, the trajectory's own. Through an RTK dropout the odometry keeps it
 //! small where the scene holds the sensor, where the trajectory's motion model coasting would
 //! grow it to metres. A second is survey grade only if its sigma is under the bound and
 //! nothing else doubts it ([`Doubts`]): no GNSS fix of it was rejected as contradicting the
-//! LiDAR, and the cloud's self-consistency did not flag its span. Where the drive passed the
+//! LiDAR, the cloud's self-consistency did not flag its span, and where the scene left the
+//! heading or a horizontal direction weak the receiver was RTK fixed all through the span
+//! ([`Doubts::unpinned_gps_s`]). Where the drive passed the
 //! place at another time, the two passes' disagreement holds the sigma of both to a floor
 //! ([`Doubts::revisits`]).
 
@@ -24,11 +28,13 @@ use timebase::GpsTime;
 
 use crate::track::PoseTrack;
 
-/// A point's one-sigma error per axis, metres, under which it counts as survey grade.
+/// A point's one-sigma distance off its true surface, metres, under which it counts as survey
+/// grade.
 pub const SURVEY_GRADE_M: f64 = 0.05;
 
-/// The horizontal range at which the pose's attitude doubt is turned into a point's, metres
-/// (the middle of what a VLP-16 on a cart maps well: ground 3-15 m, facades 5-20 m).
+/// Where a sweep was not registered (no surfaces to carry the pose's doubt through), the
+/// horizontal range at which its attitude doubt is turned into a point's, metres (the middle
+/// of what a VLP-16 on a cart maps well: ground 3-15 m, facades 5-20 m).
 pub const POINT_RANGE_M: f64 = 10.0;
 
 /// How far in time the GNSS trajectory's best sigma anchors a point's, seconds either side:
@@ -54,6 +60,13 @@ pub struct Doubts {
     /// how far the two disagree (RMS, metres): each pass's point sigma is at least the
     /// revisit floor of it (the disagreement over √6) there.
     pub revisits: Vec<([i64; 2], f64)>,
+    /// Spans `[start, end)` where the scene left the heading or a horizontal direction weak
+    /// (or most sweeps were not registered): there they rest on the GNSS and the motion model
+    /// alone, and, unless the receiver was RTK fixed all through the span, the covariance is
+    /// not to be trusted (an open field's dropout through a U-turn: the heading 15 degrees off
+    /// at a sigma of 2.6; a campus dropout where the way ahead is weak: 18 cm along it, at
+    /// 2 cm off the surfaces).
+    pub unpinned_gps_s: Vec<[i64; 2]>,
 }
 
 /// Why a second is not survey grade, worst first.
@@ -67,6 +80,9 @@ pub enum Reason {
     /// It passes a place the drive passed at another time, and the two passes disagree by
     /// more than two survey-grade ones could.
     Revisit,
+    /// Neither the scene nor an RTK fix held the heading or the horizontal position: the
+    /// scene left one weak and the receiver was not fixed all through the span.
+    Unpinned,
     /// The point sigma is above [`SURVEY_GRADE_M`].
     Sigma,
 }
@@ -78,6 +94,7 @@ impl Reason {
             Reason::RejectedFix => "rejected-fix",
             Reason::Misaligned => "misaligned",
             Reason::Revisit => "revisit",
+            Reason::Unpinned => "unpinned",
             Reason::Sigma => "sigma",
         }
     }
@@ -88,28 +105,29 @@ impl Reason {
             Reason::RejectedFix => "a GNSS fix contradicted by the LiDAR",
             Reason::Misaligned => "the cloud misaligned with itself",
             Reason::Revisit => "two passes over one place disagreeing",
+            Reason::Unpinned => "heading or position held by neither the scene nor an RTK fix",
             Reason::Sigma => "point sigma over the bound",
         }
     }
 }
 
 impl Doubts {
-    /// Why second `sec` is in doubt besides its sigma, if it is.
-    fn at(&self, sec: i64, rejected: &[i64]) -> Option<Reason> {
+    /// Why second `sec` is in doubt besides its sigma, if it is. `unpinned` are the
+    /// [`Doubts::unpinned_gps_s`] spans not RTK fixed throughout.
+    fn at(&self, sec: i64, rejected: &[i64], unpinned: &[[i64; 2]]) -> Option<Reason> {
+        let within = |spans: &[[i64; 2]]| spans.iter().any(|&[a, b]| (a..b).contains(&sec));
         if rejected.binary_search(&sec).is_ok() {
             Some(Reason::RejectedFix)
-        } else if self
-            .flagged_gps_s
-            .iter()
-            .any(|&[a, b]| (a..b).contains(&sec))
-        {
+        } else if within(&self.flagged_gps_s) {
             Some(Reason::Misaligned)
+        } else if within(unpinned) {
+            Some(Reason::Unpinned)
         } else {
             None
         }
     }
 
-    /// The point sigma per axis (metres) the passes over second `sec`'s place hold it to:
+    /// The point sigma (metres) the passes over second `sec`'s place hold it to:
     /// the largest disagreement over √6, zero where the place was passed once.
     fn revisit_floor_m(&self, sec: i64) -> f64 {
         self.revisits
@@ -153,7 +171,7 @@ pub struct Span {
 pub struct Second {
     /// The GPS second (whole seconds since the GPS epoch).
     pub gps_s: i64,
-    /// A point's one-sigma error per axis, metres.
+    /// A point's one-sigma distance off its true surface, metres.
     pub point_sigma_m: f64,
     /// Why it is not survey grade; `None` if it is.
     pub not: Option<Reason>,
@@ -213,6 +231,16 @@ pub fn verdict(
     let states = RtkStates::new(fixes.iter().flatten());
     let mut rejected = doubts.rejected_gps_s.clone();
     rejected.sort_unstable();
+    // A span whose heading or position the scene left to the GNSS is doubted unless the
+    // receiver was fixed all through it: a heading gone wrong in a dropout is still wrong at
+    // its edges, where the state is already (or still) fixed.
+    let fixed_at = |s: i64| states.at(GpsTime::from_nanos(s * 1_000_000_000 + 500_000_000));
+    let unpinned: Vec<[i64; 2]> = doubts
+        .unpinned_gps_s
+        .iter()
+        .copied()
+        .filter(|&[a, b]| (a..b).any(|s| fixed_at(s) != RtkState::Fixed))
+        .collect();
     let mut doubted: BTreeMap<Reason, u64> = BTreeMap::new();
     let mut seconds = Vec::with_capacity(by_second.len());
     let total: u64 = by_second.iter().map(|&(_, n)| n).sum();
@@ -261,7 +289,7 @@ pub fn verdict(
             Some(Reason::Sigma)
         } else {
             let doubt = doubts
-                .at(sec, &rejected)
+                .at(sec, &rejected, &unpinned)
                 .or((sigma >= SURVEY_GRADE_M).then_some(Reason::Revisit));
             if let Some(r) = doubt {
                 *doubted.entry(r).or_default() += n;
@@ -311,7 +339,7 @@ pub fn verdict(
     };
     let survey_grade = share(good);
     let mut summary = format!(
-        "{:.1} % of the cloud is survey grade (point sigma < {} cm, no rejected fix, not misaligned, passes agreeing)",
+        "{:.1} % of the cloud is survey grade (point sigma < {} cm, no rejected fix, not misaligned, passes agreeing, heading held)",
         survey_grade.share * 100.0,
         SURVEY_GRADE_M * 100.0
     );
@@ -429,6 +457,7 @@ mod tests {
                 ([T0 + 40, T0 + 41], 0.13),
                 ([T0 + 30, T0 + 32], 0.12),
             ],
+            unpinned_gps_s: Vec::new(),
         };
         let v = verdict(&by_second, &trajectory, None, &fixes, &doubts);
         assert_eq!(v.survey_grade.points, 5000 - 1200);
@@ -452,5 +481,46 @@ mod tests {
         assert_eq!(v.spans[0].seconds, 5);
         assert_eq!(v.spans[0].reasons, vec![Reason::Misaligned]);
         assert!(v.summary.contains("misaligned"), "{}", v.summary);
+    }
+
+    /// Where the scene left the heading or position to the GNSS, a span is survey grade only if the
+    /// receiver had an RTK fixed solution all through it: the walk's fixes are fixed up to
+    /// second 30 and float after, and of the unpinned spans the one in the fixed part is not
+    /// doubted, the one in the float part and the one across the change are, whole.
+    #[test]
+    fn an_unpinned_heading_needs_a_fixed_solution() {
+        use gnss::FixQuality;
+        let (trajectory, _) = walk();
+        let fixes = vec![(0..60)
+            .map(|i| {
+                let q = if i < 30 {
+                    FixQuality::RtkFixed
+                } else {
+                    FixQuality::RtkFloat
+                };
+                crate::test_util::fix(i, [0.0, 1.2 * i as f64, 0.0], q, [0.01, 0.02], 0)
+            })
+            .collect::<Vec<_>>()];
+        let by_second: Vec<(i64, u64)> = (5..55).map(|s| (T0 + s, 100)).collect();
+        let doubts = Doubts {
+            unpinned_gps_s: vec![[T0 + 10, T0 + 15], [T0 + 27, T0 + 32], [T0 + 40, T0 + 45]],
+            ..Doubts::default()
+        };
+        let v = verdict(&by_second, &trajectory, None, &fixes, &doubts);
+        assert_eq!(v.doubted[&Reason::Unpinned].points, 1000, "{}", v.summary);
+        assert_eq!(v.survey_grade.points, 4000);
+        let at = |s: i64| {
+            v.second_of(GpsTime::from_nanos(s * 1_000_000_000))
+                .unwrap()
+                .not
+        };
+        assert_eq!(at(T0 + 12), None);
+        assert_eq!(at(T0 + 42), Some(Reason::Unpinned));
+        assert_eq!(at(T0 + 27), Some(Reason::Unpinned));
+        assert!(
+            v.summary.contains("neither the scene nor an RTK fix"),
+            "{}",
+            v.summary
+        );
     }
 }

@@ -32,10 +32,10 @@ pub struct Attitude {
 }
 
 /// The verdict on the points of a sample's second, as a caller that placed them gives it: their
-/// one-sigma error per axis, metres, and a word for their grade (`survey`, or why not).
+/// one-sigma distance off the true surface, metres, and a word for their grade (`survey`, or why not).
 #[derive(Clone, Copy, Debug, PartialEq)]
 pub struct Grade {
-    /// A point's one-sigma error per axis, metres.
+    /// A point's one-sigma distance off its true surface, metres.
     pub point_sigma_m: f64,
     /// `survey`, or the reason it is not (kebab case).
     pub grade: &'static str,
