@@ -8,8 +8,10 @@
 //! Two figures come of each comparison:
 //! - the *misalignment*: the later sweep is registered against the earlier one
 //!   ([`crate::register`], point-to-plane, the directions the scene leaves free held still),
-//!   and the RMS distance that correction moves its points is how far apart the two placements
-//!   are, metres. Rough surfaces (leaves, grass) add noise to it but no bias, so it measures
+//!   and the RMS distance that correction moves its points across the surfaces they lie on
+//!   (along the normals: how far the surfaces are doubled, not how far the points slide along
+//!   them, which doubles nothing and is the least pinned part of a registration) is how far
+//!   apart the two placements are, metres. Rough surfaces (leaves, grass) add noise to it but no bias, so it measures
 //!   the placement and not the scene; the report flags the 5 s spans of GPS time where it
 //!   exceeds [`FLAG_MISALIGNED_M`];
 //! - the *residuals*: the distances of the later sweep's points to planes fitted to the
@@ -186,9 +188,46 @@ pub fn residuals(earlier: &Sample, later: &Sample) -> Vec<f64> {
 }
 
 /// How far apart the placements of `earlier` and `later` are: the RMS distance (metres) that
-/// registering `later`'s points on `earlier`'s surfaces moves them. `None` where the two share
-/// too little surface to register.
+/// registering `later`'s points on `earlier`'s surfaces moves them across those surfaces
+/// ([`crate::register::Registration::surface`]). `None` where the two share too little
+/// surface to register.
 pub fn misalignment(earlier: &Sample, later: &Sample) -> Option<f64> {
+    let (r, _, _) = register_on(earlier, later)?;
+    let turn = crate::estimator::log(&r.rotation);
+    let x = nalgebra::Vector6::new(
+        turn.x,
+        turn.y,
+        turn.z,
+        r.translation_m.x,
+        r.translation_m.y,
+        r.translation_m.z,
+    );
+    Some((x.transpose() * r.surface * x)[(0, 0)].max(0.0).sqrt())
+}
+
+/// How far registering `later`'s points on `earlier`'s surfaces moves them, in all (along the
+/// surfaces too): RMS, metres. Two passes over one place a minute apart carry offsets of their
+/// own that the surfaces alone do not show ([`crate::revisit`]). `None` where the two share
+/// too little surface to register.
+pub fn displacement(earlier: &Sample, later: &Sample) -> Option<f64> {
+    let (r, points, pivot) = register_on(earlier, later)?;
+    let moved2: f64 = points
+        .iter()
+        .map(|q| (r.rotation * (q - pivot) + pivot + r.translation_m - q).norm_squared())
+        .sum();
+    Some((moved2 / points.len() as f64).sqrt())
+}
+
+/// `later`'s points (thinned) registered on `earlier`'s surfaces: the registration, the
+/// points and the pivot (the later sensor), CRS metres.
+fn register_on(
+    earlier: &Sample,
+    later: &Sample,
+) -> Option<(
+    crate::register::Registration,
+    Vec<nalgebra::Vector3<f64>>,
+    nalgebra::Vector3<f64>,
+)> {
     let vec = |p: &[f64; 3]| nalgebra::Vector3::from(*p);
     let mut map = crate::local_map::LocalMap::new(earlier.origin_m);
     let points: Vec<_> = earlier.points.iter().map(vec).collect();
@@ -202,11 +241,7 @@ pub fn misalignment(earlier: &Sample, later: &Sample) -> Option<f64> {
         .collect();
     let pivot = vec(&later.origin_m);
     let r = crate::register::register(&map, &points, pivot)?;
-    let moved2: f64 = points
-        .iter()
-        .map(|q| (r.rotation * (q - pivot) + pivot + r.translation_m - q).norm_squared())
-        .sum();
-    Some((moved2 / points.len() as f64).sqrt())
+    Some((r, points, pivot))
 }
 
 /// What comparisons of sweeps with those a second before found: residuals and
@@ -475,10 +510,12 @@ mod tests {
 
     /// A street seen twice from 1.5 m apart: walls and ground, and a hedge along one side
     /// whose leaves scatter the points over 12 cm, differently in each view. Placed right, the
-    /// misalignment stays under a centimetre although the hedge makes the surfaces thick; the second view 4 cm off
-    /// sideways and turned 0.3 degrees is misaligned by the distance that moves its points
-    /// (computed here from the points themselves) to within a fifth: the street's length is
-    /// weak (few cross walls), and the part of the turn that couples with it is held still.
+    /// misalignment stays under a centimetre although the hedge makes the surfaces thick; the
+    /// second view 6 cm off sideways and turned 0.4 degrees is misaligned by the distance that
+    /// moves its points across their surfaces (computed here from the points themselves: none
+    /// of it on the ground) to within a quarter, well under the distance it moves them in all:
+    /// the street's length is weak (few cross walls), and the part of the turn that couples
+    /// with it is held still.
     #[test]
     fn misalignment_sees_the_placement_not_the_roughness() {
         let view = |seed: u64, origin: [f64; 3], shift: [f64; 3], turn_rad: f64| {
@@ -513,25 +550,41 @@ mod tests {
         );
         let m = misalignment(&earlier, &right).unwrap();
         assert!(m < 0.01, "right placement misaligned by {m} m");
-        let turn = 0.3f64.to_radians();
-        let wrong = view(2, [0.0, 1.5, 0.0], [0.04, 0.0, 0.0], turn);
-        let moved = {
-            let pts = &right.points;
+        let (turn, shift) = (0.4f64.to_radians(), 0.06);
+        let wrong = view(2, [0.0, 1.5, 0.0], [shift, 0.0, 0.0], turn);
+        let (across, moved) = {
+            // The points thinned as the registration takes them.
+            let mut seen = rustc_hash::FxHashSet::default();
+            let pts: Vec<_> = right
+                .points
+                .iter()
+                .filter(|&&p| seen.insert(crate::voxel::VoxelKey::of(p, REGISTER_CUBE_M)))
+                .collect();
             let (c, s) = (turn.cos(), turn.sin());
-            let sum: f64 = pts
+            let sum = pts
                 .iter()
                 .map(|p| {
                     let (x, y) = (p[0], p[1] - 1.5);
-                    let (dx, dy) = (c * x - s * y - x + 0.04, s * x + c * y - y);
-                    dx * dx + dy * dy
+                    let (dx, dy) = (c * x - s * y - x + shift, s * x + c * y - y);
+                    // Across each point's surface: none on the ground, along the street on
+                    // a door recess's sides, across it on the wall and the hedge.
+                    let across = if (p[2] + 1.8).abs() < 0.05 {
+                        0.0
+                    } else if p[0] < -6.05 {
+                        dy * dy
+                    } else {
+                        dx * dx
+                    };
+                    [across, dx * dx + dy * dy]
                 })
-                .sum();
-            (sum / pts.len() as f64).sqrt()
+                .fold([0.0; 2], |a, b| [a[0] + b[0], a[1] + b[1]]);
+            let [across, all] = sum.map(|s| (s / pts.len() as f64).sqrt());
+            (across, all)
         };
         let m = misalignment(&earlier, &wrong).unwrap();
         assert!(
-            (m - moved).abs() < 0.2 * moved,
-            "misaligned by {m} m, moved by {moved} m"
+            (m - across).abs() < 0.25 * across && m < 0.75 * moved,
+            "misaligned by {m} m, moved across the surfaces by {across} m, in all by {moved} m"
         );
         assert!(m > FLAG_MISALIGNED_M, "{m}");
     }

@@ -1,7 +1,7 @@
 //! Where the drive comes back to a place it passed before (a second lap, the way back along a
 //! street, a stop of half a minute): the later pass's group of sweeps is registered on the
 //! earlier pass's, and how far that moves its points is the *revisit residual*, metres (the
-//! misalignment of [`crate::consistency::misalignment`]). Self-consistency a second apart
+//! distance of [`crate::consistency::displacement`], along the surfaces too). Self-consistency a second apart
 //! cannot see an error that stays for seconds (a fixed solution's slow bias, a heading that
 //! wanders in an open field): both sweeps move alike. Two passes a lap apart carry errors of
 //! their own, so the residual is what the two placements disagree by.
@@ -21,7 +21,7 @@ use rustc_hash::FxHashMap;
 use serde::{Deserialize, Serialize};
 use timebase::GpsTime;
 
-use crate::consistency::{misalignment, Sample, SPAN_S};
+use crate::consistency::{displacement, Sample, SPAN_S};
 
 /// Side of the squares of sensor position one group is kept for, metres; also how far apart
 /// the sensor may stand in the two passes compared (a VLP-16 sees much the same facades and
@@ -209,7 +209,7 @@ impl RevisitTracker {
             .par_iter()
             .filter_map(|g| {
                 let place = nearest_earlier(places, &g.origin_m, g.mid, |p| (p.origin_m, p.mid))?;
-                let misalignment_m = misalignment(&place.sample(), g)?;
+                let misalignment_m = displacement(&place.sample(), g)?;
                 Some(Revisit {
                     later_gps_s: g.mid.as_nanos().div_euclid(1_000_000_000),
                     earlier_gps_s: place.mid.as_nanos().div_euclid(1_000_000_000),
