@@ -225,9 +225,13 @@ fn flow(
             .map(|s| [s.start_gps_s, s.start_gps_s + crate::consistency::SPAN_S])
             .collect(),
         revisits: report.revisits.disagreements(),
-        unpinned_gps_s: estimated
+        heading_weak_gps_s: estimated
             .as_ref()
-            .map(|(_, poses)| poses.unpinned_spans())
+            .map(|(_, poses)| poses.heading_weak_spans())
+            .unwrap_or_default(),
+        position_weak_gps_s: estimated
+            .as_ref()
+            .map(|(_, poses)| poses.position_weak_spans())
             .unwrap_or_default(),
     };
     let verdict = crate::verdict::verdict(

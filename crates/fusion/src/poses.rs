@@ -302,16 +302,30 @@ impl PoseReport {
             .collect()
     }
 
-    /// The spans `[start, end)`, GPS seconds, where the scene left the heading or a
-    /// horizontal direction of travel weak in at least half the registered sweeps, or half
-    /// the sweeps were not registered: where those rest on the GNSS and the motion model alone
-    /// ([`crate::verdict::Doubts::unpinned_gps_s`]).
-    pub fn unpinned_spans(&self) -> Vec<[i64; 2]> {
-        let horizontal = [Axis::Yaw, Axis::Along, Axis::Across];
+    /// The spans `[start, end)`, GPS seconds, where the scene left the heading weak in at
+    /// least half the registered sweeps, or half the sweeps were not registered, each widened
+    /// by a span either side: the heading rests on the GNSS track and the motion model there,
+    /// and it goes wrong while the scene is losing it (before half the sweeps have) and stays
+    /// wrong until the track has turned it back ([`crate::verdict::Doubts::heading_weak_gps_s`]).
+    pub fn heading_weak_spans(&self) -> Vec<[i64; 2]> {
+        let span_s = crate::consistency::SPAN_S;
+        self.weak_spans
+            .iter()
+            .filter(|s| s.weak.contains(&Axis::Yaw) || 2 * s.unregistered >= s.sweeps)
+            .map(|s| [s.start_gps_s - span_s, s.start_gps_s + 2 * span_s])
+            .collect()
+    }
+
+    /// The spans `[start, end)`, GPS seconds, where the scene left a horizontal direction of
+    /// travel weak in at least half the registered sweeps: there the position rests on the
+    /// GNSS and the motion model ([`crate::verdict::Doubts::position_weak_gps_s`]).
+    pub fn position_weak_spans(&self) -> Vec<[i64; 2]> {
         self.weak_spans
             .iter()
             .filter(|s| {
-                s.weak.iter().any(|a| horizontal.contains(a)) || 2 * s.unregistered >= s.sweeps
+                s.weak
+                    .iter()
+                    .any(|a| [Axis::Along, Axis::Across].contains(a))
             })
             .map(|s| [s.start_gps_s, s.start_gps_s + crate::consistency::SPAN_S])
             .collect()

@@ -176,9 +176,10 @@ impl PoseTrack {
 
     /// The one-sigma distance of a point seen at `t` off the true surface it lies on, along
     /// the surface's normal, metres (the RMS over the sweep's points): the pose's covariance
-    /// through [`crate::register::Registration::surface`] of the sweep nearest `t`, so that
-    /// a heading error counts on what stands up from the ground and a tilt error on the
-    /// ground farther off. The position's part is held at least at `position_floor_m`, a 3-D
+    /// `C` carried through the surfaces the registration of the sweep nearest `t` matched,
+    /// `sqrt(trace(C · mean(JᵀJ)))` with `J` a point's distance off its surface per pose
+    /// parameter, so that a heading error counts on what stands up from the ground and a tilt
+    /// error on the ground farther off. The position's part is held at least at `position_floor_m`, a 3-D
     /// one-sigma (what the GNSS can anchor it to), shared evenly by the three axes. Where
     /// that sweep was not registered, a point at a horizontal range of `range_m` in no
     /// particular direction (the position's sigma per axis; a heading error moves it by the

@@ -14,9 +14,10 @@
 //! small where the scene holds the sensor, where the trajectory's motion model coasting would
 //! grow it to metres. A second is survey grade only if its sigma is under the bound and
 //! nothing else doubts it ([`Doubts`]): no GNSS fix of it was rejected as contradicting the
-//! LiDAR, the cloud's self-consistency did not flag its span, and where the scene left the
-//! heading or a horizontal direction weak the receiver was RTK fixed all through the span
-//! ([`Doubts::unpinned_gps_s`]). Where the drive passed the
+//! LiDAR, the cloud's self-consistency did not flag its span, the scene did not leave the
+//! heading weak ([`Doubts::heading_weak_gps_s`]), and where it left a horizontal direction
+//! weak the receiver was RTK fixed all through the span ([`Doubts::position_weak_gps_s`]).
+//! Where the drive passed the
 //! place at another time, the two passes' disagreement holds the sigma of both to a floor
 //! ([`Doubts::revisits`]).
 
@@ -60,13 +61,17 @@ pub struct Doubts {
     /// how far the two disagree (RMS, metres): each pass's point sigma is at least the
     /// revisit floor of it (the disagreement over √6) there.
     pub revisits: Vec<([i64; 2], f64)>,
-    /// Spans `[start, end)` where the scene left the heading or a horizontal direction weak
-    /// (or most sweeps were not registered): there they rest on the GNSS and the motion model
-    /// alone, and, unless the receiver was RTK fixed all through the span, the covariance is
-    /// not to be trusted (an open field's dropout through a U-turn: the heading 15 degrees off
-    /// at a sigma of 2.6; a campus dropout where the way ahead is weak: 18 cm along it, at
-    /// 2 cm off the surfaces).
-    pub unpinned_gps_s: Vec<[i64; 2]>,
+    /// Spans `[start, end)` where the scene left the heading weak (or most sweeps were not
+    /// registered), widened by a span either side: the heading rests on the GNSS track and
+    /// the motion model, and its covariance does not know how wrong they go, RTK fixed or not
+    /// (the corners of a loop in an open field, fixed: 5-6 degrees off at a sigma of 1.3-1.9;
+    /// a dropout through a U-turn: 15 degrees off at 2.6).
+    pub heading_weak_gps_s: Vec<[i64; 2]>,
+    /// Spans `[start, end)` where the scene left a horizontal direction weak: the position
+    /// rests on the GNSS there, and unless the receiver was RTK fixed all through the span its
+    /// covariance is not to be trusted (a campus dropout where the way ahead is weak: the
+    /// pose 18 cm along it, at 2 cm off the surfaces).
+    pub position_weak_gps_s: Vec<[i64; 2]>,
 }
 
 /// Why a second is not survey grade, worst first.
@@ -80,8 +85,10 @@ pub enum Reason {
     /// It passes a place the drive passed at another time, and the two passes disagree by
     /// more than two survey-grade ones could.
     Revisit,
-    /// Neither the scene nor an RTK fix held the heading or the horizontal position: the
-    /// scene left one weak and the receiver was not fixed all through the span.
+    /// The scene left the heading to the GNSS track and the motion model.
+    HeadingWeak,
+    /// Neither the scene nor an RTK fix held the horizontal position: the scene left a
+    /// direction weak and the receiver was not fixed all through the span.
     Unpinned,
     /// The point sigma is above [`SURVEY_GRADE_M`].
     Sigma,
@@ -94,6 +101,7 @@ impl Reason {
             Reason::RejectedFix => "rejected-fix",
             Reason::Misaligned => "misaligned",
             Reason::Revisit => "revisit",
+            Reason::HeadingWeak => "heading-weak",
             Reason::Unpinned => "unpinned",
             Reason::Sigma => "sigma",
         }
@@ -105,7 +113,8 @@ impl Reason {
             Reason::RejectedFix => "a GNSS fix contradicted by the LiDAR",
             Reason::Misaligned => "the cloud misaligned with itself",
             Reason::Revisit => "two passes over one place disagreeing",
-            Reason::Unpinned => "heading or position held by neither the scene nor an RTK fix",
+            Reason::HeadingWeak => "the heading left to the GNSS track by the scene",
+            Reason::Unpinned => "the position held by neither the scene nor an RTK fix",
             Reason::Sigma => "point sigma over the bound",
         }
     }
@@ -113,13 +122,15 @@ impl Reason {
 
 impl Doubts {
     /// Why second `sec` is in doubt besides its sigma, if it is. `unpinned` are the
-    /// [`Doubts::unpinned_gps_s`] spans not RTK fixed throughout.
+    /// [`Doubts::position_weak_gps_s`] spans not RTK fixed throughout.
     fn at(&self, sec: i64, rejected: &[i64], unpinned: &[[i64; 2]]) -> Option<Reason> {
         let within = |spans: &[[i64; 2]]| spans.iter().any(|&[a, b]| (a..b).contains(&sec));
         if rejected.binary_search(&sec).is_ok() {
             Some(Reason::RejectedFix)
         } else if within(&self.flagged_gps_s) {
             Some(Reason::Misaligned)
+        } else if within(&self.heading_weak_gps_s) {
+            Some(Reason::HeadingWeak)
         } else if within(unpinned) {
             Some(Reason::Unpinned)
         } else {
@@ -231,12 +242,12 @@ pub fn verdict(
     let states = RtkStates::new(fixes.iter().flatten());
     let mut rejected = doubts.rejected_gps_s.clone();
     rejected.sort_unstable();
-    // A span whose heading or position the scene left to the GNSS is doubted unless the
-    // receiver was fixed all through it: a heading gone wrong in a dropout is still wrong at
-    // its edges, where the state is already (or still) fixed.
+    // A span whose position the scene left to the GNSS is doubted unless the receiver was
+    // fixed all through it: a position gone wrong in a dropout is still wrong at its edges,
+    // where the state is already (or still) fixed.
     let fixed_at = |s: i64| states.at(GpsTime::from_nanos(s * 1_000_000_000 + 500_000_000));
     let unpinned: Vec<[i64; 2]> = doubts
-        .unpinned_gps_s
+        .position_weak_gps_s
         .iter()
         .copied()
         .filter(|&[a, b]| (a..b).any(|s| fixed_at(s) != RtkState::Fixed))
@@ -457,7 +468,8 @@ mod tests {
                 ([T0 + 40, T0 + 41], 0.13),
                 ([T0 + 30, T0 + 32], 0.12),
             ],
-            unpinned_gps_s: Vec::new(),
+            heading_weak_gps_s: Vec::new(),
+            position_weak_gps_s: Vec::new(),
         };
         let v = verdict(&by_second, &trajectory, None, &fixes, &doubts);
         assert_eq!(v.survey_grade.points, 5000 - 1200);
@@ -483,12 +495,13 @@ mod tests {
         assert!(v.summary.contains("misaligned"), "{}", v.summary);
     }
 
-    /// Where the scene left the heading or position to the GNSS, a span is survey grade only if the
+    /// Where the scene left the position to the GNSS, a span is survey grade only if the
     /// receiver had an RTK fixed solution all through it: the walk's fixes are fixed up to
     /// second 30 and float after, and of the unpinned spans the one in the fixed part is not
-    /// doubted, the one in the float part and the one across the change are, whole.
+    /// doubted, the one in the float part and the one across the change are, whole. Where it
+    /// left the heading, a span is not survey grade, fixed or not.
     #[test]
-    fn an_unpinned_heading_needs_a_fixed_solution() {
+    fn what_the_scene_leaves_to_the_gnss_is_doubted() {
         use gnss::FixQuality;
         let (trajectory, _) = walk();
         let fixes = vec![(0..60)
@@ -503,12 +516,14 @@ mod tests {
             .collect::<Vec<_>>()];
         let by_second: Vec<(i64, u64)> = (5..55).map(|s| (T0 + s, 100)).collect();
         let doubts = Doubts {
-            unpinned_gps_s: vec![[T0 + 10, T0 + 15], [T0 + 27, T0 + 32], [T0 + 40, T0 + 45]],
+            position_weak_gps_s: vec![[T0 + 10, T0 + 15], [T0 + 27, T0 + 32], [T0 + 40, T0 + 45]],
+            heading_weak_gps_s: vec![[T0 + 18, T0 + 21]],
             ..Doubts::default()
         };
         let v = verdict(&by_second, &trajectory, None, &fixes, &doubts);
         assert_eq!(v.doubted[&Reason::Unpinned].points, 1000, "{}", v.summary);
-        assert_eq!(v.survey_grade.points, 4000);
+        assert_eq!(v.doubted[&Reason::HeadingWeak].points, 300, "{}", v.summary);
+        assert_eq!(v.survey_grade.points, 3700);
         let at = |s: i64| {
             v.second_of(GpsTime::from_nanos(s * 1_000_000_000))
                 .unwrap()
@@ -517,6 +532,8 @@ mod tests {
         assert_eq!(at(T0 + 12), None);
         assert_eq!(at(T0 + 42), Some(Reason::Unpinned));
         assert_eq!(at(T0 + 27), Some(Reason::Unpinned));
+        assert_eq!(at(T0 + 19), Some(Reason::HeadingWeak));
+        assert_eq!(at(T0 + 21), None);
         assert!(
             v.summary.contains("neither the scene nor an RTK fix"),
             "{}",
