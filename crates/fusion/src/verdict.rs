@@ -350,7 +350,7 @@ pub fn verdict(
     };
     let survey_grade = share(good);
     let mut summary = format!(
-        "{:.1} % of the cloud is survey grade (point sigma < {} cm, no rejected fix, not misaligned, passes agreeing, heading held)",
+        "{:.1} % of the cloud is survey grade (point sigma < {} cm, no rejected fix, not misaligned, passes agreeing, heading and position held)",
         survey_grade.share * 100.0,
         SURVEY_GRADE_M * 100.0
     );
