@@ -259,14 +259,7 @@ fn surface_sensitivity(
         }
         let d = q - pivot;
         for n in &s.scaled_normals[..usize::from(s.thin)] {
-            let j = jacobian_row(&d, &n.normalize());
-            let mut idx = 0;
-            for a in 0..6 {
-                for jb in &j[a..] {
-                    hu[idx] += j[a] * jb;
-                    idx += 1;
-                }
-            }
+            add_outer(&mut hu, &jacobian_row(&d, &n.normalize()), 1.0);
         }
         count += 1;
     }
@@ -332,6 +325,19 @@ fn normal_equations<'m>(
         total.matched,
         total.cost,
     )
+}
+
+/// Adds `w j jᵀ` to the upper triangle `upper` (row by row).
+#[inline]
+fn add_outer(upper: &mut [f64; 21], j: &[f64; 6], w: f64) {
+    let mut idx = 0;
+    for a in 0..6 {
+        let ja = j[a] * w;
+        for jb in &j[a..] {
+            upper[idx] += ja * jb;
+            idx += 1;
+        }
+    }
 }
 
 /// The symmetric matrix of an upper triangle given row by row.
@@ -402,14 +408,9 @@ fn share<'m>(
         for n in &s.scaled_normals[..usize::from(s.thin)] {
             let j = jacobian_row(&d, n);
             let rn = n.dot(&r) * w;
-            let mut idx = 0;
-            for a in 0..6 {
-                let ja = j[a] * w;
-                for jb in &j[a..] {
-                    t.hu[idx] += ja * jb;
-                    idx += 1;
-                }
-                t.gv[a] += j[a] * rn;
+            add_outer(&mut t.hu, &j, w);
+            for (g, ja) in t.gv.iter_mut().zip(&j) {
+                *g += ja * rn;
             }
         }
         t.matched += 1;

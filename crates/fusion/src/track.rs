@@ -48,16 +48,16 @@ impl PoseTrack {
         surfaces: Vec<Option<Matrix6<f64>>>,
     ) -> PoseTrack {
         let vehicle_to_sensor = boresight.inverse();
-        // The map's axes into the CRS's at each knot, for rotation and translation alike.
+        // The map's axes into the CRS's at each knot, for rotation and translation alike
+        // (`residual_axes(r, r)` is both blocks turned by `rᵀ`, `rᵀ` here the map's axes into
+        // the CRS's).
         let surfaces = surfaces
             .into_iter()
             .zip(knots.iter().zip(odometry))
             .map(|(m, (knot, odo))| {
                 m.map(|m| {
-                    let q = (knot.rotation * odo.0.inverse()).into_inner();
-                    let mut b = Matrix6::zeros();
-                    b.fixed_view_mut::<3, 3>(0, 0).copy_from(&q);
-                    b.fixed_view_mut::<3, 3>(3, 3).copy_from(&q);
+                    let r = odo.0 * knot.rotation.inverse();
+                    let b = crate::estimator::residual_axes(&r, &r);
                     b * m * b.transpose()
                 })
             })
