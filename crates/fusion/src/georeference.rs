@@ -330,3 +330,94 @@ fn picture_box(trajectory: &Trajectory, config: &PipelineConfig) -> ([f64; 3], [
     hi[2] -= reach / 2.0;
     (lo, hi)
 }
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+    use crate::test_util::pace;
+    use std::sync::atomic::Ordering;
+
+    /// Runs the whole flow on `sim`'s drive into `out` with `threads` rayon threads.
+    fn run(sim: &Path, out: &Path, threads: usize) -> Vec<(String, Vec<u8>)> {
+        let logs = gnss::Logs::read(
+            &[(sim.join("rtk.nmea").as_path(), Default::default())],
+            false,
+        )
+        .unwrap();
+        let mut config = PipelineConfig::default();
+        config.run.chunk_sweeps = 3;
+        std::fs::create_dir_all(out.parent().unwrap()).unwrap();
+        let inputs = Inputs {
+            capture: &sim.join("capture.pcap"),
+            capture_opts: &Default::default(),
+            logs: &logs,
+            estimate: &Default::default(),
+            config: &config,
+            output: out,
+            system_identifier: "test",
+            force: false,
+            sidecars: true,
+        };
+        let pool = rayon::ThreadPoolBuilder::new()
+            .num_threads(threads)
+            .build()
+            .unwrap();
+        pool.install(|| georeference(inputs, &|_| {})).unwrap();
+        // Every file the run wrote but the report, which holds the run's timings.
+        let mut files: Vec<(String, Vec<u8>)> = std::fs::read_dir(out.parent().unwrap())
+            .unwrap()
+            .map(|e| e.unwrap().path())
+            .filter(|p| !p.to_string_lossy().contains(".report."))
+            .map(|p| {
+                let name = p.file_name().unwrap().to_string_lossy().into_owned();
+                (name, std::fs::read(&p).unwrap())
+            })
+            .collect();
+        files.sort();
+        files
+    }
+
+    /// However the threads keep pace (one rayon thread or two; the decoders of both passes,
+    /// or the write thread, far slower than the rest), a seeded drive gives the same bytes in
+    /// the cloud, the trajectory, the poses and the pictures, as LAS and as COPC.
+    #[test]
+    fn the_same_bytes_whatever_the_pace() {
+        let dir = std::env::temp_dir().join(format!("fusion-pace-{}", std::process::id()));
+        let _ = std::fs::remove_dir_all(&dir);
+        let sim = dir.join("sim");
+        let mut path = sim::default_path();
+        path.duration_s = Some(3.0);
+        let config = sim::SimConfig::default();
+        sim::simulate(sim::default_scene(), path, &config, &sim, &|_| {}).unwrap();
+        for cloud in ["cloud.las", "cloud.copc.laz"] {
+            let mut runs = Vec::new();
+            for (k, (threads, decode_us, write_us)) in
+                [(2, 0, 0), (1, 0, 0), (2, 20_000, 0), (2, 0, 40_000)]
+                    .into_iter()
+                    .enumerate()
+            {
+                pace::DECODE_US.store(decode_us, Ordering::Relaxed);
+                pace::WRITE_US.store(write_us, Ordering::Relaxed);
+                runs.push(run(&sim, &dir.join(format!("run{k}")).join(cloud), threads));
+                pace::DECODE_US.store(0, Ordering::Relaxed);
+                pace::WRITE_US.store(0, Ordering::Relaxed);
+            }
+            assert!(
+                runs[0].len() >= 6,
+                "{:?}",
+                runs[0].iter().map(|f| &f.0).collect::<Vec<_>>()
+            );
+            assert!(runs[0].iter().any(|(n, b)| n == cloud && b.len() > 100_000));
+            for (k, other) in runs.iter().enumerate().skip(1) {
+                for ((a, x), (b, y)) in runs[0].iter().zip(other) {
+                    assert_eq!(a, b);
+                    assert!(x == y, "{cloud}: {a} differs in run {k}");
+                }
+            }
+            for k in 0..4 {
+                std::fs::remove_dir_all(dir.join(format!("run{k}"))).unwrap();
+            }
+        }
+        let _ = std::fs::remove_dir_all(&dir);
+    }
+}

@@ -367,6 +367,8 @@ where
         if read.chunk.sweeps.len() >= chunk_sweeps {
             hand_over(&mut read, &mut tested);
             busy += t0.elapsed();
+            #[cfg(test)]
+            crate::test_util::pace::wait(&crate::test_util::pace::DECODE_US);
             if tx
                 .send(Ok(std::mem::replace(&mut read, new_read())))
                 .is_err()
@@ -585,6 +587,8 @@ fn write(rx: Receiver<Vec<Encoded>>, out: &mut LasWriter) -> Result<(u64, Durati
     let mut busy = Duration::ZERO;
     let mut points = 0;
     for chunk in rx.iter() {
+        #[cfg(test)]
+        crate::test_util::pace::wait(&crate::test_util::pace::WRITE_US);
         let t = Instant::now();
         points += chunk.iter().map(|e| e.len() as u64).sum::<u64>();
         out.write_runs(chunk)?;

@@ -553,6 +553,8 @@ where
                     }
                 }
                 let last = batch.len() < BATCH;
+                #[cfg(test)]
+                crate::test_util::pace::wait(&crate::test_util::pace::DECODE_US);
                 if (!batch.is_empty() && tx.send(Ok(batch)).is_err()) || last {
                     return;
                 }

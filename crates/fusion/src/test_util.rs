@@ -135,3 +135,23 @@ pub fn street(seed: u64) -> Vec<[f64; 3]> {
     }
     street
 }
+
+/// Delays the pipeline's threads take at each hand-over, microseconds, so that a test can
+/// make one of them far slower than the rest and see that the bytes do not change: each
+/// decoder's (both passes') per batch or chunk handed over, the write thread's per chunk.
+pub mod pace {
+    use std::sync::atomic::{AtomicU64, Ordering};
+
+    /// The decoders' delay per hand-over, microseconds.
+    pub static DECODE_US: AtomicU64 = AtomicU64::new(0);
+    /// The write thread's delay per chunk, microseconds.
+    pub static WRITE_US: AtomicU64 = AtomicU64::new(0);
+
+    /// Sleeps as long as `delay` says.
+    pub fn wait(delay: &AtomicU64) {
+        let us = delay.load(Ordering::Relaxed);
+        if us > 0 {
+            std::thread::sleep(std::time::Duration::from_micros(us));
+        }
+    }
+}
