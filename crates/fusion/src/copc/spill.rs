@@ -1,9 +1,10 @@
 //! Where a COPC file's records wait until the last point is in: on disk, grouped by cube of
 //! the file's integer grid ([`CELL_SHIFT`]), so that the octree is built a part at a time
-//! with bounded memory. Each block is compressed (zstd, the fastest level), so that the spill
-//! takes about the room of the output. The file has no name once open (it goes with the
-//! process, whatever ends it) and is written and read past the page cache where the file
-//! system allows (`O_DIRECT`, as the plain LAS output: [`crate::append`]).
+//! with bounded memory. Each block is compressed (its records' bytes gathered by their place
+//! in the record, then zstd at a fast level), so that the spill takes less room than the
+//! output. The file has no name once open (it goes with the process, whatever ends it) and is
+//! written and read past the page cache where the file system allows (`O_DIRECT`, as the
+//! plain LAS output: [`crate::append`]).
 
 use std::fs::{File, OpenOptions};
 use std::io;
@@ -55,10 +56,35 @@ impl Block {
     }
 }
 
-/// Level of the blocks' zstd compression: the fastest. A drive's records come to about a
-/// quarter (3.85x on the 300 s walk's; COPC's own LAZ is 4.6x): the spill of an hour is the
-/// output's size, not 31 GB beside a 6.7 GB file.
-const ZSTD_LEVEL: i32 = 1;
+/// Level of the blocks' zstd compression: a negative one, faster than its fastest default.
+/// With each block's bytes gathered by their place in the record ([`shuffle`]), blocks of the
+/// 300 s walk's records come to a seventh of their size (7.3x, at 1.3 GB/s on one core; level
+/// 1 on the records as they are gave 3.8x at 0.44 GB/s); COPC's own LAZ is 4.6x.
+const ZSTD_LEVEL: i32 = -1;
+
+/// `records` (whole records of [`RECORD_LEN`]) into `planes` by byte: the first byte of each
+/// record, then the second, and so on. A block's records share most of their high bytes
+/// (coordinates a few metres apart, times a second apart, few classes and flags), which the
+/// planes put side by side for the compressor.
+fn shuffle(records: &[u8], planes: &mut Vec<u8>) {
+    let n = records.len() / RECORD_LEN;
+    planes.resize(records.len(), 0);
+    for (r, rec) in records.chunks_exact(RECORD_LEN).enumerate() {
+        for (k, &b) in rec.iter().enumerate() {
+            planes[k * n + r] = b;
+        }
+    }
+}
+
+/// The records of `planes` ([`shuffle`]'s) back into `records`, whose length is the same.
+fn unshuffle(planes: &[u8], records: &mut [u8]) {
+    let n = planes.len() / RECORD_LEN;
+    for (r, rec) in records.chunks_exact_mut(RECORD_LEN).enumerate() {
+        for (k, b) in rec.iter_mut().enumerate() {
+            *b = planes[k * n + r];
+        }
+    }
+}
 
 /// Bytes on disk, at most, of a compressed block of [`BLOCK_RECORDS`].
 fn packed_len() -> usize {
@@ -106,6 +132,8 @@ pub(crate) struct Spill {
     blocks: FxHashMap<Cell, Vec<Stored>>,
     tick: u64,
     zstd: zstd::bulk::Compressor<'static>,
+    /// A block's bytes by place in the record ([`shuffle`]).
+    planes: Vec<u8>,
     /// A block compressed, padded for the disk.
     packed: Aligned,
 }
@@ -131,6 +159,7 @@ impl Spill {
             blocks: FxHashMap::default(),
             tick: 0,
             zstd: zstd::bulk::Compressor::new(ZSTD_LEVEL)?,
+            planes: Vec::with_capacity(BLOCK_RECORDS * RECORD_LEN),
             packed: Aligned::new(packed_len()),
         })
     }
@@ -200,6 +229,7 @@ impl Spill {
         let Spill {
             slots,
             zstd,
+            planes,
             packed,
             direct,
             plain,
@@ -211,9 +241,9 @@ impl Spill {
         if b.records == 0 {
             return Ok(());
         }
-        let raw = &b.buf[..b.records * RECORD_LEN];
+        shuffle(&b.buf[..b.records * RECORD_LEN], planes);
         let room = packed_len();
-        let bytes = zstd.compress_to_buffer(raw, packed.bytes(room))?;
+        let bytes = zstd.compress_to_buffer(&planes[..], packed.bytes(room))?;
         let n = bytes.div_ceil(ALIGN) * ALIGN;
         let out = packed.bytes(n);
         out[bytes..].fill(0);
@@ -286,6 +316,7 @@ impl Cells {
         };
         let mut packed = Aligned::new(packed_len());
         let mut raw = vec![0u8; BLOCK_RECORDS * RECORD_LEN];
+        let mut planes = vec![0u8; BLOCK_RECORDS * RECORD_LEN];
         let mut unzstd = zstd::bulk::Decompressor::new()?;
         for s in stored {
             let buf = packed.bytes(s.bytes.div_ceil(ALIGN) * ALIGN);
@@ -293,13 +324,14 @@ impl Cells {
                 Some(f) => f.read_exact_at(buf, s.at)?,
                 None => self.plain.read_exact_at(buf, s.at)?,
             }
-            let n = unzstd.decompress_to_buffer(&buf[..s.bytes], &mut raw[..])?;
+            let n = unzstd.decompress_to_buffer(&buf[..s.bytes], &mut planes[..])?;
             if n != s.records * RECORD_LEN {
                 return Err(io::Error::new(
                     io::ErrorKind::InvalidData,
                     "COPC spill: a block came back short",
                 ));
             }
+            unshuffle(&planes[..n], &mut raw[..n]);
             f(&raw[..n])?;
         }
         Ok(())
@@ -310,8 +342,26 @@ impl Cells {
 mod tests {
     use super::*;
 
+    /// Gathering a block's bytes by place in the record and back gives the records again,
+    /// for any number of records; the planes hold each place's bytes in record order.
+    #[test]
+    fn shuffle_and_back() {
+        for n in [0usize, 1, 2, 7, 1000] {
+            let records: Vec<u8> = (0..n * RECORD_LEN).map(|i| (i * 31 % 251) as u8).collect();
+            let mut planes = Vec::new();
+            shuffle(&records, &mut planes);
+            assert_eq!(planes.len(), records.len());
+            for r in 0..n {
+                assert_eq!(planes[3 * n + r], records[r * RECORD_LEN + 3]);
+            }
+            let mut back = vec![0u8; records.len()];
+            unshuffle(&planes, &mut back);
+            assert!(back == records, "{n} records");
+        }
+    }
+
     /// Records of a street (coordinates within a few metres, intensity and time varying
-    /// slowly) take under a third of their bytes on disk, and come back the same.
+    /// slowly) take under a fifth of their bytes on disk, and come back the same.
     #[test]
     fn blocks_are_compressed() {
         let dir = tempfile::tempdir().unwrap();
@@ -331,7 +381,7 @@ mod tests {
         for slot in 0..s.slots.len() {
             s.write_out(slot).unwrap();
         }
-        assert!(s.end * 3 < records.len() as u64, "{} bytes on disk", s.end);
+        assert!(s.end * 5 < records.len() as u64, "{} bytes on disk", s.end);
         let cells = s.finish().unwrap();
         let mut got = Vec::new();
         cells.read([0, 0, 0], &mut got).unwrap();
