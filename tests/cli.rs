@@ -218,6 +218,104 @@ fn trajectory_csv_geojson_and_summary() {
     assert_eq!(summary["samples"].as_u64().unwrap(), 11_038 / 10 + 1);
 }
 
+/// `lidarfuse trajectory -o x.tum|x.kitti|x.sbet` on the Garmin drive: the track's poses, one
+/// per CSV row at the same times and positions, their axes' forward (y) direction at the CSV's
+/// heading and pitch to its rounding (computed back from the quaternion and from the matrix
+/// column by hand);
+/// KITTI's times beside it; the SBET a 136-byte record per row; any other extension refused
+/// by name.
+#[test]
+fn trajectory_poses_tum_kitti_sbet() {
+    let dir = scratch("cli-trajectory-poses");
+    let log = real("gnss-nmea-nmeaparser/NmeaSampleData.txt");
+    let run = |name: &str| {
+        let path = dir.join(name);
+        let out = lidarfuse(&[
+            "trajectory",
+            "--gnss",
+            log.to_str().unwrap(),
+            "--motion",
+            "car",
+            "--rate",
+            "0.05",
+            "-o",
+            path.to_str().unwrap(),
+        ]);
+        assert!(out.status.success(), "{name}: {}", text(&out.stderr));
+        std::fs::read(&path).unwrap()
+    };
+    let numbers = |line: &str, sep: char| -> Vec<f64> {
+        line.split(sep)
+            .map(|v| v.trim().parse().unwrap_or(f64::NAN))
+            .collect()
+    };
+    let csv = String::from_utf8(run("t.csv")).unwrap();
+    let rows: Vec<Vec<f64>> = csv.lines().skip(1).map(|l| numbers(l, ',')).collect();
+    assert!(rows.len() > 500, "{} rows", rows.len());
+    let tum = String::from_utf8(run("t.tum")).unwrap();
+    let kitti = String::from_utf8(run("t.kitti")).unwrap();
+    let times = std::fs::read_to_string(dir.join("t.times")).unwrap();
+    assert_eq!(tum.lines().count(), rows.len());
+    assert_eq!(kitti.lines().count(), rows.len());
+    assert_eq!(times.lines().count(), rows.len());
+    let forward = |heading_deg: f64, pitch_deg: f64| {
+        let (h, p) = (heading_deg.to_radians(), pitch_deg.to_radians());
+        [h.sin() * p.cos(), h.cos() * p.cos(), p.sin()]
+    };
+    for (((row, t), k), time) in rows
+        .iter()
+        .zip(tum.lines())
+        .zip(kitti.lines())
+        .zip(times.lines())
+    {
+        let (t, k) = (numbers(t, ' '), numbers(k, ' '));
+        let want = forward(row[11], row[14]);
+        // TUM: time, x, y, z, then the quaternion; its y axis is the second column of R(q).
+        assert!(
+            (t[0] - row[0]).abs() < 1e-6 && (time.parse::<f64>().unwrap() - row[0]).abs() < 1e-6
+        );
+        for i in 0..3 {
+            assert!((t[1 + i] - row[2 + i]).abs() < 1e-3, "{t:?} {row:?}");
+            assert!((k[4 * i + 3] - row[2 + i]).abs() < 1e-3, "{k:?} {row:?}");
+        }
+        let [x, y, z, w] = [t[4], t[5], t[6], t[7]];
+        let y_axis = [
+            2.0 * (x * y - w * z),
+            1.0 - 2.0 * (x * x + z * z),
+            2.0 * (y * z + w * x),
+        ];
+        let column = [k[1], k[5], k[9]];
+        for got in [y_axis, column] {
+            let off: f64 = (0..3)
+                .map(|i| (got[i] - want[i]).powi(2))
+                .sum::<f64>()
+                .sqrt();
+            // The CSV rounds the heading to 0.001 and the pitch to 0.01 degree (1.7e-4 rad).
+            assert!(
+                off < 1.8e-4,
+                "{got:?} against {want:?} (heading {}, pitch {})",
+                row[11],
+                row[14]
+            );
+        }
+    }
+    assert_eq!(run("t.sbet").len(), 136 * rows.len());
+    let bad = dir.join("t.txt");
+    let out = lidarfuse(&[
+        "trajectory",
+        "--gnss",
+        log.to_str().unwrap(),
+        "-o",
+        bad.to_str().unwrap(),
+    ]);
+    assert_eq!(out.status.code(), Some(1));
+    assert!(
+        text(&out.stderr).contains("t.txt") && text(&out.stderr).contains(".kitti"),
+        "{}",
+        text(&out.stderr)
+    );
+}
+
 /// Bad GNSS input: a clear one-line error naming the file, exit code 1, no output left behind.
 #[test]
 fn trajectory_bad_input() {

@@ -23,4 +23,5 @@ mod sim_capture;
 mod sim_eval;
 mod sim_logs;
 mod suite;
+mod trajectories;
 mod transactions;

@@ -271,6 +271,18 @@ pub struct ProcessArgs {
     /// No top view (<cloud>.png) and no pictures in the report page.
     #[arg(help_heading = "Output", long)]
     pub no_pictures: bool,
+    /// Also write the LiDAR's poses (CRS metres) for SLAM tools such as evo: tum
+    /// (<cloud>.poses.tum: time, position, quaternion), kitti (<cloud>.poses.kitti: [R | t]
+    /// rows, the times in <cloud>.poses.times); one or both, comma separated [config:
+    /// output.tum, output.kitti].
+    #[arg(
+        help_heading = "Output",
+        long,
+        value_enum,
+        value_delimiter = ',',
+        value_name = "FORMAT"
+    )]
+    pub trajectory_format: Vec<PoseFormat>,
     /// Shortest range kept, metres [default: 0.5].
     #[arg(help_heading = "Stages", long, value_name = "M", value_parser = config_range("stage.range.min_m"))]
     pub min_range: Option<f64>,
@@ -589,7 +601,9 @@ pub struct TrajectoryArgs {
     /// Project with the PROJ library instead of proj4rs (needs the `proj` cargo feature).
     #[arg(long)]
     pub proj: bool,
-    /// Output file: .csv (CRS metres) or .geojson (WGS84).
+    /// Output file: .csv (CRS metres), .geojson (WGS84), .sbet (Applanix SBET), .tum or
+    /// .kitti (the track's poses: the antenna, y along the motion, no roll; KITTI's times in
+    /// <name>.times).
     #[arg(short, long)]
     pub output: PathBuf,
     /// Samples per second instead of one per fix epoch.
@@ -598,6 +612,15 @@ pub struct TrajectoryArgs {
     /// Print the summary as JSON.
     #[arg(long)]
     pub json: bool,
+}
+
+/// A file of the LiDAR's poses that SLAM tools read.
+#[derive(Clone, Copy, Debug, PartialEq, Eq, clap::ValueEnum)]
+pub enum PoseFormat {
+    /// TUM RGB-D: `time x y z qx qy qz qw` per line.
+    Tum,
+    /// KITTI odometry: the 3 x 4 `[R | t]` row by row per line.
+    Kitti,
 }
 
 /// Parses `+HH:MM`, `-HH`, `Z` as seconds east of UTC.

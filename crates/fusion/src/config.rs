@@ -64,6 +64,12 @@ pub struct OutputConfig {
     pub classify_ground: bool,
     /// Whether the run draws the cloud's top and side views (default true).
     pub pictures: bool,
+    /// Whether the run writes the LiDAR's poses in the TUM format, `<cloud>.poses.tum`
+    /// (default false).
+    pub tum: bool,
+    /// Whether the run writes the LiDAR's poses in the KITTI format, `<cloud>.poses.kitti`,
+    /// with their times in `<cloud>.poses.times` (default false).
+    pub kitti: bool,
 }
 
 impl Default for OutputConfig {
@@ -72,6 +78,8 @@ impl Default for OutputConfig {
             intensity: Default::default(),
             classify_ground: true,
             pictures: true,
+            tum: false,
+            kitti: false,
         }
     }
 }
@@ -343,6 +351,10 @@ intensity = "full16"
 classify_ground = true
 # Draw the cloud's top and side views (<cloud>.png and the report page).
 pictures = true
+# The LiDAR's poses for SLAM tools (evo): <cloud>.poses.tum (TUM: time, position,
+# quaternion) and <cloud>.poses.kitti (KITTI: [R | t] rows) with <cloud>.poses.times.
+tum = false
+kitti = false
 
 # The stages, in order. Sensor-frame stages (crop, range, intensity, time-window, sweeps)
 # come before cloud stages (voxel, density, outliers). Giving any [[stage]] replaces the

@@ -96,6 +96,19 @@ impl Pose {
         }
     }
 
+    /// The sensor's axes into the CRS's without the grid scale: `sensor_to_crs` with its
+    /// horizontal rows brought back to unit length (the scale is theirs alone).
+    pub fn axes(&self) -> Rotation3<f64> {
+        let mut m = self.sensor_to_crs;
+        for i in 0..2 {
+            let norm = m.row(i).norm();
+            if norm > 0.0 {
+                m.row_mut(i).scale_mut(1.0 / norm);
+            }
+        }
+        Rotation3::from_matrix_unchecked(m)
+    }
+
     /// A sensor-frame point in the CRS.
     #[inline]
     pub fn apply(&self, p: [f64; 3]) -> [f64; 3] {

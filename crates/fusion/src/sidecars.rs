@@ -1,6 +1,7 @@
 //! The files [`crate::georeference()`] writes beside the cloud: the trajectory (CSV in the
-//! cloud's CRS, GeoJSON in WGS84, SBET), the poses CSV, the top view, the report page and the
-//! JSON report; and the check that the ones already there do not belong to another cloud.
+//! cloud's CRS, GeoJSON in WGS84, SBET), the poses CSV (and TUM and KITTI files where asked),
+//! the top view, the report page and the JSON report; and the check that the ones already
+//! there do not belong to another cloud.
 
 use std::io::Write;
 use std::path::{Path, PathBuf};
@@ -13,33 +14,40 @@ use crate::{Error, Result};
 /// Trajectory samples per second on the pictures and the page.
 const PAGE_RATE_HZ: f64 = 2.0;
 
-/// The files beside `output`: the trajectory CSV, GeoJSON and SBET, the poses CSV, the
-/// report, the top view and the report page (`cloud.laz` or `cloud.copc.laz` +
-/// `.report.json` = `cloud.report.json`).
+/// The files beside `output`: the trajectory CSV, GeoJSON and SBET, the poses CSV, TUM,
+/// KITTI and KITTI's times, the report, the top view and the report page (`cloud.laz` or
+/// `cloud.copc.laz` + `.report.json` = `cloud.report.json`).
 pub(crate) fn paths(output: &Path) -> Sidecars {
-    let [trajectory_csv, geojson, sbet, poses_csv, report, picture, page] = [
-        ".trajectory.csv",
-        ".trajectory.geojson",
-        ".trajectory.sbet",
-        ".poses.csv",
-        ".report.json",
-        ".png",
-        ".report.html",
-    ]
-    .map(|suffix| {
-        let mut stem = output.with_extension("");
-        if crate::writer::is_copc(output) {
-            stem = stem.with_extension("");
-        }
-        let mut s = stem.into_os_string();
-        s.push(suffix);
-        PathBuf::from(s)
-    });
+    let [trajectory_csv, geojson, sbet, poses_csv, tum, kitti, kitti_times, report, picture, page] =
+        [
+            ".trajectory.csv",
+            ".trajectory.geojson",
+            ".trajectory.sbet",
+            ".poses.csv",
+            ".poses.tum",
+            ".poses.kitti",
+            ".poses.times",
+            ".report.json",
+            ".png",
+            ".report.html",
+        ]
+        .map(|suffix| {
+            let mut stem = output.with_extension("");
+            if crate::writer::is_copc(output) {
+                stem = stem.with_extension("");
+            }
+            let mut s = stem.into_os_string();
+            s.push(suffix);
+            PathBuf::from(s)
+        });
     Sidecars {
         trajectory_csv,
         geojson,
         sbet,
         poses_csv,
+        tum,
+        kitti,
+        kitti_times,
         report,
         picture,
         page,
@@ -53,6 +61,11 @@ pub(crate) struct Sidecars {
     pub sbet: PathBuf,
     /// Only with the estimator.
     pub poses_csv: PathBuf,
+    /// Only where asked (`output.tum`).
+    pub tum: PathBuf,
+    /// Only where asked (`output.kitti`), with `kitti_times`.
+    pub kitti: PathBuf,
+    pub kitti_times: PathBuf,
     pub report: PathBuf,
     /// Only with the pictures.
     pub picture: PathBuf,
@@ -68,6 +81,9 @@ impl Sidecars {
             Some(&self.geojson),
             Some(&self.sbet),
             c.pose.estimator.then_some(&self.poses_csv),
+            c.output.tum.then_some(&self.tum),
+            c.output.kitti.then_some(&self.kitti),
+            c.output.kitti.then_some(&self.kitti_times),
             Some(&self.report),
             c.output.pictures.then_some(&self.picture),
             Some(&self.page),
@@ -103,6 +119,30 @@ pub(crate) fn refuse_foreign(output: &Path, report: &Path) -> Result<()> {
         });
     }
     Ok(())
+}
+
+/// The LiDAR's poses for the TUM and KITTI files: the estimator's, one per sweep; without
+/// it, the seed's (the trajectory, the track attitude, no ground tilt) at each of the
+/// trajectory's knots.
+fn sensor_poses(inputs: &Inputs<'_>, run: &Georeferenced) -> Vec<export::SensorPose> {
+    if let Some((track, _)) = &run.poses {
+        return track.sensor_poses();
+    }
+    let trajectory = &run.trajectory;
+    let opts = inputs.config.pose_options();
+    let placer = crate::place::Placer::new(trajectory, &opts, &[], None);
+    let mut cursor = trajectory.cursor();
+    trajectory
+        .knot_samples()
+        .filter_map(|s| {
+            let pose = placer.prior_pose(&mut cursor, s.time, None)?;
+            Some(export::SensorPose {
+                time: s.time,
+                origin_m: pose.origin_m,
+                axes: pose.axes(),
+            })
+        })
+        .collect()
 }
 
 /// A write error of `path`.
@@ -164,6 +204,23 @@ pub(crate) fn write(
             track.write_csv(w).map_err(|e| io(&p.poses_csv, e))
         })?;
         files.push(p.poses_csv.clone());
+    }
+    let out = &inputs.config.output;
+    if out.tum || out.kitti {
+        type Writer = fn(&mut dyn Write, &[export::SensorPose]) -> std::io::Result<()>;
+        let poses = sensor_poses(inputs, run);
+        let mut fill = |path: &Path, f: Writer| {
+            tx.fill(path, |w| f(w, &poses).map_err(|e| io(path, e)))?;
+            files.push(path.to_path_buf());
+            Ok::<(), Error>(())
+        };
+        if out.tum {
+            fill(&p.tum, |w, poses| export::write_tum(w, poses))?;
+        }
+        if out.kitti {
+            fill(&p.kitti, |w, poses| export::write_kitti(w, poses))?;
+            fill(&p.kitti_times, |w, poses| export::write_times(w, poses))?;
+        }
     }
     // The pictures and the page sample the trajectory evenly (its knots are the fixes' epochs
     // and leave a dropout empty).

@@ -124,6 +124,18 @@ impl PoseTrack {
         Some((k, w, self.rotations[k] * Rotation3::new(turn * w)))
     }
 
+    /// The LiDAR's pose at each knot (a sweep's middle), CRS metres and axes: what the TUM
+    /// and KITTI files carry.
+    pub fn sensor_poses(&self) -> Vec<gnss::export::SensorPose> {
+        (0..self.len())
+            .map(|k| gnss::export::SensorPose {
+                time: GpsTime::from_nanos(self.times_ns[k]),
+                origin_m: self.origins_m[k].into(),
+                axes: self.rotations[k],
+            })
+            .collect()
+    }
+
     /// Writes the knots as CSV: GPS time (seconds), LiDAR origin (CRS metres), roll, pitch and
     /// heading of the vehicle (degrees), the one-sigma doubts of each, and the heading the
     /// odometry alone gives (degrees; it drifts, the estimate does not).

@@ -1,7 +1,11 @@
-//! Writing a trajectory: CSV in its CRS, GeoJSON (WGS84 longitude/latitude, RFC 7946), or an
-//! SBET (Applanix binary) for tools that georeference with one.
+//! Writing a trajectory: CSV in its CRS, GeoJSON (WGS84 longitude/latitude, RFC 7946), an
+//! SBET (Applanix binary) for tools that georeference with one, or a sensor's poses in the
+//! TUM and KITTI formats that SLAM tools (`evo`) compare.
 
 use std::io::{self, Write};
+
+use nalgebra::{Rotation3, UnitQuaternion};
+use timebase::GpsTime;
 
 use crate::trajectory::{Sample, Trajectory};
 use crate::{Result, RtkStates};
@@ -308,4 +312,127 @@ pub fn write_sbet(
         w.write_all(&bytes).map_err(io)?;
     }
     Ok(())
+}
+
+/// A sensor's pose at one instant, for the trajectory files SLAM tools read ([`write_tum`],
+/// [`write_kitti`]).
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub struct SensorPose {
+    /// The instant.
+    pub time: GpsTime,
+    /// The sensor's origin, CRS metres.
+    pub origin_m: [f64; 3],
+    /// The sensor's axes into the CRS's (x east or easting, y north or northing, z up): a
+    /// rotation, no grid scale.
+    pub axes: Rotation3<f64>,
+}
+
+/// Writes `poses` in the TUM RGB-D benchmark's trajectory format, as `evo` reads it: a line
+/// per pose, `timestamp tx ty tz qx qy qz qw` separated by spaces; the timestamp GPS seconds
+/// (since 1980-01-06), the position CRS metres, the axes as a unit quaternion (w last, w >= 0).
+///
+/// ```
+/// use lidarfuse_gnss::export::{write_tum, SensorPose};
+/// use nalgebra::{Rotation3, Vector3};
+/// // Turned 90 degrees to the left about up: q = (0, 0, sin 45, cos 45).
+/// let pose = SensorPose {
+///     time: timebase::GpsTime::from_nanos(1_250_000_000_500_000_000),
+///     origin_m: [650_000.25, 240_000.5, 110.0],
+///     axes: Rotation3::from_axis_angle(&Vector3::z_axis(), std::f64::consts::FRAC_PI_2),
+/// };
+/// let mut out = Vec::new();
+/// write_tum(&mut out, &[pose]).unwrap();
+/// assert_eq!(
+///     String::from_utf8(out).unwrap(),
+///     "1250000000.500000000 650000.2500 240000.5000 110.0000 0.000000000 0.000000000 0.707106781 0.707106781\n"
+/// );
+/// ```
+pub fn write_tum(mut w: impl Write, poses: &[SensorPose]) -> io::Result<()> {
+    for p in poses {
+        let q = UnitQuaternion::from_rotation_matrix(&p.axes);
+        // q and -q are the same turn: the one with w >= 0.
+        let q = if q.w < 0.0 {
+            -q.into_inner()
+        } else {
+            q.into_inner()
+        };
+        let [x, y, z] = p.origin_m;
+        writeln!(
+            w,
+            "{} {x:.4} {y:.4} {z:.4} {:.9} {:.9} {:.9} {:.9}",
+            seconds_text(p.time.as_nanos()),
+            q.i,
+            q.j,
+            q.k,
+            q.w
+        )?;
+    }
+    Ok(())
+}
+
+/// Writes `poses` in the KITTI odometry benchmark's format, as `evo` reads it: a line per pose,
+/// the 3 x 4 matrix `[R | t]` row by row (12 numbers separated by spaces), `R` the axes and `t`
+/// the origin in CRS metres (not relative to the first pose, as KITTI's camera poses are);
+/// no time: [`write_times`] gives KITTI's `times.txt` beside it.
+///
+/// ```
+/// use lidarfuse_gnss::export::{write_kitti, SensorPose};
+/// let pose = SensorPose {
+///     time: timebase::GpsTime::from_nanos(0),
+///     origin_m: [1.0, 2.0, 3.0],
+///     axes: nalgebra::Rotation3::identity(),
+/// };
+/// let mut out = Vec::new();
+/// write_kitti(&mut out, &[pose]).unwrap();
+/// let numbers: Vec<f64> = String::from_utf8(out).unwrap().split_whitespace().map(|v| v.parse().unwrap()).collect();
+/// assert_eq!(numbers, [1.0, 0.0, 0.0, 1.0, 0.0, 1.0, 0.0, 2.0, 0.0, 0.0, 1.0, 3.0]);
+/// ```
+pub fn write_kitti(mut w: impl Write, poses: &[SensorPose]) -> io::Result<()> {
+    for p in poses {
+        let r = p.axes.matrix();
+        let row = |i: usize| {
+            format!(
+                "{:.9} {:.9} {:.9} {:.4}",
+                r[(i, 0)],
+                r[(i, 1)],
+                r[(i, 2)],
+                p.origin_m[i]
+            )
+        };
+        writeln!(w, "{} {} {}", row(0), row(1), row(2))?;
+    }
+    Ok(())
+}
+
+/// Writes each pose's time on a line, GPS seconds (since 1980-01-06): KITTI's `times.txt`
+/// for the poses of [`write_kitti`].
+pub fn write_times(mut w: impl Write, poses: &[SensorPose]) -> io::Result<()> {
+    for p in poses {
+        writeln!(w, "{}", seconds_text(p.time.as_nanos()))?;
+    }
+    Ok(())
+}
+
+/// The track's own poses at `samples`: the antenna's position, and axes with y along the motion
+/// (the track's heading, clockwise from grid north, and pitch), x to its right and z up, no
+/// roll (a single antenna cannot see it): the trajectory's poses where no LiDAR turned them.
+///
+/// ```
+/// let s = lidarfuse_gnss::Sample { heading_rad: std::f64::consts::FRAC_PI_2, ..Default::default() };
+/// let poses = lidarfuse_gnss::export::track_poses(&[s]);
+/// // Heading east: the motion's axis (y) is the CRS's x.
+/// let y = poses[0].axes * nalgebra::Vector3::y();
+/// assert!((y - nalgebra::Vector3::x()).norm() < 1e-12);
+/// ```
+pub fn track_poses(samples: &[Sample]) -> Vec<SensorPose> {
+    use nalgebra::Vector3;
+    samples
+        .iter()
+        .map(|s| SensorPose {
+            time: s.time,
+            origin_m: s.position_m,
+            axes: Rotation3::from_axis_angle(&Vector3::z_axis(), -s.heading_rad)
+                * Rotation3::from_axis_angle(&Vector3::x_axis(), s.pitch_rad),
+        })
+        .collect()
 }

@@ -6,24 +6,17 @@ use crate::args::TrajectoryArgs;
 
 /// Runs `lidarfuse trajectory`.
 pub fn run(a: &TrajectoryArgs) -> anyhow::Result<()> {
-    let geojson = match a
-        .output
-        .extension()
-        .and_then(|e| e.to_str())
-        .map(str::to_ascii_lowercase)
-    {
-        Some(e) if e == "geojson" || e == "json" => true,
-        Some(e) if e == "csv" => false,
-        _ => anyhow::bail!(
-            "{}: the output must end in .csv or .geojson",
-            a.output.display()
-        ),
-    };
+    let format = Format::of(&a.output)?;
     if a.gnss.gnss.is_empty() {
         anyhow::bail!("give the GNSS logs with --gnss FILE");
     }
     let inputs: Vec<&std::path::Path> = a.gnss.gnss.iter().map(|p| p.as_path()).collect();
-    let mut tx = lidarfuse::output::Transaction::begin(&[&a.output], &inputs)?;
+    let times = a.output.with_extension("times");
+    let mut targets = vec![a.output.as_path()];
+    if format == Format::Kitti {
+        targets.push(&times);
+    }
+    let mut tx = lidarfuse::output::Transaction::begin(&targets, &inputs)?;
     let opts = a.gnss.estimate_options(a.crs, a.proj)?;
     let logs = a.gnss.read_logs()?;
     let (trajectory, report) = gnss::estimate(&logs.fixes, &opts)?;
@@ -38,13 +31,22 @@ pub fn run(a: &TrajectoryArgs) -> anyhow::Result<()> {
         grades: None,
     };
     lidarfuse::output::fill(&mut tx, &a.output, |w| {
-        match geojson {
-            true => export::write_geojson(w, &trajectory, &samples, &extras)
+        match format {
+            Format::GeoJson => export::write_geojson(w, &trajectory, &samples, &extras)
                 .map_err(|e| e.in_file(&a.output))?,
-            false => export::write_csv(w, &samples, &extras)?,
+            Format::Csv => export::write_csv(w, &samples, &extras)?,
+            Format::Sbet => export::write_sbet(w, &trajectory, &samples, None)
+                .map_err(|e| e.in_file(&a.output))?,
+            Format::Tum => export::write_tum(w, &export::track_poses(&samples))?,
+            Format::Kitti => export::write_kitti(w, &export::track_poses(&samples))?,
         }
         Ok(())
     })?;
+    if format == Format::Kitti {
+        lidarfuse::output::fill(&mut tx, &times, |w| {
+            Ok(export::write_times(w, &export::track_poses(&samples))?)
+        })?;
+    }
     tx.commit()?;
 
     if a.json {
@@ -62,6 +64,38 @@ pub fn run(a: &TrajectoryArgs) -> anyhow::Result<()> {
         say!("wrote {} samples to {}", samples.len(), a.output.display());
     }
     Ok(())
+}
+
+/// The trajectory file's format, by its extension.
+#[derive(Clone, Copy, Debug, PartialEq, Eq)]
+enum Format {
+    Csv,
+    GeoJson,
+    Sbet,
+    /// The track's poses (time, position, quaternion).
+    Tum,
+    /// The track's poses (`[R | t]` rows), their times in `<name>.times`.
+    Kitti,
+}
+
+impl Format {
+    fn of(path: &std::path::Path) -> anyhow::Result<Format> {
+        let ext = path
+            .extension()
+            .and_then(|e| e.to_str())
+            .map(str::to_ascii_lowercase);
+        Ok(match ext.as_deref() {
+            Some("csv") => Format::Csv,
+            Some("geojson" | "json") => Format::GeoJson,
+            Some("sbet" | "out") => Format::Sbet,
+            Some("tum") => Format::Tum,
+            Some("kitti") => Format::Kitti,
+            _ => anyhow::bail!(
+                "{}: the output must end in .csv, .geojson, .sbet, .tum or .kitti",
+                path.display()
+            ),
+        })
+    }
 }
 
 /// The lines of a source's fixes the gate rejected, as `12, 40, ...` (`None` when none were).

@@ -82,6 +82,12 @@ pub(super) fn job(a: &ProcessArgs) -> anyhow::Result<Job> {
     if a.no_pictures {
         config.output.pictures = false;
     }
+    for f in &a.trajectory_format {
+        match f {
+            crate::args::PoseFormat::Tum => config.output.tum = true,
+            crate::args::PoseFormat::Kitti => config.output.kitti = true,
+        }
+    }
     if a.min_range.is_some() || a.max_range.is_some() {
         // The flags set the first range stage, or add one at the front.
         let idx = config
