@@ -95,6 +95,52 @@ fn copc_read_by_laspy_and_copclib() {
     assert!(j["copc"].is_null());
 }
 
+/// copc.js (npm `copc`, the reader of the COPC specification's authors, in Node) reads a
+/// seeded drive's COPC: every page of the hierarchy, every node's chunk decoded by its own LAZ
+/// decoder (laz-perf), and finds the points, the bounds and the nodes that `lidarfuse info`
+/// gives, the points by depth as the info's levels, none outside its node's cube.
+#[test]
+#[ignore = "needs Node and npm's copc: run ./scripts/test"]
+fn copc_read_by_copc_js() {
+    let dir = scratch("copc_output_js");
+    crate::util::simulate_and_process(&dir, &["--duration", "4"], &["rtk.nmea"], "c.copc.laz");
+    let copc = dir.join("c.copc.laz");
+    let modules =
+        std::env::var("LIDARFUSE_NODE_PATH").expect("LIDARFUSE_NODE_PATH (./scripts/test)");
+    let script =
+        std::path::PathBuf::from(env!("CARGO_MANIFEST_DIR")).join("../../scripts/check-copc.js");
+    let out = Command::new("node")
+        .arg(script)
+        .arg(&copc)
+        .env("NODE_PATH", modules)
+        .output()
+        .expect("run node");
+    assert!(out.status.success(), "check-copc.js: {}", text(&out.stderr));
+    let v: serde_json::Value = serde_json::from_slice(&out.stdout).unwrap();
+    let info: serde_json::Value =
+        serde_json::from_slice(&ran(&["info", "--json", copc.to_str().unwrap()]).stdout).unwrap();
+    let points = info["points"].as_u64().unwrap();
+    assert!(points > 100_000, "{info}");
+    assert_eq!(v["header_points"].as_u64(), Some(points), "{v}");
+    assert_eq!(v["points"].as_u64(), Some(points), "{v}");
+    assert_eq!(v["outside_their_node"], 0, "{v}");
+    assert_eq!(v["nodes"], info["copc"]["nodes"], "{v}");
+    assert_eq!(v["points_by_depth"], info["copc"]["points_by_level"], "{v}");
+    for (a, b) in [("min", "header_min"), ("max", "header_max")] {
+        for i in 0..3 {
+            let (got, from_header, want) = (
+                v[a][i].as_f64().unwrap(),
+                v[b][i].as_f64().unwrap(),
+                info[a][i].as_f64().unwrap(),
+            );
+            assert!(
+                (got - want).abs() < 1e-6 && (from_header - want).abs() < 1e-6,
+                "{a}[{i}]: {v} {info}"
+            );
+        }
+    }
+}
+
 /// A damaged COPC file is named, never read as sound: cut anywhere, `info` fails naming the
 /// file (a node's chunk by its key and byte offset); a hierarchy entry with a wrong byte size
 /// or point count is reported as a problem or an error naming the node; nothing panics.

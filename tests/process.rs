@@ -766,3 +766,62 @@ fn pictures_show_the_track_by_rtk_state() {
         "no network"
     );
 }
+
+/// `lidarfuse summary` of one report: its row holds the report's own figures (points written,
+/// the verdict's survey-grade share in percent, its spans, the seconds of each pass), in the
+/// JSON and the CSV alike; a folder without reports and a file that is not one are refused
+/// by name, exit 1.
+#[test]
+fn summary_rows_are_the_reports_figures() {
+    let cloud = walk_30s_cloud();
+    let report = cloud.with_extension("report.json");
+    let r: serde_json::Value =
+        serde_json::from_str(&std::fs::read_to_string(&report).unwrap()).unwrap();
+    let out = lidarfuse(&["summary", &s(&report), "--json"]);
+    assert!(out.status.success(), "{}", text(&out.stderr));
+    let v: serde_json::Value = serde_json::from_slice(&out.stdout).unwrap();
+    let row = &v["rows"][0];
+    assert_eq!(row["points"], r["points"]["written"]);
+    let share = r["verdict"]["survey_grade"]["share"].as_f64().unwrap();
+    assert!((row["survey_grade_pct"].as_f64().unwrap() - 100.0 * share).abs() < 1e-9);
+    assert_eq!(row["spans_not_survey"], r["verdict"]["span_count"]);
+    assert_eq!(
+        row["flagged_spans"],
+        r["points"]["consistency"]["flagged_spans"]
+    );
+    assert_eq!(row["first_pass_s"], r["seconds_by_phase"]["first pass"]);
+    assert_eq!(v["totals"]["drives"], 1);
+    assert_eq!(v["totals"]["points"], r["points"]["written"]);
+
+    let dir = scratch("process-summary");
+    let csv = dir.join("day.csv");
+    let out = lidarfuse(&["summary", &s(&report), "-o", &s(&csv)]);
+    assert!(out.status.success(), "{}", text(&out.stderr));
+    assert!(
+        text(&out.stdout).contains("1 drives"),
+        "{}",
+        text(&out.stdout)
+    );
+    let written = std::fs::read_to_string(&csv).unwrap();
+    let cells: Vec<&str> = written.lines().nth(1).unwrap().split(',').collect();
+    assert_eq!(cells[4], r["points"]["written"].to_string());
+
+    let empty = dir.join("empty");
+    std::fs::create_dir_all(&empty).unwrap();
+    let out = lidarfuse(&["summary", &s(&empty)]);
+    assert_eq!(out.status.code(), Some(1));
+    assert!(
+        text(&out.stderr).contains("no *.report.json"),
+        "{}",
+        text(&out.stderr)
+    );
+    let other = dir.join("other.json");
+    std::fs::write(&other, "{\"a\": 1}").unwrap();
+    let out = lidarfuse(&["summary", &s(&other)]);
+    assert_eq!(out.status.code(), Some(1));
+    let err = text(&out.stderr);
+    assert!(
+        err.contains("other.json") && err.contains("not a report"),
+        "{err}"
+    );
+}

@@ -11,6 +11,7 @@ mod containers;
 mod copc_output;
 mod decode_real;
 mod decode_synthetic;
+mod fleet;
 mod gnss_formats;
 mod gnss_real;
 mod gnss_synthetic;

@@ -33,7 +33,8 @@ pub enum Command {
         after_help = "Examples:\n  lidarfuse decode drive.pcap -o points.csv --sweeps 100..110\n  lidarfuse decode drive.mcap -o sensor.laz"
     )]
     Decode(DecodeArgs),
-    /// Read GNSS logs, filter and smooth them into one trajectory, write it as CSV or GeoJSON.
+    /// Read GNSS logs, filter and smooth them into one trajectory, write it as CSV, GeoJSON,
+    /// SBET, or the track's poses as TUM or KITTI.
     #[command(
         after_help = "Examples:\n  lidarfuse trajectory --gnss rtk.nmea --gnss phone.csv --crs EPSG:23700 -o traj.csv\n  lidarfuse trajectory --gnss drive.mcap -o traj.geojson"
     )]
@@ -83,6 +84,28 @@ pub enum Command {
         after_help = "Examples:\n  lidarfuse replay drive.pcap\n  lidarfuse replay drive.mcap --to 192.168.1.20:2368 --speed 2"
     )]
     Replay(ReplayArgs),
+    /// One row per drive from the reports of many `process` runs (a fleet's day): duration,
+    /// points, survey-grade share, spans not survey grade, flagged spans, rejected GNSS
+    /// epochs, lost points, seconds per pass; and the totals.
+    #[command(after_help = "Examples:
+  lidarfuse summary out/*.report.json
+  lidarfuse summary out/ -o day.csv
+  lidarfuse summary out/ --json")]
+    Summary(SummaryArgs),
+}
+
+/// `lidarfuse summary`.
+#[derive(Debug, Args)]
+pub struct SummaryArgs {
+    /// `<cloud>.report.json` files of `process`, or folders whose `*.report.json` are all read.
+    #[arg(required = true, value_name = "REPORT")]
+    pub reports: Vec<PathBuf>,
+    /// Also write the rows to this file: .csv or .json.
+    #[arg(short, long)]
+    pub output: Option<PathBuf>,
+    /// Print the rows and totals as JSON instead of a table.
+    #[arg(long)]
+    pub json: bool,
 }
 
 /// `lidarfuse record`.

@@ -29,6 +29,7 @@ fn main() {
         args::Command::Demo(a) => cmd::demo::run(&a),
         args::Command::Record(a) => cmd::record::run(&a),
         args::Command::Replay(a) => cmd::replay::run(&a),
+        args::Command::Summary(a) => cmd::summary::run(&a),
     };
     if let Err(e) = result {
         eprintln!("lidarfuse: error: {}", one_line(&e));

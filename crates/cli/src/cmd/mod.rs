@@ -53,4 +53,5 @@ pub mod record;
 pub mod render;
 pub mod replay;
 pub mod simulate;
+pub mod summary;
 pub mod trajectory;
