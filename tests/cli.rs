@@ -165,6 +165,19 @@ fn help_documents_the_commands() {
     }
 }
 
+/// `lidarfuse trajectory --gnss LOG EXTRA... -o OUT`.
+fn trajectory_of(
+    log: &std::path::Path,
+    extra: &[&str],
+    out: &std::path::Path,
+) -> std::process::Output {
+    let (log, out) = (log.to_str().unwrap(), out.to_str().unwrap());
+    let mut args = vec!["trajectory", "--gnss", log];
+    args.extend_from_slice(extra);
+    args.extend(["-o", out]);
+    lidarfuse(&args)
+}
+
 /// `lidarfuse trajectory` on the Garmin drive: every fix becomes a row in UTM 11N, the summary
 /// names the source, and GeoJSON is valid JSON with a LineString in WGS84.
 #[test]
@@ -172,15 +185,7 @@ fn trajectory_csv_geojson_and_summary() {
     let dir = scratch("cli-trajectory");
     let log = real("gnss-nmea-nmeaparser/NmeaSampleData.txt");
     let csv = dir.join("traj.csv");
-    let out = lidarfuse(&[
-        "trajectory",
-        "--gnss",
-        log.to_str().unwrap(),
-        "--motion",
-        "car",
-        "-o",
-        csv.to_str().unwrap(),
-    ]);
+    let out = trajectory_of(&log, &["--motion", "car"], &csv);
     assert!(out.status.success(), "{}", text(&out.stderr));
     let s = text(&out.stdout);
     assert!(
@@ -192,16 +197,7 @@ fn trajectory_csv_geojson_and_summary() {
     assert!(rows.starts_with("gps_time_s,utc,x_m,y_m,z_m,"));
 
     let gj = dir.join("traj.geojson");
-    let out = lidarfuse(&[
-        "trajectory",
-        "--gnss",
-        log.to_str().unwrap(),
-        "--rate",
-        "0.1",
-        "--json",
-        "-o",
-        gj.to_str().unwrap(),
-    ]);
+    let out = trajectory_of(&log, &["--rate", "0.1", "--json"], &gj);
     assert!(out.status.success(), "{}", text(&out.stderr));
     let summary: serde_json::Value = serde_json::from_slice(&out.stdout).expect("JSON summary");
     assert_eq!(summary["logs"][0]["fixes"], 4469);
@@ -230,17 +226,7 @@ fn trajectory_poses_tum_kitti_sbet() {
     let log = real("gnss-nmea-nmeaparser/NmeaSampleData.txt");
     let run = |name: &str| {
         let path = dir.join(name);
-        let out = lidarfuse(&[
-            "trajectory",
-            "--gnss",
-            log.to_str().unwrap(),
-            "--motion",
-            "car",
-            "--rate",
-            "0.05",
-            "-o",
-            path.to_str().unwrap(),
-        ]);
+        let out = trajectory_of(&log, &["--motion", "car", "--rate", "0.05"], &path);
         assert!(out.status.success(), "{name}: {}", text(&out.stderr));
         std::fs::read(&path).unwrap()
     };
@@ -301,13 +287,7 @@ fn trajectory_poses_tum_kitti_sbet() {
     }
     assert_eq!(run("t.sbet").len(), 136 * rows.len());
     let bad = dir.join("t.txt");
-    let out = lidarfuse(&[
-        "trajectory",
-        "--gnss",
-        log.to_str().unwrap(),
-        "-o",
-        bad.to_str().unwrap(),
-    ]);
+    let out = trajectory_of(&log, &[], &bad);
     assert_eq!(out.status.code(), Some(1));
     assert!(
         text(&out.stderr).contains("t.txt") && text(&out.stderr).contains(".kitti"),
