@@ -344,8 +344,10 @@ with open(sys.argv[2], "r+b") as f:
         "{}",
         text(&human.stdout)
     );
-    // `render --colour class` of the same file: each point its own pixel (0.1 m apart, pixels
-    // of 100 m / 1600), 250 ground brown, 750 class 1 grey.
+    // `render --colour class --bare` of the same file: each point its own pixel (0.1 m apart,
+    // pixels of 100 m / 1600), 250 ground brown, 750 class 1 grey; without --bare the legend
+    // holds a swatch of each, 8 x 8 pixels (font pixels of 1 on a picture 144 pixels high),
+    // over some of the points.
     let png_path = dir.join("classes.png");
     ran(&[
         "render",
@@ -354,10 +356,27 @@ with open(sys.argv[2], "r+b") as f:
         png_path.to_str().unwrap(),
         "--colour",
         "class",
+        "--bare",
     ]);
     let png = read_png(&png_path);
     let count = |c: [u8; 3]| png.pixels.chunks_exact(3).filter(|p| *p == c).count();
     assert_eq!((count([160, 110, 50]), count([170, 170, 170])), (250, 750));
+    let marked = dir.join("classes-marked.png");
+    ran(&[
+        "render",
+        good.to_str().unwrap(),
+        "-o",
+        marked.to_str().unwrap(),
+        "--colour",
+        "class",
+    ]);
+    let png = read_png(&marked);
+    let count = |c: [u8; 3]| png.pixels.chunks_exact(3).filter(|p| *p == c).count();
+    assert!(count([160, 110, 50]) >= 64 && count([170, 170, 170]) >= 64);
+    assert!(
+        count([255, 255, 255]) > 200,
+        "the caption, scale bar and legend's words"
+    );
 }
 
 /// `--height egm2008` (and `--crs EPSG:32634+3855`, the same): every point lies lower than the

@@ -122,12 +122,15 @@ fn send(child: &Child, signal: &str) {
 fn a_run_killed_at_any_moment_leaves_one_complete_set() {
     let refs = references();
     let dir = scratch("transactions-killed");
-    let o = process(&dir, 0).output().unwrap();
-    assert!(o.status.success(), "{}", text(&o.stderr));
-    let t0 = Instant::now();
-    let o = process(&dir, 1).output().unwrap();
-    assert!(o.status.success(), "{}", text(&o.stderr));
-    let run_s = t0.elapsed().as_secs_f64();
+    // The kills' moments are drawn within the run's length: the shorter of two runs, so that
+    // a run slowed by other work on the machine does not push most moments past the end.
+    let mut run_s = f64::INFINITY;
+    for v in [0, 1] {
+        let t0 = Instant::now();
+        let o = process(&dir, v).output().unwrap();
+        assert!(o.status.success(), "{}", text(&o.stderr));
+        run_s = run_s.min(t0.elapsed().as_secs_f64());
+    }
     let mut seed: u64 = 0x5EED_0014;
     let (mut interrupted, mut completed) = (0, 0);
     for i in 0..20 {

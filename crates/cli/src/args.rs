@@ -176,6 +176,10 @@ pub struct RenderArgs {
     /// What colours a pixel: height, intensity, time or class.
     #[arg(long, default_value = "height", value_parser = ["height", "intensity", "time", "class"])]
     pub colour: String,
+    /// The pixels alone: no caption, north arrow, scale bar or legend (a layer for a GIS,
+    /// placed by the PNG's georeference chunk).
+    #[arg(long)]
+    pub bare: bool,
 }
 
 /// `lidarfuse eval`.

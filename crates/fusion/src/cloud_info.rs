@@ -388,7 +388,7 @@ fn extra_names(h: &las::Header) -> Vec<String> {
 
 /// The CRS of the WKT record: lidarfuse's name for it where it reads it, else its first words;
 /// GeoTIFF keys are named as such.
-fn crs_name(h: &las::Header) -> Option<String> {
+pub(crate) fn crs_name(h: &las::Header) -> Option<String> {
     let wkt = h
         .all_vlrs()
         .find(|v| v.user_id == "LASF_Projection" && v.record_id == 2112)

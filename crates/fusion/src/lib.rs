@@ -54,6 +54,7 @@
 //! sensor-frame points are the Velodyne manual's frame (x right, y forward, z up); times are
 //! [`timebase::GpsTime`], written to LAS as adjusted standard GPS time.
 
+mod annotate;
 mod append;
 mod attitude;
 mod cloud_info;
@@ -114,7 +115,7 @@ pub mod report {
 pub mod cloud {
     pub use crate::cloud_info::{read, CloudInfo, CopcInfo};
     pub use crate::render::{
-        render_file, state_colour, Colour, Raster, View, MAX_SIDE_PX, MIN_CELL_M,
+        render_file, state_colour, Caption, Colour, Raster, View, MAX_SIDE_PX, MIN_CELL_M,
     };
 }
 

@@ -220,6 +220,23 @@ fn track_svg(samples: &[Sample], states: &RtkStates) -> String {
             x2 = PAD + bar * scale,
             ty = H - 20.0
         );
+        // Where the plot is: its corners in the CRS, and grid north up.
+        let _ = writeln!(
+            s,
+            "<text id=\"track-extent\" x=\"{PAD}\" y=\"{y}\" font-size=\"11\">x {:.1} to {:.1} m, y {:.1} to {:.1} m (CRS)</text>",
+            lo[0],
+            hi[0],
+            lo[1],
+            hi[1],
+            y = H - 3.0
+        );
+        let _ = writeln!(
+            s,
+            "<path id=\"north\" d=\"M{x},{PAD} l-6,14 h12 z\" fill=\"#222\"/><text x=\"{tx}\" y=\"{ty}\" font-size=\"12\">N</text>",
+            x = PAD + 6.0,
+            tx = PAD + 14.0,
+            ty = PAD + 12.0
+        );
     }
     s.push_str(&legend());
     s.push_str("</svg>\n");

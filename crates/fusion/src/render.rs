@@ -1,12 +1,16 @@
 //! Pictures of a cloud: a top view or a side view, rasterised from the points as they stream by
 //! (memory is the image's, whatever the cloud's size), coloured by height, intensity, time or
-//! class, with the trajectory drawn over it coloured by RTK state, written as PNG (the `png`
-//! crate). The PNG carries its georeference in a text chunk (`lidarfuse:georef`), so a test
-//! or a tool can find a place in it.
+//! class, with the trajectory drawn over it coloured by RTK state, and its scale bar, north
+//! arrow, legend and caption (`crate::annotate`), written as PNG (the `png` crate). The PNG
+//! carries its georeference in a text chunk (`lidarfuse:georef`), so a test or a tool can find
+//! a place in it.
 
 use std::io::Write;
 
 use gnss::RtkState;
+
+pub use crate::annotate::Caption;
+use crate::annotate::{Canvas, Legend};
 
 /// Longest side of a picture, pixels.
 pub const MAX_SIDE_PX: usize = 1600;
@@ -81,7 +85,7 @@ impl Raster {
     /// let mut r = Raster::new([0.0; 3], [100.0, 50.0, 10.0], View::Top, Colour::Height);
     /// r.add([10.0, 10.0, 3.0], 0, 0.0, 0);
     /// let mut png = Vec::new();
-    /// r.write_png(&mut png, &[]).unwrap();
+    /// r.write_png(&mut png, &[], Some(&Default::default())).unwrap();
     /// assert_eq!(&png[1..4], b"PNG");
     /// ```
     pub fn new(min_m: [f64; 3], max_m: [f64; 3], view: View, colour: Colour) -> Raster {
@@ -175,8 +179,8 @@ impl Raster {
     }
 
     /// The colours of the filled pixels: values stretched between their 2nd and 98th
-    /// percentiles (classes by palette), empty pixels the background.
-    fn rgb(&self) -> Vec<u8> {
+    /// percentiles (classes by palette), empty pixels the background; and the legend of them.
+    fn rgb(&self) -> (Vec<u8>, Legend) {
         let mut filled: Vec<f32> = self.value.iter().copied().filter(|v| !v.is_nan()).collect();
         let (lo, hi) = if filled.is_empty() {
             (0.0, 1.0)
@@ -202,17 +206,64 @@ impl Raster {
             };
             out.extend_from_slice(&c);
         }
-        out
+        let grey = |t: f32| {
+            let g = (t * 235.0 + 20.0) as u8;
+            [g, g, g]
+        };
+        let legend = match self.colour {
+            Colour::Height => Legend::Ramp {
+                title: "height",
+                lo,
+                hi,
+                unit: "m",
+                colours: ramp,
+            },
+            Colour::Intensity => Legend::Ramp {
+                title: "intensity",
+                lo,
+                hi,
+                unit: "",
+                colours: grey,
+            },
+            Colour::Time => Legend::Ramp {
+                title: "GPS time of day",
+                lo,
+                hi,
+                unit: "s",
+                colours: ramp,
+            },
+            Colour::Class => {
+                let mut seen: Vec<u8> = self
+                    .value
+                    .iter()
+                    .filter(|v| !v.is_nan())
+                    .map(|&v| v as u8)
+                    .collect();
+                seen.sort_unstable();
+                seen.dedup();
+                Legend::Swatches(
+                    seen.into_iter()
+                        .take(8)
+                        .map(|c| (class_colour(c), format!("{c} {}", class_name(c))))
+                        .collect(),
+                )
+            }
+        };
+        (out, legend)
     }
 
     /// Writes the picture as PNG with `track` (CRS positions and their RTK states, in time
-    /// order) drawn over it: a line 3 pixels wide, outlined in black.
+    /// order) drawn over it, a line 3 pixels wide outlined in black; then, with a `caption`,
+    /// its marks: the view and the caption top left, a north arrow top right (top view: grid
+    /// north is up), a scale bar in metres bottom left and the colours' legend with its
+    /// numbers bottom right (`None`: the pixels alone).
     pub fn write_png(
         &self,
         w: &mut impl Write,
         track: &[([f64; 3], RtkState)],
+        caption: Option<&Caption>,
     ) -> std::io::Result<()> {
-        let mut rgb = self.rgb();
+        let (mut rgb, legend) = self.rgb();
         let pixels: Vec<Option<(Pixel, [u8; 3])>> = track
             .iter()
             .map(|(p, s)| self.pixel(*p).map(|px| (px, state_colour(*s))))
@@ -225,6 +276,31 @@ impl Raster {
                 let c = if outline { [0, 0, 0] } else { colour };
                 self.line(&mut rgb, a, b, radius, c);
             }
+        }
+        let view = match (self.view, self.colour) {
+            (View::Top, Colour::Height) => "top view, by height",
+            (View::Top, Colour::Intensity) => "top view, by intensity",
+            (View::Top, Colour::Time) => "top view, by time",
+            (View::Top, Colour::Class) => "top view, by class",
+            (View::Side, Colour::Height) => "from the south, by height",
+            (View::Side, Colour::Intensity) => "from the south, by intensity",
+            (View::Side, Colour::Time) => "from the south, by time",
+            (View::Side, Colour::Class) => "from the south, by class",
+        };
+        if let Some(caption) = caption {
+            let mut canvas = Canvas {
+                rgb: &mut rgb,
+                width: self.width,
+                height: self.height,
+            };
+            crate::annotate::draw(
+                &mut canvas,
+                self.cell_m,
+                self.view == View::Top,
+                view,
+                caption,
+                &legend,
+            );
         }
         let mut enc = png::Encoder::new(w, self.width as u32, self.height as u32);
         enc.set_color(png::ColorType::Rgb);
@@ -263,22 +339,30 @@ impl Raster {
 }
 
 /// A picture of any LAS/LAZ file: the box of its header's bounds, every point drawn (one
-/// streaming pass).
+/// streaming pass); and its caption: the CRS of its WKT, and the points' time span where the
+/// file holds standard GPS time.
 ///
 /// ```no_run
 /// use lidarfuse_fusion::cloud::{render_file, Colour, View};
-/// let picture = render_file("cloud.laz".as_ref(), View::Top, Colour::Intensity).unwrap();
-/// picture.write_png(&mut std::fs::File::create("cloud.png").unwrap(), &[]).unwrap();
+/// let (picture, caption) = render_file("cloud.laz".as_ref(), View::Top, Colour::Intensity).unwrap();
+/// picture.write_png(&mut std::fs::File::create("cloud.png").unwrap(), &[], Some(&caption)).unwrap();
 /// ```
-pub fn render_file(path: &std::path::Path, view: View, colour: Colour) -> crate::Result<Raster> {
+pub fn render_file(
+    path: &std::path::Path,
+    view: View,
+    colour: Colour,
+) -> crate::Result<(Raster, Caption)> {
     let mut reader = crate::cloud_info::open(path)?;
     let b = reader.header().bounds();
+    let standard = reader.header().gps_time_type() == las::GpsTimeType::Standard;
+    let crs = crate::cloud_info::crs_name(reader.header()).unwrap_or_default();
     let mut r = Raster::new(
         [b.min.x, b.min.y, b.min.z],
         [b.max.x, b.max.y, b.max.z],
         view,
         colour,
     );
+    let mut span = (f64::INFINITY, f64::NEG_INFINITY);
     crate::cloud_info::each_batch(path, &mut reader, |pd| {
         let times: Vec<f64> = match pd.gps_time() {
             Some(t) => t.collect(),
@@ -291,10 +375,18 @@ pub fn render_file(path: &std::path::Path, view: View, colour: Colour) -> crate:
             .zip(pd.intensity().zip(pd.classification()))
             .zip(times)
         {
+            span = (span.0.min(t), span.1.max(t));
             r.add([x, y, z], i, t, c);
         }
     })?;
-    Ok(r)
+    // Adjusted standard GPS time is GPS seconds less 1e9.
+    let gps = |t: f64| timebase::GpsTime::from_nanos(((t + 1e9) * 1e9).round() as i64);
+    let time = if standard && span.0 <= span.1 {
+        Caption::span(gps(span.0), gps(span.1))
+    } else {
+        String::new()
+    };
+    Ok((r, Caption { crs, time }))
 }
 
 /// Blue, cyan, green, yellow, red for 0..1.
@@ -314,6 +406,22 @@ fn ramp(t: f32) -> [u8; 3] {
 
 /// ASPRS classes: 2 ground brown, 7 noise red, 0 and 1 grey, vegetation greens, building
 /// orange, water blue, others violet.
+/// An ASPRS class's name (LAS 1.4 R15, table 17), for the legend.
+fn class_name(c: u8) -> &'static str {
+    match c {
+        0 => "never classified",
+        1 => "unclassified",
+        2 => "ground",
+        3 => "low vegetation",
+        4 => "medium vegetation",
+        5 => "high vegetation",
+        6 => "building",
+        7 => "noise",
+        9 => "water",
+        _ => "other",
+    }
+}
+
 fn class_colour(c: u8) -> [u8; 3] {
     match c {
         0 | 1 => [170, 170, 170],
@@ -325,5 +433,85 @@ fn class_colour(c: u8) -> [u8; 3] {
         7 => [255, 0, 0],
         9 => [40, 90, 230],
         _ => [170, 80, 220],
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    /// The RGB pixels of a picture's PNG, and its width.
+    fn pixels(r: &Raster, caption: &Caption) -> (Vec<u8>, usize) {
+        let mut png = Vec::new();
+        r.write_png(&mut png, &[], Some(caption)).unwrap();
+        let mut reader = png::Decoder::new(std::io::Cursor::new(png))
+            .read_info()
+            .unwrap();
+        let mut buf = vec![0; reader.output_buffer_size().unwrap()];
+        let info = reader.next_frame(&mut buf).unwrap();
+        buf.truncate(info.buffer_size());
+        (buf, info.width as usize)
+    }
+
+    /// A top view of a 160 m x 80 m box (pixels of 160 / 1599 m): its scale bar, bottom left,
+    /// is 20 m (by hand: a fifth of 160 m is 32 m, the 1-2-5 length under it 20 m), 200 pixels
+    /// of white; the height legend's ramp, bottom right, runs from the ramp's first colour to
+    /// its last on one row, 255 pixels apart (128 font-scaled pixels); a north arrow is drawn
+    /// top right, and a side view has none.
+    #[test]
+    fn the_marks_carry_the_scale() {
+        let mut r = Raster::new([0.0; 3], [160.0, 80.0, 10.0], View::Top, Colour::Height);
+        for i in 0..100 {
+            r.add([40.0 + f64::from(i), 40.0, f64::from(i % 11)], 0, 0.0, 0);
+        }
+        let (rgb, w) = pixels(&r, &Caption::default());
+        let h = rgb.len() / 3 / w;
+        assert_eq!((w, h), (1600, 800));
+        let at = |x: usize, y: usize| -> [u8; 3] {
+            let i = (y * w + x) * 3;
+            [rgb[i], rgb[i + 1], rgb[i + 2]]
+        };
+        let longest_white = (h - 40..h)
+            .map(|y| {
+                let (mut best, mut run) = (0, 0);
+                for x in 0..w / 2 {
+                    run = if at(x, y) == [255; 3] { run + 1 } else { 0 };
+                    best = best.max(run);
+                }
+                best
+            })
+            .max()
+            .unwrap();
+        assert_eq!(longest_white, 200);
+        let (first, last) = (ramp(0.0), ramp(1.0));
+        let ramp_row = (h - 80..h).find_map(|y| {
+            let a = (w / 2..w).find(|&x| at(x, y) == first)?;
+            let b = (w / 2..w).rev().find(|&x| at(x, y) == last)?;
+            Some(b - a)
+        });
+        assert_eq!(ramp_row, Some(255));
+        let white_top_right = |rgb: &[u8], w: usize| {
+            (0..60).any(|y| (w - 40..w).any(|x| rgb[(y * w + x) * 3..][..3] == [255; 3]))
+        };
+        assert!(white_top_right(&rgb, w));
+        let side = Raster::new([0.0; 3], [160.0, 80.0, 10.0], View::Side, Colour::Height);
+        let (rgb, w) = pixels(&side, &Caption::default());
+        assert!(rgb.len() / 3 / w >= 64);
+        assert!(!white_top_right(&rgb, w));
+    }
+
+    /// The caption's time span is UTC to the second, the day again only where it changes.
+    #[test]
+    fn the_caption_names_the_time_in_utc() {
+        // 2019-10-14 18:40:00 UTC is GPS 1 255 113 618 s (18 leap seconds).
+        let t = timebase::GpsTime::from_seconds(1_255_113_618);
+        assert_eq!(
+            Caption::span(t, t.add_nanos(40_000_000_000)),
+            "2019-10-14 18:40:00 to 18:40:40 UTC"
+        );
+        assert_eq!(
+            Caption::span(t, t.add_nanos(6 * 3_600_000_000_000)),
+            "2019-10-14 18:40:00 to 2019-10-15 00:40:00 UTC"
+        );
     }
 }

@@ -229,12 +229,21 @@ pub(crate) fn write(
         .iter()
         .map(|s| (s.position_m, states.at(s.time)))
         .collect();
-    // The top view with the track over it, then the side view.
+    // The top view with the track over it, then the side view; each with the CRS and the
+    // time the LiDAR spans on the trajectory.
+    let caption = crate::render::Caption {
+        crs: trajectory.crs().name(),
+        time: crate::render::Caption::span(trajectory.start(), trajectory.end()),
+    };
     let mut pngs = Vec::new();
     for (i, pic) in run.las.pictures.iter().enumerate() {
         let mut bytes = Vec::new();
-        pic.write_png(&mut bytes, if i == 0 { &track } else { &[] })
-            .map_err(|e| io(&p.picture, e))?;
+        pic.write_png(
+            &mut bytes,
+            if i == 0 { &track } else { &[] },
+            Some(&caption),
+        )
+        .map_err(|e| io(&p.picture, e))?;
         pngs.push(bytes);
     }
     if let Some(top) = pngs.first() {

@@ -25,8 +25,10 @@ pub fn run(a: &RenderArgs) -> anyhow::Result<()> {
         "class" => Colour::Class,
         _ => Colour::Height,
     };
-    let picture = render_file(&a.cloud, view, colour)?;
-    lidarfuse::output::fill(&mut tx, &a.output, |w| Ok(picture.write_png(w, &[])?))?;
+    let (picture, caption) = render_file(&a.cloud, view, colour)?;
+    lidarfuse::output::fill(&mut tx, &a.output, |w| {
+        Ok(picture.write_png(w, &[], (!a.bare).then_some(&caption))?)
+    })?;
     tx.commit()?;
     let (w, h) = picture.size();
     say!("wrote {w} x {h} pixels to {}", a.output.display());
