@@ -825,3 +825,90 @@ fn summary_rows_are_the_reports_figures() {
         "{err}"
     );
 }
+
+/// `lidarfuse compare` on seeded drives of one scene: one drive processed twice, the second
+/// time with its lever arm 5 cm too long upward (0.35 m against the rig's 0.3), which puts
+/// every point 5 cm low: the first lies 5 cm above it on the ground (found to 5 mm) and not
+/// across the walls (within 5 mm); a second drive (seed 2: other noise, other GNSS errors)
+/// agrees with the first within the RTK fixes' vertical sigma (2 cm; 8.4 mm here) and 1 cm
+/// across the walls; a cloud against itself is 0 to the millimetre; the map
+/// is a PNG; a cloud of another CRS (the sensor frame of `decode`) is refused, naming both.
+#[test]
+fn compare_finds_a_known_offset() {
+    let dir = scratch("process-compare");
+    let sim = |seed: &str| {
+        let d = dir.join(format!("sim{seed}"));
+        ran(&["simulate", "--duration", "8", "--seed", seed, "-o", &s(&d)]);
+        d
+    };
+    let (one, two) = (sim("1"), sim("2"));
+    let (a, low, other) = (
+        dir.join("a.laz"),
+        dir.join("low.laz"),
+        dir.join("other.laz"),
+    );
+    let egm = ["--crs", "EPSG:23700"];
+    assert!(process(&one, &a, false, &egm).status.success());
+    let out = process(
+        &one,
+        &low,
+        false,
+        &["--crs", "EPSG:23700", "--lever-arm", "0,0,0.35"],
+    );
+    assert!(out.status.success(), "{}", text(&out.stderr));
+    assert!(process(&two, &other, false, &egm).status.success());
+    let compare = |x: &Path, y: &Path, extra: &[&str]| -> serde_json::Value {
+        let mut args = vec!["compare".to_string(), s(x), s(y), "--json".into()];
+        args.extend(extra.iter().map(|e| e.to_string()));
+        let args: Vec<&str> = args.iter().map(String::as_str).collect();
+        let out = lidarfuse(&args);
+        assert!(out.status.success(), "{}", text(&out.stderr));
+        serde_json::from_slice(&out.stdout).unwrap()
+    };
+    let map = dir.join("offsets.png");
+    let v = compare(&a, &low, &["-o", &s(&map)]);
+    let f = |v: &serde_json::Value, k: &str| {
+        v[k]["median_m"]
+            .as_f64()
+            .unwrap_or_else(|| panic!("{k}: {v}"))
+    };
+    assert!(
+        v["vertical"]["points"].as_u64().unwrap() > 10_000,
+        "{}",
+        v["vertical"]
+    );
+    assert!(
+        (f(&v, "vertical") - 0.05).abs() < 0.005,
+        "{}",
+        v["vertical"]
+    );
+    assert!(
+        v["horizontal"]["points"].as_u64().unwrap() > 1_000,
+        "{}",
+        v["horizontal"]
+    );
+    assert!(f(&v, "horizontal").abs() < 0.005, "{}", v["horizontal"]);
+    assert!(read_png(&map).width > 0);
+    let v = compare(&a, &other, &[]);
+    assert!(f(&v, "vertical").abs() < 0.02, "{}", v["vertical"]);
+    assert!(f(&v, "horizontal").abs() < 0.01, "{}", v["horizontal"]);
+    let v = compare(&a, &a, &[]);
+    assert!(f(&v, "all").abs() < 1e-3, "{}", v["all"]);
+
+    let sensor = dir.join("sensor.las");
+    ran(&[
+        "decode",
+        &s(&one.join("capture.pcap")),
+        "-o",
+        &s(&sensor),
+        "--sweeps",
+        "0..5",
+    ]);
+    let out = lidarfuse(&["compare", &s(&a), &s(&sensor)]);
+    assert_eq!(out.status.code(), Some(1));
+    let err = text(&out.stderr);
+    assert!(
+        err.contains("EPSG:23700") && err.contains("sensor.las"),
+        "{err}"
+    );
+}

@@ -92,6 +92,28 @@ pub enum Command {
   lidarfuse summary out/ -o day.csv
   lidarfuse summary out/ --json")]
     Summary(SummaryArgs),
+    /// Whether two clouds of one place agree: each point of the first against the planes of
+    /// the second where they overlap; the vertical offset (on ground), the horizontal one (on
+    /// walls), a histogram, and a map of the offsets per 10 m area.
+    #[command(
+        after_help = "Examples:\n  lidarfuse compare monday.laz tuesday.laz\n  lidarfuse compare a.copc.laz b.copc.laz -o offsets.png --json"
+    )]
+    Compare(CompareArgs),
+}
+
+/// `lidarfuse compare`.
+#[derive(Debug, Args)]
+pub struct CompareArgs {
+    /// The cloud measured (LAS, LAZ or COPC).
+    pub first: PathBuf,
+    /// The cloud it is measured against, of the same CRS.
+    pub second: PathBuf,
+    /// Also draw the offsets per 10 m area as a PNG map.
+    #[arg(short, long)]
+    pub output: Option<PathBuf>,
+    /// Print the figures as JSON.
+    #[arg(long)]
+    pub json: bool,
 }
 
 /// `lidarfuse summary`.

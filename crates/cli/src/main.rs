@@ -30,6 +30,7 @@ fn main() {
         args::Command::Record(a) => cmd::record::run(&a),
         args::Command::Replay(a) => cmd::replay::run(&a),
         args::Command::Summary(a) => cmd::summary::run(&a),
+        args::Command::Compare(a) => cmd::compare::run(&a),
     };
     if let Err(e) = result {
         eprintln!("lidarfuse: error: {}", one_line(&e));

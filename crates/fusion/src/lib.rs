@@ -58,6 +58,7 @@ mod annotate;
 mod append;
 mod attitude;
 mod cloud_info;
+pub mod compare;
 pub mod config;
 mod consistency;
 mod copc;

@@ -51,6 +51,21 @@ fn css(s: RtkState) -> &'static str {
     }
 }
 
+/// The verdict banner's colour: green for a cloud all or nearly all survey grade (95 %) with
+/// none of it doubted by the run's own evidence against the cloud (a rejected fix, a doubled
+/// surface, passes that disagree); red for one under half survey grade; amber otherwise.
+fn banner(v: &Verdict) -> &'static str {
+    use crate::verdict::Reason;
+    let evidence = [Reason::RejectedFix, Reason::Misaligned, Reason::Revisit]
+        .iter()
+        .any(|r| v.doubted.get(r).is_some_and(|s| s.points > 0));
+    match v.survey_grade.share {
+        s if s < 0.5 => "#cf222e",
+        s if s >= 0.95 && !evidence => "#1a7f37",
+        _ => "#b08800",
+    }
+}
+
 /// The page as HTML.
 pub(crate) fn html(p: &Page<'_>) -> String {
     let mut h = String::new();
@@ -59,12 +74,7 @@ pub(crate) fn html(p: &Page<'_>) -> String {
         "<!DOCTYPE html>\n<html lang=\"en\"><head><meta charset=\"utf-8\"><title>{t} - lidarfuse report</title>\n<style>body{{font-family:sans-serif;margin:2em;max-width:1100px;color:#222}}table{{border-collapse:collapse}}td,th{{border:1px solid #ccc;padding:2px 8px;text-align:right}}th{{background:#eee}}td:first-child,th:first-child{{text-align:left}}.verdict{{font-size:1.2em;padding:.6em;background:#f4f4f4;border-left:6px solid {banner}}}img{{max-width:100%;image-rendering:pixelated}}svg{{background:#fff;border:1px solid #ccc}}</style></head><body>\n<h1>{t}</h1>\n<p class=\"verdict\" id=\"verdict\">{v}</p>\n",
         t = esc(p.title),
         v = esc(&p.verdict.summary),
-        // Green for a cloud all or nearly all survey grade, amber for most, red otherwise.
-        banner = match p.verdict.survey_grade.share {
-            s if s >= 0.95 => "#1a7f37",
-            s if s >= 0.5 => "#b08800",
-            _ => "#cf222e",
-        }
+        banner = banner(p.verdict)
     );
     h.push_str("<h2>Figures</h2>\n<table id=\"figures\">\n");
     for (k, v) in &p.figures {
@@ -336,4 +346,34 @@ fn sigma_svg(samples: &[Sample], states: &RtkStates, seconds: &[crate::verdict::
     s.push_str(&legend());
     s.push_str("</svg>\n");
     s
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+    use crate::verdict::{Reason, Share};
+
+    /// Nearly all survey grade is green, unless some of it is doubted by a doubled surface
+    /// (amber, however high the share); most is amber; under half is red.
+    #[test]
+    fn the_banner_follows_the_verdict() {
+        let with = |share: f64, misaligned: u64| {
+            let mut v = Verdict::default();
+            v.survey_grade.share = share;
+            if misaligned > 0 {
+                v.doubted.insert(
+                    Reason::Misaligned,
+                    Share {
+                        points: misaligned,
+                        share: 0.01,
+                    },
+                );
+            }
+            banner(&v)
+        };
+        assert_eq!(with(0.97, 0), "#1a7f37");
+        assert_eq!(with(0.97, 1000), "#b08800");
+        assert_eq!(with(0.80, 0), "#b08800");
+        assert_eq!(with(0.30, 0), "#cf222e");
+    }
 }

@@ -43,6 +43,7 @@ macro_rules! say {
     };
 }
 
+pub mod compare;
 pub mod config;
 pub mod decode;
 pub mod demo;
