@@ -108,7 +108,7 @@ fn open(path: &Path) -> Result<las::Reader> {
 /// files' CRS records differ).
 ///
 /// ```no_run
-/// let c = lidarfuse_fusion::compare::compare("monday.laz".as_ref(), "tuesday.laz".as_ref()).unwrap();
+/// let c = lidarfuse_fusion::cloud::compare("monday.laz".as_ref(), "tuesday.laz".as_ref()).unwrap();
 /// println!("vertical offset {:?} m over {} points", c.vertical.median_m, c.vertical.points);
 /// ```
 pub fn compare(a: &Path, b: &Path) -> Result<Comparison> {
@@ -287,7 +287,7 @@ const MAP_RANGE_M: f32 = 0.1;
 /// Writes the areas' median offsets as a PNG map, north up: each area a square, blue where
 /// the first cloud lies below the second, red above (full colour at 0.1 m), with a scale bar and
 /// the colours' legend.
-pub fn write_map(
+pub fn write_offset_map(
     w: &mut impl std::io::Write,
     c: &Comparison,
     caption: &crate::render::Caption,

@@ -58,7 +58,7 @@ mod annotate;
 mod append;
 mod attitude;
 mod cloud_info;
-pub mod compare;
+mod compare;
 pub mod config;
 mod consistency;
 mod copc;
@@ -111,10 +111,14 @@ pub mod report {
     };
 }
 
-/// A cloud already written: its header and contents summarised (`lidarfuse info`) and drawn
-/// from above or the side (`lidarfuse render`).
+/// A cloud already written: its header and contents summarised (`lidarfuse info`), drawn
+/// from above or the side (`lidarfuse render`) and measured against another cloud of the same
+/// place (`lidarfuse compare`).
 pub mod cloud {
     pub use crate::cloud_info::{read, CloudInfo, CopcInfo};
+    pub use crate::compare::{
+        compare, write_offset_map, Area, Comparison, Offsets, AREA_M, CELL_M,
+    };
     pub use crate::render::{
         render_file, state_colour, Caption, Colour, Raster, View, MAX_SIDE_PX, MIN_CELL_M,
     };

@@ -1,6 +1,6 @@
 //! `lidarfuse compare`: how far two clouds of one place are apart where they overlap.
 
-use lidarfuse::fusion::compare;
+use lidarfuse::fusion::cloud as compare;
 
 use crate::args::CompareArgs;
 
@@ -25,7 +25,9 @@ pub fn run(a: &CompareArgs) -> anyhow::Result<()> {
             ),
             time: String::new(),
         };
-        lidarfuse::output::fill(&mut tx, out, |w| Ok(compare::write_map(w, &c, &caption)?))?;
+        lidarfuse::output::fill(&mut tx, out, |w| {
+            Ok(compare::write_offset_map(w, &c, &caption)?)
+        })?;
         tx.commit()?;
     }
     if a.json {
