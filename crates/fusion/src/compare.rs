@@ -6,7 +6,7 @@
 
 use std::path::Path;
 
-use nalgebra::{Matrix3, SymmetricEigen, Vector3};
+use nalgebra::{Matrix3, Vector3};
 use rustc_hash::FxHashMap;
 use serde::Serialize;
 
@@ -99,11 +99,6 @@ pub struct Comparison {
     pub areas: Vec<Area>,
 }
 
-/// Opens a cloud, naming it in the error.
-fn open(path: &Path) -> Result<las::Reader> {
-    crate::cloud_info::open(path)
-}
-
 /// Measures cloud `a` against cloud `b` (LAS, LAZ or COPC, one CRS: refused where the two
 /// files' CRS records differ).
 ///
@@ -112,6 +107,7 @@ fn open(path: &Path) -> Result<las::Reader> {
 /// println!("vertical offset {:?} m over {} points", c.vertical.median_m, c.vertical.points);
 /// ```
 pub fn compare(a: &Path, b: &Path) -> Result<Comparison> {
+    let open = crate::cloud_info::open;
     let (mut ra, mut rb) = (open(a)?, open(b)?);
     let (ca, cb) = (
         crate::cloud_info::crs_name(ra.header()),
@@ -226,17 +222,10 @@ fn plane(s: &Sums) -> Option<Plane> {
     let m = Vector3::new(s.s[0] / n, s.s[1] / n, s.s[2] / n);
     let [xx, xy, xz, yy, yz, zz] = s.ss.map(|v| v / n);
     let cov = Matrix3::new(xx, xy, xz, xy, yy, yz, xz, yz, zz) - m * m.transpose();
-    let eig = SymmetricEigen::new(cov);
-    let mut order = [0usize, 1, 2];
-    order.sort_by(|&i, &j| eig.eigenvalues[i].total_cmp(&eig.eigenvalues[j]));
-    let (thin, mid) = (
-        eig.eigenvalues[order[0]].max(0.0),
-        eig.eigenvalues[order[1]],
-    );
-    if mid.is_nan() || mid <= 0.0 || thin > FLATNESS * mid {
+    let ([thin, mid, _], mut normal) = crate::local_map::thinnest(cov);
+    if mid.is_nan() || mid <= 0.0 || thin.max(0.0) > FLATNESS * mid {
         return None;
     }
-    let mut normal: Vector3<f64> = eig.eigenvectors.column(order[0]).into();
     // One side for every normal: up, or on a wall towards +x, then +y.
     let flip = if normal.z.abs() > 1e-6 {
         normal.z < 0.0

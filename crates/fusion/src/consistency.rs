@@ -174,14 +174,10 @@ pub fn residuals(earlier: &Sample, later: &Sample) -> Vec<f64> {
                 let d = nalgebra::Vector3::from(earlier.points[n.item as usize]) - c;
                 cov += d * d.transpose();
             }
-            let e = nalgebra::SymmetricEigen::new(cov);
-            let mut order = [0usize, 1, 2];
-            order.sort_by(|&a, &b| e.eigenvalues[a].total_cmp(&e.eigenvalues[b]));
-            let [lo, mid, hi] = order.map(|i| e.eigenvalues[i]);
+            let ([lo, mid, hi], normal) = crate::local_map::thinnest(cov);
             if !(lo <= PLANARITY * mid && mid >= SPREAD * hi) {
                 return None;
             }
-            let normal = e.eigenvectors.column(order[0]);
             Some((nalgebra::Vector3::from(*q) - c).dot(&normal).abs())
         })
         .collect()

@@ -41,6 +41,18 @@ const FLOOR_M: f64 = 0.02;
 /// the ground or along a wall, which moves with the sensor, not with the scene.
 const UPRIGHT_COS: f64 = std::f64::consts::FRAC_1_SQRT_2;
 
+/// The spread of points with covariance `cov_m2` (m²): its three variances, smallest first,
+/// and the direction of the smallest (a unit vector, the normal of a plane they lie on).
+pub(crate) fn thinnest(cov_m2: Matrix3<f64>) -> ([f64; 3], Vector3<f64>) {
+    let e = SymmetricEigen::new(cov_m2);
+    let mut order = [0usize, 1, 2];
+    order.sort_by(|&a, &b| e.eigenvalues[a].total_cmp(&e.eigenvalues[b]));
+    (
+        order.map(|i| e.eigenvalues[i]),
+        e.eigenvectors.column(order[0]).into_owned(),
+    )
+}
+
 /// The surface a cube's points lie on.
 #[derive(Clone, Copy, Debug, PartialEq)]
 pub struct Surface {

@@ -39,11 +39,11 @@ impl Default for Extrinsics {
     }
 }
 
-/// `Rz(-heading) Rx(pitch) Ry(roll)`: x right, y forward, z up into east, north, up.
+/// `Rz(-heading) Rx(pitch) Ry(roll)`: x right, y forward, z up into east, north, up
+/// ([`gnss::export::vehicle_axes`], which the trajectory's own poses use too).
+#[inline]
 pub fn attitude(heading_rad: f64, pitch_rad: f64, roll_rad: f64) -> Rotation3<f64> {
-    Rotation3::from_axis_angle(&Vector3::z_axis(), -heading_rad)
-        * Rotation3::from_axis_angle(&Vector3::x_axis(), pitch_rad)
-        * Rotation3::from_axis_angle(&Vector3::y_axis(), roll_rad)
+    gnss::export::vehicle_axes(heading_rad, pitch_rad, roll_rad)
 }
 
 /// `m v`, written out: nalgebra's general matrix-vector product was a tenth of the run's time

@@ -277,16 +277,19 @@ impl Raster {
                 self.line(&mut rgb, a, b, radius, c);
             }
         }
-        let view = match (self.view, self.colour) {
-            (View::Top, Colour::Height) => "top view, by height",
-            (View::Top, Colour::Intensity) => "top view, by intensity",
-            (View::Top, Colour::Time) => "top view, by time",
-            (View::Top, Colour::Class) => "top view, by class",
-            (View::Side, Colour::Height) => "from the south, by height",
-            (View::Side, Colour::Intensity) => "from the south, by intensity",
-            (View::Side, Colour::Time) => "from the south, by time",
-            (View::Side, Colour::Class) => "from the south, by class",
-        };
+        let view = format!(
+            "{}, by {}",
+            match self.view {
+                View::Top => "top view",
+                View::Side => "from the south",
+            },
+            match self.colour {
+                Colour::Height => "height",
+                Colour::Intensity => "intensity",
+                Colour::Time => "time",
+                Colour::Class => "class",
+            }
+        );
         if let Some(caption) = caption {
             let mut canvas = Canvas {
                 rgb: &mut rgb,
@@ -297,7 +300,7 @@ impl Raster {
                 &mut canvas,
                 self.cell_m,
                 self.view == View::Top,
-                view,
+                &view,
                 caption,
                 &legend,
             );

@@ -425,14 +425,30 @@ pub fn write_times(mut w: impl Write, poses: &[SensorPose]) -> io::Result<()> {
 /// assert!((y - nalgebra::Vector3::x()).norm() < 1e-12);
 /// ```
 pub fn track_poses(samples: &[Sample]) -> Vec<SensorPose> {
-    use nalgebra::Vector3;
     samples
         .iter()
         .map(|s| SensorPose {
             time: s.time,
             origin_m: s.position_m,
-            axes: Rotation3::from_axis_angle(&Vector3::z_axis(), -s.heading_rad)
-                * Rotation3::from_axis_angle(&Vector3::x_axis(), s.pitch_rad),
+            axes: vehicle_axes(s.heading_rad, s.pitch_rad, 0.0),
         })
         .collect()
+}
+
+/// A vehicle's axes (x right, y forward, z up) into the CRS's (east, north, up) for its
+/// heading (clockwise from grid north), pitch (nose up) and roll (right side down), radians:
+/// `Rz(-heading) Rx(pitch) Ry(roll)`.
+///
+/// ```
+/// use lidarfuse_gnss::export::vehicle_axes;
+/// // Heading east, level: forward (y) is east (x).
+/// let r = vehicle_axes(std::f64::consts::FRAC_PI_2, 0.0, 0.0);
+/// assert!((r * nalgebra::Vector3::y() - nalgebra::Vector3::x()).norm() < 1e-12);
+/// ```
+#[inline]
+pub fn vehicle_axes(heading_rad: f64, pitch_rad: f64, roll_rad: f64) -> Rotation3<f64> {
+    use nalgebra::Vector3;
+    Rotation3::from_axis_angle(&Vector3::z_axis(), -heading_rad)
+        * Rotation3::from_axis_angle(&Vector3::x_axis(), pitch_rad)
+        * Rotation3::from_axis_angle(&Vector3::y_axis(), roll_rad)
 }

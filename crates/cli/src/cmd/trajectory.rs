@@ -30,6 +30,11 @@ pub fn run(a: &TrajectoryArgs) -> anyhow::Result<()> {
         source_names: &names,
         grades: None,
     };
+    // The track's poses, for the TUM and KITTI files.
+    let poses = match format {
+        Format::Tum | Format::Kitti => export::track_poses(&samples),
+        _ => Vec::new(),
+    };
     lidarfuse::output::fill(&mut tx, &a.output, |w| {
         match format {
             Format::GeoJson => export::write_geojson(w, &trajectory, &samples, &extras)
@@ -37,15 +42,13 @@ pub fn run(a: &TrajectoryArgs) -> anyhow::Result<()> {
             Format::Csv => export::write_csv(w, &samples, &extras)?,
             Format::Sbet => export::write_sbet(w, &trajectory, &samples, None)
                 .map_err(|e| e.in_file(&a.output))?,
-            Format::Tum => export::write_tum(w, &export::track_poses(&samples))?,
-            Format::Kitti => export::write_kitti(w, &export::track_poses(&samples))?,
+            Format::Tum => export::write_tum(w, &poses)?,
+            Format::Kitti => export::write_kitti(w, &poses)?,
         }
         Ok(())
     })?;
     if format == Format::Kitti {
-        lidarfuse::output::fill(&mut tx, &times, |w| {
-            Ok(export::write_times(w, &export::track_poses(&samples))?)
-        })?;
+        lidarfuse::output::fill(&mut tx, &times, |w| Ok(export::write_times(w, &poses)?))?;
     }
     tx.commit()?;
 
