@@ -65,6 +65,7 @@ fn bench(c: &mut Criterion) {
         file_source_id: 0,
         system_identifier: "bench".into(),
         intensity: Default::default(),
+        vlrs: Vec::new(),
     };
     let mut w = LasWriter::create(&las_path, &opts).unwrap();
     for p in &xyz {

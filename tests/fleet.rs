@@ -1,5 +1,5 @@
 //! A fleet's day as `docs/fleet.md` runs it: the per-drive task under GNU parallel and as a
-//! Slurm array task, then `lidarfuse summary`. `#[ignore]`d for a plain `cargo test` (it needs
+//! Slurm array task, then `lidarfuse summary` and `lidarfuse merge` (`finish-day.sh`). `#[ignore]`d for a plain `cargo test` (it needs
 //! GNU parallel); `./scripts/test` runs it where `parallel` is installed (`.ci/run` installs it).
 
 use std::path::Path;
@@ -11,7 +11,8 @@ use crate::util::{lidarfuse, ran, scratch, text};
 /// three clouds and reports are written, the broken drive fails alone (parallel's status 1,
 /// the others done), `summary.csv` holds one row per written report whose points are the
 /// report's own, a report that is not JSON is named and skipped; `slurm-array.sh` run as
-/// Slurm's array task 1 writes the second drive's cloud byte for byte as parallel's run did.
+/// Slurm's array task 1 writes the second drive's cloud byte for byte as parallel's run did;
+/// `finish-day.sh` merges the three clouds into `SITE`, each point marked with its drive.
 #[test]
 #[ignore = "needs GNU parallel: run ./scripts/test"]
 fn a_fleet_under_gnu_parallel_and_slurm() {
@@ -37,7 +38,8 @@ fn a_fleet_under_gnu_parallel_and_slurm() {
             .output()
             .unwrap()
     };
-    let done = run("parallel.sh", &out, &[], &["2"]);
+    let site = out.join("site").join("site.copc.laz");
+    let done = run("parallel.sh", &out, &[("SITE", &p(&site))], &["2"]);
     let err = text(&done.stderr);
     assert_eq!(done.status.code(), Some(1), "one drive fails: {err}");
     assert!(err.contains("drive-d-empty has no capture"), "{err}");
@@ -66,6 +68,35 @@ fn a_fleet_under_gnu_parallel_and_slurm() {
         );
         assert!(cells[4].parse::<u64>().unwrap() > 10_000, "{line}");
     }
+    // The day's three clouds merged: every point of each, its point source ID the drive's
+    // number in name order, the drives listed in the header.
+    let merged = las::Reader::from_path(&site).unwrap().read_all().unwrap();
+    let header = las::Reader::from_path(&site).unwrap().header().clone();
+    let listed = header
+        .all_vlrs()
+        .find(|v| v.user_id == "lidarfuse" && v.record_id == 1)
+        .map(|v| String::from_utf8(v.data.clone()).unwrap())
+        .expect("no list of the drives");
+    let mut by_source = std::collections::BTreeMap::new();
+    for id in merged.point_source_id() {
+        *by_source.entry(id).or_insert(0u64) += 1;
+    }
+    for (id, name) in (1u16..).zip(["drive-a", "drive-b", "drive-c"]) {
+        let cloud = out.join(format!("{name}.copc.laz"));
+        let points = las::Reader::from_path(&cloud)
+            .unwrap()
+            .header()
+            .number_of_points();
+        assert_eq!(by_source.get(&id), Some(&points), "{name}");
+        let line = format!("{id}\t{points}\t");
+        assert!(
+            listed
+                .lines()
+                .any(|l| l.starts_with(&line) && l.ends_with(&p(&cloud))),
+            "{name} not in {listed}"
+        );
+    }
+    assert_eq!(by_source.len(), 3, "{by_source:?}");
     let slurm_out = dir.join("out-slurm");
     let task = run(
         "slurm-array.sh",

@@ -912,3 +912,68 @@ fn compare_finds_a_known_offset() {
         "{err}"
     );
 }
+
+/// `--view-points N` sets how many points the report page's 3-D view holds (about N, chosen
+/// evenly in space: within a factor 1.5 either way, as the sampler's cube thins in steps of a
+/// quarter) and 0 leaves the view out; the cloud is the same bytes either way.
+#[test]
+fn view_points_size_the_report_pages_3d_view() {
+    let dir = scratch("process-view-points");
+    let points_in_view = |n: &str| {
+        let cloud = dir.join(format!("v{n}.las"));
+        let out = process(walk_30s(), &cloud, false, &["--view-points", n]);
+        assert!(out.status.success(), "{}", text(&out.stderr));
+        let page = std::fs::read_to_string(cloud.with_extension("report.html")).unwrap();
+        let count = page.split_once("\"count\":").map(|(_, rest)| {
+            let digits: String = rest.chars().take_while(char::is_ascii_digit).collect();
+            digits.parse::<usize>().unwrap()
+        });
+        (count, std::fs::read(&cloud).unwrap())
+    };
+    let (none, cloud_none) = points_in_view("0");
+    assert_eq!(none, None, "--view-points 0 still wrote a 3-D view");
+    let (some, cloud_some) = points_in_view("20000");
+    let some = some.expect("no 3-D view");
+    assert!((13_333..=30_000).contains(&some), "{some} points for 20000");
+    assert!(
+        cloud_none == cloud_some,
+        "the view's size changed the cloud"
+    );
+}
+
+/// `lidarfuse merge` of two clouds of one drive in two CRSs is refused, naming each file with
+/// its CRS, and writes nothing; two of one CRS merge into a file whose header lists both
+/// (`info` shows the record) and whose points are both clouds'.
+#[test]
+fn merge_takes_one_crs_and_lists_its_drives() {
+    let dir = scratch("process-merge");
+    let sim = simulate(&dir, "4", &[]);
+    let utm = dir.join("utm.las");
+    let eov = dir.join("eov.laz");
+    for (cloud, extra) in [(&utm, vec![]), (&eov, vec!["--crs", "EPSG:23700"])] {
+        let out = process(&sim, cloud, false, &extra);
+        assert!(out.status.success(), "{}", text(&out.stderr));
+    }
+    let site = dir.join("site.laz");
+    let out = lidarfuse(&["merge", &s(&utm), &s(&eov), "-o", &s(&site)]);
+    let err = text(&out.stderr);
+    assert_eq!(out.status.code(), Some(1), "{err}");
+    assert!(
+        err.contains(&format!("{} in EPSG:32634", s(&utm)))
+            && err.contains(&format!("{} in EPSG:23700", s(&eov))),
+        "{err}"
+    );
+    assert!(!site.exists(), "a refused merge wrote {}", site.display());
+    let out = lidarfuse(&["merge", &s(&utm), &s(&utm), "-o", &s(&site), "--json"]);
+    assert!(out.status.success(), "{}", text(&out.stderr));
+    let m: serde_json::Value = serde_json::from_slice(&out.stdout).unwrap();
+    let one = m["drives"][0]["points"].as_u64().unwrap();
+    assert!(one > 100_000, "{m}");
+    assert_eq!(m["points"].as_u64(), Some(2 * one), "{m}");
+    let info = text(&lidarfuse(&["info", &s(&site)]).stdout);
+    assert!(info.contains("lidarfuse 1: drives"), "{info}");
+    assert!(
+        info.contains(&format!("points       {}", 2 * one)),
+        "{info}"
+    );
+}

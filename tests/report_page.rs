@@ -89,3 +89,145 @@ fn page_renders_in_chromium() {
         assert!(dom.contains(needle), "the DOM lacks {needle}");
     }
 }
+
+/// Chromium with WebGL on the CPU (SwiftShader through ANGLE), as a machine without a GPU
+/// shows the page; the JavaScript gets `budget_ms` of virtual time to load and draw.
+fn chromium_webgl(dir: &std::path::Path, budget_ms: u32, args: &[&str]) -> std::process::Output {
+    let mut all = vec![
+        "--use-angle=swiftshader".to_string(),
+        "--enable-unsafe-swiftshader".to_string(),
+        format!("--virtual-time-budget={budget_ms}"),
+    ];
+    all.extend(args.iter().map(|a| a.to_string()));
+    chromium(dir, &all.iter().map(String::as_str).collect::<Vec<_>>())
+}
+
+/// The value of `name="..."` in the first tag of `dom` that carries `anchor`.
+fn attribute(dom: &str, anchor: &str, name: &str) -> Option<String> {
+    let tag_start = dom[..dom.find(anchor)?].rfind('<')?;
+    let tag = &dom[tag_start..tag_start + dom[tag_start..].find('>')?];
+    let key = format!(" {name}=\"");
+    let at = tag.find(&key)? + key.len();
+    Some(tag[at..at + tag[at..].find('"')?].to_string())
+}
+
+/// Three numbers written "E N H" (CRS metres).
+fn triple(text: &str) -> [f64; 3] {
+    let v: Vec<f64> = text.split(' ').map(|t| t.parse().unwrap()).collect();
+    [v[0], v[1], v[2]]
+}
+
+/// The report page's 3-D view in Chromium with WebGL (issue 33 item 1): it loads every sampled
+/// point (a quarter-million to a million of the cloud's), its canvas shows them (thousands of
+/// pixels off its background), and picking two known points of the cloud from above (`#plan`,
+/// `#pick=`, the same code a click runs) measures them: each picked point is a point of the LAS
+/// file to the millimetre, within a few pixels of the one asked for, and the distance shown is
+/// the distance between the two, computed here by hand. Screenshots: `view3d.png` and
+/// `view3d-measured.png` in the test's directory.
+#[test]
+#[ignore = "needs chromium: run ./scripts/test"]
+fn the_3d_view_draws_and_measures_in_chromium() {
+    let dir = scratch("report_page_3d");
+    let p = |x: &std::path::Path| x.to_str().unwrap().to_string();
+    simulate_and_process(&dir, &["--duration", "24"], &["rtk.nmea"], "c.las");
+    let points = las::Reader::from_path(dir.join("c.las"))
+        .unwrap()
+        .read_all()
+        .unwrap();
+    let cloud: Vec<[f64; 3]> = points
+        .x()
+        .zip(points.y())
+        .zip(points.z())
+        .map(|((x, y), z)| [x, y, z])
+        .collect();
+    // Two points far apart where walls stand: the cloud's highest, and the highest of its
+    // south-western half (below the median of east + north).
+    let mut sums: Vec<f64> = cloud.iter().map(|q| q[0] + q[1]).collect();
+    let half = sums.len() / 2;
+    let median = *sums.select_nth_unstable_by(half, f64::total_cmp).1;
+    let highest = |keep: &dyn Fn(&[f64; 3]) -> bool| {
+        *cloud
+            .iter()
+            .filter(|q| keep(q))
+            .max_by(|a, b| a[2].total_cmp(&b[2]))
+            .unwrap()
+    };
+    let want = [highest(&|_| true), highest(&|q| q[0] + q[1] < median)];
+    let page = format!("file://{}", p(&dir.join("c.report.html")));
+    let size = "--window-size=1200,3200";
+
+    let dom = text(&chromium_webgl(&dir, 20_000, &[size, "--dump-dom", &page]).stdout);
+    assert_eq!(
+        attribute(&dom, "id=\"view3d\"", "data-state").as_deref(),
+        Some("ready"),
+        "the view did not load"
+    );
+    let drawn: usize = attribute(&dom, "id=\"view3d\"", "data-points")
+        .unwrap()
+        .parse()
+        .unwrap();
+    assert!(
+        (200_000..=1_000_000).contains(&drawn),
+        "points drawn: {drawn}"
+    );
+    let rect: Vec<usize> = attribute(&dom, "id=\"view3d\"", "data-canvas")
+        .unwrap()
+        .split(' ')
+        .map(|t| t.parse().unwrap())
+        .collect();
+    let shot = dir.join("view3d.png");
+    let out = chromium_webgl(
+        &dir,
+        20_000,
+        &[size, &format!("--screenshot={}", p(&shot)), &page],
+    );
+    assert!(out.status.success(), "chromium: {}", text(&out.stderr));
+    let png = read_png(&shot);
+    let background = [16u8, 20, 24];
+    let mut lit = 0;
+    for y in rect[1]..(rect[1] + rect[3]).min(png.height) {
+        for x in rect[0]..(rect[0] + rect[2]).min(png.width) {
+            let at = (y * png.width + x) * png.channels;
+            if png.pixels[at..at + 3] != background {
+                lit += 1;
+            }
+        }
+    }
+    assert!(lit > 20_000, "pixels of the canvas showing points: {lit}");
+
+    let fmt = |q: &[f64; 3]| format!("{:.3},{:.3},{:.3}", q[0], q[1], q[2]);
+    let measured = format!("{page}#plan;pick={};{}", fmt(&want[0]), fmt(&want[1]));
+    let dom = text(&chromium_webgl(&dir, 20_000, &[size, "--dump-dom", &measured]).stdout);
+    let got = ["data-a", "data-b"].map(|a| triple(&attribute(&dom, "data-distance-m", a).unwrap()));
+    for (g, w) in got.iter().zip(&want) {
+        let in_cloud = cloud
+            .iter()
+            .any(|q| (0..3).all(|k| (q[k] - g[k]).abs() < 0.0006));
+        assert!(in_cloud, "picked {g:?} is no point of the cloud");
+        let across = (g[0] - w[0]).hypot(g[1] - w[1]);
+        assert!(across < 1.0, "picked {g:?} {across:.2} m from {w:?}");
+    }
+    let shown: f64 = attribute(&dom, "data-distance-m", "data-distance-m")
+        .unwrap()
+        .parse()
+        .unwrap();
+    let d = [0, 1, 2].map(|k| got[1][k] - got[0][k]);
+    let by_hand = (d[0] * d[0] + d[1] * d[1] + d[2] * d[2]).sqrt();
+    assert!(
+        (shown - by_hand).abs() <= 0.0005,
+        "{shown} m shown, {by_hand:.4} m by hand"
+    );
+    let asked = [0, 1, 2].map(|k| want[1][k] - want[0][k]);
+    let asked = (asked[0] * asked[0] + asked[1] * asked[1] + asked[2] * asked[2]).sqrt();
+    assert!(
+        (shown - asked).abs() < 2.0,
+        "{shown} m shown, {asked:.3} m asked"
+    );
+    let shot = dir.join("view3d-measured.png");
+    let out = chromium_webgl(
+        &dir,
+        20_000,
+        &[size, &format!("--screenshot={}", p(&shot)), &measured],
+    );
+    assert!(out.status.success(), "chromium: {}", text(&out.stderr));
+}

@@ -20,6 +20,7 @@ fn write_las(path: &std::path::Path, crs: &Crs, frame: &EnuFrame, points: &[[f64
         file_source_id: 0,
         system_identifier: "test".into(),
         intensity: Default::default(),
+        vlrs: Vec::new(),
     };
     let mut w = LasWriter::create(path, &opts).unwrap();
     for p in &xyz {

@@ -2,7 +2,8 @@
 # in name order), the recordings and the outputs on volumes (a PersistentVolumeClaim here; an
 # object store mounted by its CSI driver works the same). Set `completions` to the number of
 # drives. The second Job, started once the first has completed (`kubectl wait
-# --for=condition=complete job/lidarfuse-day`), writes the day's summary.
+# --for=condition=complete job/lidarfuse-day`), writes the day's summary and merges the day's
+# clouds of one site (docs/fleet/finish-day.sh, in the image beside process-drive.sh).
 apiVersion: batch/v1
 kind: Job
 metadata:
@@ -50,7 +51,12 @@ spec:
       containers:
         - name: summary
           image: registry.example/lidarfuse:0.1.0
-          command: ["lidarfuse", "summary", "/out", "-o", "/out/summary.csv"]
+          command: ["/opt/lidarfuse/finish-day.sh"]
+          env:
+            - name: OUT
+              value: /out
+            - name: SITE
+              value: /out/site/site.copc.laz
           volumeMounts:
             - { name: out, mountPath: /out }
       volumes:

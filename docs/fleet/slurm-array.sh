@@ -1,7 +1,8 @@
 #!/usr/bin/env bash
-# A fleet's day on Slurm: one array task per drive, then the summary once all have ended.
+# A fleet's day on Slurm: one array task per drive, then the summary and the merge once all
+# have ended.
 #   sbatch --array=0-$(( $(ls -d recordings/*/ | wc -l) - 1 )) docs/fleet/slurm-array.sh
-#   sbatch --dependency=afterany:<array job id> --wrap "lidarfuse summary out/ -o out/summary.csv"
+#   sbatch --dependency=afterany:<array job id> --export=ALL,OUT=out,SITE=out/site/site.copc.laz docs/fleet/finish-day.sh
 #SBATCH --job-name=lidarfuse
 #SBATCH --cpus-per-task=2
 #SBATCH --mem=2G

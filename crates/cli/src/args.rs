@@ -99,6 +99,13 @@ pub enum Command {
         after_help = "Examples:\n  lidarfuse compare monday.laz tuesday.laz\n  lidarfuse compare a.copc.laz b.copc.laz -o offsets.png --json"
     )]
     Compare(CompareArgs),
+    /// Several clouds of one site (one CRS) into one LAS, LAZ or COPC file, streamed: every
+    /// point as it was, its point source ID the number of its input (1 for the first), the
+    /// inputs listed in the header.
+    #[command(
+        after_help = "Examples:\n  lidarfuse merge monday.copc.laz tuesday.copc.laz -o site.copc.laz\n  lidarfuse merge out/*.laz -o site.laz --json"
+    )]
+    Merge(MergeArgs),
 }
 
 /// `lidarfuse compare`.
@@ -112,6 +119,21 @@ pub struct CompareArgs {
     #[arg(short, long)]
     pub output: Option<PathBuf>,
     /// Print the figures as JSON.
+    #[arg(long)]
+    pub json: bool,
+}
+
+/// `lidarfuse merge`.
+#[derive(Debug, Args)]
+pub struct MergeArgs {
+    /// The clouds (LAS, LAZ or COPC that lidarfuse wrote), in the order their point source IDs
+    /// count.
+    #[arg(required = true, value_name = "CLOUD")]
+    pub inputs: Vec<PathBuf>,
+    /// The merged cloud: .las, .laz or .copc.laz.
+    #[arg(short, long)]
+    pub output: PathBuf,
+    /// Print what was written as JSON.
     #[arg(long)]
     pub json: bool,
 }
@@ -320,6 +342,10 @@ pub struct ProcessArgs {
     /// No top view (<cloud>.png) and no pictures in the report page.
     #[arg(help_heading = "Output", long)]
     pub no_pictures: bool,
+    /// About how many points of the cloud, chosen evenly in space, the report page's 3-D view
+    /// holds; 0 leaves the view out [default: 1000000] [config: output.view_points].
+    #[arg(help_heading = "Output", long, value_name = "N", value_parser = config_count("output.view_points"))]
+    pub view_points: Option<u32>,
     /// Also write the LiDAR's poses (CRS metres) for SLAM tools such as evo: tum
     /// (<cloud>.poses.tum: time, position, quaternion), kitti (<cloud>.poses.kitti: [R | t]
     /// rows, the times in <cloud>.poses.times); one or both, comma separated [config:
@@ -530,6 +556,20 @@ fn config_range(
     let l = lidarfuse::fusion::config::limits::limit_of(key)
         .unwrap_or_else(|| panic!("{key} has no range in fusion::config::limits"));
     within(l.low, l.high, l.unit)
+}
+
+/// A whole number within the range `fusion::config::limits` gives `key` (the same check as in a
+/// config file).
+fn config_count(
+    key: &'static str,
+) -> impl Fn(&str) -> Result<u32, String> + Clone + Send + Sync + 'static {
+    let check = config_range(key);
+    move |s| {
+        let v = check(s)?;
+        s.trim()
+            .parse::<u32>()
+            .map_err(|_| format!("{v} is not a whole number"))
+    }
 }
 
 /// Most worker threads `--threads` takes: far more than any machine this runs on has cores,

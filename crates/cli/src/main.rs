@@ -31,6 +31,7 @@ fn main() {
         args::Command::Replay(a) => cmd::replay::run(&a),
         args::Command::Summary(a) => cmd::summary::run(&a),
         args::Command::Compare(a) => cmd::compare::run(&a),
+        args::Command::Merge(a) => cmd::merge::run(&a),
     };
     if let Err(e) = result {
         eprintln!("lidarfuse: error: {}", one_line(&e));

@@ -135,6 +135,7 @@ fn bench(c: &mut Criterion) {
         file_source_id: 1,
         system_identifier: "bench".into(),
         intensity: Default::default(),
+        vlrs: Vec::new(),
     };
     let mut g = c.benchmark_group("write");
     g.sample_size(10);

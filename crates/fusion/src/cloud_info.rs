@@ -359,7 +359,7 @@ pub(crate) fn each_batch(
 
 /// A LAS GUID as text: data 1, 2 and 3 are little-endian integers (LAS 1.4 R15 table 3), as
 /// laspy and LAStools print them.
-fn guid_text(b: [u8; 16]) -> String {
+pub(crate) fn guid_text(b: [u8; 16]) -> String {
     let hex = |r: &[u8]| r.iter().map(|x| format!("{x:02x}")).collect::<String>();
     let rev = |r: &[u8]| hex(&r.iter().rev().copied().collect::<Vec<_>>());
     format!(
@@ -374,7 +374,7 @@ fn guid_text(b: [u8; 16]) -> String {
 
 /// The names of the Extra Bytes VLR's fields (LAS 1.4 R15 table 24: 192 bytes each, the name
 /// at 4..36).
-fn extra_names(h: &las::Header) -> Vec<String> {
+pub(crate) fn extra_names(h: &las::Header) -> Vec<String> {
     h.all_vlrs()
         .filter(|v| v.user_id == "LASF_Spec" && v.record_id == 4)
         .flat_map(|v| v.data.chunks_exact(192))

@@ -64,6 +64,10 @@ pub struct OutputConfig {
     pub classify_ground: bool,
     /// Whether the run draws the cloud's top and side views (default true).
     pub pictures: bool,
+    /// About how many points of the cloud, chosen evenly in space, the report page's 3-D view
+    /// holds (default 1 000 000, at most 1.5 times it; 0: no 3-D view). Each costs the page
+    /// about 10 bytes.
+    pub view_points: u32,
     /// Whether the run writes the LiDAR's poses in the TUM format, `<cloud>.poses.tum`
     /// (default false).
     pub tum: bool,
@@ -78,6 +82,7 @@ impl Default for OutputConfig {
             intensity: Default::default(),
             classify_ground: true,
             pictures: true,
+            view_points: 1_000_000,
             tum: false,
             kitti: false,
         }
@@ -351,6 +356,8 @@ intensity = "full16"
 classify_ground = true
 # Draw the cloud's top and side views (<cloud>.png and the report page).
 pictures = true
+# About how many points, chosen evenly in space, the report page's 3-D view holds (0: none).
+view_points = 1000000
 # The LiDAR's poses for SLAM tools (evo): <cloud>.poses.tum (TUM: time, position,
 # quaternion) and <cloud>.poses.kitti (KITTI: [R | t] rows) with <cloud>.poses.times.
 tum = false

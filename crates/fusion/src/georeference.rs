@@ -182,6 +182,7 @@ fn flow(
         file_source_id: 1,
         system_identifier: inputs.system_identifier.into(),
         intensity: config.output.intensity,
+        vlrs: Vec::new(),
     };
     let mut reader = open()?;
     let vertical = reader.detection().model.vertical_deg().to_vec();
@@ -195,6 +196,9 @@ fn flow(
                 view,
                 crate::render::Colour::Height,
             ));
+        }
+        if config.output.view_points > 0 {
+            writer.sample(config.output.view_points as usize);
         }
     }
     let report = crate::pipeline::process(

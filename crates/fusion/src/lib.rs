@@ -71,6 +71,7 @@ mod level;
 mod limits;
 mod local_map;
 mod loops;
+mod merge;
 mod page;
 mod pipeline;
 mod place;
@@ -85,11 +86,13 @@ mod self_check;
 mod sidecars;
 mod source;
 pub mod stages;
+mod subsample;
 #[cfg(test)]
 mod test_util;
 mod time_sync;
 mod track;
 mod verdict;
+mod view3d;
 mod voxel;
 pub mod writer;
 
@@ -119,9 +122,11 @@ pub mod cloud {
     pub use crate::compare::{
         compare, write_offset_map, Area, Comparison, Offsets, AREA_M, CELL_M,
     };
+    pub use crate::merge::{merge, Merged, MergedDrive, DRIVES_RECORD_ID, DRIVES_USER_ID};
     pub use crate::render::{
         render_file, state_colour, Caption, Colour, Raster, View, MAX_SIDE_PX, MIN_CELL_M,
     };
+    pub use crate::subsample::CloudSample;
 }
 
 /// The building blocks of the flow, for the crate's own benchmarks (`cargo bench -p

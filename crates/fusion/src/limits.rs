@@ -40,6 +40,8 @@ pub const LIMITS: &[Limit] = &[
     limit("pose.heading_baseline_m", 0.5, 1000.0, "m"),
     limit("pose.pitch_baseline_m", 0.5, 1000.0, "m"),
     limit("run.chunk_sweeps", 1.0, 10_000.0, "sweeps"),
+    // Beyond ten million the page (12 bytes a point) outgrows what a browser opens.
+    limit("output.view_points", 0.0, 10_000_000.0, "points"),
     limit("stage.crop.x_m", -1000.0, 1000.0, "m"),
     limit("stage.crop.y_m", -1000.0, 1000.0, "m"),
     limit("stage.crop.z_m", -1000.0, 1000.0, "m"),
@@ -197,6 +199,7 @@ mod tests {
             let integer = matches!(
                 l.key,
                 "run.chunk_sweeps"
+                    | "output.view_points"
                     | "stage.intensity.min"
                     | "stage.intensity.max"
                     | "stage.density.max_points"

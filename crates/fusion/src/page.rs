@@ -1,7 +1,7 @@
-//! `<cloud>.report.html`: one self-contained page a person reads after a run (no network, no
-//! script): the verdict, the figures, the top and side views (PNG, inline), the trajectory
-//! coloured by RTK state and its sigma over time (hand-laid SVG), the stage table and the
-//! warnings.
+//! `<cloud>.report.html`: one self-contained page a person reads after a run (no network): the
+//! verdict, the figures, the top and side views (PNG, inline), the 3-D view (`crate::view3d`:
+//! the page's one script), the trajectory coloured by RTK state and its sigma over time
+//! (hand-laid SVG), the stage table and the warnings.
 
 use std::fmt::Write;
 
@@ -26,6 +26,11 @@ pub(crate) struct Page<'a> {
     pub top_png: &'a [u8],
     /// See `top_png`.
     pub side_png: &'a [u8],
+    /// The 3-D view's sample and what colours it, if the run took one.
+    pub view3d: Option<(
+        &'a crate::subsample::CloudSample,
+        crate::view3d::Context<'a>,
+    )>,
     /// The pipeline's stages.
     pub stages: &'a [StageReport],
     /// Warnings, one line each.
@@ -40,15 +45,21 @@ fn esc(s: &str) -> String {
         .replace('"', "&quot;")
 }
 
-/// A CSS colour of an RTK state on the page: the PNG's colours, but fixed green instead of
+/// The colour of an RTK state on the page: the PNG's colours, but fixed green instead of
 /// white, to show on a white page.
-fn css(s: RtkState) -> &'static str {
+pub(crate) fn state_rgb(s: RtkState) -> [u8; 3] {
     match s {
-        RtkState::Fixed => "#1a7f37",
-        RtkState::Float => "#e08a00",
-        RtkState::Single => "#c000c0",
-        RtkState::None => "#d00000",
+        RtkState::Fixed => [0x1a, 0x7f, 0x37],
+        RtkState::Float => [0xe0, 0x8a, 0x00],
+        RtkState::Single => [0xc0, 0x00, 0xc0],
+        RtkState::None => [0xd0, 0x00, 0x00],
     }
+}
+
+/// [`state_rgb`] as CSS.
+fn css(s: RtkState) -> String {
+    let [r, g, b] = state_rgb(s);
+    format!("#{r:02x}{g:02x}{b:02x}")
 }
 
 /// The verdict banner's colour: green for a cloud all or nearly all survey grade (95 %) with
@@ -71,10 +82,11 @@ pub(crate) fn html(p: &Page<'_>) -> String {
     let mut h = String::new();
     let _ = write!(
         h,
-        "<!DOCTYPE html>\n<html lang=\"en\"><head><meta charset=\"utf-8\"><title>{t} - lidarfuse report</title>\n<style>body{{font-family:sans-serif;margin:2em;max-width:1100px;color:#222}}table{{border-collapse:collapse}}td,th{{border:1px solid #ccc;padding:2px 8px;text-align:right}}th{{background:#eee}}td:first-child,th:first-child{{text-align:left}}.verdict{{font-size:1.2em;padding:.6em;background:#f4f4f4;border-left:6px solid {banner}}}img{{max-width:100%;image-rendering:pixelated}}svg{{background:#fff;border:1px solid #ccc}}</style></head><body>\n<h1>{t}</h1>\n<p class=\"verdict\" id=\"verdict\">{v}</p>\n",
+        "<!DOCTYPE html>\n<html lang=\"en\"><head><meta charset=\"utf-8\"><title>{t} - lidarfuse report</title>\n<style>body{{font-family:sans-serif;margin:2em;max-width:1100px;color:#222}}table{{border-collapse:collapse}}td,th{{border:1px solid #ccc;padding:2px 8px;text-align:right}}th{{background:#eee}}td:first-child,th:first-child{{text-align:left}}.verdict{{font-size:1.2em;padding:.6em;background:#f4f4f4;border-left:6px solid {banner}}}img{{max-width:100%;image-rendering:pixelated}}svg{{background:#fff;border:1px solid #ccc}}{view3d}</style></head><body>\n<h1>{t}</h1>\n<p class=\"verdict\" id=\"verdict\">{v}</p>\n",
         t = esc(p.title),
         v = esc(&p.verdict.summary),
-        banner = banner(p.verdict)
+        banner = banner(p.verdict),
+        view3d = crate::view3d::STYLE
     );
     h.push_str("<h2>Figures</h2>\n<table id=\"figures\">\n");
     for (k, v) in &p.figures {
@@ -123,6 +135,9 @@ pub(crate) fn html(p: &Page<'_>) -> String {
         "<h2>Top view</h2>\n<p>Height coloured (blue low, red high); the track by RTK state: white fixed, orange float, magenta single, red none.</p>\n<img id=\"top\" alt=\"top view\" src=\"data:image/png;base64,{}\">\n",
         base64(p.top_png)
     );
+    if let Some((sample, context)) = &p.view3d {
+        h.push_str(&crate::view3d::section(sample, context));
+    }
     h.push_str("<h2>Trajectory</h2>\n");
     h.push_str(&track_svg(p.samples, p.states));
     h.push_str("<h2>Sigma over time: the trajectory's (black) and a point's (blue)</h2>\n");
@@ -182,7 +197,7 @@ fn row(h: &mut String, cells: &[&dyn std::fmt::Display]) {
 }
 
 /// Standard base64 of `b` (the `base64` crate).
-fn base64(b: &[u8]) -> String {
+pub(crate) fn base64(b: &[u8]) -> String {
     use base64::Engine;
     base64::engine::general_purpose::STANDARD.encode(b)
 }

@@ -394,18 +394,23 @@ pub fn render_file(
 
 /// Blue, cyan, green, yellow, red for 0..1.
 fn ramp(t: f32) -> [u8; 3] {
-    const STOPS: [[f32; 3]; 5] = [
-        [48.0, 18.0, 200.0],
-        [20.0, 190.0, 230.0],
-        [40.0, 200.0, 60.0],
-        [250.0, 220.0, 30.0],
-        [220.0, 30.0, 30.0],
-    ];
     let x = t * 4.0;
     let i = (x.floor() as usize).min(3);
     let f = x - i as f32;
-    std::array::from_fn(|k| (STOPS[i][k] + (STOPS[i + 1][k] - STOPS[i][k]) * f) as u8)
+    std::array::from_fn(|k| {
+        (RAMP_STOPS[i][k] + (RAMP_STOPS[i + 1][k] - RAMP_STOPS[i][k]) * f) as u8
+    })
 }
+
+/// The height ramp's colours, low to high, evenly spaced (RGB 0..255); the page's 3-D view
+/// colours by the same.
+pub(crate) const RAMP_STOPS: [[f32; 3]; 5] = [
+    [48.0, 18.0, 200.0],
+    [20.0, 190.0, 230.0],
+    [40.0, 200.0, 60.0],
+    [250.0, 220.0, 30.0],
+    [220.0, 30.0, 30.0],
+];
 
 /// ASPRS classes: 2 ground brown, 7 noise red, 0 and 1 grey, vegetation greens, building
 /// orange, water blue, others violet.

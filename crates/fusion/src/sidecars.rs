@@ -252,6 +252,7 @@ pub(crate) fn write(
         })?;
         files.push(p.picture.clone());
     }
+    let crs = trajectory.crs().name();
     let html = crate::page::html(&crate::page::Page {
         title: &inputs
             .output
@@ -264,6 +265,16 @@ pub(crate) fn write(
         states: &states,
         top_png: pngs.first().map_or(&[][..], Vec::as_slice),
         side_png: pngs.get(1).map_or(&[][..], Vec::as_slice),
+        view3d: run.las.sample.as_ref().map(|sample| {
+            let context = crate::view3d::Context {
+                track: &track,
+                states: &states,
+                verdict: &run.verdict,
+                crs: &crs,
+                state_rgb: gnss::RtkState::ALL.map(crate::page::state_rgb),
+            };
+            (sample, context)
+        }),
         stages: &run.report.stages,
         warnings: warnings(inputs, run),
     });

@@ -103,6 +103,8 @@ pub struct LasOptions {
     pub system_identifier: String,
     /// How intensity is stored.
     pub intensity: IntensityScale,
+    /// Records of the header after lidarfuse's own (`lidarfuse merge`'s list of the drives).
+    pub vlrs: Vec<las::Vlr>,
 }
 
 /// What was written.
@@ -117,6 +119,8 @@ pub struct LasSummary {
     pub by_second: Vec<(i64, u64)>,
     /// The pictures asked for with [`LasWriter::draw`], filled with every point.
     pub pictures: Vec<crate::render::Raster>,
+    /// The subsample asked for with [`LasWriter::sample`], for the report page's 3-D view.
+    pub sample: Option<crate::subsample::CloudSample>,
     /// The octree of a COPC file.
     pub copc: Option<crate::copc::CopcSummary>,
     /// Smallest x, y, z, metres.
@@ -204,6 +208,7 @@ impl Stats {
             by_class: self.by_class,
             by_second,
             pictures: Vec::new(),
+            sample: None,
             copc: None,
             min_m: m(self.min),
             max_m: m(self.max),
@@ -246,6 +251,43 @@ impl Encoded {
     /// Whether no record is held.
     pub fn is_empty(&self) -> bool {
         self.bytes.is_empty()
+    }
+
+    /// Records already in a file's layout (point format 6 with [`EXTRA`], [`RECORD_LEN`]
+    /// bytes each, that file's scale and offsets), with the header figures they add: what
+    /// `crate::merge` hands on from the clouds lidarfuse wrote. A partial record at the end
+    /// is dropped.
+    pub(crate) fn from_records(mut bytes: Vec<u8>) -> Encoded {
+        bytes.truncate(bytes.len() / RECORD_LEN * RECORD_LEN);
+        let mut st = Stats::default();
+        // Seconds of GPS time, counted once the batch is read: a COPC file's records are in
+        // node order, not time order.
+        let mut seconds = Vec::with_capacity(bytes.len() / RECORD_LEN);
+        for rec in bytes.chunks_exact(RECORD_LEN) {
+            let field =
+                |at: usize| i32::from_le_bytes([rec[at], rec[at + 1], rec[at + 2], rec[at + 3]]);
+            for (k, at) in [0, 4, 8].into_iter().enumerate() {
+                st.min[k] = st.min[k].min(field(at));
+                st.max[k] = st.max[k].max(field(at));
+            }
+            let mut t = [0u8; 8];
+            t.copy_from_slice(&rec[22..30]);
+            // Adjusted standard GPS time, seconds: nanoseconds since the GPS epoch.
+            let ns = (f64::from_le_bytes(t) * 1e9).round() as i64 + 1_000_000_000_000_000_000;
+            st.first_ns = st.first_ns.min(ns);
+            seconds.push(ns.div_euclid(1_000_000_000));
+            st.by_class[usize::from(rec[16] & 31)] += 1;
+            let r = usize::from(rec[14] & 0x0f);
+            if (1..=15).contains(&r) {
+                st.by_return[r - 1] += 1;
+            }
+            st.points += 1;
+        }
+        seconds.sort_unstable();
+        for sec in seconds {
+            add_second(&mut st.by_second, sec, 1);
+        }
+        Encoded { bytes, stats: st }
     }
 
     /// Joins runs of records, in order, into one (a LAZ writer compresses a long run on all
@@ -447,6 +489,8 @@ pub struct LasWriter {
     guid: Xxh3,
     /// Pictures filled as records go out.
     pictures: Vec<crate::render::Raster>,
+    /// The 3-D view's subsample, filled as records go out.
+    sampler: Option<crate::subsample::Sampler>,
 }
 
 impl LasWriter {
@@ -456,7 +500,7 @@ impl LasWriter {
     /// ```
     /// use lidarfuse_fusion::writer::{LasOptions, LasWriter, OutPoint};
     /// let path = std::env::temp_dir().join("fusion-doc.las");
-    /// let opts = LasOptions { wkt: "LOCAL_CS[\"sensor\"]".into(), offset_m: [0.0; 3], file_source_id: 1, system_identifier: "doc".into(), intensity: Default::default() };
+    /// let opts = LasOptions { wkt: "LOCAL_CS[\"sensor\"]".into(), offset_m: [0.0; 3], file_source_id: 1, system_identifier: "doc".into(), intensity: Default::default(), vlrs: Vec::new() };
     /// let mut w = LasWriter::create(&path, &opts).unwrap();
     /// w.write(&OutPoint { xyz_m: [1.0, 2.0, 3.0], return_number: 1, number_of_returns: 1, ..Default::default() }).unwrap();
     /// let s = w.finish().unwrap();
@@ -495,6 +539,7 @@ impl LasWriter {
             None
         };
         b.vlrs.push(extra_bytes_vlr());
+        b.vlrs.extend(opts.vlrs.iter().cloned());
         b.gps_time_type = las::GpsTimeType::Standard;
         b.file_source_id = opts.file_source_id;
         b.system_identifier = opts.system_identifier.chars().take(32).collect();
@@ -564,6 +609,7 @@ impl LasWriter {
             pending: Encoded::default(),
             guid,
             pictures: Vec::new(),
+            sampler: None,
         })
     }
 
@@ -585,6 +631,12 @@ impl LasWriter {
     /// it back.
     pub fn draw(&mut self, picture: crate::render::Raster) {
         self.pictures.push(picture);
+    }
+
+    /// Samples about `points` of the records written from now on, evenly in space (at most one
+    /// in each cube, for the report page's 3-D view); [`LasSummary::sample`] hands them back.
+    pub fn sample(&mut self, points: usize) {
+        self.sampler = Some(crate::subsample::Sampler::new(points));
     }
 
     /// How a COPC file is split (tests of the streaming build against the whole).
@@ -627,6 +679,9 @@ impl LasWriter {
                 self.encoder.offset_m,
                 PICTURE_STRIDE,
             );
+        }
+        if let Some(s) = self.sampler.as_mut() {
+            s.add_records(&chunk.bytes, RECORD_LEN);
         }
         match self.sink.as_mut() {
             None => return Ok(()),
@@ -711,6 +766,7 @@ impl LasWriter {
             tx.commit()?;
         }
         summary.pictures = std::mem::take(&mut self.pictures);
+        summary.sample = self.sampler.take().map(|s| s.finish(self.encoder.offset_m));
         Ok(summary)
     }
 }

@@ -67,6 +67,7 @@ fn run_las(
         } else {
             IntensityScale::Full16
         },
+        vlrs: Vec::new(),
     };
     let vertical = reader.detection().model.vertical_deg().to_vec();
     let mut w = LasWriter::staged(&mut tx, &a.output, &opts)?;

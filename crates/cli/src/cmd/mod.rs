@@ -49,6 +49,7 @@ pub mod decode;
 pub mod demo;
 pub mod eval;
 pub mod info;
+pub mod merge;
 pub mod process;
 pub mod record;
 pub mod render;

@@ -19,7 +19,7 @@
 //! use lidarfuse_fusion::writer::{LasOptions, LasWriter, OutPoint};
 //! let dir = std::env::temp_dir().join(format!("fusion-copc-doc-{}", std::process::id()));
 //! std::fs::create_dir_all(&dir).unwrap();
-//! let opts = LasOptions { wkt: "LOCAL_CS[\"sensor\"]".into(), offset_m: [0.0; 3], file_source_id: 1, system_identifier: "doc".into(), intensity: Default::default() };
+//! let opts = LasOptions { wkt: "LOCAL_CS[\"sensor\"]".into(), offset_m: [0.0; 3], file_source_id: 1, system_identifier: "doc".into(), intensity: Default::default(), vlrs: Vec::new() };
 //! let mut w = LasWriter::create(&dir.join("cloud.copc.laz"), &opts).unwrap();
 //! for i in 0..1000 {
 //!     let xyz_m = [f64::from(i % 40) * 0.25, f64::from(i / 40) * 0.25, 0.0];
@@ -519,6 +519,7 @@ mod tests {
             file_source_id: 1,
             system_identifier: "test".into(),
             intensity: Default::default(),
+            vlrs: Vec::new(),
         };
         let mut w = LasWriter::create(path, &opts).unwrap();
         w.set_copc_limits(limits);

@@ -82,6 +82,9 @@ pub(super) fn job(a: &ProcessArgs) -> anyhow::Result<Job> {
     if a.no_pictures {
         config.output.pictures = false;
     }
+    if let Some(n) = a.view_points {
+        config.output.view_points = n;
+    }
     for f in &a.trajectory_format {
         match f {
             crate::args::PoseFormat::Tum => config.output.tum = true,
