@@ -942,8 +942,8 @@ fn view_points_size_the_report_pages_3d_view() {
 }
 
 /// `lidarfuse merge` of two clouds of one drive in two CRSs is refused, naming each file with
-/// its CRS, and writes nothing; two of one CRS merge into a file whose header lists both
-/// (`info` shows the record) and whose points are both clouds'.
+/// its CRS, and writes nothing, as is one cloud given twice; two of one CRS merge into a file
+/// whose header lists both (`info` shows the record) and whose points are both clouds'.
 #[test]
 fn merge_takes_one_crs_and_lists_its_drives() {
     let dir = scratch("process-merge");
@@ -964,16 +964,26 @@ fn merge_takes_one_crs_and_lists_its_drives() {
         "{err}"
     );
     assert!(!site.exists(), "a refused merge wrote {}", site.display());
-    let out = lidarfuse(&["merge", &s(&utm), &s(&utm), "-o", &s(&site), "--json"]);
+    let out = lidarfuse(&["merge", &s(&utm), &s(&utm), "-o", &s(&site)]);
+    let err = text(&out.stderr);
+    assert_eq!(out.status.code(), Some(1), "{err}");
+    assert!(err.contains("are one drive"), "{err}");
+    assert!(!site.exists(), "a refused merge wrote {}", site.display());
+    // A second drive of the same place: the antenna 10 cm higher on the rig.
+    let utm2 = dir.join("utm2.las");
+    let out = process(&sim, &utm2, false, &["--lever-arm", "0,0,0.1"]);
+    assert!(out.status.success(), "{}", text(&out.stderr));
+    let out = lidarfuse(&["merge", &s(&utm), &s(&utm2), "-o", &s(&site), "--json"]);
     assert!(out.status.success(), "{}", text(&out.stderr));
     let m: serde_json::Value = serde_json::from_slice(&out.stdout).unwrap();
     let one = m["drives"][0]["points"].as_u64().unwrap();
-    assert!(one > 100_000, "{m}");
-    assert_eq!(m["points"].as_u64(), Some(2 * one), "{m}");
+    let two = m["drives"][1]["points"].as_u64().unwrap();
+    assert!(one > 100_000 && two > 100_000, "{m}");
+    assert_eq!(m["points"].as_u64(), Some(one + two), "{m}");
     let info = text(&lidarfuse(&["info", &s(&site)]).stdout);
     assert!(info.contains("lidarfuse 1: drives"), "{info}");
     assert!(
-        info.contains(&format!("points       {}", 2 * one)),
+        info.contains(&format!("points       {}", one + two)),
         "{info}"
     );
 }

@@ -89,6 +89,19 @@ pub fn merge(inputs: &[PathBuf], output: &Path) -> Result<Merged> {
     }
     let checked: Vec<Input> = inputs.iter().map(|p| input(p)).collect::<Result<_>>()?;
     one_crs(&checked)?;
+    for (k, b) in checked.iter().enumerate() {
+        if let Some(a) = checked[..k]
+            .iter()
+            .find(|a| a.guid == b.guid || same_file(&a.path, &b.path))
+        {
+            return refuse(format!(
+                "{} and {} are one drive (GUID {}): give each drive once, or its points are in the merge twice",
+                a.path.display(),
+                b.path.display(),
+                b.guid
+            ));
+        }
+    }
     if let Some(same) = inputs.iter().find(|p| same_file(p, output)) {
         return refuse(format!(
             "{} is an input and the output: write the merge to a new file",
@@ -441,7 +454,8 @@ mod tests {
         assert!(!out.exists());
     }
 
-    /// What is no lidarfuse cloud, and an output that is an input, are refused.
+    /// What is no lidarfuse cloud, an output that is an input, and one drive given twice (as
+    /// the same file or a copy) are refused.
     #[test]
     fn foreign_layouts_and_overwriting_an_input_are_refused() {
         let dir = tempfile::tempdir().unwrap();
@@ -449,6 +463,18 @@ mod tests {
         cloud(&a, UTM34, [352_400.0, 5_262_400.0, 120.0], 10);
         let e = merge(std::slice::from_ref(&a), &a).unwrap_err().to_string();
         assert!(e.contains("is an input and the output"), "{e}");
+        let copy = dir.path().join("copy.las");
+        std::fs::copy(&a, &copy).unwrap();
+        for twice in [[a.clone(), a.clone()], [a.clone(), copy]] {
+            let e = merge(&twice, &dir.path().join("o.las"))
+                .unwrap_err()
+                .to_string();
+            assert!(
+                e.contains("are one drive") && e.contains("a.las and "),
+                "{e}"
+            );
+        }
+        assert!(!dir.path().join("o.las").exists());
         let foreign = dir.path().join("f.las");
         let mut w = las::Writer::from_path(&foreign, las::Header::default()).unwrap();
         w.write_point(las::Point::default()).unwrap();

@@ -90,19 +90,23 @@ impl Sampler {
     pub fn add_records(&mut self, bytes: &[u8], record_len: usize) {
         let int =
             |r: &[u8], at: usize| i32::from_le_bytes([r[at], r[at + 1], r[at + 2], r[at + 3]]);
+        let records = bytes.len() / record_len;
+        // The first record of these that is a candidate: records seen so far count on.
+        let first = (STRIDE - (self.seen % STRIDE as u64) as usize) % STRIDE;
+        self.seen += records as u64;
         let mut batch = Vec::with_capacity(BATCH);
-        for r in bytes.chunks_exact(record_len) {
-            self.seen += 1;
-            if self.seen % STRIDE as u64 != 1 || r[16] == class::NOISE {
+        for r in bytes.chunks_exact(record_len).skip(first).step_by(STRIDE) {
+            if r[16] == class::NOISE {
                 continue;
             }
             let mut t = [0u8; 8];
             t.copy_from_slice(&r[22..30]);
-            batch.push(Kept {
+            let p = Kept {
                 xyz: [int(r, 0), int(r, 4), int(r, 8)],
                 intensity: u16::from_le_bytes([r[12], r[13]]),
                 gps_s: f64::from_le_bytes(t) + 1e9,
-            });
+            };
+            batch.push((self.slot(cube(p.xyz, self.cell_mm)), p));
             if batch.len() == BATCH {
                 self.add_batch(&batch);
                 batch.clear();
@@ -111,24 +115,27 @@ impl Sampler {
         self.add_batch(&batch);
     }
 
-    /// Adds `batch` in order, having first read each candidate's word of the table: those
-    /// reads do not wait on each other, so the memory serves them together instead of one
-    /// miss after another (the table is larger than the caches; this halves the sampling).
-    fn add_batch(&mut self, batch: &[Kept]) {
-        let touched = batch.iter().fold(0, |acc, p| {
-            acc ^ self.taken[(self.slot(cube(p.xyz, self.cell_mm)) >> 6) as usize]
-        });
+    /// Adds `batch` (each candidate with its cube's bit) in order, having first read each
+    /// candidate's word of the table: those reads do not wait on each other, so the memory
+    /// serves them together instead of one miss after another (the table is larger than the
+    /// caches; this halves the sampling).
+    fn add_batch(&mut self, batch: &[(u64, Kept)]) {
+        let touched = batch
+            .iter()
+            .fold(0, |acc, (slot, _)| acc ^ self.taken[(slot >> 6) as usize]);
         std::hint::black_box(touched);
-        for p in batch {
-            self.add(*p);
-        }
-    }
-
-    fn add(&mut self, p: Kept) {
-        if self.take(cube(p.xyz, self.cell_mm)) {
-            self.points.push(p);
-            if self.points.len() > self.target + self.target / 2 {
-                self.thin();
+        for (k, &(slot, p)) in batch.iter().enumerate() {
+            if self.take(slot) {
+                self.points.push(p);
+                if self.points.len() > self.target + self.target / 2 {
+                    self.thin();
+                    // The cube grew: the rest of the batch goes by the new one.
+                    let rest: Vec<_> = batch[k + 1..]
+                        .iter()
+                        .map(|&(_, p)| (self.slot(cube(p.xyz, self.cell_mm)), p))
+                        .collect();
+                    return self.add_batch(&rest);
+                }
             }
         }
     }
@@ -145,9 +152,9 @@ impl Sampler {
         h >> (64 - self.bits_log2)
     }
 
-    /// Marks the cube of `key` taken; false if it was (or shares a bit with one that was).
-    fn take(&mut self, key: u64) -> bool {
-        let slot = self.slot(key);
+    /// Marks bit `slot` of the table taken; false if it was (its cube, or one sharing its
+    /// bit, holds a point).
+    fn take(&mut self, slot: u64) -> bool {
         let (word, bit) = (&mut self.taken[(slot >> 6) as usize], 1u64 << (slot & 63));
         let free = *word & bit == 0;
         *word |= bit;
@@ -162,7 +169,7 @@ impl Sampler {
             self.cell_mm += (self.cell_mm * 2 + 4) / 5;
             self.taken.fill(0);
             let mut points = std::mem::take(&mut self.points);
-            points.retain(|p| self.take(cube(p.xyz, self.cell_mm)));
+            points.retain(|p| self.take(self.slot(cube(p.xyz, self.cell_mm))));
             self.points = points;
         }
     }
@@ -287,6 +294,44 @@ mod tests {
             .map(|&p| cube(p, (sample.cell_m / SCALE_M).round() as i64))
             .collect();
         assert_eq!(cubes.len(), n, "two points in one cube");
+    }
+
+    /// The sample is the same however the records are cut into chunks (1, 15, 16, 17 or 1000
+    /// at a time, and all at once); with room for all it is each 16th record, in order, but
+    /// for the few whose cube shares a bit of the table with a taken one.
+    #[test]
+    fn chunks_do_not_change_the_sample() {
+        let bytes: Vec<u8> = (0..5_000i32)
+            .flat_map(|k| record([k * 37 % 4_000 * 100, k * 100, 0], 2))
+            .collect();
+        let sample_in = |chunk: usize, target: usize| {
+            let mut s = Sampler::new(target);
+            for c in bytes.chunks(chunk * RECORD_LEN) {
+                s.add_records(c, RECORD_LEN);
+            }
+            s.finish([0.0; 3]).xyz_mm
+        };
+        let every_16th: Vec<[i32; 3]> = (0..5_000i32)
+            .step_by(STRIDE)
+            .map(|k| [k * 37 % 4_000 * 100, k * 100, 0])
+            .collect();
+        let whole = sample_in(bytes.len(), 1_000);
+        let mut rest = every_16th.iter();
+        assert!(
+            whole.iter().all(|p| rest.any(|q| q == p)),
+            "not each 16th, in order"
+        );
+        assert!(
+            whole.len() * 100 >= every_16th.len() * 97,
+            "{} points",
+            whole.len()
+        );
+        let thinned = sample_in(bytes.len(), 100);
+        assert!(thinned.len() < whole.len() && !thinned.is_empty());
+        for chunk in [1, 15, 16, 17, 1000] {
+            assert_eq!(sample_in(chunk, 1_000), whole, "chunks of {chunk}");
+            assert_eq!(sample_in(chunk, 100), thinned, "chunks of {chunk}");
+        }
     }
 
     /// The payload is gzip of the planes the page reads: unpacked here, x, y, z, the
