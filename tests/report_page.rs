@@ -5,7 +5,7 @@
 
 use std::process::Command;
 
-use crate::util::{read_png, scratch, simulate_and_process, text};
+use crate::util::{read_png, scratch, simulate_and_process, text, Png};
 
 /// Chromium, headless, with what keeps it off the network (no background requests, no
 /// component updates) and in a profile of its own.
@@ -102,6 +102,23 @@ fn chromium_webgl(dir: &std::path::Path, budget_ms: u32, args: &[&str]) -> std::
     chromium(dir, &all.iter().map(String::as_str).collect::<Vec<_>>())
 }
 
+/// The pixels of `png` inside `rect` (x, y, width, height) that are not the 3-D view's
+/// background: the points and the trajectory drawn.
+fn lit_pixels(png: &Png, rect: &[usize]) -> Vec<[u8; 3]> {
+    let background = [16u8, 20, 24];
+    let mut lit = Vec::new();
+    for y in rect[1]..(rect[1] + rect[3]).min(png.height) {
+        for x in rect[0]..(rect[0] + rect[2]).min(png.width) {
+            let at = (y * png.width + x) * png.channels;
+            let c = [png.pixels[at], png.pixels[at + 1], png.pixels[at + 2]];
+            if c != background {
+                lit.push(c);
+            }
+        }
+    }
+    lit
+}
+
 /// The value of `name="..."` in the first tag of `dom` that carries `anchor`.
 fn attribute(dom: &str, anchor: &str, name: &str) -> Option<String> {
     let tag_start = dom[..dom.find(anchor)?].rfind('<')?;
@@ -122,8 +139,10 @@ fn triple(text: &str) -> [f64; 3] {
 /// pixels off its background), and picking two known points of the cloud from above (`#plan`,
 /// `#pick=`, the same code a click runs) measures them: each picked point is a point of the LAS
 /// file to the millimetre, within a few pixels of the one asked for, and the distance shown is
-/// the distance between the two, computed here by hand. Screenshots: `view3d.png` and
-/// `view3d-measured.png` in the test's directory.
+/// the distance between the two, computed here by hand. Each colouring (`#colour=`) shows the
+/// page's own colours: grey by intensity, the fixed green by RTK state, survey grade green and
+/// the first two seconds red by the verdict. Screenshots: `view3d.png`, `view3d-measured.png`
+/// and `view3d-{intensity,rtk,grade}.png` in the test's directory.
 #[test]
 #[ignore = "needs chromium: run ./scripts/test"]
 fn the_3d_view_draws_and_measures_in_chromium() {
@@ -182,18 +201,48 @@ fn the_3d_view_draws_and_measures_in_chromium() {
         &[size, &format!("--screenshot={}", p(&shot)), &page],
     );
     assert!(out.status.success(), "chromium: {}", text(&out.stderr));
-    let png = read_png(&shot);
-    let background = [16u8, 20, 24];
-    let mut lit = 0;
-    for y in rect[1]..(rect[1] + rect[3]).min(png.height) {
-        for x in rect[0]..(rect[0] + rect[2]).min(png.width) {
-            let at = (y * png.width + x) * png.channels;
-            if png.pixels[at..at + 3] != background {
-                lit += 1;
-            }
-        }
-    }
+    let lit = lit_pixels(&read_png(&shot), &rect).len();
     assert!(lit > 20_000, "pixels of the canvas showing points: {lit}");
+
+    // Each colouring, asked for by the page's address (`#colour=`), colours the points by it.
+    let lit_in = |colouring: &str| {
+        let shot = dir.join(format!("view3d-{colouring}.png"));
+        let asked = format!("{page}#colour={colouring}");
+        let out = chromium_webgl(
+            &dir,
+            20_000,
+            &[size, &format!("--screenshot={}", p(&shot)), &asked],
+        );
+        assert!(out.status.success(), "chromium: {}", text(&out.stderr));
+        lit_pixels(&read_png(&shot), &rect)
+    };
+    let share = |px: &[[u8; 3]], f: &dyn Fn(&[u8; 3]) -> bool| {
+        px.iter().filter(|c| f(c)).count() as f64 / px.len() as f64
+    };
+    let near = |c: &[u8; 3], want: [u8; 3]| (0..3).all(|k| c[k].abs_diff(want[k]) <= 2);
+    // The drive is fixed throughout and its first two seconds are not survey grade (the
+    // page's "Spans not survey grade"); the colours are the page's own, as its legend shows
+    // them (sRGB as given: no colour management lightening them).
+    let fixed = [0x1a, 0x7f, 0x37];
+    let grey = lit_in("intensity");
+    let grey_share = share(&grey, &|c| c[0] == c[1] && c[1] == c[2]);
+    assert!(
+        grey_share > 0.95,
+        "grey pixels by intensity: {grey_share:.3}"
+    );
+    let rtk = lit_in("rtk");
+    let fixed_share = share(&rtk, &|c| near(c, fixed));
+    assert!(
+        fixed_share > 0.95,
+        "fixed-green pixels by RTK state: {fixed_share:.3}"
+    );
+    let grade = lit_in("grade");
+    let good = share(&grade, &|c| near(c, [26, 127, 55]));
+    let not = share(&grade, &|c| near(c, [207, 34, 46]));
+    assert!(
+        good > 0.5 && not > 0.002 && good + not > 0.95,
+        "by grade: {good:.3} survey grade, {not:.3} not"
+    );
 
     let fmt = |q: &[f64; 3]| format!("{:.3},{:.3},{:.3}", q[0], q[1], q[2]);
     let measured = format!("{page}#plan;pick={};{}", fmt(&want[0]), fmt(&want[1]));

@@ -2,7 +2,7 @@
 // intensity, RTK state or the verdict's grade; orbit, pan, zoom, and measure the distance
 // between two picked points. Bundled with three.js into view3d.bundle.js by
 // scripts/bundle-view3d; the page (crates/fusion/src/page.rs) inlines the bundle, the sample
-// (#view3d-data: base64 of gzip, laid out as view3d.rs's `CloudSample::payload` says) and what
+// (#view3d-data: base64 of gzip, laid out as subsample.rs's `CloudSample::payload` says) and what
 // colours it (#view3d-meta, JSON). Coordinates: CRS metres; the scene is the CRS shifted to
 // the sample's centre (z up), so float32 keeps a tenth of a millimetre over kilometres.
 
@@ -10,7 +10,9 @@ import {
   BufferAttribute,
   BufferGeometry,
   Color,
+  ColorManagement,
   Line,
+  LinearSRGBColorSpace,
   LineBasicMaterial,
   Matrix4,
   PerspectiveCamera,
@@ -102,7 +104,12 @@ function start(root, meta, bytes) {
   const cloud = new Points(geometry, material);
 
   const canvas = root.querySelector('canvas');
+  // Colours go to the screen as given, the page's sRGB values: the points, the legend's
+  // swatches and the PNG views show one red for one state (three.js would take them for linear
+  // values and lighten them on output: the fixed green 26,127,55 drew as 90,187,128).
+  ColorManagement.enabled = false;
   const renderer = new WebGLRenderer({ canvas, antialias: false, preserveDrawingBuffer: true });
+  renderer.outputColorSpace = LinearSRGBColorSpace;
   renderer.setPixelRatio(window.devicePixelRatio || 1);
   const width = canvas.clientWidth;
   const height = canvas.clientHeight;
@@ -245,12 +252,15 @@ function start(root, meta, bytes) {
   root.querySelector('.home').addEventListener('click', home);
   root.querySelector('.plan').addEventListener('click', plan);
 
+  // `#colour=height|intensity|rtk|grade` starts in that colouring; `#plan` from above;
+  // `#pick=E,N,H;E,N,H` (CRS metres): each is taken to the sample's point nearest it, and
+  // picked as a click where that point is drawn would pick (tests and links).
+  const asked = /colour=(\w+)/.exec(window.location.hash);
+  if (asked && Object.prototype.hasOwnProperty.call(colourings, asked[1])) {
+    root.querySelector('select').value = asked[1];
+  }
   home();
   colourBy(root.querySelector('select').value);
-
-  // `#plan` starts from above; `#pick=E,N,H;E,N,H` (CRS metres): each is taken to the
-  // sample's point nearest it, and picked as a click where that point is drawn would pick
-  // (tests and links).
   if (/plan/.test(window.location.hash)) plan();
   const want = /pick=([^&]*)/.exec(window.location.hash);
   if (want) {
