@@ -190,7 +190,8 @@ fn a_run_killed_at_any_moment_leaves_one_complete_set() {
 /// Killed by SIGKILL five times running at seeded moments in its run, `process` leaves its
 /// temporaries and locks (the kernel gives it no chance); each run after removes those of
 /// the runs before and says so on stderr, and the run that completes leaves its whole set
-/// and nothing else.
+/// and nothing else. A moment that came after its run had ended (the machine faster than
+/// when the run was timed) does not count; the next are drawn within that shorter length.
 #[test]
 fn a_run_after_kills_removes_what_they_left() {
     let refs = references();
@@ -198,10 +199,11 @@ fn a_run_after_kills_removes_what_they_left() {
     let t0 = Instant::now();
     let o = process(&dir, 1).output().unwrap();
     assert!(o.status.success(), "{}", text(&o.stderr));
-    let run_s = t0.elapsed().as_secs_f64();
+    let mut run_s = t0.elapsed().as_secs_f64();
     let mut seed: u64 = 0x5EED_0031;
-    let (mut left, mut told) = (0, 0);
-    for i in 0..5 {
+    let (mut left, mut told, mut landed, mut tries) = (0, 0, 0, 0);
+    while landed < 5 && tries < 12 {
+        tries += 1;
         seed = seed
             .wrapping_mul(6_364_136_223_846_793_005)
             .wrapping_add(1_442_695_040_888_963_407);
@@ -214,14 +216,20 @@ fn a_run_after_kills_removes_what_they_left() {
         if text(&o.stderr).contains("left by an earlier run") {
             told += 1;
         }
+        if o.status.signal() != Some(9) {
+            // The run ended before the kill (the machine runs faster than when it was timed):
+            // the next moments are drawn within this run's length.
+            eprintln!("kill at {at_s:.2} s came after the run: {:?}", o.status);
+            run_s = run_s.min(at_s);
+            continue;
+        }
+        landed += 1;
         let hidden = listing(&dir).iter().filter(|n| n.starts_with('.')).count();
-        eprintln!("kill {i} at {at_s:.2} s: {hidden} hidden files");
+        eprintln!("kill {landed} at {at_s:.2} s: {hidden} hidden files");
         left += usize::from(hidden > 0);
     }
-    assert!(
-        left >= 4,
-        "{left} of 5 kills left files: the moments miss the run"
-    );
+    assert_eq!(landed, 5, "{landed} of {tries} kills landed in a run");
+    assert!(left >= 4, "{left} of 5 kills in a run left files");
     let o = process(&dir, 0).output().unwrap();
     assert!(o.status.success(), "{}", text(&o.stderr));
     let said = text(&o.stderr);
