@@ -91,7 +91,9 @@ fn replayed_capture_is_recorded_back() {
     // mrpt-velodyne/SOURCE.md: 293 data and 57 position packets, PPS locked.
     let capture = real("mrpt-velodyne/sample_velodyne_vlp16_gps.pcap");
     let ports = loopback_ports(0);
-    let (out, summary) = record_replay(&dir, &capture, ports, &[], &["--speed", "4"]);
+    // At the sensor's own pace: faster, a busy machine's kernel drops datagrams on loopback
+    // before the recorder's thread is scheduled (a CI run recorded 301 of 379 at 4x).
+    let (out, summary) = record_replay(&dir, &capture, ports, &[], &["--speed", "1"]);
     assert_eq!(summary["data_packets"], 293);
     assert_eq!(summary["position_packets"], 57);
     assert_eq!(summary["lost_packets"], 0);
@@ -155,7 +157,7 @@ fn packets_dropped_on_purpose_are_counted_lost() {
         &capture,
         ports,
         &[],
-        &["--speed", "4", "--drop-every", "10"],
+        &["--speed", "1", "--drop-every", "10"],
     );
     // 293 data packets, every 10th left out: 29, each a step of two periods in the sensor clock.
     assert_eq!(summary["data_packets"], 293 - 29);
@@ -174,7 +176,7 @@ fn packets_dropped_on_purpose_are_counted_lost() {
     // the rosbag2 recording itself.
     let dir = scratch("live-fov");
     let capture = real("nebula-velodyne/vlp32/1713492677464078412");
-    let (_, summary) = record_replay(&dir, &capture, loopback_ports(3), &[], &["--speed", "4"]);
+    let (_, summary) = record_replay(&dir, &capture, loopback_ports(3), &[], &["--speed", "1"]);
     assert_eq!(summary["data_packets"], 379);
     assert_eq!(summary["lost_packets"], 0);
     assert_eq!(summary["gaps"], 4);
