@@ -197,7 +197,7 @@ fn row(h: &mut String, cells: &[&dyn std::fmt::Display]) {
 }
 
 /// Standard base64 of `b` (the `base64` crate).
-pub(crate) fn base64(b: &[u8]) -> String {
+fn base64(b: &[u8]) -> String {
     use base64::Engine;
     base64::engine::general_purpose::STANDARD.encode(b)
 }

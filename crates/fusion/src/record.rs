@@ -19,6 +19,18 @@ pub mod class {
 /// extra bytes of [`EXTRA`].
 pub const RECORD_LEN: usize = 30 + 7;
 
+/// A written record's x, y and z: millimetres off its file's offsets (the record's integers).
+pub(crate) fn xyz_mm(r: &[u8]) -> [i32; 3] {
+    std::array::from_fn(|k| {
+        i32::from_le_bytes([r[4 * k], r[4 * k + 1], r[4 * k + 2], r[4 * k + 3]])
+    })
+}
+
+/// A written record's GPS time, adjusted standard: seconds since the GPS epoch minus 1e9.
+pub(crate) fn adjusted_gps_s(r: &[u8]) -> f64 {
+    f64::from_le_bytes(std::array::from_fn(|k| r[22 + k]))
+}
+
 /// One extra-bytes field of every record, as its Extra Bytes VLR entry describes it.
 #[derive(Clone, Copy, Debug, PartialEq)]
 pub struct ExtraField {

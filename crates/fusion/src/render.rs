@@ -165,16 +165,12 @@ impl Raster {
         offset_m: [f64; 3],
         stride: usize,
     ) {
-        let int =
-            |r: &[u8], at: usize| i32::from_le_bytes([r[at], r[at + 1], r[at + 2], r[at + 3]]);
         for r in bytes.chunks_exact(record_len).step_by(stride.max(1)) {
-            let xyz: [f64; 3] = std::array::from_fn(|k| {
-                f64::from(int(r, 4 * k)) * crate::record::SCALE_M + offset_m[k]
-            });
+            let mm = crate::record::xyz_mm(r);
+            let xyz: [f64; 3] =
+                std::array::from_fn(|k| f64::from(mm[k]) * crate::record::SCALE_M + offset_m[k]);
             let intensity = u16::from_le_bytes([r[12], r[13]]);
-            let mut t = [0u8; 8];
-            t.copy_from_slice(&r[22..30]);
-            self.add(xyz, intensity, f64::from_le_bytes(t), r[16]);
+            self.add(xyz, intensity, crate::record::adjusted_gps_s(r), r[16]);
         }
     }
 

@@ -8,7 +8,7 @@
 
 use std::io::Write;
 
-use crate::record::{class, SCALE_M};
+use crate::record::{adjusted_gps_s, class, xyz_mm, SCALE_M};
 
 /// One record in this many is a candidate: a 5-minute drive still offers 4 million points for a
 /// sample of a million, at a sixteenth of the cost in the write thread (as the pictures).
@@ -88,8 +88,6 @@ impl Sampler {
     /// Offers every [`STRIDE`]th of `bytes`, records of `record_len` bytes as
     /// [`crate::record`] lays them out; noise (class 7) is left out.
     pub fn add_records(&mut self, bytes: &[u8], record_len: usize) {
-        let int =
-            |r: &[u8], at: usize| i32::from_le_bytes([r[at], r[at + 1], r[at + 2], r[at + 3]]);
         let records = bytes.len() / record_len;
         // The first record of these that is a candidate: records seen so far count on.
         let first = (STRIDE - (self.seen % STRIDE as u64) as usize) % STRIDE;
@@ -99,12 +97,10 @@ impl Sampler {
             if r[16] == class::NOISE {
                 continue;
             }
-            let mut t = [0u8; 8];
-            t.copy_from_slice(&r[22..30]);
             let p = Kept {
-                xyz: [int(r, 0), int(r, 4), int(r, 8)],
+                xyz: xyz_mm(r),
                 intensity: u16::from_le_bytes([r[12], r[13]]),
-                gps_s: f64::from_le_bytes(t) + 1e9,
+                gps_s: adjusted_gps_s(r) + 1e9,
             };
             batch.push((self.slot(cube(p.xyz, self.cell_mm)), p));
             if batch.len() == BATCH {

@@ -264,16 +264,14 @@ impl Encoded {
         // node order, not time order.
         let mut seconds = Vec::with_capacity(bytes.len() / RECORD_LEN);
         for rec in bytes.chunks_exact(RECORD_LEN) {
-            let field =
-                |at: usize| i32::from_le_bytes([rec[at], rec[at + 1], rec[at + 2], rec[at + 3]]);
-            for (k, at) in [0, 4, 8].into_iter().enumerate() {
-                st.min[k] = st.min[k].min(field(at));
-                st.max[k] = st.max[k].max(field(at));
+            let xyz = crate::record::xyz_mm(rec);
+            for (k, v) in xyz.into_iter().enumerate() {
+                st.min[k] = st.min[k].min(v);
+                st.max[k] = st.max[k].max(v);
             }
-            let mut t = [0u8; 8];
-            t.copy_from_slice(&rec[22..30]);
             // Adjusted standard GPS time, seconds: nanoseconds since the GPS epoch.
-            let ns = (f64::from_le_bytes(t) * 1e9).round() as i64 + 1_000_000_000_000_000_000;
+            let ns = (crate::record::adjusted_gps_s(rec) * 1e9).round() as i64
+                + 1_000_000_000_000_000_000;
             st.first_ns = st.first_ns.min(ns);
             seconds.push(ns.div_euclid(1_000_000_000));
             st.by_class[usize::from(rec[16] & 31)] += 1;
